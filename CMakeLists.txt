@@ -1,0 +1,74 @@
+# ftaudit: numerical and rigorous audit of Zhang et al., "Fixed-Time Adaptive
+# Event-Triggered Control for Uncertain Nonlinear Systems Under Full-State
+# Constraints", Actuators 2025, 14, 231.
+#
+# One library target per top-level folder:
+#   ftaudit_core        (src/)        reference closed loop; links nothing of ours
+#   ftaudit_lemmas      (lemmas/)     interval core, proofs, settling-time bounds
+#   ftaudit_montecarlo  (montecarlo/) sweeps and falsification
+# The executable `ftaudit` (src/app/main.cpp) is the only target that links all
+# three; nothing in src/ outside src/app includes lemmas/ or montecarlo/.
+cmake_minimum_required(VERSION 3.25)
+project(ftaudit VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+
+option(FTAUDIT_WERROR "Treat warnings as errors" ON)
+option(FTAUDIT_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)
+find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense)
+find_package(GTest REQUIRED)
+find_package(rapidcheck REQUIRED)
+find_package(benchmark REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 2.0 REQUIRED)
+find_package(tomlplusplus 3 REQUIRED)
+find_package(NLopt REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MPFR REQUIRED IMPORTED_TARGET mpfr)
+
+# Warnings for every target of ours (third-party headers come in as SYSTEM).
+add_library(ftaudit_warnings INTERFACE)
+target_compile_options(ftaudit_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+  -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Woverloaded-virtual -Wconversion
+  -Wno-sign-conversion -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough)
+if(FTAUDIT_WERROR)
+  target_compile_options(ftaudit_warnings INTERFACE -Werror)
+endif()
+if(FTAUDIT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Commit, compiler and library versions for provenance (src/core/provenance.hpp).
+add_custom_target(ftaudit_commit ALL
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${CMAKE_BINARY_DIR}/generated/ftaudit_commit.hpp
+          -P ${CMAKE_SOURCE_DIR}/cmake/GitCommit.cmake
+  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/ftaudit_commit.hpp
+  COMMENT "Recording git commit")
+
+include(cmake/FtauditTargets.cmake)
+
+add_subdirectory(src)
+add_subdirectory(lemmas)
+add_subdirectory(montecarlo)
+
+add_executable(ftaudit src/app/main.cpp)
+target_link_libraries(ftaudit PRIVATE ftaudit_montecarlo ftaudit_lemmas ftaudit_core
+  CLI11::CLI11 ftaudit_warnings)
+set_target_properties(ftaudit PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+enable_testing()
+include(GoogleTest)
+add_subdirectory(tests)
+add_subdirectory(properties)
+add_subdirectory(bench)

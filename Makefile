@@ -1,0 +1,35 @@
+# ftaudit: the whole set-up is `make report` or `make test` on Debian 12.
+PRESET ?= release
+BUILD  ?= build
+JOBS   ?= 2
+QUICK  ?=
+
+.PHONY: all deps configure build test asan report bench clean
+all: build
+
+deps:
+	@bash scripts/deps.sh
+
+configure: deps
+	@cmake --preset $(PRESET) >/dev/null
+
+build: configure
+	@cmake --build --preset $(PRESET) -j $(JOBS)
+
+# Every test through CTest; JUnit XML in $(BUILD)/junit.xml.
+test: build
+	@ctest --preset $(PRESET) --output-junit junit.xml
+
+# Sanitizer build and its tests (the "slow" label is excluded).
+asan:
+	@$(MAKE) --no-print-directory test PRESET=asan BUILD=build-asan
+
+# The full audit on the paper's defaults; outputs under report/.
+report: build
+	@bash scripts/report.sh $(QUICK)
+
+bench: build
+	@bash scripts/bench.sh
+
+clean:
+	rm -rf build build-debug build-asan report

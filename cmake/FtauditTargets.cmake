@@ -1,0 +1,45 @@
+# Helpers shared by every folder.
+#
+# ftaudit_library(NAME DIR LIBS...): a static library from every .cpp under DIR
+#   (CONFIGURE_DEPENDS glob: each folder's owner adds files without touching
+#   this file), include root = repository root, so headers are included as
+#   "src/control/barrier.hpp", "lemmas/interval/interval.hpp".
+# ftaudit_gtest(NAME SOURCES... LIBS... [ENV k=v...] [LABELS l...]): a GoogleTest
+#   executable registered in CTest test by test.
+function(ftaudit_library name dir)
+  file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${dir}/*.cpp)
+  list(FILTER srcs EXCLUDE REGEX "/app/")
+  if(srcs)
+    add_library(${name} STATIC ${srcs})
+    target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
+  else()
+    add_library(${name} INTERFACE)
+    target_include_directories(${name} INTERFACE ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
+  endif()
+  add_dependencies(${name} ftaudit_commit)
+  if(srcs)
+    target_link_libraries(${name} PUBLIC ${ARGN})
+    target_link_libraries(${name} PRIVATE ftaudit_warnings)
+  else()
+    target_link_libraries(${name} INTERFACE ${ARGN})
+  endif()
+endfunction()
+
+function(ftaudit_gtest name)
+  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;ENV;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main ftaudit_warnings)
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 300)
+  endif()
+  set(props TIMEOUT ${T_TIMEOUT})
+  if(T_ENV)
+    list(APPEND props ENVIRONMENT "${T_ENV}")
+  endif()
+  if(T_LABELS)
+    list(APPEND props LABELS "${T_LABELS}")
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+    WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
+    PROPERTIES ${props})
+endfunction()

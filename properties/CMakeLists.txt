@@ -1,0 +1,7 @@
+# Each area owns one file here (sim.cmake, lemmas.cmake, bounds.cmake,
+# montecarlo.cmake, report.cmake) so that areas can grow without touching this
+# list. Sources mirror the tree: src/x/foo.hpp <-> tests/x/foo_test.cpp,
+# lemmas/x/foo.hpp <-> tests/lemmas/x/foo_test.cpp.
+foreach(area sim lemmas bounds montecarlo report)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/${area}.cmake OPTIONAL)
+endforeach()

@@ -1,0 +1,27 @@
+#include "src/core/error.hpp"
+
+#include <gtest/gtest.h>
+
+#include "src/core/provenance.hpp"
+
+TEST(Error, ThrowUnlessNamesFieldValueAndRange) {
+  try {
+    FTAUDIT_THROW_UNLESS(0.5 > 1.0, "v", 1.5, "(0, 1)");
+    FAIL() << "no throw";
+  } catch (const ftaudit::InvalidParameter& e) {
+    EXPECT_EQ(e.field(), "v");
+    EXPECT_EQ(e.value(), "1.5");
+    EXPECT_EQ(e.allowed(), "(0, 1)");
+    EXPECT_NE(std::string(e.what()).find("v = 1.5"), std::string::npos);
+  }
+}
+
+TEST(Error, ThrowUnlessPassesWhenConditionHolds) {
+  EXPECT_NO_THROW(FTAUDIT_THROW_UNLESS(true, "v", 0.5, "(0, 1)"));
+}
+
+TEST(Provenance, RecordsCommitAndLibraries) {
+  const auto j = ftaudit::provenance_json();
+  EXPECT_FALSE(j.at("commit").get<std::string>().empty());
+  EXPECT_TRUE(j.at("libraries").contains("sundials"));
+}
