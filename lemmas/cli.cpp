@@ -1,12 +1,14 @@
-// Placeholder: replaced by the owner of this folder.
+// Registers the lemmas folder's subcommands: `lemmas` (lemmas/proofs, owner of
+// Lemmas 2-5) and `bounds` (lemmas/bounds, Lemma 1 and Theorems 1-2).
+#include "lemmas/bounds/bounds_cli.hpp"
+#include "lemmas/proofs/lemmas_cli.hpp"
 #include "src/core/cli.hpp"
-#include "src/core/error.hpp"
 
 namespace ftaudit::lemmas {
 
 void register_cli(CLI::App& app) {
-  auto* sub = app.add_subcommand("lemmas", "(not yet implemented)");
-  sub->callback([] { throw CommandFailed("lemmas: not yet implemented"); });
+  register_lemmas_cli(app);
+  register_bounds_cli(app);
 }
 
 }  // namespace ftaudit::lemmas
