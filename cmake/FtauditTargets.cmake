@@ -34,7 +34,10 @@ function(ftaudit_gtest name)
   endif()
   set(props TIMEOUT ${T_TIMEOUT})
   if(T_ENV)
-    list(APPEND props ENVIRONMENT "${T_ENV}")
+    # Escape the list separators so several k=v pairs survive the flattening
+    # of PROPERTIES into gtest_discover_tests' generated CTest script.
+    string(REPLACE ";" "\\;" _env "${T_ENV}")
+    list(APPEND props ENVIRONMENT "${_env}")
   endif()
   if(T_LABELS)
     list(APPEND props LABELS "${T_LABELS}")

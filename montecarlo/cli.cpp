@@ -1,12 +1,435 @@
-// Placeholder: replaced by the owner of this folder.
+// `ftaudit sweep`, `ftaudit falsify`, `ftaudit merge` (issue 5).
+//
+//   sweep   Monte Carlo over Theorem 2's admissible initial set (samplers
+//           uniform | lhs | sobol), deterministic in the thread count,
+//           sharded with --shard i/N; or, with --observer, the literal FTDO's
+//           error dynamics alone over d~(0) in [1e-3, 1e9] (Theorem 1).
+//   merge   combines shard directories into the single-run result.
+//   falsify NLopt search for the worst case of one objective, against Monte
+//           Carlo at the same number of simulations.
+// Every JSON output carries provenance; timing lives only in run.json/stdout.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "montecarlo/checks.hpp"
+#include "montecarlo/falsify.hpp"
+#include "montecarlo/observer_sweep.hpp"
+#include "montecarlo/sim_model.hpp"
+#include "montecarlo/sweep.hpp"
 #include "src/core/cli.hpp"
 #include "src/core/error.hpp"
+#include "src/core/provenance.hpp"
+#include "src/sim/scenario.hpp"
 
 namespace ftaudit::montecarlo {
+namespace {
+
+struct Common {
+  std::string example = "numerical";
+  std::string scenario_file;
+  std::vector<std::string> sets;
+  std::string monitor;  // default: sampled, unless --scenario sets sim.monitor
+  std::vector<std::string> ranges;
+  double margin = 0.01;
+  std::string settle_metric = "band_1pct_s";
+  double t_bound = std::nan("");
+  double zeno_window = 1e-3;
+  std::size_t zeno_max_events = 200;
+  std::string out;
+  bool json = false;
+};
+
+void add_common(CLI::App* sub, Common& c) {
+  sub->add_option("--example", c.example, "numerical | robot-arm")->capture_default_str();
+  sub->add_option("--scenario", c.scenario_file, "TOML scenario file (over the example's defaults)");
+  sub->add_option("--set", c.sets, "KEY=VALUE scenario override (repeatable; see `ftaudit simulate --help-keys`)");
+  sub->add_option("--monitor", c.monitor,
+                  "continuous | sampled | fixed-step (default: sampled, or the --scenario file's sim.monitor)");
+  sub->add_option("--range", c.ranges,
+                  "NAME=LO:HI sample range (NAME = e1, e2 or a scenario key, e.g. init.dhat, disturbance.a1); "
+                  "NAME=off drops a coordinate (repeatable)");
+  sub->add_option("--margin", c.margin, "relative margin kept inside the barrier for e1(0), e2(0)")->capture_default_str();
+  sub->add_option("--settle-metric", c.settle_metric, "band_5pct_s | band_1pct_s | band_05pct_s")->capture_default_str();
+  sub->add_option("--t-bound", c.t_bound, "corrected settling-time bound T (from `ftaudit bounds`) to compare with");
+  sub->add_option("--zeno-window", c.zeno_window, "Zeno rule: window length [s]")->capture_default_str();
+  sub->add_option("--zeno-max-events", c.zeno_max_events, "Zeno rule: max events per window")->capture_default_str();
+  sub->add_option("--out", c.out, "output directory")->required();
+  sub->add_flag("--json", c.json, "print the summary as JSON on stdout");
+}
+
+/// Fails with InvalidParameter before any work when the output directory cannot be created.
+void prepare_out(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  FTAUDIT_THROW_UNLESS(!ec && std::filesystem::is_directory(dir), "out", dir, "a writable directory");
+  const std::string probe = dir + "/.ftaudit_write_probe";
+  { std::ofstream f(probe); FTAUDIT_THROW_UNLESS(static_cast<bool>(f), "out", dir, "a writable directory"); }
+  std::filesystem::remove(probe, ec);
+}
+
+sim::Scenario base_scenario(const Common& c) {
+  sim::Scenario s = sim::default_scenario(sim::parse_example(c.example));
+  sim::set_value(s, "sim.monitor", "sampled");  // the sweep's default (issue 5 performance target)
+  if (!c.scenario_file.empty()) s = sim::load_scenario_toml(c.scenario_file, s);
+  if (!c.monitor.empty()) sim::set_value(s, "sim.monitor", c.monitor);
+  for (const auto& kv : c.sets) {
+    const auto eq = kv.find('=');
+    FTAUDIT_THROW_UNLESS(eq != std::string::npos && eq > 0, "set", kv, "KEY=VALUE");
+    sim::set_value(s, kv.substr(0, eq), kv.substr(eq + 1));
+  }
+  sim::validate(s);
+  return s;
+}
+
+void check_settle_metric(const std::string& m) {
+  FTAUDIT_THROW_UNLESS(m == "band_5pct_s" || m == "band_1pct_s" || m == "band_05pct_s", "settle-metric", m,
+                       "band_5pct_s | band_1pct_s | band_05pct_s");
+}
+
+SummaryOptions summary_options(const sim::Scenario& s, const Common& c, const std::string& dir) {
+  SummaryOptions o;
+  o.settle_metric = c.settle_metric;
+  o.continuous_monitoring = s.sim.monitor == sim::Monitor::continuous;
+  o.sampling_period_s = s.sim.Ts;
+  if (std::isfinite(c.t_bound)) o.t_bound_s = c.t_bound;
+  o.replay_dir = dir;  // "" -> "DIR"
+  return o;
+}
+
+nlohmann::json model_json(const sim::Scenario& s, const Common& c) {
+  return {{"example", sim::to_string(s.example)},
+          {"monitor", sim::to_string(s.sim.monitor)},
+          {"design", s.control.design == sim::Design::fixed_time ? "fixed-time" : "finite-time"},
+          {"settle_metric", c.settle_metric},
+          {"t_bound", std::isfinite(c.t_bound) ? nlohmann::json(format_number(c.t_bound)) : nlohmann::json(nullptr)},
+          {"margin", format_number(c.margin)},
+          {"sampling_period_s", format_number(s.sim.Ts)},
+          {"zeno", {{"window_s", format_number(c.zeno_window)}, {"max_events", c.zeno_max_events}}}};
+}
+
+SummaryOptions summary_options_from(const nlohmann::json& model, const std::string& dir) {
+  SummaryOptions o;
+  o.settle_metric = model.at("settle_metric").get<std::string>();
+  o.continuous_monitoring = model.at("monitor").get<std::string>() == "continuous";
+  o.sampling_period_s = parse_number(model.at("sampling_period_s").get<std::string>(), "sweep.json");
+  if (!model.at("t_bound").is_null()) o.t_bound_s = parse_number(model.at("t_bound").get<std::string>(), "sweep.json");
+  o.replay_dir = dir;
+  return o;
+}
+
+ZenoOptions zeno_options(const Common& c) {
+  FTAUDIT_THROW_UNLESS(c.zeno_window > 0 && std::isfinite(c.zeno_window), "zeno-window", c.zeno_window, "(0, inf)");
+  FTAUDIT_THROW_UNLESS(c.zeno_max_events >= 2, "zeno-max-events", c.zeno_max_events, ">= 2");
+  ZenoOptions z;
+  z.window_s = c.zeno_window;
+  z.max_events = c.zeno_max_events;
+  return z;
+}
+
+nlohmann::json full_summary(const SweepTable& t, const nlohmann::json& sweep, const SummaryOptions& o) {
+  auto s = summarize(t, o);
+  s["seed"] = sweep.at("seed");
+  s["sampler"] = sweep.at("sampler");
+  s["n"] = sweep.at("n");
+  s["shard"] = sweep.at("shard");
+  s["model"] = sweep.at("model");
+  s["provenance"] = provenance_json();
+  return s;
+}
+
+void print_human(const nlohmann::json& s, std::ostream& os) {
+  os << "samples " << s["samples"] << ", violations " << s["violations"] << ", worst margins e1 "
+     << s["worst_margin_e1"] << " e2 " << s["worst_margin_e2"] << "\n";
+  os << "settling time [s] (" << s["settling_time_s"]["metric"].get<std::string>() << "): min "
+     << s["settling_time_s"]["min"] << " median " << s["settling_time_s"]["median"] << " max "
+     << s["settling_time_s"]["max"] << " unsettled " << s["settling_time_s"]["unsettled"] << "\n";
+  os << "min inter-event time [s] " << s["min_inter_event_s"] << "\n";
+  for (const auto& [name, c] : s["checks"].items())
+    if (c.contains("verdict")) os << "check " << name << ": " << c["verdict"].get<std::string>() << "\n";
+  if (s.contains("samples_per_s"))
+    os << "performance: " << s["samples_per_s"] << " samples/s on " << s["threads"] << " thread(s) ("
+       << s["samples_per_cpu_s"] << " samples per CPU-second)\n";
+}
+
+/// summary.json says "--replay DIR:INDEX" (DIR = the directory holding it, so the
+/// file does not depend on where the sweep ran); stdout names the real directory.
+nlohmann::json with_dir(const nlohmann::json& s, const std::string& dir) {
+  std::string text = s.dump();
+  const std::string from = "--replay DIR:", to = "--replay " + dir + ":";
+  for (std::size_t p = text.find(from); p != std::string::npos; p = text.find(from, p + to.size()))
+    text.replace(p, from.size(), to);
+  return nlohmann::json::parse(text);
+}
+
+void emit(const nlohmann::json& s, bool json) {
+  if (json)
+    std::cout << s.dump(2) << "\n";
+  else
+    print_human(s, std::cout);
+}
+
+struct SweepArgs {
+  Common c;
+  std::uint64_t n = 1000;
+  std::string sampler = "sobol";
+  std::uint64_t seed = 1;
+  int threads = 0;
+  std::string shard = "0/1";
+  bool baseline = false;
+  bool observer = false;
+  double observer_lo = 1e-3, observer_hi = 1e9;
+  int observer_per_decade = 2;
+  double t1_bound = std::nan("");
+};
+
+void run_observer(const SweepArgs& a) {
+  const sim::Scenario base = base_scenario(a.c);
+  prepare_out(a.c.out);
+  ObserverSweepConfig oc;
+  oc.lo = a.observer_lo;
+  oc.hi = a.observer_hi;
+  oc.per_decade = a.observer_per_decade;
+  if (std::isfinite(a.t1_bound)) oc.t1_bound_s = a.t1_bound;
+  auto j = observer_sweep(base, oc);
+  j["provenance"] = provenance_json();
+  std::filesystem::create_directories(a.c.out);
+  write_text_file(a.c.out + "/observer.json", j.dump(2) + "\n");
+  write_text_file(a.c.out + "/scenario.toml", sim::to_toml(base));
+  if (a.c.json) {
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << "observer alone, fixed-time: " << j["fixed_time"]["verdict"].get<std::string>()
+              << " (sup T_s = " << j["fixed_time"]["supremum_settling_s"] << " s)\n"
+              << "observer alone, finite-time baseline: " << j["finite_time"]["verdict"].get<std::string>()
+              << " (tail elasticity " << j["finite_time"]["trend"]["tail"]["slope"] << ")\n";
+  }
+}
+
+void run_sweep_cmd(const SweepArgs& a) {
+  if (a.observer) return run_observer(a);
+  check_settle_metric(a.c.settle_metric);
+  const sim::Scenario base = base_scenario(a.c);
+  SweepConfig cfg;
+  cfg.n = a.n;
+  cfg.sampler = parse_sampler(a.sampler);
+  cfg.seed = a.seed;
+  cfg.threads = a.threads;
+  cfg.shard = Shard::parse(a.shard);
+  cfg.space = admissible_space(base, a.c.margin);
+  apply_ranges(cfg.space, a.c.ranges, base);
+  FTAUDIT_THROW_UNLESS(!(a.baseline && cfg.shard.count > 1), "baseline", "with --shard",
+                       "an unsharded sweep (run the baseline as its own sweep with --set control.design=finite-time)");
+  const auto zeno = zeno_options(a.c);
+  const Model model = make_sim_model(base, cfg.space, zeno);
+  { const Sampler probe(cfg.sampler, cfg.space.dimension(), cfg.n, cfg.seed); }  // sampler limits
+  prepare_out(a.c.out);
+  const auto run = run_sweep(cfg, model, terminal_progress("sweep"));
+  const auto sweep = sweep_json(cfg, model_json(base, a.c));
+  write_sweep_dir(a.c.out, run.table, sweep, sim::to_toml(base));
+  auto s = full_summary(run.table, sweep, summary_options(base, a.c, ""));
+  if (a.baseline) {
+    sim::Scenario ft = base;
+    sim::set_value(ft, "control.design", "finite-time");
+    const Model bm = make_sim_model(ft, cfg.space, zeno);
+    const auto brun = run_sweep(cfg, bm, terminal_progress("baseline"));
+    const std::string bdir = a.c.out + "/baseline";
+    const auto bsweep = sweep_json(cfg, model_json(ft, a.c));
+    write_sweep_dir(bdir, brun.table, bsweep, sim::to_toml(ft));
+    auto bs = full_summary(brun.table, bsweep, summary_options(ft, a.c, ""));
+    write_text_file(bdir + "/summary.json", bs.dump(2) + "\n");
+    s["baseline"] = {{"design", "finite-time"},
+                     {"dir", "DIR/baseline"},
+                     {"settling_time_s", bs["settling_time_s"]},
+                     {"controller_independence", bs["checks"].value("controller_independence", nlohmann::json())}};
+  }
+  write_text_file(a.c.out + "/summary.json", s.dump(2) + "\n");
+  const nlohmann::json runinfo = {{"samples", run.table.rows.size()}, {"wall_s", run.wall_s},
+                                  {"samples_per_s", run.samples_per_s()}, {"threads", run.threads},
+                                  {"cpu_s", run.cpu_s}, {"samples_per_cpu_s", run.samples_per_cpu_s()},
+                                  {"provenance", provenance_json()}};
+  write_text_file(a.c.out + "/run.json", runinfo.dump(2) + "\n");
+  s = with_dir(s, a.c.out);
+  s["samples_per_s"] = run.samples_per_s();
+  s["wall_s"] = run.wall_s;
+  s["threads"] = run.threads;
+  s["cpu_s"] = run.cpu_s;
+  s["samples_per_cpu_s"] = run.samples_per_cpu_s();
+  emit(s, a.c.json);
+}
+
+struct MergeArgs {
+  std::vector<std::string> inputs;
+  std::string out;
+  bool json = false;
+};
+
+void run_merge_cmd(const MergeArgs& a) {
+  auto m = merge_sweeps(a.inputs);
+  prepare_out(a.out);
+  write_sweep_dir(a.out, m.table, m.sweep, m.scenario_toml);
+  auto s = full_summary(m.table, m.sweep, summary_options_from(m.sweep.at("model"), ""));
+  write_text_file(a.out + "/summary.json", s.dump(2) + "\n");
+  s = with_dir(s, a.out);
+  s["merged_from"] = a.inputs;
+  emit(s, a.json);
+}
+
+struct FalsifyArgs {
+  Common c;
+  std::string objective = "margin";
+  std::string algorithm = "GN_DIRECT_L";
+  std::uint64_t budget = 200;
+  std::uint64_t seed = 1;
+  std::string mc_sampler = "sobol";
+  int threads = 0;
+};
+
+void run_falsify_cmd(const FalsifyArgs& a) {
+  check_settle_metric(a.c.settle_metric);
+  const sim::Scenario base = base_scenario(a.c);
+  FalsifyConfig fc;
+  fc.objective = parse_objective(a.objective);
+  fc.algorithm = a.algorithm;
+  fc.budget = a.budget;
+  fc.seed = a.seed;
+  fc.settle_metric = a.c.settle_metric;
+  fc.space = admissible_space(base, a.c.margin);
+  apply_ranges(fc.space, a.c.ranges, base);
+  const Model model = make_sim_model(base, fc.space, zeno_options(a.c));
+  prepare_out(a.c.out);
+  const auto fr = falsify(fc, model);
+  // Monte Carlo at the same number of simulations.
+  SweepConfig mc;
+  mc.n = std::max<std::uint64_t>(1, fr.evaluations.rows.size());
+  mc.sampler = parse_sampler(a.mc_sampler);
+  mc.seed = a.seed;
+  mc.threads = a.threads;
+  mc.space = fc.space;
+  const auto mrun = run_sweep(mc, model, terminal_progress("monte-carlo"));
+  const std::string mdir = a.c.out + "/montecarlo";
+  const auto msweep = sweep_json(mc, model_json(base, a.c));
+  write_sweep_dir(mdir, mrun.table, msweep, sim::to_toml(base));
+  // The optimiser's evaluations: replayable like a sweep.
+  nlohmann::json fsweep = {{"falsify", {{"objective", to_string(fc.objective)}, {"algorithm", fc.algorithm},
+                                         {"budget", fc.budget}, {"seed", fc.seed}}},
+                           {"model", model_json(base, a.c)}};
+  write_sweep_dir(a.c.out, fr.evaluations, fsweep, sim::to_toml(base));
+  const auto mb = best_of(fc.objective, mrun.table, fc.settle_metric);
+  auto describe = [&](const SweepTable& t, std::uint64_t idx, double f, const std::string& dir) {
+    nlohmann::json j;
+    j["index"] = idx;
+    j["objective_f"] = json_number(f);
+    j["replay"] = "ftaudit simulate --replay " + dir + ":" + std::to_string(idx);
+    if (!t.rows.empty()) {
+      const auto& r = t.rows[idx];
+      for (std::size_t k = 0; k < t.set_keys.size(); ++k) j["set"][t.set_keys[k]] = format_number(r.set[k]);
+      for (std::size_t k = 0; k < t.coord_names.size(); ++k) j["coords"][t.coord_names[k]] = json_number(r.coords[k]);
+      j["status"] = r.status;
+      for (const char* m : {"margin_e1", "margin_e2", "min_inter_event_s", "band_5pct_s", "band_1pct_s", "band_05pct_s"})
+        j["metrics"][m] = json_number(t.metric(r, m));
+    }
+    return j;
+  };
+  nlohmann::json j;
+  j["objective"] = to_string(fc.objective);
+  j["algorithm"] = fc.algorithm;
+  j["nlopt_result"] = fr.nlopt_result;
+  j["seed"] = fc.seed;
+  j["simulations"] = fr.evaluations.rows.size();
+  j["optimizer_worst"] = describe(fr.evaluations, fr.best, fr.best_f, a.c.out);
+  j["montecarlo_worst"] = describe(mrun.table, mb.first, mb.second, mdir);
+  j["montecarlo_sampler"] = a.mc_sampler;
+  j["optimizer_beats_montecarlo"] = fr.best_f < mb.second;
+  std::string verdict = "not_refuted";
+  const double worst = std::fmin(fr.best_f, mb.second);
+  if (fc.objective == Objective::margin && worst <= 0) verdict = "refuted: a barrier is reached";
+  std::size_t zeno_runs = 0, failed_runs = 0;
+  nlohmann::json first_failure = nullptr;
+  for (const auto* t : {&fr.evaluations, &mrun.table})
+    for (const auto& r : t->rows) {
+      if (r.status == "zeno_guard" || t->metric(r, "zeno") > 0) ++zeno_runs;
+      if (r.status != "ok") {
+        if (failed_runs++ == 0)
+          first_failure = {{"index", r.index}, {"status", r.status},
+                           {"replay", "ftaudit simulate --replay " + (t == &fr.evaluations ? a.c.out : mdir) + ":" +
+                                          std::to_string(r.index)}};
+      }
+    }
+  j["failed_runs"] = failed_runs;
+  j["first_failed_run"] = first_failure;
+  j["zeno_flagged_runs"] = zeno_runs;
+  if (fc.objective == Objective::inter_event && worst <= 0) verdict = "refuted: zero inter-event time";
+  else if (fc.objective == Objective::inter_event && zeno_runs > 0)
+    verdict = "refuted: Zeno-like accumulation in " + std::to_string(zeno_runs) + " run(s), worst inter-event time " +
+              format_number(worst) + " s";
+  if (fc.objective == Objective::settling) {
+    if (worst <= -1e9) verdict = "refuted: a run never settles within the horizon";
+    else if (std::isfinite(a.c.t_bound) && -worst > a.c.t_bound) verdict = "refuted: settling time exceeds --t-bound";
+    else if (!std::isfinite(a.c.t_bound)) verdict = "no bound given (--t-bound): worst settling time reported";
+  }
+  j["verdict"] = verdict;
+  j["summary_of_evaluations"] = summarize(fr.evaluations, summary_options(base, a.c, a.c.out));
+  j["model"] = model_json(base, a.c);
+  j["provenance"] = provenance_json();
+  write_text_file(a.c.out + "/falsify.json", j.dump(2) + "\n");
+  j["wall_s"] = fr.wall_s + mrun.wall_s;
+  if (a.c.json) {
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << "objective " << j["objective"].get<std::string>() << " (" << fc.algorithm << ", "
+              << j["simulations"] << " simulations): optimiser f = " << j["optimizer_worst"]["objective_f"]
+              << ", Monte Carlo f = " << j["montecarlo_worst"]["objective_f"] << "\n"
+              << "verdict: " << verdict << "\n"
+              << "replay worst: " << j["optimizer_worst"]["replay"].get<std::string>() << "\n";
+  }
+}
+
+}  // namespace
 
 void register_cli(CLI::App& app) {
-  auto* sub = app.add_subcommand("sweep", "(not yet implemented)");
-  sub->callback([] { throw CommandFailed("sweep: not yet implemented"); });
+  {
+    auto a = std::make_shared<SweepArgs>();
+    auto* sub = app.add_subcommand("sweep", "Monte Carlo sweep over the admissible initial set (Theorem 2)");
+    add_common(sub, a->c);
+    sub->add_option("--n", a->n, "number of samples")->capture_default_str();
+    sub->add_option("--sampler", a->sampler, "uniform | lhs | sobol")->capture_default_str();
+    sub->add_option("--seed", a->seed, "seed (samples depend on (seed, index) only)")->capture_default_str();
+    sub->add_option("--threads", a->threads, "worker threads (0 = all cores)")->capture_default_str();
+    sub->add_option("--shard", a->shard, "run slice i of N (0-based), e.g. for a Slurm job array")->capture_default_str();
+    sub->add_flag("--baseline", a->baseline, "also sweep the finite-time baseline (control.design=finite-time)");
+    sub->add_flag("--observer", a->observer, "observer alone: d~(0) log-sweep of the literal FTDO (Theorem 1)");
+    sub->add_option("--observer-min", a->observer_lo, "smallest |d~(0)|")->capture_default_str();
+    sub->add_option("--observer-max", a->observer_hi, "largest |d~(0)|")->capture_default_str();
+    sub->add_option("--observer-per-decade", a->observer_per_decade, "points per decade")->capture_default_str();
+    sub->add_option("--t1-bound", a->t1_bound, "corrected T1 (from `ftaudit bounds`) to compare with");
+    sub->callback([a] { run_sweep_cmd(*a); });
+  }
+  {
+    auto a = std::make_shared<MergeArgs>();
+    auto* sub = app.add_subcommand("merge", "merge sweep shards (--shard i/N) into the single-run result");
+    sub->add_option("inputs", a->inputs, "shard output directories")->required();
+    sub->add_option("--out", a->out, "merged output directory")->required();
+    sub->add_flag("--json", a->json, "print the summary as JSON on stdout");
+    sub->callback([a] { run_merge_cmd(*a); });
+  }
+  {
+    auto a = std::make_shared<FalsifyArgs>();
+    auto* sub = app.add_subcommand("falsify", "NLopt worst-case search over the admissible set vs Monte Carlo");
+    add_common(sub, a->c);
+    sub->add_option("--objective", a->objective, "margin | inter-event | settling")->capture_default_str();
+    sub->add_option("--algorithm", a->algorithm, "GN_DIRECT_L | GN_CRS2_LM | GN_ISRES")->capture_default_str();
+    sub->add_option("--budget", a->budget, "number of simulations")->capture_default_str();
+    sub->add_option("--seed", a->seed, "nlopt_srand seed and Monte Carlo seed")->capture_default_str();
+    sub->add_option("--mc-sampler", a->mc_sampler, "sampler of the Monte Carlo comparison")->capture_default_str();
+    sub->add_option("--threads", a->threads, "threads of the Monte Carlo comparison")->capture_default_str();
+    sub->callback([a] { run_falsify_cmd(*a); });
+  }
 }
 
 }  // namespace ftaudit::montecarlo

@@ -1,13 +1,123 @@
-// Placeholder: replaced by the owner of this file.
+// `ftaudit bounds [--example numerical|robot-arm] [--set key=value]... [--json]
+//                 [--table] [--simulate]`
+// Rigorous enclosures of the settling-time bounds of Lemma 1 (eqs. 3-7),
+// Theorem 1 (eqs. 23-25) and Theorem 2 (eqs. 59, 66-68), printed and corrected
+// (lemmas/bounds/bounds_report.hpp). `--set key=[lo,hi]` gives interval answers.
 #include "lemmas/bounds/bounds_cli.hpp"
 
+#include <iostream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "lemmas/bounds/bound_inputs.hpp"
+#include "lemmas/bounds/bounds_report.hpp"
+#include "lemmas/bounds/closed_loop.hpp"
+#include "lemmas/bounds/errata.hpp"
+#include "lemmas/interval/interval.hpp"
 #include "src/core/error.hpp"
+#include "src/core/provenance.hpp"
 
 namespace ftaudit::lemmas {
+namespace {
+
+struct BoundsCliOptions {
+  std::string example = "both";
+  std::vector<std::string> sets;
+  bool json = false;
+  bool table = false;
+  bool simulate = false;
+};
+
+std::vector<std::pair<std::string, std::string>> split_sets(const std::vector<std::string>& sets) {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const auto& s : sets) {
+    const auto eq = s.find('=');
+    if (eq == std::string::npos || eq == 0) throw InvalidParameter("--set", s, "key=value or key=[lo,hi]");
+    out.emplace_back(s.substr(0, eq), s.substr(eq + 1));
+  }
+  return out;
+}
+
+void run(const BoundsCliOptions& o) {
+  std::vector<sim::Example> examples;
+  if (o.example == "both") {
+    examples = {sim::Example::numerical, sim::Example::robot_arm};
+  } else if (o.example == "numerical" || o.example == "robot-arm" || o.example == "robot_arm") {
+    examples = {sim::parse_example(o.example)};
+  } else {
+    throw InvalidParameter("--example", o.example, "numerical | robot-arm (default: both)");
+  }
+  const auto sets = split_sets(o.sets);
+  // Validate every input for every example before any work.
+  std::vector<bounds::BoundInputs> inputs;
+  for (auto ex : examples) inputs.push_back(bounds::make_inputs(ex, sets));
+  if (!ia::outward_rounding_self_test()) {
+    throw CommandFailed("bounds: outward rounding self-test failed on this platform; no enclosure is reported");
+  }
+  std::vector<nlohmann::json> reports;
+  for (const auto& in : inputs) reports.push_back(bounds::bounds_report(in));
+  std::vector<nlohmann::json> checks;
+  if (o.simulate) {
+    for (std::size_t i = 0; i < inputs.size(); ++i) {
+      checks.push_back(bounds::closed_loop_check(inputs[i], reports[i]));
+    }
+  }
+  if (o.table) {
+    std::cout << bounds::format_tradeoff_tsv(reports);
+    return;
+  }
+  if (o.json) {
+    nlohmann::json j;
+    j["command"] = "bounds";
+    j["provenance"] = provenance_json();
+    nlohmann::json settings = nlohmann::json::object();
+    for (const auto& [k, v] : sets) settings[k] = v;
+    j["settings"] = settings;
+    j["entries"] = nlohmann::json::array();
+    j["tradeoff"] = nlohmann::json::array();
+    for (const auto& r : reports) {
+      for (const auto& e : r.at("entries")) j["entries"].push_back(e);
+      for (const auto& e : r.at("tradeoff")) j["tradeoff"].push_back(e);
+    }
+    j["errata"] = bounds::errata_json();
+    if (o.simulate) j["closed_loop"] = checks;
+    std::cout << j.dump(2) << '\n';
+    return;
+  }
+  for (const auto& r : reports) std::cout << bounds::format_report(r);
+  for (const auto& c : checks) {
+    std::cout << "closed loop (" << c.at("example").get<std::string>()
+              << "): " << c.at("verdict").get<std::string>() << '\n';
+    for (const auto& k : c.at("checks")) {
+      std::cout << "  theta=" << k.at("theta").dump() << "  observer "
+                << k.at("observer").at("verdict").get<std::string>() << " (t_reach "
+                << k.at("observer").at("t_reach_s").dump() << " s vs T1 "
+                << k.at("observer").at("T1_hi_s").dump() << " s)  controller "
+                << k.at("controller").at("verdict").get<std::string>() << " (t_reach "
+                << k.at("controller").at("t_reach_s").dump() << " s vs T1+T "
+                << k.at("controller").at("T_total_hi_s").dump() << " s)\n";
+    }
+  }
+}
+
+}  // namespace
 
 void register_bounds_cli(CLI::App& app) {
-  auto* sub = app.add_subcommand("bounds", "(not yet implemented)");
-  sub->callback([] { throw CommandFailed("bounds: not yet implemented"); });
+  auto opts = std::make_shared<BoundsCliOptions>();
+  auto* sub = app.add_subcommand(
+      "bounds",
+      "Rigorous enclosures of Lemma 1 and Theorems 1-2 (settling times T1, T; residual sets), "
+      "printed and corrected");
+  sub->add_option("--example", opts->example, "numerical | robot-arm (default: both)");
+  sub->add_option("--set", opts->sets,
+                  "key=value or key=[lo,hi] (scenario keys as in `simulate`, plus bounds.young_eps, "
+                  "bounds.barrier_frac, lemma1.gamma1|gamma2|alpha|beta|vartheta)");
+  sub->add_flag("--json", opts->json, "JSON output (entries, tradeoff, errata, provenance)");
+  sub->add_flag("--table", opts->table, "tab-separated theta trade-off table (corrected forms)");
+  sub->add_flag("--simulate", opts->simulate,
+                "also run the reference closed loop and compare observed settling with T1, T1+T");
+  sub->callback([opts] { run(*opts); });
 }
 
 }  // namespace ftaudit::lemmas

@@ -1,12 +1,169 @@
-// Placeholder: replaced by the owner of this folder.
+#include "src/cli/simulate_cli.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
 #include "src/core/cli.hpp"
 #include "src/core/error.hpp"
+#include "src/core/provenance.hpp"
+#include "src/sim/simulate.hpp"
 
 namespace ftaudit::sim {
+namespace {
+
+std::vector<std::string> split_csv_line(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : line) {
+    if (c == ',') {
+      out.push_back(cur);
+      cur.clear();
+    } else if (c != '\r' && c != '\n') {
+      cur += c;
+    }
+  }
+  out.push_back(cur);
+  return out;
+}
+
+}  // namespace
+
+Scenario apply_replay(const std::string& spec, Scenario base) {
+  const std::string allowed = "DIR:INDEX with DIR/scenario.toml and a row INDEX of DIR/samples.csv";
+  const auto colon = spec.rfind(':');
+  if (colon == std::string::npos || colon == 0 || colon + 1 == spec.size())
+    throw InvalidParameter("--replay", spec, allowed);
+  const std::filesystem::path dir = spec.substr(0, colon);
+  const std::string index = spec.substr(colon + 1);
+  for (char c : index)
+    if (c < '0' || c > '9') throw InvalidParameter("--replay", spec, allowed + " (INDEX a non-negative integer)");
+  Scenario s = load_scenario_toml(dir / "scenario.toml", std::move(base));
+  std::ifstream in(dir / "samples.csv");
+  if (!in) throw InvalidParameter("--replay", spec, allowed + " (cannot read " + (dir / "samples.csv").string() + ")");
+  std::string line;
+  if (!std::getline(in, line)) throw InvalidParameter("--replay", spec, allowed + " (samples.csv is empty)");
+  const auto header = split_csv_line(line);
+  if (header.empty() || header[0] != "index")
+    throw InvalidParameter("--replay", spec, allowed + " (first column of samples.csv must be 'index')");
+  while (std::getline(in, line)) {
+    const auto cells = split_csv_line(line);
+    if (cells.empty() || cells[0] != index) continue;
+    if (cells.size() != header.size())
+      throw InvalidParameter("--replay", spec, allowed + " (row " + index + " has the wrong number of columns)");
+    for (std::size_t i = 1; i < header.size(); ++i)
+      if (header[i].rfind("set:", 0) == 0) set_value(s, header[i].substr(4), cells[i]);
+    return s;
+  }
+  throw InvalidParameter("--replay", spec, allowed + " (no row with index " + index + ")");
+}
+
+Scenario build_scenario(const SimulateRequest& req) {
+  Scenario s = default_scenario(parse_example(req.example));
+  if (!req.replay.empty()) s = apply_replay(req.replay, s);
+  if (!req.config.empty()) s = load_scenario_toml(req.config, s);
+  if (!req.monitor.empty()) set_value(s, "sim.monitor", req.monitor);
+  if (!req.trigger.empty()) set_value(s, "trigger.mode", req.trigger);
+  for (const auto& kv : req.sets) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos) throw InvalidParameter("--set", kv, "key=value");
+    set_value(s, kv.substr(0, eq), kv.substr(eq + 1));
+  }
+  validate(s);
+  return s;
+}
+
+namespace {
+
+std::string keys_footer() {
+  std::ostringstream os;
+  os << "\nScenario keys (--set key=value, TOML tables [plant] [barrier] ...), current defaults of the numerical "
+        "example:\n";
+  const auto help = key_help();
+  const auto vals = key_values(default_scenario(Example::numerical));
+  for (std::size_t i = 0; i < help.size(); ++i)
+    os << "  " << help[i].first << " = " << vals[i].second << "  -- " << help[i].second << "\n";
+  os << "\nOutputs: OUT/trajectory.csv (t,x1,x2,x_d,e1,e2,d,d_hat,u,varpi,V on the sim.output_dt grid), "
+        "OUT/events.csv (t_k,u_k,inter_event_s), OUT/summary.json, OUT/scenario.toml.\n"
+        "Exit codes: 0 ok, 1 solver failure / non-finite / Zeno guard (summary still written), 2 invalid input.\n";
+  return os.str();
+}
+
+struct Options {
+  SimulateRequest req;
+  std::string out = "out/simulate";
+  bool json = false;
+  bool no_files = false;
+  bool help_keys = false;
+};
+
+void run(const Options& o) {
+  if (o.help_keys) {
+    std::cout << keys_footer();
+    return;
+  }
+  const Scenario s = build_scenario(o.req);
+  RunOptions ro;
+  ro.record_trajectory = !o.no_files;
+  ro.record_events = !o.no_files;
+  const RunResult r = simulate(s, ro);
+  nlohmann::json j = to_json(r.summary);
+  j["command"] = "simulate";
+  j["parameters"] = to_json(s);
+  j["provenance"] = provenance_json();
+  if (!o.no_files) {
+    std::error_code ec;
+    std::filesystem::create_directories(o.out, ec);
+    if (ec) throw CommandFailed("cannot create " + o.out + ": " + ec.message());
+    const std::filesystem::path dir = o.out;
+    write_trajectory_csv(r.trajectory, (dir / "trajectory.csv").string());
+    write_events_csv(r.events, (dir / "events.csv").string());
+    {
+      std::ofstream f(dir / "scenario.toml");
+      f << to_toml(s);
+      if (!f) throw CommandFailed("cannot write " + (dir / "scenario.toml").string());
+    }
+    j["files"] = {{"trajectory", (dir / "trajectory.csv").string()},
+                  {"events", (dir / "events.csv").string()},
+                  {"scenario", (dir / "scenario.toml").string()},
+                  {"summary", (dir / "summary.json").string()}};
+    std::ofstream f(dir / "summary.json");
+    f << j.dump(2) << '\n';
+    if (!f) throw CommandFailed("cannot write " + (dir / "summary.json").string());
+  }
+  if (o.json) {
+    std::cout << j.dump(2) << std::endl;
+  } else {
+    const Summary& S = r.summary;
+    std::cout << "simulate " << to_string(s.example) << " monitor=" << to_string(s.sim.monitor)
+              << " trigger=" << to_string(s.trigger.mode) << ": status " << to_string(S.status) << ", " << S.events
+              << " events (TTM " << S.ttm_updates << ", saving " << S.saving_percent << " %), constraints "
+              << (S.constraints_ok ? "hold" : "VIOLATED") << ", max|e1| " << S.max_abs_e1 << ", wall " << S.wall_s
+              << " s\n";
+    if (!o.no_files) std::cout << "outputs in " << o.out << "\n";
+  }
+  raise_if_failed(r);
+}
+
+}  // namespace
 
 void register_cli(CLI::App& app) {
-  auto* sub = app.add_subcommand("simulate", "(not yet implemented)");
-  sub->callback([] { throw CommandFailed("simulate: not yet implemented"); });
+  auto opts = std::make_shared<Options>();
+  auto* sub = app.add_subcommand("simulate", "Run the paper's closed loop (Sec. 4 examples) on SUNDIALS CVODE");
+  sub->add_option("--example", opts->req.example, "numerical | robot-arm")->capture_default_str();
+  sub->add_option("--monitor", opts->req.monitor, "continuous | sampled | fixed-step (default: sim.monitor = continuous)");
+  sub->add_option("--trigger", opts->req.trigger, "aetm | fixed | ttm (default: trigger.mode = aetm)");
+  sub->add_option("--config", opts->req.config, "TOML scenario file applied over the example's defaults");
+  sub->add_option("--set", opts->req.sets, "key=value override (repeatable; keys below)")->allow_extra_args(false);
+  sub->add_option("--replay", opts->req.replay,
+                  "DIR:INDEX: DIR/scenario.toml plus the set:<key> columns of row INDEX of DIR/samples.csv");
+  sub->add_option("--out", opts->out, "output directory")->capture_default_str();
+  sub->add_flag("--json", opts->json, "print the summary as one JSON object on stdout");
+  sub->add_flag("--no-files", opts->no_files, "write no files (summary only)");
+  sub->add_flag("--help-keys", opts->help_keys, "print every scenario key with its default and range, then exit");
+  sub->footer(keys_footer());
+  sub->callback([opts] { run(*opts); });
 }
 
 }  // namespace ftaudit::sim

@@ -1,0 +1,68 @@
+// Sweep throughput (issue 5 target: >= 1000 samples/s on 2 cores, numerical
+// example, sampled monitoring). Counters: samples_per_s (wall clock).
+//   BM_SweepSampled/threads:2       the target configuration (paper defaults, t_end = 20 s)
+//   BM_SweepFixedStep/threads:2     fixed-step RK4 monitor at T_s, for comparison
+//   BM_SweepOverhead/threads:2      the sweep machinery alone (trivial model)
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+#include "montecarlo/sim_model.hpp"
+#include "montecarlo/sweep.hpp"
+#include "src/sim/scenario.hpp"
+
+namespace mc = ftaudit::montecarlo;
+namespace sim = ftaudit::sim;
+
+namespace {
+
+void sweep_bench(benchmark::State& state, const char* monitor, std::uint64_t n) {
+  auto base = sim::default_scenario(sim::Example::numerical);
+  sim::set_value(base, "sim.monitor", monitor);
+  mc::SweepConfig c;
+  c.n = n;
+  c.threads = static_cast<int>(state.range(0));
+  c.space = mc::admissible_space(base, 0.01);
+  const auto model = mc::make_sim_model(base, c.space);
+  double samples = 0, wall = 0, cpu = 0;
+  for (auto _ : state) {
+    const auto run = mc::run_sweep(c, model);
+    samples += static_cast<double>(run.table.rows.size());
+    wall += run.wall_s;
+    cpu += run.cpu_s;
+    benchmark::DoNotOptimize(run.table.rows.data());
+  }
+  state.counters["samples_per_s"] = samples / wall;
+  // What the same CPU work gives on `threads` uncontended cores.
+  state.counters["uncontended_samples_per_s"] = samples / cpu * static_cast<double>(c.threads);
+  state.counters["threads"] = static_cast<double>(c.threads);
+}
+
+void BM_SweepSampled(benchmark::State& state) { sweep_bench(state, "sampled", 8); }
+void BM_SweepFixedStep(benchmark::State& state) { sweep_bench(state, "fixed-step", 400); }
+
+void BM_SweepOverhead(benchmark::State& state) {
+  mc::Model m;
+  m.set_keys = {"a", "b"};
+  m.metric_names = {"margin_e1"};
+  m.map = [](const std::vector<double>& c) { return c; };
+  m.evaluate = [](const std::vector<double>& v) { return mc::SampleResult{{v[0] + v[1]}, "ok"}; };
+  mc::SweepConfig c;
+  c.n = 100000;
+  c.threads = static_cast<int>(state.range(0));
+  c.space.coords = {{"e1", -1, 1}, {"e2", -1, 1}};
+  double samples = 0, wall = 0;
+  for (auto _ : state) {
+    const auto run = mc::run_sweep(c, m);
+    samples += static_cast<double>(run.table.rows.size());
+    wall += run.wall_s;
+  }
+  state.counters["samples_per_s"] = samples / wall;
+}
+
+}  // namespace
+
+BENCHMARK(BM_SweepSampled)->Arg(2)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK(BM_SweepFixedStep)->Arg(2)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK(BM_SweepOverhead)->Arg(2)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_MAIN();

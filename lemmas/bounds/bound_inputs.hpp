@@ -1,0 +1,76 @@
+#pragma once
+// Inputs of the settling-time bounds (Lemma 1, Theorems 1-2 of Zhang et al.,
+// Actuators 2025, 14, 231): the scenario of src/sim/scenario.hpp is the source of
+// truth for every parameter the bounds share with the closed loop, so
+// `--set key=value` means the same in `ftaudit simulate` and `ftaudit bounds`.
+//
+// Each parameter enters the bounds as an interval:
+//   * a point value d (a scenario double) as enclose_decimal(shortest(d)), the
+//     enclosure of the shortest decimal that round-trips to d: it contains both
+//     the double the closed loop uses and the decimal the paper prints (0.7);
+//   * `--set key=[lo,hi]` as hull(enclose_decimal(lo), enclose_decimal(hi)); the
+//     scenario receives the midpoint, and both endpoints are validated by the
+//     scenario's own range checks before any work;
+//   * the frequencies w1, w2 of d(t) at their defaults as exactly 0.4 pi, 0.7 pi.
+// Keys only the bounds use (defaults in parentheses):
+//   bounds.young_eps (0.5)     fraction of each observer gain spent on |dt| D1
+//   bounds.barrier_frac (0.9)  rho is bounded over |e_n| <= barrier_frac k_n
+//   lemma1.gamma1 (1), lemma1.gamma2 (1), lemma1.alpha (0.5), lemma1.beta (2),
+//   lemma1.vartheta (0.1)      the stand-alone instance reported as id lemma1*
+#include <map>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "lemmas/bounds/disturbance_rate.hpp"
+#include "lemmas/bounds/theorem1.hpp"
+#include "lemmas/bounds/theorem2.hpp"
+#include "lemmas/interval/interval.hpp"
+#include "src/sim/scenario.hpp"
+
+namespace ftaudit::lemmas::bounds {
+
+struct BoundInputs {
+  sim::Scenario scenario;                           // point values (closed loop)
+  std::map<std::string, ia::Interval> intervals;    // keys given as [lo,hi] and bounds-only keys
+  std::map<std::string, std::string> given;         // every --set as typed
+};
+
+/// "[lo,hi]" -> {lo, hi} texts; anything else -> nullopt-like empty pair flag.
+bool parse_bracket(std::string_view text, std::string& lo, std::string& hi);
+
+/// Scenario default for `ex` with the given `key=value` settings applied (point
+/// or [lo,hi]). Throws InvalidParameter for an unknown key, an unparsable value,
+/// an interval on a key that cannot take one, or a value out of range.
+BoundInputs make_inputs(sim::Example ex, const std::vector<std::pair<std::string, std::string>>& sets);
+
+/// Interval of one parameter (scenario key or bounds-only key).
+ia::Interval param(const BoundInputs& in, const std::string& key);
+
+/// Keys that accept an interval value.
+const std::vector<std::string>& interval_keys();
+
+/// The disturbance seen by the observer: the scenario's d(t) (the arm sees d/J,
+/// applied in observer_params) over [0, max(sim.t_end, 20 s)].
+DisturbanceSpec disturbance_spec(const BoundInputs& in);
+
+/// D1 of the observer's disturbance (robot arm: sup|d'|/J), enclosed.
+ia::Interval observer_D1(const BoundInputs& in, RateEnclosure* detail = nullptr);
+
+ObserverParams<ia::Interval> observer_params(const BoundInputs& in, const ia::Interval& D1);
+
+/// g_nM: numerical example g2 = g2_scale (1 + 0.2 sin x2 + 0.4 cos x2) <= g2_scale (1 + sqrt(0.2));
+/// robot arm g2 = g2_scale / J.
+ia::Interval gn_max(const BoundInputs& in);
+
+/// h used in rho: trigger mode fixed/ttm -> trigger.h; aetm -> max(lambda3, lambda4) * max(eps, 1/eps)
+/// (covers h = lambda eps^(+-1) of eq. 49 whichever branch is active).
+ia::Interval trigger_h_bound(const BoundInputs& in);
+
+ControllerParams<ia::Interval> controller_params(const BoundInputs& in,
+                                                 const ia::Interval& dtilde_bound);
+
+Lemma1Constants<ia::Interval> lemma1_params(const BoundInputs& in);
+
+}  // namespace ftaudit::lemmas::bounds

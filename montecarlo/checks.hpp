@@ -1,0 +1,74 @@
+#pragma once
+// Verdicts of Theorem 2's claims over a sweep, each with its evidence.
+//
+// 1. Constraint satisfaction (Theorem 2, part 1; BLF eq. 28): a sample violates
+//    a barrier when its minimum margin min_t min(k_b - e_i, e_i + k_a) is <= 0
+//    (metrics margin_e1, margin_e2). Verdict satisfied | violated | inconclusive
+//    (solver failures and no violation).
+// 2. Fixed-time independence (Lemma 1 / Theorem 1's T1, Theorem 2's T, eq. 68):
+//    settling time T_s against the size s of the initial error. A trend is fitted
+//    on log T_s = a + p log s (least squares); p is the elasticity of the
+//    settling time. Fixed-time convergence means T_s saturates: on the top
+//    decades of s, p -> 0 (T_s <= T_bound for every s); a finite-time law has
+//    T_s ~ s^(1 - iota), i.e. p -> 1 - iota. Verdict independent iff the
+//    elasticity on the largest `top_decades` decades is below `max_elasticity`
+//    and (when a bound is given) sup T_s <= T_bound.
+// 3. Minimum inter-event time (eq. 70: t* >= (rho|u| + h) / varpi_bar >= h /
+//    varpi_bar, varpi_bar = sup |d varpi / dt|): per run, the measured minimum
+//    inter-event time against h / varpi_bar with varpi_bar estimated from the
+//    same run. Under sampled monitoring every inter-event time is a multiple of
+//    T_s, so the bound is trivial and the verdict says so.
+// 4. Zeno-like accumulation: a run is flagged when more than `max_events` events
+//    fall in a window of length `window_s`, or the inter-event times shrink
+//    geometrically (k consecutive ratios below `ratio`), or the simulator stops
+//    on its Zeno guard. The first flagged sample's time and state are reported.
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "montecarlo/table.hpp"
+
+namespace ftaudit::montecarlo {
+
+/// Least-squares line y = a + b x with correlation r (n >= 2 points, else NaNs).
+struct LineFit {
+  double intercept = 0.0;
+  double slope = 0.0;
+  double r = 0.0;
+  std::size_t points = 0;
+};
+LineFit fit_line(const std::vector<double>& x, const std::vector<double>& y);
+
+struct IndependenceOptions {
+  double max_elasticity = 0.05;  ///< p on the top decades below this => saturated
+  double top_decades = 3.0;      ///< decades of s (from the top) used for the tail fit
+  std::optional<double> bound_s; ///< corrected T (or T1) if known
+};
+
+/// Settling time against initial error size: verdict + fits. Unsettled runs
+/// (T_s = +inf) count against independence.
+nlohmann::json judge_independence(const std::vector<double>& size, const std::vector<double>& settle,
+                                  const IndependenceOptions& opt);
+
+struct SummaryOptions {
+  std::string settle_metric = "settle_1pct_s";  ///< which band time is "settling_time_s"
+  bool continuous_monitoring = false;
+  double sampling_period_s = 0.0;  ///< for the sampled-monitoring note
+  std::optional<double> t_bound_s;  ///< corrected T of Theorem 2 (bounds issue), if given
+  std::string replay_dir;            ///< for replay commands in the evidence
+};
+
+/// The deterministic summary of a sweep table: statistics, checks and verdicts.
+nlohmann::json summarize(const SweepTable& t, const SummaryOptions& opt);
+
+/// Median of finite values (NaN if none); sorts a copy.
+double median(std::vector<double> v);
+/// Percentile by nearest rank (q in [0,1]) of finite values.
+double percentile(std::vector<double> v, double q);
+
+/// JSON number, or null for NaN/inf (JSON has neither).
+nlohmann::json json_number(double v);
+
+}  // namespace ftaudit::montecarlo

@@ -1,0 +1,161 @@
+#include "montecarlo/falsify.hpp"
+
+#include <nlopt.h>
+
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <limits>
+
+#include "src/core/error.hpp"
+
+namespace ftaudit::montecarlo {
+
+Objective parse_objective(const std::string& n) {
+  if (n == "margin") return Objective::margin;
+  if (n == "inter-event" || n == "inter_event") return Objective::inter_event;
+  if (n == "settling") return Objective::settling;
+  throw InvalidParameter("objective", n, "margin | inter-event | settling");
+}
+
+std::string to_string(Objective o) {
+  switch (o) {
+    case Objective::margin: return "margin";
+    case Objective::inter_event: return "inter-event";
+    case Objective::settling: return "settling";
+  }
+  return "?";
+}
+
+namespace {
+constexpr double kPenalty = 1e300;
+
+nlopt_algorithm parse_algorithm(const std::string& a) {
+  if (a == "GN_DIRECT_L") return NLOPT_GN_DIRECT_L;
+  if (a == "GN_CRS2_LM") return NLOPT_GN_CRS2_LM;
+  if (a == "GN_ISRES") return NLOPT_GN_ISRES;
+  throw InvalidParameter("algorithm", a, "GN_DIRECT_L | GN_CRS2_LM | GN_ISRES");
+}
+
+const char* result_name(nlopt_result r) {
+  switch (r) {
+    case NLOPT_SUCCESS: return "success";
+    case NLOPT_STOPVAL_REACHED: return "stopval_reached";
+    case NLOPT_FTOL_REACHED: return "ftol_reached";
+    case NLOPT_XTOL_REACHED: return "xtol_reached";
+    case NLOPT_MAXEVAL_REACHED: return "maxeval_reached";
+    case NLOPT_MAXTIME_REACHED: return "maxtime_reached";
+    case NLOPT_FAILURE: return "failure";
+    case NLOPT_INVALID_ARGS: return "invalid_args";
+    case NLOPT_OUT_OF_MEMORY: return "out_of_memory";
+    case NLOPT_ROUNDOFF_LIMITED: return "roundoff_limited";
+    case NLOPT_FORCED_STOP: return "forced_stop";
+    default: return "unknown";
+  }
+}
+
+struct Ctx {
+  const FalsifyConfig* cfg;
+  const Model* model;
+  SweepTable* table;
+  nlopt_opt opt;
+  std::exception_ptr err;
+};
+
+double objective_cb(unsigned n, const double* u, double* grad, void* data) {
+  (void)grad;  // derivative-free algorithms only
+  auto* c = static_cast<Ctx*>(data);
+  if (c->table->rows.size() >= c->cfg->budget) {
+    nlopt_force_stop(c->opt);
+    return kPenalty;
+  }
+  try {
+    SampleRecord r;
+    r.index = c->table->rows.size();
+    r.coords.resize(n);
+    for (unsigned j = 0; j < n; ++j) {
+      const auto& co = c->cfg->space.coords[j];
+      const double uj = std::fmin(1.0, std::fmax(0.0, u[j]));
+      r.coords[j] = std::fmin(co.hi, std::fmax(co.lo, co.lo + uj * (co.hi - co.lo)));
+    }
+    r.set = c->model->map(r.coords);
+    auto res = c->model->evaluate(r.set);
+    r.metrics = std::move(res.metrics);
+    r.status = std::move(res.status);
+    c->table->rows.push_back(std::move(r));
+    const double f = objective_value(c->cfg->objective, *c->table, c->table->rows.back(), c->cfg->settle_metric);
+    if (c->table->rows.size() >= c->cfg->budget) nlopt_force_stop(c->opt);
+    return f;
+  } catch (...) {
+    c->err = std::current_exception();
+    nlopt_force_stop(c->opt);
+    return kPenalty;
+  }
+}
+}  // namespace
+
+double objective_value(Objective o, const SweepTable& t, const SampleRecord& r, const std::string& settle_metric) {
+  switch (o) {
+    case Objective::margin: {
+      const double a = t.metric(r, "margin_e1"), b = t.metric(r, "margin_e2");
+      if (std::isnan(a) && std::isnan(b)) return kPenalty;
+      return std::fmin(std::isnan(a) ? kPenalty : a, std::isnan(b) ? kPenalty : b);
+    }
+    case Objective::inter_event: {
+      const double v = t.metric(r, "min_inter_event_s");
+      return std::isnan(v) ? kPenalty : v;
+    }
+    case Objective::settling: {
+      const double v = t.metric(r, settle_metric);
+      if (std::isnan(v)) return kPenalty;
+      return std::isinf(v) ? -1e9 : -v;
+    }
+  }
+  return kPenalty;
+}
+
+std::pair<std::uint64_t, double> best_of(Objective o, const SweepTable& t, const std::string& settle_metric) {
+  std::pair<std::uint64_t, double> best{0, std::nan("")};
+  for (const auto& r : t.rows) {
+    const double f = objective_value(o, t, r, settle_metric);
+    if (std::isnan(best.second) || f < best.second) best = {r.index, f};
+  }
+  return best;
+}
+
+FalsifyResult falsify(const FalsifyConfig& cfg, const Model& model) {
+  cfg.space.validate();
+  FTAUDIT_THROW_UNLESS(cfg.space.dimension() >= 1, "space", 0, ">= 1 coordinate");
+  FTAUDIT_THROW_UNLESS(cfg.budget >= 2 && cfg.budget <= 10000000, "budget", cfg.budget, "2..1e7");
+  const nlopt_algorithm alg = parse_algorithm(cfg.algorithm);
+  FalsifyResult out;
+  out.evaluations.set_keys = model.set_keys;
+  out.evaluations.metric_names = model.metric_names;
+  for (const auto& c : cfg.space.coords) out.evaluations.coord_names.push_back(c.name);
+  const auto dim = static_cast<unsigned>(cfg.space.dimension());
+  nlopt_srand(cfg.seed);
+  nlopt_opt opt = nlopt_create(alg, dim);
+  if (!opt) throw CommandFailed("nlopt_create failed for " + cfg.algorithm);
+  Ctx ctx{&cfg, &model, &out.evaluations, opt, nullptr};
+  nlopt_set_lower_bounds1(opt, 0.0);
+  nlopt_set_upper_bounds1(opt, 1.0);
+  nlopt_set_min_objective(opt, objective_cb, &ctx);
+  nlopt_set_maxeval(opt, static_cast<int>(cfg.budget));
+  std::vector<double> x(dim, 0.5);
+  double fmin = 0.0;
+  const auto t0 = std::chrono::steady_clock::now();
+  const nlopt_result res = nlopt_optimize(opt, x.data(), &fmin);
+  out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  nlopt_destroy(opt);
+  if (ctx.err) std::rethrow_exception(ctx.err);
+  // Our budget cap stops NLopt through nlopt_force_stop: report it as maxeval.
+  out.nlopt_result = (res == NLOPT_FORCED_STOP && out.evaluations.rows.size() >= cfg.budget)
+                         ? "maxeval_reached"
+                         : result_name(res);
+  const auto b = best_of(cfg.objective, out.evaluations, cfg.settle_metric);
+  out.best = b.first;
+  out.best_f = b.second;
+  return out;
+}
+
+}  // namespace ftaudit::montecarlo

@@ -1,0 +1,236 @@
+#include "montecarlo/sim_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "montecarlo/table.hpp"
+#include "src/control/virtual_law.hpp"
+#include "src/core/error.hpp"
+
+namespace ftaudit::montecarlo {
+
+namespace {
+bool is_error_coord(const std::string& n) { return n == "e1" || n == "e2"; }
+double opt_or(const std::optional<double>& v, double none) { return v ? *v : none; }
+}  // namespace
+
+SampleSpace admissible_space(const sim::Scenario& b, double margin, double dhat_lo, double dhat_hi) {
+  FTAUDIT_THROW_UNLESS(margin >= 0.0 && margin < 1.0, "margin", margin, "[0, 1)");
+  SampleSpace sp;
+  const double f = 1.0 - margin;
+  sp.coords.push_back({"e1", -f * b.barrier.ka1, f * b.barrier.kb1});
+  sp.coords.push_back({"e2", -f * b.barrier.ka2, f * b.barrier.kb2});
+  if (dhat_lo < dhat_hi) sp.coords.push_back({"init.dhat", dhat_lo, dhat_hi});
+  return sp;
+}
+
+void apply_ranges(SampleSpace& space, const std::vector<std::string>& specs, const sim::Scenario& base) {
+  for (const auto& spec : specs) {
+    const auto eq = spec.find('=');
+    FTAUDIT_THROW_UNLESS(eq != std::string::npos && eq > 0, "range", spec, "NAME=LO:HI or NAME=off");
+    const std::string name = spec.substr(0, eq), rest = spec.substr(eq + 1);
+    auto it = std::find_if(space.coords.begin(), space.coords.end(), [&](const Coordinate& c) { return c.name == name; });
+    if (rest == "off") {
+      FTAUDIT_THROW_UNLESS(it != space.coords.end(), "range", spec, "an existing coordinate to switch off");
+      space.coords.erase(it);
+      continue;
+    }
+    const auto colon = rest.find(':');
+    FTAUDIT_THROW_UNLESS(colon != std::string::npos, "range", spec, "NAME=LO:HI");
+    const double lo = parse_number(rest.substr(0, colon), "range " + name);
+    const double hi = parse_number(rest.substr(colon + 1), "range " + name);
+    FTAUDIT_THROW_UNLESS(std::isfinite(lo) && std::isfinite(hi) && lo <= hi, "range", spec, "finite LO <= HI");
+    if (!is_error_coord(name)) {
+      sim::Scenario probe = base;
+      sim::set_value(probe, name, format_number(lo));  // throws InvalidParameter for unknown keys
+      FTAUDIT_THROW_UNLESS(name != "init.x1" && name != "init.x2", "range", name,
+                           "e1 / e2 (x1(0), x2(0) are sampled through the errors)");
+    } else {
+      const double a = name == "e1" ? base.barrier.ka1 : base.barrier.ka2;
+      const double b = name == "e1" ? base.barrier.kb1 : base.barrier.kb2;
+      (void)a, (void)b;  // ranges beyond the barrier are allowed on purpose (mutated twins)
+    }
+    if (it == space.coords.end())
+      space.coords.push_back({name, lo, hi});
+    else
+      *it = {name, lo, hi};
+  }
+}
+
+std::vector<std::string> set_keys_for(const SampleSpace& space) {
+  std::vector<std::string> keys;
+  const bool err = std::any_of(space.coords.begin(), space.coords.end(), [](const Coordinate& c) { return is_error_coord(c.name); });
+  if (err) keys = {"init.x1", "init.x2"};
+  for (const auto& c : space.coords)
+    if (!is_error_coord(c.name)) keys.push_back(c.name);
+  return keys;
+}
+
+sim::Scenario apply_overrides(const sim::Scenario& base, const std::vector<std::string>& keys,
+                              const std::vector<double>& values) {
+  sim::Scenario s = base;
+  for (std::size_t k = 0; k < keys.size(); ++k) sim::set_value(s, keys[k], format_number(values[k]));
+  return s;
+}
+
+double smallest_h(const sim::Scenario& s) {
+  const auto& t = s.trigger;
+  switch (t.mode) {
+    case sim::TriggerMode::fixed: return t.h;
+    case sim::TriggerMode::aetm: return std::min(t.lambda3, t.lambda4) * std::min(t.epsilon, 1.0 / t.epsilon);
+    case sim::TriggerMode::ttm: return std::nan("");
+  }
+  return std::nan("");
+}
+
+const std::vector<std::string>& sim_metric_names() {
+  static const std::vector<std::string> names = {
+      "margin_e1", "t_margin_e1", "margin_e2", "t_margin_e2", "max_abs_e1", "max_abs_e2",
+      "band_5pct_s", "band_1pct_s", "band_05pct_s", "observer_settling_s",
+      "events", "min_inter_event_s", "iet_p05_s", "iet_p50_s", "iet_p95_s", "iet_bound_s",
+      "max_abs_u", "max_abs_varpi", "max_abs_varpi_dot", "varpi_dot_implied", "min_event_jump",
+      "worst_eq57_residual", "t_final",
+      "zeno", "zeno_t", "zeno_x1", "zeno_x2"};
+  return names;
+}
+
+SampleResult metrics_of(const sim::Scenario& s, const sim::RunResult& r, const ZenoOptions& zopt) {
+  const auto& m = r.summary;
+  const double inf = std::numeric_limits<double>::infinity(), nan = std::nan("");
+  SampleResult out;
+  out.status = sim::to_string(m.status);
+  const bool ok = m.status == sim::RunStatus::ok;
+  // A failed run's "never settled" is unknown, not +inf.
+  const double never = ok ? inf : nan;
+  std::vector<double> ev;
+  ev.reserve(r.events.size());
+  for (const auto& e : r.events) ev.push_back(e.t);
+  ZenoReport z = detect_zeno(ev, zopt);
+  double zx1 = nan, zx2 = nan;
+  if (m.status == sim::RunStatus::zeno_guard) {
+    if (!z.detected) z = {true, m.fail_t, r.events.empty() ? 0 : r.events.size() - 1, "guard"};
+    else z.t = std::min(z.t, m.fail_t);
+    if (m.fail_state.size() >= 2) zx1 = m.fail_state[0], zx2 = m.fail_state[1];
+  }
+  if (z.detected && std::isnan(zx1)) {
+    // State at the detection time: rerun with the trajectory (flagged runs only).
+    sim::RunOptions o;
+    o.record_trajectory = true;
+    o.record_events = false;
+    const auto rr = sim::simulate(s, o);
+    const auto& tr = rr.trajectory;
+    if (!tr.t.empty()) {
+      const auto it = std::upper_bound(tr.t.begin(), tr.t.end(), z.t);
+      const std::size_t k = it == tr.t.begin() ? 0 : static_cast<std::size_t>(it - tr.t.begin() - 1);
+      zx1 = tr.x1[k], zx2 = tr.x2[k];
+    }
+  }
+  // Mean value theorem: between events k and k+1 varpi moves by |u_{k+1} - u_k| in
+  // tau_k, so sup|varpi'| >= max_k |u_{k+1} - u_k| / tau_k (a lower bound of varpi_bar
+  // when varpi is C^1 between events). Under continuous monitoring every jump is
+  // the threshold rho|u_k| + h >= h_min; a smaller jump means the event fired early.
+  double implied = nan, min_jump = nan;
+  for (std::size_t k = 1; k < r.events.size(); ++k) {
+    const double tau = r.events[k].t - r.events[k - 1].t;
+    const double jump = std::fabs(r.events[k].u - r.events[k - 1].u);
+    if (tau > 0) implied = std::isnan(implied) ? jump / tau : std::fmax(implied, jump / tau);
+    min_jump = std::isnan(min_jump) ? jump : std::fmin(min_jump, jump);
+  }
+  const double hmin = smallest_h(s);
+  const double vbar = std::isnan(implied) ? m.max_abs_varpi_dot : std::fmax(m.max_abs_varpi_dot, implied);
+  const double bound = (std::isfinite(hmin) && vbar > 0) ? hmin / vbar : nan;
+  double mg1 = m.margin_e1, tm1 = m.t_margin_e1, mg2 = m.margin_e2, tm2 = m.t_margin_e2;
+  if (!ok && m.t_final <= 0.0) {
+    // Failed before the first step: the simulator's margins are not measurements.
+    // Report the initial margins (a failure at t = 0 is not a barrier violation).
+    const auto law = sim::VirtualLaw::from(s);
+    const double e1 = s.init.x1 - law.ref.xd(0.0);
+    mg1 = law.b1.margin(e1), tm1 = 0.0;
+    const double a1 = law.alpha1(s.init.x1, 0.0);
+    mg2 = std::isfinite(a1) ? law.b2.margin(s.init.x2 - a1) : nan, tm2 = 0.0;
+  }
+  out.metrics = {mg1, tm1, mg2, tm2, m.max_abs_e1, m.max_abs_e2,
+                 opt_or(m.band_5pct_s, never), opt_or(m.band_1pct_s, never), opt_or(m.band_05pct_s, never),
+                 opt_or(m.observer_settling_s, never),
+                 static_cast<double>(m.events), opt_or(m.min_inter_event_s, nan), opt_or(m.inter_event_p5_s, nan),
+                 opt_or(m.inter_event_p50_s, nan), opt_or(m.inter_event_p95_s, nan), bound,
+                 m.max_abs_u, m.max_abs_varpi, m.max_abs_varpi_dot, implied, min_jump, m.worst_eq57_residual, m.t_final,
+                 z.detected ? 1.0 : 0.0, z.detected ? z.t : nan, zx1, zx2};
+  // No NaN where a number is expected: a non-finite "measured" value becomes a status.
+  for (std::size_t k : {0U, 2U, 16U, 17U, 18U})
+    if (!std::isfinite(out.metrics[k]) && ok) out.status = "non_finite";
+  return out;
+}
+
+Model make_sim_model(const sim::Scenario& base, const SampleSpace& space, const ZenoOptions& zeno) {
+  space.validate();
+  Model m;
+  m.set_keys = set_keys_for(space);
+  m.metric_names = sim_metric_names();
+  int ie1 = -1, ie2 = -1;
+  std::vector<std::pair<std::string, std::size_t>> others;
+  for (std::size_t k = 0; k < space.coords.size(); ++k) {
+    const auto& n = space.coords[k].name;
+    if (n == "e1") ie1 = static_cast<int>(k);
+    else if (n == "e2") ie2 = static_cast<int>(k);
+    else others.emplace_back(n, k);
+  }
+  const bool errors = ie1 >= 0 || ie2 >= 0;
+  // e of the base scenario for a coordinate that is not sampled.
+  const auto base_law = sim::VirtualLaw::from(base);
+  const double base_e1 = base.init.x1 - base_law.ref.xd(0.0);
+  const double base_e2 = base.init.x2 - base_law.alpha1(base.init.x1, 0.0);
+  m.map = [=](const std::vector<double>& c) {
+    sim::Scenario s = base;
+    std::vector<double> out;
+    out.reserve(2 + others.size());
+    for (const auto& [name, k] : others) sim::set_value(s, name, format_number(c[k]));
+    if (errors) {
+      const auto law = sim::VirtualLaw::from(s);
+      const double e1 = ie1 >= 0 ? c[static_cast<std::size_t>(ie1)] : base_e1;
+      const double e2 = ie2 >= 0 ? c[static_cast<std::size_t>(ie2)] : base_e2;
+      const double x1 = law.ref.xd(0.0) + e1;
+      const double x2 = law.alpha1(x1, 0.0) + e2;
+      out.push_back(x1);
+      out.push_back(x2);
+    }
+    for (const auto& [name, k] : others) out.push_back(c[k]);
+    return out;
+  };
+  const auto keys = m.set_keys;
+  m.evaluate = [base, keys, zeno](const std::vector<double>& values) {
+    sim::Scenario s = base;
+    sim::RunOptions o;
+    o.record_trajectory = false;
+    o.record_events = true;
+    try {
+      for (std::size_t k = 0; k < keys.size(); ++k) {
+        if (keys[k] == "init.x2" && std::isnan(values[k]))  // alpha_1 undefined: e1(0) outside the barrier
+          throw InvalidParameter("init.x2", "undefined", "alpha_1(x1(0), 0) defined, i.e. e1(0) inside the barrier");
+        sim::set_value(s, keys[k], format_number(values[k]));  // exactly what --replay does
+      }
+      sim::validate(s);
+    } catch (const InvalidParameter& e) {
+      // Outside the scenario's admissible set (e.g. a range beyond the barrier on
+      // purpose): the run starts violated. Report it as such, not as a crash.
+      SampleResult r;
+      r.metrics.assign(sim_metric_names().size(), std::nan(""));
+      r.status = std::string("invalid_scenario:") + e.field();
+      // Margins at t = 0 (a start outside the barrier is a violation at t = 0).
+      const auto law = sim::VirtualLaw::from(s);
+      const double e1 = s.init.x1 - law.ref.xd(0.0);
+      r.metrics[0] = law.b1.margin(e1);
+      r.metrics[1] = 0.0;
+      if (law.b1.inside(e1)) {
+        r.metrics[2] = law.b2.margin(s.init.x2 - law.alpha1(s.init.x1, 0.0));
+        r.metrics[3] = 0.0;
+      }
+      return r;
+    }
+    return metrics_of(s, sim::simulate(s, o), zeno);
+  };
+  return m;
+}
+
+}  // namespace ftaudit::montecarlo

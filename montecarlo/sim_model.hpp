@@ -1,0 +1,69 @@
+#pragma once
+// The sweep Model on the reference closed loop (src/sim/simulate.hpp).
+//
+// Sample coordinates:
+//   e1  -> init.x1 = x_d(0) + e1                 (e1 = x1 - x_d, eq. 26)
+//   e2  -> init.x2 = alpha_1(x1(0), 0) + e2      (e2 = x2 - alpha_1, eq. 26; alpha_1 of eq. 32
+//                                                 from src/control/virtual_law.hpp)
+//   any other name is a scenario key (init.dhat, disturbance.a1, plant.f1_scale, ...)
+//   and is set directly. Keys other than e1/e2 are applied first, so alpha_1 sees them.
+// The default admissible set (Theorem 2): e1 in (-k_a1, k_b1), e2 in (-k_a2, k_b2),
+// each shrunk by a relative margin m (e in [-(1-m) k_a, (1-m) k_b]), d_hat(0) in [-1, 1].
+//
+// A sample's overrides are applied to the base scenario as text printed with %.17g
+// through sim::set_value, exactly what `ftaudit simulate --replay DIR:INDEX` does
+// with the `set:` columns of DIR/samples.csv, so a replay reproduces the row bit for bit.
+//
+// Metrics per sample (NaN = undefined, +inf = never happened within the horizon):
+//   margin_e1, t_margin_e1, margin_e2, t_margin_e2   min_t distance to the barrier, where
+//   max_abs_e1, max_abs_e2
+//   band_5pct_s, band_1pct_s, band_05pct_s           enter-and-stay times of |e1| in
+//                                                    5 %, 1 %, 0.5 % of max|x_d|
+//   observer_settling_s                              |d~| band sim.observer_band max|d|
+//   events, min_inter_event_s, iet_p05_s, iet_p50_s, iet_p95_s
+//   iet_bound_s = h_min / varpi_bar                   eq. 70, per run; h_min the smallest
+//                                                    threshold the trigger can use, varpi_bar =
+//                                                    max(max_abs_varpi_dot, varpi_dot_implied)
+//   max_abs_u, max_abs_varpi, max_abs_varpi_dot       (the simulator's difference-quotient estimate)
+//   varpi_dot_implied = max_k |u_{k+1} - u_k| / tau_k  (mean value theorem: a lower bound of sup|varpi'|)
+//   min_event_jump = min_k |u_{k+1} - u_k|            (continuous monitoring: >= h_min unless an
+//                                                    event fired below the threshold)
+//   worst_eq57_residual, t_final
+//   zeno, zeno_t, zeno_x1, zeno_x2                   Zeno-like accumulation (zeno.hpp)
+#include <string>
+#include <vector>
+
+#include "montecarlo/sweep.hpp"
+#include "montecarlo/zeno.hpp"
+#include "src/sim/scenario.hpp"
+#include "src/sim/simulate.hpp"
+
+namespace ftaudit::montecarlo {
+
+/// Theorem 2's admissible initial set shrunk by `margin` (0 <= margin < 1), plus
+/// d_hat(0) in [dhat_lo, dhat_hi] when dhat_lo < dhat_hi.
+SampleSpace admissible_space(const sim::Scenario& base, double margin, double dhat_lo = -1.0,
+                             double dhat_hi = 1.0);
+
+/// Replaces or adds (or with "off" removes) coordinates from "NAME=LO:HI" specs.
+void apply_ranges(SampleSpace& space, const std::vector<std::string>& specs, const sim::Scenario& base);
+
+/// The scenario keys a space overrides (init.x1, init.x2 for e1/e2, then the others).
+std::vector<std::string> set_keys_for(const SampleSpace& space);
+
+/// base + overrides, each printed with %.17g and parsed by sim::set_value.
+sim::Scenario apply_overrides(const sim::Scenario& base, const std::vector<std::string>& keys,
+                              const std::vector<double>& values);
+
+/// Smallest event threshold h the trigger can use (eqs. 48-49; fixed mode: h).
+double smallest_h(const sim::Scenario& s);
+
+const std::vector<std::string>& sim_metric_names();
+
+/// Metrics of one simulated run (see the header comment).
+SampleResult metrics_of(const sim::Scenario& s, const sim::RunResult& r, const ZenoOptions& zeno);
+
+/// The Model that sweeps `space` around `base`.
+Model make_sim_model(const sim::Scenario& base, const SampleSpace& space, const ZenoOptions& zeno = {});
+
+}  // namespace ftaudit::montecarlo

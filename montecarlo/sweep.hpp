@@ -1,0 +1,101 @@
+#pragma once
+// The Monte Carlo sweep: n samples of a SampleSpace, each mapped to scenario
+// overrides and evaluated by a thread-safe Model, in parallel, sharded, merged.
+//
+// Determinism contract: row i depends only on (sampler, seed, n, space, model,
+// i). parallel_map writes rows in index order, so samples.csv is byte-identical
+// for any thread count; shard k of N covers indices [floor(k n / N),
+// floor((k+1) n / N)), and merging the N shard directories (concatenating their
+// rows in index order, then recomputing the summary from the rows, which
+// round-trip exactly through %.17g) reproduces the single run byte for byte.
+//
+// Output directory DIR:
+//   DIR/scenario.toml  the full base scenario (lossless), the replay base
+//   DIR/samples.csv    index, set:<key>..., coord:<name>..., metrics..., status
+//   DIR/sweep.json     the sweep's configuration (n, sampler, seed, shard, space, ...)
+//   DIR/summary.json   checks and statistics (deterministic; no timing)
+// Timing (samples_per_s, wall_s, threads) is printed on stdout and written to
+// DIR/run.json, never into the deterministic files.
+#include <cstdint>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "montecarlo/pool.hpp"
+#include "montecarlo/sampler.hpp"
+#include "montecarlo/table.hpp"
+
+namespace ftaudit::montecarlo {
+
+struct SampleResult {
+  std::vector<double> metrics;  ///< one per Model::metric_names
+  std::string status = "ok";
+};
+
+/// What a sweep samples and how a sample is evaluated. Both functions must be
+/// thread-safe and pure (same input => same output bits).
+struct Model {
+  std::vector<std::string> set_keys;      ///< scenario keys a sample overrides
+  std::vector<std::string> metric_names;  ///< per-sample metrics
+  /// Sample coordinates (in SampleSpace order) -> values of set_keys.
+  std::function<std::vector<double>(const std::vector<double>& coords)> map;
+  /// Values of set_keys -> metrics.
+  std::function<SampleResult(const std::vector<double>& set_values)> evaluate;
+};
+
+struct Shard {
+  std::uint64_t index = 0;  ///< 0-based
+  std::uint64_t count = 1;
+  /// "i/N" with 0 <= i < N; throws InvalidParameter otherwise.
+  static Shard parse(const std::string& text);
+  std::uint64_t begin(std::uint64_t n) const;
+  std::uint64_t end(std::uint64_t n) const;
+};
+
+struct SweepConfig {
+  std::uint64_t n = 1000;
+  SamplerKind sampler = SamplerKind::sobol;
+  std::uint64_t seed = 1;
+  int threads = 0;  ///< 0 = all cores
+  Shard shard;
+  SampleSpace space;
+};
+
+struct SweepRun {
+  SweepTable table;
+  double wall_s = 0.0;
+  double cpu_s = 0.0;  ///< process CPU time (all threads) during the sweep
+  unsigned threads = 1;
+  double samples_per_s() const;
+  /// Samples per CPU-second: the rate one uncontended core would give.
+  double samples_per_cpu_s() const;
+};
+
+/// Runs the shard's slice of the sweep. Throws InvalidParameter on bad config.
+SweepRun run_sweep(const SweepConfig& cfg, const Model& model, const ProgressFn& progress = {});
+
+/// The sample at a given index (coords and overrides), without evaluating it.
+SampleRecord make_sample(const SweepConfig& cfg, const Model& model, std::uint64_t index);
+
+/// sweep.json content (deterministic).
+nlohmann::json sweep_json(const SweepConfig& cfg, const nlohmann::json& extra);
+
+/// Writes scenario.toml, samples.csv, sweep.json into dir (created if needed).
+void write_sweep_dir(const std::string& dir, const SweepTable& table, const nlohmann::json& sweep,
+                     const std::string& scenario_toml);
+
+struct LoadedSweep {
+  nlohmann::json sweep;
+  SweepTable table;
+  std::string scenario_toml;
+};
+LoadedSweep load_sweep_dir(const std::string& dir);
+
+/// Merges shard directories (any order) into one table covering [0, n).
+/// Throws InvalidParameter unless they come from the same sweep (same
+/// sweep.json apart from the shard, same scenario.toml) and their slices tile
+/// [0, n) exactly.
+LoadedSweep merge_sweeps(const std::vector<std::string>& dirs);
+
+}  // namespace ftaudit::montecarlo

@@ -1,0 +1,139 @@
+#include "montecarlo/table.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "src/core/error.hpp"
+
+namespace ftaudit::montecarlo {
+
+int SweepTable::metric_column(const std::string& name) const {
+  for (std::size_t k = 0; k < metric_names.size(); ++k)
+    if (metric_names[k] == name) return static_cast<int>(k);
+  return -1;
+}
+
+double SweepTable::metric(const SampleRecord& r, const std::string& name) const {
+  const int c = metric_column(name);
+  return c < 0 ? std::nan("") : r.metrics[static_cast<std::size_t>(c)];
+}
+
+std::string format_number(double v) {
+  if (std::isnan(v)) return "";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+double parse_number(const std::string& text, const std::string& field) {
+  if (text.empty()) return std::nan("");
+  if (text == "inf") return HUGE_VAL;
+  if (text == "-inf") return -HUGE_VAL;
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (end == text.c_str() || *end != '\0' || !std::isfinite(v))
+    throw InvalidParameter(field, text, "a number printed with %.17g, inf, -inf or empty");
+  return v;
+}
+
+namespace {
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : line) {
+    if (c == ',') {
+      out.push_back(cur);
+      cur.clear();
+    } else if (c != '\r') {
+      cur.push_back(c);
+    }
+  }
+  out.push_back(cur);
+  return out;
+}
+}  // namespace
+
+void write_csv(std::ostream& os, const SweepTable& t) {
+  os << "index";
+  for (const auto& k : t.set_keys) os << ",set:" << k;
+  for (const auto& k : t.coord_names) os << ",coord:" << k;
+  for (const auto& k : t.metric_names) os << ',' << k;
+  os << ",status\n";
+  for (const auto& r : t.rows) {
+    os << r.index;
+    for (double v : r.set) os << ',' << format_number(v);
+    for (double v : r.coords) os << ',' << format_number(v);
+    for (double v : r.metrics) os << ',' << format_number(v);
+    os << ',' << r.status << '\n';
+  }
+}
+
+SweepTable read_csv(std::istream& is, const std::string& source) {
+  SweepTable t;
+  std::string line;
+  if (!std::getline(is, line)) throw InvalidParameter(source, "(empty)", "a samples.csv with a header");
+  const auto head = split(line);
+  if (head.size() < 2 || head.front() != "index" || head.back() != "status")
+    throw InvalidParameter(source + ":1", line, "header index,...,status");
+  for (std::size_t k = 1; k + 1 < head.size(); ++k) {
+    const auto& h = head[k];
+    if (h.rfind("set:", 0) == 0) {
+      if (!t.coord_names.empty() || !t.metric_names.empty())
+        throw InvalidParameter(source + ":1", h, "set: columns first");
+      t.set_keys.push_back(h.substr(4));
+    } else if (h.rfind("coord:", 0) == 0) {
+      if (!t.metric_names.empty()) throw InvalidParameter(source + ":1", h, "coord: columns before metrics");
+      t.coord_names.push_back(h.substr(6));
+    } else {
+      t.metric_names.push_back(h);
+    }
+  }
+  std::size_t lineno = 1;
+  while (std::getline(is, line)) {
+    ++lineno;
+    if (line.empty()) continue;
+    const auto f = split(line);
+    const std::string where = source + ":" + std::to_string(lineno);
+    if (f.size() != head.size())
+      throw InvalidParameter(where, std::to_string(f.size()) + " fields", std::to_string(head.size()));
+    SampleRecord r;
+    char* end = nullptr;
+    r.index = std::strtoull(f[0].c_str(), &end, 10);
+    if (f[0].empty() || *end != '\0') throw InvalidParameter(where + " index", f[0], "a non-negative integer");
+    std::size_t k = 1;
+    for (std::size_t j = 0; j < t.set_keys.size(); ++j) r.set.push_back(parse_number(f[k++], where));
+    for (std::size_t j = 0; j < t.coord_names.size(); ++j) r.coords.push_back(parse_number(f[k++], where));
+    for (std::size_t j = 0; j < t.metric_names.size(); ++j) r.metrics.push_back(parse_number(f[k++], where));
+    r.status = f[k];
+    if (!t.rows.empty() && r.index <= t.rows.back().index)
+      throw InvalidParameter(where + " index", f[0], "strictly increasing indices");
+    t.rows.push_back(std::move(r));
+  }
+  return t;
+}
+
+std::string read_text_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InvalidParameter("file", path, "a readable file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void write_text_file(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw CommandFailed("cannot write " + tmp);
+    out << text;
+    if (!out) throw CommandFailed("cannot write " + tmp);
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+}  // namespace ftaudit::montecarlo

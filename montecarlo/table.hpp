@@ -1,0 +1,53 @@
+#pragma once
+// The per-sample result table of a sweep and its CSV form.
+//
+// Columns: `index`, then `set:<key>` (the sample's scenario overrides, e.g.
+// `set:init.x1`: what `ftaudit simulate --replay DIR:INDEX` applies to
+// DIR/scenario.toml), then `coord:<name>` (the sampled coordinates, e.g. e1(0),
+// e2(0)), then the metrics, then `status`. Every number is printed with
+// "%.17g", which round-trips IEEE doubles exactly, so a table read back from CSV
+// gives bit-identical numbers (this is what makes `merge` equal a single run).
+// Non-finite values are written `inf` / `-inf`; an undefined metric (for
+// example the minimum inter-event time of a run with fewer than two events) is
+// NaN in memory and an empty field in the CSV; it is never a silent number.
+#include <cstdint>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace ftaudit::montecarlo {
+
+struct SampleRecord {
+  std::uint64_t index = 0;
+  std::vector<double> set;      ///< one per SweepTable::set_keys
+  std::vector<double> coords;   ///< one per SweepTable::coord_names
+  std::vector<double> metrics;  ///< one per SweepTable::metric_names
+  std::string status;           ///< ok | solver_failure | non_finite | zeno_guard | ...
+};
+
+struct SweepTable {
+  std::vector<std::string> set_keys;
+  std::vector<std::string> coord_names;
+  std::vector<std::string> metric_names;
+  std::vector<SampleRecord> rows;  ///< in increasing index order
+
+  /// Column of a metric, or -1.
+  int metric_column(const std::string& name) const;
+  /// The metric of a row by name (NaN if the column does not exist).
+  double metric(const SampleRecord& r, const std::string& name) const;
+};
+
+/// "%.17g", "inf", "-inf"; NaN -> "" (undefined).
+std::string format_number(double v);
+/// Inverse of format_number; throws InvalidParameter(field, text, ...) on junk.
+double parse_number(const std::string& text, const std::string& field);
+
+void write_csv(std::ostream& os, const SweepTable& t);
+/// Reads a table written by write_csv; throws InvalidParameter on malformed input.
+SweepTable read_csv(std::istream& is, const std::string& source);
+
+std::string read_text_file(const std::string& path);
+/// Writes atomically enough for our purposes (write then rename).
+void write_text_file(const std::string& path, const std::string& text);
+
+}  // namespace ftaudit::montecarlo

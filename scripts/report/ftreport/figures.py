@@ -1,0 +1,453 @@
+"""Figures of the report, drawn by gnuplot (pngcairo) from the runs' CSVs.
+
+The paper's Figures 1-8 (numerical example) and 9-16 (robot arm): x1 against
+x_d with the constraint band, x2 against α1 = x2 − e2 with its band, e1 and e2
+with their barriers, d and d̂, the observer error d − d̂, the control input u
+(held) and ϖ, and the inter-event times.  Then the sweeps (settling time against
+the initial error, margin and inter-event histograms), the bounds' θ trade-off
+and the sensitivity plots.  Each figure's data (.dat) and gnuplot script (.gp)
+are kept beside its PNG so it can be redrawn.  A figure whose data is missing is
+listed with the reason, never drawn from invented numbers.
+"""
+from __future__ import annotations
+
+import math
+import os
+import re
+import shutil
+import subprocess
+
+from .rules import Missing
+
+MAX_POINTS = 3000
+
+
+def _q(s: str) -> str:
+    return "'" + str(s).replace("'", "''") + "'"
+
+
+def _thin(xs, ys):
+    n = len(xs)
+    if n <= MAX_POINTS:
+        return xs, ys
+    step = math.ceil(n / MAX_POINTS)
+    idx = list(range(0, n, step))
+    if idx[-1] != n - 1:
+        idx.append(n - 1)
+    return [xs[i] for i in idx], [ys[i] for i in idx]
+
+
+class Plotter:
+    def __init__(self, fig_dir, note):
+        self.dir = fig_dir
+        self.note = note
+        self.gnuplot = shutil.which("gnuplot")
+        self.figs = []
+
+    def missing(self, fid, title, paper_fig, reason, runs):
+        self.figs.append({"id": fid, "title": title, "paper_figure": paper_fig, "file": None,
+                          "status": "missing", "reason": reason, "runs": runs, "path": None})
+
+    def plot(self, fid, title, paper_fig, runs, series, xlabel="t [s]", ylabel="",
+             logy=False, logx=False, kind="lines", xtics=None):
+        """series: list of (label, xs, ys, style) with style one of lines, dashed,
+        points, steps, boxes."""
+        if not self.gnuplot:
+            return self.missing(fid, title, paper_fig, "gnuplot is not installed", runs)
+        dat = os.path.join(self.dir, fid + ".dat")
+        png = os.path.join(self.dir, fid + ".png")
+        gp = os.path.join(self.dir, fid + ".gp")
+        blocks = []
+        with open(dat, "w") as f:
+            for label, xs, ys, style in series:
+                pts = [(x, y) for x, y in zip(xs, ys)
+                       if isinstance(x, (int, float)) and isinstance(y, (int, float))
+                       and math.isfinite(x) and math.isfinite(y) and (not logy or y > 0)
+                       and (not logx or x > 0)]
+                if not pts:
+                    continue
+                xs2, ys2 = _thin([p[0] for p in pts], [p[1] for p in pts])
+                f.write("# %s\n" % label)
+                for x, y in zip(xs2, ys2):
+                    f.write("%.10g %.10g\n" % (x, y))
+                f.write("\n\n")
+                blocks.append((label, style))
+        if not blocks:
+            return self.missing(fid, title, paper_fig, "no finite data points to plot", runs)
+        styles = {"lines": "with lines lw 1.6", "dashed": "with lines dt 2 lw 1.2",
+                  "points": "with points pt 7 ps 0.7", "steps": "with steps lw 1.2",
+                  "boxes": "with boxes fs solid 0.6", "impulses": "with impulses lw 1"}
+        lines = [
+            "set encoding utf8",
+            "set terminal pngcairo size 860,400 font 'DejaVu Sans,10' noenhanced",
+            "set output %s" % _q(png),
+            "set title %s" % _q(title),
+            "set xlabel %s" % _q(xlabel),
+            "set ylabel %s" % _q(ylabel),
+            "set grid", "set key top right box opaque",
+        ]
+        if logy:
+            lines.append("set logscale y")
+        if logx:
+            lines.append("set logscale x")
+        if xtics:
+            lines.append("set xtics (%s) rotate by -20" % ", ".join(
+                "%s %d" % (_q(lbl), i) for i, lbl in enumerate(xtics)))
+        if any(st == "boxes" for _, st in blocks):
+            lines.append("set boxwidth 0.9 relative")
+        plots = ["%s index %d using 1:2 %s title %s" % (_q(os.path.basename(dat)), i, styles[st], _q(lbl))
+                 for i, (lbl, st) in enumerate(blocks)]
+        lines.append("plot " + ", \\\n     ".join(plots))
+        with open(gp, "w") as f:
+            f.write("\n".join(lines) + "\nunset output\n")
+        # drawn in one gnuplot process by flush()
+        self.figs.append({"id": fid, "title": title, "paper_figure": paper_fig,
+                          "file": os.path.join("figures", fid + ".png"), "status": "pending",
+                          "reason": None, "runs": runs, "path": png, "gp": gp})
+
+    def flush(self):
+        pending = [f for f in self.figs if f["status"] == "pending"]
+        if pending:
+            try:
+                subprocess.run([self.gnuplot] + [os.path.basename(f["gp"]) for f in pending], cwd=self.dir,
+                               capture_output=True, text=True, timeout=300)
+            except (OSError, subprocess.TimeoutExpired):
+                pass
+        for f in pending:
+            gp = f.pop("gp")
+            png = f["path"]
+            if not (os.path.isfile(png) and os.path.getsize(png) > 0):
+                # redraw alone to learn why (an error stops a batch)
+                try:
+                    p = subprocess.run([self.gnuplot, os.path.basename(gp)], cwd=self.dir,
+                                       capture_output=True, text=True, timeout=60)
+                    err = "gnuplot exit %d: %s" % (p.returncode, p.stderr.strip()[-300:])
+                except (OSError, subprocess.TimeoutExpired) as exc:
+                    err = "gnuplot failed: %s" % exc
+                if not (os.path.isfile(png) and os.path.getsize(png) > 0):
+                    f.update({"status": "missing", "file": None, "reason": err})
+                    continue
+            f["status"] = "ok"
+
+
+def _param(summary, names, default):
+    """A scenario parameter from a run's JSON (searched in its parameter block)."""
+    if not isinstance(summary, dict):
+        return default, "paper"
+    blocks = [summary]
+    for k in ("parameters", "params", "scenario", "config"):
+        if isinstance(summary.get(k), dict):
+            blocks.append(summary[k])
+            for sub in summary[k].values():
+                if isinstance(sub, dict):
+                    blocks.append(sub)
+    for b in blocks:
+        for n in names:
+            v = b.get(n)
+            if isinstance(v, (int, float)) and not isinstance(v, bool):
+                return float(v), "run"
+    return default, "paper"
+
+
+def example_figures(P, files, summaries, run, prefix, first_fig, example_label, paper_params):
+    s = summaries.get(run)
+    if s is None:
+        for i, t in enumerate(["x1", "x2", "e1", "e2", "d", "dtilde", "u", "events"]):
+            P.missing("%s_fig%02d_%s" % (prefix, first_fig + i, t), "%s: Figure %d" % (example_label, first_fig + i),
+                      "Figure %d" % (first_fig + i), "run %s failed or is missing" % run, [run])
+        return
+    ka1, _ = _param(s, ["barrier.ka1", "ka1", "k_a1"], paper_params["ka1"])
+    kb1, _ = _param(s, ["barrier.kb1", "kb1", "k_b1"], paper_params["kb1"])
+    ka2, _ = _param(s, ["barrier.ka2", "ka2", "k_a2"], paper_params["ka2"])
+    kb2, _ = _param(s, ["barrier.kb2", "kb2", "k_b2"], paper_params["kb2"])
+
+    def col(name, kind="traj"):
+        return files.table(run, kind).column(name)
+
+    specs = [
+        ("x1", "x1 and x_d with the constraint band x_d − k_a1 < x1 < x_d + k_b1",
+         lambda: [("x1", col("t"), col("x1"), "lines"), ("x_d", col("t"), col("x_d"), "dashed"),
+                  ("x_d − k_a1", col("t"), [v - ka1 for v in col("x_d")], "dashed"),
+                  ("x_d + k_b1", col("t"), [v + kb1 for v in col("x_d")], "dashed")], ""),
+        ("x2", "x2 and α1 = x2 − e2 with the band α1 − k_a2 < x2 < α1 + k_b2",
+         lambda: [("x2", col("t"), col("x2"), "lines"),
+                  ("α1", col("t"), [a - b for a, b in zip(col("x2"), col("e2"))], "dashed"),
+                  ("α1 − k_a2", col("t"), [a - b - ka2 for a, b in zip(col("x2"), col("e2"))], "dashed"),
+                  ("α1 + k_b2", col("t"), [a - b + kb2 for a, b in zip(col("x2"), col("e2"))], "dashed")], ""),
+        ("e1", "tracking error e1 with its barrier (−k_a1, k_b1)",
+         lambda: [("e1", col("t"), col("e1"), "lines"),
+                  ("−k_a1", col("t"), [-ka1] * len(col("t")), "dashed"),
+                  ("k_b1", col("t"), [kb1] * len(col("t")), "dashed")], ""),
+        ("e2", "error e2 with its barrier (−k_a2, k_b2)",
+         lambda: [("e2", col("t"), col("e2"), "lines"),
+                  ("−k_a2", col("t"), [-ka2] * len(col("t")), "dashed"),
+                  ("k_b2", col("t"), [kb2] * len(col("t")), "dashed")], ""),
+        ("d", "disturbance d and its estimate d̂ (FTDO, eq. 18)",
+         lambda: [("d", col("t"), col("d"), "lines"), ("d̂", col("t"), col("d_hat"), "dashed")], ""),
+        ("dtilde", "observer error d̃ = d − d̂ and the 0.5 % band of max|d|",
+         lambda: _dtilde(col), ""),
+        ("u", "control input: applied (held) u and ϖ (eq. 47)",
+         lambda: [("u (held)", col("t"), col("u"), "steps"), ("ϖ", col("t"), col("varpi"), "dashed")], ""),
+        ("events", "inter-event times t_{k+1} − t_k",
+         lambda: _intervals(files, run), "inter-event time [s]"),
+    ]
+    for i, (tag, title, fn, ylabel) in enumerate(specs):
+        n = first_fig + i
+        fid = "%s_fig%02d_%s" % (prefix, n, tag)
+        full_title = "%s (paper Figure %d): %s" % (example_label, n, title)
+        try:
+            series = fn()
+        except Missing as exc:
+            P.missing(fid, full_title, "Figure %d" % n, str(exc), [run])
+            continue
+        P.plot(fid, full_title, "Figure %d" % n, [run], series,
+               ylabel=ylabel, xlabel="t [s]" if tag != "events" else "t_k [s]")
+
+
+def _dtilde(col):
+    t, d, dh = col("t"), col("d"), col("d_hat")
+    dt = [a - b for a, b in zip(d, dh)]
+    band = 0.005 * max(abs(v) for v in d if math.isfinite(v))
+    return [("d − d̂", t, dt, "lines"), ("+0.5 % max|d|", t, [band] * len(t), "dashed"),
+            ("−0.5 % max|d|", t, [-band] * len(t), "dashed")]
+
+
+def _intervals(files, run):
+    tab = files.table(run, "event")
+    tk = tab.column("t_k")
+    if tab.has("interval"):
+        iv = tab.column("interval")
+    else:
+        iv = [math.nan] + [b - a for a, b in zip(tk, tk[1:])]
+    return [("inter-event time", tk, iv, "impulses")]
+
+
+def _hist(values, bins=30):
+    vals = [v for v in values if isinstance(v, (int, float)) and math.isfinite(v)]
+    if not vals:
+        raise Missing("no finite values for the histogram")
+    lo, hi = min(vals), max(vals)
+    if hi <= lo:
+        return [lo], [len(vals)]
+    w = (hi - lo) / bins
+    counts = [0] * bins
+    for v in vals:
+        counts[min(bins - 1, int((v - lo) / w))] += 1
+    return [lo + (i + 0.5) * w for i in range(bins)], counts
+
+
+def _find_col(tab, *needles, exclude=()):
+    for h in tab.header:
+        n = h.lower()
+        if all(s in n for s in needles) and not any(x in n for x in exclude):
+            return h
+    return None
+
+
+def _sample_tables(files, run):
+    """(main per-sample table, baseline table or None) of a sweep's --out DIR."""
+    import glob
+    d = files.out_dirs.get(run)
+    main = files.table(run, "sample")
+    base = None
+    if d:
+        hits = sorted(glob.glob(os.path.join(d, "**", "samples.csv"), recursive=True),
+                      key=lambda f: (f.count(os.sep), f))
+        hits = [h for h in hits if "baseline" in os.path.relpath(h, d).lower() or "finite" in os.path.relpath(h, d).lower()]
+        if hits:
+            from .data import Table
+            base = Table(hits[0])
+    return main, base
+
+
+def _settle_cols(tab):
+    return [h for h in tab.header if "settl" in h.lower() or h.lower().startswith("band_")]
+
+
+def _init_col(tab):
+    return (_find_col(tab, "coord", "e1") or _find_col(tab, "e1", "0", exclude=("margin", "band"))
+            or _find_col(tab, "init", "err") or _find_col(tab, "x1", "0"))
+
+
+def sweep_figures(P, files, run_results):
+    for run, label in (("sweep_num", "numerical"), ("sweep_arm", "robot arm")):
+        fid = "%s_settling" % run
+        title = "%s sweep: settling time against the initial error, proposed design and finite-time baseline" % label
+        if run not in run_results or not run_results[run].ok:
+            reason = run_results[run].error if run in run_results else "not run"
+            P.missing(fid, title, None, "run %s failed: %s" % (run, reason), [run])
+            continue
+        try:
+            tab, base = _sample_tables(files, run)
+        except Missing as exc:
+            P.missing(fid, title, None, str(exc), [run])
+            continue
+        xcol = _init_col(tab)
+        ycols = _settle_cols(tab)
+        pick = [c for c in ycols if "05" in c] or ycols[:1]
+        if xcol and pick:
+            series = [("proposed: " + pick[0], [abs(v) for v in tab.cols[xcol]], tab.cols[pick[0]], "points")]
+            if base is not None:
+                bx, by = _init_col(base), [c for c in _settle_cols(base) if c == pick[0]] or _settle_cols(base)[:1]
+                if bx and by:
+                    series.append(("finite-time baseline: " + by[0], [abs(v) for v in base.cols[bx]],
+                                   base.cols[by[0]], "points"))
+            P.plot(fid, title, None, [run], series, xlabel="|%s| (initial)" % xcol, ylabel="settling time [s]")
+        else:
+            P.missing(fid, title, None, "per-sample CSV has no initial-error/settling columns (columns: %s)"
+                      % ", ".join(tab.header), [run])
+        for tag in ("margin_e1", "margin_e2"):
+            h = _find_col(tab, tag, exclude=("t_",))
+            if h is None:
+                P.missing("%s_hist_%s" % (run, tag), "%s sweep: histogram of %s" % (label, tag), None,
+                          "per-sample CSV has no %s column" % tag, [run])
+                continue
+            xs, cs = _hist(tab.cols[h])
+            P.plot("%s_hist_%s" % (run, tag), "%s sweep: histogram of the minimum barrier %s" % (label, tag),
+                   None, [run], [(h, xs, cs, "boxes")], xlabel=h, ylabel="samples")
+    run = "sweep_num_cont"
+    if run in run_results and run_results[run].ok:
+        try:
+            tab = files.table(run, "sample")
+            h = _find_col(tab, "min", "inter") or _find_col(tab, "inter")
+            if h is None:
+                raise Missing("per-sample CSV has no inter-event column (columns: %s)" % ", ".join(tab.header))
+            xs, cs = _hist(tab.cols[h])
+            P.plot("sweep_cont_hist_inter_event", "continuous monitoring sweep: histogram of the minimum inter-event time",
+                   None, [run], [(h, xs, cs, "boxes")], xlabel=h + " [s]", ylabel="samples")
+        except Missing as exc:
+            P.missing("sweep_cont_hist_inter_event", "histogram of the minimum inter-event time", None, str(exc), [run])
+    else:
+        P.missing("sweep_cont_hist_inter_event", "histogram of the minimum inter-event time", None,
+                  "run %s failed or missing" % run, [run])
+
+
+def observer_figure(P, summaries):
+    run, fid = "observer_sweep", "observer_sweep_settling"
+    title = "observer alone: settling time against |d̃(0)| (12 decades), fixed-time FTDO and finite-time baseline"
+    s = summaries.get(run)
+    if not isinstance(s, dict):
+        return P.missing(fid, title, None, "run %s failed or missing" % run, [run])
+    series = []
+    for key, label in (("fixed_time", "fixed-time FTDO (eq. 18)"), ("finite_time", "finite-time baseline (c2 = 0)")):
+        runs = s.get(key, {}).get("runs") if isinstance(s.get(key), dict) else None
+        if isinstance(runs, list):
+            xs = [abs(r.get("d0")) for r in runs if isinstance(r.get("d0"), (int, float))]
+            ys = [r.get("settle_s") for r in runs if isinstance(r.get("d0"), (int, float))]
+            series.append((label, xs, [y if isinstance(y, (int, float)) else math.nan for y in ys], "points"))
+    if not series:
+        return P.missing(fid, title, None, "the observer sweep output has no fixed_time/finite_time runs", [run])
+    P.plot(fid, title, None, [run], series, xlabel="|d̃(0)|", ylabel="settling time [s]", logx=True, logy=True)
+
+
+def _find_tradeoff(obj, path=""):
+    """A list of rows (dicts) with a 'theta' and numeric columns, the longest found."""
+    best = None
+    if isinstance(obj, list) and len(obj) >= 3 and all(isinstance(r, dict) and "theta" in r for r in obj):
+        best = (obj, path)
+    if isinstance(obj, dict):
+        for k, v in obj.items():
+            c = _find_tradeoff(v, path + "." + k)
+            if c is None:
+                continue
+            named, best_named = "trade" in c[1], best is not None and "trade" in best[1]
+            if best is None or (named and not best_named) or (named == best_named and len(c[0]) > len(best[0])):
+                best = c
+    elif isinstance(obj, list):
+        for i, v in enumerate(obj):
+            if isinstance(v, (dict, list)):
+                c = _find_tradeoff(v, path + "[%d]" % i)
+                if c and best is None:
+                    best = c
+    return best
+
+
+def _num_of(v):
+    if isinstance(v, (int, float)) and not isinstance(v, bool):
+        return float(v)
+    if isinstance(v, list) and len(v) == 2 and all(isinstance(x, (int, float)) for x in v):
+        return float(v[1])   # upper end of an enclosure
+    return None
+
+
+def tradeoff_figures(P, summaries):
+    for run, label in (("bounds_num", "numerical"), ("bounds_arm", "robot arm")):
+        fid = "%s_theta_tradeoff" % run
+        s = summaries.get(run)
+        if s is None:
+            P.missing(fid, "%s: θ trade-off of the bounds" % label, None, "run %s failed or missing" % run, [run])
+            continue
+        found = _find_tradeoff(s)
+        if not found:
+            P.missing(fid, "%s: θ trade-off of the bounds" % label, None,
+                      "the bounds output has no table of rows with 'theta'", [run])
+            continue
+        rows, path = found
+        groups = {}
+        for r in rows:
+            th = _num_of(r.get("theta"))
+            if th is None:
+                continue
+            tag = "/".join(str(r[k]) for k in ("id", "form") if k in r)
+            for k, v in r.items():
+                if k in ("theta", "id", "form"):
+                    continue
+                y = _num_of(v)
+                if y is None:
+                    continue
+                name = (tag + ":" if tag else "") + k
+                groups.setdefault(name, ([], []))
+                groups[name][0].append(th)
+                groups[name][1].append(y)
+        series = [(n, xs, ys, "lines") for n, (xs, ys) in sorted(groups.items()) if len(xs) >= 2][:10]
+        if not series:
+            P.missing(fid, "%s: θ trade-off" % label, None, "table %s has no numeric columns" % path, [run])
+            continue
+        P.plot(fid, "%s: bounds against θ (table %s; upper ends of the enclosures)" % (label, path.lstrip(".")),
+               None, [run], series, xlabel="θ", ylabel="bound (log scale)", logy=True)
+
+
+def sensitivity_figures(P, sens_rows):
+    by = {}
+    for r in sens_rows:
+        by.setdefault((r["example"], r["parameter"], r["label"]), []).append(r)
+    for (example, name, label), rows in by.items():
+        fid = "sens_%s_%s" % (example.replace("-", "_"), re.sub(r"[^A-Za-z0-9]", "_", name))
+        ok = [r for r in rows if r["status"] == "ok"]
+        if len(ok) < 1:
+            P.missing(fid, "%s: sensitivity to %s" % (example, label), None,
+                      "every run was rejected or failed: %s" % (rows[0]["reason"] or "")[:300],
+                      [r["run"] for r in rows])
+            continue
+        xt = [r["value"] for r in rows]
+        series = []
+        for m in ("events",):
+            xs = [i for i, r in enumerate(rows) if r["status"] == "ok" and isinstance(r["metrics"].get(m), (int, float))]
+            ys = [rows[i]["metrics"][m] for i in xs]
+            series.append(("AETM events", xs, ys, "lines"))
+        P.plot(fid, "%s: trigger count against %s (others at their defaults)" % (example, label), None,
+               [r["run"] for r in rows], series, xlabel=label, ylabel="events", xtics=xt)
+        fid2 = fid + "_settling"
+        s2 = []
+        for m, lab in (("settling_time_e1_s", "settling e1"), ("observer_settling_s", "observer settling")):
+            xs = [i for i, r in enumerate(rows) if r["status"] == "ok" and isinstance(r["metrics"].get(m), (int, float))]
+            s2.append((lab, xs, [rows[i]["metrics"][m] for i in xs], "lines"))
+        P.plot(fid2, "%s: settling times against %s" % (example, label), None,
+               [r["run"] for r in rows], s2, xlabel=label, ylabel="time [s]", xtics=xt)
+
+
+def make_all(fig_dir, files, summaries, run_results, sens_rows, reg, note):
+    P = Plotter(fig_dir, note)
+    pp = reg.get("paper_params", {"ka1": 0.9, "kb1": 0.9, "ka2": 6.0, "kb2": 6.0})
+    example_figures(P, files, summaries, "num_sampled", "num", 1, "numerical example", pp)
+    example_figures(P, files, summaries, "arm_sampled", "arm", 9, "robot arm", pp)
+    sweep_figures(P, files, run_results)
+    observer_figure(P, summaries)
+    tradeoff_figures(P, summaries)
+    sensitivity_figures(P, sens_rows)
+    P.flush()
+    for f in P.figs:
+        f.pop("gp", None)
+        if f["status"] != "ok":
+            note("figure %s not made: %s" % (f["id"], (f["reason"] or "")[:140]))
+    return P.figs

@@ -1,0 +1,112 @@
+#pragma once
+// Virtual law alpha_1 (eq. 32) and virtual control u_bar (eq. 55), n = 2, with the
+// signs reconstructed so that eq. 33 holds with equality and eq. 57 as an inequality:
+//   alpha_1 = g1^{-1} ( -k11 Omega1^{(v-1)/2} sig^{r(v-1)+1}(e1) - k12 Omega1^{(w-1)/2} sig^{r(w-1)+1}(e1)
+//                       - (2r-1)/(2r) g1 e1 - f1 + x_d' )                         (eq. 32)
+//   => V1' = Omega1 g1 e1^{2r-1} e2 - (2r-1)/(2r) Omega1 g1 e1^{2r}
+//            - k11 Omega1^{(v+1)/2} |e1|^{r(v+1)} - k12 Omega1^{(w+1)/2} |e1|^{r(w+1)}   (eq. 33)
+//   u_bar  = g2^{-1} ( -k21 Omega2^{(v-1)/2} sig^{r(v-1)+1}(e2) - k22 Omega2^{(w-1)/2} sig^{r(w-1)+1}(e2)
+//                       - f2 + alpha_1' - 1/(2r) Omega2^{-1} Omega1 g1 e2 - d_hat )  (eq. 55)
+// alpha_1' = d/dt alpha_1(x1(t), t) along x1' = f1 + g1 x2 (controller's model) is
+// computed exactly by forward-mode AD (src/control/dual.hpp).
+// The finite-time design (Design::finite_time) drops the w-terms (k12 = k22 = 0).
+#include "src/control/barrier.hpp"
+#include "src/control/dual.hpp"
+#include "src/control/sigpow.hpp"
+#include "src/plant/plant.hpp"
+#include "src/sim/scenario.hpp"
+
+namespace ftaudit::sim {
+
+struct VirtualLaw {
+  Plant model;
+  Reference ref;
+  Barrier b1, b2;
+  double k11 = 5, k12 = 7, k21 = 4, k22 = 4, v = 0.7, w = 2;
+  int r = 1;
+  double young_sign = -1.0;  // -1: the reconstruction; +1: mutated twin
+  double cross_sign = -1.0;  // -1: the reconstruction; +1: mutated twin
+
+  static VirtualLaw from(const Scenario& s) {
+    VirtualLaw L;
+    L.model = Plant::model(s);
+    L.ref = Reference{s.reference.amplitude, s.reference.omega};
+    L.r = s.control.r;
+    L.b1 = Barrier{s.barrier.ka1, s.barrier.kb1, s.control.r};
+    L.b2 = Barrier{s.barrier.ka2, s.barrier.kb2, s.control.r};
+    L.k11 = s.control.k11;
+    L.k21 = s.control.k21;
+    const bool ft = s.control.design == Design::finite_time;
+    L.k12 = ft ? 0.0 : s.control.k12;
+    L.k22 = ft ? 0.0 : s.control.k22;
+    L.v = s.control.v;
+    L.w = s.control.w;
+    return L;
+  }
+
+  /// The stabilising part k1 Omega^{(v-1)/2} sig^{r(v-1)+1}(e) + k2 Omega^{(w-1)/2} sig^{r(w-1)+1}(e).
+  template <class T>
+  T power_terms(const T& Om, const T& e, double ka, double kb) const {
+    const double rd = static_cast<double>(r);
+    return T(ka) * ppow(Om, (v - 1.0) / 2.0) * sigpow(e, rd * (v - 1.0) + 1.0) +
+           T(kb) * ppow(Om, (w - 1.0) / 2.0) * sigpow(e, rd * (w - 1.0) + 1.0);
+  }
+
+  template <class T>
+  T alpha1(const T& x1, const T& t) const {
+    const T e1 = x1 - ref.xd(t);
+    const T Om = b1.Omega(e1);
+    const T g1 = model.g1(x1);
+    const double c = (2.0 * r - 1.0) / (2.0 * r);
+    const T N = -power_terms(Om, e1, k11, k12) + T(young_sign * c) * g1 * e1 - model.f1(x1) +
+                ref.xd_dot(t);
+    return N / g1;
+  }
+
+  struct Eval {
+    double e1, e2, Omega1, Omega2, alpha1, alpha1_dot, ubar, g1, g2, f1, f2, xd, xd_dot;
+  };
+
+  /// Everything the controller computes from measured x1, x2, d_hat at time t.
+  Eval eval(double t, double x1, double x2, double dhat) const {
+    Eval E{};
+    E.g1 = model.g1(x1);
+    E.f1 = model.f1(x1);
+    const double x1dot = E.f1 + E.g1 * x2;
+    const Dual a = alpha1(Dual(x1, x1dot), Dual(t, 1.0));
+    E.alpha1 = a.v;
+    E.alpha1_dot = a.d;
+    E.xd = ref.xd(t);
+    E.xd_dot = ref.xd_dot(t);
+    E.e1 = x1 - E.xd;
+    E.e2 = x2 - E.alpha1;
+    E.Omega1 = b1.Omega(E.e1);
+    E.Omega2 = b2.Omega(E.e2);
+    E.f2 = model.f2(x1, x2);
+    E.g2 = model.g2(x1, x2);
+    const double N = -power_terms(E.Omega2, E.e2, k21, k22) - E.f2 + E.alpha1_dot +
+                     cross_sign / (2.0 * r) * E.Omega1 * E.g1 * E.e2 / E.Omega2 - dhat;
+    E.ubar = N / E.g2;
+    return E;
+  }
+
+  /// Right-hand side of eq. 33 at (e1, e2) (the paper's expression, never mutated).
+  double eq33(const Eval& E) const {
+    const double rd = static_cast<double>(r);
+    return E.Omega1 * E.g1 * ipow(E.e1, 2 * r - 1) * E.e2 -
+           (2.0 * rd - 1.0) / (2.0 * rd) * E.Omega1 * E.g1 * ipow(E.e1, 2 * r) -
+           k11 * ppow(E.Omega1, (v + 1.0) / 2.0) * abspow(E.e1, rd * (v + 1.0)) -
+           k12 * ppow(E.Omega1, (w + 1.0) / 2.0) * abspow(E.e1, rd * (w + 1.0));
+  }
+  /// -sum_i k_i1 Omega_i^{(v+1)/2}|e_i|^{r(v+1)} - sum_i k_i2 Omega_i^{(w+1)/2}|e_i|^{r(w+1)}.
+  double decay_terms(const Eval& E) const {
+    const double rd = static_cast<double>(r);
+    auto term = [&](double Om, double e, double ka, double kb) {
+      return ka * ppow(Om, (v + 1.0) / 2.0) * abspow(e, rd * (v + 1.0)) +
+             kb * ppow(Om, (w + 1.0) / 2.0) * abspow(e, rd * (w + 1.0));
+    };
+    return -term(E.Omega1, E.e1, k11, k12) - term(E.Omega2, E.e2, k21, k22);
+  }
+};
+
+}  // namespace ftaudit::sim

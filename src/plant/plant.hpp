@@ -1,0 +1,110 @@
+#pragma once
+// Strict-feedback plant, n = 2 (eq. 1):
+//   x1' = f1(x1) + g1(x1) x2,   x2' = f2(x1, x2) + g2(x1, x2) u + d(t)
+// Built in:
+//  - numerical example (Sec. 4.1): f1 = sin x1 + 0.1 cos x1, g1 = 1 + 0.3 sin x1 + 0.5 cos x1,
+//    f2 = 0.3 sin x2 + 0.2 cos x2, g2 = 1 + 0.2 sin x2 + 0.4 cos x2, d = a1 sin(w1 t) + a2 cos(w2 t).
+//  - single-link arm (Sec. 4.2): J q'' + B q' + mgl sin q = u + d, i.e. f1 = 0, g1 = 1,
+//    f2 = -(mgl sin x1 + B x2)/J, g2 = 1/J and the lumped disturbance d/J.
+// f1, g1 are templates so that alpha_1 can be differentiated in forward mode;
+// df1, dg1 (their x1-derivatives) and d'(t) are given in closed form.
+// `model` = what the controller believes; `truth` scales f_i, g_i by
+// PlantParams::*_scale (multiplicative model mismatch, 1 = none).
+#include <cmath>
+
+#include "src/control/dual.hpp"
+#include "src/sim/scenario.hpp"
+
+namespace ftaudit::sim {
+
+struct Plant {
+  Example example = Example::numerical;
+  PlantParams p;
+  DisturbanceParams dist;
+  double sf1 = 1.0, sg1 = 1.0, sf2 = 1.0, sg2 = 1.0;  // 1 for the model
+
+  static Plant model(const Scenario& s) {
+    Plant pl{s.example, s.plant, s.disturbance};
+    return pl;
+  }
+  static Plant truth(const Scenario& s) {
+    Plant pl{s.example, s.plant, s.disturbance};
+    pl.sf1 = s.plant.f1_scale;
+    pl.sg1 = s.plant.g1_scale;
+    pl.sf2 = s.plant.f2_scale;
+    pl.sg2 = s.plant.g2_scale;
+    return pl;
+  }
+
+  template <class T>
+  T f1(const T& x1) const {
+    using std::cos;
+    using std::sin;
+    if (example == Example::robot_arm) return T(0.0);
+    return T(sf1) * (sin(x1) + T(0.1) * cos(x1));
+  }
+  template <class T>
+  T g1(const T& x1) const {
+    using std::cos;
+    using std::sin;
+    if (example == Example::robot_arm) return T(sg1);
+    return T(sg1) * (T(1.0) + T(0.3) * sin(x1) + T(0.5) * cos(x1));
+  }
+  double df1(double x1) const {
+    if (example == Example::robot_arm) return 0.0;
+    return sf1 * (std::cos(x1) - 0.1 * std::sin(x1));
+  }
+  double dg1(double x1) const {
+    if (example == Example::robot_arm) return 0.0;
+    return sg1 * (0.3 * std::cos(x1) - 0.5 * std::sin(x1));
+  }
+  double f2(double x1, double x2) const {
+    if (example == Example::robot_arm) return -sf2 * (p.mgl * std::sin(x1) + p.B * x2) / p.J;
+    return sf2 * (0.3 * std::sin(x2) + 0.2 * std::cos(x2));
+  }
+  double g2(double x1, double x2) const {
+    (void)x1;
+    if (example == Example::robot_arm) return sg2 / p.J;
+    return sg2 * (1.0 + 0.2 * std::sin(x2) + 0.4 * std::cos(x2));
+  }
+  /// Partial derivatives of f2, g2 (for the CVODE Jacobian).
+  double df2_dx1(double x1, double x2) const {
+    (void)x2;
+    return example == Example::robot_arm ? -sf2 * p.mgl * std::cos(x1) / p.J : 0.0;
+  }
+  double df2_dx2(double x1, double x2) const {
+    (void)x1;
+    return example == Example::robot_arm ? -sf2 * p.B / p.J : sf2 * (0.3 * std::cos(x2) - 0.2 * std::sin(x2));
+  }
+  double dg2_dx2(double x1, double x2) const {
+    (void)x1;
+    return example == Example::robot_arm ? 0.0 : sg2 * (0.2 * std::cos(x2) - 0.4 * std::sin(x2));
+  }
+  /// Lumped disturbance entering x2' (d/J for the arm) and its time derivative.
+  double d(double t) const {
+    const double raw = dist.a1 * std::sin(dist.w1 * t) + dist.a2 * std::cos(dist.w2 * t);
+    return example == Example::robot_arm ? raw / p.J : raw;
+  }
+  double ddot(double t) const {
+    const double raw = dist.a1 * dist.w1 * std::cos(dist.w1 * t) - dist.a2 * dist.w2 * std::sin(dist.w2 * t);
+    return example == Example::robot_arm ? raw / p.J : raw;
+  }
+  /// Bound max_t |d(t)| <= (|a1| + |a2|) (/J): used for bands only through the run's max.
+};
+
+/// Reference x_d = A sin(omega t); templated so that x_d' and x_d'' come by AD.
+struct Reference {
+  double A = 1.0, omega = 1.0;
+  template <class T>
+  T xd(const T& t) const {
+    using std::sin;
+    return T(A) * sin(T(omega) * t);
+  }
+  template <class T>
+  T xd_dot(const T& t) const {
+    using std::cos;
+    return T(A * omega) * cos(T(omega) * t);
+  }
+};
+
+}  // namespace ftaudit::sim

@@ -1,0 +1,129 @@
+#pragma once
+// One scenario = every parameter of one closed-loop run of Zhang et al. (2025),
+// Actuators 14, 231: plant (Sec. 4.1 eq. numerical example / Sec. 4.2 arm
+// J q'' + B q' + mgl sin q = u + d), barrier bounds k_a,k_b of the BLF (eqs. 28, 31),
+// gains of alpha_1 (eq. 32) and u_bar (eq. 55), the FTDO (eq. 18), the event
+// trigger (eqs. 47-49), the monitoring scheme, solver tolerances and initial state.
+// Defaults are the values printed in Section 4; parameters the paper leaves out
+// (iota, varsigma, lambda_1..4, epsilon, solver, monitoring) are documented in
+// docs/reconstruction.md. Keys are dotted ("control.v", "init.x1") and are the
+// same in TOML files (table "control", key "v"), `--set key=value` and JSON.
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace ftaudit::sim {
+
+enum class Example { numerical, robot_arm };
+enum class ObserverForm { literal, implementable };
+enum class TriggerMode { aetm, fixed, ttm };
+enum class Monitor { continuous, sampled, fixed_step };
+enum class FixedStepMethod { euler, rk4 };
+enum class Lmm { adams, bdf };
+/// fixed_time: the paper's law (both exponents v and w); finite_time: the
+/// single-exponent baseline (the w-terms k12, k22 switched off).
+enum class Design { fixed_time, finite_time };
+
+struct PlantParams {
+  double J = 0.5, B = 1.0, mgl = 9.8;  // robot arm (Sec. 4.2)
+  // True plant = scale * controller's model (1 = no model mismatch).
+  double f1_scale = 1.0, g1_scale = 1.0, f2_scale = 1.0, g2_scale = 1.0;
+};
+struct BarrierParams {
+  double ka1 = 0.9, kb1 = 0.9, ka2 = 6.0, kb2 = 6.0;  // -ka_i < e_i < kb_i
+};
+struct ControlParams {
+  double k11 = 5.0, k12 = 7.0, k21 = 4.0, k22 = 4.0;
+  int r = 1;  // BLF exponent, positive integer
+  double v = 0.7, w = 2.0;
+  Design design = Design::fixed_time;
+};
+struct ReferenceParams {
+  double amplitude = 1.0, omega = 1.0;  // x_d = amplitude * sin(omega t)
+};
+struct ObserverParams {
+  ObserverForm form = ObserverForm::literal;
+  double kd = 15.0, c1 = 2.0, c2 = 2.0;
+  double iota = 0.5, varsigma = 1.5;  // 0 < iota < 1 < varsigma (paper: unspecified)
+  double l = 4.0;                     // implementable form only: gain of the x_n-copy
+};
+struct TriggerParams {
+  TriggerMode mode = TriggerMode::aetm;
+  double rho = 0.2, h = 0.4, kappa = 0.6;  // fixed values of Sec. 4 (mode fixed)
+  double lambda1 = 0.2, lambda2 = 0.1, lambda3 = 0.4, lambda4 = 0.2, epsilon = 0.8;  // eqs. 48-49
+  double Phi = 0.01;
+  bool allow_zero_threshold = false;  // alone permits h = 0 with rho = 0 (Zeno twin)
+};
+struct DisturbanceParams {
+  // d(t) = a1 sin(w1 t) + a2 cos(w2 t)  (Sec. 4.1); the arm sees d/J.
+  double a1 = 0.1, w1 = 0.4 * 3.14159265358979323846, a2 = 0.1, w2 = 0.7 * 3.14159265358979323846;
+};
+struct InitialState {
+  double x1 = 0.6, x2 = 0.0, dhat = 0.0;
+};
+struct SimParams {
+  Monitor monitor = Monitor::continuous;
+  FixedStepMethod integrator = FixedStepMethod::rk4;  // fixed-step monitor only
+  Lmm lmm = Lmm::bdf;  // CVODE method family (bdf: the FTDO is stiff near d~ = 0)
+  double Ts = 0.01;          // sampling period (sampled, fixed-step, ttm)
+  double t_end = 20.0;
+  double rtol = 1e-8, atol = 1e-10;
+  double output_dt = 0.01;   // uniform grid of the trajectory and of the metrics
+  double settle_band = 0.005;    // e1 band, fraction of max|x_d|
+  double observer_band = 0.005;  // d_tilde band, fraction of max|d|
+  double zeno_window = 1e-3;     // Zeno guard: more than zeno_max_events events
+  int zeno_max_events = 200;     //   within zeno_window seconds stops the run
+  long max_events = 1000000;
+  long max_steps = 5000000;      // CVODE internal steps in total
+};
+
+struct Scenario {
+  Example example = Example::numerical;
+  PlantParams plant;
+  BarrierParams barrier;
+  ControlParams control;
+  ReferenceParams reference;
+  ObserverParams observer;
+  TriggerParams trigger;
+  DisturbanceParams disturbance;
+  InitialState init;
+  SimParams sim;
+};
+
+/// The paper's scenario for each example (Sec. 4.1; Sec. 4.2: x1(0) = 0.5).
+Scenario default_scenario(Example ex);
+
+/// Sets one dotted key from text (`--set key=value`, TOML leaves).
+/// Unknown key or unparsable value -> InvalidParameter(field, value, allowed).
+/// Range checks are done by validate().
+void set_value(Scenario& s, std::string_view key, std::string_view value);
+
+/// Every key in canonical order with its current value as text (%.17g).
+std::vector<std::pair<std::string, std::string>> key_values(const Scenario& s);
+
+/// Description of every key: {key, allowed range / meaning} in canonical order.
+std::vector<std::pair<std::string, std::string>> key_help();
+
+/// Loads TOML (tables plant, barrier, control, reference, observer, trigger,
+/// disturbance, init, sim; top-level `example`) over `base`. Malformed file,
+/// unknown key -> InvalidParameter.
+Scenario load_scenario_toml(const std::filesystem::path& file, Scenario base);
+Scenario parse_scenario_toml(std::string_view text, Scenario base, const std::string& origin = "toml");
+
+/// Every range check (v in (0,1), w > 1, bounds > 0, rho in [0,1), kappa > 0,
+/// initial e1, e2 inside the barrier, ...). Throws InvalidParameter.
+void validate(const Scenario& s);
+
+/// Lossless TOML (doubles as %.17g); load_scenario_toml(to_toml(s)) == s.
+std::string to_toml(const Scenario& s);
+nlohmann::json to_json(const Scenario& s);
+
+std::string to_string(Example);
+std::string to_string(Monitor);
+std::string to_string(TriggerMode);
+Example parse_example(std::string_view);  // "numerical" | "robot-arm" (also robot_arm)
+
+}  // namespace ftaudit::sim

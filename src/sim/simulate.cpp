@@ -1,0 +1,753 @@
+#include "src/sim/simulate.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
+
+#include "src/control/barrier.hpp"
+#include "src/control/observer.hpp"
+#include "src/control/trigger.hpp"
+#include "src/control/virtual_law.hpp"
+#include "src/core/cvode_codes.hpp"
+#include "src/core/error.hpp"
+#include "src/core/provenance.hpp"
+#include "src/plant/plant.hpp"
+
+namespace ftaudit::sim {
+
+std::string to_string(RunStatus s) {
+  switch (s) {
+    case RunStatus::ok: return "ok";
+    case RunStatus::solver_failure: return "solver_failure";
+    case RunStatus::non_finite: return "non_finite";
+    case RunStatus::zeno_guard: return "zeno_guard";
+  }
+  return "?";
+}
+
+namespace {
+
+constexpr double kLemma5 = 0.2785;  // Lemma 5: 0 <= |x| - x tanh(x/k) <= 0.2785 k
+
+/// Everything the controller and the metrics see at one instant.
+struct Point {
+  double t, x1, x2, dhat, d, xd, e1, e2, Omega1, Omega2, alpha1, alpha1_dot, ubar, rho, h, varpi, cond;
+  VirtualLaw::Eval E;
+};
+
+class Loop {
+ public:
+  Loop(const Scenario& s, const RunOptions& o)
+      : s_(s),
+        opt_(o),
+        truth_(Plant::truth(s)),
+        law_(VirtualLaw::from(s)),
+        trig_{s.trigger, s.control.r},
+        obs_{s.observer},
+        n_(s.observer.form == ObserverForm::implementable ? 4 : 3) {
+    if (o.mutation == Mutation::flip_alpha1_young_sign) law_.young_sign = +1.0;
+    if (o.mutation == Mutation::flip_ubar_cross_sign) law_.cross_sign = +1.0;
+  }
+
+  RunResult run();
+
+  // --- closed-loop right-hand side (u held) --------------------------------
+  void rhs(double t, const double* y, double* yd) {
+    ++rhs_evals_;
+    const double x1 = y[0], x2 = y[1], dhat = y[2];
+    const double d = truth_.d(t);
+    yd[0] = truth_.f1(x1) + truth_.g1(x1) * x2;
+    yd[1] = truth_.f2(x1, x2) + truth_.g2(x1, x2) * u_ + d;
+    if (n_ == 3) {
+      yd[2] = obs_.dhat_dot_literal(d - dhat);
+    } else {
+      const double model_f2_g2u = law_.model.f2(x1, x2) + law_.model.g2(x1, x2) * u_;
+      obs_.implementable(x2 - y[3], model_f2_g2u, dhat, yd[3], yd[2]);
+    }
+  }
+
+  // Analytic Jacobian of rhs (column-major accessor J(i, j) = d rhs_i / d y_j).
+  template <class Set>
+  void jac(double t, const double* y, Set J) const {
+    (void)t;
+    const double x1 = y[0], x2 = y[1], dhat = y[2];
+    J(0, 0, truth_.df1(x1) + truth_.dg1(x1) * x2);
+    J(0, 1, truth_.g1(x1));
+    J(1, 0, truth_.df2_dx1(x1, x2));
+    J(1, 1, truth_.df2_dx2(x1, x2) + truth_.dg2_dx2(x1, x2) * u_);
+    if (n_ == 3) {
+      J(2, 2, -obs_.p.kd * obs_.dphi2(truth_.d(t) - dhat));
+    } else {
+      const double sg = x2 - y[3];
+      const double a = law_.model.df2_dx1(x1, x2);
+      const double b = law_.model.df2_dx2(x1, x2) + law_.model.dg2_dx2(x1, x2) * u_;
+      const double l1 = obs_.p.l * obs_.dphi1(sg), k2 = obs_.p.kd * obs_.dphi2(sg);
+      J(2, 1, k2);
+      J(2, 3, -k2);
+      J(3, 0, a);
+      J(3, 1, b + l1);
+      J(3, 2, 1.0);
+      J(3, 3, -l1);
+    }
+  }
+
+  Point point(double t, const double* y) const {
+    Point p{};
+    p.t = t;
+    p.x1 = y[0];
+    p.x2 = y[1];
+    p.dhat = y[2];
+    p.E = law_.eval(t, y[0], y[1], y[2]);
+    const auto& E = p.E;
+    p.d = truth_.d(t);
+    p.xd = E.xd;
+    p.e1 = E.e1;
+    p.e2 = E.e2;
+    p.Omega1 = E.Omega1;
+    p.Omega2 = E.Omega2;
+    p.alpha1 = E.alpha1;
+    p.alpha1_dot = E.alpha1_dot;
+    p.ubar = E.ubar;
+    // Delta(e2) = d|e2|/dt from measured signals (d_hat for d).
+    const double e2dot = E.f2 + E.g2 * u_ + p.dhat - E.alpha1_dot;
+    const double delta = (E.e2 > 0.0 ? e2dot : (E.e2 < 0.0 ? -e2dot : 0.0));
+    const Thresholds th = trig_.thresholds(E.e2, delta);
+    p.rho = th.rho;
+    p.h = th.h;
+    p.varpi = trig_.varpi(E.e2, E.ubar, th.rho);
+    p.cond = Trigger::condition(p.varpi, u_, th);
+    return p;
+  }
+
+  // Root functions: [0] barrier margin of e1, [1] of e2, [2] event condition (continuous only).
+  void roots(double t, const double* y, double* g) {
+    ++root_evals_;
+    if (nroots_ == 2) {  // barrier margins only: alpha_1 in plain doubles, no u_bar / varpi
+      const double e1 = y[0] - law_.ref.xd(t);
+      const double e2 = y[1] - law_.alpha1(y[0], t);
+      g[0] = law_.b1.margin(e1);
+      g[1] = law_.b2.margin(e2);
+      if (!std::isfinite(g[0])) g[0] = -1.0;
+      if (!std::isfinite(g[1])) g[1] = -1.0;
+      return;
+    }
+    const Point p = point(t, y);
+    g[0] = law_.b1.margin(p.e1);
+    g[1] = law_.b2.margin(p.e2);
+    if (nroots_ == 3) g[2] = p.cond;
+    if (!std::isfinite(g[0])) g[0] = -1.0;
+    if (!std::isfinite(g[1])) g[1] = -1.0;
+    if (nroots_ == 3 && std::isnan(g[2])) g[2] = 1.0;
+  }
+
+  std::string cvode_msg;
+
+ private:
+  // --- solver helpers --------------------------------------------------------
+  bool cv_check(int flag, const char* what, double t, const double* y);
+  bool cv_create(double t0, const double* y0);
+  void cv_destroy();
+  bool cv_restart(double t, const double* y);
+  void accumulate_steps();
+
+  // --- events, metrics -------------------------------------------------------
+  bool fire(double t, const double* y, Point& p);  // returns false when the run must stop
+  void observe(const Point& p, const double* y, bool record);
+  bool check_finite(double t, const double* y, const Point& p);
+  void finish(RunResult& r);
+  double eq57_residual(const Point& p, const double* y) const;
+  void consistency(const Point& p, const double* y);
+  void fail(RunStatus st, const std::string& msg, double t, const double* y, int code = 0) {
+    if (sum_.status != RunStatus::ok) return;
+    sum_.status = st;
+    sum_.message = msg;
+    sum_.fail_t = t;
+    sum_.fail_state.assign(y, y + n_);
+    sum_.cvode_code = code;
+    sum_.cvode_code_name = code ? cvode_name(code) : "";
+  }
+
+  bool run_cvode();
+  bool run_fixed_step();
+
+  const Scenario& s_;
+  RunOptions opt_;
+  Plant truth_;
+  VirtualLaw law_;
+  Trigger trig_;
+  Observer obs_;
+  int n_;
+  int nroots_ = 2;
+  double u_ = 0.0;
+
+  // solver
+  SUNContext ctx_ = nullptr;
+  N_Vector y_ = nullptr;
+  void* mem_ = nullptr;
+  SUNMatrix A_ = nullptr;
+  SUNLinearSolver LS_ = nullptr;
+  SUNNonlinearSolver NLS_ = nullptr;
+
+  long rhs_evals_ = 0, root_evals_ = 0, steps_ = 0, restarts_ = 0;
+  Summary sum_;
+  RunResult* out_ = nullptr;
+
+  // metrics
+  std::vector<double> ev_t_;
+  std::vector<double> pt_t_, pt_e1_, pt_dt_;  // |e1| and |d~| at evaluation points
+  double max_xd_ = 0.0, max_d_ = 0.0;
+  bool have_prev_ = false;
+  double prev_t_ = 0.0, prev_varpi_ = 0.0, prev_rho_ = 0.0;
+  long prev_event_count_ = -1;
+  long eq57_points_ = 0;
+};
+
+// CVODE C callbacks.
+int cv_rhs(sunrealtype t, N_Vector y, N_Vector yd, void* ud) {
+  static_cast<Loop*>(ud)->rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yd));
+  return 0;
+}
+int cv_root(sunrealtype t, N_Vector y, sunrealtype* g, void* ud) {
+  static_cast<Loop*>(ud)->roots(t, N_VGetArrayPointer(y), g);
+  return 0;
+}
+int cv_jac(sunrealtype t, N_Vector y, N_Vector, SUNMatrix J, void* ud, N_Vector, N_Vector, N_Vector) {
+  SUNMatZero(J);
+  static_cast<Loop*>(ud)->jac(t, N_VGetArrayPointer(y),
+                              [J](int i, int j, double v) { SM_ELEMENT_D(J, i, j) = v; });
+  return 0;
+}
+void cv_err(int, const char* module, const char* function, char* msg, void* ud) {
+  auto* L = static_cast<Loop*>(ud);
+  L->cvode_msg = std::string(module ? module : "") + "/" + (function ? function : "") + ": " + (msg ? msg : "");
+}
+
+bool Loop::cv_check(int flag, const char* what, double t, const double* y) {
+  if (cvode_ok(flag)) return true;
+  fail(RunStatus::solver_failure, std::string(what) + " returned " + cvode_name(flag) +
+                                      (cvode_msg.empty() ? "" : " (" + cvode_msg + ")"),
+       t, y, flag);
+  return false;
+}
+
+bool Loop::cv_create(double t0, const double* y0) {
+  double* yp = N_VGetArrayPointer(y_);
+  std::copy(y0, y0 + n_, yp);
+  const bool bdf = opt_.naive_baseline || s_.sim.lmm == Lmm::bdf;
+  mem_ = CVodeCreate(bdf ? CV_BDF : CV_ADAMS, ctx_);
+  if (!mem_) {
+    fail(RunStatus::solver_failure, "CVodeCreate failed", t0, y0, CV_MEM_FAIL);
+    return false;
+  }
+  if (!cv_check(CVodeSetErrHandlerFn(mem_, cv_err, this), "CVodeSetErrHandlerFn", t0, y0)) return false;
+  if (!cv_check(CVodeInit(mem_, cv_rhs, t0, y_), "CVodeInit", t0, y0)) return false;
+  if (!cv_check(CVodeSetUserData(mem_, this), "CVodeSetUserData", t0, y0)) return false;
+  if (!cv_check(CVodeSStolerances(mem_, s_.sim.rtol, s_.sim.atol), "CVodeSStolerances", t0, y0)) return false;
+  if (!cv_check(CVodeSetMaxNumSteps(mem_, std::max(1L, s_.sim.max_steps)), "CVodeSetMaxNumSteps", t0, y0))
+    return false;
+  if (bdf) {
+    if (!A_) A_ = SUNDenseMatrix(n_, n_, ctx_);
+    if (!LS_) LS_ = SUNLinSol_Dense(y_, A_, ctx_);
+    if (!cv_check(CVodeSetLinearSolver(mem_, LS_, A_), "CVodeSetLinearSolver", t0, y0)) return false;
+    if (!opt_.naive_baseline && !cv_check(CVodeSetJacFn(mem_, cv_jac), "CVodeSetJacFn", t0, y0)) return false;
+  } else {
+    if (!NLS_) NLS_ = SUNNonlinSol_FixedPoint(y_, 0, ctx_);
+    if (!cv_check(CVodeSetNonlinearSolver(mem_, NLS_), "CVodeSetNonlinearSolver", t0, y0)) return false;
+  }
+  if (!cv_check(CVodeRootInit(mem_, nroots_, cv_root), "CVodeRootInit", t0, y0)) return false;
+  int dir[3] = {-1, -1, +1};
+  if (!cv_check(CVodeSetRootDirection(mem_, dir), "CVodeSetRootDirection", t0, y0)) return false;
+  if (!cv_check(CVodeSetNoInactiveRootWarn(mem_), "CVodeSetNoInactiveRootWarn", t0, y0)) return false;
+  return true;
+}
+
+void Loop::accumulate_steps() {
+  if (!mem_) return;
+  long ns = 0;
+  if (cvode_ok(CVodeGetNumSteps(mem_, &ns))) steps_ += ns;
+}
+
+void Loop::cv_destroy() {
+  accumulate_steps();
+  if (mem_) CVodeFree(&mem_);
+  mem_ = nullptr;
+  if (opt_.naive_baseline) {
+    if (LS_) SUNLinSolFree(LS_);
+    if (A_) SUNMatDestroy(A_);
+    LS_ = nullptr;
+    A_ = nullptr;
+  }
+}
+
+bool Loop::cv_restart(double t, const double* y) {
+  ++restarts_;
+  if (opt_.naive_baseline) {
+    cv_destroy();
+    return cv_create(t, y);
+  }
+  accumulate_steps();  // CVodeReInit resets the counters
+  std::copy(y, y + n_, N_VGetArrayPointer(y_));
+  return cv_check(CVodeReInit(mem_, t, y_), "CVodeReInit", t, y);
+}
+
+bool Loop::check_finite(double t, const double* y, const Point& p) {
+  for (int i = 0; i < n_; ++i)
+    if (!std::isfinite(y[i])) {
+      fail(RunStatus::non_finite, "non-finite state", t, y);
+      return false;
+    }
+  if (!law_.b1.inside(p.e1) || !law_.b2.inside(p.e2)) {
+    sum_.constraints_ok = false;
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "state reached the barrier (e1 = %.17g, e2 = %.17g): Omega, V undefined", p.e1,
+                  p.e2);
+    fail(RunStatus::non_finite, buf, t, y);
+    return false;
+  }
+  if (!std::isfinite(p.varpi) || !std::isfinite(p.ubar) || !std::isfinite(p.alpha1_dot)) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "non-finite control (alpha1' = %g, u_bar = %g, varpi = %g, e1 = %g)",
+                  p.alpha1_dot, p.ubar, p.varpi, p.e1);
+    fail(RunStatus::non_finite, buf, t, y);
+    return false;
+  }
+  return true;
+}
+
+// Control update at t: u = varpi(t). Zero thresholds: the infimum of eq. 47 is t
+// itself, so the update repeats at the same instant until the Zeno guard stops it.
+bool Loop::fire(double t, const double* y, Point& p) {
+  for (;;) {
+    if (!check_finite(t, y, p)) return false;
+    u_ = p.varpi;
+    sum_.max_abs_u = std::max(sum_.max_abs_u, std::fabs(u_));
+    const std::size_t k = ev_t_.size();
+    ev_t_.push_back(t);
+    if (opt_.record_events) {
+      Event e{t, u_, std::nullopt};
+      if (k > 0) e.inter_event_s = t - ev_t_[k - 1];
+      out_->events.push_back(e);
+    }
+    const auto M = static_cast<std::size_t>(s_.sim.zeno_max_events);
+    if (k >= M && t - ev_t_[k - M] < s_.sim.zeno_window) {
+      char buf[200];
+      std::snprintf(buf, sizeof buf, "Zeno guard: %zu events within %g s (last at t = %.17g)", M + 1,
+                    s_.sim.zeno_window, t);
+      fail(RunStatus::zeno_guard, buf, t, y);
+      return false;
+    }
+    if (static_cast<long>(ev_t_.size()) >= s_.sim.max_events) {
+      fail(RunStatus::zeno_guard, "event budget sim.max_events exhausted", t, y);
+      return false;
+    }
+    p = point(t, y);
+    // Sampled/fixed-step monitoring checks again only at the next sample.
+    if (nroots_ != 3 || s_.sim.monitor != Monitor::continuous || !(p.cond >= 0.0)) return true;
+  }
+}
+
+double Loop::eq57_residual(const Point& p, const double* y) const {
+  // V2' along the true closed loop vs the right-hand side of eq. 57.
+  const int r = s_.control.r;
+  const auto& E = p.E;
+  const double x1dot = truth_.f1(y[0]) + truth_.g1(y[0]) * y[1];
+  const double x2dot = truth_.f2(y[0], y[1]) + truth_.g2(y[0], y[1]) * u_ + p.d;
+  const Dual a = law_.alpha1(Dual(y[0], x1dot), Dual(p.t, 1.0));
+  const double V1dot = E.Omega1 * ipow(E.e1, 2 * r - 1) * (x1dot - E.xd_dot);
+  const double V2dot = V1dot + E.Omega2 * ipow(E.e2, 2 * r - 1) * (x2dot - a.d);
+  const double rhs = law_.decay_terms(E) + E.Omega2 * ipow(E.e2, 2 * r - 1) * (p.d - p.dhat) +
+                     E.Omega2 * E.g2 * (kLemma5 * s_.trigger.kappa + 0.5 * p.h * p.h);
+  // Normalised so that rounding does not look like a violation: > 0 means eq. 57 fails.
+  return (V2dot - rhs) / std::max({1.0, std::fabs(V2dot), std::fabs(rhs)});
+}
+
+template <class T>
+T total_V(const VirtualLaw& L, const T& x1, const T& x2, const T& t) {
+  const int r = L.r;
+  auto V = [r](const Barrier& b, const T& e) {
+    const double k2r = std::pow(b.side(value(e)), 2 * r);
+    return log(T(k2r) / (T(k2r) - ipow(e, 2 * r))) / T(2.0 * r);
+  };
+  const T e1 = x1 - L.ref.xd(t);
+  const T e2 = x2 - L.alpha1(x1, t);
+  return V(L.b1, e1) + V(L.b2, e2);
+}
+
+void Loop::consistency(const Point& p, const double* y) {
+  // eq. 33: V1' from the closed loop (true flow) vs the paper's expression.
+  const int r = s_.control.r;
+  const auto& E = p.E;
+  const double x1dot = truth_.f1(y[0]) + truth_.g1(y[0]) * y[1];
+  const double x2dot = truth_.f2(y[0], y[1]) + truth_.g2(y[0], y[1]) * u_ + p.d;
+  const double V1dot = E.Omega1 * ipow(E.e1, 2 * r - 1) * (x1dot - E.xd_dot);
+  const double e33 = law_.eq33(E);
+  const double scale33 = std::fabs(V1dot) + std::fabs(e33) + 1e-12;
+  sum_.worst_eq33_residual = std::max(sum_.worst_eq33_residual, std::fabs(V1dot - e33) / scale33);
+  // eq. 56: V2' by forward AD of V1 + V2 along the true flow vs the expression of eq. 56.
+  const Dual Vd = total_V(law_, Dual(y[0], x1dot), Dual(y[1], x2dot), Dual(p.t, 1.0));
+  const double z = E.Omega2 * ipow(E.e2, 2 * r - 1);
+  const double a1dot_true = law_.alpha1(Dual(y[0], x1dot), Dual(p.t, 1.0)).d;
+  const double e56 = V1dot + z * truth_.f2(y[0], y[1]) + z * truth_.g2(y[0], y[1]) * u_ + z * p.d - z * a1dot_true;
+  const double scale56 = std::fabs(Vd.d) + std::fabs(e56) + 1e-12;
+  sum_.worst_eq56_residual = std::max(sum_.worst_eq56_residual, std::fabs(Vd.d - e56) / scale56);
+}
+
+void Loop::observe(const Point& p, const double* y, bool record) {
+  const double ae1 = std::fabs(p.e1), ae2 = std::fabs(p.e2);
+  sum_.max_abs_e1 = std::max(sum_.max_abs_e1, ae1);
+  sum_.max_abs_e2 = std::max(sum_.max_abs_e2, ae2);
+  const double m1 = law_.b1.margin(p.e1), m2 = law_.b2.margin(p.e2);
+  if (pt_t_.empty() || m1 < sum_.margin_e1) {
+    sum_.margin_e1 = m1;
+    sum_.t_margin_e1 = p.t;
+  }
+  if (pt_t_.empty() || m2 < sum_.margin_e2) {
+    sum_.margin_e2 = m2;
+    sum_.t_margin_e2 = p.t;
+  }
+  if (!(m1 > 0.0) || !(m2 > 0.0)) sum_.constraints_ok = false;
+  max_xd_ = std::max(max_xd_, std::fabs(p.xd));
+  max_d_ = std::max(max_d_, std::fabs(p.d));
+  const double dtil = y[2] - p.d;
+  pt_t_.push_back(p.t);
+  pt_e1_.push_back(ae1);
+  pt_dt_.push_back(std::fabs(dtil));
+  sum_.max_abs_varpi = std::max(sum_.max_abs_varpi, std::fabs(p.varpi));
+  const long ne = static_cast<long>(ev_t_.size());
+  if (have_prev_ && ne == prev_event_count_ && p.t > prev_t_ && p.rho == prev_rho_)
+    sum_.max_abs_varpi_dot = std::max(sum_.max_abs_varpi_dot, std::fabs(p.varpi - prev_varpi_) / (p.t - prev_t_));
+  have_prev_ = true;
+  prev_t_ = p.t;
+  prev_varpi_ = p.varpi;
+  prev_rho_ = p.rho;
+  prev_event_count_ = ne;
+  // eq. 57 holds where eq. 50 does (|varpi - u| <= rho|u| + h), with the true plant = model.
+  if (p.cond <= 0.0) {
+    sum_.worst_eq57_residual = std::max(sum_.worst_eq57_residual, eq57_residual(p, y));
+    ++eq57_points_;
+  }
+  if (opt_.check_consistency) consistency(p, y);
+  if (record) {
+    auto& tr = out_->trajectory;
+    tr.t.push_back(p.t);
+    tr.x1.push_back(p.x1);
+    tr.x2.push_back(p.x2);
+    tr.xd.push_back(p.xd);
+    tr.e1.push_back(p.e1);
+    tr.e2.push_back(p.e2);
+    tr.d.push_back(p.d);
+    tr.dhat.push_back(p.dhat);
+    tr.u.push_back(u_);
+    tr.varpi.push_back(p.varpi);
+    tr.V.push_back(law_.b1.V(p.e1) + law_.b2.V(p.e2));
+  }
+}
+
+// Uniform grids by index (no accumulation of rounding): t_j = j * dt.
+struct Grid {
+  double dt;
+  long n;  // last index with j*dt <= t_end (+1e-9 relative slack)
+  long j = 0;
+  Grid(double step, double t_end) : dt(step), n(static_cast<long>(std::floor(t_end / step * (1 + 1e-12) + 1e-9))) {}
+  double next() const { return static_cast<double>(j) * dt; }
+  bool done() const { return j > n; }
+};
+
+bool Loop::run_cvode() {
+  const bool continuous = s_.sim.monitor == Monitor::continuous && s_.trigger.mode != TriggerMode::ttm;
+  nroots_ = continuous ? 3 : 2;
+  const double t_end = s_.sim.t_end;
+  std::vector<double> y0(n_);
+  y0[0] = s_.init.x1;
+  y0[1] = s_.init.x2;
+  y0[2] = s_.init.dhat;
+  if (n_ == 4) y0[3] = s_.init.x2;  // the copy starts at the measured x2
+  Point p = point(0.0, y0.data());
+  if (!fire(0.0, y0.data(), p)) {
+    observe(p, y0.data(), false);
+    return false;
+  }
+  if (!cv_create(0.0, y0.data())) return false;
+  Grid out(s_.sim.output_dt, t_end);
+  Grid samp(s_.sim.Ts, t_end);
+  samp.j = 1;
+  const bool sampled = !continuous;
+  double t = 0.0;
+  double* y = N_VGetArrayPointer(y_);
+  // t = 0 grid point
+  observe(p, y0.data(), opt_.record_trajectory);
+  out.j = 1;
+  while (t < t_end) {
+    double tout = t_end;
+    bool at_out = false, at_samp = false;
+    if (!out.done() && out.next() <= tout) tout = out.next();
+    if (sampled && !samp.done() && samp.next() <= tout) tout = samp.next();
+    if (!out.done() && out.next() == tout) at_out = true;
+    if (sampled && !samp.done() && samp.next() == tout) at_samp = true;
+    const int flag = CVode(mem_, tout, y_, &t, CV_NORMAL);
+    if (!cv_check(flag, "CVode", t, y)) return false;
+    if (flag == CV_ROOT_RETURN) {
+      int found[3] = {0, 0, 0};
+      if (!cv_check(CVodeGetRootInfo(mem_, found), "CVodeGetRootInfo", t, y)) return false;
+      p = point(t, y);
+      if (found[0] || found[1]) {
+        observe(p, y, false);
+        sum_.constraints_ok = false;
+        char buf[200];
+        std::snprintf(buf, sizeof buf, "%s reached the barrier (e1 = %.17g, e2 = %.17g)", found[0] ? "e1" : "e2", p.e1,
+                      p.e2);
+        fail(RunStatus::non_finite, buf, t, y);
+        return false;
+      }
+      observe(p, y, false);
+      if (!fire(t, y, p)) return false;
+      if (!cv_restart(t, y)) return false;
+      continue;
+    }
+    // reached tout
+    t = tout;
+    p = point(t, y);
+    if (!check_finite(t, y, p)) return false;
+    if (at_out) {
+      observe(p, y, opt_.record_trajectory);
+      ++out.j;
+    }
+    if (at_samp) {
+      ++samp.j;
+      if (t < t_end && (s_.trigger.mode == TriggerMode::ttm || p.cond >= 0.0)) {
+        if (!at_out) observe(p, y, false);
+        if (!fire(t, y, p)) return false;
+        if (!cv_restart(t, y)) return false;
+      }
+    }
+    if (!at_out && !at_samp && t >= t_end) observe(p, y, false);
+  }
+  return true;
+}
+
+bool Loop::run_fixed_step() {
+  const double Ts = s_.sim.Ts, t_end = s_.sim.t_end;
+  const long N = static_cast<long>(std::floor(t_end / Ts * (1 + 1e-12) + 1e-9));
+  const long stride = std::max(1L, std::lround(s_.sim.output_dt / Ts));
+  std::vector<double> y(n_), k1(n_), k2(n_), k3(n_), k4(n_), tmp(n_);
+  y[0] = s_.init.x1;
+  y[1] = s_.init.x2;
+  y[2] = s_.init.dhat;
+  if (n_ == 4) y[3] = s_.init.x2;
+  Point p = point(0.0, y.data());
+  if (!fire(0.0, y.data(), p)) {
+    observe(p, y.data(), false);
+    return false;
+  }
+  observe(p, y.data(), opt_.record_trajectory);
+  const bool rk4 = s_.sim.integrator == FixedStepMethod::rk4;
+  for (long k = 1; k <= N; ++k) {
+    const double t0 = static_cast<double>(k - 1) * Ts, t = static_cast<double>(k) * Ts;
+    const double hstep = t - t0;
+    rhs(t0, y.data(), k1.data());
+    if (rk4) {
+      for (int i = 0; i < n_; ++i) tmp[i] = y[i] + 0.5 * hstep * k1[i];
+      rhs(t0 + 0.5 * hstep, tmp.data(), k2.data());
+      for (int i = 0; i < n_; ++i) tmp[i] = y[i] + 0.5 * hstep * k2[i];
+      rhs(t0 + 0.5 * hstep, tmp.data(), k3.data());
+      for (int i = 0; i < n_; ++i) tmp[i] = y[i] + hstep * k3[i];
+      rhs(t, tmp.data(), k4.data());
+      for (int i = 0; i < n_; ++i) y[i] += hstep / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+    } else {
+      for (int i = 0; i < n_; ++i) y[i] += hstep * k1[i];
+    }
+    ++steps_;
+    p = point(t, y.data());
+    if (!check_finite(t, y.data(), p)) return false;
+    const bool at_out = (k % stride == 0) || k == N;
+    if (at_out) observe(p, y.data(), opt_.record_trajectory);
+    if (k < N && (s_.trigger.mode == TriggerMode::ttm || p.cond >= 0.0)) {
+      if (!at_out) observe(p, y.data(), false);
+      if (!fire(t, y.data(), p)) return false;
+    }
+  }
+  return true;
+}
+
+// Linear-interpolation percentile (type 7) of sorted x.
+double percentile(const std::vector<double>& x, double q) {
+  const double pos = q * static_cast<double>(x.size() - 1);
+  const auto i = static_cast<std::size_t>(std::floor(pos));
+  const double f = pos - static_cast<double>(i);
+  return i + 1 < x.size() ? x[i] + f * (x[i + 1] - x[i]) : x[i];
+}
+
+// First evaluation time from which v stays <= level (none if the last point is above).
+std::optional<double> enter_and_stay(const std::vector<double>& t, const std::vector<double>& v, double level) {
+  if (t.empty()) return std::nullopt;
+  std::size_t last_above = t.size();
+  for (std::size_t i = t.size(); i-- > 0;)
+    if (v[i] > level) {
+      last_above = i;
+      break;
+    }
+  if (last_above == t.size()) return t.front();
+  if (last_above + 1 == t.size()) return std::nullopt;
+  return t[last_above + 1];
+}
+
+void Loop::finish(RunResult& r) {
+  Summary& S = sum_;
+  S.events = static_cast<long>(ev_t_.size());
+  S.ttm_updates = std::lround(s_.sim.t_end / s_.sim.Ts);
+  S.saving_percent = S.ttm_updates > 0 ? 100.0 * (1.0 - static_cast<double>(S.events) / static_cast<double>(S.ttm_updates)) : 0.0;
+  std::vector<double> dts;
+  for (std::size_t i = 1; i < ev_t_.size(); ++i) dts.push_back(ev_t_[i] - ev_t_[i - 1]);
+  if (!dts.empty()) {
+    std::sort(dts.begin(), dts.end());
+    S.min_inter_event_s = dts.front();
+    S.inter_event_p5_s = percentile(dts, 0.05);
+    S.inter_event_p50_s = percentile(dts, 0.50);
+    S.inter_event_p95_s = percentile(dts, 0.95);
+  }
+  S.max_abs_xd = max_xd_;
+  S.max_abs_d = max_d_;
+  S.t_final = pt_t_.empty() ? 0.0 : pt_t_.back();
+  if (S.status == RunStatus::ok) {
+    S.settling_time_e1_s = enter_and_stay(pt_t_, pt_e1_, s_.sim.settle_band * max_xd_);
+    S.band_5pct_s = enter_and_stay(pt_t_, pt_e1_, 0.05 * max_xd_);
+    S.band_1pct_s = enter_and_stay(pt_t_, pt_e1_, 0.01 * max_xd_);
+    S.band_05pct_s = enter_and_stay(pt_t_, pt_e1_, 0.005 * max_xd_);
+    S.observer_settling_s = enter_and_stay(pt_t_, pt_dt_, s_.sim.observer_band * max_d_);
+  }
+  if (eq57_points_ == 0) S.worst_eq57_residual = 0.0;
+  S.rhs_evals = rhs_evals_;
+  S.root_evals = root_evals_;
+  S.steps = steps_;
+  S.restarts = restarts_;
+  r.summary = S;
+}
+
+RunResult Loop::run() {
+  RunResult r;
+  out_ = &r;
+  const auto t0 = std::chrono::steady_clock::now();
+  const long npts = static_cast<long>(s_.sim.t_end / s_.sim.output_dt) + 4;
+  pt_t_.reserve(static_cast<std::size_t>(npts) * 2);
+  pt_e1_.reserve(static_cast<std::size_t>(npts) * 2);
+  pt_dt_.reserve(static_cast<std::size_t>(npts) * 2);
+  if (s_.sim.monitor == Monitor::fixed_step) {
+    run_fixed_step();
+  } else {
+    if (SUNContext_Create(nullptr, &ctx_) != 0) {
+      std::vector<double> y0{s_.init.x1, s_.init.x2, s_.init.dhat};
+      fail(RunStatus::solver_failure, "SUNContext_Create failed", 0.0, y0.data());
+    } else {
+      y_ = N_VNew_Serial(n_, ctx_);
+      run_cvode();
+      cv_destroy();
+      if (LS_) SUNLinSolFree(LS_);
+      if (A_) SUNMatDestroy(A_);
+      if (NLS_) SUNNonlinSolFree(NLS_);
+      N_VDestroy(y_);
+      SUNContext_Free(&ctx_);
+    }
+  }
+  finish(r);
+  r.summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  out_ = nullptr;
+  return r;
+}
+
+}  // namespace
+
+RunResult simulate(const Scenario& s, const RunOptions& opt) {
+  validate(s);
+  Loop loop(s, opt);
+  return loop.run();
+}
+
+void raise_if_failed(const RunResult& r) {
+  const Summary& S = r.summary;
+  if (S.status == RunStatus::ok) return;
+  const std::string code_name = S.cvode_code ? S.cvode_code_name : to_string(S.status);
+  throw SolverFailure(to_string(S.status) + ": " + S.message, S.fail_t, S.fail_state, S.cvode_code, code_name);
+}
+
+namespace {
+nlohmann::json opt_json(const std::optional<double>& x) { return x ? nlohmann::json(*x) : nlohmann::json(nullptr); }
+}  // namespace
+
+nlohmann::json to_json(const Summary& S) {
+  nlohmann::json j;
+  j["status"] = to_string(S.status);
+  j["message"] = S.message;
+  if (S.status != RunStatus::ok) {
+    j["fail_t"] = S.fail_t;
+    j["fail_state"] = S.fail_state;
+    j["cvode_code"] = S.cvode_code;
+    j["cvode_code_name"] = S.cvode_code_name;
+  }
+  j["t_final"] = S.t_final;
+  j["events"] = S.events;
+  j["ttm_updates"] = S.ttm_updates;
+  j["saving_percent"] = S.saving_percent;
+  j["min_inter_event_s"] = opt_json(S.min_inter_event_s);
+  j["inter_event_p5_s"] = opt_json(S.inter_event_p5_s);
+  j["inter_event_p50_s"] = opt_json(S.inter_event_p50_s);
+  j["inter_event_p95_s"] = opt_json(S.inter_event_p95_s);
+  j["max_abs_e1"] = S.max_abs_e1;
+  j["max_abs_e2"] = S.max_abs_e2;
+  j["margin_e1"] = S.margin_e1;
+  j["margin_e2"] = S.margin_e2;
+  j["t_margin_e1"] = S.t_margin_e1;
+  j["t_margin_e2"] = S.t_margin_e2;
+  j["constraints_ok"] = S.constraints_ok;
+  j["max_abs_xd"] = S.max_abs_xd;
+  j["max_abs_d"] = S.max_abs_d;
+  j["settling_time_e1_s"] = opt_json(S.settling_time_e1_s);
+  j["band_5pct_s"] = opt_json(S.band_5pct_s);
+  j["band_1pct_s"] = opt_json(S.band_1pct_s);
+  j["band_05pct_s"] = opt_json(S.band_05pct_s);
+  j["observer_settling_s"] = opt_json(S.observer_settling_s);
+  j["max_abs_u"] = S.max_abs_u;
+  j["max_abs_varpi"] = S.max_abs_varpi;
+  j["max_abs_varpi_dot"] = S.max_abs_varpi_dot;
+  j["worst_eq57_residual"] = S.worst_eq57_residual;
+  j["worst_eq33_residual"] = S.worst_eq33_residual;
+  j["worst_eq56_residual"] = S.worst_eq56_residual;
+  j["rhs_evals"] = S.rhs_evals;
+  j["root_evals"] = S.root_evals;
+  j["steps"] = S.steps;
+  j["restarts"] = S.restarts;
+  j["wall_s"] = S.wall_s;
+  return j;
+}
+
+void write_trajectory_csv(const Trajectory& tr, const std::string& path) {
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (!f) throw CommandFailed("cannot write " + path);
+  std::fprintf(f, "t,x1,x2,x_d,e1,e2,d,d_hat,u,varpi,V\n");
+  for (std::size_t i = 0; i < tr.t.size(); ++i)
+    std::fprintf(f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", tr.t[i], tr.x1[i], tr.x2[i],
+                 tr.xd[i], tr.e1[i], tr.e2[i], tr.d[i], tr.dhat[i], tr.u[i], tr.varpi[i], tr.V[i]);
+  if (std::fclose(f) != 0) throw CommandFailed("cannot write " + path);
+}
+
+void write_events_csv(const std::vector<Event>& ev, const std::string& path) {
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (!f) throw CommandFailed("cannot write " + path);
+  std::fprintf(f, "t_k,u_k,inter_event_s\n");
+  for (const auto& e : ev) {
+    if (e.inter_event_s) std::fprintf(f, "%.17g,%.17g,%.17g\n", e.t, e.u, *e.inter_event_s);
+    else std::fprintf(f, "%.17g,%.17g,\n", e.t, e.u);
+  }
+  if (std::fclose(f) != 0) throw CommandFailed("cannot write " + path);
+}
+
+}  // namespace ftaudit::sim

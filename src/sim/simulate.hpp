@@ -1,0 +1,102 @@
+#pragma once
+// Closed loop of Zhang et al. (2025) for n = 2 on SUNDIALS CVODE:
+//   plant    x1' = f1 + g1 x2,  x2' = f2 + g2 u + d          (eq. 1, Sec. 4)
+//   errors   e1 = x1 - x_d,  e2 = x2 - alpha_1               (eq. 26)
+//   laws     alpha_1 (eq. 32), u_bar (eq. 55), FTDO (eq. 18)
+//   trigger  varpi (eq. 47), u = varpi(t_k) held, event when
+//            |varpi(t) - u| >= rho |u| + h (eqs. 47-49)
+// Monitoring: continuous (CVODE root-finding on the event condition, u held
+// exactly, integrator restarted at each event), sampled (condition checked at
+// t = k Ts), fixed-step (explicit Euler / RK4 at Ts, condition at each step).
+// simulate() is thread-safe and deterministic: no globals, no static mutable
+// state; each call owns its SUNContext and CVODE memory.
+#include <cmath>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "src/sim/scenario.hpp"
+
+namespace ftaudit::sim {
+
+/// Test-only mutations of the reconstructed laws (mutated twins).
+enum class Mutation {
+  none,
+  flip_alpha1_young_sign,  // alpha_1 with +(2r-1)/(2r) g1 e1 instead of -: eq. 33 must fail
+  flip_ubar_cross_sign,    // u_bar with + (1/2r) Omega2^-1 Omega1 g1 e2: eq. 57 must fail
+};
+
+struct RunOptions {
+  bool record_trajectory = true;  // uniform grid sim.output_dt
+  bool record_events = true;
+  bool naive_baseline = false;    // BDF + dense Newton, CVODE memory rebuilt at each event
+  bool check_consistency = false; // evaluate eq. 33 / 56 residuals at the grid points
+  Mutation mutation = Mutation::none;
+};
+
+enum class RunStatus { ok, solver_failure, non_finite, zeno_guard };
+std::string to_string(RunStatus);
+
+struct Summary {
+  RunStatus status = RunStatus::ok;
+  std::string message;
+  // Failure details (status != ok): time, state and named CVODE code.
+  double fail_t = 0.0;
+  std::vector<double> fail_state;
+  int cvode_code = 0;
+  std::string cvode_code_name;
+
+  double t_final = 0.0;
+  long events = 0;       // control updates, including the initial one at t = 0
+  long ttm_updates = 0;  // round(t_end / Ts)
+  double saving_percent = 0.0;
+  std::optional<double> min_inter_event_s, inter_event_p5_s, inter_event_p50_s, inter_event_p95_s;
+  double max_abs_e1 = 0.0, max_abs_e2 = 0.0;
+  double margin_e1 = 0.0, margin_e2 = 0.0;      // min distance to the barrier (> 0: satisfied)
+  double t_margin_e1 = 0.0, t_margin_e2 = 0.0;  // where it occurs
+  bool constraints_ok = true;
+  double max_abs_xd = 0.0, max_abs_d = 0.0;
+  std::optional<double> settling_time_e1_s;  // band sim.settle_band * max|x_d|
+  std::optional<double> band_5pct_s, band_1pct_s, band_05pct_s;  // enter and stay
+  std::optional<double> observer_settling_s;  // band sim.observer_band * max|d|
+  double max_abs_u = 0.0, max_abs_varpi = 0.0;
+  double max_abs_varpi_dot = 0.0;  // difference-quotient estimate between events
+  // max over the grid of (V2' - RHS of eq. 57) / max(1, |V2'|, |RHS|) where |e_m| <= rho|u| + h
+  // (eq. 50 holds); <= 0 means eq. 57 held everywhere it is claimed.
+  double worst_eq57_residual = -HUGE_VAL;
+  double worst_eq33_residual = 0.0;  // check_consistency only: |Vdot_1 - eq. 33| (relative)
+  double worst_eq56_residual = 0.0;  // check_consistency only: |Vdot_2 - eq. 56| (relative)
+  long rhs_evals = 0, root_evals = 0, steps = 0, restarts = 0;
+  double wall_s = 0.0;
+};
+
+struct Trajectory {
+  std::vector<double> t, x1, x2, xd, e1, e2, d, dhat, u, varpi, V;
+};
+struct Event {
+  double t, u;
+  std::optional<double> inter_event_s;  // none for the first update
+};
+
+struct RunResult {
+  Summary summary;
+  Trajectory trajectory;  // empty unless RunOptions::record_trajectory
+  std::vector<Event> events;  // empty unless RunOptions::record_events
+};
+
+/// Runs one scenario (validate() first: throws InvalidParameter before any work).
+/// Solver failures, non-finite values and the Zeno guard come back as status.
+RunResult simulate(const Scenario& s, const RunOptions& opt = {});
+
+/// Throws SolverFailure when r.summary.status != ok (used by the CLI).
+void raise_if_failed(const RunResult& r);
+
+/// The `--json` object: every Summary field plus "parameters" (to_json(Scenario)).
+nlohmann::json to_json(const Summary& sum);
+
+void write_trajectory_csv(const Trajectory& tr, const std::string& path);
+void write_events_csv(const std::vector<Event>& ev, const std::string& path);
+
+}  // namespace ftaudit::sim

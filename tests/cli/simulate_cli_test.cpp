@@ -1,0 +1,125 @@
+#include "src/cli/simulate_cli.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "src/core/cli.hpp"
+#include "src/core/error.hpp"
+
+using namespace ftaudit::sim;
+namespace fs = std::filesystem;
+
+namespace {
+// Runs `ftaudit simulate ARGS` in-process; returns stdout.
+std::string run_cli(std::vector<std::string> args) {
+  CLI::App app{"test"};
+  register_cli(app);
+  args.insert(args.begin(), "simulate");
+  std::vector<const char*> argv{"ftaudit"};
+  for (auto& a : args) argv.push_back(a.c_str());
+  std::ostringstream out;
+  auto* old = std::cout.rdbuf(out.rdbuf());
+  try {
+    app.parse(static_cast<int>(argv.size()), argv.data());
+  } catch (...) {
+    std::cout.rdbuf(old);
+    throw;
+  }
+  std::cout.rdbuf(old);
+  return out.str();
+}
+
+fs::path temp_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("ftaudit_sim_test_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+std::string configs_dir() {
+  const char* d = std::getenv("FTAUDIT_SOURCE_DIR");  // set by tests/sim.cmake
+  return d ? std::string(d) + "/configs" : "configs";
+}
+}  // namespace
+
+TEST(SimulateCli, JsonSummaryHasEveryRequiredFieldAndTheParameters) {
+  const auto j = nlohmann::json::parse(run_cli({"--example", "numerical", "--set", "sim.t_end=2", "--json", "--no-files"}));
+  for (const char* k : {"events", "ttm_updates", "saving_percent", "min_inter_event_s", "max_abs_e1", "max_abs_e2",
+                        "margin_e1", "margin_e2", "constraints_ok", "settling_time_e1_s", "observer_settling_s",
+                        "max_abs_u", "max_abs_varpi", "rhs_evals", "steps", "wall_s", "parameters", "provenance",
+                        "status"})
+    EXPECT_TRUE(j.contains(k)) << k;
+  EXPECT_EQ(j["parameters"]["sim.t_end"], 2.0);
+  EXPECT_EQ(j["status"], "ok");
+}
+
+TEST(SimulateCli, InvalidSetIsRejectedNamingTheField) {
+  try {
+    run_cli({"--set", "control.v=1.5", "--json", "--no-files"});
+    ADD_FAILURE() << "accepted";
+  } catch (const ftaudit::InvalidParameter& e) {
+    EXPECT_EQ(e.field(), "control.v");
+  }
+  EXPECT_THROW(run_cli({"--set", "nokey=1", "--no-files"}), ftaudit::InvalidParameter);
+  EXPECT_THROW(run_cli({"--set", "control.v", "--no-files"}), ftaudit::InvalidParameter);
+  EXPECT_THROW(run_cli({"--example", "pendulum", "--no-files"}), ftaudit::InvalidParameter);
+  EXPECT_THROW(run_cli({"--monitor", "weekly", "--no-files"}), ftaudit::InvalidParameter);
+}
+
+TEST(SimulateCli, WritesTrajectoryEventsScenarioAndSummaryFiles) {
+  const fs::path d = temp_dir("out");
+  run_cli({"--example", "robot-arm", "--set", "sim.t_end=1", "--out", d.string()});
+  for (const char* f : {"trajectory.csv", "events.csv", "scenario.toml", "summary.json"})
+    EXPECT_TRUE(fs::exists(d / f)) << f;
+  std::ifstream tr(d / "trajectory.csv");
+  std::string header;
+  std::getline(tr, header);
+  EXPECT_EQ(header, "t,x1,x2,x_d,e1,e2,d,d_hat,u,varpi,V");
+  // the written scenario reproduces the run
+  SimulateRequest rq;
+  rq.config = (d / "scenario.toml").string();
+  const Scenario back = build_scenario(rq);
+  EXPECT_EQ(back.example, Example::robot_arm);
+  EXPECT_EQ(back.sim.t_end, 1.0);
+  fs::remove_all(d);
+}
+
+TEST(SimulateCli, ReplayAppliesTheSetColumnsOfTheRequestedRow) {
+  const fs::path d = temp_dir("replay");
+  Scenario base = default_scenario(Example::numerical);
+  base.sim.monitor = Monitor::sampled;
+  std::ofstream(d / "scenario.toml") << to_toml(base);
+  std::ofstream(d / "samples.csv") << "index,seed_note,set:init.x1,set:control.k11\n"
+                                   << "0,a,0.10000000000000001,3\n"
+                                   << "7,b,-0.25,6.5\n";
+  SimulateRequest rq;
+  rq.replay = d.string() + ":7";
+  const Scenario s = build_scenario(rq);
+  EXPECT_EQ(s.init.x1, -0.25);
+  EXPECT_EQ(s.control.k11, 6.5);
+  EXPECT_EQ(s.sim.monitor, Monitor::sampled);
+  rq.replay = d.string() + ":3";
+  EXPECT_THROW(build_scenario(rq), ftaudit::InvalidParameter);
+  rq.replay = d.string();
+  EXPECT_THROW(build_scenario(rq), ftaudit::InvalidParameter);
+  const auto j = nlohmann::json::parse(run_cli({"--replay", d.string() + ":0", "--set", "sim.t_end=1", "--json", "--no-files"}));
+  EXPECT_EQ(j["parameters"]["init.x1"], 0.1);
+  fs::remove_all(d);
+}
+
+TEST(SimulateCli, ShippedConfigsLoadAndValidate) {
+  int n = 0;
+  for (const auto& e : fs::directory_iterator(configs_dir())) {
+    if (e.path().extension() != ".toml") continue;
+    SimulateRequest rq;
+    rq.config = e.path().string();
+    EXPECT_NO_THROW(build_scenario(rq)) << e.path();
+    ++n;
+  }
+  EXPECT_GE(n, 2);
+}

@@ -1,0 +1,75 @@
+#include "src/control/trigger.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "src/control/observer.hpp"
+
+using namespace ftaudit::sim;
+
+TEST(Trigger, HoldsInsideTheThresholdAndFiresOnIt) {
+  TriggerParams p;
+  p.mode = TriggerMode::fixed;
+  const Trigger tr{p, 1};
+  const Thresholds th = tr.thresholds(0.3, 1.0);
+  EXPECT_EQ(th.rho, 0.2);
+  EXPECT_EQ(th.h, 0.4);
+  // |varpi - u| < rho|u| + h: hold (negative); = : fire (zero); > : fire (positive).
+  EXPECT_LT(Trigger::condition(10.0 + 2.3, 10.0, th), 0.0);
+  EXPECT_NEAR(Trigger::condition(10.0 + 2.4, 10.0, th), 0.0, 1e-12);
+  EXPECT_GT(Trigger::condition(10.0 - 2.5, 10.0, th), 0.0);
+}
+
+TEST(Trigger, AdaptiveThresholdsFollowEqs48And49) {
+  TriggerParams p;  // aetm: lambda1 0.2, lambda2 0.1, lambda3 0.4, lambda4 0.2, eps 0.8, Phi 0.01
+  const Trigger tr{p, 1};
+  auto th = tr.thresholds(0.5, +1.0);  // far, growing: tighten by eps
+  EXPECT_DOUBLE_EQ(th.rho, 0.2 * 0.8);
+  EXPECT_DOUBLE_EQ(th.h, 0.4 * 0.8);
+  th = tr.thresholds(-0.5, -1.0);  // far, shrinking: relax by 1/eps
+  EXPECT_DOUBLE_EQ(th.rho, 0.2 / 0.8);
+  EXPECT_DOUBLE_EQ(th.h, 0.4 / 0.8);
+  th = tr.thresholds(0.005, 0.0);  // near (|e2| <= Phi), steady
+  EXPECT_DOUBLE_EQ(th.rho, 0.1);
+  EXPECT_DOUBLE_EQ(th.h, 0.2);
+}
+
+// Eqs. 50-54: whenever |varpi - u| <= rho|u| + h, e2 u <= e2 u_bar + 0.2785 kappa + h^2/2 (r = 1, 2).
+TEST(Trigger, HeldControlSatisfiesEq54WheneverTheTriggerHolds) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  for (int r : {1, 2}) {
+    TriggerParams p;
+    p.mode = TriggerMode::fixed;
+    const Trigger tr{p, r};
+    for (int i = 0; i < 20000; ++i) {
+      const double e2 = 3.0 * U(rng), ubar = 50.0 * U(rng);
+      const double varpi = tr.varpi(e2, ubar, p.rho);
+      // any u with |varpi - u| <= rho|u| + h: varpi = (1 + xi2 rho) u + xi1 h
+      const double xi1 = U(rng), xi2 = U(rng);
+      const double u = (varpi - xi1 * p.h) / (1.0 + xi2 * p.rho);
+      ASSERT_LE(Trigger::condition(varpi, u, {p.rho, p.h}), 1e-12);
+      const double z = ipow(e2, 2 * r - 1);
+      EXPECT_LE(z * u, z * ubar + 0.2785 * p.kappa + 0.5 * p.h * p.h + 1e-9 * (1 + std::fabs(z * ubar)));
+    }
+  }
+}
+
+TEST(Trigger, FlippedVarpiSignViolatesEq54) {
+  TriggerParams p;
+  p.mode = TriggerMode::fixed;
+  const Trigger tr{p, 1};
+  const double e2 = 1.0, ubar = 5.0;
+  const double u = -tr.varpi(e2, ubar, p.rho);  // the mutated twin: u = +(1+rho)(...)
+  EXPECT_GT(e2 * u, e2 * ubar + 0.2785 * p.kappa + 0.5 * p.h * p.h);
+}
+
+TEST(Observer, LiteralFormDrivesTheErrorTowardsZeroFromBothSides) {
+  ObserverParams p;
+  const Observer o{p};
+  EXPECT_GT(o.dhat_dot_literal(0.3), 0.0);
+  EXPECT_LT(o.dhat_dot_literal(-0.3), 0.0);
+  EXPECT_DOUBLE_EQ(o.dhat_dot_literal(0.25), 15.0 * (2.0 * 0.5 + 2.0 * std::pow(0.25, 1.5)));
+}

@@ -1,0 +1,84 @@
+#include "src/control/virtual_law.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "src/control/sigpow.hpp"
+#include "src/sim/scenario.hpp"
+
+using namespace ftaudit::sim;
+
+TEST(SigPow, KeepsTheSignAndTheDualDerivativeIsExact) {
+  EXPECT_DOUBLE_EQ(sigpow(-4.0, 0.5), -2.0);
+  EXPECT_DOUBLE_EQ(sigpow(4.0, 0.5), 2.0);
+  EXPECT_EQ(sigpow(0.0, 0.7), 0.0);
+  const Dual d = sigpow(Dual(-0.3, 1.0), 0.7);
+  EXPECT_NEAR(d.d, 0.7 * std::pow(0.3, -0.3), 1e-14);
+  EXPECT_EQ(sigpow(Dual(0.0, 0.0), 0.7).d, 0.0);
+  EXPECT_EQ(sigpow(Dual(0.0, 1.0), 2.0).d, 0.0);
+}
+
+// alpha_1' by forward AD equals a 6th-order central difference of alpha_1 along
+// the flow s -> (x1 + s x1', t + s) at random states away from e1 = 0.
+TEST(VirtualLaw, Alpha1DotMatchesHighOrderFiniteDifferenceAlongTheFlow) {
+  for (Example ex : {Example::numerical, Example::robot_arm}) {
+    for (int r : {1, 2}) {
+      Scenario s = default_scenario(ex);
+      s.control.r = r;
+      s.barrier.ka1 = 0.8;
+      s.barrier.kb1 = 1.1;  // asymmetric
+      const VirtualLaw L = VirtualLaw::from(s);
+      std::mt19937_64 rng(42 + static_cast<unsigned>(r));
+      std::uniform_real_distribution<double> Ut(0.0, 20.0), Ue(-0.7, 1.0), Ux2(-3.0, 3.0);
+      int checked = 0;
+      while (checked < 100) {
+        const double t = Ut(rng), e1 = Ue(rng), x2 = Ux2(rng);
+        if (std::fabs(e1) < 0.05) continue;
+        const double x1 = L.ref.xd(t) + e1;
+        const auto E = L.eval(t, x1, x2, 0.0);
+        const double x1dot = L.model.f1(x1) + L.model.g1(x1) * x2;
+        auto phi = [&](double sft) { return L.alpha1(x1 + sft * x1dot, t + sft); };
+        const double h = 2e-4;
+        const double fd = (phi(3 * h) - 9 * phi(2 * h) + 45 * phi(h) - 45 * phi(-h) + 9 * phi(-2 * h) - phi(-3 * h)) /
+                          (60 * h);
+        EXPECT_NEAR(E.alpha1_dot, fd, 1e-6 * (1 + std::fabs(fd))) << "t=" << t << " e1=" << e1 << " r=" << r;
+        ++checked;
+      }
+    }
+  }
+}
+
+TEST(VirtualLaw, Alpha1SatisfiesEq33WithEquality) {
+  const Scenario s = default_scenario(Example::numerical);
+  const VirtualLaw L = VirtualLaw::from(s);
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> Ut(0.0, 20.0), Ue(-0.85, 0.85), Ux2(-3.0, 3.0);
+  for (int i = 0; i < 200; ++i) {
+    const double t = Ut(rng), e1 = Ue(rng), x2 = Ux2(rng);
+    const double x1 = L.ref.xd(t) + e1;
+    const auto E = L.eval(t, x1, x2, 0.0);
+    const double V1dot = E.Omega1 * e1 * (E.f1 + E.g1 * x2 - E.xd_dot);  // r = 1
+    EXPECT_NEAR(V1dot, L.eq33(E), 1e-10 * (1 + std::fabs(V1dot)));
+  }
+}
+
+TEST(VirtualLaw, MutatedYoungSignBreaksEq33) {
+  const Scenario s = default_scenario(Example::numerical);
+  VirtualLaw L = VirtualLaw::from(s);
+  L.young_sign = +1.0;
+  const double t = 1.0, x1 = std::sin(1.0) + 0.3, x2 = 0.2;
+  const auto E = L.eval(t, x1, x2, 0.0);
+  const double V1dot = E.Omega1 * E.e1 * (E.f1 + E.g1 * x2 - E.xd_dot);
+  EXPECT_GT(std::fabs(V1dot - L.eq33(E)), 1e-3);
+}
+
+TEST(VirtualLaw, FiniteTimeDesignDropsTheWTerms) {
+  Scenario s = default_scenario(Example::numerical);
+  s.control.design = Design::finite_time;
+  const VirtualLaw L = VirtualLaw::from(s);
+  EXPECT_EQ(L.k12, 0.0);
+  EXPECT_EQ(L.k22, 0.0);
+  EXPECT_EQ(L.k11, 5.0);
+}

@@ -1,0 +1,9 @@
+# Tests of the lemmas area (lemmas/interval, lemmas/prover, lemmas/proofs):
+# one executable, several sources (link time).
+ftaudit_gtest(lemmas_test
+  SOURCES
+    ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/interval/interval_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/prover/prover_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/proofs/proofs_test.cpp
+  LIBS ftaudit_lemmas
+  TIMEOUT 120)

@@ -1,0 +1,333 @@
+// Tests of lemmas/bounds: every enclosure of `ftaudit bounds` contains the 256-bit
+// MPFR value of the same formula (the same template instantiated on Mp) and an
+// independent 60-digit Python decimal value (reference/bounds_reference.py), and is
+// no wider than a stated tolerance; the mutated twins (Lemma 1's exponents
+// swapped, eq. 65's B = min k_i1, eq. 24's c1 for c2) give different enclosures.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "lemmas/bounds/bound_inputs.hpp"
+#include "lemmas/bounds/bounds_report.hpp"
+#include "lemmas/bounds/disturbance_rate.hpp"
+#include "lemmas/bounds/interval_ops.hpp"
+#include "lemmas/bounds/lemma1.hpp"
+#include "lemmas/bounds/theorem1.hpp"
+#include "lemmas/bounds/theorem2.hpp"
+#include "src/core/error.hpp"
+#include "tests/lemmas/bounds/mpfr_number.hpp"
+
+namespace ftaudit::lemmas::bounds {
+namespace {
+
+using ia::Interval;
+using nlohmann::json;
+using testing::Mp;
+
+// Relative widths allowed. Formulas free of D1 are a few dozen outward-rounded
+// operations on enclosed decimals: 1e-13. Those through D1 inherit its branch-and-
+// bound slack (1e-13 absolute, relative ~3e-13), amplified by the exponents
+// 1 + 1/iota and 1/alpha (factor < 10): 1e-11.
+constexpr double kTolExact = 1e-13;
+constexpr double kTolThroughD1 = 1e-11;
+
+Interval enc(const json& e) {
+  return Interval(e.at("enclosure")[0].get<double>(), e.at("enclosure")[1].get<double>());
+}
+
+double rel_width(const Interval& x) {
+  const double m = std::max(std::fabs(x.lower()), std::fabs(x.upper()));
+  return m == 0.0 ? 0.0 : (x.upper() - x.lower()) / m;
+}
+
+bool disjoint(const Interval& a, const Interval& b) {
+  return a.upper() < b.lower() || b.upper() < a.lower();
+}
+
+Mp paper_D1(sim::Example ex) {
+  Mp d = Mp::dec("0.11") * Mp::pi();
+  return ex == sim::Example::robot_arm ? d / Mp::dec("0.5") : d;
+}
+
+ObserverParams<Mp> paper_observer(sim::Example ex) {
+  return {Mp(15), Mp(2), Mp(2), Mp::dec("0.5"), Mp::dec("1.5"), paper_D1(ex), Mp::dec("0.5")};
+}
+
+ControllerParams<Mp> paper_controller(sim::Example ex, const Mp& dtilde) {
+  ControllerParams<Mp> p;
+  p.n = 2;
+  p.r = 1;
+  p.k1 = {Mp(5), Mp(4)};
+  p.k2 = {Mp(7), Mp(4)};
+  p.v = Mp::dec("0.7");
+  p.w = Mp(2);
+  p.ka_n = Mp(6);
+  p.kb_n = Mp(6);
+  p.gn_max = ex == sim::Example::robot_arm ? Mp(2) : Mp(1) + ScalarOps<Mp>::sqrt(Mp::dec("0.2"));
+  p.kappa = Mp::dec("0.6");
+  p.h = Mp::dec("0.4") / Mp::dec("0.8");  // aetm: max(lambda3, lambda4) max(eps, 1/eps)
+  p.barrier_frac = Mp::dec("0.9");
+  p.dtilde_bound = dtilde;
+  return p;
+}
+
+void expect_encloses(const json& report, const std::string& id, const std::string& form,
+                     const std::string& theta, const Mp& value, double tol) {
+  const Interval x = enc(find_entry(report, id, form, theta));
+  EXPECT_TRUE(testing::contains(x, value))
+      << id << "/" << form << "/" << theta << ": " << ia::to_string(x) << " misses "
+      << value.to_double();
+  EXPECT_LE(rel_width(x), tol) << id << "/" << form << "/" << theta << ": " << ia::to_string(x);
+}
+
+class BoundsReport : public ::testing::TestWithParam<sim::Example> {};
+
+TEST_P(BoundsReport, EveryEnclosureContainsThe256BitValueOfItsFormulaAndIsNarrow) {
+  const sim::Example ex = GetParam();
+  const json report = bounds_report(make_inputs(ex, {}));
+  const ObserverParams<Mp> op = paper_observer(ex);
+  expect_encloses(report, "theorem1_D1", "derived", "", op.D1, 1e-12);
+  expect_encloses(report, "theorem1_vartheta", "derived", "", theorem1_vartheta(op), kTolThroughD1);
+  const Lemma1Constants<Mp> l1{Mp(1), Mp(1), Mp::dec("0.5"), Mp(2)};
+  for (const char* form : {"printed", "corrected"}) {
+    expect_encloses(report, "lemma1", form, "", lemma1_T(l1), kTolExact);
+  }
+  for (const auto& th : report_thetas()) {
+    const Mp t = Mp::dec(th);
+    for (const char* form : {"printed", "corrected"}) {
+      expect_encloses(report, "lemma1_practical", form, th, lemma1_practical_T(l1, t), kTolExact);
+      expect_encloses(report, "lemma1_practical_Xi", form, th,
+                      lemma1_residual_level(l1, Mp::dec("0.1"), t), kTolExact);
+    }
+    for (Form f : {Form::printed, Form::corrected}) {
+      const std::string form = f == Form::printed ? "printed" : "corrected";
+      expect_encloses(report, "theorem1_T1", form, th, theorem1_T1(op, t, f), kTolExact);
+      expect_encloses(report, "theorem1_residual", form, th, theorem1_residual_level(op, t, f),
+                      kTolThroughD1);
+      expect_encloses(report, "theorem1_error_bound", form, th, theorem1_error_bound(op, t, f),
+                      kTolThroughD1);
+      const Mp dbar = f == Form::corrected ? theorem1_error_bound(op, t, f) : Mp(0);
+      const ControllerParams<Mp> cp = paper_controller(ex, dbar);
+      const double tol_d1 = f == Form::corrected ? kTolThroughD1 : kTolExact;
+      expect_encloses(report, "theorem2_T", form, th, theorem2_T(cp, t, f), kTolExact);
+      expect_encloses(report, "theorem2_rho", form, th, theorem2_rho(cp, f), tol_d1);
+      const Mp lvl = theorem2_residual_level(cp, t, f);
+      expect_encloses(report, "theorem2_Xi", form, th, lvl, tol_d1);
+      expect_encloses(report, "theorem2_e1_bound", form, th,
+                      theorem2_error_bound(Mp::dec("0.9"), 1, lvl), tol_d1);
+      if (f == Form::corrected) {
+        expect_encloses(report, "theorem2_T_total", form, th,
+                        theorem1_T1(op, t, f) + theorem2_T(cp, t, f), kTolExact);
+      }
+    }
+  }
+}
+
+TEST_P(BoundsReport, EveryEnclosureContainsTheIndependentDecimalReference) {
+  const sim::Example ex = GetParam();
+  const json report = bounds_report(make_inputs(ex, {}));
+  std::ifstream f(FTAUDIT_BOUNDS_REFERENCE_JSON);
+  ASSERT_TRUE(f.good()) << FTAUDIT_BOUNDS_REFERENCE_JSON;
+  const json ref = json::parse(f);
+  int checked = 0;
+  for (const auto& v : ref.at("values")) {
+    if (v.at("example") != sim::to_string(ex)) continue;
+    const std::string th = v.at("theta").is_null() ? "" : v.at("theta").get<std::string>();
+    const Interval x = enc(find_entry(report, v.at("id"), v.at("form"), th));
+    EXPECT_TRUE(testing::contains(x, Mp::dec(v.at("value").get<std::string>())))
+        << v.dump() << " not in " << ia::to_string(x);
+    ++checked;
+  }
+  EXPECT_EQ(checked, 1 + 4 * 2 * 5);
+}
+
+TEST_P(BoundsReport, EveryIdComesInBothFormsAtEveryThetaAndNoEnclosureIsNonFinite) {
+  const json report = bounds_report(make_inputs(GetParam(), {}));
+  for (const auto& e : report.at("entries")) {
+    const Interval x = enc(e);
+    EXPECT_TRUE(std::isfinite(x.lower()) && std::isfinite(x.upper()) && x.lower() <= x.upper())
+        << e.dump();
+  }
+  for (const char* id : {"lemma1_practical", "lemma1_practical_Xi", "theorem1_T1", "theorem1_residual",
+                         "theorem1_error_bound", "theorem2_T", "theorem2_Xi", "theorem2_rho",
+                         "theorem2_e1_bound"}) {
+    for (const auto& th : report_thetas()) {
+      EXPECT_NO_THROW(find_entry(report, id, "printed", th)) << id << " " << th;
+      EXPECT_NO_THROW(find_entry(report, id, "corrected", th)) << id << " " << th;
+    }
+  }
+  EXPECT_EQ(report.at("tradeoff").size(), tradeoff_thetas().size());
+}
+
+TEST_P(BoundsReport, TheThetaTradeoffShortensTAndWidensXiAsThetaGrows) {
+  const json report = bounds_report(make_inputs(GetParam(), {}));
+  const auto& rows = report.at("tradeoff");
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    for (const char* dec : {"theorem1_T1", "theorem2_T", "theorem2_T_total"}) {
+      EXPECT_LT(rows[i].at(dec)[1].get<double>(), rows[i - 1].at(dec)[0].get<double>()) << dec << " " << i;
+    }
+    for (const char* inc : {"theorem1_residual", "theorem2_Xi", "theorem2_e1_bound"}) {
+      EXPECT_GT(rows[i].at(inc)[0].get<double>(), rows[i - 1].at(inc)[1].get<double>()) << inc << " " << i;
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(BothExamples, BoundsReport,
+                         ::testing::Values(sim::Example::numerical, sim::Example::robot_arm),
+                         [](const auto& param_info) {
+                           return param_info.param == sim::Example::numerical ? "numerical" : "robot_arm";
+                         });
+
+TEST(BoundsDisturbanceRate, EnclosesElevenHundredthsPiAttainedAtFiveSecondsWithinOneTrillionth) {
+  BoundInputs in = make_inputs(sim::Example::numerical, {});
+  RateEnclosure r;
+  const Interval D1 = observer_D1(in, &r);
+  EXPECT_TRUE(testing::contains(D1, Mp::dec("0.11") * Mp::pi())) << ia::to_string(D1);
+  EXPECT_LE(D1.upper() - D1.lower(), 1e-12);
+  EXPECT_EQ(r.t_argmax, 5.0);
+  EXPECT_LT(r.nodes, 5000);
+}
+
+TEST(BoundsDisturbanceRate, ASingleSinusoidHasRateAmplitudeTimesFrequency) {
+  DisturbanceSpec s;
+  s.a1 = {0.5, 0.5};
+  s.w1 = {3.0, 3.0};
+  s.a2 = {0.0, 0.0};
+  s.w2 = {1.0, 1.0};
+  s.horizon = 5.0;
+  const RateEnclosure r = enclose_disturbance_rate(s);
+  EXPECT_LE(r.lo, 1.5);
+  EXPECT_GE(r.hi, 1.5);
+  EXPECT_LE(r.hi - r.lo, 1e-12);
+}
+
+TEST(BoundsDisturbanceRate, AnEvaluationCapWidensTheEnclosureButKeepsItRigorous) {
+  const BoundInputs in = make_inputs(sim::Example::numerical, {});
+  const RateEnclosure capped = enclose_disturbance_rate(disturbance_spec(in), 650);  // coarse grid: 641 nodes
+  EXPECT_TRUE(testing::contains(Interval(capped.lo, capped.hi), Mp::dec("0.11") * Mp::pi()));
+  EXPECT_GT(capped.hi - capped.lo, 1e-12);
+}
+
+TEST(BoundsDisturbanceRate, ABadSpecIsRejected) {
+  DisturbanceSpec s;
+  s.a1 = {0.2, 0.1};
+  EXPECT_THROW(enclose_disturbance_rate(s), InvalidParameter);
+  DisturbanceSpec t;
+  t.horizon = -1.0;
+  EXPECT_THROW(enclose_disturbance_rate(t), InvalidParameter);
+}
+
+// ---- mutated twins ----
+
+TEST(BoundsMutatedTwin, SwappingLemma1ExponentsGivesADisjointEnclosure) {
+  const BoundInputs in = make_inputs(sim::Example::numerical, {});
+  const Interval th = ia::enclose_decimal("0.5");
+  // The pairing slip of eq. 68, on the corrected Theorem 2 constants
+  // (gamma1 = 4 2^0.85, gamma2 = 8, alpha = 0.85, beta = 1.5).
+  const auto k = theorem2_constants(controller_params(in, Interval(0.0)), Form::corrected);
+  const Interval good = lemma1_T(k), twin = lemma1_T(k, Lemma1Mutation::swap_exponents);
+  EXPECT_TRUE(disjoint(good, twin)) << ia::to_string(good) << " vs " << ia::to_string(twin);
+  EXPECT_TRUE(disjoint(lemma1_practical_T(k, th),
+                       lemma1_practical_T(k, th, Lemma1Mutation::swap_exponents)));
+  const Interval vt = ia::enclose_decimal("0.1");
+  EXPECT_TRUE(disjoint(lemma1_residual_level(k, vt, th),
+                       lemma1_residual_level(k, vt, th, Lemma1Mutation::swap_exponents)));
+}
+
+TEST(BoundsMutatedTwin, SwappingExponentsCannotShowInTheorem1WhenIotaPlusVarsigmaIsTwo) {
+  // 1 - alpha = (1 - iota)/2 = (varsigma - 1)/2 = beta - 1 at iota = 0.5, varsigma = 1.5:
+  // the swap changes no number, at any gains; with varsigma = 2 it does.
+  const Interval th = ia::enclose_decimal("0.5");
+  auto T1s = [&](const BoundInputs& in) {
+    const auto c = theorem1_constants(observer_params(in, observer_D1(in)), Form::corrected);
+    return std::pair{lemma1_practical_T(c, th), lemma1_practical_T(c, th, Lemma1Mutation::swap_exponents)};
+  };
+  const auto [a, a_twin] = T1s(make_inputs(sim::Example::numerical, {{"observer.c2", "3"}}));
+  EXPECT_FALSE(disjoint(a, a_twin));
+  const auto [b, b_twin] =
+      T1s(make_inputs(sim::Example::numerical, {{"observer.c2", "3"}, {"observer.varsigma", "2"}}));
+  EXPECT_TRUE(disjoint(b, b_twin)) << ia::to_string(b) << " vs " << ia::to_string(b_twin);
+}
+
+TEST(BoundsMutatedTwin, PrintedBEqualsMinKi1IsHiddenAtThePaperGainsAndCaughtWhenMinKi2Differs) {
+  const Interval th = ia::enclose_decimal("0.5");
+  const BoundInputs paper = make_inputs(sim::Example::numerical, {});
+  const auto cp = controller_params(paper, Interval(0.0));
+  // min{k11, k21} = 4 = min{k12, k22}: the erratum changes no number here.
+  EXPECT_FALSE(disjoint(theorem2_T(cp, th, Form::corrected),
+                        theorem2_T(cp, th, Form::corrected, Theorem2Mutation::b_from_k1)));
+  const BoundInputs other = make_inputs(sim::Example::numerical, {{"control.k22", "6"}});
+  const auto cq = controller_params(other, Interval(0.0));
+  const Interval good = theorem2_T(cq, th, Form::corrected);
+  const Interval twin = theorem2_T(cq, th, Form::corrected, Theorem2Mutation::b_from_k1);
+  EXPECT_TRUE(disjoint(good, twin)) << ia::to_string(good) << " vs " << ia::to_string(twin);
+  EXPECT_TRUE(disjoint(theorem2_constants(cq, Form::corrected).gamma2,
+                       theorem2_constants(cq, Form::corrected, Theorem2Mutation::b_from_k1).gamma2));
+}
+
+TEST(BoundsMutatedTwin, PrintedT1WithC1TwiceEqualsTheFullGainFormOnlyWhenC1EqualsC2) {
+  const Interval th = ia::enclose_decimal("0.5");
+  auto full_gain_T1 = [&](const BoundInputs& in) {
+    const auto op = observer_params(in, observer_D1(in));
+    return lemma1_practical_T(theorem1_constants(op, Form::printed), th);
+  };
+  auto printed_T1 = [&](const BoundInputs& in) {
+    return theorem1_T1(observer_params(in, observer_D1(in)), th, Form::printed);
+  };
+  const BoundInputs paper = make_inputs(sim::Example::numerical, {});
+  EXPECT_FALSE(disjoint(printed_T1(paper), full_gain_T1(paper)));
+  const BoundInputs c2 = make_inputs(sim::Example::numerical, {{"observer.c2", "3"}});
+  EXPECT_TRUE(disjoint(printed_T1(c2), full_gain_T1(c2)));
+}
+
+// ---- inputs ----
+
+TEST(BoundsInputs, AnIntervalGainGivesAnIntervalContainingBothEndpointAnswers) {
+  const json wide = bounds_report(make_inputs(sim::Example::numerical, {{"observer.kd", "[14,16]"}}));
+  const json lo = bounds_report(make_inputs(sim::Example::numerical, {{"observer.kd", "14"}}));
+  const json hi = bounds_report(make_inputs(sim::Example::numerical, {{"observer.kd", "16"}}));
+  for (const char* id : {"theorem1_T1", "theorem1_residual", "theorem2_Xi"}) {
+    const Interval w = enc(find_entry(wide, id, "corrected", "0.5"));
+    for (const json* r : {&lo, &hi}) {
+      const Interval p = enc(find_entry(*r, id, "corrected", "0.5"));
+      EXPECT_TRUE(boost::numeric::subset(p, w)) << id << ": " << ia::to_string(p) << " not in " << ia::to_string(w);
+    }
+  }
+  // kd enters T1 and V_d* directly (wide answers), Theorem 2's Xi only through |dt|.
+  for (const char* id : {"theorem1_T1", "theorem1_residual"}) {
+    EXPECT_GT(rel_width(enc(find_entry(wide, id, "corrected", "0.5"))), 0.05) << id;
+  }
+}
+
+TEST(BoundsInputs, BadInputIsRejectedWithInvalidParameter) {
+  const std::vector<std::pair<std::string, std::string>> bad[] = {
+      {{"observer.kd", "[16,14]"}},
+      {{"observer.kd", "[14,16"}},
+      {{"observer.iota", "[0.5,1.2]"}},
+      {{"bounds.young_eps", "1.5"}},
+      {{"bounds.no_such_key", "1"}},
+      {{"disturbance.a1", "[0.1,0.2]"}},
+      {{"observer.kd", "abc"}},
+      {{"lemma1.beta", "0.9"}},
+  };
+  for (const auto& sets : bad) {
+    EXPECT_THROW(make_inputs(sim::Example::numerical, sets), InvalidParameter) << sets[0].first << "=" << sets[0].second;
+  }
+}
+
+TEST(BoundsInputs, ParameterEnclosuresContainBothThePaperDecimalAndTheClosedLoopDouble) {
+  const BoundInputs in = make_inputs(sim::Example::numerical, {});
+  const Interval v = param(in, "control.v");
+  EXPECT_TRUE(testing::contains(v, Mp::dec("0.7")));
+  EXPECT_TRUE(boost::numeric::in(0.7, v));
+  const DisturbanceSpec d = disturbance_spec(in);
+  EXPECT_TRUE(testing::contains(Interval(d.w1[0], d.w1[1]), Mp::dec("0.4") * Mp::pi()));
+  EXPECT_TRUE(d.w1[0] <= in.scenario.disturbance.w1 && in.scenario.disturbance.w1 <= d.w1[1]);
+}
+
+}  // namespace
+}  // namespace ftaudit::lemmas::bounds

@@ -1,0 +1,78 @@
+// Tests of the verdict logic: trend fits, independence, Zeno detection.
+#include "montecarlo/checks.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "montecarlo/zeno.hpp"
+
+namespace mc = ftaudit::montecarlo;
+
+TEST(FitLine, RecoversAnExactLine) {
+  const auto f = mc::fit_line({0, 1, 2, 3}, {1, 3, 5, 7});
+  EXPECT_DOUBLE_EQ(f.slope, 2.0);
+  EXPECT_DOUBLE_EQ(f.intercept, 1.0);
+  EXPECT_NEAR(f.r, 1.0, 1e-15);
+}
+
+TEST(Independence, ASaturatingSettlingTimeIsJudgedIndependent) {
+  std::vector<double> s, t;
+  for (int k = -3; k <= 9; ++k) {
+    s.push_back(std::pow(10.0, k));
+    t.push_back(0.4 - 0.3 * std::exp(-std::pow(10.0, k)));  // saturates at 0.4
+  }
+  mc::IndependenceOptions o;
+  o.bound_s = 0.5;
+  EXPECT_EQ(mc::judge_independence(s, t, o)["verdict"], "independent");
+  o.bound_s = 0.3;
+  EXPECT_EQ(mc::judge_independence(s, t, o)["verdict"], "bound_exceeded");
+}
+
+TEST(Independence, AFiniteTimeLawWhoseSettlingTimeGrowsWithTheInitialErrorFails) {
+  std::vector<double> s, t;
+  for (int k = -3; k <= 9; ++k) {
+    s.push_back(std::pow(10.0, k));
+    t.push_back(std::pow(s.back(), 0.5) / 15.0);  // T ~ s^(1 - iota), iota = 1/2
+  }
+  mc::IndependenceOptions o;
+  o.bound_s = 1e9;
+  const auto j = mc::judge_independence(s, t, o);
+  EXPECT_EQ(j["verdict"], "not_independent");
+  EXPECT_NEAR(j["trend"]["tail"]["slope"].get<double>(), 0.5, 1e-12);
+}
+
+TEST(Independence, AnUnsettledRunCountsAgainstIndependence) {
+  EXPECT_EQ(mc::judge_independence({1, 10, 100}, {0.1, 0.1, HUGE_VAL}, {})["verdict"], "not_independent");
+}
+
+TEST(Zeno, EventsSeparatedByAFixedDwellAreNotFlagged) {
+  std::vector<double> t;
+  for (int k = 0; k < 5000; ++k) t.push_back(0.01 * k);
+  EXPECT_FALSE(mc::detect_zeno(t).detected);
+}
+
+TEST(Zeno, GeometricallyShrinkingInterEventTimesAreFlagged) {
+  std::vector<double> t{0.0};
+  double tau = 0.1;
+  for (int k = 0; k < 60; ++k) t.push_back(t.back() + (tau *= 0.7));
+  const auto z = mc::detect_zeno(t);
+  EXPECT_TRUE(z.detected);
+  EXPECT_STREQ(z.rule, "geometric");
+  EXPECT_LT(z.t, 0.34);  // accumulation point 0.1 * 0.7 / 0.3 = 0.233...
+}
+
+TEST(Zeno, TooManyEventsInAShortWindowAreFlagged) {
+  std::vector<double> t;
+  for (int k = 0; k < 300; ++k) t.push_back(1.0 + 1e-6 * k);
+  const auto z = mc::detect_zeno(t);
+  EXPECT_TRUE(z.detected);
+  EXPECT_STREQ(z.rule, "window");
+  EXPECT_NEAR(z.t, 1.0 + 200e-6, 1e-12);
+}
+
+TEST(Percentile, IgnoresUndefinedValuesAndInterpolates) {
+  EXPECT_DOUBLE_EQ(mc::median({1, std::nan(""), 3}), 2.0);
+  EXPECT_TRUE(std::isnan(mc::median({})));
+  EXPECT_DOUBLE_EQ(mc::percentile({4, 1, 2, 3}, 0.0), 1.0);
+}

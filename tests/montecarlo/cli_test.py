@@ -1,0 +1,96 @@
+#!/usr/bin/env python3
+"""End-to-end test of `ftaudit sweep`, `ftaudit merge` and the replay contract.
+
+Asserts (exit 1 on any failure):
+  1. samples.csv and summary.json are byte-identical at --threads 1 and --threads 2;
+  2. --shard 0/3, 1/3, 2/3 merged with `ftaudit merge` equal the single run byte for byte;
+  3. `ftaudit simulate --replay DIR:INDEX --json` reproduces the row's metrics exactly;
+  4. bad input exits with code 2 before any work.
+Usage: cli_test.py path/to/ftaudit
+"""
+import csv
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+
+exe = sys.argv[1]
+tmp = tempfile.mkdtemp(prefix="ftaudit_mc_cli_")
+fail = []
+COMMON = ["--n", "24", "--sampler", "lhs", "--seed", "5", "--monitor", "sampled", "--set", "sim.t_end=0.3"]
+
+
+def run(args, code=0):
+    p = subprocess.run([exe] + args, capture_output=True, text=True)
+    if p.returncode != code:
+        fail.append(f"{' '.join(args)}: exit {p.returncode} (expected {code}): {p.stderr.strip()}")
+    return p
+
+
+def read(path):
+    with open(path, "rb") as f:
+        return f.read()
+
+
+d1, d2, dm = (os.path.join(tmp, x) for x in ("t1", "t2", "merged"))
+run(["sweep"] + COMMON + ["--threads", "1", "--out", d1, "--json"])
+out = run(["sweep"] + COMMON + ["--threads", "2", "--out", d2, "--json"]).stdout
+for f in ("samples.csv", "summary.json", "sweep.json", "scenario.toml"):
+    if read(os.path.join(d1, f)) != read(os.path.join(d2, f)):
+        fail.append(f"{f} differs between 1 and 2 threads")
+summary = json.loads(out)
+for key in ("samples", "violations", "worst_margin_e1", "worst_margin_e2", "min_inter_event_s",
+            "settling_time_s", "samples_per_s", "seed", "threads", "provenance"):
+    if key not in summary:
+        fail.append(f"summary lacks {key}")
+if summary.get("samples") != 24 or summary.get("threads") != 2:
+    fail.append(f"summary samples/threads wrong: {summary.get('samples')}, {summary.get('threads')}")
+
+shards = []
+for k in range(3):
+    d = os.path.join(tmp, f"shard{k}")
+    run(["sweep"] + COMMON + ["--threads", "1", "--shard", f"{k}/3", "--out", d])
+    shards.append(d)
+run(["merge", "--out", dm] + shards[::-1])
+for f in ("samples.csv", "summary.json", "sweep.json", "scenario.toml"):
+    if read(os.path.join(d1, f)) != read(os.path.join(dm, f)):
+        fail.append(f"{f}: merged shards differ from the single run")
+
+with open(os.path.join(d1, "samples.csv")) as f:
+    rows = list(csv.DictReader(f))
+ok_rows = [r for r in rows if r["status"] == "ok"]
+bad_rows = [r for r in rows if r["status"] != "ok"]
+if not ok_rows:
+    fail.append("no ok row to replay")
+for row in ok_rows[:2]:
+    idx = row["index"]
+    rep = json.loads(run(["simulate", "--replay", f"{d1}:{idx}", "--json", "--no-files"]).stdout or "{}")
+    for col, key in (("margin_e1", "margin_e1"), ("margin_e2", "margin_e2"), ("events", "events"),
+                     ("max_abs_u", "max_abs_u"), ("max_abs_varpi_dot", "max_abs_varpi_dot"),
+                     ("band_5pct_s", "band_5pct_s"), ("status", "status")):
+        want, got = row[col], rep.get(key)
+        if col == "status":
+            ok = want == got
+        elif got is None:
+            ok = want in ("", "inf")
+        else:
+            ok = float(want) == float(got)
+        if not ok:
+            fail.append(f"replay {idx}: {col} = {got!r}, row has {want!r}")
+
+for row in bad_rows[:1]:  # a failed run fails again on replay (exit 1), with the same status
+    p = run(["simulate", "--replay", f"{d1}:{row['index']}", "--json", "--no-files"], code=1)
+    if row["status"] not in p.stderr:
+        fail.append(f"replay {row['index']}: stderr lacks status {row['status']}: {p.stderr.strip()}")
+run(["sweep", "--n", "0", "--out", os.path.join(tmp, "bad")], code=2)
+run(["sweep", "--n", "4", "--shard", "3/3", "--out", os.path.join(tmp, "bad")], code=2)
+run(["sweep", "--n", "4", "--sampler", "halton", "--out", os.path.join(tmp, "bad")], code=2)
+run(["merge", "--out", os.path.join(tmp, "bad"), shards[0]], code=2)  # incomplete
+
+shutil.rmtree(tmp)
+for f in fail:
+    print("FAIL:", f)
+print("cli_test:", "FAILED" if fail else "passed")
+sys.exit(1 if fail else 0)

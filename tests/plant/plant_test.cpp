@@ -1,0 +1,52 @@
+#include "src/plant/plant.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace ftaudit::sim;
+
+TEST(Plant, NumericalExampleHasTheSection41Functions) {
+  const Plant p = Plant::model(default_scenario(Example::numerical));
+  const double x1 = 0.4, x2 = -0.7;
+  EXPECT_DOUBLE_EQ(p.f1(x1), std::sin(x1) + 0.1 * std::cos(x1));
+  EXPECT_DOUBLE_EQ(p.g1(x1), 1 + 0.3 * std::sin(x1) + 0.5 * std::cos(x1));
+  EXPECT_DOUBLE_EQ(p.f2(x1, x2), 0.3 * std::sin(x2) + 0.2 * std::cos(x2));
+  EXPECT_DOUBLE_EQ(p.g2(x1, x2), 1 + 0.2 * std::sin(x2) + 0.4 * std::cos(x2));
+  EXPECT_DOUBLE_EQ(p.d(1.0), 0.1 * std::sin(0.4 * M_PI) + 0.1 * std::cos(0.7 * M_PI));
+}
+
+TEST(Plant, RobotArmIsJqddotPlusBqdotPlusMglSinqEqualsUPlusD) {
+  Scenario s = default_scenario(Example::robot_arm);
+  EXPECT_EQ(s.init.x1, 0.5);
+  const Plant p = Plant::model(s);
+  const double x1 = 0.3, x2 = 0.2, u = 1.7, t = 2.0;
+  const double qdd = p.f2(x1, x2) + p.g2(x1, x2) * u + p.d(t);
+  const double draw = 0.1 * std::sin(0.4 * M_PI * t) + 0.1 * std::cos(0.7 * M_PI * t);
+  EXPECT_NEAR(0.5 * qdd + 1.0 * x2 + 9.8 * std::sin(x1), u + draw, 1e-14);
+  EXPECT_EQ(p.f1(x1), 0.0);
+  EXPECT_EQ(p.g1(x1), 1.0);
+}
+
+TEST(Plant, DerivativesMatchFiniteDifferences) {
+  for (Example ex : {Example::numerical, Example::robot_arm}) {
+    const Plant p = Plant::truth(default_scenario(ex));
+    const double h = 1e-6, x1 = 0.37, x2 = -0.41, t = 3.3;
+    EXPECT_NEAR(p.df1(x1), (p.f1(x1 + h) - p.f1(x1 - h)) / (2 * h), 1e-8);
+    EXPECT_NEAR(p.dg1(x1), (p.g1(x1 + h) - p.g1(x1 - h)) / (2 * h), 1e-8);
+    EXPECT_NEAR(p.df2_dx1(x1, x2), (p.f2(x1 + h, x2) - p.f2(x1 - h, x2)) / (2 * h), 1e-7);
+    EXPECT_NEAR(p.df2_dx2(x1, x2), (p.f2(x1, x2 + h) - p.f2(x1, x2 - h)) / (2 * h), 1e-7);
+    EXPECT_NEAR(p.dg2_dx2(x1, x2), (p.g2(x1, x2 + h) - p.g2(x1, x2 - h)) / (2 * h), 1e-7);
+    EXPECT_NEAR(p.ddot(t), (p.d(t + h) - p.d(t - h)) / (2 * h), 1e-7);
+  }
+}
+
+TEST(Plant, TruthScalesTheModelMultiplicatively) {
+  Scenario s = default_scenario(Example::numerical);
+  s.plant.f1_scale = 1.5;
+  s.plant.g2_scale = 0.5;
+  const Plant m = Plant::model(s), t = Plant::truth(s);
+  EXPECT_DOUBLE_EQ(t.f1(0.2), 1.5 * m.f1(0.2));
+  EXPECT_DOUBLE_EQ(t.g2(0.2, 0.1), 0.5 * m.g2(0.2, 0.1));
+  EXPECT_DOUBLE_EQ(t.g1(0.2), m.g1(0.2));
+}

@@ -1,0 +1,54 @@
+# Report tests (issue 6): Python 3 stdlib scripts under tests/report/, label `report`.
+# The synthetic-fixture tests check the generator's machinery; the `report_quick`
+# fixture runs the quick report on the real ftaudit, and the tests that need it
+# check the schema, the reproduce commands and the mutated claims on real runs.
+set(_rep ${CMAKE_CURRENT_SOURCE_DIR}/report)
+set(_repdir ${CMAKE_BINARY_DIR}/report-test)
+
+add_test(NAME report_schema_validator_rejects_every_mutated_report
+         COMMAND python3 ${_rep}/test_schema.py)
+add_test(NAME report_rules_judge_mutated_claims_false_and_missing_data_untested
+         COMMAND python3 ${_rep}/test_rules.py)
+add_test(NAME report_generator_judges_every_claim_on_synthetic_outputs
+         COMMAND python3 ${_rep}/test_report_fake.py)
+add_test(NAME report_quick_profile_is_generated_from_the_real_ftaudit
+         COMMAND python3 ${_rep}/test_report_real.py generate --ftaudit $<TARGET_FILE:ftaudit> --dir ${_repdir})
+add_test(NAME report_quick_report_validates_and_judges_every_claim
+         COMMAND python3 ${_rep}/test_report_real.py schema --dir ${_repdir})
+add_test(NAME report_every_reproduce_command_gives_the_cited_numbers
+         COMMAND python3 ${_rep}/test_report_real.py reproduce --ftaudit $<TARGET_FILE:ftaudit> --dir ${_repdir})
+add_test(NAME report_mutated_claims_are_judged_false_on_real_runs
+         COMMAND python3 ${_rep}/test_report_real.py mutated --dir ${_repdir})
+add_test(NAME report_html_renders_in_headless_chromium_with_every_figure
+         COMMAND python3 ${_rep}/test_html_chromium.py --dir ${_repdir})
+
+set_tests_properties(report_quick_profile_is_generated_from_the_real_ftaudit PROPERTIES
+  FIXTURES_SETUP report_quick TIMEOUT 180)
+set_tests_properties(report_quick_report_validates_and_judges_every_claim
+  report_every_reproduce_command_gives_the_cited_numbers
+  report_mutated_claims_are_judged_false_on_real_runs
+  report_html_renders_in_headless_chromium_with_every_figure PROPERTIES
+  FIXTURES_REQUIRED report_quick)
+set_tests_properties(report_html_renders_in_headless_chromium_with_every_figure PROPERTIES
+  SKIP_RETURN_CODE 77 TIMEOUT 240)
+set_tests_properties(
+  report_schema_validator_rejects_every_mutated_report
+  report_rules_judge_mutated_claims_false_and_missing_data_untested
+  report_generator_judges_every_claim_on_synthetic_outputs
+  report_quick_profile_is_generated_from_the_real_ftaudit
+  report_quick_report_validates_and_judges_every_claim
+  report_every_reproduce_command_gives_the_cited_numbers
+  report_mutated_claims_are_judged_false_on_real_runs
+  report_html_renders_in_headless_chromium_with_every_figure
+  PROPERTIES LABELS report)
+set_tests_properties(report_generator_judges_every_claim_on_synthetic_outputs PROPERTIES TIMEOUT 300)
+# The tests on the real ftaudit run dozens of simulations: `slow`, so the ASan preset
+# (which excludes `slow`) does not run them with an instrumented ftaudit.
+set_tests_properties(
+  report_quick_profile_is_generated_from_the_real_ftaudit
+  report_quick_report_validates_and_judges_every_claim
+  report_every_reproduce_command_gives_the_cited_numbers
+  report_mutated_claims_are_judged_false_on_real_runs
+  report_html_renders_in_headless_chromium_with_every_figure
+  PROPERTIES LABELS "report;slow")
+set_tests_properties(report_every_reproduce_command_gives_the_cited_numbers PROPERTIES TIMEOUT 300)

@@ -1,0 +1,134 @@
+#include "src/sim/scenario.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "src/core/error.hpp"
+
+using namespace ftaudit::sim;
+using ftaudit::InvalidParameter;
+
+namespace {
+struct Bad {
+  const char* key;
+  const char* value;
+  const char* extra_key = nullptr;  // optional second setting (e.g. trigger.mode)
+  const char* extra_value = nullptr;
+};
+
+// Each validated field rejected with a message naming field, value and allowed range.
+const Bad kBad[] = {
+    {"plant.J", "0"},           {"plant.B", "-1"},          {"plant.g1_scale", "0"},  {"plant.g2_scale", "-0.5"},
+    {"barrier.ka1", "0"},       {"barrier.kb1", "-1"},      {"barrier.ka2", "0"},     {"barrier.kb2", "-2"},
+    {"control.k11", "0"},       {"control.k12", "-1"},      {"control.k21", "0"},     {"control.k22", "-3"},
+    {"control.r", "0"},         {"control.v", "1"},         {"control.v", "0"},       {"control.w", "1"},
+    {"reference.amplitude", "-1"}, {"reference.omega", "-2"},
+    {"observer.kd", "0"},       {"observer.c1", "0"},       {"observer.c2", "-1"},    {"observer.iota", "1"},
+    {"observer.iota", "0"},     {"observer.varsigma", "1"}, {"observer.l", "0"},      {"trigger.kappa", "0"},
+    {"trigger.rho", "1", "trigger.mode", "fixed"},           {"trigger.rho", "-0.1", "trigger.mode", "fixed"},
+    {"trigger.h", "0", "trigger.mode", "fixed"},             {"trigger.epsilon", "1"}, {"trigger.lambda1", "0.9"},
+    {"trigger.lambda2", "0"},   {"trigger.lambda3", "0"},   {"trigger.lambda4", "-1"}, {"trigger.Phi", "0"},
+    {"sim.Ts", "0"},            {"sim.Ts", "30"},           {"sim.t_end", "0"},       {"sim.rtol", "0.5"},
+    {"sim.rtol", "1e-20"},      {"sim.atol", "0"},          {"sim.output_dt", "0"},   {"sim.settle_band", "0"},
+    {"sim.observer_band", "1"}, {"sim.zeno_window", "0"},   {"sim.zeno_max_events", "1"},
+    {"sim.max_events", "0"},    {"sim.max_steps", "0"},     {"init.x1", "1.6"},       {"init.x1", "-0.95"},
+    {"init.x2", "10"},          {"init.x2", "-20"},
+};
+}  // namespace
+
+TEST(Scenario, DefaultScenariosOfBothExamplesAreValid) {
+  EXPECT_NO_THROW(validate(default_scenario(Example::numerical)));
+  EXPECT_NO_THROW(validate(default_scenario(Example::robot_arm)));
+}
+
+TEST(Scenario, EveryValidatedFieldRejectsAnOutOfRangeValueNamingFieldValueAndRange) {
+  for (const Bad& b : kBad) {
+    Scenario s = default_scenario(Example::numerical);
+    if (b.extra_key) set_value(s, b.extra_key, b.extra_value);
+    set_value(s, b.key, b.value);
+    try {
+      validate(s);
+      ADD_FAILURE() << b.key << " = " << b.value << " accepted";
+    } catch (const InvalidParameter& e) {
+      EXPECT_EQ(e.field(), b.key);
+      EXPECT_FALSE(e.allowed().empty());
+      EXPECT_NE(std::string(e.what()).find(b.key), std::string::npos);
+    }
+  }
+}
+
+TEST(Scenario, ZeroThresholdIsAcceptedOnlyWithTheExplicitFlag) {
+  Scenario s = default_scenario(Example::numerical);
+  s.trigger.mode = TriggerMode::fixed;
+  s.trigger.rho = 0.0;
+  s.trigger.h = 0.0;
+  EXPECT_THROW(validate(s), InvalidParameter);
+  s.trigger.allow_zero_threshold = true;
+  EXPECT_NO_THROW(validate(s));
+  s.trigger.rho = 0.1;  // the flag alone permits h = 0 only with rho = 0
+  EXPECT_THROW(validate(s), InvalidParameter);
+}
+
+TEST(Scenario, SetValueRejectsUnknownKeysAndUnparsableValues) {
+  Scenario s;
+  EXPECT_THROW(set_value(s, "control.vv", "0.5"), InvalidParameter);
+  EXPECT_THROW(set_value(s, "control.v", "abc"), InvalidParameter);
+  EXPECT_THROW(set_value(s, "control.v", "nan"), InvalidParameter);
+  EXPECT_THROW(set_value(s, "control.r", "1.5"), InvalidParameter);
+  EXPECT_THROW(set_value(s, "sim.monitor", "discrete"), InvalidParameter);
+  EXPECT_THROW(set_value(s, "trigger.allow_zero_threshold", "maybe"), InvalidParameter);
+  try {
+    set_value(s, "control.v", "abc");
+  } catch (const InvalidParameter& e) {
+    EXPECT_EQ(e.field(), "control.v");
+    EXPECT_EQ(e.value(), "abc");
+  }
+  set_value(s, "sim.monitor", "fixed-step");
+  EXPECT_EQ(s.sim.monitor, Monitor::fixed_step);
+  set_value(s, "example", "robot-arm");
+  EXPECT_EQ(s.example, Example::robot_arm);
+}
+
+TEST(Scenario, MalformedTomlIsRejectedWithTheFileNamed) {
+  try {
+    parse_scenario_toml("[control\nv = 0.5", Scenario{}, "bad.toml");
+    ADD_FAILURE() << "malformed TOML accepted";
+  } catch (const InvalidParameter& e) {
+    EXPECT_EQ(e.field(), "config");
+    EXPECT_EQ(e.value(), "bad.toml");
+  }
+  EXPECT_THROW(parse_scenario_toml("[control]\nvv = 0.5\n", Scenario{}), InvalidParameter);
+  EXPECT_THROW(parse_scenario_toml("[nosuch]\nv = 0.5\n", Scenario{}), InvalidParameter);
+  EXPECT_THROW(parse_scenario_toml("[control]\nv = [1, 2]\n", Scenario{}), InvalidParameter);
+  EXPECT_THROW(parse_scenario_toml("[control.deep]\nv = 1\n", Scenario{}), InvalidParameter);
+  EXPECT_THROW(load_scenario_toml("/nonexistent/x.toml", Scenario{}), InvalidParameter);
+}
+
+TEST(Scenario, TomlRoundTripIsLossless) {
+  Scenario s = default_scenario(Example::robot_arm);
+  s.control.v = 0.1 + 0.2;  // not representable in short decimal
+  s.init.x1 = 1.0 / 3.0;
+  s.trigger.mode = TriggerMode::ttm;
+  s.control.design = Design::finite_time;
+  s.observer.form = ObserverForm::implementable;
+  s.sim.max_events = 1234567;
+  s.trigger.allow_zero_threshold = true;
+  const std::string text = to_toml(s);
+  const Scenario back = parse_scenario_toml(text, default_scenario(Example::numerical));
+  EXPECT_EQ(key_values(back), key_values(s));
+  EXPECT_EQ(back.control.v, s.control.v);
+  EXPECT_EQ(back.init.x1, s.init.x1);
+  EXPECT_EQ(to_json(back), to_json(s));
+}
+
+TEST(Scenario, EveryKeyIsDocumentedAndSettable) {
+  const auto help = key_help();
+  const auto vals = key_values(default_scenario(Example::numerical));
+  ASSERT_EQ(help.size(), vals.size());
+  for (std::size_t i = 0; i < help.size(); ++i) {
+    Scenario s = default_scenario(Example::numerical);
+    EXPECT_NO_THROW(set_value(s, help[i].first, vals[i].second)) << help[i].first;
+    EXPECT_FALSE(help[i].second.empty());
+  }
+}

@@ -1,0 +1,319 @@
+#include "src/sim/simulate.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <thread>
+
+#include "src/control/virtual_law.hpp"
+#include "src/core/error.hpp"
+
+using namespace ftaudit::sim;
+using nlohmann::json;
+
+namespace {
+
+std::string answers_dir() {
+  const char* d = std::getenv("FTAUDIT_SOURCE_DIR");  // set by tests/sim.cmake
+  return d ? std::string(d) + "/tests/answers" : "tests/answers";
+}
+
+RunOptions quiet() {
+  RunOptions o;
+  o.record_trajectory = false;
+  o.record_events = false;
+  return o;
+}
+
+json strip(json j) {
+  j.erase("wall_s");
+  return j;
+}
+
+// Fields compared with the answer file and their tolerances (SUNDIALS-style: a run
+// matches when |x - ref| <= atol + rtol |ref|). Event counts are allowed 3 % because
+// event times near e1 = 0 crossings are sensitive to rounding (docs/reconstruction.md).
+struct Tol {
+  const char* field;
+  double rtol, atol;
+};
+const Tol kTol[] = {{"events", 0.03, 2},          {"saving_percent", 0.0, 1.5},     {"max_abs_e1", 1e-6, 1e-9},
+                    {"max_abs_e2", 1e-6, 1e-9},   {"margin_e1", 1e-6, 1e-9},        {"margin_e2", 1e-6, 1e-9},
+                    {"settling_time_e1_s", 0.0, 0.03}, {"band_5pct_s", 0.0, 0.03}, {"band_1pct_s", 0.0, 0.03},
+                    {"observer_settling_s", 0.0, 0.03}, {"max_abs_u", 1e-3, 1e-6},   {"ttm_updates", 0.0, 0.0}};
+
+std::string answer_name(const Scenario& s) {
+  return to_string(s.example) + "_" + to_string(s.sim.monitor) + "_" + to_string(s.trigger.mode) + ".json";
+}
+
+}  // namespace
+
+class PaperExamples : public ::testing::TestWithParam<std::tuple<Example, Monitor, TriggerMode>> {};
+
+TEST_P(PaperExamples, KeepTheConstraintsAndMatchTheAnswerFile) {
+  const auto [ex, mon, tr] = GetParam();
+  Scenario s = default_scenario(ex);
+  s.sim.monitor = mon;
+  s.trigger.mode = tr;
+  const RunResult r = simulate(s, quiet());
+  const Summary& S = r.summary;
+  ASSERT_EQ(S.status, RunStatus::ok) << S.message;
+  EXPECT_TRUE(S.constraints_ok);
+  EXPECT_GT(S.margin_e1, 0.0);
+  EXPECT_GT(S.margin_e2, 0.0);
+  EXPECT_LE(S.worst_eq57_residual, 1e-9);
+  if (tr == TriggerMode::ttm) {
+    EXPECT_EQ(S.events, S.ttm_updates);
+  }
+  const json got = to_json(S);
+  const std::string path = answers_dir() + "/" + answer_name(s);
+  if (std::getenv("FTAUDIT_WRITE_ANSWERS")) {
+    json a;
+    for (const Tol& t : kTol) a[t.field] = {{"value", got[t.field]}, {"rtol", t.rtol}, {"atol", t.atol}};
+    a["constraints_ok"] = {{"value", got["constraints_ok"]}};
+    std::ofstream(path) << a.dump(2) << '\n';
+    GTEST_SKIP() << "answer written to " << path;
+  }
+  std::ifstream in(path);
+  ASSERT_TRUE(in.good()) << "missing answer file " << path;
+  const json a = json::parse(in);
+  EXPECT_EQ(got["constraints_ok"], a["constraints_ok"]["value"]);
+  for (const Tol& t : kTol) {
+    const json& ref = a.at(t.field);
+    if (ref["value"].is_null()) {
+      EXPECT_TRUE(got[t.field].is_null()) << t.field << " = " << got[t.field];
+      continue;
+    }
+    ASSERT_FALSE(got[t.field].is_null()) << t.field << " is null, answer " << ref["value"];
+    const double x = got[t.field].get<double>(), v = ref["value"].get<double>();
+    EXPECT_LE(std::fabs(x - v), ref["atol"].get<double>() + ref["rtol"].get<double>() * std::fabs(v))
+        << t.field << ": got " << x << ", answer " << v << " (" << path << ")";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    AllModes, PaperExamples,
+    ::testing::Combine(::testing::Values(Example::numerical, Example::robot_arm),
+                       ::testing::Values(Monitor::continuous, Monitor::sampled, Monitor::fixed_step),
+                       ::testing::Values(TriggerMode::aetm, TriggerMode::fixed, TriggerMode::ttm)),
+    [](const ::testing::TestParamInfo<PaperExamples::ParamType>& pi) {
+      std::string m = to_string(std::get<1>(pi.param));
+      std::replace(m.begin(), m.end(), '-', '_');
+      std::string e = to_string(std::get<0>(pi.param));
+      std::replace(e.begin(), e.end(), '-', '_');
+      return e + "_" + m + "_" + to_string(std::get<2>(pi.param));
+    });
+
+// --- self-consistency of the reconstruction --------------------------------------
+
+namespace {
+struct FdCheck {
+  double worst_v1 = 0.0, worst_v2 = 0.0;
+  int points = 0;
+};
+
+// Along a finely recorded trajectory: V1' and V2' by a 4th-order central difference
+// of V1(e1(t)), V2(e2(t)) against eqs. 33 and 56 evaluated on the recorded state.
+// Points within 3h of an event (u jumps) or with |e1| < 2e-3 or a sign change of e1
+// inside the stencil (alpha_1 is only Hoelder there, sig^{0.7}) are skipped.
+FdCheck fd_check(Mutation m) {
+  Scenario s = default_scenario(Example::numerical);
+  s.sim.t_end = 2.0;
+  s.sim.output_dt = 1e-4;
+  s.sim.rtol = 1e-11;
+  s.sim.atol = 1e-13;
+  RunOptions o;
+  o.mutation = m;
+  const RunResult r = simulate(s, o);
+  EXPECT_EQ(r.summary.status, RunStatus::ok) << r.summary.message;
+  VirtualLaw L = VirtualLaw::from(s);
+  if (m == Mutation::flip_alpha1_young_sign) L.young_sign = +1.0;
+  const auto& T = r.trajectory;
+  const double h = s.sim.output_dt;
+  std::vector<double> ev;
+  for (const auto& e : r.events) ev.push_back(e.t);
+  FdCheck c;
+  for (std::size_t i = 2; i + 2 < T.t.size(); ++i) {
+    const double t = T.t[i];
+    auto it = std::lower_bound(ev.begin(), ev.end(), t - 3 * h);
+    if (it != ev.end() && *it <= t + 3 * h) continue;
+    if (std::fabs(T.e1[i]) < 2e-3 || T.e1[i - 2] * T.e1[i + 2] <= 0.0) continue;
+    auto fd = [&](auto V) {
+      return (-V(i + 2) + 8 * V(i + 1) - 8 * V(i - 1) + V(i - 2)) / (12 * h);
+    };
+    const double dV1 = fd([&](std::size_t k) { return L.b1.V(T.e1[k]); });
+    const double dV2 = fd([&](std::size_t k) { return L.b2.V(T.e2[k]); });
+    const auto E = L.eval(t, T.x1[i], T.x2[i], T.dhat[i]);
+    const double e33 = L.eq33(E);  // the paper's expression, never mutated
+    const Plant P = Plant::truth(s);
+    const double u = T.u[i];
+    const double e56_V2 = E.Omega2 * E.e2 * (P.f2(T.x1[i], T.x2[i]) + P.g2(T.x1[i], T.x2[i]) * u + T.d[i] - E.alpha1_dot);
+    c.worst_v1 = std::max(c.worst_v1, std::fabs(dV1 - e33) / (1.0 + std::fabs(e33)));
+    c.worst_v2 = std::max(c.worst_v2, std::fabs(dV2 - e56_V2) / (1.0 + std::fabs(e56_V2)));
+    ++c.points;
+  }
+  return c;
+}
+}  // namespace
+
+TEST(SelfConsistency, VDotAlongTheSimulatedTrajectoryAgreesWithEqs33And56) {
+  const FdCheck c = fd_check(Mutation::none);
+  RecordProperty("worst_v1", std::to_string(c.worst_v1));
+  RecordProperty("worst_v2", std::to_string(c.worst_v2));
+  std::printf("FD check: %d points, worst relative |V1' - eq.33| %.3g, |V2' - eq.56| %.3g\n", c.points, c.worst_v1,
+              c.worst_v2);
+  EXPECT_GT(c.points, 2000);
+  EXPECT_LT(c.worst_v1, 1e-6);  // measured 8e-9 (4th-order FD, h = 1e-4, rtol 1e-11)
+  EXPECT_LT(c.worst_v2, 1e-6);  // measured 1.1e-8
+}
+
+TEST(SelfConsistency, MutatedTwinWithAFlippedSignInAlpha1IsRejected) {
+  const FdCheck c = fd_check(Mutation::flip_alpha1_young_sign);
+  EXPECT_GT(c.worst_v1, 1e-2);  // the check that passes above must fail here
+}
+
+TEST(SelfConsistency, InRunResidualsOfEqs33And56AreRoundingLevel) {
+  Scenario s = default_scenario(Example::numerical);
+  RunOptions o = quiet();
+  o.check_consistency = true;
+  const Summary S = simulate(s, o).summary;
+  ASSERT_EQ(S.status, RunStatus::ok);
+  EXPECT_LT(S.worst_eq33_residual, 1e-10);
+  EXPECT_LT(S.worst_eq56_residual, 1e-8);
+  EXPECT_LE(S.worst_eq57_residual, 1e-9);
+  o.mutation = Mutation::flip_alpha1_young_sign;
+  const Summary M = simulate(s, o).summary;
+  EXPECT_GT(M.worst_eq33_residual, 1e-3);
+}
+
+TEST(SelfConsistency, Eq57HoldsWhereTheTriggerHoldsAndFailsForTheMutatedUbar) {
+  Scenario s = default_scenario(Example::numerical);
+  RunOptions o = quiet();
+  EXPECT_LE(simulate(s, o).summary.worst_eq57_residual, 1e-9);
+  o.mutation = Mutation::flip_ubar_cross_sign;
+  EXPECT_GT(simulate(s, o).summary.worst_eq57_residual, 1e-6);
+}
+
+// --- guards, failures, determinism ----------------------------------------------
+
+TEST(Simulate, ZeroThresholdTwinIsStoppedByTheZenoGuard) {
+  Scenario s = default_scenario(Example::numerical);
+  s.trigger.mode = TriggerMode::fixed;
+  s.trigger.rho = 0.0;
+  s.trigger.h = 0.0;
+  s.trigger.allow_zero_threshold = true;
+  const Summary S = simulate(s, quiet()).summary;
+  EXPECT_EQ(S.status, RunStatus::zeno_guard);
+  EXPECT_NE(S.message.find("Zeno"), std::string::npos);
+  s.sim.monitor = Monitor::sampled;  // sampled: at most one update per sample, no Zeno
+  const Summary T = simulate(s, quiet()).summary;
+  EXPECT_EQ(T.status, RunStatus::ok);
+  EXPECT_EQ(T.events, T.ttm_updates);
+}
+
+TEST(Simulate, SolverFailureComesBackAsStatusAndRaisesWithTheNamedCode) {
+  Scenario s = default_scenario(Example::numerical);
+  s.sim.max_steps = 30;
+  const RunResult r = simulate(s, quiet());
+  EXPECT_EQ(r.summary.status, RunStatus::solver_failure);
+  EXPECT_EQ(r.summary.cvode_code_name, "CV_TOO_MUCH_WORK");
+  EXPECT_EQ(r.summary.fail_state.size(), 3u);
+  try {
+    raise_if_failed(r);
+    ADD_FAILURE() << "no throw";
+  } catch (const ftaudit::SolverFailure& e) {
+    EXPECT_EQ(e.code_name(), "CV_TOO_MUCH_WORK");
+    EXPECT_GT(e.t(), 0.0);
+    EXPECT_EQ(e.state().size(), 3u);
+  }
+}
+
+TEST(Simulate, ReachingTheBarrierStopsTheRunAndReportsTheViolation) {
+  Scenario s = default_scenario(Example::numerical);
+  s.trigger.mode = TriggerMode::fixed;
+  s.trigger.h = 1e300;  // the first control is held until e2 hits the barrier
+  const Summary S = simulate(s, quiet()).summary;
+  EXPECT_EQ(S.status, RunStatus::non_finite);
+  EXPECT_FALSE(S.constraints_ok);
+  EXPECT_NE(S.message.find("barrier"), std::string::npos);
+  EXPECT_LT(S.t_final, 1.0);
+}
+
+TEST(Simulate, InvalidScenarioIsRejectedBeforeAnyWork) {
+  Scenario s = default_scenario(Example::numerical);
+  s.control.v = 1.5;
+  EXPECT_THROW(simulate(s), ftaudit::InvalidParameter);
+}
+
+TEST(Simulate, SameInputsGiveTheSameBytesSequentiallyAndConcurrently) {
+  std::vector<Scenario> ss;
+  for (Example ex : {Example::numerical, Example::robot_arm})
+    for (Monitor m : {Monitor::continuous, Monitor::sampled}) {
+      Scenario s = default_scenario(ex);
+      s.sim.monitor = m;
+      s.sim.t_end = 5.0;
+      ss.push_back(s);
+    }
+  std::vector<std::string> seq(ss.size()), par(ss.size());
+  for (std::size_t i = 0; i < ss.size(); ++i) seq[i] = strip(to_json(simulate(ss[i], quiet()).summary)).dump();
+  std::vector<std::thread> th;
+  for (std::size_t w = 0; w < 2; ++w)
+    th.emplace_back([&, w] {
+      for (std::size_t i = w; i < ss.size(); i += 2) par[i] = strip(to_json(simulate(ss[i], quiet()).summary)).dump();
+    });
+  for (auto& t : th) t.join();
+  EXPECT_EQ(seq, par);
+  EXPECT_EQ(seq[0], strip(to_json(simulate(ss[0], quiet()).summary)).dump());
+}
+
+TEST(Simulate, TrajectoryIsOnAUniformGridAndEventsCarryInterEventTimes) {
+  Scenario s = default_scenario(Example::numerical);
+  s.sim.t_end = 2.0;
+  s.sim.output_dt = 0.05;
+  const RunResult r = simulate(s);
+  ASSERT_EQ(r.trajectory.t.size(), 41u);
+  for (std::size_t i = 0; i < r.trajectory.t.size(); ++i) EXPECT_NEAR(r.trajectory.t[i], 0.05 * static_cast<double>(i), 1e-12);
+  ASSERT_FALSE(r.events.empty());
+  EXPECT_EQ(r.events.front().t, 0.0);
+  EXPECT_FALSE(r.events.front().inter_event_s.has_value());
+  for (std::size_t k = 1; k < r.events.size(); ++k)
+    EXPECT_DOUBLE_EQ(*r.events[k].inter_event_s, r.events[k].t - r.events[k - 1].t);
+  EXPECT_EQ(static_cast<long>(r.events.size()), r.summary.events);
+}
+
+TEST(Simulate, BaselineDesignsAndTheImplementableObserverRun) {
+  Scenario s = default_scenario(Example::numerical);
+  s.control.design = Design::finite_time;
+  const Summary F = simulate(s, quiet()).summary;
+  EXPECT_EQ(F.status, RunStatus::ok) << F.message;
+  EXPECT_TRUE(F.constraints_ok);
+  s = default_scenario(Example::numerical);
+  s.observer.form = ObserverForm::implementable;
+  const RunResult r = simulate(s);
+  EXPECT_EQ(r.summary.status, RunStatus::ok) << r.summary.message;
+  // after the transient the implementable estimate tracks d to within 10 % of max|d|
+  const auto& T = r.trajectory;
+  double worst = 0.0;
+  for (std::size_t i = 0; i < T.t.size(); ++i)
+    if (T.t[i] > 2.0) worst = std::max(worst, std::fabs(T.d[i] - T.dhat[i]));
+  EXPECT_LT(worst, 0.1 * r.summary.max_abs_d);
+}
+
+TEST(Simulate, NaiveBaselineAgreesWithTheOptimisedLoop) {
+  Scenario s = default_scenario(Example::numerical);
+  s.sim.t_end = 5.0;
+  RunOptions o = quiet();
+  const Summary a = simulate(s, o).summary;
+  o.naive_baseline = true;
+  const Summary b = simulate(s, o).summary;
+  ASSERT_EQ(b.status, RunStatus::ok);
+  EXPECT_NEAR(a.max_abs_e2, b.max_abs_e2, 1e-6);
+  // Event counts are not converged quantities (bursts at e1 = 0 crossings, see
+  // docs/reconstruction.md): only require the same order.
+  EXPECT_NEAR(static_cast<double>(a.events), static_cast<double>(b.events), 0.25 * static_cast<double>(a.events));
+  EXPECT_NEAR(a.max_abs_u, b.max_abs_u, 1e-6 * a.max_abs_u);
+}
