@@ -1,4 +1,4 @@
-# Benchmark of the reference closed loop (not a test): build/bench_simulate.
+# Benchmark of the reference closed loop (not a test): build/bench/bench_simulate.
 add_executable(bench_simulate ${CMAKE_CURRENT_SOURCE_DIR}/bench_simulate.cpp)
 target_link_libraries(bench_simulate PRIVATE ftaudit_core benchmark::benchmark ftaudit_warnings)
-set_target_properties(bench_simulate PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+set_target_properties(bench_simulate PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
