@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "src/core/csv.hpp"
 #include "src/core/error.hpp"
 
 namespace ftaudit::montecarlo {
@@ -41,22 +42,6 @@ double parse_number(const std::string& text, const std::string& field) {
   return v;
 }
 
-namespace {
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out;
-  std::string cur;
-  for (char c : line) {
-    if (c == ',') {
-      out.push_back(cur);
-      cur.clear();
-    } else if (c != '\r') {
-      cur.push_back(c);
-    }
-  }
-  out.push_back(cur);
-  return out;
-}
-}  // namespace
 
 void write_csv(std::ostream& os, const SweepTable& t) {
   os << "index";
@@ -77,7 +62,7 @@ SweepTable read_csv(std::istream& is, const std::string& source) {
   SweepTable t;
   std::string line;
   if (!std::getline(is, line)) throw InvalidParameter(source, "(empty)", "a samples.csv with a header");
-  const auto head = split(line);
+  const auto head = split_csv_line(line);
   if (head.size() < 2 || head.front() != "index" || head.back() != "status")
     throw InvalidParameter(source + ":1", line, "header index,...,status");
   for (std::size_t k = 1; k + 1 < head.size(); ++k) {
@@ -97,7 +82,7 @@ SweepTable read_csv(std::istream& is, const std::string& source) {
   while (std::getline(is, line)) {
     ++lineno;
     if (line.empty()) continue;
-    const auto f = split(line);
+    const auto f = split_csv_line(line);
     const std::string where = source + ":" + std::to_string(lineno);
     if (f.size() != head.size())
       throw InvalidParameter(where, std::to_string(f.size()) + " fields", std::to_string(head.size()));

@@ -7,26 +7,13 @@
 
 #include "src/core/cli.hpp"
 #include "src/core/error.hpp"
+#include "src/core/csv.hpp"
 #include "src/core/provenance.hpp"
 #include "src/sim/simulate.hpp"
 
 namespace ftaudit::sim {
 namespace {
 
-std::vector<std::string> split_csv_line(const std::string& line) {
-  std::vector<std::string> out;
-  std::string cur;
-  for (char c : line) {
-    if (c == ',') {
-      out.push_back(cur);
-      cur.clear();
-    } else if (c != '\r' && c != '\n') {
-      cur += c;
-    }
-  }
-  out.push_back(cur);
-  return out;
-}
 
 }  // namespace
 
