@@ -7,6 +7,8 @@ set(_repdir ${CMAKE_BINARY_DIR}/report-test)
 
 add_test(NAME report_schema_validator_rejects_every_mutated_report
          COMMAND python3 ${_rep}/test_schema.py)
+add_test(NAME report_errata_of_reconstruction_and_bounds_docs_are_all_parsed
+         COMMAND python3 ${_rep}/test_errata_sources.py)
 add_test(NAME report_rules_judge_mutated_claims_false_and_missing_data_untested
          COMMAND python3 ${_rep}/test_rules.py)
 add_test(NAME report_generator_judges_every_claim_on_synthetic_outputs
@@ -32,6 +34,7 @@ set_tests_properties(report_quick_report_validates_and_judges_every_claim
 set_tests_properties(report_html_renders_in_headless_chromium_with_every_figure PROPERTIES
   SKIP_RETURN_CODE 77 TIMEOUT 240)
 set_tests_properties(
+  report_errata_of_reconstruction_and_bounds_docs_are_all_parsed
   report_schema_validator_rejects_every_mutated_report
   report_rules_judge_mutated_claims_false_and_missing_data_untested
   report_generator_judges_every_claim_on_synthetic_outputs
