@@ -2,6 +2,6 @@
 # virtual laws, FTDO, event trigger, CVODE simulation, configuration, CLI of
 # `simulate`). Every other folder links against it; it links none of them.
 ftaudit_library(ftaudit_core ${CMAKE_CURRENT_SOURCE_DIR}
-  Eigen3::Eigen SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
+  Eigen3::Eigen SUNDIALS::cvode SUNDIALS::arkode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
   SUNDIALS::sunlinsoldense nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus
   CLI11::CLI11 Threads::Threads)

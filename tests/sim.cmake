@@ -8,6 +8,8 @@ ftaudit_gtest(sim_test
     ${CMAKE_CURRENT_SOURCE_DIR}/control/trigger_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/sim/scenario_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/sim/simulate_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/sim/plant_solver_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/sim/observer_track_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/cli/simulate_cli_test.cpp
   LIBS ftaudit_core
   ENV FTAUDIT_SOURCE_DIR=${PROJECT_SOURCE_DIR}

@@ -28,13 +28,13 @@ struct Observer {
   double dphi2(double s) const {
     const double a = std::fabs(s);
     if (a == 0.0) return 1e12;
-    return std::fmin(1e12, p.c1 * p.iota * std::pow(a, p.iota - 1.0) + p.c2 * p.varsigma * std::pow(a, p.varsigma - 1.0));
+    return std::fmin(1e12, p.c1 * p.iota * upow(a, p.iota - 1.0) + p.c2 * p.varsigma * upow(a, p.varsigma - 1.0));
   }
   double dphi1(double s) const {
     const double a = std::fabs(s);
     const double q1 = 0.5 * (1.0 + p.iota), q2 = 0.5 * (1.0 + p.varsigma);
     if (a == 0.0) return 1e12;
-    return std::fmin(1e12, p.c1 * q1 * std::pow(a, q1 - 1.0) + p.c2 * q2 * std::pow(a, q2 - 1.0));
+    return std::fmin(1e12, p.c1 * q1 * upow(a, q1 - 1.0) + p.c2 * q2 * upow(a, q2 - 1.0));
   }
   /// literal d_hat' from the true d~.
   double dhat_dot_literal(double dtilde) const { return p.kd * phi2(dtilde); }

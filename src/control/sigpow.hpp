@@ -13,12 +13,23 @@
 
 namespace ftaudit::sim {
 
+/// a^p for a >= 0, with the exponents the paper's examples use (1/2, -1/2, 3/2, 1, 2, 3)
+/// by sqrt and products (2-10x cheaper than pow; within 1.5 ulp of the exact value).
+inline double upow(double a, double p) {
+  if (p == 0.5) return std::sqrt(a);
+  if (p == 1.5) return a * std::sqrt(a);
+  if (p == -0.5) return 1.0 / std::sqrt(a);
+  if (p == 1.0) return a;
+  if (p == 2.0) return a * a;
+  if (p == 3.0) return a * a * a;
+  return std::pow(a, p);
+}
 inline double sigpow(double x, double p) {
   if (x == 0.0) return 0.0;
-  const double m = std::pow(std::fabs(x), p);
+  const double m = upow(std::fabs(x), p);
   return x > 0.0 ? m : -m;
 }
-inline double abspow(double x, double p) { return std::pow(std::fabs(x), p); }
+inline double abspow(double x, double p) { return upow(std::fabs(x), p); }
 inline Dual sigpow(Dual x, double p) {
   if (x.v == 0.0) {
     // p >= 1: derivative p|0|^{p-1} x' (0 for p > 1, x' for p = 1);
@@ -29,13 +40,13 @@ inline Dual sigpow(Dual x, double p) {
     return {0.0, x.d > 0 ? HUGE_VAL : -HUGE_VAL};
   }
   const double a = std::fabs(x.v);
-  const double m = std::pow(a, p);
+  const double m = upow(a, p);
   return {x.v > 0.0 ? m : -m, p * (m / a) * x.d};
 }
 /// x^p for x > 0 (Omega^{(v-1)/2} and the like).
-inline double ppow(double x, double p) { return std::pow(x, p); }
+inline double ppow(double x, double p) { return upow(x, p); }
 inline Dual ppow(Dual x, double p) {
-  const double m = std::pow(x.v, p);
+  const double m = upow(x.v, p);
   return {m, p * (m / x.v) * x.d};
 }
 template <class T>

@@ -1,6 +1,6 @@
 #pragma once
-// The one place a SUNDIALS CVODE return code is turned into a name. Every CVODE
-// call in ftaudit goes through cvode_name() / cvode_ok(): a negative code is a
+// The one place a SUNDIALS CVODE or ARKODE return code is turned into a name. Every
+// SUNDIALS call in ftaudit goes through cvode_name() / arkode_name() / cvode_ok(): a negative code is a
 // failure (CV_TOO_MUCH_WORK, CV_ERR_FAILURE, CV_CONV_FAILURE, ...), 0 = CV_SUCCESS,
 // 1 = CV_TSTOP_RETURN, 2 = CV_ROOT_RETURN (see cvode.h of SUNDIALS 6.4).
 #include <string>
@@ -9,6 +9,9 @@ namespace ftaudit {
 
 /// "CV_SUCCESS", "CV_TOO_MUCH_WORK", ... ("CV_UNKNOWN(<code>)" otherwise).
 std::string cvode_name(int code);
+
+/// The same for SUNDIALS ARKODE ("ARK_SUCCESS", "ARK_TOO_MUCH_WORK", ...; "ARK_UNKNOWN(<code>)").
+std::string arkode_name(int code);
 
 /// true for CV_SUCCESS, CV_TSTOP_RETURN, CV_ROOT_RETURN, CV_WARNING.
 inline bool cvode_ok(int code) { return code >= 0; }

@@ -179,15 +179,34 @@ const std::vector<Key>& keys() {
       v.push_back(e);
     }
     {
-      Key e{"sim.lmm", Kind::choice, "CVODE family: bdf | adams (bdf; the FTDO is stiff near d~ = 0)"};
-      e.get_choice = [](const Scenario& s) { return std::string(s.sim.lmm == Lmm::adams ? "adams" : "bdf"); };
+      Key e{"sim.lmm", Kind::choice,
+            "CVODE family: auto | adams | bdf (auto: adams with the literal FTDO integrated on its own, bdf "
+            "for the coupled, stiff implementable FTDO)"};
+      e.get_choice = [](const Scenario& s) {
+        return std::string(s.sim.lmm == Lmm::adams ? "adams" : s.sim.lmm == Lmm::bdf ? "bdf" : "auto");
+      };
       e.set_choice = [](Scenario& s, std::string_view x) {
         if (x == "adams") s.sim.lmm = Lmm::adams;
         else if (x == "bdf") s.sim.lmm = Lmm::bdf;
+        else if (x == "auto") s.sim.lmm = Lmm::automatic;
         else return false;
         return true;
       };
-      e.choices = "adams | bdf";
+      e.choices = "auto | adams | bdf";
+      v.push_back(e);
+    }
+    {
+      Key e{"sim.solver", Kind::choice,
+            "plant integrator between events: cvode | erk (cvode; erk = ARKODE Dormand-Prince 5(4), "
+            "restart-free at events)"};
+      e.get_choice = [](const Scenario& s) { return std::string(s.sim.solver == Solver::erk ? "erk" : "cvode"); };
+      e.set_choice = [](Scenario& s, std::string_view x) {
+        if (x == "cvode") s.sim.solver = Solver::cvode;
+        else if (x == "erk") s.sim.solver = Solver::erk;
+        else return false;
+        return true;
+      };
+      e.choices = "cvode | erk";
       v.push_back(e);
     }
     v.push_back(FT_REAL("sim.Ts", sim.Ts, "sampling period Ts > 0 (0.01)"));

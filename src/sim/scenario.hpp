@@ -22,7 +22,9 @@ enum class ObserverForm { literal, implementable };
 enum class TriggerMode { aetm, fixed, ttm };
 enum class Monitor { continuous, sampled, fixed_step };
 enum class FixedStepMethod { euler, rk4 };
-enum class Lmm { adams, bdf };
+enum class Lmm { automatic, adams, bdf };
+/// Integrator of the plant part between events (src/sim/plant_solver.hpp).
+enum class Solver { cvode, erk };
 /// fixed_time: the paper's law (both exponents v and w); finite_time: the
 /// single-exponent baseline (the w-terms k12, k22 switched off).
 enum class Design { fixed_time, finite_time };
@@ -67,7 +69,10 @@ struct InitialState {
 struct SimParams {
   Monitor monitor = Monitor::continuous;
   FixedStepMethod integrator = FixedStepMethod::rk4;  // fixed-step monitor only
-  Lmm lmm = Lmm::bdf;  // CVODE method family (bdf: the FTDO is stiff near d~ = 0)
+  Solver solver = Solver::cvode;  // plant integrator: CVODE (lmm) or ARKODE ERK (Dormand-Prince)
+  // CVODE family; automatic: adams when the literal FTDO is integrated on its own
+  // (the plant part is not stiff), bdf for the coupled implementable FTDO (stiff near sigma = 0)
+  Lmm lmm = Lmm::automatic;
   double Ts = 0.01;          // sampling period (sampled, fixed-step, ttm)
   double t_end = 20.0;
   double rtol = 1e-8, atol = 1e-10;

@@ -1,6 +1,7 @@
 #include "src/sim/simulate.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -8,11 +9,7 @@
 #include <memory>
 
 #include <cvode/cvode.h>
-#include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
-#include <sunlinsol/sunlinsol_dense.h>
-#include <sunmatrix/sunmatrix_dense.h>
-#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
 #include "src/control/barrier.hpp"
 #include "src/control/observer.hpp"
@@ -22,6 +19,8 @@
 #include "src/core/error.hpp"
 #include "src/core/provenance.hpp"
 #include "src/plant/plant.hpp"
+#include "src/sim/observer_track.hpp"
+#include "src/sim/plant_solver.hpp"
 
 namespace ftaudit::sim {
 
@@ -45,7 +44,7 @@ struct Point {
   VirtualLaw::Eval E;
 };
 
-class Loop {
+class Loop final : public OdeSystem {
  public:
   Loop(const Scenario& s, const RunOptions& o)
       : s_(s),
@@ -54,7 +53,11 @@ class Loop {
         law_(VirtualLaw::from(s)),
         trig_{s.trigger, s.control.r},
         obs_{s.observer},
-        n_(s.observer.form == ObserverForm::implementable ? 4 : 3) {
+        n_(s.observer.form == ObserverForm::implementable ? 4 : 3),
+        // The literal FTDO does not depend on the plant or on u: integrated on its own
+        // (ObserverTrack), never restarted; the naive baseline keeps the coupled loop.
+        split_(s.observer.form == ObserverForm::literal && !o.naive_baseline && s.sim.monitor != Monitor::fixed_step),
+        ny_(split_ ? 2 : n_) {
     if (o.mutation == Mutation::flip_alpha1_young_sign) law_.young_sign = +1.0;
     if (o.mutation == Mutation::flip_ubar_cross_sign) law_.cross_sign = +1.0;
   }
@@ -62,12 +65,13 @@ class Loop {
   RunResult run();
 
   // --- closed-loop right-hand side (u held) --------------------------------
-  void rhs(double t, const double* y, double* yd) {
+  void rhs(double t, const double* y, double* yd) override {
     ++rhs_evals_;
     const double x1 = y[0], x2 = y[1], dhat = y[2];
     const double d = truth_.d(t);
     yd[0] = truth_.f1(x1) + truth_.g1(x1) * x2;
     yd[1] = truth_.f2(x1, x2) + truth_.g2(x1, x2) * u_ + d;
+    if (split_) return;
     if (n_ == 3) {
       yd[2] = obs_.dhat_dot_literal(d - dhat);
     } else {
@@ -85,6 +89,7 @@ class Loop {
     J(0, 1, truth_.g1(x1));
     J(1, 0, truth_.df2_dx1(x1, x2));
     J(1, 1, truth_.df2_dx2(x1, x2) + truth_.dg2_dx2(x1, x2) * u_);
+    if (split_) return;
     if (n_ == 3) {
       J(2, 2, -obs_.p.kd * obs_.dphi2(truth_.d(t) - dhat));
     } else {
@@ -99,6 +104,28 @@ class Loop {
       J(3, 2, 1.0);
       J(3, 3, -l1);
     }
+  }
+
+  /// The full state (x1, x2, d_hat[, z]) at t from the integrator's y: with the split
+  /// observer, d_hat comes from its dense output (ensure_observer(t) first).
+  std::array<double, 4> full(double t, const double* y) const {
+    std::array<double, 4> f{};
+    std::copy(y, y + ny_, f.begin());
+    if (split_) f[2] = track_->dhat(t);
+    return f;
+  }
+  bool ensure_observer(double t, const double* y) {
+    if (!split_ || track_->ensure(t)) return true;
+    std::array<double, 4> f{};
+    std::copy(y, y + ny_, f.begin());
+    f[2] = NAN;
+    fail(RunStatus::solver_failure, track_->message(), t, f.data(), track_->code());
+    return false;
+  }
+
+  /// y: the full state (see full()).
+  void jacobian(double t, const double* y, double* J) override {
+    jac(t, y, [J, n = ny_](int i, int j, double v) { J[j * n + i] = v; });
   }
 
   Point point(double t, const double* y) const {
@@ -130,8 +157,12 @@ class Loop {
   }
 
   // Root functions: [0] barrier margin of e1, [1] of e2, [2] event condition (continuous only).
-  void roots(double t, const double* y, double* g) {
+  // y is the integrator's state; returns false when the observer track failed.
+  bool roots(double t, const double* yi, double* g) override {
     ++root_evals_;
+    if (nroots_ == 3 && !ensure_observer(t, yi)) return false;
+    const std::array<double, 4> yf = full(t, yi);
+    const double* y = yf.data();
     if (nroots_ == 2) {  // barrier margins only: alpha_1 in plain doubles, no u_bar / varpi
       const double e1 = y[0] - law_.ref.xd(t);
       const double e2 = y[1] - law_.alpha1(y[0], t);
@@ -139,7 +170,7 @@ class Loop {
       g[1] = law_.b2.margin(e2);
       if (!std::isfinite(g[0])) g[0] = -1.0;
       if (!std::isfinite(g[1])) g[1] = -1.0;
-      return;
+      return true;
     }
     const Point p = point(t, y);
     g[0] = law_.b1.margin(p.e1);
@@ -148,17 +179,15 @@ class Loop {
     if (!std::isfinite(g[0])) g[0] = -1.0;
     if (!std::isfinite(g[1])) g[1] = -1.0;
     if (nroots_ == 3 && std::isnan(g[2])) g[2] = 1.0;
+    return true;
   }
 
-  std::string cvode_msg;
 
  private:
   // --- solver helpers --------------------------------------------------------
-  bool cv_check(int flag, const char* what, double t, const double* y);
-  bool cv_create(double t0, const double* y0);
-  void cv_destroy();
-  bool cv_restart(double t, const double* y);
-  void accumulate_steps();
+  /// true when flag is a success; otherwise records a solver failure named by the solver.
+  bool solver_ok(int flag, const char* what, double t, const double* y);
+  PlantSolverKind solver_kind() const;
 
   // --- events, metrics -------------------------------------------------------
   bool fire(double t, const double* y, Point& p);  // returns false when the run must stop
@@ -167,18 +196,26 @@ class Loop {
   void finish(RunResult& r);
   double eq57_residual(const Point& p, const double* y) const;
   void consistency(const Point& p, const double* y);
-  void fail(RunStatus st, const std::string& msg, double t, const double* y, int code = 0) {
+  void fail(RunStatus st, const std::string& msg, double t, const double* y, int code = 0,
+            const std::string& code_name = "") {
     if (sum_.status != RunStatus::ok) return;
     sum_.status = st;
     sum_.message = msg;
     sum_.fail_t = t;
     sum_.fail_state.assign(y, y + n_);
     sum_.cvode_code = code;
-    sum_.cvode_code_name = code ? cvode_name(code) : "";
+    sum_.cvode_code_name = code ? (code_name.empty() ? cvode_name(code) : code_name) : "";
   }
 
   bool run_cvode();
   bool run_fixed_step();
+  void finish_track() {
+    if (!track_) return;
+    track_rhs_ = track_->rhs_evals();
+    track_steps_ = track_->steps();
+    track_.reset();
+  }
+  long track_rhs_ = 0, track_steps_ = 0;
 
   const Scenario& s_;
   RunOptions opt_;
@@ -187,16 +224,15 @@ class Loop {
   Trigger trig_;
   Observer obs_;
   int n_;
+  bool split_;
+  int ny_;  // length of the integrator's state: 2 with the split observer, else n_
+  std::unique_ptr<ObserverTrack> track_;
   int nroots_ = 2;
   double u_ = 0.0;
 
   // solver
   SUNContext ctx_ = nullptr;
-  N_Vector y_ = nullptr;
-  void* mem_ = nullptr;
-  SUNMatrix A_ = nullptr;
-  SUNLinearSolver LS_ = nullptr;
-  SUNNonlinearSolver NLS_ = nullptr;
+  std::unique_ptr<PlantSolver> solver_;
 
   long rhs_evals_ = 0, root_evals_ = 0, steps_ = 0, restarts_ = 0;
   Summary sum_;
@@ -212,92 +248,20 @@ class Loop {
   long eq57_points_ = 0;
 };
 
-// CVODE C callbacks.
-int cv_rhs(sunrealtype t, N_Vector y, N_Vector yd, void* ud) {
-  static_cast<Loop*>(ud)->rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yd));
-  return 0;
-}
-int cv_root(sunrealtype t, N_Vector y, sunrealtype* g, void* ud) {
-  static_cast<Loop*>(ud)->roots(t, N_VGetArrayPointer(y), g);
-  return 0;
-}
-int cv_jac(sunrealtype t, N_Vector y, N_Vector, SUNMatrix J, void* ud, N_Vector, N_Vector, N_Vector) {
-  SUNMatZero(J);
-  static_cast<Loop*>(ud)->jac(t, N_VGetArrayPointer(y),
-                              [J](int i, int j, double v) { SM_ELEMENT_D(J, i, j) = v; });
-  return 0;
-}
-void cv_err(int, const char* module, const char* function, char* msg, void* ud) {
-  auto* L = static_cast<Loop*>(ud);
-  L->cvode_msg = std::string(module ? module : "") + "/" + (function ? function : "") + ": " + (msg ? msg : "");
-}
-
-bool Loop::cv_check(int flag, const char* what, double t, const double* y) {
+bool Loop::solver_ok(int flag, const char* what, double t, const double* y) {
   if (cvode_ok(flag)) return true;
-  fail(RunStatus::solver_failure, std::string(what) + " returned " + cvode_name(flag) +
-                                      (cvode_msg.empty() ? "" : " (" + cvode_msg + ")"),
-       t, y, flag);
+  const std::string name = solver_->code_name(flag);
+  const std::string& m = solver_->message();
+  fail(RunStatus::solver_failure, std::string(what) + " returned " + name + (m.empty() ? "" : " (" + m + ")"), t, y,
+       flag, name);
   return false;
 }
 
-bool Loop::cv_create(double t0, const double* y0) {
-  double* yp = N_VGetArrayPointer(y_);
-  std::copy(y0, y0 + n_, yp);
-  const bool bdf = opt_.naive_baseline || s_.sim.lmm == Lmm::bdf;
-  mem_ = CVodeCreate(bdf ? CV_BDF : CV_ADAMS, ctx_);
-  if (!mem_) {
-    fail(RunStatus::solver_failure, "CVodeCreate failed", t0, y0, CV_MEM_FAIL);
-    return false;
-  }
-  if (!cv_check(CVodeSetErrHandlerFn(mem_, cv_err, this), "CVodeSetErrHandlerFn", t0, y0)) return false;
-  if (!cv_check(CVodeInit(mem_, cv_rhs, t0, y_), "CVodeInit", t0, y0)) return false;
-  if (!cv_check(CVodeSetUserData(mem_, this), "CVodeSetUserData", t0, y0)) return false;
-  if (!cv_check(CVodeSStolerances(mem_, s_.sim.rtol, s_.sim.atol), "CVodeSStolerances", t0, y0)) return false;
-  if (!cv_check(CVodeSetMaxNumSteps(mem_, std::max(1L, s_.sim.max_steps)), "CVodeSetMaxNumSteps", t0, y0))
-    return false;
-  if (bdf) {
-    if (!A_) A_ = SUNDenseMatrix(n_, n_, ctx_);
-    if (!LS_) LS_ = SUNLinSol_Dense(y_, A_, ctx_);
-    if (!cv_check(CVodeSetLinearSolver(mem_, LS_, A_), "CVodeSetLinearSolver", t0, y0)) return false;
-    if (!opt_.naive_baseline && !cv_check(CVodeSetJacFn(mem_, cv_jac), "CVodeSetJacFn", t0, y0)) return false;
-  } else {
-    if (!NLS_) NLS_ = SUNNonlinSol_FixedPoint(y_, 0, ctx_);
-    if (!cv_check(CVodeSetNonlinearSolver(mem_, NLS_), "CVodeSetNonlinearSolver", t0, y0)) return false;
-  }
-  if (!cv_check(CVodeRootInit(mem_, nroots_, cv_root), "CVodeRootInit", t0, y0)) return false;
-  int dir[3] = {-1, -1, +1};
-  if (!cv_check(CVodeSetRootDirection(mem_, dir), "CVodeSetRootDirection", t0, y0)) return false;
-  if (!cv_check(CVodeSetNoInactiveRootWarn(mem_), "CVodeSetNoInactiveRootWarn", t0, y0)) return false;
-  return true;
-}
-
-void Loop::accumulate_steps() {
-  if (!mem_) return;
-  long ns = 0;
-  if (cvode_ok(CVodeGetNumSteps(mem_, &ns))) steps_ += ns;
-}
-
-void Loop::cv_destroy() {
-  accumulate_steps();
-  if (mem_) CVodeFree(&mem_);
-  mem_ = nullptr;
-  if (opt_.naive_baseline) {
-    if (LS_) SUNLinSolFree(LS_);
-    if (A_) SUNMatDestroy(A_);
-    LS_ = nullptr;
-    A_ = nullptr;
-  }
-}
-
-bool Loop::cv_restart(double t, const double* y) {
-  ++restarts_;
-  if (opt_.naive_baseline) {
-    cv_destroy();
-    return cv_create(t, y);
-  }
-  accumulate_steps();  // CVodeReInit resets the counters
-  std::copy(y, y + n_, N_VGetArrayPointer(y_));
-  return cv_check(CVodeReInit(mem_, t, y_), "CVodeReInit", t, y);
+PlantSolverKind Loop::solver_kind() const {
+  if (opt_.naive_baseline) return PlantSolverKind::naive;
+  if (s_.sim.solver == Solver::erk) return PlantSolverKind::erk;
+  const bool bdf = s_.sim.lmm == Lmm::bdf || (s_.sim.lmm == Lmm::automatic && !split_);
+  return bdf ? PlantSolverKind::cvode_bdf : PlantSolverKind::cvode_adams;
 }
 
 bool Loop::check_finite(double t, const double* y, const Point& p) {
@@ -467,23 +431,37 @@ bool Loop::run_cvode() {
   const bool continuous = s_.sim.monitor == Monitor::continuous && s_.trigger.mode != TriggerMode::ttm;
   nroots_ = continuous ? 3 : 2;
   const double t_end = s_.sim.t_end;
-  std::vector<double> y0(n_);
+  std::array<double, 4> y0{};
   y0[0] = s_.init.x1;
   y0[1] = s_.init.x2;
   y0[2] = s_.init.dhat;
   if (n_ == 4) y0[3] = s_.init.x2;  // the copy starts at the measured x2
+  if (split_) {
+    track_ = std::make_unique<ObserverTrack>(ctx_, obs_, truth_, s_.init.dhat, s_.sim.rtol, s_.sim.atol, t_end,
+                                             s_.sim.max_steps, ObserverTrack::Tuning{});
+    if (!ensure_observer(0.0, y0.data())) return false;
+  }
   Point p = point(0.0, y0.data());
   if (!fire(0.0, y0.data(), p)) {
     observe(p, y0.data(), false);
     return false;
   }
-  if (!cv_create(0.0, y0.data())) return false;
+  PlantSolverSettings ps;
+  ps.kind = solver_kind();
+  ps.n = ny_;
+  ps.root_directions.assign({-1, -1, +1});
+  ps.root_directions.resize(static_cast<std::size_t>(nroots_));
+  ps.rtol = s_.sim.rtol;
+  ps.atol = s_.sim.atol;
+  ps.max_steps = s_.sim.max_steps;
+  solver_ = make_plant_solver(ps, *this, ctx_);
+  if (!solver_ok(solver_->init(0.0, y0.data()), "solver init", 0.0, y0.data())) return false;
   Grid out(s_.sim.output_dt, t_end);
   Grid samp(s_.sim.Ts, t_end);
   samp.j = 1;
   const bool sampled = !continuous;
   double t = 0.0;
-  double* y = N_VGetArrayPointer(y_);
+  double* y = solver_->y();
   // t = 0 grid point
   observe(p, y0.data(), opt_.record_trajectory);
   out.j = 1;
@@ -494,43 +472,48 @@ bool Loop::run_cvode() {
     if (sampled && !samp.done() && samp.next() <= tout) tout = samp.next();
     if (!out.done() && out.next() == tout) at_out = true;
     if (sampled && !samp.done() && samp.next() == tout) at_samp = true;
-    const int flag = CVode(mem_, tout, y_, &t, CV_NORMAL);
-    if (!cv_check(flag, "CVode", t, y)) return false;
+    const int flag = solver_->advance(tout, t);
+    if (sum_.status != RunStatus::ok) return false;  // the observer track failed inside a callback
+    if (!solver_ok(flag, "advance", t, full(t, y).data())) return false;
+    if (flag != CV_ROOT_RETURN) t = tout;
+    if (!ensure_observer(t, y)) return false;
+    std::array<double, 4> yf = full(t, y);
     if (flag == CV_ROOT_RETURN) {
       int found[3] = {0, 0, 0};
-      if (!cv_check(CVodeGetRootInfo(mem_, found), "CVodeGetRootInfo", t, y)) return false;
-      p = point(t, y);
+      if (!solver_ok(solver_->root_info(found), "root_info", t, yf.data())) return false;
+      p = point(t, yf.data());
       if (found[0] || found[1]) {
-        observe(p, y, false);
+        observe(p, yf.data(), false);
         sum_.constraints_ok = false;
         char buf[200];
         std::snprintf(buf, sizeof buf, "%s reached the barrier (e1 = %.17g, e2 = %.17g)", found[0] ? "e1" : "e2", p.e1,
                       p.e2);
-        fail(RunStatus::non_finite, buf, t, y);
+        fail(RunStatus::non_finite, buf, t, yf.data());
         return false;
       }
-      observe(p, y, false);
-      if (!fire(t, y, p)) return false;
-      if (!cv_restart(t, y)) return false;
+      observe(p, yf.data(), false);
+      if (!fire(t, yf.data(), p)) return false;
+      ++restarts_;
+      if (!solver_ok(solver_->restart(t, y), "restart", t, yf.data())) return false;
       continue;
     }
     // reached tout
-    t = tout;
-    p = point(t, y);
-    if (!check_finite(t, y, p)) return false;
+    p = point(t, yf.data());
+    if (!check_finite(t, yf.data(), p)) return false;
     if (at_out) {
-      observe(p, y, opt_.record_trajectory);
+      observe(p, yf.data(), opt_.record_trajectory);
       ++out.j;
     }
     if (at_samp) {
       ++samp.j;
       if (t < t_end && (s_.trigger.mode == TriggerMode::ttm || p.cond >= 0.0)) {
-        if (!at_out) observe(p, y, false);
-        if (!fire(t, y, p)) return false;
-        if (!cv_restart(t, y)) return false;
+        if (!at_out) observe(p, yf.data(), false);
+        if (!fire(t, yf.data(), p)) return false;
+        ++restarts_;
+        if (!solver_ok(solver_->restart(t, y), "restart", t, yf.data())) return false;
       }
     }
-    if (!at_out && !at_samp && t >= t_end) observe(p, y, false);
+    if (!at_out && !at_samp && t >= t_end) observe(p, yf.data(), false);
   }
   return true;
 }
@@ -626,6 +609,8 @@ void Loop::finish(RunResult& r) {
     S.observer_settling_s = enter_and_stay(pt_t_, pt_dt_, s_.sim.observer_band * max_d_);
   }
   if (eq57_points_ == 0) S.worst_eq57_residual = 0.0;
+  rhs_evals_ += track_rhs_;
+  steps_ += track_steps_;
   S.rhs_evals = rhs_evals_;
   S.root_evals = root_evals_;
   S.steps = steps_;
@@ -648,13 +633,10 @@ RunResult Loop::run() {
       std::vector<double> y0{s_.init.x1, s_.init.x2, s_.init.dhat};
       fail(RunStatus::solver_failure, "SUNContext_Create failed", 0.0, y0.data());
     } else {
-      y_ = N_VNew_Serial(n_, ctx_);
       run_cvode();
-      cv_destroy();
-      if (LS_) SUNLinSolFree(LS_);
-      if (A_) SUNMatDestroy(A_);
-      if (NLS_) SUNNonlinSolFree(NLS_);
-      N_VDestroy(y_);
+      if (solver_) steps_ += solver_->steps();
+      solver_.reset();
+      finish_track();
       SUNContext_Free(&ctx_);
     }
   }

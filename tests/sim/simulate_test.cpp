@@ -35,8 +35,9 @@ json strip(json j) {
 }
 
 // Fields compared with the answer file and their tolerances (SUNDIALS-style: a run
-// matches when |x - ref| <= atol + rtol |ref|). Event counts are allowed 3 % because
-// event times near e1 = 0 crossings are sensitive to rounding (docs/reconstruction.md).
+// matches when |x - ref| <= atol + rtol |ref|). Event counts get 3 % by default and,
+// for the adaptive-solver modes, the spread over solver settings measured by
+// tests/answers/event_spread.sh (docs/performance.md: they are not converged).
 struct Tol {
   const char* field;
   double rtol, atol;
@@ -74,6 +75,22 @@ TEST_P(PaperExamples, KeepTheConstraintsAndMatchTheAnswerFile) {
   if (std::getenv("FTAUDIT_WRITE_ANSWERS")) {
     json a;
     for (const Tol& t : kTol) a[t.field] = {{"value", got[t.field]}, {"rtol", t.rtol}, {"atol", t.atol}};
+    // Event counts of the adaptive solvers are not converged in the solver settings:
+    // the tolerance is 1.25 x the largest deviation over tests/answers/event_spread.json
+    // (written by event_spread.sh), at least the default 3 %.
+    std::ifstream sp(answers_dir() + "/event_spread.json");
+    const std::string key = to_string(ex) + "_" + to_string(mon) + "_" + to_string(tr);
+    if (sp.good()) {
+      const json spread = json::parse(sp);
+      if (spread.contains(key)) {
+        const double v = got["events"].get<double>();
+        double dev = 0.0;
+        for (const auto& n : spread[key]) dev = std::max(dev, std::fabs(n.get<double>() - v));
+        const double rt = std::max(0.03, 1.25 * dev / v);
+        a["events"]["rtol"] = rt;
+        a["saving_percent"]["atol"] = std::max(1.5, 100.0 * (rt * v + 2.0) / got["ttm_updates"].get<double>());
+      }
+    }
     a["constraints_ok"] = {{"value", got["constraints_ok"]}};
     std::ofstream(path) << a.dump(2) << '\n';
     GTEST_SKIP() << "answer written to " << path;

@@ -1,0 +1,147 @@
+#include "src/sim/observer_track.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include "src/core/cvode_codes.hpp"
+
+namespace ftaudit::sim {
+
+namespace {
+int track_rhs(sunrealtype t, N_Vector y, N_Vector yd, void* ud) {
+  static_cast<ObserverTrack*>(ud)->rhs(t, NV_Ith_S(y, 0), NV_Ith_S(yd, 0));
+  return 0;
+}
+int track_jac(sunrealtype t, N_Vector y, N_Vector, SUNMatrix J, void* ud, N_Vector, N_Vector, N_Vector) {
+  SM_ELEMENT_D(J, 0, 0) = static_cast<ObserverTrack*>(ud)->jac(t, NV_Ith_S(y, 0));
+  return 0;
+}
+int track_ewt(N_Vector y, N_Vector w, void* ud) {
+  auto* T = static_cast<ObserverTrack*>(ud);
+  sunrealtype t = 0.0;
+  if (CVodeGetCurrentTime(T->mem(), &t) != CV_SUCCESS) return -1;
+  NV_Ith_S(w, 0) = T->weight(t, NV_Ith_S(y, 0));
+  return 0;
+}
+void track_err(int, const char* module, const char* function, char* msg, void* ud) {
+  static_cast<ObserverTrack*>(ud)->cvode_msg =
+      std::string(module ? module : "") + "/" + (function ? function : "") + ": " + (msg ? msg : "");
+}
+}  // namespace
+
+void ObserverTrack::rhs(double t, double y, double& yd) {
+  ++rhs_evals_;
+  yd = truth_.ddot(t) - obs_.dhat_dot_literal(y);
+}
+double ObserverTrack::jac(double, double y) const { return -obs_.p.kd * obs_.dphi2(y); }
+double ObserverTrack::weight(double t, double y) const { return 1.0 / (rtol_ * std::fabs(truth_.d(t) - y) + atol_); }
+
+ObserverTrack::ObserverTrack(SUNContext ctx, const Observer& obs, const Plant& truth, double dhat0, double rtol,
+                             double atol, double t_end, long max_steps, Tuning tuning)
+    : obs_(obs), truth_(truth), rtol_(rtol), atol_(atol), t_end_(t_end), max_steps_(std::max(1L, max_steps)), ctx_(ctx) {
+  y_ = N_VNew_Serial(1, ctx_);
+  dky_ = N_VNew_Serial(1, ctx_);
+  const double y0 = truth_.d(0.0) - dhat0;
+  NV_Ith_S(y_, 0) = y0;
+  t_.push_back(0.0);
+  off_.push_back(0);
+  c_.push_back(y0);  // step 0: the constant y0 at t = 0
+  mem_ = CVodeCreate(CV_BDF, ctx_);
+  auto ok = [this](int flag, const char* what) {
+    if (code_ == 0 && !cvode_ok(flag)) {
+      code_ = flag;
+      msg_ = std::string("observer ") + what + " returned " + cvode_name(flag);
+    }
+    return code_ == 0;
+  };
+  if (!mem_) {
+    code_ = CV_MEM_FAIL;
+    msg_ = "observer CVodeCreate failed";
+    return;
+  }
+  A_ = SUNDenseMatrix(1, 1, ctx_);
+  LS_ = SUNLinSol_Dense(y_, A_, ctx_);
+  ok(CVodeSetErrHandlerFn(mem_, track_err, this), "CVodeSetErrHandlerFn") &&
+      ok(CVodeInit(mem_, track_rhs, 0.0, y_), "CVodeInit") && ok(CVodeSetUserData(mem_, this), "CVodeSetUserData") &&
+      ok(CVodeWFtolerances(mem_, track_ewt), "CVodeWFtolerances") &&
+      ok(CVodeSetMaxNumSteps(mem_, std::max(1L, max_steps)), "CVodeSetMaxNumSteps") &&
+      ok(CVodeSetStopTime(mem_, t_end_), "CVodeSetStopTime") &&
+      ok(CVodeSetLinearSolver(mem_, LS_, A_), "CVodeSetLinearSolver") &&
+      ok(CVodeSetJacFn(mem_, track_jac), "CVodeSetJacFn") &&
+      ok(CVodeSetLSetupFrequency(mem_, tuning.lsetup_frequency), "CVodeSetLSetupFrequency") &&
+      ok(CVodeSetNonlinConvCoef(mem_, tuning.nonlin_conv_coef), "CVodeSetNonlinConvCoef");
+}
+
+ObserverTrack::~ObserverTrack() {
+  if (mem_) CVodeFree(&mem_);
+  if (LS_) SUNLinSolFree(LS_);
+  if (A_) SUNMatDestroy(A_);
+  if (y_) N_VDestroy(y_);
+  if (dky_) N_VDestroy(dky_);
+}
+
+bool ObserverTrack::record() {
+  sunrealtype tn = 0.0;
+  int q = 0;
+  if (!cvode_ok(CVodeGetCurrentTime(mem_, &tn)) || !cvode_ok(CVodeGetLastOrder(mem_, &q))) return false;
+  // The order is changed only at the start of the next step, so the Nordsieck array
+  // at return has the last step's order q: CVodeGetDky accepts k = 0..q.
+  off_.push_back(c_.size());
+  double fact = 1.0;
+  for (int k = 0; k <= q; ++k) {
+    if (k > 0) fact *= k;
+    if (!cvode_ok(CVodeGetDky(mem_, tn, k, dky_))) return false;
+    c_.push_back(NV_Ith_S(dky_, 0) / fact);
+  }
+  t_.push_back(tn);
+  return true;
+}
+
+bool ObserverTrack::ensure(double t) {
+  const double target = std::min(t, t_end_);
+  while (code_ == 0 && reached() < target) {
+    if (steps() >= max_steps_) {  // CV_ONE_STEP: CVODE's own mxstep counts per call
+      code_ = CV_TOO_MUCH_WORK;
+      msg_ = "observer CVode returned " + cvode_name(code_) + ": sim.max_steps = " + std::to_string(max_steps_) +
+             " steps taken before t = " + std::to_string(target);
+      break;
+    }
+    sunrealtype tret = 0.0;
+    cvode_msg.clear();
+    const int flag = CVode(mem_, t_end_, y_, &tret, CV_ONE_STEP);
+    if (!cvode_ok(flag)) {
+      code_ = flag;
+      msg_ = "observer CVode returned " + cvode_name(flag) + " at t = " + std::to_string(tret) +
+             (cvode_msg.empty() ? "" : " (" + cvode_msg + ")");
+      break;
+    }
+    if (!record()) {
+      code_ = CV_MEM_NULL;
+      msg_ = "observer dense output (CVodeGetCurrentTime/GetLastOrder/GetDky) failed";
+    }
+  }
+  return code_ == 0;
+}
+
+double ObserverTrack::dtilde(double t) const {
+  // the step n with t_[n-1] <= t <= t_[n] (n >= 1), or step 0 at t = 0
+  const std::size_t N = t_.size();
+  std::size_t n = std::min(cursor_, N - 1);
+  if (!(n >= 1 && t_[n - 1] <= t && t <= t_[n])) {
+    const auto it = std::lower_bound(t_.begin(), t_.end(), t);
+    n = it == t_.end() ? N - 1 : static_cast<std::size_t>(it - t_.begin());
+    cursor_ = n;
+  }
+  const std::size_t a = off_[n], b = n + 1 < N ? off_[n + 1] : c_.size();
+  const double s = t - t_[n];
+  double v = 0.0;
+  for (std::size_t k = b; k-- > a;) v = v * s + c_[k];
+  return v;
+}
+
+}  // namespace ftaudit::sim

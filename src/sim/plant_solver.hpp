@@ -1,0 +1,65 @@
+#pragma once
+// One interface for the integrator of the closed loop between control events:
+//   y' = F(t, y)   (u held, so F is smooth between events and jumps at them),
+//   g(t, y) = 0    root functions located by the solver (barrier margins, eq. 47's condition),
+// restarted at every control event, where u (hence F) jumps.
+// Implementations (one contract suite, tests/sim/plant_solver_test.cpp):
+//   cvode-adams, cvode-bdf  SUNDIALS CVODE linear multistep (bdf: dense Newton with the
+//                           system's analytic Jacobian). Restart = CVodeReInit: the
+//                           history is discarded and the order starts again at 1.
+//   erk                     SUNDIALS ARKODE ERKStep, Dormand-Prince 5(4) with Hermite dense
+//                           output. Restart = ERKStepReset: a one-step method has no history
+//                           to lose, and the last accepted step is the first one tried.
+//   naive (cvode-bdf)       the in-run baseline of bench/: difference-quotient Jacobian and
+//                           CVODE memory freed and rebuilt at every event.
+// Every return code is a SUNDIALS code, named by code_name() (src/core/cvode_codes.hpp).
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <sundials/sundials_context.h>
+
+namespace ftaudit::sim {
+
+enum class PlantSolverKind { cvode_adams, cvode_bdf, erk, naive };
+std::string to_string(PlantSolverKind);
+
+/// The system the solver integrates (implemented by the closed loop).
+class OdeSystem {
+ public:
+  virtual ~OdeSystem() = default;
+  virtual void rhs(double t, const double* y, double* yd) = 0;
+  /// false: stop the integration (the solver returns its *_RTFUNC_FAIL code).
+  virtual bool roots(double t, const double* y, double* g) = 0;
+  /// Dense Jacobian dF/dy, column-major with leading dimension n (zeroed by the caller).
+  virtual void jacobian(double t, const double* y, double* J) = 0;
+};
+
+struct PlantSolverSettings {
+  PlantSolverKind kind = PlantSolverKind::cvode_adams;
+  int n = 2;
+  std::vector<int> root_directions;  // one per root function: -1, 0 or +1
+  double rtol = 1e-8, atol = 1e-10;
+  long max_steps = 5000000;
+};
+
+class PlantSolver {
+ public:
+  virtual ~PlantSolver() = default;
+  /// All return SUNDIALS codes (>= 0: success; 2 = root found).
+  virtual int init(double t0, const double* y0) = 0;
+  /// Integrates towards tout; t is the time reached (tout, or a root).
+  virtual int advance(double tout, double& t) = 0;
+  virtual int root_info(int* found) = 0;
+  virtual int restart(double t, const double* y) = 0;
+  /// The state at the time last returned by advance() (length n).
+  virtual double* y() = 0;
+  virtual long steps() const = 0;  // accepted steps since construction
+  virtual std::string code_name(int code) const = 0;
+  /// The solver's own message for the last failure ("" if none).
+  virtual const std::string& message() const = 0;
+};
+
+std::unique_ptr<PlantSolver> make_plant_solver(const PlantSolverSettings& s, OdeSystem& sys, SUNContext ctx);
+
+}  // namespace ftaudit::sim

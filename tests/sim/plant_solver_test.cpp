@@ -1,0 +1,139 @@
+// Contract of PlantSolver (src/sim/plant_solver.hpp), run over every implementation:
+// reaches tout to the requested accuracy, locates a root with its direction, restarts
+// from a new state and right-hand side, keeps counting steps across restarts, and
+// reports a failure as a named negative SUNDIALS code.
+#include "src/sim/plant_solver.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include <sundials/sundials_context.h>
+
+namespace {
+using namespace ftaudit::sim;
+
+// y0' = y1, y1' = -y0 + c (c held, changed at a restart), g = y0 - 0.5 (falling).
+struct Oscillator final : OdeSystem {
+  double c = 0.0;
+  bool roots_fail = false;
+  void rhs(double, const double* y, double* yd) override {
+    yd[0] = y[1];
+    yd[1] = -y[0] + c;
+  }
+  bool roots(double, const double* y, double* g) override {
+    g[0] = y[0] - 0.5;
+    return !roots_fail;
+  }
+  void jacobian(double, const double*, double* J) override {
+    J[0 * 2 + 1] = -1.0;  // d f1 / d y0 (column 0, row 1)
+    J[1 * 2 + 0] = 1.0;   // d f0 / d y1
+  }
+};
+
+struct Ctx {
+  SUNContext ctx = nullptr;
+  Ctx() { SUNContext_Create(nullptr, &ctx); }
+  ~Ctx() { SUNContext_Free(&ctx); }
+};
+
+class PlantSolverContract : public ::testing::TestWithParam<PlantSolverKind> {
+ protected:
+  std::unique_ptr<PlantSolver> make(Oscillator& sys, std::vector<int> dirs, long max_steps = 100000) {
+    PlantSolverSettings s;
+    s.kind = GetParam();
+    s.n = 2;
+    s.root_directions = std::move(dirs);
+    s.rtol = 1e-10;
+    s.atol = 1e-12;
+    s.max_steps = max_steps;
+    return make_plant_solver(s, sys, c.ctx);
+  }
+  Ctx c;
+};
+
+TEST_P(PlantSolverContract, ReachesToutWithTheRequestedAccuracy) {
+  Oscillator sys;
+  auto S = make(sys, {});
+  const double y0[2] = {1.0, 0.0};
+  ASSERT_EQ(S->init(0.0, y0), 0) << S->message();
+  double t = 0.0;
+  const int f = S->advance(2.0, t);
+  ASSERT_GE(f, 0) << S->code_name(f);
+  EXPECT_EQ(t, 2.0);
+  EXPECT_NEAR(S->y()[0], std::cos(2.0), 1e-7);
+  EXPECT_NEAR(S->y()[1], -std::sin(2.0), 1e-7);
+  EXPECT_GT(S->steps(), 0);
+}
+
+TEST_P(PlantSolverContract, LocatesAFallingRootAndIgnoresTheRisingOne) {
+  Oscillator sys;
+  auto S = make(sys, {-1});
+  const double y0[2] = {1.0, 0.0};  // y0 = cos t: falls through 0.5 at pi/3, rises at 5pi/3
+  ASSERT_EQ(S->init(0.0, y0), 0);
+  double t = 0.0;
+  ASSERT_EQ(S->advance(7.0, t), 2) << "expected a root return";
+  EXPECT_NEAR(t, std::numbers::pi / 3.0, 1e-8);
+  int found[1] = {0};
+  ASSERT_EQ(S->root_info(found), 0);
+  EXPECT_EQ(found[0], -1);
+  // next falling crossing: 7 pi / 3 (> 7), so tout is reached
+  ASSERT_EQ(S->advance(7.0, t), 0);
+  EXPECT_EQ(t, 7.0);
+}
+
+TEST_P(PlantSolverContract, RestartsFromANewStateAndRightHandSideAndKeepsCountingSteps) {
+  Oscillator sys;
+  auto S = make(sys, {});
+  const double y0[2] = {1.0, 0.0};
+  ASSERT_EQ(S->init(0.0, y0), 0);
+  double t = 0.0;
+  ASSERT_GE(S->advance(1.0, t), 0);
+  const long before = S->steps();
+  sys.c = 1.0;  // the held input jumps
+  const double y1[2] = {0.25, -0.5};
+  ASSERT_EQ(S->restart(1.0, y1), 0) << S->message();
+  ASSERT_GE(S->advance(2.5, t), 0);
+  // y0 = 1 + (0.25 - 1) cos(s) - 0.5 sin(s), s = t - 1
+  const double s = 1.5;
+  EXPECT_NEAR(S->y()[0], 1.0 - 0.75 * std::cos(s) - 0.5 * std::sin(s), 1e-7);
+  EXPECT_NEAR(S->y()[1], 0.75 * std::sin(s) - 0.5 * std::cos(s), 1e-7);
+  EXPECT_GT(S->steps(), before);
+}
+
+TEST_P(PlantSolverContract, ReportsTooMuchWorkAsANamedNegativeCode) {
+  Oscillator sys;
+  auto S = make(sys, {}, 3);
+  const double y0[2] = {1.0, 0.0};
+  ASSERT_EQ(S->init(0.0, y0), 0);
+  double t = 0.0;
+  const int f = S->advance(100.0, t);
+  ASSERT_LT(f, 0);
+  EXPECT_NE(S->code_name(f).find("TOO_MUCH_WORK"), std::string::npos) << S->code_name(f);
+  EXPECT_FALSE(S->message().empty());
+}
+
+TEST_P(PlantSolverContract, ReportsAFailingRootFunctionAsANamedNegativeCode) {
+  Oscillator sys;
+  sys.roots_fail = true;
+  auto S = make(sys, {-1});
+  const double y0[2] = {1.0, 0.0};
+  int f = S->init(0.0, y0);
+  double t = 0.0;
+  if (f >= 0) f = S->advance(1.0, t);
+  ASSERT_LT(f, 0);
+  EXPECT_NE(S->code_name(f).find("RTFUNC_FAIL"), std::string::npos) << S->code_name(f);
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryImplementation, PlantSolverContract,
+                         ::testing::Values(PlantSolverKind::cvode_adams, PlantSolverKind::cvode_bdf,
+                                           PlantSolverKind::erk, PlantSolverKind::naive),
+                         [](const ::testing::TestParamInfo<PlantSolverKind>& i) {
+                           std::string n = to_string(i.param);
+                           for (char& ch : n)
+                             if (ch == '-') ch = '_';
+                           return n;
+                         });
+
+}  // namespace
