@@ -1,5 +1,7 @@
 #include "montecarlo/sim_model.hpp"
 
+#include "src/sim/observer_track.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -199,11 +201,15 @@ Model make_sim_model(const sim::Scenario& base, const SampleSpace& space, const 
     return out;
   };
   const auto keys = m.set_keys;
-  m.evaluate = [base, keys, zeno](const std::vector<double>& values) {
+  // One observer reference per (d, gains, tolerances), shared by every sample and
+  // thread (sim.observer_splice); the results do not depend on it being shared.
+  auto cache = std::make_shared<sim::ObserverReferenceCache>();
+  m.evaluate = [base, keys, zeno, cache](const std::vector<double>& values) {
     sim::Scenario s = base;
     sim::RunOptions o;
     o.record_trajectory = false;
     o.record_events = true;
+    o.observer_cache = cache.get();
     try {
       for (std::size_t k = 0; k < keys.size(); ++k) {
         if (keys[k] == "init.x2" && std::isnan(values[k]))  // alpha_1 undefined: e1(0) outside the barrier

@@ -54,12 +54,15 @@ struct VirtualLaw {
 
   template <class T>
   T alpha1(const T& x1, const T& t) const {
-    const T e1 = x1 - ref.xd(t);
+    return alpha1_at(x1, ref.xd(t), ref.xd_dot(t), model.f1(x1), model.g1(x1));
+  }
+  /// alpha_1 from x1, x_d, x_d', f1(x1), g1(x1) (eval() reuses them).
+  template <class T>
+  T alpha1_at(const T& x1, const T& xd, const T& xd_dot, const T& f1, const T& g1) const {
+    const T e1 = x1 - xd;
     const T Om = b1.Omega(e1);
-    const T g1 = model.g1(x1);
     const double c = (2.0 * r - 1.0) / (2.0 * r);
-    const T N = -power_terms(Om, e1, k11, k12) + T(young_sign * c) * g1 * e1 - model.f1(x1) +
-                ref.xd_dot(t);
+    const T N = -power_terms(Om, e1, k11, k12) + T(young_sign * c) * g1 * e1 - f1 + xd_dot;
     return N / g1;
   }
 
@@ -70,14 +73,20 @@ struct VirtualLaw {
   /// Everything the controller computes from measured x1, x2, d_hat at time t.
   Eval eval(double t, double x1, double x2, double dhat) const {
     Eval E{};
-    E.g1 = model.g1(x1);
-    E.f1 = model.f1(x1);
+    // One forward-mode pass; the value parts are the plain-double evaluations.
+    const Dual tD(t, 1.0);
+    const Dual xdD = ref.xd(tD), xddD = ref.xd_dot(tD);
+    // f1, g1 as functions of x1 first (derivative part d/dx1), then scaled by x1'.
+    const Dual f1u = model.f1(Dual(x1, 1.0)), g1u = model.g1(Dual(x1, 1.0));
+    E.f1 = f1u.v;
+    E.g1 = g1u.v;
     const double x1dot = E.f1 + E.g1 * x2;
-    const Dual a = alpha1(Dual(x1, x1dot), Dual(t, 1.0));
+    const Dual x1D(x1, x1dot);
+    const Dual a = alpha1_at(x1D, xdD, xddD, Dual(f1u.v, f1u.d * x1dot), Dual(g1u.v, g1u.d * x1dot));
     E.alpha1 = a.v;
     E.alpha1_dot = a.d;
-    E.xd = ref.xd(t);
-    E.xd_dot = ref.xd_dot(t);
+    E.xd = xdD.v;
+    E.xd_dot = xddD.v;
     E.e1 = x1 - E.xd;
     E.e2 = x2 - E.alpha1;
     E.Omega1 = b1.Omega(E.e1);

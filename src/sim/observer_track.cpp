@@ -104,7 +104,7 @@ bool ObserverTrack::record() {
 
 bool ObserverTrack::ensure(double t) {
   const double target = std::min(t, t_end_);
-  while (code_ == 0 && reached() < target) {
+  while (code_ == 0 && !spliced() && reached() < target) {
     if (steps() >= max_steps_) {  // CV_ONE_STEP: CVODE's own mxstep counts per call
       code_ = CV_TOO_MUCH_WORK;
       msg_ = "observer CVode returned " + cvode_name(code_) + ": sim.max_steps = " + std::to_string(max_steps_) +
@@ -123,25 +123,80 @@ bool ObserverTrack::ensure(double t) {
     if (!record()) {
       code_ = CV_MEM_NULL;
       msg_ = "observer dense output (CVodeGetCurrentTime/GetLastOrder/GetDky) failed";
+      break;
+    }
+    if (ref_) {
+      const double tn = t_.back(), yn = NV_Ith_S(y_, 0);
+      if (tn <= ref_->reached() &&
+          std::fabs(yn - ref_->eval(tn, ref_cursor_)) <= rtol_ * std::fabs(truth_.d(tn) - yn) + atol_) {
+        splice_t_ = tn;
+        release_solver();
+        break;
+      }
     }
   }
   return code_ == 0;
 }
 
-double ObserverTrack::dtilde(double t) const {
+double ObserverTrack::eval(double t, std::size_t& cursor) const {
   // the step n with t_[n-1] <= t <= t_[n] (n >= 1), or step 0 at t = 0
   const std::size_t N = t_.size();
-  std::size_t n = std::min(cursor_, N - 1);
+  std::size_t n = std::min(cursor, N - 1);
   if (!(n >= 1 && t_[n - 1] <= t && t <= t_[n])) {
     const auto it = std::lower_bound(t_.begin(), t_.end(), t);
     n = it == t_.end() ? N - 1 : static_cast<std::size_t>(it - t_.begin());
-    cursor_ = n;
+    cursor = n;
   }
   const std::size_t a = off_[n], b = n + 1 < N ? off_[n + 1] : c_.size();
   const double s = t - t_[n];
   double v = 0.0;
   for (std::size_t k = b; k-- > a;) v = v * s + c_[k];
   return v;
+}
+
+void ObserverTrack::release_solver() {
+  if (mem_) CVodeFree(&mem_);
+  mem_ = nullptr;
+}
+
+namespace {
+// The reference's own SUNContext lives as long as the track.
+struct OwnedReference {
+  SUNContext ctx = nullptr;
+  std::unique_ptr<ObserverTrack> track;
+  ~OwnedReference() {
+    track.reset();
+    if (ctx) SUNContext_Free(&ctx);
+  }
+};
+}  // namespace
+
+std::shared_ptr<const ObserverTrack> ObserverReferenceCache::build(const Observer& obs, const Plant& truth,
+                                                                   double rtol, double atol, double t_end,
+                                                                   long max_steps) {
+  auto owner = std::make_shared<OwnedReference>();
+  if (SUNContext_Create(nullptr, &owner->ctx) != 0) return nullptr;
+  // d~(0) = 0: d_hat(0) = d(0)
+  owner->track = std::make_unique<ObserverTrack>(owner->ctx, obs, truth, truth.d(0.0), rtol, atol, t_end, max_steps,
+                                                 ObserverTrack::Tuning{});
+  if (!owner->track->ensure(t_end)) return nullptr;
+  owner->track->release_solver();
+  const ObserverTrack* p = owner->track.get();
+  return std::shared_ptr<const ObserverTrack>(std::move(owner), p);  // aliasing: keeps the context alive
+}
+
+std::shared_ptr<const ObserverTrack> ObserverReferenceCache::get(const Observer& obs, const Plant& truth, double rtol,
+                                                                 double atol, double t_end, long max_steps) {
+  // every input of the reference: d(t) through its samples' parameters, the gains, the tolerances
+  const auto& D = truth.dist;
+  std::vector<double> key{static_cast<double>(truth.example), truth.p.J, D.a1, D.w1, D.a2, D.w2, obs.p.kd, obs.p.c1,
+                          obs.p.c2, obs.p.iota, obs.p.varsigma, rtol, atol, t_end, static_cast<double>(max_steps)};
+  std::lock_guard<std::mutex> lock(m_);
+  auto it = refs_.find(key);
+  if (it != refs_.end()) return it->second;
+  auto r = build(obs, truth, rtol, atol, t_end, max_steps);
+  refs_.emplace(std::move(key), r);
+  return r;
 }
 
 }  // namespace ftaudit::sim

@@ -21,7 +21,22 @@
 // (CVodeGetDky, k = 0..q at t_n); value(t) evaluates it, so d_hat(t) is exactly
 // what CVodeGetDky would return for CVODE's own observer solution.
 // Integration advances on demand (ensure(t)); queries must lie in [0, reached()].
+//
+// Splice (sim.observer_splice, for sweeps): the error dynamics d~' = d'(t) - kd phi2(d~)
+// have a right-hand side that is non-increasing in d~ (phi2 is increasing), so for any
+// two solutions d/dt |d~_a - d~_b| = -kd |phi2(d~_a) - phi2(d~_b)| <= 0: they never
+// separate, and they cannot cross. A track given a reference (the solution from d~(0) = 0
+// with the same d, observer gains and tolerances, integrated once and shared) stops
+// integrating at the first step end t_s where |d~(t_s) - d~_ref(t_s)| <= rtol |d_hat| + atol,
+// one local tolerance, and answers every t > t_s from the reference. The hand-over
+// adds at most that one tolerance to the error, and it does not grow afterwards.
+// The result depends only on the scenario: a reference is a deterministic function of
+// (d, gains, tolerances, t_end), so a cached one and a fresh one give the same bits.
+#include <map>
+#include <memory>
+#include <mutex>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <sundials/sundials_context.h>
@@ -49,9 +64,19 @@ class ObserverTrack {
   /// Integrates until reached() >= min(t, t_end). false on a CVODE failure (see code(), message()).
   bool ensure(double t);
   /// d~(t) and d_hat(t) = d(t) - d~(t) for 0 <= t <= reached().
-  double dtilde(double t) const;
+  double dtilde(double t) const { return spliced() && t > t_.back() ? ref_->eval(t, ref_cursor_) : eval(t, cursor_); }
   double dhat(double t) const { return truth_.d(t) - dtilde(t); }
-  double reached() const { return t_.empty() ? 0.0 : t_.back(); }
+  double reached() const { return spliced() ? t_end_ : (t_.empty() ? 0.0 : t_.back()); }
+  /// The stored polynomial at t with a caller-owned cursor (thread-safe on a const track).
+  double eval(double t, std::size_t& cursor) const;
+
+  /// Hands over to ref (same d, gains, tolerances, t_end; fully integrated) once the
+  /// two solutions agree to one local tolerance (see the header comment).
+  void set_reference(std::shared_ptr<const ObserverTrack> ref) { ref_ = std::move(ref); }
+  bool spliced() const { return splice_t_ >= 0.0; }
+  double splice_time() const { return splice_t_; }
+  /// Frees the CVODE memory once the track is complete (the polynomials stay).
+  void release_solver();
 
   int code() const { return code_; }
   const std::string& message() const { return msg_; }
@@ -83,7 +108,26 @@ class ObserverTrack {
   // step n: polynomial sum_k c_[off_[n] + k] (t - t_[n])^k, valid on [t_[n-1], t_[n]].
   std::vector<double> t_, c_;
   std::vector<std::size_t> off_;
-  mutable std::size_t cursor_ = 0;
+  mutable std::size_t cursor_ = 0, ref_cursor_ = 0;
+  std::shared_ptr<const ObserverTrack> ref_;
+  double splice_t_ = -1.0;
+};
+
+/// References for the splice, shared by the runs of a sweep (thread-safe). Key: every
+/// input of the reference solution.
+class ObserverReferenceCache {
+ public:
+  /// The reference for (truth's d, obs, rtol, atol, t_end, max_steps); built on first use.
+  /// nullptr when its integration failed (the caller then integrates without a splice).
+  std::shared_ptr<const ObserverTrack> get(const Observer& obs, const Plant& truth, double rtol, double atol,
+                                           double t_end, long max_steps);
+  /// Builds one without caching (what a single run does).
+  static std::shared_ptr<const ObserverTrack> build(const Observer& obs, const Plant& truth, double rtol, double atol,
+                                                    double t_end, long max_steps);
+
+ private:
+  std::mutex m_;
+  std::map<std::vector<double>, std::shared_ptr<const ObserverTrack>> refs_;
 };
 
 }  // namespace ftaudit::sim

@@ -228,6 +228,13 @@ const std::vector<Key>& keys() {
       v.push_back(e);
     }
     {
+      Key e{"sim.observer_splice", Kind::boolean,
+            "literal FTDO: hand over to a shared reference solution once they agree to one local tolerance "
+            "(exact by contraction; the sweep's default) (false)"};
+      e.boolean = [](Scenario& s) -> bool& { return s.sim.observer_splice; };
+      v.push_back(e);
+    }
+    {
       Key e{"sim.max_steps", Kind::integer, "max CVODE steps per run, >= 1 (5000000)"};
       e.longint = [](Scenario& s) -> long& { return s.sim.max_steps; };
       v.push_back(e);

@@ -83,6 +83,9 @@ struct SimParams {
   int zeno_max_events = 200;     //   within zeno_window seconds stops the run
   long max_events = 1000000;
   long max_steps = 5000000;      // CVODE internal steps in total
+  // literal FTDO: hand over to a shared reference solution once they agree to one local
+  // tolerance (src/sim/observer_track.hpp; exact by contraction; for sweeps)
+  bool observer_splice = false;
 };
 
 struct Scenario {

@@ -326,9 +326,12 @@ double Loop::eq57_residual(const Point& p, const double* y) const {
   const auto& E = p.E;
   const double x1dot = truth_.f1(y[0]) + truth_.g1(y[0]) * y[1];
   const double x2dot = truth_.f2(y[0], y[1]) + truth_.g2(y[0], y[1]) * u_ + p.d;
-  const Dual a = law_.alpha1(Dual(y[0], x1dot), Dual(p.t, 1.0));
+  // alpha_1 depends on (x1, t) only: along the true flow its derivative equals the
+  // controller's E.alpha1_dot whenever the true x1' is the model's (no f1/g1 mismatch).
+  const double x1dot_model = E.f1 + E.g1 * y[1];
+  const double a1dot = x1dot == x1dot_model ? E.alpha1_dot : law_.alpha1(Dual(y[0], x1dot), Dual(p.t, 1.0)).d;
   const double V1dot = E.Omega1 * ipow(E.e1, 2 * r - 1) * (x1dot - E.xd_dot);
-  const double V2dot = V1dot + E.Omega2 * ipow(E.e2, 2 * r - 1) * (x2dot - a.d);
+  const double V2dot = V1dot + E.Omega2 * ipow(E.e2, 2 * r - 1) * (x2dot - a1dot);
   const double rhs = law_.decay_terms(E) + E.Omega2 * ipow(E.e2, 2 * r - 1) * (p.d - p.dhat) +
                      E.Omega2 * E.g2 * (kLemma5 * s_.trigger.kappa + 0.5 * p.h * p.h);
   // Normalised so that rounding does not look like a violation: > 0 means eq. 57 fails.
@@ -439,6 +442,12 @@ bool Loop::run_cvode() {
   if (split_) {
     track_ = std::make_unique<ObserverTrack>(ctx_, obs_, truth_, s_.init.dhat, s_.sim.rtol, s_.sim.atol, t_end,
                                              s_.sim.max_steps, ObserverTrack::Tuning{});
+    if (s_.sim.observer_splice) {
+      auto ref = opt_.observer_cache
+                     ? opt_.observer_cache->get(obs_, truth_, s_.sim.rtol, s_.sim.atol, t_end, s_.sim.max_steps)
+                     : ObserverReferenceCache::build(obs_, truth_, s_.sim.rtol, s_.sim.atol, t_end, s_.sim.max_steps);
+      if (ref) track_->set_reference(std::move(ref));
+    }
     if (!ensure_observer(0.0, y0.data())) return false;
   }
   Point p = point(0.0, y0.data());

@@ -21,6 +21,8 @@
 
 namespace ftaudit::sim {
 
+class ObserverReferenceCache;
+
 /// Test-only mutations of the reconstructed laws (mutated twins).
 enum class Mutation {
   none,
@@ -34,6 +36,9 @@ struct RunOptions {
   bool naive_baseline = false;    // BDF + dense Newton, CVODE memory rebuilt at each event
   bool check_consistency = false; // evaluate eq. 33 / 56 residuals at the grid points
   Mutation mutation = Mutation::none;
+  /// sim.observer_splice: references shared between runs (a sweep's); nullptr = build one
+  /// per run. The result is the same bits either way.
+  ObserverReferenceCache* observer_cache = nullptr;
 };
 
 enum class RunStatus { ok, solver_failure, non_finite, zeno_guard };
