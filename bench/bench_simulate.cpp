@@ -1,32 +1,55 @@
 // One 20-s run of each paper example in each monitoring mode (Google Benchmark):
-// median wall time, RHS and root-function evaluations, steps, restarts; plus the
-// in-run naive baseline (CVODE BDF with dense Newton, memory rebuilt at each event)
-// and the ratio naive / optimised for the numerical example under continuous
-// monitoring at rtol 1e-8 (the issue's target: <= 2 ms median).
+// median wall time, RHS and root-function evaluations, steps, restarts, for
+//   the reference solver   (sim.solver = cvode: Adams for the plant, the literal FTDO on its own)
+//   the ERK plant solver   (sim.solver = erk)
+//   the sweep's settings   (erk + sim.observer_splice with a shared reference)
+//   the naive baseline     (one coupled CVODE BDF system, difference-quotient Jacobian,
+//                           CVODE memory rebuilt at every event: what a first loop does)
+//   the observer alone     (ObserverTrack over 20 s: the floor of every single run with the
+//                           literal FTDO at this tolerance)
+// and, last, the medians and ratios against the naive loop measured in the same run
+// (issue 2 target: <= 2 ms for numerical/continuous at rtol 1e-8). docs/performance.md.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <functional>
 #include <vector>
 
+#include <sundials/sundials_context.h>
+
+#include "src/sim/observer_track.hpp"
 #include "src/sim/simulate.hpp"
 
 namespace {
 using namespace ftaudit::sim;
 
-Scenario make(Example ex, Monitor m, TriggerMode tr) {
+enum class Variant { reference, erk, sweep, naive };
+
+Scenario make(Example ex, Monitor m, Variant v) {
   Scenario s = default_scenario(ex);
   s.sim.monitor = m;
-  s.trigger.mode = tr;
+  if (v == Variant::erk || v == Variant::sweep) s.sim.solver = Solver::erk;
+  if (v == Variant::sweep) s.sim.observer_splice = true;
   return s;
 }
 
-void run_case(benchmark::State& st, Scenario s, bool naive, bool record) {
+ObserverReferenceCache& shared_cache() {
+  static ObserverReferenceCache c;  // the bench's one sweep
+  return c;
+}
+
+RunOptions options(Variant v) {
   RunOptions o;
-  o.record_trajectory = record;
-  o.record_events = record;
-  o.naive_baseline = naive;
+  o.record_trajectory = o.record_events = false;
+  o.naive_baseline = v == Variant::naive;
+  if (v == Variant::sweep) o.observer_cache = &shared_cache();
+  return o;
+}
+
+void run_case(benchmark::State& st, Scenario s, Variant v) {
+  const RunOptions o = options(v);
   Summary last;
   for (auto _ : st) {
     RunResult r = simulate(s, o);
@@ -41,38 +64,70 @@ void run_case(benchmark::State& st, Scenario s, bool naive, bool record) {
   st.counters["ok"] = last.status == RunStatus::ok ? 1.0 : 0.0;
 }
 
+long observer_alone(Example ex) {
+  const Scenario s = default_scenario(ex);
+  SUNContext ctx = nullptr;
+  SUNContext_Create(nullptr, &ctx);
+  long steps = 0;
+  {
+    ObserverTrack T(ctx, Observer{s.observer}, Plant::truth(s), s.init.dhat, s.sim.rtol, s.sim.atol, s.sim.t_end,
+                    s.sim.max_steps, {});
+    T.ensure(s.sim.t_end);
+    steps = T.steps();
+  }
+  SUNContext_Free(&ctx);
+  return steps;
+}
+
+void observer_case(benchmark::State& st, Example ex) {
+  long steps = 0;
+  for (auto _ : st) benchmark::DoNotOptimize(steps = observer_alone(ex));
+  st.counters["steps"] = static_cast<double>(steps);
+}
+
 void register_all() {
   const std::pair<const char*, Example> exs[] = {{"numerical", Example::numerical}, {"robot_arm", Example::robot_arm}};
   const std::pair<const char*, Monitor> mons[] = {
       {"continuous", Monitor::continuous}, {"sampled", Monitor::sampled}, {"fixed_step", Monitor::fixed_step}};
-  for (auto [en, ex] : exs)
-    for (auto [mn, m] : mons) {
-      const std::string name = std::string("simulate/") + en + "/" + mn + "/aetm";
-      benchmark::RegisterBenchmark(name.c_str(), run_case, make(ex, m, TriggerMode::aetm), false, false)
-          ->Unit(benchmark::kMillisecond)
-          ->Repetitions(5)
-          ->ReportAggregatesOnly(true);
-    }
+  const std::pair<const char*, Variant> vars[] = {
+      {"reference", Variant::reference}, {"erk", Variant::erk}, {"sweep", Variant::sweep}};
+  for (auto [en, ex] : exs) {
+    for (auto [mn, m] : mons)
+      for (auto [vn, v] : vars) {
+        if (m == Monitor::fixed_step && v != Variant::reference) continue;  // no CVODE/ARKODE there
+        const std::string name = std::string("simulate/") + en + "/" + mn + "/aetm/" + vn;
+        benchmark::RegisterBenchmark(name.c_str(), run_case, make(ex, m, v), v)
+            ->Unit(benchmark::kMillisecond)
+            ->Repetitions(5)
+            ->ReportAggregatesOnly(true);
+      }
+    benchmark::RegisterBenchmark((std::string("observer_alone/") + en).c_str(), observer_case, ex)
+        ->Unit(benchmark::kMillisecond)
+        ->Repetitions(5)
+        ->ReportAggregatesOnly(true);
+  }
   benchmark::RegisterBenchmark("naive_bdf_full_reinit/numerical/continuous/aetm", run_case,
-                               make(Example::numerical, Monitor::continuous, TriggerMode::aetm), true, false)
+                               make(Example::numerical, Monitor::continuous, Variant::naive), Variant::naive)
       ->Unit(benchmark::kMillisecond)
       ->Repetitions(5)
       ->ReportAggregatesOnly(true);
 }
 
-double median_ms(const Scenario& s, bool naive, int reps) {
-  RunOptions o;
-  o.record_trajectory = o.record_events = false;
-  o.naive_baseline = naive;
+double median_ms(const std::function<void()>& f, int reps) {
   std::vector<double> t;
   for (int i = 0; i < reps; ++i) {
     const auto a = std::chrono::steady_clock::now();
-    RunResult r = simulate(s, o);
-    benchmark::DoNotOptimize(r.summary.events);
+    f();
     t.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - a).count());
   }
   std::sort(t.begin(), t.end());
   return t[t.size() / 2];
+}
+
+double median_run_ms(Monitor m, Variant v, int reps) {
+  const Scenario s = make(Example::numerical, m, v);
+  const RunOptions o = options(v);
+  return median_ms([&] { benchmark::DoNotOptimize(simulate(s, o).summary.events); }, reps);
 }
 }  // namespace
 
@@ -81,12 +136,20 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
-  const Scenario s = make(Example::numerical, Monitor::continuous, TriggerMode::aetm);
-  const double fast = median_ms(s, false, 21), naive = median_ms(s, true, 11);
-  std::printf("numerical/continuous/aetm rtol %g: median %.3f ms (target 2 ms), naive BDF+full re-init %.3f ms, ratio %.1f\n",
-              s.sim.rtol, fast, naive, naive / fast);
-  Scenario ss = make(Example::numerical, Monitor::sampled, TriggerMode::aetm);
-  std::printf("numerical/sampled/aetm (recording off): median %.3f ms (Monte Carlo budget ~1.5 ms)\n",
-              median_ms(ss, false, 21));
+  // Same-run medians (interleaved would be fairer still; these are back to back).
+  const double naive = median_run_ms(Monitor::continuous, Variant::naive, 11);
+  const double cref = median_run_ms(Monitor::continuous, Variant::reference, 21);
+  const double cerk = median_run_ms(Monitor::continuous, Variant::erk, 21);
+  const double sref = median_run_ms(Monitor::sampled, Variant::reference, 21);
+  const double serk = median_run_ms(Monitor::sampled, Variant::erk, 21);
+  const double ssw = median_run_ms(Monitor::sampled, Variant::sweep, 21);
+  const double obs = median_ms([] { benchmark::DoNotOptimize(observer_alone(Example::numerical)); }, 21);
+  std::printf("numerical, rtol 1e-8, medians (ms) and ratio naive / variant:\n");
+  std::printf("  continuous  naive BDF + full re-init %.3f | reference %.3f (x%.1f) | erk %.3f (x%.1f)  target 2 ms\n",
+              naive, cref, naive / cref, cerk, naive / cerk);
+  std::printf("  sampled     reference %.3f (x%.1f) | erk %.3f (x%.1f) | sweep settings %.3f (x%.1f)  "
+              "budget for 1000 samples/s on 2 cores: 2 ms\n",
+              sref, naive / sref, serk, naive / serk, ssw, naive / ssw);
+  std::printf("  observer alone (literal FTDO, 20 s): %.3f ms, the floor of a single run without the splice\n", obs);
   return 0;
 }

@@ -1,11 +1,15 @@
 // Sweep throughput (issue 5 target: >= 1000 samples/s on 2 cores, numerical
 // example, sampled monitoring). Counters: samples_per_s (wall clock).
-//   BM_SweepSampled/threads:2       the target configuration (paper defaults, t_end = 20 s)
-//   BM_SweepFixedStep/threads:2     fixed-step RK4 monitor at T_s, for comparison
-//   BM_SweepOverhead/threads:2      the sweep machinery alone (trivial model)
+//   BM_SweepSampled/threads:2          the sweep's defaults (apply_sweep_defaults: ERK plant
+//                                      solver, observer splice), paper parameters, t_end = 20 s
+//   BM_SweepSampledReference/threads:2 the same samples with the reference solver (CVODE,
+//                                      no splice): the in-run baseline of the ratio printed last
+//   BM_SweepFixedStep/threads:2        fixed-step RK4 monitor at T_s, for comparison
+//   BM_SweepOverhead/threads:2         the sweep machinery alone (trivial model)
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "montecarlo/sim_model.hpp"
 #include "montecarlo/sweep.hpp"
@@ -16,8 +20,11 @@ namespace sim = ftaudit::sim;
 
 namespace {
 
-void sweep_bench(benchmark::State& state, const char* monitor, std::uint64_t n) {
+double g_rate[2] = {0.0, 0.0};  // [defaults, reference] samples/s, for the ratio
+
+void sweep_bench(benchmark::State& state, const char* monitor, std::uint64_t n, int which = -1) {
   auto base = sim::default_scenario(sim::Example::numerical);
+  if (which != 1) mc::apply_sweep_defaults(base);
   sim::set_value(base, "sim.monitor", monitor);
   mc::SweepConfig c;
   c.n = n;
@@ -36,9 +43,11 @@ void sweep_bench(benchmark::State& state, const char* monitor, std::uint64_t n) 
   // What the same CPU work gives on `threads` uncontended cores.
   state.counters["uncontended_samples_per_s"] = samples / cpu * static_cast<double>(c.threads);
   state.counters["threads"] = static_cast<double>(c.threads);
+  if (which >= 0) g_rate[which] = samples / wall;
 }
 
-void BM_SweepSampled(benchmark::State& state) { sweep_bench(state, "sampled", 8); }
+void BM_SweepSampled(benchmark::State& state) { sweep_bench(state, "sampled", 400, 0); }
+void BM_SweepSampledReference(benchmark::State& state) { sweep_bench(state, "sampled", 100, 1); }
 void BM_SweepFixedStep(benchmark::State& state) { sweep_bench(state, "fixed-step", 400); }
 
 void BM_SweepOverhead(benchmark::State& state) {
@@ -63,6 +72,16 @@ void BM_SweepOverhead(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_SweepSampled)->Arg(2)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK(BM_SweepSampledReference)->Arg(2)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 BENCHMARK(BM_SweepFixedStep)->Arg(2)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 BENCHMARK(BM_SweepOverhead)->Arg(2)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  if (g_rate[0] > 0.0 && g_rate[1] > 0.0)
+    std::printf("sweep numerical/sampled, 2 threads: %.0f samples/s with the sweep defaults (target 1000), "
+                "%.0f with the reference solver, ratio %.1f\n",
+                g_rate[0], g_rate[1], g_rate[0] / g_rate[1]);
+  return 0;
+}

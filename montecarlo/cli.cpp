@@ -75,12 +75,7 @@ void prepare_out(const std::string& dir) {
 
 sim::Scenario base_scenario(const Common& c) {
   sim::Scenario s = sim::default_scenario(sim::parse_example(c.example));
-  sim::set_value(s, "sim.monitor", "sampled");  // the sweep's default (issue 5 performance target)
-  // The sweep's solver defaults (docs/performance.md): the restart-free ERK plant
-  // integrator and the observer splice, which shares one reference FTDO solution
-  // between samples. Both are scenario keys, so scenario.toml (and --replay) carry them.
-  sim::set_value(s, "sim.solver", "erk");
-  sim::set_value(s, "sim.observer_splice", "true");
+  apply_sweep_defaults(s);  // sampled, erk, observer splice (docs/performance.md)
   if (!c.scenario_file.empty()) s = sim::load_scenario_toml(c.scenario_file, s);
   if (!c.monitor.empty()) sim::set_value(s, "sim.monitor", c.monitor);
   for (const auto& kv : c.sets) {

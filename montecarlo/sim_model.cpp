@@ -165,6 +165,12 @@ SampleResult metrics_of(const sim::Scenario& s, const sim::RunResult& r, const Z
   return out;
 }
 
+void apply_sweep_defaults(sim::Scenario& s) {
+  sim::set_value(s, "sim.monitor", "sampled");  // issue 5's performance target
+  sim::set_value(s, "sim.solver", "erk");
+  sim::set_value(s, "sim.observer_splice", "true");
+}
+
 Model make_sim_model(const sim::Scenario& base, const SampleSpace& space, const ZenoOptions& zeno) {
   space.validate();
   Model m;

@@ -64,6 +64,11 @@ const std::vector<std::string>& sim_metric_names();
 SampleResult metrics_of(const sim::Scenario& s, const sim::RunResult& r, const ZenoOptions& zeno);
 
 /// The Model that sweeps `space` around `base`.
+/// The sweep's defaults over an example's scenario: sampled monitoring, the restart-free
+/// ERK plant solver and the observer splice (docs/performance.md). Scenario keys, so a
+/// sweep's scenario.toml and `simulate --replay` carry them; --set overrides them.
+void apply_sweep_defaults(sim::Scenario& s);
+
 Model make_sim_model(const sim::Scenario& base, const SampleSpace& space, const ZenoOptions& zeno = {});
 
 }  // namespace ftaudit::montecarlo

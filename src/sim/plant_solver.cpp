@@ -109,15 +109,15 @@ class Cvode final : public Base {
   }
   int root_info(int* found) override { return CVodeGetRootInfo(mem_, found); }
   int restart(double t, const double* y) override {
-    accumulate();  // CVodeReInit resets the counters
     if (s_.kind == PlantSolverKind::naive) {
-      free();
+      free();  // counts the steps, then rebuilds everything
       if (LS_) SUNLinSolFree(LS_);
       if (A_) SUNMatDestroy(A_);
       LS_ = nullptr;
       A_ = nullptr;
       return init(t, y);
     }
+    accumulate();  // CVodeReInit resets the counters
     load(y);
     return CVodeReInit(mem_, t, y_);
   }

@@ -213,6 +213,7 @@ class Loop final : public OdeSystem {
     if (!track_) return;
     track_rhs_ = track_->rhs_evals();
     track_steps_ = track_->steps();
+    if (track_->spliced()) sum_.observer_splice_s = track_->splice_time();
     track_.reset();
   }
   long track_rhs_ = 0, track_steps_ = 0;
@@ -464,6 +465,7 @@ bool Loop::run_cvode() {
   ps.atol = s_.sim.atol;
   ps.max_steps = s_.sim.max_steps;
   solver_ = make_plant_solver(ps, *this, ctx_);
+  sum_.plant_solver = to_string(ps.kind);
   if (!solver_ok(solver_->init(0.0, y0.data()), "solver init", 0.0, y0.data())) return false;
   Grid out(s_.sim.output_dt, t_end);
   Grid samp(s_.sim.Ts, t_end);
@@ -636,6 +638,7 @@ RunResult Loop::run() {
   pt_e1_.reserve(static_cast<std::size_t>(npts) * 2);
   pt_dt_.reserve(static_cast<std::size_t>(npts) * 2);
   if (s_.sim.monitor == Monitor::fixed_step) {
+    sum_.plant_solver = "fixed-step";
     run_fixed_step();
   } else {
     if (SUNContext_Create(nullptr, &ctx_) != 0) {
@@ -716,6 +719,8 @@ nlohmann::json to_json(const Summary& S) {
   j["root_evals"] = S.root_evals;
   j["steps"] = S.steps;
   j["restarts"] = S.restarts;
+  j["plant_solver"] = S.plant_solver;
+  j["observer_splice_s"] = opt_json(S.observer_splice_s);
   j["wall_s"] = S.wall_s;
   return j;
 }

@@ -100,3 +100,75 @@ TEST(ObserverTrack, ReportsTooMuchWorkWithItsName) {
 }
 
 }  // namespace
+
+namespace {
+using namespace ftaudit::sim;
+
+// The splice: a track handed over to the shared reference agrees with the same track
+// integrated alone, and a reference for another disturbance is never used.
+double worst_gap(const ObserverTrack& a, const ObserverTrack& b, double t_end) {
+  double worst = 0.0;
+  for (int k = 0; k <= 2000; ++k) {
+    const double t = t_end * k / 2000.0;
+    worst = std::max(worst, std::fabs(a.dhat(t) - b.dhat(t)));
+  }
+  return worst;
+}
+
+TEST(ObserverSplice, AHandedOverTrackAgreesWithTheTrackIntegratedAloneForEveryInitialValue) {
+  const Scenario s = default_scenario(Example::numerical);
+  const Observer O{s.observer};
+  const Plant P = Plant::truth(s);
+  auto ref = ObserverReferenceCache::build(O, P, 1e-8, 1e-10, 20.0, 1000000);
+  ASSERT_TRUE(ref);
+  for (double dhat0 : {-1.0, -0.2, 0.0, 0.35, 1.0, 50.0}) {
+    Ctx c;
+    ObserverTrack alone(c.ctx, O, P, dhat0, 1e-8, 1e-10, 20.0, 1000000, {});
+    ObserverTrack spliced(c.ctx, O, P, dhat0, 1e-8, 1e-10, 20.0, 1000000, {});
+    spliced.set_reference(ref);
+    ASSERT_TRUE(alone.ensure(20.0));
+    ASSERT_TRUE(spliced.ensure(20.0));
+    ASSERT_TRUE(spliced.spliced()) << "d_hat(0) = " << dhat0;
+    EXPECT_LT(spliced.splice_time(), 1.0) << "d_hat(0) = " << dhat0;
+    EXPECT_LT(spliced.steps(), alone.steps() / 2) << "d_hat(0) = " << dhat0;
+    // Both are within their own global error of the exact solution (about 1e-7 here, see
+    // the dense-output test): the hand-over adds one local tolerance, never more.
+    EXPECT_LT(worst_gap(alone, spliced, 20.0), 2e-7) << "d_hat(0) = " << dhat0;
+  }
+}
+
+TEST(ObserverSplice, AReferenceForAnotherDisturbanceIsNeverUsed) {
+  // mutated twin: the reference is the solution for a1 = 0.2 instead of 0.1.
+  Scenario s = default_scenario(Example::numerical);
+  const Observer O{s.observer};
+  const Plant P = Plant::truth(s);
+  Scenario wrong = s;
+  wrong.disturbance.a1 = 0.2;
+  auto ref = ObserverReferenceCache::build(O, Plant::truth(wrong), 1e-8, 1e-10, 20.0, 1000000);
+  ASSERT_TRUE(ref);
+  Ctx c;
+  ObserverTrack alone(c.ctx, O, P, 0.3, 1e-8, 1e-10, 20.0, 1000000, {});
+  ObserverTrack guarded(c.ctx, O, P, 0.3, 1e-8, 1e-10, 20.0, 1000000, {});
+  guarded.set_reference(ref);
+  ASSERT_TRUE(alone.ensure(20.0));
+  ASSERT_TRUE(guarded.ensure(20.0));
+  EXPECT_FALSE(guarded.spliced());
+  EXPECT_EQ(worst_gap(alone, guarded, 20.0), 0.0);  // the same bits: the reference was not used
+}
+
+TEST(ObserverSplice, TheCacheGivesTheBitsAFreshBuildGives) {
+  const Scenario s = default_scenario(Example::robot_arm);
+  const Observer O{s.observer};
+  const Plant P = Plant::truth(s);
+  ObserverReferenceCache cache;
+  auto a = cache.get(O, P, 1e-8, 1e-10, 5.0, 1000000);
+  auto b = cache.get(O, P, 1e-8, 1e-10, 5.0, 1000000);
+  auto fresh = ObserverReferenceCache::build(O, P, 1e-8, 1e-10, 5.0, 1000000);
+  ASSERT_TRUE(a && fresh);
+  EXPECT_EQ(a.get(), b.get());  // built once
+  EXPECT_EQ(worst_gap(*a, *fresh, 5.0), 0.0);
+  auto other = cache.get(O, P, 1e-6, 1e-8, 5.0, 1000000);  // another tolerance: another reference
+  EXPECT_NE(other.get(), a.get());
+}
+
+}  // namespace

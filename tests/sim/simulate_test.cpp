@@ -1,4 +1,5 @@
 #include "src/sim/simulate.hpp"
+#include "src/sim/observer_track.hpp"
 
 #include <gtest/gtest.h>
 
@@ -333,4 +334,48 @@ TEST(Simulate, NaiveBaselineAgreesWithTheOptimisedLoop) {
   // docs/reconstruction.md): only require the same order.
   EXPECT_NEAR(static_cast<double>(a.events), static_cast<double>(b.events), 0.25 * static_cast<double>(a.events));
   EXPECT_NEAR(a.max_abs_u, b.max_abs_u, 1e-6 * a.max_abs_u);
+}
+
+// --- the sweep's solver settings ------------------------------------------------
+
+TEST(SweepSettings, ASharedReferenceGivesTheBitsAPrivateOneGives) {
+  Scenario s = default_scenario(Example::numerical);
+  s.sim.monitor = Monitor::sampled;
+  s.sim.solver = Solver::erk;
+  s.sim.observer_splice = true;
+  s.init.dhat = 0.4;
+  ObserverReferenceCache cache;
+  RunOptions shared = quiet();
+  shared.observer_cache = &cache;
+  const json a = strip(to_json(simulate(s, quiet()).summary));
+  const json b = strip(to_json(simulate(s, shared).summary));
+  const json c = strip(to_json(simulate(s, shared).summary));  // cached reference reused
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(b, c);
+  ASSERT_FALSE(a["observer_splice_s"].is_null());
+  EXPECT_LT(a["observer_splice_s"].get<double>(), 1.0);
+  EXPECT_EQ(a["plant_solver"], "erk");
+}
+
+TEST(SweepSettings, ErkWithTheSpliceAgreesWithTheReferenceSolverOnTheConvergedMetrics) {
+  Scenario s = default_scenario(Example::numerical);
+  s.sim.monitor = Monitor::sampled;
+  s.init.x1 = 0.3;
+  s.init.dhat = -0.5;
+  const Summary ref = simulate(s, quiet()).summary;  // CVODE, no splice
+  s.sim.solver = Solver::erk;
+  s.sim.observer_splice = true;
+  const Summary fast = simulate(s, quiet()).summary;
+  ASSERT_EQ(ref.status, RunStatus::ok);
+  ASSERT_EQ(fast.status, RunStatus::ok);
+  EXPECT_EQ(ref.plant_solver, "cvode-adams");
+  EXPECT_NEAR(fast.margin_e1, ref.margin_e1, 1e-6);
+  EXPECT_NEAR(fast.margin_e2, ref.margin_e2, 1e-6);
+  EXPECT_NEAR(fast.max_abs_u, ref.max_abs_u, 1e-3 * ref.max_abs_u);
+  ASSERT_TRUE(fast.band_1pct_s && ref.band_1pct_s);
+  EXPECT_NEAR(*fast.band_1pct_s, *ref.band_1pct_s, 0.03);
+  ASSERT_TRUE(fast.observer_settling_s && ref.observer_settling_s);
+  EXPECT_NEAR(*fast.observer_settling_s, *ref.observer_settling_s, 0.011);
+  // event counts: within the measured solver spread (tests/answers/event_spread.json)
+  EXPECT_NEAR(static_cast<double>(fast.events), static_cast<double>(ref.events), 0.25 * static_cast<double>(ref.events));
 }
