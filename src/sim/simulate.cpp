@@ -247,6 +247,7 @@ class Loop final : public OdeSystem {
   double prev_t_ = 0.0, prev_varpi_ = 0.0, prev_rho_ = 0.0;
   long prev_event_count_ = -1;
   long eq57_points_ = 0;
+  double prev_e1_ = 0.0, prev_e1dot_ = 0.0, prev_e1_t_ = -1.0;
 };
 
 bool Loop::solver_ok(int flag, const char* what, double t, const double* y) {
@@ -387,6 +388,15 @@ void Loop::observe(const Point& p, const double* y, bool record) {
   max_xd_ = std::max(max_xd_, std::fabs(p.xd));
   max_d_ = std::max(max_d_, std::fabs(p.d));
   const double dtil = y[2] - p.d;
+  {
+    const double e1dot = truth_.f1(y[0]) + truth_.g1(y[0]) * y[1] - p.E.xd_dot;
+    if (!pt_t_.empty() && p.t > prev_e1_t_ && ((p.e1 > 0.0 && prev_e1_ < 0.0) || (p.e1 < 0.0 && prev_e1_ > 0.0)) &&
+        std::fabs(e1dot) >= 1e-6 && std::fabs(prev_e1dot_) >= 1e-6 && (e1dot > 0.0) == (prev_e1dot_ > 0.0))
+      ++sum_.e1_transversal_crossings;
+    prev_e1_ = p.e1;
+    prev_e1dot_ = e1dot;
+    prev_e1_t_ = p.t;
+  }
   pt_t_.push_back(p.t);
   pt_e1_.push_back(ae1);
   pt_dt_.push_back(std::fabs(dtil));
@@ -712,6 +722,7 @@ nlohmann::json to_json(const Summary& S) {
   j["max_abs_u"] = S.max_abs_u;
   j["max_abs_varpi"] = S.max_abs_varpi;
   j["max_abs_varpi_dot"] = S.max_abs_varpi_dot;
+  j["e1_transversal_crossings"] = S.e1_transversal_crossings;
   j["worst_eq57_residual"] = S.worst_eq57_residual;
   j["worst_eq33_residual"] = S.worst_eq33_residual;
   j["worst_eq56_residual"] = S.worst_eq56_residual;

@@ -68,6 +68,10 @@ struct Summary {
   std::optional<double> observer_settling_s;  // band sim.observer_band * max|d|
   double max_abs_u = 0.0, max_abs_varpi = 0.0;
   double max_abs_varpi_dot = 0.0;  // difference-quotient estimate between events
+  // Sign changes of e1 between consecutive evaluation points with e1' of one sign, |e1'| >= 1e-6,
+  // at both: transversal zero crossings, where alpha_1' ~ |e1|^{r(v-1)} e1' is unbounded for
+  // v < 1 (Erratum R8). A structural count: it does not depend on the solver resolving the cusp.
+  long e1_transversal_crossings = 0;
   // max over the grid of (V2' - RHS of eq. 57) / max(1, |V2'|, |RHS|) where |e_m| <= rho|u| + h
   // (eq. 50 holds); <= 0 means eq. 57 held everywhere it is claimed.
   double worst_eq57_residual = -HUGE_VAL;

@@ -379,3 +379,13 @@ TEST(SweepSettings, ErkWithTheSpliceAgreesWithTheReferenceSolverOnTheConvergedMe
   // event counts: within the measured solver spread (tests/answers/event_spread.json)
   EXPECT_NEAR(static_cast<double>(fast.events), static_cast<double>(ref.events), 0.25 * static_cast<double>(ref.events));
 }
+
+TEST(StructuralZenoEvidence, TransversalCrossingsOfE1AreCountedAndAbsentBeforeTheFirstCrossing) {
+  Scenario s = default_scenario(Example::numerical);
+  const Summary full = simulate(s, quiet()).summary;
+  ASSERT_EQ(full.status, RunStatus::ok);
+  EXPECT_GT(full.e1_transversal_crossings, 5);  // e1 changes sign repeatedly while it converges
+  s.sim.t_end = 0.05;  // e1(0) = 0.6: no crossing yet
+  const Summary early = simulate(s, quiet()).summary;
+  EXPECT_EQ(early.e1_transversal_crossings, 0);
+}
