@@ -45,6 +45,11 @@ std::string cvode_name(int code) {
   }
 }
 
+void store_sundials_message(int, const char* module, const char* function, char* msg, void* string_ptr) {
+  *static_cast<std::string*>(string_ptr) =
+      std::string(module ? module : "") + "/" + (function ? function : "") + ": " + (msg ? msg : "");
+}
+
 std::string arkode_name(int code) {
   switch (code) {
     case ARK_SUCCESS: return "ARK_SUCCESS";

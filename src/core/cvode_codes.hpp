@@ -13,6 +13,10 @@ std::string cvode_name(int code);
 /// The same for SUNDIALS ARKODE ("ARK_SUCCESS", "ARK_TOO_MUCH_WORK", ...; "ARK_UNKNOWN(<code>)").
 std::string arkode_name(int code);
 
+/// A CVODE/ARKODE error handler (CVodeSetErrHandlerFn, ERKStepSetErrHandlerFn) that
+/// stores "module/function: message" in the std::string passed as its eh_data.
+void store_sundials_message(int error_code, const char* module, const char* function, char* msg, void* string_ptr);
+
 /// true for CV_SUCCESS, CV_TSTOP_RETURN, CV_ROOT_RETURN, CV_WARNING.
 inline bool cvode_ok(int code) { return code >= 0; }
 

@@ -28,10 +28,6 @@ int track_ewt(N_Vector y, N_Vector w, void* ud) {
   NV_Ith_S(w, 0) = T->weight(t, NV_Ith_S(y, 0));
   return 0;
 }
-void track_err(int, const char* module, const char* function, char* msg, void* ud) {
-  static_cast<ObserverTrack*>(ud)->cvode_msg =
-      std::string(module ? module : "") + "/" + (function ? function : "") + ": " + (msg ? msg : "");
-}
 }  // namespace
 
 void ObserverTrack::rhs(double t, double y, double& yd) {
@@ -66,7 +62,7 @@ ObserverTrack::ObserverTrack(SUNContext ctx, const Observer& obs, const Plant& t
   }
   A_ = SUNDenseMatrix(1, 1, ctx_);
   LS_ = SUNLinSol_Dense(y_, A_, ctx_);
-  ok(CVodeSetErrHandlerFn(mem_, track_err, this), "CVodeSetErrHandlerFn") &&
+  ok(CVodeSetErrHandlerFn(mem_, store_sundials_message, &cvode_msg), "CVodeSetErrHandlerFn") &&
       ok(CVodeInit(mem_, track_rhs, 0.0, y_), "CVodeInit") && ok(CVodeSetUserData(mem_, this), "CVodeSetUserData") &&
       ok(CVodeWFtolerances(mem_, track_ewt), "CVodeWFtolerances") &&
       ok(CVodeSetMaxNumSteps(mem_, std::max(1L, max_steps)), "CVodeSetMaxNumSteps") &&

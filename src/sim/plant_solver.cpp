@@ -37,10 +37,6 @@ int sys_jac(sunrealtype t, N_Vector y, N_Vector, SUNMatrix J, void* ud, N_Vector
   static_cast<OdeSystem*>(ud)->jacobian(t, N_VGetArrayPointer(y), SM_DATA_D(J));
   return 0;
 }
-void sys_err(int, const char* module, const char* function, char* msg, void* ud) {
-  *static_cast<std::string*>(ud) =
-      std::string(module ? module : "") + "/" + (function ? function : "") + ": " + (msg ? msg : "");
-}
 
 /// Vector, matrix and linear solver shared by the implementations.
 class Base : public PlantSolver {
@@ -80,7 +76,7 @@ class Cvode final : public Base {
     load(y0);
     mem_ = CVodeCreate(s_.kind == PlantSolverKind::cvode_adams ? CV_ADAMS : CV_BDF, ctx_);
     if (!mem_) return CV_MEM_FAIL;
-    int f = CVodeSetErrHandlerFn(mem_, sys_err, &msg_);
+    int f = CVodeSetErrHandlerFn(mem_, store_sundials_message, &msg_);
     if (f == CV_SUCCESS) f = CVodeInit(mem_, sys_rhs, t0, y_);
     if (f == CV_SUCCESS) f = CVodeSetUserData(mem_, &sys_);
     if (f == CV_SUCCESS) f = CVodeSStolerances(mem_, s_.rtol, s_.atol);
@@ -152,7 +148,7 @@ class Erk final : public Base {
     load(y0);
     mem_ = ERKStepCreate(sys_rhs, t0, y_, ctx_);
     if (!mem_) return ARK_MEM_FAIL;
-    int f = ERKStepSetErrHandlerFn(mem_, sys_err, &msg_);
+    int f = ERKStepSetErrHandlerFn(mem_, store_sundials_message, &msg_);
     if (f == ARK_SUCCESS) f = ERKStepSetUserData(mem_, &sys_);
     if (f == ARK_SUCCESS) f = ERKStepSStolerances(mem_, s_.rtol, s_.atol);
     if (f == ARK_SUCCESS) f = ERKStepSetMaxNumSteps(mem_, std::max(1L, s_.max_steps));
