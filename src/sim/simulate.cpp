@@ -67,11 +67,12 @@ class Loop final : public OdeSystem {
   // --- closed-loop right-hand side (u held) --------------------------------
   void rhs(double t, const double* y, double* yd) override {
     ++rhs_evals_;
-    const double x1 = y[0], x2 = y[1], dhat = y[2];
+    const double x1 = y[0], x2 = y[1];
     const double d = truth_.d(t);
     yd[0] = truth_.f1(x1) + truth_.g1(x1) * x2;
     yd[1] = truth_.f2(x1, x2) + truth_.g2(x1, x2) * u_ + d;
-    if (split_) return;
+    if (split_) return;  // y = (x1, x2): the FTDO is the ObserverTrack's
+    const double dhat = y[2];
     if (n_ == 3) {
       yd[2] = obs_.dhat_dot_literal(d - dhat);
     } else {
@@ -84,12 +85,13 @@ class Loop final : public OdeSystem {
   template <class Set>
   void jac(double t, const double* y, Set J) const {
     (void)t;
-    const double x1 = y[0], x2 = y[1], dhat = y[2];
+    const double x1 = y[0], x2 = y[1];
     J(0, 0, truth_.df1(x1) + truth_.dg1(x1) * x2);
     J(0, 1, truth_.g1(x1));
     J(1, 0, truth_.df2_dx1(x1, x2));
     J(1, 1, truth_.df2_dx2(x1, x2) + truth_.dg2_dx2(x1, x2) * u_);
     if (split_) return;
+    const double dhat = y[2];
     if (n_ == 3) {
       J(2, 2, -obs_.p.kd * obs_.dphi2(truth_.d(t) - dhat));
     } else {
