@@ -49,6 +49,7 @@ class Base : public PlantSolver {
     if (A_) SUNMatDestroy(A_);
     if (NLS_) SUNNonlinSolFree(NLS_);
     if (y_) N_VDestroy(y_);
+    if (tmp_) N_VDestroy(tmp_);
   }
   Base(const Base&) = delete;
   Base& operator=(const Base&) = delete;
@@ -57,6 +58,11 @@ class Base : public PlantSolver {
 
  protected:
   void load(const double* y0) { std::copy(y0, y0 + s_.n, N_VGetArrayPointer(y_)); }
+  N_Vector tmp() {
+    if (!tmp_) tmp_ = N_VNew_Serial(s_.n, ctx_);
+    return tmp_;
+  }
+  N_Vector tmp_ = nullptr;
   PlantSolverSettings s_;
   OdeSystem& sys_;
   SUNContext ctx_;
@@ -102,6 +108,15 @@ class Cvode final : public Base {
   int advance(double tout, double& t) override {
     msg_.clear();
     return CVode(mem_, tout, y_, &t, CV_NORMAL);
+  }
+  int step(double tout, double& t) override {
+    msg_.clear();
+    return CVode(mem_, tout, y_, &t, CV_ONE_STEP);
+  }
+  int dense(double t, double* y) override {
+    const int f = CVodeGetDky(mem_, t, 0, tmp());
+    if (f == CV_SUCCESS) std::copy(N_VGetArrayPointer(tmp_), N_VGetArrayPointer(tmp_) + s_.n, y);
+    return f;
   }
   int root_info(int* found) override { return CVodeGetRootInfo(mem_, found); }
   int restart(double t, const double* y) override {
@@ -165,6 +180,15 @@ class Erk final : public Base {
   int advance(double tout, double& t) override {
     msg_.clear();
     return ERKStepEvolve(mem_, tout, y_, &t, ARK_NORMAL);
+  }
+  int step(double tout, double& t) override {
+    msg_.clear();
+    return ERKStepEvolve(mem_, tout, y_, &t, ARK_ONE_STEP);
+  }
+  int dense(double t, double* y) override {
+    const int f = ERKStepGetDky(mem_, t, 0, tmp());
+    if (f == ARK_SUCCESS) std::copy(N_VGetArrayPointer(tmp_), N_VGetArrayPointer(tmp_) + s_.n, y);
+    return f;
   }
   int root_info(int* found) override { return ERKStepGetRootInfo(mem_, found); }
   int restart(double t, const double* y) override {

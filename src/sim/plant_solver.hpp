@@ -50,6 +50,10 @@ class PlantSolver {
   virtual int init(double t0, const double* y0) = 0;
   /// Integrates towards tout; t is the time reached (tout, or a root).
   virtual int advance(double tout, double& t) = 0;
+  /// One internal step towards tout (t: the step's end, or a root inside it).
+  virtual int step(double tout, double& t) = 0;
+  /// The solver's interpolant at t inside the last step (CVodeGetDky / ERKStepGetDky, k = 0).
+  virtual int dense(double t, double* y) = 0;
   virtual int root_info(int* found) = 0;
   virtual int restart(double t, const double* y) = 0;
   /// The state at the time last returned by advance() (length n).

@@ -483,62 +483,76 @@ bool Loop::run_cvode() {
   Grid samp(s_.sim.Ts, t_end);
   samp.j = 1;
   const bool sampled = !continuous;
-  double t = 0.0;
-  double* y = solver_->y();
   // t = 0 grid point
   observe(p, y0.data(), opt_.record_trajectory);
   out.j = 1;
-  while (t < t_end) {
-    double tout = t_end;
-    bool at_out = false, at_samp = false;
-    if (!out.done() && out.next() <= tout) tout = out.next();
-    if (sampled && !samp.done() && samp.next() <= tout) tout = samp.next();
-    if (!out.done() && out.next() == tout) at_out = true;
-    if (sampled && !samp.done() && samp.next() == tout) at_samp = true;
-    const int flag = solver_->advance(tout, t);
+  bool end_done = false;
+  // One internal step at a time; every query instant (output grid, sampling instants,
+  // t_end) inside the step is answered from the solver's interpolant, in time order,
+  // before a root found in the step is acted on. A control update at a sampling instant
+  // restarts the solver there and discards the rest of the step (and any root in it).
+  std::array<double, 4> yq{};
+  double tr = 0.0;
+  for (;;) {
+    const int flag = solver_->step(t_end, tr);
     if (sum_.status != RunStatus::ok) return false;  // the observer track failed inside a callback
-    if (!solver_ok(flag, "advance", t, full(t, y).data())) return false;
-    if (flag != CV_ROOT_RETURN) t = tout;
-    if (!ensure_observer(t, y)) return false;
-    std::array<double, 4> yf = full(t, y);
-    if (flag == CV_ROOT_RETURN) {
-      int found[3] = {0, 0, 0};
-      if (!solver_ok(solver_->root_info(found), "root_info", t, yf.data())) return false;
-      p = point(t, yf.data());
-      if (found[0] || found[1]) {
-        observe(p, yf.data(), false);
-        sum_.constraints_ok = false;
-        char buf[200];
-        std::snprintf(buf, sizeof buf, "%s reached the barrier (e1 = %.17g, e2 = %.17g)", found[0] ? "e1" : "e2", p.e1,
-                      p.e2);
-        fail(RunStatus::non_finite, buf, t, yf.data());
-        return false;
+    double* ys = solver_->y();
+    if (!solver_ok(flag, "step", tr, full(tr, ys).data())) return false;
+    const bool root = flag == CV_ROOT_RETURN;  // == ARK_ROOT_RETURN
+    bool restarted = false;
+    for (;;) {
+      double tq = HUGE_VAL;
+      if (!out.done()) tq = out.next();
+      if (sampled && !samp.done()) tq = std::min(tq, samp.next());
+      if (!end_done) tq = std::min(tq, t_end);
+      if (tq == HUGE_VAL || tq > tr) break;
+      const bool at_out = !out.done() && out.next() == tq;
+      const bool at_samp = sampled && !samp.done() && samp.next() == tq;
+      if (tq >= t_end) end_done = true;
+      if (!solver_ok(solver_->dense(tq, yq.data()), "dense output", tq, full(tr, ys).data())) return false;
+      if (!ensure_observer(tq, yq.data())) return false;
+      std::array<double, 4> yf = full(tq, yq.data());
+      p = point(tq, yf.data());
+      if (!check_finite(tq, yf.data(), p)) return false;
+      if (at_out) {
+        observe(p, yf.data(), opt_.record_trajectory);
+        ++out.j;
       }
+      if (at_samp) {
+        ++samp.j;
+        if (tq < t_end && (s_.trigger.mode == TriggerMode::ttm || p.cond >= 0.0)) {
+          if (!at_out) observe(p, yf.data(), false);
+          if (!fire(tq, yf.data(), p)) return false;
+          ++restarts_;
+          if (!solver_ok(solver_->restart(tq, yq.data()), "restart", tq, yf.data())) return false;
+          restarted = true;
+          break;
+        }
+      }
+      if (!at_out && !at_samp) observe(p, yf.data(), false);  // t_end off the grid
+    }
+    if (restarted) continue;
+    if (end_done && out.done() && (!sampled || samp.done())) return true;
+    if (!root || tr > t_end) continue;
+    int found[3] = {0, 0, 0};
+    if (!ensure_observer(tr, ys)) return false;
+    std::array<double, 4> yf = full(tr, ys);
+    if (!solver_ok(solver_->root_info(found), "root_info", tr, yf.data())) return false;
+    p = point(tr, yf.data());
+    if (found[0] || found[1]) {
       observe(p, yf.data(), false);
-      if (!fire(t, yf.data(), p)) return false;
-      ++restarts_;
-      if (!solver_ok(solver_->restart(t, y), "restart", t, yf.data())) return false;
-      continue;
+      sum_.constraints_ok = false;
+      char buf[200];
+      std::snprintf(buf, sizeof buf, "%s reached the barrier (e1 = %.17g, e2 = %.17g)", found[0] ? "e1" : "e2", p.e1,
+                    p.e2);
+      fail(RunStatus::non_finite, buf, tr, yf.data());
+      return false;
     }
-    // reached tout
-    p = point(t, yf.data());
-    if (!check_finite(t, yf.data(), p)) return false;
-    if (at_out) {
-      observe(p, yf.data(), opt_.record_trajectory);
-      ++out.j;
-    }
-    if (at_samp) {
-      ++samp.j;
-      if (t < t_end && (s_.trigger.mode == TriggerMode::ttm || p.cond >= 0.0)) {
-        if (!at_out) observe(p, yf.data(), false);
-        if (!fire(t, yf.data(), p)) return false;
-        ++restarts_;
-        if (!solver_ok(solver_->restart(t, y), "restart", t, yf.data())) return false;
-      }
-    }
-    if (!at_out && !at_samp && t >= t_end) observe(p, yf.data(), false);
+    observe(p, yf.data(), false);
+    if (!fire(tr, yf.data(), p)) return false;
+    ++restarts_;
+    if (!solver_ok(solver_->restart(tr, ys), "restart", tr, yf.data())) return false;
   }
-  return true;
 }
 
 bool Loop::run_fixed_step() {

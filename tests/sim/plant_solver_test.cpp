@@ -102,6 +102,30 @@ TEST_P(PlantSolverContract, RestartsFromANewStateAndRightHandSideAndKeepsCountin
   EXPECT_GT(S->steps(), before);
 }
 
+TEST_P(PlantSolverContract, StepsOneAtATimeAndInterpolatesInsideTheLastStep) {
+  Oscillator sys;
+  auto S = make(sys, {-1});
+  const double y0[2] = {1.0, 0.0};
+  ASSERT_EQ(S->init(0.0, y0), 0);
+  double t = 0.0, prev = 0.0;
+  bool root_seen = false;
+  for (int k = 0; k < 100000 && t < 2.0; ++k) {
+    const int f = S->step(10.0, t);
+    ASSERT_GE(f, 0) << S->code_name(f);
+    ASSERT_GE(t, prev);
+    const double mid = 0.5 * (prev + t);
+    double y[2];
+    ASSERT_EQ(S->dense(mid, y), 0);
+    EXPECT_NEAR(y[0], std::cos(mid), 1e-7) << "t = " << mid;
+    if (f == 2) {
+      EXPECT_NEAR(t, std::numbers::pi / 3.0, 1e-8);
+      root_seen = true;
+    }
+    prev = t;
+  }
+  EXPECT_TRUE(root_seen);
+}
+
 TEST_P(PlantSolverContract, ReportsTooMuchWorkAsANamedNegativeCode) {
   Oscillator sys;
   auto S = make(sys, {}, 3);
