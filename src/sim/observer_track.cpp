@@ -138,11 +138,12 @@ double ObserverTrack::eval(double t, std::size_t& cursor) const {
   // the step n with t_[n-1] <= t <= t_[n] (n >= 1), or step 0 at t = 0
   const std::size_t N = t_.size();
   std::size_t n = std::min(cursor, N - 1);
+  if (n + 1 < N && t > t_[n] && t <= t_[n + 1]) ++n;  // queries mostly move forward by one step
   if (!(n >= 1 && t_[n - 1] <= t && t <= t_[n])) {
     const auto it = std::lower_bound(t_.begin(), t_.end(), t);
     n = it == t_.end() ? N - 1 : static_cast<std::size_t>(it - t_.begin());
-    cursor = n;
   }
+  cursor = n;
   const std::size_t a = off_[n], b = n + 1 < N ? off_[n + 1] : c_.size();
   const double s = t - t_[n];
   double v = 0.0;
