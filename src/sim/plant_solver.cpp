@@ -105,12 +105,13 @@ class Cvode final : public Base {
     }
     return f;
   }
-  int advance(double tout, double& t) override {
-    msg_.clear();
-    return CVode(mem_, tout, y_, &t, CV_NORMAL);
-  }
   int step(double tout, double& t) override {
     msg_.clear();
+    // CV_ONE_STEP: CVODE's mxstep counts per call, so the run's budget is counted here
+    if (steps() >= s_.max_steps) {
+      msg_ = "more than max_steps = " + std::to_string(s_.max_steps) + " steps in total";
+      return CV_TOO_MUCH_WORK;
+    }
     return CVode(mem_, tout, y_, &t, CV_ONE_STEP);
   }
   int dense(double t, double* y) override {
@@ -177,12 +178,13 @@ class Erk final : public Base {
     }
     return f;
   }
-  int advance(double tout, double& t) override {
-    msg_.clear();
-    return ERKStepEvolve(mem_, tout, y_, &t, ARK_NORMAL);
-  }
   int step(double tout, double& t) override {
     msg_.clear();
+    // ARK_ONE_STEP: ARKODE's mxstep counts per call, so the run's budget is counted here
+    if (steps() >= s_.max_steps) {
+      msg_ = "more than max_steps = " + std::to_string(s_.max_steps) + " steps in total";
+      return ARK_TOO_MUCH_WORK;
+    }
     return ERKStepEvolve(mem_, tout, y_, &t, ARK_ONE_STEP);
   }
   int dense(double t, double* y) override {

@@ -40,7 +40,7 @@ struct PlantSolverSettings {
   int n = 2;
   std::vector<int> root_directions;  // one per root function: -1, 0 or +1
   double rtol = 1e-8, atol = 1e-10;
-  long max_steps = 5000000;
+  long max_steps = 5000000;  // accepted steps in total, over every restart
 };
 
 class PlantSolver {
@@ -48,15 +48,13 @@ class PlantSolver {
   virtual ~PlantSolver() = default;
   /// All return SUNDIALS codes (>= 0: success; 2 = root found).
   virtual int init(double t0, const double* y0) = 0;
-  /// Integrates towards tout; t is the time reached (tout, or a root).
-  virtual int advance(double tout, double& t) = 0;
   /// One internal step towards tout (t: the step's end, or a root inside it).
   virtual int step(double tout, double& t) = 0;
   /// The solver's interpolant at t inside the last step (CVodeGetDky / ERKStepGetDky, k = 0).
   virtual int dense(double t, double* y) = 0;
   virtual int root_info(int* found) = 0;
   virtual int restart(double t, const double* y) = 0;
-  /// The state at the time last returned by advance() (length n).
+  /// The state at the time last returned by step() (length n).
   virtual double* y() = 0;
   virtual long steps() const = 0;  // accepted steps since construction
   virtual std::string code_name(int code) const = 0;

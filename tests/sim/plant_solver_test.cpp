@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -38,6 +39,26 @@ struct Ctx {
   ~Ctx() { SUNContext_Free(&ctx); }
 };
 
+// What the closed loop does: steps until tout lies in the last step (or a root comes
+// first), then reads the state at tout from the interpolant. Returns the last step's code;
+// t is tout, or the root's time, and y the state there.
+int advance(PlantSolver& S, double tout, double& t, double* y) {
+  int f = 0;
+  double tr = t;
+  do {
+    f = S.step(tout, tr);
+    if (f < 0) return f;
+    if (f == 2 && tr <= tout) {
+      t = tr;
+      std::copy(S.y(), S.y() + 2, y);
+      return f;
+    }
+  } while (tr < tout);
+  t = tout;
+  const int d = S.dense(tout, y);
+  return d < 0 ? d : 0;
+}
+
 class PlantSolverContract : public ::testing::TestWithParam<PlantSolverKind> {
  protected:
   std::unique_ptr<PlantSolver> make(Oscillator& sys, std::vector<int> dirs, long max_steps = 100000) {
@@ -58,12 +79,12 @@ TEST_P(PlantSolverContract, ReachesToutWithTheRequestedAccuracy) {
   auto S = make(sys, {});
   const double y0[2] = {1.0, 0.0};
   ASSERT_EQ(S->init(0.0, y0), 0) << S->message();
-  double t = 0.0;
-  const int f = S->advance(2.0, t);
+  double t = 0.0, y[2];
+  const int f = advance(*S, 2.0, t, y);
   ASSERT_GE(f, 0) << S->code_name(f);
   EXPECT_EQ(t, 2.0);
-  EXPECT_NEAR(S->y()[0], std::cos(2.0), 1e-7);
-  EXPECT_NEAR(S->y()[1], -std::sin(2.0), 1e-7);
+  EXPECT_NEAR(y[0], std::cos(2.0), 1e-7);
+  EXPECT_NEAR(y[1], -std::sin(2.0), 1e-7);
   EXPECT_GT(S->steps(), 0);
 }
 
@@ -72,14 +93,14 @@ TEST_P(PlantSolverContract, LocatesAFallingRootAndIgnoresTheRisingOne) {
   auto S = make(sys, {-1});
   const double y0[2] = {1.0, 0.0};  // y0 = cos t: falls through 0.5 at pi/3, rises at 5pi/3
   ASSERT_EQ(S->init(0.0, y0), 0);
-  double t = 0.0;
-  ASSERT_EQ(S->advance(7.0, t), 2) << "expected a root return";
+  double t = 0.0, y[2];
+  ASSERT_EQ(advance(*S, 7.0, t, y), 2) << "expected a root return";
   EXPECT_NEAR(t, std::numbers::pi / 3.0, 1e-8);
   int found[1] = {0};
   ASSERT_EQ(S->root_info(found), 0);
   EXPECT_EQ(found[0], -1);
   // next falling crossing: 7 pi / 3 (> 7), so tout is reached
-  ASSERT_EQ(S->advance(7.0, t), 0);
+  ASSERT_EQ(advance(*S, 7.0, t, y), 0);
   EXPECT_EQ(t, 7.0);
 }
 
@@ -88,17 +109,18 @@ TEST_P(PlantSolverContract, RestartsFromANewStateAndRightHandSideAndKeepsCountin
   auto S = make(sys, {});
   const double y0[2] = {1.0, 0.0};
   ASSERT_EQ(S->init(0.0, y0), 0);
-  double t = 0.0;
-  ASSERT_GE(S->advance(1.0, t), 0);
+  double t = 0.0, y[2];
+  ASSERT_GE(advance(*S, 1.0, t, y), 0);
   const long before = S->steps();
   sys.c = 1.0;  // the held input jumps
   const double y1[2] = {0.25, -0.5};
   ASSERT_EQ(S->restart(1.0, y1), 0) << S->message();
-  ASSERT_GE(S->advance(2.5, t), 0);
+  t = 1.0;
+  ASSERT_GE(advance(*S, 2.5, t, y), 0);
   // y0 = 1 + (0.25 - 1) cos(s) - 0.5 sin(s), s = t - 1
   const double s = 1.5;
-  EXPECT_NEAR(S->y()[0], 1.0 - 0.75 * std::cos(s) - 0.5 * std::sin(s), 1e-7);
-  EXPECT_NEAR(S->y()[1], 0.75 * std::sin(s) - 0.5 * std::cos(s), 1e-7);
+  EXPECT_NEAR(y[0], 1.0 - 0.75 * std::cos(s) - 0.5 * std::sin(s), 1e-7);
+  EXPECT_NEAR(y[1], 0.75 * std::sin(s) - 0.5 * std::cos(s), 1e-7);
   EXPECT_GT(S->steps(), before);
 }
 
@@ -131,8 +153,8 @@ TEST_P(PlantSolverContract, ReportsTooMuchWorkAsANamedNegativeCode) {
   auto S = make(sys, {}, 3);
   const double y0[2] = {1.0, 0.0};
   ASSERT_EQ(S->init(0.0, y0), 0);
-  double t = 0.0;
-  const int f = S->advance(100.0, t);
+  double t = 0.0, y[2];
+  const int f = advance(*S, 100.0, t, y);
   ASSERT_LT(f, 0);
   EXPECT_NE(S->code_name(f).find("TOO_MUCH_WORK"), std::string::npos) << S->code_name(f);
   EXPECT_FALSE(S->message().empty());
@@ -144,8 +166,8 @@ TEST_P(PlantSolverContract, ReportsAFailingRootFunctionAsANamedNegativeCode) {
   auto S = make(sys, {-1});
   const double y0[2] = {1.0, 0.0};
   int f = S->init(0.0, y0);
-  double t = 0.0;
-  if (f >= 0) f = S->advance(1.0, t);
+  double t = 0.0, y[2];
+  if (f >= 0) f = advance(*S, 1.0, t, y);
   ASSERT_LT(f, 0);
   EXPECT_NE(S->code_name(f).find("RTFUNC_FAIL"), std::string::npos) << S->code_name(f);
 }
