@@ -63,6 +63,12 @@ class Base : public PlantSolver {
     return tmp_;
   }
   N_Vector tmp_ = nullptr;
+  /// One-step mode: SUNDIALS counts its mxstep per call, so the run's budget is kept here.
+  bool over_budget() {
+    if (steps() < s_.max_steps) return false;
+    msg_ = "more than max_steps = " + std::to_string(s_.max_steps) + " steps in total";
+    return true;
+  }
   PlantSolverSettings s_;
   OdeSystem& sys_;
   SUNContext ctx_;
@@ -107,11 +113,7 @@ class Cvode final : public Base {
   }
   int step(double tout, double& t) override {
     msg_.clear();
-    // CV_ONE_STEP: CVODE's mxstep counts per call, so the run's budget is counted here
-    if (steps() >= s_.max_steps) {
-      msg_ = "more than max_steps = " + std::to_string(s_.max_steps) + " steps in total";
-      return CV_TOO_MUCH_WORK;
-    }
+    if (over_budget()) return CV_TOO_MUCH_WORK;
     return CVode(mem_, tout, y_, &t, CV_ONE_STEP);
   }
   int dense(double t, double* y) override {
@@ -180,11 +182,7 @@ class Erk final : public Base {
   }
   int step(double tout, double& t) override {
     msg_.clear();
-    // ARK_ONE_STEP: ARKODE's mxstep counts per call, so the run's budget is counted here
-    if (steps() >= s_.max_steps) {
-      msg_ = "more than max_steps = " + std::to_string(s_.max_steps) + " steps in total";
-      return ARK_TOO_MUCH_WORK;
-    }
+    if (over_budget()) return ARK_TOO_MUCH_WORK;
     return ERKStepEvolve(mem_, tout, y_, &t, ARK_ONE_STEP);
   }
   int dense(double t, double* y) override {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <memory>
 
 #include <cvode/cvode.h>
@@ -116,20 +117,24 @@ class Loop final : public OdeSystem {
     if (split_) f[2] = track_->dhat(t);
     return f;
   }
-  bool ensure_observer(double t, const double* y) {
-    if (!split_ || track_->ensure(t)) return true;
+  /// full() for a failure report: d_hat is NaN where the observer has not reached t.
+  std::array<double, 4> failure_state(double t, const double* y) const {
     std::array<double, 4> f{};
     std::copy(y, y + ny_, f.begin());
-    f[2] = NAN;
-    fail(RunStatus::solver_failure, track_->message(), t, f.data(), track_->code());
+    if (split_) f[2] = track_ && t <= track_->reached() ? track_->dhat(t) : std::numeric_limits<double>::quiet_NaN();
+    return f;
+  }
+  bool ensure_observer(double t, const double* y) {
+    if (!split_ || track_->ensure(t)) return true;
+    fail(RunStatus::solver_failure, track_->message(), t, failure_state(t, y).data(), track_->code());
     return false;
   }
 
-  /// y: the full state (see full()).
   void jacobian(double t, const double* y, double* J) override {
     jac(t, y, [J, n = ny_](int i, int j, double v) { J[j * n + i] = v; });
   }
 
+  /// y: the full state (see full()).
   Point point(double t, const double* y) const {
     Point p{};
     p.t = t;
@@ -187,7 +192,8 @@ class Loop final : public OdeSystem {
 
  private:
   // --- solver helpers --------------------------------------------------------
-  /// true when flag is a success; otherwise records a solver failure named by the solver.
+  /// true when flag is a success; otherwise records a solver failure named by the solver,
+  /// with the state built from the integrator's y (failure_state) only then.
   bool solver_ok(int flag, const char* what, double t, const double* y);
   PlantSolverKind solver_kind() const;
 
@@ -256,8 +262,8 @@ bool Loop::solver_ok(int flag, const char* what, double t, const double* y) {
   if (cvode_ok(flag)) return true;
   const std::string name = solver_->code_name(flag);
   const std::string& m = solver_->message();
-  fail(RunStatus::solver_failure, std::string(what) + " returned " + name + (m.empty() ? "" : " (" + m + ")"), t, y,
-       flag, name);
+  fail(RunStatus::solver_failure, std::string(what) + " returned " + name + (m.empty() ? "" : " (" + m + ")"), t,
+       failure_state(t, y).data(), flag, name);
   return false;
 }
 
@@ -497,7 +503,7 @@ bool Loop::run_cvode() {
     const int flag = solver_->step(t_end, tr);
     if (sum_.status != RunStatus::ok) return false;  // the observer track failed inside a callback
     double* ys = solver_->y();
-    if (!solver_ok(flag, "step", tr, full(tr, ys).data())) return false;
+    if (!solver_ok(flag, "step", tr, ys)) return false;
     const bool root = flag == CV_ROOT_RETURN;  // == ARK_ROOT_RETURN
     bool restarted = false;
     for (;;) {
@@ -509,7 +515,7 @@ bool Loop::run_cvode() {
       const bool at_out = !out.done() && out.next() == tq;
       const bool at_samp = sampled && !samp.done() && samp.next() == tq;
       if (tq >= t_end) end_done = true;
-      if (!solver_ok(solver_->dense(tq, yq.data()), "dense output", tq, full(tr, ys).data())) return false;
+      if (!solver_ok(solver_->dense(tq, yq.data()), "dense output", tr, ys)) return false;
       if (!ensure_observer(tq, yq.data())) return false;
       std::array<double, 4> yf = full(tq, yq.data());
       p = point(tq, yf.data());
@@ -524,7 +530,7 @@ bool Loop::run_cvode() {
           if (!at_out) observe(p, yf.data(), false);
           if (!fire(tq, yf.data(), p)) return false;
           ++restarts_;
-          if (!solver_ok(solver_->restart(tq, yq.data()), "restart", tq, yf.data())) return false;
+          if (!solver_ok(solver_->restart(tq, yq.data()), "restart", tq, yq.data())) return false;
           restarted = true;
           break;
         }
@@ -537,7 +543,7 @@ bool Loop::run_cvode() {
     int found[3] = {0, 0, 0};
     if (!ensure_observer(tr, ys)) return false;
     std::array<double, 4> yf = full(tr, ys);
-    if (!solver_ok(solver_->root_info(found), "root_info", tr, yf.data())) return false;
+    if (!solver_ok(solver_->root_info(found), "root_info", tr, ys)) return false;
     p = point(tr, yf.data());
     if (found[0] || found[1]) {
       observe(p, yf.data(), false);
@@ -551,7 +557,7 @@ bool Loop::run_cvode() {
     observe(p, yf.data(), false);
     if (!fire(tr, yf.data(), p)) return false;
     ++restarts_;
-    if (!solver_ok(solver_->restart(tr, ys), "restart", tr, yf.data())) return false;
+    if (!solver_ok(solver_->restart(tr, ys), "restart", tr, ys)) return false;
   }
 }
 
