@@ -202,7 +202,8 @@ class Loop final : public OdeSystem {
   void observe(const Point& p, const double* y, bool record);
   bool check_finite(double t, const double* y, const Point& p);
   void finish(RunResult& r);
-  double eq57_residual(const Point& p, const double* y) const;
+  /// x1dot: the true x1' at p (observe() has it already).
+  double eq57_residual(const Point& p, const double* y, double x1dot) const;
   void consistency(const Point& p, const double* y);
   void fail(RunStatus st, const std::string& msg, double t, const double* y, int code = 0,
             const std::string& code_name = "") {
@@ -330,11 +331,10 @@ bool Loop::fire(double t, const double* y, Point& p) {
   }
 }
 
-double Loop::eq57_residual(const Point& p, const double* y) const {
+double Loop::eq57_residual(const Point& p, const double* y, double x1dot) const {
   // V2' along the true closed loop vs the right-hand side of eq. 57.
   const int r = s_.control.r;
   const auto& E = p.E;
-  const double x1dot = truth_.f1(y[0]) + truth_.g1(y[0]) * y[1];
   const double x2dot = truth_.f2(y[0], y[1]) + truth_.g2(y[0], y[1]) * u_ + p.d;
   // alpha_1 depends on (x1, t) only: along the true flow its derivative equals the
   // controller's E.alpha1_dot whenever the true x1' is the model's (no f1/g1 mismatch).
@@ -396,8 +396,9 @@ void Loop::observe(const Point& p, const double* y, bool record) {
   max_xd_ = std::max(max_xd_, std::fabs(p.xd));
   max_d_ = std::max(max_d_, std::fabs(p.d));
   const double dtil = y[2] - p.d;
+  const double x1dot = truth_.f1(y[0]) + truth_.g1(y[0]) * y[1];  // the true x1'
   {
-    const double e1dot = truth_.f1(y[0]) + truth_.g1(y[0]) * y[1] - p.E.xd_dot;
+    const double e1dot = x1dot - p.E.xd_dot;
     if (!pt_t_.empty() && p.t > prev_e1_t_ && ((p.e1 > 0.0 && prev_e1_ < 0.0) || (p.e1 < 0.0 && prev_e1_ > 0.0)) &&
         std::fabs(e1dot) >= 1e-6 && std::fabs(prev_e1dot_) >= 1e-6 && (e1dot > 0.0) == (prev_e1dot_ > 0.0))
       ++sum_.e1_transversal_crossings;
@@ -419,7 +420,7 @@ void Loop::observe(const Point& p, const double* y, bool record) {
   prev_event_count_ = ne;
   // eq. 57 holds where eq. 50 does (|varpi - u| <= rho|u| + h), with the true plant = model.
   if (p.cond <= 0.0) {
-    sum_.worst_eq57_residual = std::max(sum_.worst_eq57_residual, eq57_residual(p, y));
+    sum_.worst_eq57_residual = std::max(sum_.worst_eq57_residual, eq57_residual(p, y, x1dot));
     ++eq57_points_;
   }
   if (opt_.check_consistency) consistency(p, y);
