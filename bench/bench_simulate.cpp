@@ -1,8 +1,9 @@
 // One 20-s run of each paper example in each monitoring mode (Google Benchmark):
 // median wall time, RHS and root-function evaluations, steps, restarts, for
 //   the reference solver   (sim.solver = cvode: Adams for the plant, the literal FTDO on its own)
-//   the ERK plant solver   (sim.solver = erk)
-//   the sweep's settings   (erk + sim.observer_splice with a shared reference)
+//   the ERK plant solver   (sim.solver = erk, ARKODE)
+//   the dopri5 plant solver (sim.solver = dopri5, Boost.Odeint, the same Dormand-Prince pair)
+//   the sweep's settings   (dopri5 + sim.observer_splice with a shared reference)
 //   the naive baseline     (one coupled CVODE BDF system, difference-quotient Jacobian,
 //                           CVODE memory rebuilt at every event: what a first loop does)
 //   the observer alone     (ObserverTrack over 20 s: the floor of every single run with the
@@ -25,12 +26,13 @@
 namespace {
 using namespace ftaudit::sim;
 
-enum class Variant { reference, erk, sweep, naive };
+enum class Variant { reference, erk, dopri5, sweep, naive };
 
 Scenario make(Example ex, Monitor m, Variant v) {
   Scenario s = default_scenario(ex);
   s.sim.monitor = m;
-  if (v == Variant::erk || v == Variant::sweep) s.sim.solver = Solver::erk;
+  if (v == Variant::erk) s.sim.solver = Solver::erk;
+  if (v == Variant::dopri5 || v == Variant::sweep) s.sim.solver = Solver::dopri5;
   if (v == Variant::sweep) s.sim.observer_splice = true;
   return s;
 }
@@ -90,7 +92,7 @@ void register_all() {
   const std::pair<const char*, Monitor> mons[] = {
       {"continuous", Monitor::continuous}, {"sampled", Monitor::sampled}, {"fixed_step", Monitor::fixed_step}};
   const std::pair<const char*, Variant> vars[] = {
-      {"reference", Variant::reference}, {"erk", Variant::erk}, {"sweep", Variant::sweep}};
+      {"reference", Variant::reference}, {"erk", Variant::erk}, {"dopri5", Variant::dopri5}, {"sweep", Variant::sweep}};
   for (auto [en, ex] : exs) {
     for (auto [mn, m] : mons)
       for (auto [vn, v] : vars) {
@@ -140,16 +142,19 @@ int main(int argc, char** argv) {
   const double naive = median_run_ms(Monitor::continuous, Variant::naive, 11);
   const double cref = median_run_ms(Monitor::continuous, Variant::reference, 21);
   const double cerk = median_run_ms(Monitor::continuous, Variant::erk, 21);
+  const double cdp = median_run_ms(Monitor::continuous, Variant::dopri5, 21);
   const double sref = median_run_ms(Monitor::sampled, Variant::reference, 21);
   const double serk = median_run_ms(Monitor::sampled, Variant::erk, 21);
+  const double sdp = median_run_ms(Monitor::sampled, Variant::dopri5, 21);
   const double ssw = median_run_ms(Monitor::sampled, Variant::sweep, 21);
   const double obs = median_ms([] { benchmark::DoNotOptimize(observer_alone(Example::numerical)); }, 21);
   std::printf("numerical, rtol 1e-8, medians (ms) and ratio naive / variant:\n");
-  std::printf("  continuous  naive BDF + full re-init %.3f | reference %.3f (x%.1f) | erk %.3f (x%.1f)  target 2 ms\n",
-              naive, cref, naive / cref, cerk, naive / cerk);
-  std::printf("  sampled     reference %.3f (x%.1f) | erk %.3f (x%.1f) | sweep settings %.3f (x%.1f)  "
-              "budget for 1000 samples/s on 2 cores: 2 ms\n",
-              sref, naive / sref, serk, naive / serk, ssw, naive / ssw);
+  std::printf("  continuous  naive BDF + full re-init %.3f | reference %.3f (x%.1f) | erk %.3f (x%.1f) | "
+              "dopri5 %.3f (x%.1f)  target 2 ms\n",
+              naive, cref, naive / cref, cerk, naive / cerk, cdp, naive / cdp);
+  std::printf("  sampled     reference %.3f (x%.1f) | erk %.3f (x%.1f) | dopri5 %.3f (x%.1f) | sweep settings %.3f "
+              "(x%.1f)  budget for 1000 samples/s on 2 cores: 2 ms\n",
+              sref, naive / sref, serk, naive / serk, sdp, naive / sdp, ssw, naive / ssw);
   std::printf("  observer alone (literal FTDO, 20 s): %.3f ms, the floor of a single run without the splice\n", obs);
   return 0;
 }

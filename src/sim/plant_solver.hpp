@@ -12,7 +12,12 @@
 //                           to lose, and the last accepted step is the first one tried.
 //   naive (cvode-bdf)       the in-run baseline of bench/: difference-quotient Jacobian and
 //                           CVODE memory freed and rebuilt at every event.
-// Every return code is a SUNDIALS code, named by code_name() (src/core/cvode_codes.hpp).
+//   dopri5                  Boost.Odeint's Dormand-Prince 5(4) on std::array (no N_Vector
+//                           calls), its order-4 continuous extension as interpolant, roots
+//                           located on it by TOMS 748 (Boost.Math) to CVODE's tolerance
+//                           100 eps (|t| + |h|). Restart = the step size proposed last.
+// Every return code is a SUNDIALS code (dopri5: numbered as CVODE's), named by code_name()
+// (src/core/cvode_codes.hpp for the SUNDIALS ones).
 #include <memory>
 #include <string>
 #include <vector>
@@ -21,7 +26,7 @@
 
 namespace ftaudit::sim {
 
-enum class PlantSolverKind { cvode_adams, cvode_bdf, erk, naive };
+enum class PlantSolverKind { cvode_adams, cvode_bdf, erk, naive, dopri5 };
 std::string to_string(PlantSolverKind);
 
 /// The system the solver integrates (implemented by the closed loop).

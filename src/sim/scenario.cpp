@@ -197,16 +197,19 @@ const std::vector<Key>& keys() {
     }
     {
       Key e{"sim.solver", Kind::choice,
-            "plant integrator between events: cvode | erk (cvode; erk = ARKODE Dormand-Prince 5(4), "
-            "restart-free at events)"};
-      e.get_choice = [](const Scenario& s) { return std::string(s.sim.solver == Solver::erk ? "erk" : "cvode"); };
+            "plant integrator between events: cvode | erk | dopri5 (cvode; erk = ARKODE Dormand-Prince 5(4), "
+            "restart-free at events; dopri5 = the same method in Boost.Odeint, roots by TOMS 748)"};
+      e.get_choice = [](const Scenario& s) {
+        return std::string(s.sim.solver == Solver::erk ? "erk" : (s.sim.solver == Solver::dopri5 ? "dopri5" : "cvode"));
+      };
       e.set_choice = [](Scenario& s, std::string_view x) {
         if (x == "cvode") s.sim.solver = Solver::cvode;
         else if (x == "erk") s.sim.solver = Solver::erk;
+        else if (x == "dopri5") s.sim.solver = Solver::dopri5;
         else return false;
         return true;
       };
-      e.choices = "cvode | erk";
+      e.choices = "cvode | erk | dopri5";
       v.push_back(e);
     }
     v.push_back(FT_REAL("sim.Ts", sim.Ts, "sampling period Ts > 0 (0.01)"));

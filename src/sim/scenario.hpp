@@ -24,7 +24,7 @@ enum class Monitor { continuous, sampled, fixed_step };
 enum class FixedStepMethod { euler, rk4 };
 enum class Lmm { automatic, adams, bdf };
 /// Integrator of the plant part between events (src/sim/plant_solver.hpp).
-enum class Solver { cvode, erk };
+enum class Solver { cvode, erk, dopri5 };
 /// fixed_time: the paper's law (both exponents v and w); finite_time: the
 /// single-exponent baseline (the w-terms k12, k22 switched off).
 enum class Design { fixed_time, finite_time };
@@ -69,7 +69,7 @@ struct InitialState {
 struct SimParams {
   Monitor monitor = Monitor::continuous;
   FixedStepMethod integrator = FixedStepMethod::rk4;  // fixed-step monitor only
-  Solver solver = Solver::cvode;  // plant integrator: CVODE (lmm) or ARKODE ERK (Dormand-Prince)
+  Solver solver = Solver::cvode;  // plant integrator: CVODE (lmm), ARKODE ERK or Odeint dopri5 (both Dormand-Prince)
   // CVODE family; automatic: adams when the literal FTDO is integrated on its own
   // (the plant part is not stiff), bdf for the coupled implementable FTDO (stiff near sigma = 0)
   Lmm lmm = Lmm::automatic;

@@ -271,6 +271,7 @@ bool Loop::solver_ok(int flag, const char* what, double t, const double* y) {
 PlantSolverKind Loop::solver_kind() const {
   if (opt_.naive_baseline) return PlantSolverKind::naive;
   if (s_.sim.solver == Solver::erk) return PlantSolverKind::erk;
+  if (s_.sim.solver == Solver::dopri5) return PlantSolverKind::dopri5;
   const bool bdf = s_.sim.lmm == Lmm::bdf || (s_.sim.lmm == Lmm::automatic && !split_);
   return bdf ? PlantSolverKind::cvode_bdf : PlantSolverKind::cvode_adams;
 }

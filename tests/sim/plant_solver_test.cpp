@@ -9,6 +9,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
+#include <vector>
 
 #include <sundials/sundials_context.h>
 
@@ -148,6 +150,58 @@ TEST_P(PlantSolverContract, StepsOneAtATimeAndInterpolatesInsideTheLastStep) {
   EXPECT_TRUE(root_seen);
 }
 
+// Two falling roots close together (y0 = cos t through 0.5 at pi/3 and through 0.45 at
+// acos(0.45)): both are reported, in time order, each with its own component flagged, and
+// stepping on without a restart finds the second one (the rest of the step is searched).
+struct TwoThresholds final : OdeSystem {
+  void rhs(double, const double* y, double* yd) override {
+    yd[0] = y[1];
+    yd[1] = -y[0];
+  }
+  bool roots(double, const double* y, double* g) override {
+    g[0] = y[0] - 0.45;
+    g[1] = y[0] - 0.5;
+    return true;
+  }
+  void jacobian(double, const double*, double* J) override {
+    J[0 * 2 + 1] = -1.0;
+    J[1 * 2 + 0] = 1.0;
+  }
+};
+
+TEST_P(PlantSolverContract, ReportsTwoRootsInTimeOrderWithoutARestart) {
+  TwoThresholds sys;
+  PlantSolverSettings s;
+  s.kind = GetParam();
+  s.n = 2;
+  s.root_directions = {-1, -1};
+  s.rtol = 1e-6;  // long steps, so that both roots may fall in one
+  s.atol = 1e-8;
+  auto S = make_plant_solver(s, sys, c.ctx);
+  const double y0[2] = {1.0, 0.0};
+  ASSERT_EQ(S->init(0.0, y0), 0);
+  std::vector<std::pair<double, int>> roots;  // (t, component)
+  double t = 0.0;
+  for (int k = 0; k < 100000 && t < 1.5; ++k) {
+    const int f = S->step(1.5, t);
+    ASSERT_GE(f, 0) << S->code_name(f);
+    if (f == 2) {
+      int found[2] = {0, 0};
+      ASSERT_EQ(S->root_info(found), 0);
+      for (int i = 0; i < 2; ++i)
+        if (found[i]) {
+          EXPECT_EQ(found[i], -1);
+          roots.emplace_back(t, i);
+        }
+    }
+  }
+  ASSERT_EQ(roots.size(), 2U);
+  EXPECT_EQ(roots[0].second, 1);  // 0.5 is crossed first
+  EXPECT_NEAR(roots[0].first, std::acos(0.5), 1e-5);
+  EXPECT_EQ(roots[1].second, 0);
+  EXPECT_NEAR(roots[1].first, std::acos(0.45), 1e-5);
+}
+
 TEST_P(PlantSolverContract, ReportsTooMuchWorkAsANamedNegativeCode) {
   Oscillator sys;
   auto S = make(sys, {}, 3);
@@ -174,7 +228,7 @@ TEST_P(PlantSolverContract, ReportsAFailingRootFunctionAsANamedNegativeCode) {
 
 INSTANTIATE_TEST_SUITE_P(EveryImplementation, PlantSolverContract,
                          ::testing::Values(PlantSolverKind::cvode_adams, PlantSolverKind::cvode_bdf,
-                                           PlantSolverKind::erk, PlantSolverKind::naive),
+                                           PlantSolverKind::erk, PlantSolverKind::naive, PlantSolverKind::dopri5),
                          [](const ::testing::TestParamInfo<PlantSolverKind>& i) {
                            std::string n = to_string(i.param);
                            for (char& ch : n)
