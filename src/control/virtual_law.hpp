@@ -45,11 +45,17 @@ struct VirtualLaw {
   }
 
   /// The stabilising part k1 Omega^{(v-1)/2} sig^{r(v-1)+1}(e) + k2 Omega^{(w-1)/2} sig^{r(w-1)+1}(e).
+  /// For e != 0 each term is evaluated as k e m^{p-1} with m = Omega^{1/2} |e|^r > 0, which is
+  /// the same number (Omega^{(p-1)/2} |e|^{r(p-1)} e) with one power instead of two; at
+  /// e = 0 the sig-power form gives the value 0 and the one-sided derivative rule of sigpow.
   template <class T>
   T power_terms(const T& Om, const T& e, double ka, double kb) const {
     const double rd = static_cast<double>(r);
-    return T(ka) * ppow(Om, (v - 1.0) / 2.0) * sigpow(e, rd * (v - 1.0) + 1.0) +
-           T(kb) * ppow(Om, (w - 1.0) / 2.0) * sigpow(e, rd * (w - 1.0) + 1.0);
+    if (value(e) == 0.0)
+      return T(ka) * ppow(Om, (v - 1.0) / 2.0) * sigpow(e, rd * (v - 1.0) + 1.0) +
+             T(kb) * ppow(Om, (w - 1.0) / 2.0) * sigpow(e, rd * (w - 1.0) + 1.0);
+    const T m = ppow(Om, 0.5) * ipow(value(e) > 0.0 ? e : -e, r);
+    return (T(ka) * ppow(m, v - 1.0) + T(kb) * ppow(m, w - 1.0)) * e;
   }
 
   template <class T>
@@ -107,7 +113,8 @@ struct VirtualLaw {
            k11 * ppow(E.Omega1, (v + 1.0) / 2.0) * abspow(E.e1, rd * (v + 1.0)) -
            k12 * ppow(E.Omega1, (w + 1.0) / 2.0) * abspow(E.e1, rd * (w + 1.0));
   }
-  /// -sum_i k_i1 Omega_i^{(v+1)/2}|e_i|^{r(v+1)} - sum_i k_i2 Omega_i^{(w+1)/2}|e_i|^{r(w+1)}.
+  /// -sum_i k_i1 Omega_i^{(v+1)/2}|e_i|^{r(v+1)} - sum_i k_i2 Omega_i^{(w+1)/2}|e_i|^{r(w+1)}
+  /// (the paper's form, kept literal like eq33(): the checks do not share power_terms' rewriting).
   double decay_terms(const Eval& E) const {
     const double rd = static_cast<double>(r);
     auto term = [&](double Om, double e, double ka, double kb) {
