@@ -65,7 +65,7 @@ SampleResult metrics_of(const sim::Scenario& s, const sim::RunResult& r, const Z
 
 /// The Model that sweeps `space` around `base`.
 /// The sweep's defaults over an example's scenario: sampled monitoring, the restart-free
-/// ERK plant solver and the observer splice (docs/performance.md). Scenario keys, so a
+/// dopri5 plant solver (Boost.Odeint) and the observer splice (docs/performance.md). Scenario keys, so a
 /// sweep's scenario.toml and `simulate --replay` carry them; --set overrides them.
 void apply_sweep_defaults(sim::Scenario& s);
 

@@ -43,6 +43,16 @@ std::vector<std::string> split(const std::string& line) {
 
 }  // namespace
 
+TEST(SimSweep, TheSweepDefaultsAreSampledDopri5AndTheSpliceAndSetOverridesThem) {
+  auto s = sim::default_scenario(sim::Example::numerical);
+  mc::apply_sweep_defaults(s);
+  EXPECT_EQ(s.sim.monitor, sim::Monitor::sampled);
+  EXPECT_EQ(s.sim.solver, sim::Solver::dopri5);
+  EXPECT_TRUE(s.sim.observer_splice);
+  sim::set_value(s, "sim.solver", "cvode");
+  EXPECT_EQ(s.sim.solver, sim::Solver::cvode);
+}
+
 TEST(SimSweep, CsvAndSummaryAreByteIdenticalAtOneAndTwoThreads) {
   const auto base = short_scenario("sampled", 0.3);
   mc::SweepConfig c;

@@ -338,10 +338,13 @@ TEST(Simulate, NaiveBaselineAgreesWithTheOptimisedLoop) {
 
 // --- the sweep's solver settings ------------------------------------------------
 
-TEST(SweepSettings, ASharedReferenceGivesTheBitsAPrivateOneGives) {
+// Both restart-free one-step solvers (dopri5 is the sweep default, montecarlo::apply_sweep_defaults).
+class SweepSettings : public ::testing::TestWithParam<Solver> {};
+
+TEST_P(SweepSettings, ASharedReferenceGivesTheBitsAPrivateOneGives) {
   Scenario s = default_scenario(Example::numerical);
   s.sim.monitor = Monitor::sampled;
-  s.sim.solver = Solver::erk;
+  s.sim.solver = GetParam();
   s.sim.observer_splice = true;
   s.init.dhat = 0.4;
   ObserverReferenceCache cache;
@@ -354,16 +357,16 @@ TEST(SweepSettings, ASharedReferenceGivesTheBitsAPrivateOneGives) {
   EXPECT_EQ(b, c);
   ASSERT_FALSE(a["observer_splice_s"].is_null());
   EXPECT_LT(a["observer_splice_s"].get<double>(), 1.0);
-  EXPECT_EQ(a["plant_solver"], "erk");
+  EXPECT_EQ(a["plant_solver"], GetParam() == Solver::erk ? "erk" : "dopri5");
 }
 
-TEST(SweepSettings, ErkWithTheSpliceAgreesWithTheReferenceSolverOnTheConvergedMetrics) {
+TEST_P(SweepSettings, WithTheSpliceAgreesWithTheReferenceSolverOnTheConvergedMetrics) {
   Scenario s = default_scenario(Example::numerical);
   s.sim.monitor = Monitor::sampled;
   s.init.x1 = 0.3;
   s.init.dhat = -0.5;
   const Summary ref = simulate(s, quiet()).summary;  // CVODE, no splice
-  s.sim.solver = Solver::erk;
+  s.sim.solver = GetParam();
   s.sim.observer_splice = true;
   const Summary fast = simulate(s, quiet()).summary;
   ASSERT_EQ(ref.status, RunStatus::ok);
@@ -379,6 +382,11 @@ TEST(SweepSettings, ErkWithTheSpliceAgreesWithTheReferenceSolverOnTheConvergedMe
   // event counts: within the measured solver spread (tests/answers/event_spread.json)
   EXPECT_NEAR(static_cast<double>(fast.events), static_cast<double>(ref.events), 0.25 * static_cast<double>(ref.events));
 }
+
+INSTANTIATE_TEST_SUITE_P(OneStepSolvers, SweepSettings, ::testing::Values(Solver::erk, Solver::dopri5),
+                         [](const ::testing::TestParamInfo<Solver>& i) {
+                           return std::string(i.param == Solver::erk ? "erk" : "dopri5");
+                         });
 
 TEST(StructuralZenoEvidence, TransversalCrossingsOfE1AreCountedAndAbsentBeforeTheFirstCrossing) {
   Scenario s = default_scenario(Example::numerical);
