@@ -252,7 +252,7 @@ class Dopri5 final : public PlantSolver {
     msg_.clear();
     if (pending_) {  // a root was returned inside the last step and no restart followed
       pending_ = false;
-      const int f = locate(troot_, st_.current_time(), glo_root_);
+      const int f = locate_checked(troot_, st_.current_time(), glo_root_);
       if (f != kSuccess) {
         t = troot_;
         return f;
@@ -280,8 +280,14 @@ class Dopri5 final : public PlantSolver {
       return kErrFailure;
     }
     y_ = st_.current_state();
+    // Odeint accepts a step whose error estimate is NaN (NaN > 1 is false): catch it here.
+    for (double v : y_)
+      if (!std::isfinite(v)) {
+        msg_ = "non-finite state after the step to t = " + std::to_string(t);
+        return kErrFailure;
+      }
     if (nr_ == 0) return kSuccess;
-    const int f = locate(span.first, span.second, glo_);
+    const int f = locate_checked(span.first, span.second, glo_);
     if (f == kRoot) t = troot_;
     return f;
   }
@@ -362,6 +368,15 @@ class Dopri5 final : public PlantSolver {
     if (lo == 0.0) return false;  // a root exactly at the step's start was handled there
     const bool up = lo < 0.0 && hi >= 0.0, down = lo > 0.0 && hi <= 0.0;
     return dir > 0 ? up : (dir < 0 ? down : (up || down));
+  }
+  /// locate() with Boost.Math's exceptions (an evaluation error inside TOMS 748) as a code.
+  int locate_checked(double a, double b, const G& ga) {
+    try {
+      return locate(a, b, ga);
+    } catch (const std::exception& e) {
+      msg_ = std::string("root location on [") + std::to_string(a) + ", " + std::to_string(b) + "]: " + e.what();
+      return kRootFail;
+    }
   }
   /// Looks for the earliest root of g on (a, b] of the last step, g(a) = ga (one per component).
   /// kRoot: troot_, y_, found_ set and the rest of the step left pending; kSuccess: none.

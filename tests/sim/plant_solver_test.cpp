@@ -226,6 +226,43 @@ TEST_P(PlantSolverContract, ReportsAFailingRootFunctionAsANamedNegativeCode) {
   EXPECT_NE(S->code_name(f).find("RTFUNC_FAIL"), std::string::npos) << S->code_name(f);
 }
 
+// A right-hand side that turns NaN at t > 0.5 never yields a silent NaN state: the solver
+// either fails at once (ERK, dopri5) or creeps towards t = 0.5 with shrinking steps until the
+// run's step budget stops it (CVODE), both as a named negative code.
+struct NanAfterHalf final : OdeSystem {
+  void rhs(double t, const double* y, double* yd) override {
+    yd[0] = t > 0.5 ? std::nan("") : y[1];
+    yd[1] = -y[0];
+  }
+  bool roots(double, const double*, double*) override { return true; }
+  void jacobian(double, const double*, double* J) override {
+    J[0 * 2 + 1] = -1.0;
+    J[1 * 2 + 0] = 1.0;
+  }
+};
+
+TEST_P(PlantSolverContract, ReportsANonFiniteRightHandSideAsANamedNegativeCodeNeverAsANaNState) {
+  NanAfterHalf sys;
+  PlantSolverSettings s;
+  s.kind = GetParam();
+  s.n = 2;
+  s.rtol = 1e-8;
+  s.atol = 1e-10;
+  s.max_steps = 20000;
+  auto S = make_plant_solver(s, sys, c.ctx);
+  const double y0[2] = {1.0, 0.0};
+  ASSERT_EQ(S->init(0.0, y0), 0);
+  double t = 0.0;
+  int f = 0;
+  for (int k = 0; k < 40000 && t < 2.0; ++k) {
+    f = S->step(2.0, t);
+    if (f < 0) break;
+    ASSERT_TRUE(std::isfinite(S->y()[0]) && std::isfinite(S->y()[1])) << "NaN state returned at t = " << t;
+  }
+  ASSERT_LT(f, 0) << "a NaN right-hand side was integrated to t = " << t;
+  EXPECT_EQ(S->code_name(f).find("UNKNOWN"), std::string::npos) << S->code_name(f);
+}
+
 INSTANTIATE_TEST_SUITE_P(EveryImplementation, PlantSolverContract,
                          ::testing::Values(PlantSolverKind::cvode_adams, PlantSolverKind::cvode_bdf,
                                            PlantSolverKind::erk, PlantSolverKind::naive, PlantSolverKind::dopri5),
