@@ -63,13 +63,14 @@ int advance(PlantSolver& S, double tout, double& t, double* y) {
 
 class PlantSolverContract : public ::testing::TestWithParam<PlantSolverKind> {
  protected:
-  std::unique_ptr<PlantSolver> make(Oscillator& sys, std::vector<int> dirs, long max_steps = 100000) {
+  std::unique_ptr<PlantSolver> make(OdeSystem& sys, std::vector<int> dirs, long max_steps = 100000,
+                                    double rtol = 1e-10, double atol = 1e-12) {
     PlantSolverSettings s;
     s.kind = GetParam();
     s.n = 2;
     s.root_directions = std::move(dirs);
-    s.rtol = 1e-10;
-    s.atol = 1e-12;
+    s.rtol = rtol;
+    s.atol = atol;
     s.max_steps = max_steps;
     return make_plant_solver(s, sys, c.ctx);
   }
@@ -171,13 +172,7 @@ struct TwoThresholds final : OdeSystem {
 
 TEST_P(PlantSolverContract, ReportsTwoRootsInTimeOrderWithoutARestart) {
   TwoThresholds sys;
-  PlantSolverSettings s;
-  s.kind = GetParam();
-  s.n = 2;
-  s.root_directions = {-1, -1};
-  s.rtol = 1e-6;  // long steps, so that both roots may fall in one
-  s.atol = 1e-8;
-  auto S = make_plant_solver(s, sys, c.ctx);
+  auto S = make(sys, {-1, -1}, 100000, 1e-6, 1e-8);  // long steps, so that both roots may fall in one
   const double y0[2] = {1.0, 0.0};
   ASSERT_EQ(S->init(0.0, y0), 0);
   std::vector<std::pair<double, int>> roots;  // (t, component)
@@ -243,13 +238,7 @@ struct NanAfterHalf final : OdeSystem {
 
 TEST_P(PlantSolverContract, ReportsANonFiniteRightHandSideAsANamedNegativeCodeNeverAsANaNState) {
   NanAfterHalf sys;
-  PlantSolverSettings s;
-  s.kind = GetParam();
-  s.n = 2;
-  s.rtol = 1e-8;
-  s.atol = 1e-10;
-  s.max_steps = 20000;
-  auto S = make_plant_solver(s, sys, c.ctx);
+  auto S = make(sys, {}, 20000, 1e-8, 1e-10);
   const double y0[2] = {1.0, 0.0};
   ASSERT_EQ(S->init(0.0, y0), 0);
   double t = 0.0;
