@@ -3,11 +3,12 @@
 //   the reference solver   (sim.solver = cvode: Adams for the plant, the literal FTDO on its own)
 //   the ERK plant solver   (sim.solver = erk, ARKODE)
 //   the dopri5 plant solver (sim.solver = dopri5, Boost.Odeint, the same Dormand-Prince pair)
-//   the sweep's settings   (dopri5 + sim.observer_splice with a shared reference)
+//   dopri5 + radau5        (sim.observer_solver = radau5: the FTDO by the scalar Radau IIA(5))
+//   the sweep's settings   (dopri5 + radau5 + sim.observer_splice with a shared reference)
 //   the naive baseline     (one coupled CVODE BDF system, difference-quotient Jacobian,
 //                           CVODE memory rebuilt at every event: what a first loop does)
-//   the observer alone     (ObserverTrack over 20 s: the floor of every single run with the
-//                           literal FTDO at this tolerance)
+//   the observer alone     (ObserverTrack over 20 s, cvode and radau5: the floor of a single
+//                           run with the literal FTDO at this tolerance)
 // and, last, the medians and ratios against the naive loop measured in the same run
 // (issue 2 target: <= 2 ms for numerical/continuous at rtol 1e-8). docs/performance.md.
 #include <benchmark/benchmark.h>
@@ -26,13 +27,14 @@
 namespace {
 using namespace ftaudit::sim;
 
-enum class Variant { reference, erk, dopri5, sweep, naive };
+enum class Variant { reference, erk, dopri5, dopri5_radau5, sweep, naive };
 
 Scenario make(Example ex, Monitor m, Variant v) {
   Scenario s = default_scenario(ex);
   s.sim.monitor = m;
   if (v == Variant::erk) s.sim.solver = Solver::erk;
-  if (v == Variant::dopri5 || v == Variant::sweep) s.sim.solver = Solver::dopri5;
+  if (v == Variant::dopri5 || v == Variant::dopri5_radau5 || v == Variant::sweep) s.sim.solver = Solver::dopri5;
+  if (v == Variant::dopri5_radau5 || v == Variant::sweep) s.sim.observer_solver = ObserverSolver::radau5;
   if (v == Variant::sweep) s.sim.observer_splice = true;
   return s;
 }
@@ -66,14 +68,16 @@ void run_case(benchmark::State& st, Scenario s, Variant v) {
   st.counters["ok"] = last.status == RunStatus::ok ? 1.0 : 0.0;
 }
 
-long observer_alone(Example ex) {
+long observer_alone(Example ex, ObserverSolver solver) {
   const Scenario s = default_scenario(ex);
+  ObserverTrack::Tuning tuning;
+  tuning.solver = solver;
   SUNContext ctx = nullptr;
   SUNContext_Create(nullptr, &ctx);
   long steps = 0;
   {
     ObserverTrack T(ctx, Observer{s.observer}, Plant::truth(s), s.init.dhat, s.sim.rtol, s.sim.atol, s.sim.t_end,
-                    s.sim.max_steps, {});
+                    s.sim.max_steps, tuning);
     T.ensure(s.sim.t_end);
     steps = T.steps();
   }
@@ -81,9 +85,9 @@ long observer_alone(Example ex) {
   return steps;
 }
 
-void observer_case(benchmark::State& st, Example ex) {
+void observer_case(benchmark::State& st, Example ex, ObserverSolver solver) {
   long steps = 0;
-  for (auto _ : st) benchmark::DoNotOptimize(steps = observer_alone(ex));
+  for (auto _ : st) benchmark::DoNotOptimize(steps = observer_alone(ex, solver));
   st.counters["steps"] = static_cast<double>(steps);
 }
 
@@ -92,7 +96,8 @@ void register_all() {
   const std::pair<const char*, Monitor> mons[] = {
       {"continuous", Monitor::continuous}, {"sampled", Monitor::sampled}, {"fixed_step", Monitor::fixed_step}};
   const std::pair<const char*, Variant> vars[] = {
-      {"reference", Variant::reference}, {"erk", Variant::erk}, {"dopri5", Variant::dopri5}, {"sweep", Variant::sweep}};
+      {"reference", Variant::reference}, {"erk", Variant::erk}, {"dopri5", Variant::dopri5},
+      {"dopri5_radau5", Variant::dopri5_radau5}, {"sweep", Variant::sweep}};
   for (auto [en, ex] : exs) {
     for (auto [mn, m] : mons)
       for (auto [vn, v] : vars) {
@@ -103,10 +108,11 @@ void register_all() {
             ->Repetitions(5)
             ->ReportAggregatesOnly(true);
       }
-    benchmark::RegisterBenchmark((std::string("observer_alone/") + en).c_str(), observer_case, ex)
-        ->Unit(benchmark::kMillisecond)
-        ->Repetitions(5)
-        ->ReportAggregatesOnly(true);
+    for (auto [on, os] : {std::pair{"cvode", ObserverSolver::cvode}, std::pair{"radau5", ObserverSolver::radau5}})
+      benchmark::RegisterBenchmark((std::string("observer_alone/") + en + "/" + on).c_str(), observer_case, ex, os)
+          ->Unit(benchmark::kMillisecond)
+          ->Repetitions(5)
+          ->ReportAggregatesOnly(true);
   }
   benchmark::RegisterBenchmark("naive_bdf_full_reinit/numerical/continuous/aetm", run_case,
                                make(Example::numerical, Monitor::continuous, Variant::naive), Variant::naive)
@@ -143,18 +149,24 @@ int main(int argc, char** argv) {
   const double cref = median_run_ms(Monitor::continuous, Variant::reference, 21);
   const double cerk = median_run_ms(Monitor::continuous, Variant::erk, 21);
   const double cdp = median_run_ms(Monitor::continuous, Variant::dopri5, 21);
+  const double cdr = median_run_ms(Monitor::continuous, Variant::dopri5_radau5, 21);
   const double sref = median_run_ms(Monitor::sampled, Variant::reference, 21);
   const double serk = median_run_ms(Monitor::sampled, Variant::erk, 21);
   const double sdp = median_run_ms(Monitor::sampled, Variant::dopri5, 21);
   const double ssw = median_run_ms(Monitor::sampled, Variant::sweep, 21);
-  const double obs = median_ms([] { benchmark::DoNotOptimize(observer_alone(Example::numerical)); }, 21);
+  const double obs =
+      median_ms([] { benchmark::DoNotOptimize(observer_alone(Example::numerical, ObserverSolver::cvode)); }, 21);
+  const double obr =
+      median_ms([] { benchmark::DoNotOptimize(observer_alone(Example::numerical, ObserverSolver::radau5)); }, 21);
   std::printf("numerical, rtol 1e-8, medians (ms) and ratio naive / variant:\n");
   std::printf("  continuous  naive BDF + full re-init %.3f | reference %.3f (x%.1f) | erk %.3f (x%.1f) | "
-              "dopri5 %.3f (x%.1f)  target 2 ms\n",
-              naive, cref, naive / cref, cerk, naive / cerk, cdp, naive / cdp);
+              "dopri5 %.3f (x%.1f) | dopri5 + radau5 %.3f (x%.1f)  target 2 ms\n",
+              naive, cref, naive / cref, cerk, naive / cerk, cdp, naive / cdp, cdr, naive / cdr);
   std::printf("  sampled     reference %.3f (x%.1f) | erk %.3f (x%.1f) | dopri5 %.3f (x%.1f) | sweep settings %.3f "
               "(x%.1f)  budget for 1000 samples/s on 2 cores: 2 ms\n",
               sref, naive / sref, serk, naive / serk, sdp, naive / sdp, ssw, naive / ssw);
-  std::printf("  observer alone (literal FTDO, 20 s): %.3f ms, the floor of a single run without the splice\n", obs);
+  std::printf("  observer alone (literal FTDO, 20 s): cvode %.3f ms | radau5 %.3f ms (x%.1f), the floor of a single "
+              "run without the splice\n",
+              obs, obr, obs / obr);
   return 0;
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
@@ -9,6 +10,7 @@
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include "src/core/cvode_codes.hpp"
+#include "src/sim/radau5_scalar.hpp"
 
 namespace ftaudit::sim {
 
@@ -30,6 +32,38 @@ int track_ewt(N_Vector y, N_Vector w, void* ud) {
 }
 }  // namespace
 
+// radau5: the FTDO error equation in s = sig^iota(d~) (src/sim/radau5_scalar.hpp's P).
+struct FtdoInS {
+  Observer O;
+  Plant P;
+  double rtol, atol, p, q;  // p = 1/iota (d~ = sig^p(s)), q = varsigma/iota (sig^varsigma(d~) = sig^q(s))
+  double Y(double s) const { return sigpow(s, p); }
+  double dY(double s) const { return p * upow(std::fabs(s), p - 1.0); }
+  double S(double y) const { return sigpow(y, O.p.iota); }
+  double F(double t, double s) const { return P.ddot(t) - O.p.kd * (O.p.c1 * s + O.p.c2 * sigpow(s, q)); }
+  double dF_ds(double, double s) const { return -O.p.kd * (O.p.c1 + O.p.c2 * q * upow(std::fabs(s), q - 1.0)); }
+  double dfdy(double, double y) const { return -O.p.kd * O.dphi2(y); }  // capped at 1e12 (Observer)
+  double scale(double t, double y) const { return rtol * std::fabs(P.d(t) - y) + atol; }
+};
+struct ObserverTrack::Radau {
+  ScalarRadau5<FtdoInS> R;
+};
+
+namespace {
+constexpr int kRadauTooMuchWork = -1, kRadauErrFailure = -3, kRadauConvFailure = -4;
+}
+
+std::string ObserverTrack::code_name() const {
+  if (solver_ == ObserverSolver::cvode) return cvode_name(code_);
+  switch (code_) {
+    case 0: return "RADAU5_SUCCESS (0)";
+    case kRadauTooMuchWork: return "RADAU5_TOO_MUCH_WORK (-1)";
+    case kRadauErrFailure: return "RADAU5_ERR_FAILURE (-3)";
+    case kRadauConvFailure: return "RADAU5_CONV_FAILURE (-4)";
+    default: return "RADAU5_UNKNOWN (" + std::to_string(code_) + ")";
+  }
+}
+
 void ObserverTrack::rhs(double t, double y, double& yd) {
   ++rhs_evals_;
   yd = truth_.ddot(t) - obs_.dhat_dot_literal(y);
@@ -39,13 +73,27 @@ double ObserverTrack::weight(double t, double y) const { return 1.0 / (rtol_ * s
 
 ObserverTrack::ObserverTrack(SUNContext ctx, const Observer& obs, const Plant& truth, double dhat0, double rtol,
                              double atol, double t_end, long max_steps, Tuning tuning)
-    : obs_(obs), truth_(truth), rtol_(rtol), atol_(atol), t_end_(t_end), max_steps_(std::max(1L, max_steps)), ctx_(ctx) {
-  y_ = N_VNew_Serial(1, ctx_);
-  dky_ = N_VNew_Serial(1, ctx_);
+    : solver_(tuning.solver),
+      obs_(obs),
+      truth_(truth),
+      rtol_(rtol),
+      atol_(atol),
+      t_end_(t_end),
+      max_steps_(std::max(1L, max_steps)),
+      ctx_(ctx) {
   const double y0 = truth_.d(0.0) - dhat0;
-  NV_Ith_S(y_, 0) = y0;
   t_.push_back(0.0);
   off_.push_back(0);
+  if (solver_ == ObserverSolver::radau5) {
+    s_exp_ = 1.0 / obs_.p.iota;
+    const FtdoInS P{obs_, truth_, rtol_, atol_, s_exp_, obs_.p.varsigma / obs_.p.iota};
+    c_.push_back(P.S(y0));  // step 0: the constant s(0) at t = 0
+    radau_ = std::make_unique<Radau>(Radau{ScalarRadau5<FtdoInS>(P, 0.0, y0)});
+    return;
+  }
+  y_ = N_VNew_Serial(1, ctx_);
+  dky_ = N_VNew_Serial(1, ctx_);
+  NV_Ith_S(y_, 0) = y0;
   c_.push_back(y0);  // step 0: the constant y0 at t = 0
   mem_ = CVodeCreate(CV_BDF, ctx_);
   auto ok = [this](int flag, const char* what) {
@@ -98,31 +146,60 @@ bool ObserverTrack::record() {
   return true;
 }
 
+bool ObserverTrack::advance_cvode(double& tn, double& yn) {
+  sunrealtype tret = 0.0;
+  cvode_msg.clear();
+  const int flag = CVode(mem_, t_end_, y_, &tret, CV_ONE_STEP);
+  if (!cvode_ok(flag)) {
+    code_ = flag;
+    msg_ = "observer CVode returned " + cvode_name(flag) + " at t = " + std::to_string(tret) +
+           (cvode_msg.empty() ? "" : " (" + cvode_msg + ")");
+    return false;
+  }
+  if (!record()) {
+    code_ = CV_MEM_NULL;
+    msg_ = "observer dense output (CVodeGetCurrentTime/GetLastOrder/GetDky) failed";
+    return false;
+  }
+  tn = t_.back();
+  yn = NV_Ith_S(y_, 0);
+  return true;
+}
+
+bool ObserverTrack::advance_radau(double& tn, double& yn) {
+  using R5 = ScalarRadau5<FtdoInS>;
+  R5::Step st{};
+  const R5::Status status = radau_->R.step(t_end_, st);
+  if (status != R5::Status::ok) {
+    code_ = status == R5::Status::newton_failures ? kRadauConvFailure : kRadauErrFailure;
+    char buf[160];
+    std::snprintf(buf, sizeof buf, " at t = %.17g, d~ = %.17g: the step size fell below 16 eps |t|", radau_->R.t(),
+                  radau_->R.y());
+    msg_ = "observer Radau5 returned " + code_name() + buf;
+    return false;
+  }
+  off_.push_back(c_.size());
+  c_.insert(c_.end(), st.spoly.begin(), st.spoly.end());
+  t_.push_back(st.t1);
+  rhs_evals_ = radau_->R.rhs_evals();
+  tn = st.t1;
+  yn = st.y1;
+  return true;
+}
+
 bool ObserverTrack::ensure(double t) {
   const double target = std::min(t, t_end_);
   while (code_ == 0 && !spliced() && reached() < target) {
     if (steps() >= max_steps_) {  // CV_ONE_STEP: CVODE's own mxstep counts per call
-      code_ = CV_TOO_MUCH_WORK;
-      msg_ = "observer CVode returned " + cvode_name(code_) + ": sim.max_steps = " + std::to_string(max_steps_) +
-             " steps taken before t = " + std::to_string(target);
+      code_ = solver_ == ObserverSolver::cvode ? CV_TOO_MUCH_WORK : kRadauTooMuchWork;
+      msg_ = std::string(solver_ == ObserverSolver::cvode ? "observer CVode" : "observer Radau5") + " returned " +
+             code_name() + ": sim.max_steps = " + std::to_string(max_steps_) + " steps taken before t = " +
+             std::to_string(target);
       break;
     }
-    sunrealtype tret = 0.0;
-    cvode_msg.clear();
-    const int flag = CVode(mem_, t_end_, y_, &tret, CV_ONE_STEP);
-    if (!cvode_ok(flag)) {
-      code_ = flag;
-      msg_ = "observer CVode returned " + cvode_name(flag) + " at t = " + std::to_string(tret) +
-             (cvode_msg.empty() ? "" : " (" + cvode_msg + ")");
-      break;
-    }
-    if (!record()) {
-      code_ = CV_MEM_NULL;
-      msg_ = "observer dense output (CVodeGetCurrentTime/GetLastOrder/GetDky) failed";
-      break;
-    }
+    double tn = 0.0, yn = 0.0;
+    if (!(solver_ == ObserverSolver::cvode ? advance_cvode(tn, yn) : advance_radau(tn, yn))) break;
     if (ref_) {
-      const double tn = t_.back(), yn = NV_Ith_S(y_, 0);
       if (tn <= ref_->reached() &&
           std::fabs(yn - ref_->eval(tn, ref_cursor_)) <= rtol_ * std::fabs(truth_.d(tn) - yn) + atol_) {
         splice_t_ = tn;
@@ -148,12 +225,13 @@ double ObserverTrack::eval(double t, std::size_t& cursor) const {
   const double s = t - t_[n];
   double v = 0.0;
   for (std::size_t k = b; k-- > a;) v = v * s + c_[k];
-  return v;
+  return s_exp_ == 1.0 ? v : sigpow(v, s_exp_);
 }
 
 void ObserverTrack::release_solver() {
   if (mem_) CVodeFree(&mem_);
   mem_ = nullptr;
+  radau_.reset();
 }
 
 namespace {
@@ -170,12 +248,14 @@ struct OwnedReference {
 
 std::shared_ptr<const ObserverTrack> ObserverReferenceCache::build(const Observer& obs, const Plant& truth,
                                                                    double rtol, double atol, double t_end,
-                                                                   long max_steps) {
+                                                                   long max_steps, ObserverSolver solver) {
   auto owner = std::make_shared<OwnedReference>();
   if (SUNContext_Create(nullptr, &owner->ctx) != 0) return nullptr;
   // d~(0) = 0: d_hat(0) = d(0)
-  owner->track = std::make_unique<ObserverTrack>(owner->ctx, obs, truth, truth.d(0.0), rtol, atol, t_end, max_steps,
-                                                 ObserverTrack::Tuning{});
+  ObserverTrack::Tuning tuning;
+  tuning.solver = solver;
+  owner->track =
+      std::make_unique<ObserverTrack>(owner->ctx, obs, truth, truth.d(0.0), rtol, atol, t_end, max_steps, tuning);
   if (!owner->track->ensure(t_end)) return nullptr;
   owner->track->release_solver();
   const ObserverTrack* p = owner->track.get();
@@ -183,15 +263,17 @@ std::shared_ptr<const ObserverTrack> ObserverReferenceCache::build(const Observe
 }
 
 std::shared_ptr<const ObserverTrack> ObserverReferenceCache::get(const Observer& obs, const Plant& truth, double rtol,
-                                                                 double atol, double t_end, long max_steps) {
+                                                                 double atol, double t_end, long max_steps,
+                                                                 ObserverSolver solver) {
   // every input of the reference: d(t) through its samples' parameters, the gains, the tolerances
   const auto& D = truth.dist;
   std::vector<double> key{static_cast<double>(truth.example), truth.p.J, D.a1, D.w1, D.a2, D.w2, obs.p.kd, obs.p.c1,
-                          obs.p.c2, obs.p.iota, obs.p.varsigma, rtol, atol, t_end, static_cast<double>(max_steps)};
+                          obs.p.c2, obs.p.iota, obs.p.varsigma, rtol, atol, t_end, static_cast<double>(max_steps),
+                          static_cast<double>(solver)};
   std::lock_guard<std::mutex> lock(m_);
   auto it = refs_.find(key);
   if (it != refs_.end()) return it->second;
-  auto r = build(obs, truth, rtol, atol, t_end, max_steps);
+  auto r = build(obs, truth, rtol, atol, t_end, max_steps, solver);
   refs_.emplace(std::move(key), r);
   return r;
 }

@@ -17,9 +17,18 @@
 // Newton: exact Jacobian -kd phi2'(d~) (capped as in Observer::dphi2), refreshed
 // at every step because it varies like |d~|^{iota-1} (docs/performance.md).
 //
-// Every accepted step n stores CVODE's interpolating polynomial on [t_{n-1}, t_n]
-// (CVodeGetDky, k = 0..q at t_n); value(t) evaluates it, so d_hat(t) is exactly
-// what CVodeGetDky would return for CVODE's own observer solution.
+// Two integrators (sim.observer_solver):
+//  - cvode: CVODE BDF. Every accepted step n stores CVODE's interpolating polynomial on
+//    [t_{n-1}, t_n] (CVodeGetDky, k = 0..q at t_n), so d_hat(t) is exactly what CVodeGetDky
+//    would return for CVODE's own observer solution.
+//  - radau5: Radau IIA of order 5 for this one scalar equation (src/sim/radau5_scalar.hpp),
+//    Newton in s = sig^iota(d~), where F = d' - kd (c1 s + c2 sig^{varsigma/iota}(s)) is smooth
+//    although d~' is not Lipschitz in d~ at 0. Each step stores the collocation cubic of s, and
+//    d~(t) = sig^{1/iota}(s(t)): s is smooth through a zero of d~ (there d~ ~ sig^{1/iota}(d'/(kd c1))),
+//    where a cubic in d~ itself is not accurate. A step is accepted only if RADAU5's error
+//    estimate and the gap between the two cubics (of d~ and of s) are both below one local
+//    tolerance (w above). Measured against CVODE at rtol 1e-12 (docs/performance.md): 10-20x
+//    fewer steps than cvode and a smaller error at the same rtol.
 // Integration advances on demand (ensure(t)); queries must lie in [0, reached()].
 //
 // Splice (sim.observer_splice, for sweeps): the error dynamics d~' = d'(t) - kd phi2(d~)
@@ -52,8 +61,9 @@ namespace ftaudit::sim {
 class ObserverTrack {
  public:
   struct Tuning {
-    long lsetup_frequency = 1;    // CVodeSetLSetupFrequency (CVODE default 20)
-    double nonlin_conv_coef = 0.1;  // CVodeSetNonlinConvCoef (CVODE default 0.1)
+    ObserverSolver solver = ObserverSolver::cvode;
+    long lsetup_frequency = 1;    // cvode: CVodeSetLSetupFrequency (CVODE default 20)
+    double nonlin_conv_coef = 0.1;  // cvode: CVodeSetNonlinConvCoef (CVODE default 0.1)
   };
   ObserverTrack(SUNContext ctx, const Observer& obs, const Plant& truth, double dhat0, double rtol, double atol,
                 double t_end, long max_steps, Tuning tuning);
@@ -79,7 +89,10 @@ class ObserverTrack {
   void release_solver();
 
   int code() const { return code_; }
+  /// code() by name: CVODE's (CV_TOO_MUCH_WORK, ...) or RADAU5_* numbered as CVODE's.
+  std::string code_name() const;
   const std::string& message() const { return msg_; }
+  ObserverSolver solver() const { return solver_; }
   long steps() const { return static_cast<long>(t_.size()) - 1; }
   long rhs_evals() const { return rhs_evals_; }
 
@@ -92,6 +105,13 @@ class ObserverTrack {
 
  private:
   bool record();
+  bool advance_cvode(double& tn, double& yn);
+  bool advance_radau(double& tn, double& yn);
+
+  ObserverSolver solver_;
+  struct Radau;
+  std::unique_ptr<Radau> radau_;
+  double s_exp_ = 1.0;  // radau5: d~ = sig^{s_exp_}(stored polynomial), s_exp_ = 1/iota; cvode: 1
 
   Observer obs_;
   Plant truth_;
@@ -117,13 +137,15 @@ class ObserverTrack {
 /// input of the reference solution.
 class ObserverReferenceCache {
  public:
-  /// The reference for (truth's d, obs, rtol, atol, t_end, max_steps); built on first use.
+  /// The reference for (truth's d, obs, rtol, atol, t_end, max_steps, solver); built on first use.
   /// nullptr when its integration failed (the caller then integrates without a splice).
   std::shared_ptr<const ObserverTrack> get(const Observer& obs, const Plant& truth, double rtol, double atol,
-                                           double t_end, long max_steps);
+                                           double t_end, long max_steps,
+                                           ObserverSolver solver = ObserverSolver::cvode);
   /// Builds one without caching (what a single run does).
   static std::shared_ptr<const ObserverTrack> build(const Observer& obs, const Plant& truth, double rtol, double atol,
-                                                    double t_end, long max_steps);
+                                                    double t_end, long max_steps,
+                                                    ObserverSolver solver = ObserverSolver::cvode);
 
  private:
   std::mutex m_;

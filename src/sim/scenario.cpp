@@ -212,6 +212,22 @@ const std::vector<Key>& keys() {
       e.choices = "cvode | erk | dopri5";
       v.push_back(e);
     }
+    {
+      Key e{"sim.observer_solver", Kind::choice,
+            "literal FTDO's integrator when it runs on its own: cvode | radau5 (cvode = CVODE BDF; radau5 = "
+            "scalar Radau IIA(5), Newton in s = sig^iota(d~), src/sim/radau5_scalar.hpp)"};
+      e.get_choice = [](const Scenario& s) {
+        return std::string(s.sim.observer_solver == ObserverSolver::radau5 ? "radau5" : "cvode");
+      };
+      e.set_choice = [](Scenario& s, std::string_view x) {
+        if (x == "cvode") s.sim.observer_solver = ObserverSolver::cvode;
+        else if (x == "radau5") s.sim.observer_solver = ObserverSolver::radau5;
+        else return false;
+        return true;
+      };
+      e.choices = "cvode | radau5";
+      v.push_back(e);
+    }
     v.push_back(FT_REAL("sim.Ts", sim.Ts, "sampling period Ts > 0 (0.01)"));
     v.push_back(FT_REAL("sim.t_end", sim.t_end, "final time > 0, <= 1e4 (20)"));
     v.push_back(FT_REAL("sim.rtol", sim.rtol, "CVODE relative tolerance in [1e-14, 1e-2] (1e-8)"));

@@ -126,7 +126,8 @@ class Loop final : public OdeSystem {
   }
   bool ensure_observer(double t, const double* y) {
     if (!split_ || track_->ensure(t)) return true;
-    fail(RunStatus::solver_failure, track_->message(), t, failure_state(t, y).data(), track_->code());
+    fail(RunStatus::solver_failure, track_->message(), t, failure_state(t, y).data(), track_->code(),
+         track_->code_name());
     return false;
   }
 
@@ -461,12 +462,16 @@ bool Loop::run_cvode() {
   y0[2] = s_.init.dhat;
   if (n_ == 4) y0[3] = s_.init.x2;  // the copy starts at the measured x2
   if (split_) {
+    ObserverTrack::Tuning tuning;
+    tuning.solver = s_.sim.observer_solver;
     track_ = std::make_unique<ObserverTrack>(ctx_, obs_, truth_, s_.init.dhat, s_.sim.rtol, s_.sim.atol, t_end,
-                                             s_.sim.max_steps, ObserverTrack::Tuning{});
+                                             s_.sim.max_steps, tuning);
     if (s_.sim.observer_splice) {
-      auto ref = opt_.observer_cache
-                     ? opt_.observer_cache->get(obs_, truth_, s_.sim.rtol, s_.sim.atol, t_end, s_.sim.max_steps)
-                     : ObserverReferenceCache::build(obs_, truth_, s_.sim.rtol, s_.sim.atol, t_end, s_.sim.max_steps);
+      const ObserverSolver os = s_.sim.observer_solver;
+      auto ref =
+          opt_.observer_cache
+              ? opt_.observer_cache->get(obs_, truth_, s_.sim.rtol, s_.sim.atol, t_end, s_.sim.max_steps, os)
+              : ObserverReferenceCache::build(obs_, truth_, s_.sim.rtol, s_.sim.atol, t_end, s_.sim.max_steps, os);
       if (ref) track_->set_reference(std::move(ref));
     }
     if (!ensure_observer(0.0, y0.data())) return false;
