@@ -10,6 +10,7 @@ ftaudit_gtest(sim_test
     ${CMAKE_CURRENT_SOURCE_DIR}/sim/simulate_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/sim/plant_solver_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/sim/observer_track_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/sim/radau5_scalar_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/cli/simulate_cli_test.cpp
   LIBS ftaudit_core
   ENV FTAUDIT_SOURCE_DIR=${PROJECT_SOURCE_DIR}

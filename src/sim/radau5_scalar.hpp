@@ -145,6 +145,18 @@ class ScalarRadau5 {
         const double vs = ms[0] + tau * (ms[1] + tau * (ms[2] + tau * ms[3]));
         err = std::max(err, std::fabs(vy - p_.Y(vs)) / sc);
       }
+      {
+        // defect test at the middle: u = Y(s-cubic) should satisfy u' = f(t, u); its defect,
+        // filtered like the error estimate, approximates the dense output's error both where the
+        // equation is stiff (defect / |J|) and where it is not (h defect)
+        const double tau = -0.5, tm = t_ + (1.0 + tau) * h;
+        const double sm = ms[0] + tau * (ms[1] + tau * (ms[2] + tau * ms[3]));
+        const double dsm = (ms[1] + tau * (2.0 * ms[2] + 3.0 * tau * ms[3])) / h;
+        const double defect = p_.dY(sm) * dsm - p_.F(tm, sm);
+        ++nf_;
+        const double Jm = p_.dfdy(tm, p_.Y(sm));
+        err = std::max(err, std::fabs(gamma0 * h * defect / (1.0 - gamma0 * h * Jm)) / sc);
+      }
       if (!std::isfinite(err)) err = 1e10;
       err = std::max(err, 1e-10);
       const double fac = std::min(0.9, 0.9 * (2.0 * kMaxNewton + 1.0) / (2.0 * kMaxNewton + its));
@@ -178,15 +190,20 @@ class ScalarRadau5 {
  private:
   static constexpr double kNewtonTol = 1e-4;  // in local tolerances (RADAU5's fnewt for rtol 1e-8)
 
+  /// Hairer-Wanner's first guess h0 = 0.01 |y0| / |f0| (both in local tolerances; 1e-6 when
+  /// either is tiny), at most 0.01 and at least 100 times the smallest step.
   double initial_step(double t_end, double sc) const {
-    const double d1 = std::fabs(f0_) / sc;
-    double h = d1 > 1e-5 ? 0.01 / d1 : 1e-3;
-    return std::min({h, 1e-2, t_end - t_});
+    const double d0 = std::fabs(y_) / sc, d1 = std::fabs(f0_) / sc;
+    const double h = (d0 < 1e-5 || d1 < 1e-5) ? 1e-6 : 0.01 * d0 / d1;
+    const double hmin = 16.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::fabs(t_));
+    return std::min({std::max(h, 100.0 * hmin), 1e-2, t_end - t_});
   }
   /// Newton's starting value at t_ + dt: the last step's S-collocation polynomial extrapolated
-  /// (S is smooth where y = Y(S) is not), or s_ on the first step.
+  /// (S is smooth where y = Y(S) is not), or on the first step S of the Euler predictor
+  /// y0 + dt f0 (s_ itself can be far off: from y0 = 0 the first Newton iterate of s is then
+  /// the quasi-steady value, many times the solution's, for Y(s) = s|s|).
   double guess(double dt) const {
-    if (hprev_ <= 0.0) return s_;
+    if (hprev_ <= 0.0) return p_.S(y_ + dt * f0_);
     const double tau = dt / hprev_;
     return mS_[0] + tau * (mS_[1] + tau * (mS_[2] + tau * mS_[3]));
   }

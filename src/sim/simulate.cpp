@@ -114,8 +114,16 @@ class Loop final : public OdeSystem {
   std::array<double, 4> full(double t, const double* y) const {
     std::array<double, 4> f{};
     std::copy(y, y + ny_, f.begin());
-    if (split_) f[2] = track_->dhat(t);
+    if (split_) f[2] = d_at(t) - track_->dtilde(t);  // = track_->dhat(t), with d(t) shared with point()
     return f;
+  }
+  /// truth_.d(t), remembered for the last t (full() and point() ask for the same instant).
+  double d_at(double t) const {
+    if (t != d_memo_t_) {
+      d_memo_t_ = t;
+      d_memo_ = truth_.d(t);
+    }
+    return d_memo_;
   }
   /// full() for a failure report: d_hat is NaN where the observer has not reached t.
   std::array<double, 4> failure_state(double t, const double* y) const {
@@ -136,7 +144,18 @@ class Loop final : public OdeSystem {
   }
 
   /// y: the full state (see full()).
+  /// Identical arguments (t, x1, x2, d_hat and the held u) give the remembered Point: at an
+  /// event the root finder's last evaluation and the loop's, and the restart's first root
+  /// evaluation and fire()'s, are the same instant.
   Point point(double t, const double* y) const {
+    if (memo_ok_ && t == memo_.t && y[0] == memo_.x1 && y[1] == memo_.x2 && y[2] == memo_.dhat && u_ == memo_u_)
+      return memo_;
+    memo_ = compute_point(t, y);
+    memo_u_ = u_;
+    memo_ok_ = true;
+    return memo_;
+  }
+  Point compute_point(double t, const double* y) const {
     Point p{};
     p.t = t;
     p.x1 = y[0];
@@ -144,7 +163,7 @@ class Loop final : public OdeSystem {
     p.dhat = y[2];
     p.E = law_.eval(t, y[0], y[1], y[2]);
     const auto& E = p.E;
-    p.d = truth_.d(t);
+    p.d = d_at(t);
     p.xd = E.xd;
     p.e1 = E.e1;
     p.e2 = E.e2;
@@ -227,6 +246,10 @@ class Loop final : public OdeSystem {
     track_.reset();
   }
   long track_rhs_ = 0, track_steps_ = 0;
+  mutable double d_memo_t_ = std::numeric_limits<double>::quiet_NaN(), d_memo_ = 0.0;
+  mutable Point memo_{};
+  mutable double memo_u_ = 0.0;
+  mutable bool memo_ok_ = false;
 
   const Scenario& s_;
   RunOptions opt_;

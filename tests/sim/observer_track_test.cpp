@@ -1,4 +1,5 @@
 // ObserverTrack (src/sim/observer_track.hpp): the literal FTDO integrated on its own.
+// One contract suite, run over both integrators (sim.observer_solver = cvode | radau5).
 #include "src/sim/observer_track.hpp"
 
 #include <gtest/gtest.h>
@@ -54,10 +55,19 @@ double reference_dhat(const Scenario& s, double dhat0, double t_out) {
   return v;
 }
 
-TEST(ObserverTrack, DenseOutputAgreesWithAnIndependentTightSolutionOfTheDhatEquation) {
+class ObserverTrackContract : public ::testing::TestWithParam<ObserverSolver> {
+ protected:
+  ObserverTrack::Tuning tuning() const {
+    ObserverTrack::Tuning t;
+    t.solver = GetParam();
+    return t;
+  }
+};
+
+TEST_P(ObserverTrackContract, DenseOutputAgreesWithAnIndependentTightSolutionOfTheDhatEquation) {
   const Scenario s = default_scenario(Example::numerical);
   Ctx c;
-  ObserverTrack T(c.ctx, Observer{s.observer}, Plant::truth(s), 0.0, 1e-8, 1e-10, 5.0, 1000000, {});
+  ObserverTrack T(c.ctx, Observer{s.observer}, Plant::truth(s), 0.0, 1e-8, 1e-10, 5.0, 1000000, tuning());
   ASSERT_TRUE(T.ensure(5.0)) << T.message();
   EXPECT_EQ(T.reached(), 5.0);
   for (double t : {0.0, 0.013, 0.1, 0.77, 2.5, 4.999, 5.0}) {
@@ -68,19 +78,19 @@ TEST(ObserverTrack, DenseOutputAgreesWithAnIndependentTightSolutionOfTheDhatEqua
   EXPECT_GT(T.rhs_evals(), T.steps());
 }
 
-TEST(ObserverTrack, AWrongInitialValueIsDetectedByTheSameComparison) {
+TEST_P(ObserverTrackContract, AWrongInitialValueIsDetectedByTheSameComparison) {
   // mutated twin of the test above: the track starts from d_hat(0) = 0.5, the reference from 0.
   const Scenario s = default_scenario(Example::numerical);
   Ctx c;
-  ObserverTrack T(c.ctx, Observer{s.observer}, Plant::truth(s), 0.5, 1e-8, 1e-10, 1.0, 1000000, {});
+  ObserverTrack T(c.ctx, Observer{s.observer}, Plant::truth(s), 0.5, 1e-8, 1e-10, 1.0, 1000000, tuning());
   ASSERT_TRUE(T.ensure(0.01));
   EXPECT_GT(std::fabs(T.dhat(0.005) - reference_dhat(s, 0.0, 0.005)), 1e-3);
 }
 
-TEST(ObserverTrack, IntegratesOnDemandAndAnswersEarlierTimesFromTheStoredSteps) {
+TEST_P(ObserverTrackContract, IntegratesOnDemandAndAnswersEarlierTimesFromTheStoredSteps) {
   const Scenario s = default_scenario(Example::numerical);
   Ctx c;
-  ObserverTrack T(c.ctx, Observer{s.observer}, Plant::truth(s), -0.3, 1e-8, 1e-10, 20.0, 1000000, {});
+  ObserverTrack T(c.ctx, Observer{s.observer}, Plant::truth(s), -0.3, 1e-8, 1e-10, 20.0, 1000000, tuning());
   ASSERT_TRUE(T.ensure(1.0));
   EXPECT_GE(T.reached(), 1.0);
   EXPECT_LT(T.reached(), 20.0);
@@ -90,13 +100,53 @@ TEST(ObserverTrack, IntegratesOnDemandAndAnswersEarlierTimesFromTheStoredSteps) 
   EXPECT_DOUBLE_EQ(T.dhat(0.0), -0.3);
 }
 
-TEST(ObserverTrack, ReportsTooMuchWorkWithItsName) {
+TEST_P(ObserverTrackContract, ReportsTooMuchWorkWithItsName) {
   const Scenario s = default_scenario(Example::numerical);
   Ctx c;
-  ObserverTrack T(c.ctx, Observer{s.observer}, Plant::truth(s), 0.0, 1e-8, 1e-10, 20.0, 5, {});
+  ObserverTrack T(c.ctx, Observer{s.observer}, Plant::truth(s), 0.0, 1e-8, 1e-10, 20.0, 5, tuning());
   EXPECT_FALSE(T.ensure(20.0));
-  EXPECT_NE(T.message().find("CV_TOO_MUCH_WORK"), std::string::npos) << T.message();
+  const std::string name = GetParam() == ObserverSolver::cvode ? "CV_TOO_MUCH_WORK" : "RADAU5_TOO_MUCH_WORK";
+  EXPECT_NE(T.message().find(name), std::string::npos) << T.message();
+  EXPECT_NE(T.code_name().find(name), std::string::npos) << T.code_name();
   EXPECT_LT(T.code(), 0);
+}
+
+TEST_P(ObserverTrackContract, ADisturbanceWithoutAnyZeroOfItsDerivativeIsFollowedToo) {
+  // the robot arm's d/J, a larger gain and a far-off start: both integrators against the
+  // independent tight solution
+  Scenario s = default_scenario(Example::robot_arm);
+  s.observer.kd = 40.0;
+  Ctx c;
+  ObserverTrack T(c.ctx, Observer{s.observer}, Plant::truth(s), 3.0, 1e-8, 1e-10, 3.0, 1000000, tuning());
+  ASSERT_TRUE(T.ensure(3.0)) << T.message();
+  for (double t : {0.001, 0.05, 0.3, 1.7, 3.0}) EXPECT_NEAR(T.dhat(t), reference_dhat(s, 3.0, t), 2e-7) << "t = " << t;
+}
+
+INSTANTIATE_TEST_SUITE_P(BothIntegrators, ObserverTrackContract,
+                         ::testing::Values(ObserverSolver::cvode, ObserverSolver::radau5),
+                         [](const ::testing::TestParamInfo<ObserverSolver>& i) {
+                           return std::string(i.param == ObserverSolver::cvode ? "cvode" : "radau5");
+                         });
+
+TEST(ObserverTrack, Radau5IsMoreAccurateThanCvodeAtTheSameToleranceWithFewerSteps) {
+  // the measured reason it exists (docs/performance.md): worst |d_hat - reference| over 400
+  // points of [0, 5] and the step counts, at rtol 1e-8
+  const Scenario s = default_scenario(Example::numerical);
+  Ctx c;
+  ObserverTrack::Tuning tr;
+  tr.solver = ObserverSolver::radau5;
+  ObserverTrack C(c.ctx, Observer{s.observer}, Plant::truth(s), 0.0, 1e-8, 1e-10, 5.0, 1000000, {});
+  ObserverTrack R(c.ctx, Observer{s.observer}, Plant::truth(s), 0.0, 1e-8, 1e-10, 5.0, 1000000, tr);
+  ObserverTrack ref(c.ctx, Observer{s.observer}, Plant::truth(s), 0.0, 1e-12, 1e-14, 5.0, 100000000, {});
+  ASSERT_TRUE(C.ensure(5.0) && R.ensure(5.0) && ref.ensure(5.0));
+  double ec = 0.0, er = 0.0;
+  for (int k = 0; k <= 400; ++k) {
+    const double t = 5.0 * k / 400.0;
+    ec = std::max(ec, std::fabs(C.dhat(t) - ref.dhat(t)));
+    er = std::max(er, std::fabs(R.dhat(t) - ref.dhat(t)));
+  }
+  EXPECT_LT(er, ec);
+  EXPECT_LT(R.steps() * 3, C.steps());
 }
 
 }  // namespace
@@ -115,27 +165,39 @@ double worst_gap(const ObserverTrack& a, const ObserverTrack& b, double t_end) {
   return worst;
 }
 
-TEST(ObserverSplice, AHandedOverTrackAgreesWithTheTrackIntegratedAloneForEveryInitialValue) {
+class ObserverSpliceContract : public ::testing::TestWithParam<ObserverSolver> {};
+
+TEST_P(ObserverSpliceContract, AHandedOverTrackAgreesWithTheTrackIntegratedAloneForEveryInitialValue) {
+  ObserverTrack::Tuning tuning;
+  tuning.solver = GetParam();
   const Scenario s = default_scenario(Example::numerical);
   const Observer O{s.observer};
   const Plant P = Plant::truth(s);
-  auto ref = ObserverReferenceCache::build(O, P, 1e-8, 1e-10, 20.0, 1000000);
+  auto ref = ObserverReferenceCache::build(O, P, 1e-8, 1e-10, 20.0, 1000000, GetParam());
   ASSERT_TRUE(ref);
   for (double dhat0 : {-1.0, -0.2, 0.0, 0.35, 1.0, 50.0}) {
     Ctx c;
-    ObserverTrack alone(c.ctx, O, P, dhat0, 1e-8, 1e-10, 20.0, 1000000, {});
-    ObserverTrack spliced(c.ctx, O, P, dhat0, 1e-8, 1e-10, 20.0, 1000000, {});
+    ObserverTrack alone(c.ctx, O, P, dhat0, 1e-8, 1e-10, 20.0, 1000000, tuning);
+    ObserverTrack spliced(c.ctx, O, P, dhat0, 1e-8, 1e-10, 20.0, 1000000, tuning);
     spliced.set_reference(ref);
     ASSERT_TRUE(alone.ensure(20.0));
     ASSERT_TRUE(spliced.ensure(20.0));
     ASSERT_TRUE(spliced.spliced()) << "d_hat(0) = " << dhat0;
     EXPECT_LT(spliced.splice_time(), 1.0) << "d_hat(0) = " << dhat0;
-    EXPECT_LT(spliced.steps(), alone.steps() / 2) << "d_hat(0) = " << dhat0;
+    // radau5 takes few steps after the transient, so the splice saves less there
+    EXPECT_LT(spliced.steps(), GetParam() == ObserverSolver::cvode ? alone.steps() / 2 : alone.steps())
+        << "d_hat(0) = " << dhat0;
     // Both are within their own global error of the exact solution (about 1e-7 here, see
     // the dense-output test): the hand-over adds one local tolerance, never more.
     EXPECT_LT(worst_gap(alone, spliced, 20.0), 2e-7) << "d_hat(0) = " << dhat0;
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(BothIntegrators, ObserverSpliceContract,
+                         ::testing::Values(ObserverSolver::cvode, ObserverSolver::radau5),
+                         [](const ::testing::TestParamInfo<ObserverSolver>& i) {
+                           return std::string(i.param == ObserverSolver::cvode ? "cvode" : "radau5");
+                         });
 
 TEST(ObserverSplice, AReferenceForAnotherDisturbanceIsNeverUsed) {
   // mutated twin: the reference is the solution for a1 = 0.2 instead of 0.1.
@@ -169,6 +231,10 @@ TEST(ObserverSplice, TheCacheGivesTheBitsAFreshBuildGives) {
   EXPECT_EQ(worst_gap(*a, *fresh, 5.0), 0.0);
   auto other = cache.get(O, P, 1e-6, 1e-8, 5.0, 1000000);  // another tolerance: another reference
   EXPECT_NE(other.get(), a.get());
+  auto radau = cache.get(O, P, 1e-8, 1e-10, 5.0, 1000000, ObserverSolver::radau5);  // another integrator
+  ASSERT_TRUE(radau);
+  EXPECT_NE(radau.get(), a.get());
+  EXPECT_EQ(radau->solver(), ObserverSolver::radau5);
 }
 
 }  // namespace

@@ -78,6 +78,7 @@ TEST(Scenario, SetValueRejectsUnknownKeysAndUnparsableValues) {
   EXPECT_THROW(set_value(s, "control.r", "1.5"), InvalidParameter);
   EXPECT_THROW(set_value(s, "sim.monitor", "discrete"), InvalidParameter);
   EXPECT_THROW(set_value(s, "trigger.allow_zero_threshold", "maybe"), InvalidParameter);
+  EXPECT_THROW(set_value(s, "sim.observer_solver", "radau"), InvalidParameter);
   try {
     set_value(s, "control.v", "abc");
   } catch (const InvalidParameter& e) {
@@ -86,6 +87,8 @@ TEST(Scenario, SetValueRejectsUnknownKeysAndUnparsableValues) {
   }
   set_value(s, "sim.monitor", "fixed-step");
   EXPECT_EQ(s.sim.monitor, Monitor::fixed_step);
+  set_value(s, "sim.observer_solver", "radau5");
+  EXPECT_EQ(s.sim.observer_solver, ObserverSolver::radau5);
   set_value(s, "example", "robot-arm");
   EXPECT_EQ(s.example, Example::robot_arm);
 }
@@ -114,6 +117,7 @@ TEST(Scenario, TomlRoundTripIsLossless) {
   s.observer.form = ObserverForm::implementable;
   s.sim.max_events = 1234567;
   s.trigger.allow_zero_threshold = true;
+  s.sim.observer_solver = ObserverSolver::radau5;
   const std::string text = to_toml(s);
   const Scenario back = parse_scenario_toml(text, default_scenario(Example::numerical));
   EXPECT_EQ(key_values(back), key_values(s));
