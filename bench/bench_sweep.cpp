@@ -1,7 +1,8 @@
 // Sweep throughput (issue 5 target: >= 1000 samples/s on 2 cores, numerical
 // example, sampled monitoring). Counters: samples_per_s (wall clock).
-//   BM_SweepSampled/threads:2          the sweep's defaults (apply_sweep_defaults: ERK plant
-//                                      solver, observer splice), paper parameters, t_end = 20 s
+//   BM_SweepSampled/threads:2          the sweep's defaults (apply_sweep_defaults: dopri5 plant
+//                                      solver, radau5 observer, observer splice), paper
+//                                      parameters, t_end = 20 s
 //   BM_SweepSampledReference/threads:2 the same samples with the reference solver (CVODE,
 //                                      no splice): the in-run baseline of the ratio printed last
 //   BM_SweepFixedStep/threads:2        fixed-step RK4 monitor at T_s, for comparison

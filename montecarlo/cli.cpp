@@ -75,7 +75,7 @@ void prepare_out(const std::string& dir) {
 
 sim::Scenario base_scenario(const Common& c) {
   sim::Scenario s = sim::default_scenario(sim::parse_example(c.example));
-  apply_sweep_defaults(s);  // sampled, dopri5, observer splice (docs/performance.md)
+  apply_sweep_defaults(s);  // sampled, dopri5, radau5 observer, splice (docs/performance.md)
   if (!c.scenario_file.empty()) s = sim::load_scenario_toml(c.scenario_file, s);
   if (!c.monitor.empty()) sim::set_value(s, "sim.monitor", c.monitor);
   for (const auto& kv : c.sets) {

@@ -169,6 +169,7 @@ void apply_sweep_defaults(sim::Scenario& s) {
   sim::set_value(s, "sim.monitor", "sampled");  // issue 5's performance target
   sim::set_value(s, "sim.solver", "dopri5");
   sim::set_value(s, "sim.observer_splice", "true");
+  sim::set_value(s, "sim.observer_solver", "radau5");
 }
 
 Model make_sim_model(const sim::Scenario& base, const SampleSpace& space, const ZenoOptions& zeno) {

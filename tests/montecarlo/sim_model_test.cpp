@@ -43,14 +43,17 @@ std::vector<std::string> split(const std::string& line) {
 
 }  // namespace
 
-TEST(SimSweep, TheSweepDefaultsAreSampledDopri5AndTheSpliceAndSetOverridesThem) {
+TEST(SimSweep, TheSweepDefaultsAreSampledDopri5Radau5AndTheSpliceAndSetOverridesThem) {
   auto s = sim::default_scenario(sim::Example::numerical);
   mc::apply_sweep_defaults(s);
   EXPECT_EQ(s.sim.monitor, sim::Monitor::sampled);
   EXPECT_EQ(s.sim.solver, sim::Solver::dopri5);
+  EXPECT_EQ(s.sim.observer_solver, sim::ObserverSolver::radau5);
   EXPECT_TRUE(s.sim.observer_splice);
   sim::set_value(s, "sim.solver", "cvode");
   EXPECT_EQ(s.sim.solver, sim::Solver::cvode);
+  sim::set_value(s, "sim.observer_solver", "cvode");
+  EXPECT_EQ(s.sim.observer_solver, sim::ObserverSolver::cvode);
 }
 
 TEST(SimSweep, CsvAndSummaryAreByteIdenticalAtOneAndTwoThreads) {
