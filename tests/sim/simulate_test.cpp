@@ -250,6 +250,22 @@ TEST(Simulate, SolverFailureComesBackAsStatusAndRaisesWithTheNamedCode) {
   }
 }
 
+TEST(Simulate, AnObserverFailureComesBackWithItsIntegratorsCodeName) {
+  // the split FTDO's own budget: which integrator failed is in the name (CV_* or RADAU5_*)
+  for (ObserverSolver os : {ObserverSolver::cvode, ObserverSolver::radau5}) {
+    Scenario s = default_scenario(Example::numerical);
+    s.sim.observer_solver = os;
+    s.sim.solver = Solver::dopri5;  // no CVODE plant steps: the plant takes few steps
+    s.sim.max_steps = 40;
+    const Summary S = simulate(s, quiet()).summary;
+    EXPECT_EQ(S.status, RunStatus::solver_failure);
+    const std::string prefix = os == ObserverSolver::cvode ? "CV_" : "RADAU5_";
+    EXPECT_EQ(S.cvode_code_name.rfind(prefix, 0), 0u) << S.cvode_code_name;
+    EXPECT_NE(S.cvode_code_name.find("TOO_MUCH_WORK"), std::string::npos) << S.cvode_code_name;
+    EXPECT_EQ(S.fail_state.size(), 3u);
+  }
+}
+
 TEST(Simulate, ReachingTheBarrierStopsTheRunAndReportsTheViolation) {
   Scenario s = default_scenario(Example::numerical);
   s.trigger.mode = TriggerMode::fixed;
