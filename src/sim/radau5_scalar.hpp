@@ -58,13 +58,11 @@ class ScalarRadau5 {
 
   /// One accepted step towards t_end (never past it). Status::ok fills out.
   Status step(double t_end, Step& out) {
-    const double sq6 = std::sqrt(6.0);
-    const double c[3] = {(4.0 - sq6) / 10.0, (4.0 + sq6) / 10.0, 1.0};
-    const double A[3][3] = {{(88.0 - 7.0 * sq6) / 360.0, (296.0 - 169.0 * sq6) / 1800.0, (-2.0 + 3.0 * sq6) / 225.0},
-                            {(296.0 + 169.0 * sq6) / 1800.0, (88.0 + 7.0 * sq6) / 360.0, (-2.0 - 3.0 * sq6) / 225.0},
-                            {(16.0 - sq6) / 36.0, (16.0 + sq6) / 36.0, 1.0 / 9.0}};
-    const double e[3] = {-(13.0 + 7.0 * sq6) / 3.0, (-13.0 + 7.0 * sq6) / 3.0, -1.0 / 3.0};
-    const double gamma0 = (6.0 + std::cbrt(81.0) - std::cbrt(9.0)) / 30.0;
+    const Coefficients& K = coefficients();
+    const auto& c = K.c;
+    const auto& A = K.A;
+    const auto& e = K.e;
+    const double gamma0 = K.gamma0;
     if (!have_f0_) {
       f0_ = p_.F(t_, s_);
       ++nf_;
@@ -74,16 +72,15 @@ class ScalarRadau5 {
     if (h_ <= 0.0) h_ = initial_step(t_end, sc);
     bool reject = false;
     for (;;) {
-      const double hmin = 16.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::fabs(t_));
-      if (h_ < hmin) return last_failure_newton_ ? Status::newton_failures : Status::error_test_failures;
-      double h = std::min(h_, t_end - t_);
-      const bool last = h >= t_end - t_;
-      if (last) h = t_end - t_;
+      if (h_ < hmin()) return last_failure_newton_ ? Status::newton_failures : Status::error_test_failures;
+      const double h = std::min(h_, t_end - t_);
+      const bool last = h == t_end - t_;
       // Newton in S
       double S[3], Y[3], dfs[3], tj[3];
       for (int j = 0; j < 3; ++j) {
         tj[j] = t_ + c[j] * h;
         S[j] = guess(c[j] * h);
+        Y[j] = p_.Y(S[j]);
       }
       int its = 0;
       bool conv = false;
@@ -91,7 +88,6 @@ class ScalarRadau5 {
       for (its = 1; its <= kMaxNewton; ++its) {
         double F[3];
         for (int j = 0; j < 3; ++j) {
-          Y[j] = p_.Y(S[j]);
           F[j] = p_.F(tj[j], S[j]);
           dfs[j] = p_.dF_ds(tj[j], S[j]);
         }
@@ -104,10 +100,10 @@ class ScalarRadau5 {
         if (!solve3(M, b)) break;
         double norm = 0.0;
         for (int j = 0; j < 3; ++j) {
-          const double Sn = S[j] + b[j];
-          const double dy = p_.Y(Sn) - Y[j];
-          norm = std::max(norm, std::fabs(dy) / sc);
-          S[j] = Sn;
+          S[j] += b[j];
+          const double Yn = p_.Y(S[j]);
+          norm = std::max(norm, std::fabs(Yn - Y[j]) / sc);
+          Y[j] = Yn;  // Y(S) of the new iterate: the stage values once converged
         }
         if (!std::isfinite(norm)) break;
         if (its > 1 && norm > 0.99 * prev_norm && norm > kNewtonTol) break;  // no contraction
@@ -124,7 +120,6 @@ class ScalarRadau5 {
         ++nrej_;
         continue;
       }
-      for (int j = 0; j < 3; ++j) Y[j] = p_.Y(S[j]);
       // error estimate
       const double J = p_.dfdy(t_, y_);
       const double filt = gamma0 / (1.0 - gamma0 * h * J);
@@ -173,9 +168,10 @@ class ScalarRadau5 {
       out.t1 = last ? t_end : t_ + h;
       out.y1 = Y[2];
       out.newton_iterations = its;
-      out.poly = scaled(cubic(y_, Y[0], Y[1], Y[2]), h);
-      prev_poly_S(h, S);
-      out.spoly = scaled(mS_, h);
+      out.poly = scaled(my, h);
+      out.spoly = scaled(ms, h);
+      mS_ = ms;  // Newton's guess for the next step (guess())
+      hprev_ = h;
       t_ = out.t1;
       y_ = Y[2];
       s_ = S[2];
@@ -195,8 +191,29 @@ class ScalarRadau5 {
   double initial_step(double t_end, double sc) const {
     const double d0 = std::fabs(y_) / sc, d1 = std::fabs(f0_) / sc;
     const double h = (d0 < 1e-5 || d1 < 1e-5) ? 1e-6 : 0.01 * d0 / d1;
-    const double hmin = 16.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::fabs(t_));
-    return std::min({std::max(h, 100.0 * hmin), 1e-2, t_end - t_});
+    return std::min({std::max(h, 100.0 * hmin()), 1e-2, t_end - t_});
+  }
+  /// The smallest step tried before a failure is reported.
+  double hmin() const { return 16.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::fabs(t_)); }
+
+  /// The method's constants (from sqrt 6 and cube roots), computed once.
+  struct Coefficients {
+    double c[3], A[3][3], e[3], gamma0;
+    double x[4];  // cubic()'s nodes in tau = (t - t1)/h: (0, c2 - 1, c1 - 1, -1)
+  };
+  static const Coefficients& coefficients() {
+    static const Coefficients K = [] {
+      const double sq6 = std::sqrt(6.0);
+      Coefficients k{{(4.0 - sq6) / 10.0, (4.0 + sq6) / 10.0, 1.0},
+                     {{(88.0 - 7.0 * sq6) / 360.0, (296.0 - 169.0 * sq6) / 1800.0, (-2.0 + 3.0 * sq6) / 225.0},
+                      {(296.0 + 169.0 * sq6) / 1800.0, (88.0 + 7.0 * sq6) / 360.0, (-2.0 - 3.0 * sq6) / 225.0},
+                      {(16.0 - sq6) / 36.0, (16.0 + sq6) / 36.0, 1.0 / 9.0}},
+                     {-(13.0 + 7.0 * sq6) / 3.0, (-13.0 + 7.0 * sq6) / 3.0, -1.0 / 3.0},
+                     (6.0 + std::cbrt(81.0) - std::cbrt(9.0)) / 30.0,
+                     {0.0, (4.0 + sq6) / 10.0 - 1.0, (4.0 - sq6) / 10.0 - 1.0, -1.0}};
+      return k;
+    }();
+    return K;
   }
   /// Newton's starting value at t_ + dt: the last step's S-collocation polynomial extrapolated
   /// (S is smooth where y = Y(S) is not), or on the first step S of the Euler predictor
@@ -210,8 +227,7 @@ class ScalarRadau5 {
   /// Monomial coefficients in tau = (t - t1)/h of the cubic through (tau_k, v_k),
   /// tau = (0, c2 - 1, c1 - 1, -1) for v = (v3, v2, v1, v0) (Newton's divided differences).
   static std::array<double, 4> cubic(double v0, double v1, double v2, double v3) {
-    const double sq6 = std::sqrt(6.0);
-    const double x[4] = {0.0, (4.0 + sq6) / 10.0 - 1.0, (4.0 - sq6) / 10.0 - 1.0, -1.0};
+    const auto& x = coefficients().x;
     double d[4] = {v3, v2, v1, v0};
     for (int k = 1; k < 4; ++k)
       for (int i = 3; i >= k; --i) d[i] = (d[i] - d[i - 1]) / (x[i] - x[i - k]);
@@ -226,10 +242,6 @@ class ScalarRadau5 {
       m[k] /= hk;
     }
     return m;
-  }
-  void prev_poly_S(double h, const double* S) {
-    mS_ = cubic(s_, S[0], S[1], S[2]);
-    hprev_ = h;
   }
   static bool solve3(double M[3][3], double b[3]) {
     for (int k = 0; k < 3; ++k) {
