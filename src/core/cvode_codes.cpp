@@ -45,6 +45,12 @@ std::string cvode_name(int code) {
   }
 }
 
+std::string cvode_numbered_name(const std::string& prefix, int code) {
+  const std::string name = cvode_name(code);
+  const std::string suffix = name.rfind("CV_UNKNOWN", 0) == 0 ? "UNKNOWN" : name.substr(3);
+  return prefix + "_" + suffix + " (" + std::to_string(code) + ")";
+}
+
 void store_sundials_message(int, const char* module, const char* function, char* msg, void* string_ptr) {
   *static_cast<std::string*>(string_ptr) =
       std::string(module ? module : "") + "/" + (function ? function : "") + ": " + (msg ? msg : "");

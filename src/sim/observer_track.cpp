@@ -50,18 +50,14 @@ struct ObserverTrack::Radau {
 };
 
 namespace {
-constexpr int kRadauTooMuchWork = -1, kRadauErrFailure = -3, kRadauConvFailure = -4;
+// numbered as CVODE's (code_name())
+constexpr int kRadauTooMuchWork = CV_TOO_MUCH_WORK, kRadauErrFailure = CV_ERR_FAILURE,
+              kRadauConvFailure = CV_CONV_FAILURE;
 }
 
 std::string ObserverTrack::code_name() const {
   if (solver_ == ObserverSolver::cvode) return cvode_name(code_);
-  switch (code_) {
-    case 0: return "RADAU5_SUCCESS (0)";
-    case kRadauTooMuchWork: return "RADAU5_TOO_MUCH_WORK (-1)";
-    case kRadauErrFailure: return "RADAU5_ERR_FAILURE (-3)";
-    case kRadauConvFailure: return "RADAU5_CONV_FAILURE (-4)";
-    default: return "RADAU5_UNKNOWN (" + std::to_string(code_) + ")";
-  }
+  return cvode_numbered_name("RADAU5", code_);
 }
 
 void ObserverTrack::rhs(double t, double y, double& yd) {

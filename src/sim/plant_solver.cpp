@@ -36,6 +36,11 @@ std::string to_string(PlantSolverKind k) {
 
 namespace {
 
+/// The message of every plant solver that has used up sim.max_steps.
+std::string step_budget_message(long max_steps) {
+  return "more than max_steps = " + std::to_string(max_steps) + " steps in total";
+}
+
 int sys_rhs(sunrealtype t, N_Vector y, N_Vector yd, void* ud) {
   static_cast<OdeSystem*>(ud)->rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yd));
   return 0;
@@ -77,7 +82,7 @@ class Base : public PlantSolver {
   /// One-step mode: SUNDIALS counts its mxstep per call, so the run's budget is kept here.
   bool over_budget() {
     if (steps() < s_.max_steps) return false;
-    msg_ = "more than max_steps = " + std::to_string(s_.max_steps) + " steps in total";
+    msg_ = step_budget_message(s_.max_steps);
     return true;
   }
   PlantSolverSettings s_;
@@ -262,7 +267,7 @@ class Dopri5 final : public PlantSolver {
       return kSuccess;
     }
     if (steps_ >= s_.max_steps) {
-      msg_ = "more than max_steps = " + std::to_string(s_.max_steps) + " steps in total";
+      msg_ = step_budget_message(s_.max_steps);
       return kTooMuchWork;
     }
     std::pair<double, double> span;
@@ -308,17 +313,7 @@ class Dopri5 final : public PlantSolver {
   }
   double* y() override { return y_.data(); }
   long steps() const override { return steps_; }
-  std::string code_name(int code) const override {
-    switch (code) {
-      case kSuccess: return "DOPRI5_SUCCESS (0)";
-      case kRoot: return "DOPRI5_ROOT_RETURN (2)";
-      case kTooMuchWork: return "DOPRI5_TOO_MUCH_WORK (-1)";
-      case kErrFailure: return "DOPRI5_ERR_FAILURE (-3)";
-      case kRootFail: return "DOPRI5_RTFUNC_FAIL (-12)";
-      case kIllInput: return "DOPRI5_ILL_INPUT (-22)";
-      default: return "DOPRI5_UNKNOWN (" + std::to_string(code) + ")";
-    }
-  }
+  std::string code_name(int code) const override { return cvode_numbered_name("DOPRI5", code); }
   const std::string& message() const override { return msg_; }
 
  private:
