@@ -20,14 +20,16 @@ struct Barrier {
   bool inside(double e) const { return e > -ka && e < kb; }
   /// Distance to the barrier (> 0 inside).
   double margin(double e) const { return std::fmin(kb - e, e + ka); }
+  /// k^{2r} of the side of e, by 2r - 1 products (std::pow(k, 2r) costs a full pow call,
+  /// and this is on the hot path: three Omega per evaluation of the control law).
+  double k2r(double e) const { return ipow(side(e), 2 * r); }
   template <class T>
   T Omega(const T& e) const {
-    const double k2r = std::pow(side(value(e)), 2 * r);
-    return T(1.0) / (T(k2r) - ipow(e, 2 * r));
+    return T(1.0) / (T(k2r(value(e))) - ipow(e, 2 * r));
   }
   double V(double e) const {
-    const double k2r = std::pow(side(e), 2 * r);
-    return std::log(k2r / (k2r - std::pow(e, 2 * r))) / (2.0 * r);
+    const double k = k2r(e);
+    return std::log(k / (k - ipow(e, 2 * r))) / (2.0 * r);
   }
   /// dV/de = Omega(e) e^{2r-1}.
   double dV(double e) const { return Omega(e) * ipow(e, 2 * r - 1); }

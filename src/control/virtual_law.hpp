@@ -79,16 +79,18 @@ struct VirtualLaw {
   /// Everything the controller computes from measured x1, x2, d_hat at time t.
   Eval eval(double t, double x1, double x2, double dhat) const {
     Eval E{};
-    // One forward-mode pass; the value parts are the plain-double evaluations.
-    const Dual tD(t, 1.0);
-    const Dual xdD = ref.xd(tD), xddD = ref.xd_dot(tD);
-    // f1, g1 as functions of x1 first (derivative part d/dx1), then scaled by x1'.
-    const Dual f1u = model.f1(Dual(x1, 1.0)), g1u = model.g1(Dual(x1, 1.0));
-    E.f1 = f1u.v;
-    E.g1 = g1u.v;
+    // One forward-mode pass; the value parts are the plain-double evaluations. x_d, x_d',
+    // f1, g1 and f2, g2 come from one sine-cosine pair each (Reference::jet, Plant::at_x1/2:
+    // the same numbers as the Dual evaluations of xd(t), f1(x1), ... would give).
+    const Reference::Jet J = ref.jet(t);
+    const Dual xdD = J.xd, xddD = J.xd_dot;
+    // f1, g1 and their x1-derivatives, the tangents then scaled by x1'.
+    const Plant::AtX1 P1 = model.at_x1(x1);
+    E.f1 = P1.f1;
+    E.g1 = P1.g1;
     const double x1dot = E.f1 + E.g1 * x2;
     const Dual x1D(x1, x1dot);
-    const Dual a = alpha1_at(x1D, xdD, xddD, Dual(f1u.v, f1u.d * x1dot), Dual(g1u.v, g1u.d * x1dot));
+    const Dual a = alpha1_at(x1D, xdD, xddD, Dual(P1.f1, P1.df1 * x1dot), Dual(P1.g1, P1.dg1 * x1dot));
     E.alpha1 = a.v;
     E.alpha1_dot = a.d;
     E.xd = xdD.v;
@@ -97,8 +99,9 @@ struct VirtualLaw {
     E.e2 = x2 - E.alpha1;
     E.Omega1 = b1.Omega(E.e1);
     E.Omega2 = b2.Omega(E.e2);
-    E.f2 = model.f2(x1, x2);
-    E.g2 = model.g2(x1, x2);
+    const Plant::AtX2 P2 = model.at_x2(x1, x2);
+    E.f2 = P2.f2;
+    E.g2 = P2.g2;
     const double N = -power_terms(E.Omega2, E.e2, k21, k22) - E.f2 + E.alpha1_dot +
                      cross_sign / (2.0 * r) * E.Omega1 * E.g1 * E.e2 / E.Omega2 - dhat;
     E.ubar = N / E.g2;

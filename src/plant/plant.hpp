@@ -10,12 +10,27 @@
 // df1, dg1 (their x1-derivatives) and d'(t) are given in closed form.
 // `model` = what the controller believes; `truth` scales f_i, g_i by
 // PlantParams::*_scale (multiplicative model mismatch, 1 = none).
+// at_x1() and at_x2() give the same numbers as the separate functions (bit for bit) from one
+// sine-cosine pair per coordinate: the closed loop evaluates them at every root-function
+// and right-hand-side call, where separate sin and cos calls were a fifth of the run.
 #include <cmath>
 
 #include "src/control/dual.hpp"
 #include "src/sim/scenario.hpp"
 
 namespace ftaudit::sim {
+
+/// sin x and cos x of one argument by one call of glibc's sincos (GCC fuses separate sin
+/// and cos calls only where it can prove errno unused, which it mostly cannot here).
+/// glibc's sincos computes each result with the same code as sin and cos: the same numbers.
+struct SinCos {
+  double s, c;
+};
+inline SinCos sin_cos(double x) {
+  SinCos q{};
+  ::sincos(x, &q.s, &q.c);
+  return q;
+}
 
 struct Plant {
   Example example = Example::numerical;
@@ -67,6 +82,25 @@ struct Plant {
     if (example == Example::robot_arm) return sg2 / p.J;
     return sg2 * (1.0 + 0.2 * std::sin(x2) + 0.4 * std::cos(x2));
   }
+  /// f1, g1 and their x1-derivatives at x1.
+  struct AtX1 {
+    double f1, g1, df1, dg1;
+  };
+  AtX1 at_x1(double x1) const {
+    if (example == Example::robot_arm) return {0.0, sg1, 0.0, 0.0};
+    const SinCos q = sin_cos(x1);
+    return {sf1 * (q.s + 0.1 * q.c), sg1 * (1.0 + 0.3 * q.s + 0.5 * q.c), sf1 * (q.c - 0.1 * q.s),
+            sg1 * (0.3 * q.c - 0.5 * q.s)};
+  }
+  /// f2, g2 at (x1, x2).
+  struct AtX2 {
+    double f2, g2;
+  };
+  AtX2 at_x2(double x1, double x2) const {
+    if (example == Example::robot_arm) return {f2(x1, x2), g2(x1, x2)};
+    const SinCos q = sin_cos(x2);
+    return {sf2 * (0.3 * q.s + 0.2 * q.c), sg2 * (1.0 + 0.2 * q.s + 0.4 * q.c)};
+  }
   /// Partial derivatives of f2, g2 (for the CVODE Jacobian).
   double df2_dx1(double x1, double x2) const {
     (void)x2;
@@ -104,6 +138,15 @@ struct Reference {
   T xd_dot(const T& t) const {
     using std::cos;
     return T(A * omega) * cos(T(omega) * t);
+  }
+  /// xd(Dual(t, 1)) and xd_dot(Dual(t, 1)) (the same numbers) from one sine-cosine pair.
+  struct Jet {
+    Dual xd, xd_dot;
+  };
+  Jet jet(double t) const {
+    const SinCos q = sin_cos(omega * t);
+    const double Aw = A * omega;
+    return {Dual(A * q.s, A * (q.c * omega)), Dual(Aw * q.c, Aw * (-q.s * omega))};
   }
 };
 

@@ -70,8 +70,10 @@ class Loop final : public OdeSystem {
     ++rhs_evals_;
     const double x1 = y[0], x2 = y[1];
     const double d = truth_.d(t);
-    yd[0] = truth_.f1(x1) + truth_.g1(x1) * x2;
-    yd[1] = truth_.f2(x1, x2) + truth_.g2(x1, x2) * u_ + d;
+    const Plant::AtX1 P1 = truth_.at_x1(x1);
+    const Plant::AtX2 P2 = truth_.at_x2(x1, x2);
+    yd[0] = P1.f1 + P1.g1 * x2;
+    yd[1] = P2.f2 + P2.g2 * u_ + d;
     if (split_) return;  // y = (x1, x2): the FTDO is the ObserverTrack's
     const double dhat = y[2];
     if (n_ == 3) {
@@ -377,7 +379,7 @@ template <class T>
 T total_V(const VirtualLaw& L, const T& x1, const T& x2, const T& t) {
   const int r = L.r;
   auto V = [r](const Barrier& b, const T& e) {
-    const double k2r = std::pow(b.side(value(e)), 2 * r);
+    const double k2r = b.k2r(value(e));
     return log(T(k2r) / (T(k2r) - ipow(e, 2 * r))) / T(2.0 * r);
   };
   const T e1 = x1 - L.ref.xd(t);

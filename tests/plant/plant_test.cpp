@@ -50,3 +50,41 @@ TEST(Plant, TruthScalesTheModelMultiplicatively) {
   EXPECT_DOUBLE_EQ(t.g2(0.2, 0.1), 0.5 * m.g2(0.2, 0.1));
   EXPECT_DOUBLE_EQ(t.g1(0.2), m.g1(0.2));
 }
+
+// The hot path's one-sincos forms must be the separate functions, bit for bit, for both
+// plants, the model and a mismatched truth, over many states (and the Dual evaluations of
+// x_d, x_d' for the reference jet): an ulp of difference would move every event time.
+TEST(Plant, OneSincosFormsGiveTheSeparateFunctionsBitForBit) {
+  for (Example ex : {Example::numerical, Example::robot_arm}) {
+    Scenario s = default_scenario(ex);
+    s.plant.f1_scale = 1.3;
+    s.plant.g1_scale = 0.9;
+    s.plant.f2_scale = 0.7;
+    s.plant.g2_scale = 1.1;
+    for (const Plant& p : {Plant::model(s), Plant::truth(s)})
+      for (int i = -200; i <= 200; ++i) {
+        const double x1 = 0.0173 * i, x2 = -0.031 * i + 0.2;
+        const Plant::AtX1 a = p.at_x1(x1);
+        EXPECT_EQ(a.f1, p.f1(x1));
+        EXPECT_EQ(a.g1, p.g1(x1));
+        EXPECT_EQ(a.df1, p.df1(x1));
+        EXPECT_EQ(a.dg1, p.dg1(x1));
+        const Dual f1u = p.f1(Dual(x1, 1.0)), g1u = p.g1(Dual(x1, 1.0));
+        EXPECT_EQ(a.df1, f1u.d);
+        EXPECT_EQ(a.dg1, g1u.d);
+        const Plant::AtX2 b = p.at_x2(x1, x2);
+        EXPECT_EQ(b.f2, p.f2(x1, x2));
+        EXPECT_EQ(b.g2, p.g2(x1, x2));
+      }
+  }
+  const Reference ref{0.8, 1.7};
+  for (int i = 0; i <= 400; ++i) {
+    const double t = 0.05 * i;
+    const Reference::Jet j = ref.jet(t);
+    const Dual xd = ref.xd(Dual(t, 1.0)), xdd = ref.xd_dot(Dual(t, 1.0));
+    EXPECT_EQ(j.xd.v, xd.v);
+    EXPECT_EQ(j.xd.d, xd.d);
+    EXPECT_EQ(j.xd_dot.v, xdd.v);
+    EXPECT_EQ(j.xd_dot.d, xdd.d);
+  }
+}
