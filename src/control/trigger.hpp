@@ -10,6 +10,10 @@
 //   h   = lambda3 eps^{sign Delta} (|e2| > Phi),  lambda4 eps^{sign Delta} (|e2| <= Phi)
 // so a growing error (Delta > 0) tightens the thresholds by eps < 1 and a shrinking one
 // relaxes them by 1/eps. Mode fixed: rho, h constants; mode ttm: update at every Ts.
+// Switching functions: sign Delta = sign(e2) sign(e2'), so rho and h (aetm) stay constant
+// wherever none of e2, e2', |e2| - Phi changes sign, and jump where one does; the event
+// condition jumps with them (the root finder locates such a jump as the switch's zero).
+#include <array>
 #include <cmath>
 
 #include "src/control/sigpow.hpp"
@@ -31,6 +35,11 @@ struct Trigger {
     const double s = delta > 0.0 ? p.epsilon : (delta < 0.0 ? 1.0 / p.epsilon : 1.0);
     const bool far = std::fabs(e2) > p.Phi;
     return {(far ? p.lambda1 : p.lambda2) * s, (far ? p.lambda3 : p.lambda4) * s};
+  }
+  /// e2, e2', |e2| - Phi: thresholds() is constant while their signs are (aetm; none otherwise).
+  static constexpr std::size_t kSwitches = 3;
+  std::array<double, kSwitches> switches(double e2, double e2dot) const {
+    return {e2, e2dot, std::fabs(e2) - p.Phi};
   }
   /// varpi of eq. 47.
   double varpi(double e2, double ubar, double rho) const {

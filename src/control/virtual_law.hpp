@@ -117,12 +117,13 @@ struct VirtualLaw {
            k12 * ppow(E.Omega1, (w + 1.0) / 2.0) * abspow(E.e1, rd * (w + 1.0));
   }
   /// -sum_i k_i1 Omega_i^{(v+1)/2}|e_i|^{r(v+1)} - sum_i k_i2 Omega_i^{(w+1)/2}|e_i|^{r(w+1)}
-  /// (the paper's form, kept literal like eq33(): the checks do not share power_terms' rewriting).
+  /// (the decay terms of eq. 57), each as k M^{p+1} with M = (Omega |e|^{2r})^{1/2}: one pow
+  /// per exponent and error instead of two. Not shared with power_terms (whose exponents
+  /// are p - 1): the checks that use this do not reuse the law they check.
   double decay_terms(const Eval& E) const {
-    const double rd = static_cast<double>(r);
     auto term = [&](double Om, double e, double ka, double kb) {
-      return ka * ppow(Om, (v + 1.0) / 2.0) * abspow(e, rd * (v + 1.0)) +
-             kb * ppow(Om, (w + 1.0) / 2.0) * abspow(e, rd * (w + 1.0));
+      const double M = std::sqrt(Om * ipow(e * e, r));
+      return ka * ppow(M, v + 1.0) + kb * ppow(M, w + 1.0);
     };
     return -term(E.Omega1, E.e1, k11, k12) - term(E.Omega2, E.e2, k21, k22);
   }

@@ -6,6 +6,8 @@
 #include <exception>
 #include <limits>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include <boost/math/tools/roots.hpp>
 #include <boost/numeric/odeint/stepper/controlled_runge_kutta.hpp>
@@ -54,10 +56,30 @@ int sys_jac(sunrealtype t, N_Vector y, N_Vector, SUNMatrix J, void* ud, N_Vector
   return 0;
 }
 
+/// The system as a SUNDIALS solver sees it: the wrapped roots() writes the root functions
+/// and then the switching functions, of which CVODE and ARKODE get the first part alone.
+class WithoutSwitches final : public OdeSystem {
+ public:
+  WithoutSwitches(OdeSystem& sys, std::size_t nr, std::size_t nw) : sys_(sys), nr_(nr), g_(nr + nw) {}
+  void rhs(double t, const double* y, double* yd) override { sys_.rhs(t, y, yd); }
+  bool roots(double t, const double* y, double* g) override {
+    const bool ok = sys_.roots(t, y, g_.data());
+    std::copy_n(g_.begin(), nr_, g);
+    return ok;
+  }
+  void jacobian(double t, const double* y, double* J) override { sys_.jacobian(t, y, J); }
+
+ private:
+  OdeSystem& sys_;
+  std::size_t nr_;
+  std::vector<double> g_;
+};
+
 /// Vector, matrix and linear solver shared by the implementations.
 class Base : public PlantSolver {
  public:
-  Base(const PlantSolverSettings& s, OdeSystem& sys, SUNContext ctx) : s_(s), sys_(sys), ctx_(ctx) {
+  Base(const PlantSolverSettings& s, OdeSystem& sys, SUNContext ctx)
+      : s_(s), sys_(sys), ctx_(ctx), roots_only_(sys, s.root_directions.size(), s.switches) {
     y_ = N_VNew_Serial(s.n, ctx);
   }
   ~Base() override {
@@ -85,9 +107,12 @@ class Base : public PlantSolver {
     msg_ = step_budget_message(s_.max_steps);
     return true;
   }
+  /// The user data of the SUNDIALS callbacks.
+  void* user_data() { return s_.switches ? static_cast<OdeSystem*>(&roots_only_) : &sys_; }
   PlantSolverSettings s_;
   OdeSystem& sys_;
   SUNContext ctx_;
+  WithoutSwitches roots_only_;
   N_Vector y_ = nullptr;
   SUNMatrix A_ = nullptr;
   SUNLinearSolver LS_ = nullptr;
@@ -106,7 +131,7 @@ class Cvode final : public Base {
     if (!mem_) return CV_MEM_FAIL;
     int f = CVodeSetErrHandlerFn(mem_, store_sundials_message, &msg_);
     if (f == CV_SUCCESS) f = CVodeInit(mem_, sys_rhs, t0, y_);
-    if (f == CV_SUCCESS) f = CVodeSetUserData(mem_, &sys_);
+    if (f == CV_SUCCESS) f = CVodeSetUserData(mem_, user_data());
     if (f == CV_SUCCESS) f = CVodeSStolerances(mem_, s_.rtol, s_.atol);
     if (f == CV_SUCCESS) f = CVodeSetMaxNumSteps(mem_, std::max(1L, s_.max_steps));
     if (f == CV_SUCCESS && s_.kind == PlantSolverKind::cvode_adams) {
@@ -183,7 +208,7 @@ class Erk final : public Base {
     mem_ = ERKStepCreate(sys_rhs, t0, y_, ctx_);
     if (!mem_) return ARK_MEM_FAIL;
     int f = ERKStepSetErrHandlerFn(mem_, store_sundials_message, &msg_);
-    if (f == ARK_SUCCESS) f = ERKStepSetUserData(mem_, &sys_);
+    if (f == ARK_SUCCESS) f = ERKStepSetUserData(mem_, user_data());
     if (f == ARK_SUCCESS) f = ERKStepSStolerances(mem_, s_.rtol, s_.atol);
     if (f == ARK_SUCCESS) f = ERKStepSetMaxNumSteps(mem_, std::max(1L, s_.max_steps));
     if (f == ARK_SUCCESS) f = ERKStepSetTableNum(mem_, ARKODE_DORMAND_PRINCE_7_4_5);
@@ -233,7 +258,10 @@ class Erk final : public Base {
 /// root functions located on that interpolant by TOMS 748 (Boost.Math), as CVODE does it:
 /// g is evaluated at every step end, a sign change in an allowed direction is bracketed
 /// and narrowed to ttol = 100 eps (|t| + |h|), and the root returned is the bracket's
-/// right end (where g has crossed). Codes are numbered as CVODE's (code_name() says so).
+/// right end (where g has crossed). With switching functions (settings' `switches`), a
+/// switch whose sign differs at the bracket's ends is located first, and the root is
+/// before it, at it (g jumps across it: the event condition's thresholds switch there) or
+/// after it. Codes are numbered as CVODE's (code_name() says so).
 template <std::size_t N>
 class Dopri5 final : public PlantSolver {
  public:
@@ -241,10 +269,14 @@ class Dopri5 final : public PlantSolver {
   static constexpr int kSuccess = CV_SUCCESS, kRoot = CV_ROOT_RETURN, kTooMuchWork = CV_TOO_MUCH_WORK,
                        kErrFailure = CV_ERR_FAILURE, kRootFail = CV_RTFUNC_FAIL, kIllInput = CV_ILL_INPUT;
 
-  using G = std::array<double, 4>;  // root-function values (at most 4 root functions)
+  using G = std::array<double, 8>;  // root-function values, then the switching functions'
 
-  Dopri5(const PlantSolverSettings& s, OdeSystem& sys) : s_(s), sys_(sys), nr_(s.root_directions.size()) {
-    if (nr_ > 4) throw std::invalid_argument("dopri5 plant solver: more than 4 root functions");
+  Dopri5(const PlantSolverSettings& s, OdeSystem& sys)
+      : s_(s), sys_(sys), nr_(s.root_directions.size()), nw_(s.switches) {
+    if (nr_ + nw_ > 8)
+      throw std::invalid_argument("dopri5 plant solver: " + std::to_string(nr_) + " root and " + std::to_string(nw_) +
+                                  " switching functions (allowed: at most 8 in all)");
+    seen_.reserve(64);
   }
 
   int init(double t0, const double* y0) override { return start(t0, y0, initial_step(t0, y0)); }
@@ -373,6 +405,64 @@ class Dopri5 final : public PlantSolver {
       return kRootFail;
     }
   }
+  /// g (root and switching functions) at tt on the last step's interpolant, remembered for
+  /// the current locate(): the ends of a TOMS 748 bracket are looked up, not re-evaluated.
+  /// A failing system sets failed_.
+  G at(double tt) {
+    for (const auto& e : seen_)
+      if (e.first == tt) return e.second;
+    State xs{};
+    st_.calc_state(tt, xs);
+    G g{};
+    if (!sys_.roots(tt, xs.data(), g.data())) failed_ = true;
+    seen_.emplace_back(tt, g);
+    return g;
+  }
+  /// TOMS 748 on component k of g over [l, r], gl and gr (g at the ends) of opposite signs
+  /// in k, for at most max_evals evaluations: the final bracket (at most ttol wide unless
+  /// the evaluations ran out).
+  std::pair<double, double> narrow(std::size_t k, double l, double r, const G& gl, const G& gr, double ttol,
+                                   std::uintmax_t max_evals = 200) {
+    return boost::math::tools::toms748_solve(
+        [&](double tt) { return at(tt)[k]; }, l, r, gl[k], gr[k],
+        [ttol](double x, double y) { return std::fabs(y - x) <= ttol; }, max_evals);
+  }
+  /// Evaluations TOMS 748 gets before a jump is suspected: a smooth crossing takes 5 to 9
+  /// (the events of the paper's examples), one at a jump 30 to 85, bisecting it.
+  static constexpr std::uintmax_t kSmoothEvals = 12;
+  /// The root of root function i on (a, b], where it crosses between ga and gb: the right end
+  /// of the final bracket. TOMS 748 first; if it has not converged after kSmoothEvals and a
+  /// switching function changes sign on what is left of the bracket, g_i may jump there: the
+  /// switch's zero is located (a smooth function), and the root is before it (i crosses on
+  /// [l, switch)), at it (i jumps across), or after it (the search goes on from there).
+  double root_of(std::size_t i, double a, double b, G ga, G gb, double ttol) {
+    for (int pass = 0; pass < 64 && !failed_; ++pass) {
+      const auto br = narrow(i, a, b, ga, gb, ttol, kSmoothEvals);
+      if (failed_ || std::fabs(br.second - br.first) <= ttol) return br.second;
+      a = br.first;
+      b = br.second;
+      ga = at(a);
+      gb = at(b);
+      std::pair<double, double> sw{HUGE_VAL, HUGE_VAL};
+      for (std::size_t k = nr_; k < nr_ + nw_ && !failed_; ++k)
+        if ((ga[k] < 0.0 && gb[k] > 0.0) || (ga[k] > 0.0 && gb[k] < 0.0)) {
+          const auto bs = narrow(k, a, b, ga, gb, ttol);
+          if (bs.first < sw.first) sw = bs;
+        }
+      if (failed_ || sw.first == HUGE_VAL) break;  // no switch: a steep but continuous g_i
+      const G gl = at(sw.first), gr = at(sw.second);
+      if (crosses(i, ga[i], gl[i])) {  // before the switch: g_i is continuous on [a, sw.first]
+        b = sw.first;
+        gb = gl;
+      } else if (crosses(i, gl[i], gr[i])) {  // the jump across the switch
+        return sw.second;
+      } else {  // after it
+        a = sw.second;
+        ga = gr;
+      }
+    }
+    return failed_ ? b : narrow(i, a, b, ga, gb, ttol).second;
+  }
   /// Looks for the earliest root of g on (a, b] of the last step, g(a) = ga (one per component).
   /// kRoot: troot_, y_, found_ set and the rest of the step left pending; kSuccess: none.
   /// Either way glo_ becomes g at b, the start of the next step.
@@ -385,29 +475,22 @@ class Dopri5 final : public PlantSolver {
       return kRootFail;
     }
     const double ttol = 100.0 * std::numeric_limits<double>::epsilon() * (std::fabs(b) + std::fabs(b - a));
+    seen_.clear();
+    seen_.emplace_back(a, ga);
+    seen_.emplace_back(b, ghi_);
+    failed_ = false;
     double tbest = HUGE_VAL;
-    bool failed = false;
     found_.fill(0);
     G troots;
     troots.fill(HUGE_VAL);
     for (std::size_t i = 0; i < nr_; ++i) {
       if (!crosses(i, ga[i], ghi_[i])) continue;
-      auto g = [&](double tt) {
-        if (tt == b) return ghi_[i];
-        State xs{};
-        st_.calc_state(tt, xs);
-        if (!sys_.roots(tt, xs.data(), gtmp_.data())) failed = true;
-        return gtmp_[i];
-      };
-      std::uintmax_t iters = 200;
-      const auto br = boost::math::tools::toms748_solve(
-          g, a, b, ga[i], ghi_[i], [ttol](double l, double r) { return std::fabs(r - l) <= ttol; }, iters);
-      if (failed) {
+      troots[i] = root_of(i, a, b, ga, ghi_, ttol);
+      if (failed_) {
         msg_ = "root function failed while locating a root";
         return kRootFail;
       }
-      troots[i] = br.second;
-      tbest = std::min(tbest, br.second);
+      tbest = std::min(tbest, troots[i]);
     }
     glo_ = ghi_;
     if (tbest == HUGE_VAL) return kSuccess;
@@ -416,7 +499,8 @@ class Dopri5 final : public PlantSolver {
     troot_ = tbest;
     st_.calc_state(tbest, y_);
     // The rest of the step (troot_, b] is searched again only if no restart follows.
-    if (!sys_.roots(tbest, y_.data(), glo_root_.data())) {
+    glo_root_ = at(tbest);
+    if (failed_) {
       msg_ = "root function failed at t = " + std::to_string(tbest);
       return kRootFail;
     }
@@ -428,14 +512,16 @@ class Dopri5 final : public PlantSolver {
 
   PlantSolverSettings s_;
   OdeSystem& sys_;
-  std::size_t nr_;
+  std::size_t nr_, nw_;  // root and switching functions
   Dense st_;
   State y_{};
   long steps_ = 0;
   bool pending_ = false;
   double troot_ = 0.0;
-  G glo_{}, ghi_{}, gtmp_{}, glo_root_{};
-  std::array<int, 4> found_{};
+  G glo_{}, ghi_{}, glo_root_{};
+  std::array<int, 8> found_{};
+  std::vector<std::pair<double, G>> seen_;  // g at the instants evaluated by the current locate()
+  bool failed_ = false;
   std::string msg_;
 };
 

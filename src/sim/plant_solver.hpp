@@ -15,7 +15,9 @@
 //   dopri5                  Boost.Odeint's Dormand-Prince 5(4) on std::array (no N_Vector
 //                           calls), its order-4 continuous extension as interpolant, roots
 //                           located on it by TOMS 748 (Boost.Math) to CVODE's tolerance
-//                           100 eps (|t| + |h|). Restart = the step size proposed last.
+//                           100 eps (|t| + |h|), a jump of a root function through the
+//                           zero of the switching function that causes it (settings'
+//                           `switches`). Restart = the step size proposed last.
 // Every return code is a SUNDIALS code (dopri5: numbered as CVODE's), named by code_name()
 // (src/core/cvode_codes.hpp for the SUNDIALS ones).
 #include <memory>
@@ -44,6 +46,12 @@ struct PlantSolverSettings {
   PlantSolverKind kind = PlantSolverKind::cvode_adams;
   int n = 2;
   std::vector<int> root_directions;  // one per root function: -1, 0 or +1
+  /// Switching functions: roots() writes them after the root functions. The system's
+  /// promise: a root function jumps only where a switching function changes sign, and is
+  /// continuous between. dopri5 then locates a root whose bracket holds such a sign change as
+  /// the switch's zero (TOMS 748 on a continuous function) instead of bisecting the jump;
+  /// CVODE and ARKODE are given the root functions alone.
+  std::size_t switches = 0;
   double rtol = 1e-8, atol = 1e-10;
   long max_steps = 5000000;  // accepted steps in total, over every restart
 };

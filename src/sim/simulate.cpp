@@ -41,7 +41,7 @@ constexpr double kLemma5 = 0.2785;  // Lemma 5: 0 <= |x| - x tanh(x/k) <= 0.2785
 
 /// Everything the controller and the metrics see at one instant.
 struct Point {
-  double t, x1, x2, dhat, d, xd, e1, e2, Omega1, Omega2, alpha1, alpha1_dot, ubar, rho, h, varpi, cond;
+  double t, x1, x2, dhat, d, xd, e1, e2, e2dot, Omega1, Omega2, alpha1, alpha1_dot, ubar, rho, h, varpi, cond;
   VirtualLaw::Eval E;
 };
 
@@ -51,6 +51,8 @@ class Loop final : public OdeSystem {
       : s_(s),
         opt_(o),
         truth_(Plant::truth(s)),
+        truth_is_model_(s.plant.f1_scale == 1.0 && s.plant.g1_scale == 1.0 && s.plant.f2_scale == 1.0 &&
+                        s.plant.g2_scale == 1.0),
         law_(VirtualLaw::from(s)),
         trig_{s.trigger, s.control.r},
         obs_{s.observer},
@@ -163,7 +165,12 @@ class Loop final : public OdeSystem {
     p.x1 = y[0];
     p.x2 = y[1];
     p.dhat = y[2];
-    p.E = law_.eval(t, y[0], y[1], y[2]);
+    // The control law does not depend on the held u: after fire() changes u at the same
+    // instant and state, only the thresholds and the condition below are computed again.
+    if (!(memo_ok_ && t == memo_.t && y[0] == memo_.x1 && y[1] == memo_.x2 && y[2] == memo_.dhat))
+      p.E = law_.eval(t, y[0], y[1], y[2]);
+    else
+      p.E = memo_.E;
     const auto& E = p.E;
     p.d = d_at(t);
     p.xd = E.xd;
@@ -176,6 +183,7 @@ class Loop final : public OdeSystem {
     p.ubar = E.ubar;
     // Delta(e2) = d|e2|/dt from measured signals (d_hat for d).
     const double e2dot = E.f2 + E.g2 * u_ + p.dhat - E.alpha1_dot;
+    p.e2dot = e2dot;
     const double delta = (E.e2 > 0.0 ? e2dot : (E.e2 < 0.0 ? -e2dot : 0.0));
     const Thresholds th = trig_.thresholds(E.e2, delta);
     p.rho = th.rho;
@@ -208,6 +216,10 @@ class Loop final : public OdeSystem {
     if (!std::isfinite(g[0])) g[0] = -1.0;
     if (!std::isfinite(g[1])) g[1] = -1.0;
     if (nroots_ == 3 && std::isnan(g[2])) g[2] = 1.0;
+    if (switches_) {  // where the thresholds, hence g[2], may jump (PlantSolverSettings::switches)
+      const auto w = trig_.switches(p.e2, p.e2dot);
+      std::copy(w.begin(), w.end(), g + 3);
+    }
     return true;
   }
 
@@ -226,6 +238,17 @@ class Loop final : public OdeSystem {
   void finish(RunResult& r);
   /// x1dot: the true x1' at p (observe() has it already).
   double eq57_residual(const Point& p, const double* y, double x1dot) const;
+  /// The true x1' and x2' at p (y: its full state), from p.E's f_i, g_i when truth = model.
+  double true_x1dot(const Point& p, const double* y) const {
+    if (truth_is_model_) return p.E.f1 + p.E.g1 * y[1];
+    const Plant::AtX1 P1 = truth_.at_x1(y[0]);
+    return P1.f1 + P1.g1 * y[1];
+  }
+  double true_x2dot(const Point& p, const double* y) const {
+    if (truth_is_model_) return p.E.f2 + p.E.g2 * u_ + p.d;
+    const Plant::AtX2 P2 = truth_.at_x2(y[0], y[1]);
+    return P2.f2 + P2.g2 * u_ + p.d;
+  }
   void consistency(const Point& p, const double* y);
   void fail(RunStatus st, const std::string& msg, double t, const double* y, int code = 0,
             const std::string& code_name = "") {
@@ -256,6 +279,7 @@ class Loop final : public OdeSystem {
   const Scenario& s_;
   RunOptions opt_;
   Plant truth_;
+  bool truth_is_model_;  // no f/g mismatch: the true x1', x2' are the controller's (Point::E)
   VirtualLaw law_;
   Trigger trig_;
   Observer obs_;
@@ -264,6 +288,7 @@ class Loop final : public OdeSystem {
   int ny_;  // length of the integrator's state: 2 with the split observer, else n_
   std::unique_ptr<ObserverTrack> track_;
   int nroots_ = 2;
+  bool switches_ = false;  // roots() also writes the trigger's switching functions
   double u_ = 0.0;
 
   // solver
@@ -362,7 +387,7 @@ double Loop::eq57_residual(const Point& p, const double* y, double x1dot) const 
   // V2' along the true closed loop vs the right-hand side of eq. 57.
   const int r = s_.control.r;
   const auto& E = p.E;
-  const double x2dot = truth_.f2(y[0], y[1]) + truth_.g2(y[0], y[1]) * u_ + p.d;
+  const double x2dot = true_x2dot(p, y);
   // alpha_1 depends on (x1, t) only: along the true flow its derivative equals the
   // controller's E.alpha1_dot whenever the true x1' is the model's (no f1/g1 mismatch).
   const double x1dot_model = E.f1 + E.g1 * y[1];
@@ -391,8 +416,8 @@ void Loop::consistency(const Point& p, const double* y) {
   // eq. 33: V1' from the closed loop (true flow) vs the paper's expression.
   const int r = s_.control.r;
   const auto& E = p.E;
-  const double x1dot = truth_.f1(y[0]) + truth_.g1(y[0]) * y[1];
-  const double x2dot = truth_.f2(y[0], y[1]) + truth_.g2(y[0], y[1]) * u_ + p.d;
+  const double x1dot = true_x1dot(p, y);
+  const double x2dot = true_x2dot(p, y);
   const double V1dot = E.Omega1 * ipow(E.e1, 2 * r - 1) * (x1dot - E.xd_dot);
   const double e33 = law_.eq33(E);
   const double scale33 = std::fabs(V1dot) + std::fabs(e33) + 1e-12;
@@ -423,7 +448,7 @@ void Loop::observe(const Point& p, const double* y, bool record) {
   max_xd_ = std::max(max_xd_, std::fabs(p.xd));
   max_d_ = std::max(max_d_, std::fabs(p.d));
   const double dtil = y[2] - p.d;
-  const double x1dot = truth_.f1(y[0]) + truth_.g1(y[0]) * y[1];  // the true x1'
+  const double x1dot = true_x1dot(p, y);
   {
     const double e1dot = x1dot - p.E.xd_dot;
     if (!pt_t_.empty() && p.t > prev_e1_t_ && ((p.e1 > 0.0 && prev_e1_ < 0.0) || (p.e1 < 0.0 && prev_e1_ > 0.0)) &&
@@ -511,6 +536,10 @@ bool Loop::run_cvode() {
   ps.n = ny_;
   ps.root_directions.assign({-1, -1, +1});
   ps.root_directions.resize(static_cast<std::size_t>(nroots_));
+  // The event condition jumps where the adaptive thresholds switch (dopri5 locates such a
+  // jump as the zero of the switch behind it).
+  switches_ = nroots_ == 3 && s_.trigger.mode == TriggerMode::aetm;
+  ps.switches = switches_ ? Trigger::kSwitches : 0;
   ps.rtol = s_.sim.rtol;
   ps.atol = s_.sim.atol;
   ps.max_steps = s_.sim.max_steps;

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "src/control/observer.hpp"
 
@@ -64,6 +65,44 @@ TEST(Trigger, FlippedVarpiSignViolatesEq54) {
   const double e2 = 1.0, ubar = 5.0;
   const double u = -tr.varpi(e2, ubar, p.rho);  // the mutated twin: u = +(1+rho)(...)
   EXPECT_GT(e2 * u, e2 * ubar + 0.2785 * p.kappa + 0.5 * p.h * p.h);
+}
+
+// The promise made to the root finder (PlantSolverSettings::switches): the adaptive rho, h
+// are equal at any two (e2, e2') whose switching functions have the same signs, over a grid
+// that straddles e2 = 0, e2' = 0 and |e2| = Phi. Mutated twin: without |e2| - Phi the promise
+// is broken (two points with equal signs of e2 and e2' get different thresholds).
+TEST(Trigger, AdaptiveThresholdsAreConstantWhileTheSwitchingFunctionsKeepTheirSigns) {
+  TriggerParams p;
+  p.mode = TriggerMode::aetm;
+  const Trigger tr{p, 1};
+  std::vector<double> e2s, e2dots;
+  for (double m : {0.0, 0.3, 0.99, 1.0, 1.01, 2.0, 50.0})
+    for (double sgn : {-1.0, 1.0}) e2s.push_back(sgn * m * p.Phi);
+  for (double v : {-3.0, -1e-9, 0.0, 1e-9, 3.0}) e2dots.push_back(v);
+  auto sign = [](double x) { return (x > 0.0) - (x < 0.0); };
+  auto th = [&](double e2, double e2dot) {
+    const double delta = e2 > 0.0 ? e2dot : (e2 < 0.0 ? -e2dot : 0.0);  // as the loop computes it
+    return tr.thresholds(e2, delta);
+  };
+  int compared = 0;
+  bool twin_broken = false;
+  for (double a2 : e2s)
+    for (double ad : e2dots)
+      for (double b2 : e2s)
+        for (double bd : e2dots) {
+          const auto wa = tr.switches(a2, ad), wb = tr.switches(b2, bd);
+          bool same = true;
+          for (std::size_t k = 0; k < Trigger::kSwitches; ++k) same = same && sign(wa[k]) == sign(wb[k]);
+          const Thresholds ta = th(a2, ad), tb = th(b2, bd);
+          const bool equal = ta.rho == tb.rho && ta.h == tb.h;
+          if (same) {
+            ++compared;
+            EXPECT_TRUE(equal) << "e2 = " << a2 << ", e2' = " << ad << " vs e2 = " << b2 << ", e2' = " << bd;
+          }
+          if (sign(wa[0]) == sign(wb[0]) && sign(wa[1]) == sign(wb[1]) && !equal) twin_broken = true;
+        }
+  EXPECT_GT(compared, 100);
+  EXPECT_TRUE(twin_broken) << "dropping |e2| - Phi from the switches should break the promise";
 }
 
 TEST(Observer, LiteralFormDrivesTheErrorTowardsZeroFromBothSides) {

@@ -82,3 +82,29 @@ TEST(VirtualLaw, FiniteTimeDesignDropsTheWTerms) {
   EXPECT_EQ(L.k22, 0.0);
   EXPECT_EQ(L.k11, 5.0);
 }
+
+// eq. 57's decay terms, computed as k M^{p+1} with M = (Omega e^{2r})^{1/2}, are the paper's
+// k Omega^{(p+1)/2} |e|^{r(p+1)} summed over both errors, for r = 1, 2, 3 and both signs.
+TEST(VirtualLaw, DecayTermsAreThePapersOmegaAndErrorPowers) {
+  for (int r : {1, 2, 3}) {
+    Scenario s = default_scenario(Example::numerical);
+    s.control.r = r;
+    const VirtualLaw L = VirtualLaw::from(s);
+    std::mt19937_64 rng(11 + r);
+    std::uniform_real_distribution<double> U1(-0.89, 0.89), U2(-5.9, 5.9);
+    for (int i = 0; i < 300; ++i) {
+      VirtualLaw::Eval E{};
+      E.e1 = U1(rng);
+      E.e2 = U2(rng);
+      E.Omega1 = L.b1.Omega(E.e1);
+      E.Omega2 = L.b2.Omega(E.e2);
+      auto paper = [&](double Om, double e, double ka, double kb) {
+        return ka * std::pow(Om, (L.v + 1) / 2) * std::pow(std::fabs(e), r * (L.v + 1)) +
+               kb * std::pow(Om, (L.w + 1) / 2) * std::pow(std::fabs(e), r * (L.w + 1));
+      };
+      const double want = -paper(E.Omega1, E.e1, L.k11, L.k12) - paper(E.Omega2, E.e2, L.k21, L.k22);
+      EXPECT_NEAR(L.decay_terms(E), want, 1e-13 * std::fabs(want)) << "r = " << r << ", e1 = " << E.e1
+                                                                    << ", e2 = " << E.e2;
+    }
+  }
+}

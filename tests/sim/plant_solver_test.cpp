@@ -252,6 +252,92 @@ TEST_P(PlantSolverContract, ReportsANonFiniteRightHandSideAsANamedNegativeCodeNe
   EXPECT_EQ(S->code_name(f).find("UNKNOWN"), std::string::npos) << S->code_name(f);
 }
 
+// y0 = t; a root function that jumps where the switching function w = y0 - 0.3 changes
+// sign (the event condition at a threshold switch): at the jump itself, continuously before
+// the switch, or continuously after it. roots() writes w after g when told to (settings'
+// `switches` = 1) and counts its calls.
+struct JumpAtASwitch final : OdeSystem {
+  enum class Case { jump, before, after } c = Case::jump;
+  bool with_switch = true;
+  long calls = 0;
+  static constexpr double ts = 0.3;
+  void rhs(double, const double*, double* yd) override {
+    yd[0] = 1.0;
+    yd[1] = 0.0;
+  }
+  bool roots(double, const double* y, double* g) override {
+    ++calls;
+    const double w = y[0] - ts;
+    const bool on = w > 0.0;
+    if (c == Case::jump) g[0] = on ? 0.5 : -0.5;                    // root at 0.3 (the jump)
+    if (c == Case::before) g[0] = y[0] - 0.2 + (on ? 1.0 : 0.0);    // root at 0.2
+    if (c == Case::after) g[0] = y[0] - 0.5 - (on ? 0.0 : 0.1);     // root at 0.5
+    if (with_switch) g[1] = w;
+    return true;
+  }
+  void jacobian(double, const double*, double*) override {}
+};
+
+double first_root(PlantSolver& S, double& t) {
+  const double y0[2] = {0.0, 0.0};
+  if (S.init(0.0, y0) != 0) return NAN;
+  t = 0.0;
+  for (int k = 0; k < 100000 && t < 1.0; ++k) {
+    const int f = S.step(1.0, t);
+    if (f < 0) return NAN;
+    if (f == 2) return t;
+  }
+  return NAN;
+}
+
+TEST_P(PlantSolverContract, LocatesARootAtBeforeAndAfterTheJumpOfASwitchingFunction) {
+  for (auto kase : {JumpAtASwitch::Case::jump, JumpAtASwitch::Case::before, JumpAtASwitch::Case::after}) {
+    JumpAtASwitch sys;
+    sys.c = kase;
+    PlantSolverSettings st;
+    st.kind = GetParam();
+    st.root_directions = {+1};
+    st.switches = 1;
+    st.rtol = 1e-10;
+    st.atol = 1e-12;
+    auto S = make_plant_solver(st, sys, c.ctx);
+    double t = 0.0;
+    const double want =
+        kase == JumpAtASwitch::Case::jump ? 0.3 : (kase == JumpAtASwitch::Case::before ? 0.2 : 0.5);
+    EXPECT_NEAR(first_root(*S, t), want, 1e-12) << "case " << static_cast<int>(kase);
+    int found[1] = {0};
+    ASSERT_EQ(S->root_info(found), 0);
+    EXPECT_EQ(found[0], 1);
+  }
+}
+
+// dopri5 locates a jump as the switch's zero: a few evaluations. The twin without the
+// switching function bisects the jump (TOMS 748 on a step function) and needs many more.
+TEST(Dopri5Switches, AJumpAtASwitchIsLocatedInAFewEvaluationsAndBisectedWithoutTheSwitch) {
+  Ctx c;
+  long calls[2] = {0, 0};
+  double troot[2] = {0.0, 0.0};
+  for (int with = 0; with < 2; ++with) {
+    JumpAtASwitch sys;
+    sys.with_switch = with == 1;
+    PlantSolverSettings st;
+    st.kind = PlantSolverKind::dopri5;
+    st.root_directions = {+1};
+    st.switches = with == 1 ? 1 : 0;
+    st.rtol = 1e-10;
+    st.atol = 1e-12;
+    auto S = make_plant_solver(st, sys, c.ctx);
+    double t = 0.0;
+    troot[with] = first_root(*S, t);
+    // calls while locating: those of the step that holds the root, past the step ends
+    calls[with] = sys.calls - S->steps() - 1;
+  }
+  EXPECT_NEAR(troot[0], 0.3, 1e-12);
+  EXPECT_NEAR(troot[1], 0.3, 1e-12);
+  EXPECT_LE(calls[1], 20) << "with the switch";
+  EXPECT_GE(calls[0], 30) << "without the switch";
+}
+
 INSTANTIATE_TEST_SUITE_P(EveryImplementation, PlantSolverContract,
                          ::testing::Values(PlantSolverKind::cvode_adams, PlantSolverKind::cvode_bdf,
                                            PlantSolverKind::erk, PlantSolverKind::naive, PlantSolverKind::dopri5),
