@@ -40,7 +40,19 @@ struct FtdoInS {
   double Y(double s) const { return sigpow(s, p); }
   double dY(double s) const { return p * upow(std::fabs(s), p - 1.0); }
   double S(double y) const { return sigpow(y, O.p.iota); }
-  double F(double t, double s) const { return P.ddot(t) - O.p.kd * (O.p.c1 * s + O.p.c2 * sigpow(s, q)); }
+  double F(double t, double s) const { return ddot(t) - O.p.kd * (O.p.c1 * s + O.p.c2 * sigpow(s, q)); }
+  /// d'(t), remembered for the last three instants: every Newton iteration of a step asks for
+  /// it at the same three stage times (and f0 of the next step at the last one).
+  double ddot(double t) const {
+    for (int k = 0; k < 3; ++k)
+      if (memo_t[k] == t) return memo_v[k];
+    memo_next = (memo_next + 1) % 3;
+    memo_t[memo_next] = t;
+    memo_v[memo_next] = P.ddot(t);
+    return memo_v[memo_next];
+  }
+  mutable double memo_t[3] = {NAN, NAN, NAN}, memo_v[3] = {0.0, 0.0, 0.0};
+  mutable int memo_next = 0;
   double dF_ds(double, double s) const { return -O.p.kd * (O.p.c1 + O.p.c2 * q * upow(std::fabs(s), q - 1.0)); }
   double dfdy(double, double y) const { return -O.p.kd * O.dphi2(y); }  // capped at 1e12 (Observer)
   double scale(double t, double y) const { return rtol * std::fabs(P.d(t) - y) + atol; }

@@ -147,30 +147,28 @@ class Loop final : public OdeSystem {
     jac(t, y, [J, n = ny_](int i, int j, double v) { J[j * n + i] = v; });
   }
 
-  /// y: the full state (see full()).
+  /// y: the full state (see full()). The Point is the loop's one remembered Point, valid
+  /// until the next call (callers that keep it copy it).
   /// Identical arguments (t, x1, x2, d_hat and the held u) give the remembered Point: at an
   /// event the root finder's last evaluation and the loop's, and the restart's first root
   /// evaluation and fire()'s, are the same instant.
-  Point point(double t, const double* y) const {
-    if (memo_ok_ && t == memo_.t && y[0] == memo_.x1 && y[1] == memo_.x2 && y[2] == memo_.dhat && u_ == memo_u_)
-      return memo_;
-    memo_ = compute_point(t, y);
+  const Point& point(double t, const double* y) const {
+    const bool same_state = memo_ok_ && t == memo_.t && y[0] == memo_.x1 && y[1] == memo_.x2 && y[2] == memo_.dhat;
+    if (same_state && u_ == memo_u_) return memo_;
+    compute_point(memo_, same_state, t, y);
     memo_u_ = u_;
     memo_ok_ = true;
     return memo_;
   }
-  Point compute_point(double t, const double* y) const {
-    Point p{};
+  /// p at (t, y) under the held u, in place. The control law does not depend on u: with
+  /// keep_law (the same instant and state, only u changed by fire()), p.E is kept and only
+  /// the thresholds and the condition are computed again.
+  void compute_point(Point& p, bool keep_law, double t, const double* y) const {
     p.t = t;
     p.x1 = y[0];
     p.x2 = y[1];
     p.dhat = y[2];
-    // The control law does not depend on the held u: after fire() changes u at the same
-    // instant and state, only the thresholds and the condition below are computed again.
-    if (!(memo_ok_ && t == memo_.t && y[0] == memo_.x1 && y[1] == memo_.x2 && y[2] == memo_.dhat))
-      p.E = law_.eval(t, y[0], y[1], y[2]);
-    else
-      p.E = memo_.E;
+    if (!keep_law) p.E = law_.eval(t, y[0], y[1], y[2]);
     const auto& E = p.E;
     p.d = d_at(t);
     p.xd = E.xd;
@@ -190,7 +188,6 @@ class Loop final : public OdeSystem {
     p.h = th.h;
     p.varpi = trig_.varpi(E.e2, E.ubar, th.rho);
     p.cond = Trigger::condition(p.varpi, u_, th);
-    return p;
   }
 
   // Root functions: [0] barrier margin of e1, [1] of e2, [2] event condition (continuous only).
@@ -209,7 +206,7 @@ class Loop final : public OdeSystem {
       if (!std::isfinite(g[1])) g[1] = -1.0;
       return true;
     }
-    const Point p = point(t, y);
+    const Point& p = point(t, y);
     g[0] = law_.b1.margin(p.e1);
     g[1] = law_.b2.margin(p.e2);
     if (nroots_ == 3) g[2] = p.cond;
