@@ -4,6 +4,7 @@
 //   the ERK plant solver   (sim.solver = erk, ARKODE)
 //   the dopri5 plant solver (sim.solver = dopri5, Boost.Odeint, the same Dormand-Prince pair)
 //   dopri5 + radau5        (sim.observer_solver = radau5: the FTDO by the scalar Radau IIA(5))
+//   ... + libmvec          (sim.trig = libmvec: sin and cos by glibc's AVX2 vector functions)
 //   the sweep's settings   (dopri5 + radau5 + sim.observer_splice with a shared reference)
 //   the naive baseline     (one coupled CVODE BDF system, difference-quotient Jacobian,
 //                           CVODE memory rebuilt at every event: what a first loop does)
@@ -27,14 +28,16 @@
 namespace {
 using namespace ftaudit::sim;
 
-enum class Variant { reference, erk, dopri5, dopri5_radau5, sweep, naive };
+enum class Variant { reference, erk, dopri5, dopri5_radau5, dopri5_radau5_libmvec, sweep, naive };
 
 Scenario make(Example ex, Monitor m, Variant v) {
   Scenario s = default_scenario(ex);
   s.sim.monitor = m;
   if (v == Variant::erk) s.sim.solver = Solver::erk;
-  if (v == Variant::dopri5 || v == Variant::dopri5_radau5 || v == Variant::sweep) s.sim.solver = Solver::dopri5;
-  if (v == Variant::dopri5_radau5 || v == Variant::sweep) s.sim.observer_solver = ObserverSolver::radau5;
+  const bool radau5 = v == Variant::dopri5_radau5 || v == Variant::dopri5_radau5_libmvec || v == Variant::sweep;
+  if (radau5 || v == Variant::dopri5) s.sim.solver = Solver::dopri5;
+  if (radau5) s.sim.observer_solver = ObserverSolver::radau5;
+  if (v == Variant::dopri5_radau5_libmvec) s.sim.trig = ftaudit::TrigMath::libmvec;
   if (v == Variant::sweep) s.sim.observer_splice = true;
   return s;
 }
@@ -97,7 +100,8 @@ void register_all() {
       {"continuous", Monitor::continuous}, {"sampled", Monitor::sampled}, {"fixed_step", Monitor::fixed_step}};
   const std::pair<const char*, Variant> vars[] = {
       {"reference", Variant::reference}, {"erk", Variant::erk}, {"dopri5", Variant::dopri5},
-      {"dopri5_radau5", Variant::dopri5_radau5}, {"sweep", Variant::sweep}};
+      {"dopri5_radau5", Variant::dopri5_radau5}, {"dopri5_radau5_libmvec", Variant::dopri5_radau5_libmvec},
+      {"sweep", Variant::sweep}};
   for (auto [en, ex] : exs) {
     for (auto [mn, m] : mons)
       for (auto [vn, v] : vars) {
@@ -150,6 +154,7 @@ int main(int argc, char** argv) {
   const double cerk = median_run_ms(Monitor::continuous, Variant::erk, 21);
   const double cdp = median_run_ms(Monitor::continuous, Variant::dopri5, 21);
   const double cdr = median_run_ms(Monitor::continuous, Variant::dopri5_radau5, 21);
+  const double cdv = median_run_ms(Monitor::continuous, Variant::dopri5_radau5_libmvec, 21);
   const double sref = median_run_ms(Monitor::sampled, Variant::reference, 21);
   const double serk = median_run_ms(Monitor::sampled, Variant::erk, 21);
   const double sdp = median_run_ms(Monitor::sampled, Variant::dopri5, 21);
@@ -160,8 +165,9 @@ int main(int argc, char** argv) {
       median_ms([] { benchmark::DoNotOptimize(observer_alone(Example::numerical, ObserverSolver::radau5)); }, 21);
   std::printf("numerical, rtol 1e-8, medians (ms) and ratio naive / variant:\n");
   std::printf("  continuous  naive BDF + full re-init %.3f | reference %.3f (x%.1f) | erk %.3f (x%.1f) | "
-              "dopri5 %.3f (x%.1f) | dopri5 + radau5 %.3f (x%.1f)  target 2 ms\n",
-              naive, cref, naive / cref, cerk, naive / cerk, cdp, naive / cdp, cdr, naive / cdr);
+              "dopri5 %.3f (x%.1f) | dopri5 + radau5 %.3f (x%.1f) | + libmvec %.3f (x%.1f)%s  target 2 ms\n",
+              naive, cref, naive / cref, cerk, naive / cerk, cdp, naive / cdp, cdr, naive / cdr, cdv, naive / cdv,
+              ftaudit::libmvec_available() ? "" : " (no AVX2: libm)");
   std::printf("  sampled     reference %.3f (x%.1f) | erk %.3f (x%.1f) | dopri5 %.3f (x%.1f) | sweep settings %.3f "
               "(x%.1f)  budget for 1000 samples/s on 2 cores: 2 ms\n",
               sref, naive / sref, serk, naive / serk, sdp, naive / sdp, ssw, naive / ssw);

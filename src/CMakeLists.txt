@@ -5,3 +5,7 @@ ftaudit_library(ftaudit_core ${CMAKE_CURRENT_SOURCE_DIR}
   Eigen3::Eigen SUNDIALS::cvode SUNDIALS::arkode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
   SUNDIALS::sunlinsoldense nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus
   CLI11::CLI11 Threads::Threads)
+# glibc's vector math library (src/core/vector_trig.cpp, TrigMath::libmvec), x86-64 only.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  target_link_libraries(ftaudit_core PUBLIC mvec)
+endif()

@@ -78,14 +78,19 @@ struct VirtualLaw {
 
   /// Everything the controller computes from measured x1, x2, d_hat at time t.
   Eval eval(double t, double x1, double x2, double dhat) const {
+    return eval(t, x1, x2, dhat, sin_cos(ref.omega * t), sin_cos(x1), sin_cos(x2));
+  }
+  /// The same from the sines and cosines of omega t, x1 and x2 (TrigPoint).
+  Eval eval(double t, double x1, double x2, double dhat, SinCos qt, SinCos q1, SinCos q2) const {
+    (void)t;
     Eval E{};
     // One forward-mode pass; the value parts are the plain-double evaluations. x_d, x_d',
     // f1, g1 and f2, g2 come from one sine-cosine pair each (Reference::jet, Plant::at_x1/2:
     // the same numbers as the Dual evaluations of xd(t), f1(x1), ... would give).
-    const Reference::Jet J = ref.jet(t);
+    const Reference::Jet J = ref.jet(qt);
     const Dual xdD = J.xd, xddD = J.xd_dot;
     // f1, g1 and their x1-derivatives, the tangents then scaled by x1'.
-    const Plant::AtX1 P1 = model.at_x1(x1);
+    const Plant::AtX1 P1 = model.at_x1(q1);
     E.f1 = P1.f1;
     E.g1 = P1.g1;
     const double x1dot = E.f1 + E.g1 * x2;
@@ -99,7 +104,7 @@ struct VirtualLaw {
     E.e2 = x2 - E.alpha1;
     E.Omega1 = b1.Omega(E.e1);
     E.Omega2 = b2.Omega(E.e2);
-    const Plant::AtX2 P2 = model.at_x2(x1, x2);
+    const Plant::AtX2 P2 = model.at_x2(x2, q1, q2);
     E.f2 = P2.f2;
     E.g2 = P2.g2;
     const double N = -power_terms(E.Omega2, E.e2, k21, k22) - E.f2 + E.alpha1_dot +

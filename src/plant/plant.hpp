@@ -16,6 +16,7 @@
 #include <cmath>
 
 #include "src/control/dual.hpp"
+#include "src/core/vector_trig.hpp"
 #include "src/sim/scenario.hpp"
 
 namespace ftaudit::sim {
@@ -88,7 +89,11 @@ struct Plant {
   };
   AtX1 at_x1(double x1) const {
     if (example == Example::robot_arm) return {0.0, sg1, 0.0, 0.0};
-    const SinCos q = sin_cos(x1);
+    return at_x1(sin_cos(x1));
+  }
+  /// The same from q = (sin x1, cos x1).
+  AtX1 at_x1(SinCos q) const {
+    if (example == Example::robot_arm) return {0.0, sg1, 0.0, 0.0};
     return {sf1 * (q.s + 0.1 * q.c), sg1 * (1.0 + 0.3 * q.s + 0.5 * q.c), sf1 * (q.c - 0.1 * q.s),
             sg1 * (0.3 * q.c - 0.5 * q.s)};
   }
@@ -98,8 +103,12 @@ struct Plant {
   };
   AtX2 at_x2(double x1, double x2) const {
     if (example == Example::robot_arm) return {f2(x1, x2), g2(x1, x2)};
-    const SinCos q = sin_cos(x2);
-    return {sf2 * (0.3 * q.s + 0.2 * q.c), sg2 * (1.0 + 0.2 * q.s + 0.4 * q.c)};
+    return at_x2(x2, SinCos{0.0, 0.0}, sin_cos(x2));
+  }
+  /// The same from q1 = (sin x1, cos x1) and q2 = (sin x2, cos x2).
+  AtX2 at_x2(double x2, SinCos q1, SinCos q2) const {
+    if (example == Example::robot_arm) return {-sf2 * (p.mgl * q1.s + p.B * x2) / p.J, sg2 / p.J};
+    return {sf2 * (0.3 * q2.s + 0.2 * q2.c), sg2 * (1.0 + 0.2 * q2.s + 0.4 * q2.c)};
   }
   /// Partial derivatives of f2, g2 (for the CVODE Jacobian).
   double df2_dx1(double x1, double x2) const {
@@ -115,8 +124,10 @@ struct Plant {
     return example == Example::robot_arm ? 0.0 : sg2 * (0.2 * std::cos(x2) - 0.4 * std::sin(x2));
   }
   /// Lumped disturbance entering x2' (d/J for the arm) and its time derivative.
-  double d(double t) const {
-    const double raw = dist.a1 * std::sin(dist.w1 * t) + dist.a2 * std::cos(dist.w2 * t);
+  double d(double t) const { return d_of(std::sin(dist.w1 * t), std::cos(dist.w2 * t)); }
+  /// d from sin(w1 t) and cos(w2 t).
+  double d_of(double sin_w1t, double cos_w2t) const {
+    const double raw = dist.a1 * sin_w1t + dist.a2 * cos_w2t;
     return example == Example::robot_arm ? raw / p.J : raw;
   }
   double ddot(double t) const {
@@ -143,10 +154,24 @@ struct Reference {
   struct Jet {
     Dual xd, xd_dot;
   };
-  Jet jet(double t) const {
-    const SinCos q = sin_cos(omega * t);
+  Jet jet(double t) const { return jet(sin_cos(omega * t)); }
+  /// The same from q = (sin omega t, cos omega t).
+  Jet jet(SinCos q) const {
     const double Aw = A * omega;
     return {Dual(A * q.s, A * (q.c * omega)), Dual(Aw * q.c, Aw * (-q.s * omega))};
+  }
+};
+
+/// sin and cos at one evaluation point (t, x1, x2): of omega t (the reference), x1, x2 (f_i,
+/// g_i) and sin(w1 t), cos(w2 t) (the disturbance), by one sin_cos4 (src/core/vector_trig.hpp).
+/// With TrigMath::libm every value is the one the separate functions compute, bit for bit.
+struct TrigPoint {
+  SinCos wt, x1, x2;
+  double sin_w1t, cos_w2t;
+  static TrigPoint at(const Reference& ref, const Plant& pl, double t, double x1, double x2, TrigMath m) {
+    const double wt = ref.omega * t;
+    const Trig4 r = sin_cos4({wt, x1, x2, pl.dist.w1 * t}, {wt, x1, x2, pl.dist.w2 * t}, m);
+    return {{r.s[0], r.c[0]}, {r.s[1], r.c[1]}, {r.s[2], r.c[2]}, r.s[3], r.c[3]};
   }
 };
 

@@ -228,6 +228,21 @@ const std::vector<Key>& keys() {
       e.choices = "cvode | radau5";
       v.push_back(e);
     }
+    {
+      Key e{"sim.trig", Kind::choice,
+            "sin and cos in the loop's hot path: libm | libmvec (libm = glibc's scalar functions, correctly "
+            "rounded, the same bits on every machine; libmvec = glibc's AVX2 vector functions, <= 4 ulp, "
+            "about 15 % faster, libm where the CPU lacks AVX2)"};
+      e.get_choice = [](const Scenario& s) { return to_string(s.sim.trig); };
+      e.set_choice = [](Scenario& s, std::string_view x) {
+        if (x == "libm") s.sim.trig = TrigMath::libm;
+        else if (x == "libmvec") s.sim.trig = TrigMath::libmvec;
+        else return false;
+        return true;
+      };
+      e.choices = "libm | libmvec";
+      v.push_back(e);
+    }
     v.push_back(FT_REAL("sim.Ts", sim.Ts, "sampling period Ts > 0 (0.01)"));
     v.push_back(FT_REAL("sim.t_end", sim.t_end, "final time > 0, <= 1e4 (20)"));
     v.push_back(FT_REAL("sim.rtol", sim.rtol, "CVODE relative tolerance in [1e-14, 1e-2] (1e-8)"));

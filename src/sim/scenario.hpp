@@ -15,6 +15,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "src/core/vector_trig.hpp"
+
 namespace ftaudit::sim {
 
 enum class Example { numerical, robot_arm };
@@ -89,6 +91,9 @@ struct SimParams {
   bool observer_splice = false;
   // literal FTDO's integrator when it runs on its own: CVODE BDF or the scalar Radau IIA(5)
   ObserverSolver observer_solver = ObserverSolver::cvode;
+  // sin and cos in the closed loop's hot path: glibc's scalar libm (correctly rounded, the
+  // same bits everywhere) or its vector libmvec (<= 4 ulp; src/core/vector_trig.hpp)
+  ftaudit::TrigMath trig = ftaudit::TrigMath::libm;
 };
 
 struct Scenario {

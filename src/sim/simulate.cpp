@@ -55,6 +55,7 @@ class Loop final : public OdeSystem {
                         s.plant.g2_scale == 1.0),
         law_(VirtualLaw::from(s)),
         trig_{s.trigger, s.control.r},
+        trigm_(s.sim.trig == TrigMath::libmvec && libmvec_available() ? TrigMath::libmvec : TrigMath::libm),
         obs_{s.observer},
         n_(s.observer.form == ObserverForm::implementable ? 4 : 3),
         // The literal FTDO does not depend on the plant or on u: integrated on its own
@@ -71,9 +72,20 @@ class Loop final : public OdeSystem {
   void rhs(double t, const double* y, double* yd) override {
     ++rhs_evals_;
     const double x1 = y[0], x2 = y[1];
-    const double d = truth_.d(t);
-    const Plant::AtX1 P1 = truth_.at_x1(x1);
-    const Plant::AtX2 P2 = truth_.at_x2(x1, x2);
+    double d;
+    Plant::AtX1 P1;
+    Plant::AtX2 P2;
+    if (trigm_ == TrigMath::libm) {
+      d = truth_.d(t);
+      P1 = truth_.at_x1(x1);
+      P2 = truth_.at_x2(x1, x2);
+    } else {  // one vector call for sin and cos of x1, x2 and sin(w1 t), cos(w2 t)
+      const double w1t = truth_.dist.w1 * t, w2t = truth_.dist.w2 * t;
+      const Trig4 r = sin_cos4({x1, x2, w1t, 0.0}, {x1, x2, w2t, 0.0}, trigm_);
+      d = truth_.d_of(r.s[2], r.c[2]);
+      P1 = truth_.at_x1(SinCos{r.s[0], r.c[0]});
+      P2 = truth_.at_x2(x2, SinCos{r.s[0], r.c[0]}, SinCos{r.s[1], r.c[1]});
+    }
     yd[0] = P1.f1 + P1.g1 * x2;
     yd[1] = P2.f2 + P2.g2 * u_ + d;
     if (split_) return;  // y = (x1, x2): the FTDO is the ObserverTrack's
@@ -118,16 +130,25 @@ class Loop final : public OdeSystem {
   std::array<double, 4> full(double t, const double* y) const {
     std::array<double, 4> f{};
     std::copy(y, y + ny_, f.begin());
-    if (split_) f[2] = d_at(t) - track_->dtilde(t);  // = track_->dhat(t), with d(t) shared with point()
+    if (split_) f[2] = d_at(t, y[0], y[1]) - track_->dtilde(t);  // = track_->dhat(t)
     return f;
   }
-  /// truth_.d(t), remembered for the last t (full() and point() ask for the same instant).
-  double d_at(double t) const {
-    if (t != d_memo_t_) {
-      d_memo_t_ = t;
-      d_memo_ = truth_.d(t);
+  /// The sines and cosines at (t, x1, x2) (TrigPoint), remembered for the last point: full()
+  /// and point() ask for the same one.
+  const TrigPoint& trig_at(double t, double x1, double x2) const {
+    if (!(t == trig_memo_t_ && x1 == trig_memo_.x1v && x2 == trig_memo_.x2v)) {
+      trig_memo_t_ = t;
+      trig_memo_.x1v = x1;
+      trig_memo_.x2v = x2;
+      trig_memo_.q = TrigPoint::at(law_.ref, truth_, t, x1, x2, trigm_);
+      trig_memo_.d = truth_.d_of(trig_memo_.q.sin_w1t, trig_memo_.q.cos_w2t);
     }
-    return d_memo_;
+    return trig_memo_.q;
+  }
+  /// truth_.d(t), through trig_at().
+  double d_at(double t, double x1, double x2) const {
+    trig_at(t, x1, x2);
+    return trig_memo_.d;
   }
   /// full() for a failure report: d_hat is NaN where the observer has not reached t.
   std::array<double, 4> failure_state(double t, const double* y) const {
@@ -168,9 +189,10 @@ class Loop final : public OdeSystem {
     p.x1 = y[0];
     p.x2 = y[1];
     p.dhat = y[2];
-    if (!keep_law) p.E = law_.eval(t, y[0], y[1], y[2]);
+    const TrigPoint& q = trig_at(t, y[0], y[1]);
+    if (!keep_law) p.E = law_.eval(t, y[0], y[1], y[2], q.wt, q.x1, q.x2);
     const auto& E = p.E;
-    p.d = d_at(t);
+    p.d = d_at(t, y[0], y[1]);
     p.xd = E.xd;
     p.e1 = E.e1;
     p.e2 = E.e2;
@@ -268,7 +290,11 @@ class Loop final : public OdeSystem {
     track_.reset();
   }
   long track_rhs_ = 0, track_steps_ = 0;
-  mutable double d_memo_t_ = std::numeric_limits<double>::quiet_NaN(), d_memo_ = 0.0;
+  mutable double trig_memo_t_ = std::numeric_limits<double>::quiet_NaN();
+  mutable struct {
+    double x1v, x2v, d;
+    TrigPoint q;
+  } trig_memo_{};
   mutable Point memo_{};
   mutable double memo_u_ = 0.0;
   mutable bool memo_ok_ = false;
@@ -279,6 +305,7 @@ class Loop final : public OdeSystem {
   bool truth_is_model_;  // no f/g mismatch: the true x1', x2' are the controller's (Point::E)
   VirtualLaw law_;
   Trigger trig_;
+  TrigMath trigm_;  // sin and cos of the hot path (src/core/vector_trig.hpp)
   Observer obs_;
   int n_;
   bool split_;
@@ -723,6 +750,7 @@ RunResult Loop::run() {
   RunResult r;
   out_ = &r;
   const auto t0 = std::chrono::steady_clock::now();
+  sum_.trig_math = to_string(trigm_);
   const long npts = static_cast<long>(s_.sim.t_end / s_.sim.output_dt) + 4;
   pt_t_.reserve(static_cast<std::size_t>(npts) * 2);
   pt_e1_.reserve(static_cast<std::size_t>(npts) * 2);
@@ -811,6 +839,7 @@ nlohmann::json to_json(const Summary& S) {
   j["steps"] = S.steps;
   j["restarts"] = S.restarts;
   j["plant_solver"] = S.plant_solver;
+  j["trig_math"] = S.trig_math;
   j["observer_splice_s"] = opt_json(S.observer_splice_s);
   j["wall_s"] = S.wall_s;
   return j;

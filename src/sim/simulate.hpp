@@ -79,6 +79,7 @@ struct Summary {
   double worst_eq56_residual = 0.0;  // check_consistency only: |Vdot_2 - eq. 56| (relative)
   long rhs_evals = 0, root_evals = 0, steps = 0, restarts = 0;
   std::string plant_solver;  // cvode-adams | cvode-bdf | erk | dopri5 | naive | fixed-step
+  std::string trig_math;     // libm | libmvec: what sim.trig really used (libm where AVX2 is missing)
   std::optional<double> observer_splice_s;  // sim.observer_splice: hand-over time, none if never
   double wall_s = 0.0;
 };

@@ -79,6 +79,7 @@ TEST(Scenario, SetValueRejectsUnknownKeysAndUnparsableValues) {
   EXPECT_THROW(set_value(s, "sim.monitor", "discrete"), InvalidParameter);
   EXPECT_THROW(set_value(s, "trigger.allow_zero_threshold", "maybe"), InvalidParameter);
   EXPECT_THROW(set_value(s, "sim.observer_solver", "radau"), InvalidParameter);
+  EXPECT_THROW(set_value(s, "sim.trig", "fast"), InvalidParameter);
   try {
     set_value(s, "control.v", "abc");
   } catch (const InvalidParameter& e) {
@@ -89,6 +90,8 @@ TEST(Scenario, SetValueRejectsUnknownKeysAndUnparsableValues) {
   EXPECT_EQ(s.sim.monitor, Monitor::fixed_step);
   set_value(s, "sim.observer_solver", "radau5");
   EXPECT_EQ(s.sim.observer_solver, ObserverSolver::radau5);
+  set_value(s, "sim.trig", "libmvec");
+  EXPECT_EQ(s.sim.trig, ftaudit::TrigMath::libmvec);
   set_value(s, "example", "robot-arm");
   EXPECT_EQ(s.example, Example::robot_arm);
 }
@@ -118,6 +121,7 @@ TEST(Scenario, TomlRoundTripIsLossless) {
   s.sim.max_events = 1234567;
   s.trigger.allow_zero_threshold = true;
   s.sim.observer_solver = ObserverSolver::radau5;
+  s.sim.trig = ftaudit::TrigMath::libmvec;
   const std::string text = to_toml(s);
   const Scenario back = parse_scenario_toml(text, default_scenario(Example::numerical));
   EXPECT_EQ(key_values(back), key_values(s));

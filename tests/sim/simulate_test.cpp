@@ -266,6 +266,43 @@ TEST(Simulate, AnObserverFailureComesBackWithItsIntegratorsCodeName) {
   }
 }
 
+// sim.trig = libmvec (<= 4 ulp trigonometry, src/core/vector_trig.hpp) moves a continuously
+// monitored run at the rounding level only (both examples, the fast settings), and the
+// summary says which functions were used. Sampled monitoring is not continuous in rounding:
+// a sample where the condition is within an ulp of 0 fires or not, and the event sequences
+// part (numerical example: 292 vs 281 events); there only the counts stay within 10 %.
+TEST(Simulate, VectorTrigonometryAgreesWithLibmToRoundingAndIsNamedInTheSummary) {
+  for (Example ex : {Example::numerical, Example::robot_arm})
+    for (Monitor m : {Monitor::continuous, Monitor::sampled}) {
+      Scenario s = default_scenario(ex);
+      s.sim.monitor = m;
+      s.sim.solver = Solver::dopri5;
+      s.sim.observer_solver = ObserverSolver::radau5;
+      const Summary a = simulate(s, quiet()).summary;
+      s.sim.trig = ftaudit::TrigMath::libmvec;
+      const Summary b = simulate(s, quiet()).summary;
+      SCOPED_TRACE(std::string(ex == Example::numerical ? "numerical" : "robot-arm") +
+                   (m == Monitor::continuous ? " continuous" : " sampled"));
+      ASSERT_EQ(a.status, RunStatus::ok);
+      ASSERT_EQ(b.status, RunStatus::ok);
+      EXPECT_EQ(a.trig_math, "libm");
+      EXPECT_EQ(b.trig_math, ftaudit::libmvec_available() ? "libmvec" : "libm");
+      EXPECT_TRUE(a.constraints_ok && b.constraints_ok);
+      if (m == Monitor::sampled) {
+        EXPECT_NEAR(static_cast<double>(a.events), static_cast<double>(b.events), 0.1 * static_cast<double>(a.events));
+        continue;
+      }
+      EXPECT_EQ(a.events, b.events);
+      EXPECT_NEAR(a.max_abs_e1, b.max_abs_e1, 1e-9);
+      EXPECT_NEAR(a.max_abs_e2, b.max_abs_e2, 1e-7 * (1 + a.max_abs_e2));
+      EXPECT_NEAR(a.max_abs_u, b.max_abs_u, 1e-6 * (1 + a.max_abs_u));
+      ASSERT_TRUE(a.min_inter_event_s && b.min_inter_event_s);
+      EXPECT_NEAR(*a.min_inter_event_s, *b.min_inter_event_s, 1e-6 * *a.min_inter_event_s);
+      EXPECT_EQ(a.settling_time_e1_s, b.settling_time_e1_s);
+      EXPECT_EQ(a.observer_settling_s, b.observer_settling_s);
+    }
+}
+
 TEST(Simulate, ReachingTheBarrierStopsTheRunAndReportsTheViolation) {
   Scenario s = default_scenario(Example::numerical);
   s.trigger.mode = TriggerMode::fixed;
