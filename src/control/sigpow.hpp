@@ -15,7 +15,7 @@ namespace ftaudit::sim {
 
 /// a^p for a >= 0, with the exponents the paper's examples use (1/2, -1/2, 3/2, 1, 2, 3)
 /// by sqrt and products (2-10x cheaper than pow; within 1.5 ulp of the exact value).
-inline double upow(double a, double p) {
+[[gnu::always_inline]] inline double upow(double a, double p) {
   if (p == 0.5) return std::sqrt(a);
   if (p == 1.5) return a * std::sqrt(a);
   if (p == -0.5) return 1.0 / std::sqrt(a);

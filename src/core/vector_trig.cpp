@@ -39,21 +39,24 @@ Trig4 scalar(const std::array<double, 4>& xs, const std::array<double, 4>& xc) {
   return r;
 }
 #ifdef FTAUDIT_LIBMVEC
-__attribute__((target("avx2,fma"))) Trig4 vector(const std::array<double, 4>& xs, const std::array<double, 4>& xc) {
+__attribute__((target("avx2,fma"))) Trig4 vector(double s0, double s1, double s2, double s3, double c0, double c1,
+                                                 double c2, double c3) {
   Trig4 r{};
-  _mm256_storeu_pd(r.s.data(), _ZGVdN4v_sin(_mm256_loadu_pd(xs.data())));
-  _mm256_storeu_pd(r.c.data(), _ZGVdN4v_cos(_mm256_loadu_pd(xc.data())));
+  _mm256_storeu_pd(r.s.data(), _ZGVdN4v_sin(_mm256_set_pd(s3, s2, s1, s0)));
+  _mm256_storeu_pd(r.c.data(), _ZGVdN4v_cos(_mm256_set_pd(c3, c2, c1, c0)));
   return r;
 }
 #endif
 }  // namespace
 
-Trig4 sin_cos4(const std::array<double, 4>& xs, const std::array<double, 4>& xc, TrigMath m) {
+namespace detail {
+Trig4 sin_cos4(double s0, double s1, double s2, double s3, double c0, double c1, double c2, double c3, TrigMath m) {
 #ifdef FTAUDIT_LIBMVEC
-  if (m == TrigMath::libmvec && libmvec_available()) return vector(xs, xc);
+  if (m == TrigMath::libmvec && libmvec_available()) return vector(s0, s1, s2, s3, c0, c1, c2, c3);
 #endif
   (void)m;
-  return scalar(xs, xc);
+  return scalar({s0, s1, s2, s3}, {c0, c1, c2, c3});
 }
+}  // namespace detail
 
 }  // namespace ftaudit

@@ -21,8 +21,16 @@ struct Trig4 {
   std::array<double, 4> s, c;  // s[i] = sin xs[i], c[i] = cos xc[i]
 };
 
+namespace detail {
+// The eight arguments travel in registers: a vector loaded from memory just written by
+// scalar stores stalls on store forwarding (measured: 30 ns a call instead of 11).
+Trig4 sin_cos4(double s0, double s1, double s2, double s3, double c0, double c1, double c2, double c3, TrigMath m);
+}  // namespace detail
+
 /// sin of xs and cos of xc, lane by lane (libm: one sincos where xs[i] == xc[i]).
-Trig4 sin_cos4(const std::array<double, 4>& xs, const std::array<double, 4>& xc, TrigMath m);
+inline Trig4 sin_cos4(const std::array<double, 4>& xs, const std::array<double, 4>& xc, TrigMath m) {
+  return detail::sin_cos4(xs[0], xs[1], xs[2], xs[3], xc[0], xc[1], xc[2], xc[3], m);
+}
 /// true when TrigMath::libmvec really uses libmvec (x86-64 with AVX2 and FMA).
 bool libmvec_available();
 
