@@ -46,6 +46,7 @@ inline Dual sigpow(Dual x, double p) {
 /// x^p for x > 0 (Omega^{(v-1)/2} and the like).
 inline double ppow(double x, double p) { return upow(x, p); }
 inline Dual ppow(Dual x, double p) {
+  if (p == 1.0) return x;  // the same numbers (m = x.v, m / x.v = 1) without a division
   const double m = upow(x.v, p);
   return {m, p * (m / x.v) * x.d};
 }

@@ -28,11 +28,12 @@ struct Thresholds {
 struct Trigger {
   TriggerParams p;
   int r = 1;
+  double inv_epsilon = 1.0 / p.epsilon;  // the relaxing factor 1/eps, divided once
 
   /// rho, h at the current error e2 and its growth Delta = d|e2|/dt.
   Thresholds thresholds(double e2, double delta) const {
     if (p.mode != TriggerMode::aetm) return {p.rho, p.h};
-    const double s = delta > 0.0 ? p.epsilon : (delta < 0.0 ? 1.0 / p.epsilon : 1.0);
+    const double s = delta > 0.0 ? p.epsilon : (delta < 0.0 ? inv_epsilon : 1.0);
     const bool far = std::fabs(e2) > p.Phi;
     return {(far ? p.lambda1 : p.lambda2) * s, (far ? p.lambda3 : p.lambda4) * s};
   }

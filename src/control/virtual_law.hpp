@@ -26,12 +26,16 @@ struct VirtualLaw {
   int r = 1;
   double young_sign = -1.0;  // -1: the reconstruction; +1: mutated twin
   double cross_sign = -1.0;  // -1: the reconstruction; +1: mutated twin
+  // (2r-1)/(2r) and 1/(2r), computed once by from() (the same divisions as in the formulas)
+  double young_c = 0.5, inv_2r = 0.5;
 
   static VirtualLaw from(const Scenario& s) {
     VirtualLaw L;
     L.model = Plant::model(s);
     L.ref = Reference{s.reference.amplitude, s.reference.omega};
     L.r = s.control.r;
+    L.young_c = (2.0 * L.r - 1.0) / (2.0 * L.r);
+    L.inv_2r = 1.0 / (2.0 * L.r);
     L.b1 = Barrier{s.barrier.ka1, s.barrier.kb1, s.control.r};
     L.b2 = Barrier{s.barrier.ka2, s.barrier.kb2, s.control.r};
     L.k11 = s.control.k11;
@@ -67,8 +71,7 @@ struct VirtualLaw {
   T alpha1_at(const T& x1, const T& xd, const T& xd_dot, const T& f1, const T& g1) const {
     const T e1 = x1 - xd;
     const T Om = b1.Omega(e1);
-    const double c = (2.0 * r - 1.0) / (2.0 * r);
-    const T N = -power_terms(Om, e1, k11, k12) + T(young_sign * c) * g1 * e1 - f1 + xd_dot;
+    const T N = -power_terms(Om, e1, k11, k12) + T(young_sign * young_c) * g1 * e1 - f1 + xd_dot;
     return N / g1;
   }
 
@@ -108,7 +111,7 @@ struct VirtualLaw {
     E.f2 = P2.f2;
     E.g2 = P2.g2;
     const double N = -power_terms(E.Omega2, E.e2, k21, k22) - E.f2 + E.alpha1_dot +
-                     cross_sign / (2.0 * r) * E.Omega1 * E.g1 * E.e2 / E.Omega2 - dhat;
+                     cross_sign * inv_2r * E.Omega1 * E.g1 * E.e2 / E.Omega2 - dhat;
     E.ubar = N / E.g2;
     return E;
   }
