@@ -125,21 +125,24 @@ void register_all() {
       ->ReportAggregatesOnly(true);
 }
 
-double median_ms(const std::function<void()>& f, int reps) {
-  std::vector<double> t;
-  for (int i = 0; i < reps; ++i) {
-    const auto a = std::chrono::steady_clock::now();
-    f();
-    t.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - a).count());
-  }
-  std::sort(t.begin(), t.end());
-  return t[t.size() / 2];
+double ms_of(const std::function<void()>& f) {
+  const auto a = std::chrono::steady_clock::now();
+  f();
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - a).count();
+}
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
 }
 
-double median_run_ms(Monitor m, Variant v, int reps) {
-  const Scenario s = make(Example::numerical, m, v);
-  const RunOptions o = options(v);
-  return median_ms([&] { benchmark::DoNotOptimize(simulate(s, o).summary.events); }, reps);
+/// One row of the same-run summary: its run, and its times over the interleaved rounds.
+struct Row {
+  const char* name;
+  std::function<void()> run;
+  std::vector<double> t;
+};
+std::function<void()> sim_run(Monitor m, Variant v) {
+  return [s = make(Example::numerical, m, v), o = options(v)] { benchmark::DoNotOptimize(simulate(s, o).summary.events); };
 }
 }  // namespace
 
@@ -148,31 +151,43 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
-  // Same-run medians (interleaved would be fairer still; these are back to back).
-  const double naive = median_run_ms(Monitor::continuous, Variant::naive, 11);
-  const double cref = median_run_ms(Monitor::continuous, Variant::reference, 21);
-  const double cerk = median_run_ms(Monitor::continuous, Variant::erk, 21);
-  const double cdp = median_run_ms(Monitor::continuous, Variant::dopri5, 21);
-  const double cdr = median_run_ms(Monitor::continuous, Variant::dopri5_radau5, 21);
-  const double cdv = median_run_ms(Monitor::continuous, Variant::dopri5_radau5_libmvec, 21);
-  const double sref = median_run_ms(Monitor::sampled, Variant::reference, 21);
-  const double serk = median_run_ms(Monitor::sampled, Variant::erk, 21);
-  const double sdp = median_run_ms(Monitor::sampled, Variant::dopri5, 21);
-  const double ssw = median_run_ms(Monitor::sampled, Variant::sweep, 21);
-  const double obs =
-      median_ms([] { benchmark::DoNotOptimize(observer_alone(Example::numerical, ObserverSolver::cvode)); }, 21);
-  const double obr =
-      median_ms([] { benchmark::DoNotOptimize(observer_alone(Example::numerical, ObserverSolver::radau5)); }, 21);
-  std::printf("numerical, rtol 1e-8, medians (ms) and ratio naive / variant:\n");
+  // Same-run summary, interleaved: every round runs every row once, so that the shared
+  // machine's slow phases (+-30 % over minutes) fall on all rows alike. A row's figure is its
+  // median over the rounds; its ratio, the median over the rounds of naive / row in the same round.
+  std::vector<Row> rows;
+  rows.push_back({"naive", sim_run(Monitor::continuous, Variant::naive), {}});
+  rows.push_back({"c-reference", sim_run(Monitor::continuous, Variant::reference), {}});
+  rows.push_back({"c-erk", sim_run(Monitor::continuous, Variant::erk), {}});
+  rows.push_back({"c-dopri5", sim_run(Monitor::continuous, Variant::dopri5), {}});
+  rows.push_back({"c-dopri5-radau5", sim_run(Monitor::continuous, Variant::dopri5_radau5), {}});
+  rows.push_back({"c-libmvec", sim_run(Monitor::continuous, Variant::dopri5_radau5_libmvec), {}});
+  rows.push_back({"s-reference", sim_run(Monitor::sampled, Variant::reference), {}});
+  rows.push_back({"s-erk", sim_run(Monitor::sampled, Variant::erk), {}});
+  rows.push_back({"s-dopri5", sim_run(Monitor::sampled, Variant::dopri5), {}});
+  rows.push_back({"s-sweep", sim_run(Monitor::sampled, Variant::sweep), {}});
+  rows.push_back({"obs-cvode", [] { benchmark::DoNotOptimize(observer_alone(Example::numerical, ObserverSolver::cvode)); }, {}});
+  rows.push_back({"obs-radau5", [] { benchmark::DoNotOptimize(observer_alone(Example::numerical, ObserverSolver::radau5)); }, {}});
+  constexpr int kRounds = 15;
+  for (Row& r : rows) r.run();  // warm-up (the sweep row builds its shared reference here)
+  for (int k = 0; k < kRounds; ++k)
+    for (Row& r : rows) r.t.push_back(ms_of(r.run));
+  auto ms = [&](std::size_t i) { return median(rows[i].t); };
+  auto ratio = [&](std::size_t num, std::size_t den) {
+    std::vector<double> q;
+    for (int k = 0; k < kRounds; ++k) q.push_back(rows[num].t[static_cast<std::size_t>(k)] / rows[den].t[static_cast<std::size_t>(k)]);
+    return median(q);
+  };
+  std::printf("numerical, rtol 1e-8, medians over %d interleaved rounds (ms) and ratio naive / variant (median of\n"
+              "the rounds' ratios):\n", kRounds);
   std::printf("  continuous  naive BDF + full re-init %.3f | reference %.3f (x%.1f) | erk %.3f (x%.1f) | "
               "dopri5 %.3f (x%.1f) | dopri5 + radau5 %.3f (x%.1f) | + libmvec %.3f (x%.1f)%s  target 2 ms\n",
-              naive, cref, naive / cref, cerk, naive / cerk, cdp, naive / cdp, cdr, naive / cdr, cdv, naive / cdv,
+              ms(0), ms(1), ratio(0, 1), ms(2), ratio(0, 2), ms(3), ratio(0, 3), ms(4), ratio(0, 4), ms(5), ratio(0, 5),
               ftaudit::libmvec_available() ? "" : " (no AVX2: libm)");
   std::printf("  sampled     reference %.3f (x%.1f) | erk %.3f (x%.1f) | dopri5 %.3f (x%.1f) | sweep settings %.3f "
               "(x%.1f)  budget for 1000 samples/s on 2 cores: 2 ms\n",
-              sref, naive / sref, serk, naive / serk, sdp, naive / sdp, ssw, naive / ssw);
+              ms(6), ratio(0, 6), ms(7), ratio(0, 7), ms(8), ratio(0, 8), ms(9), ratio(0, 9));
   std::printf("  observer alone (literal FTDO, 20 s): cvode %.3f ms | radau5 %.3f ms (x%.1f), the floor of a single "
               "run without the splice\n",
-              obs, obr, obs / obr);
+              ms(10), ms(11), ratio(10, 11));
   return 0;
 }
