@@ -44,8 +44,8 @@ inline Dual sigpow(Dual x, double p) {
   return {x.v > 0.0 ? m : -m, p * (m / a) * x.d};
 }
 /// x^p for x > 0 (Omega^{(v-1)/2} and the like).
-inline double ppow(double x, double p) { return upow(x, p); }
-inline Dual ppow(Dual x, double p) {
+[[gnu::always_inline]] inline double ppow(double x, double p) { return upow(x, p); }
+[[gnu::always_inline]] inline Dual ppow(Dual x, double p) {
   if (p == 1.0) return x;  // the same numbers (m = x.v, m / x.v = 1) without a division
   const double m = upow(x.v, p);
   return {m, p * (m / x.v) * x.d};
