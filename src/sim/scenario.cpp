@@ -42,23 +42,69 @@ struct Key {
 #define FT_REAL(key, member, help) \
   Key { key, Kind::real, help, [](Scenario& s) -> double& { return s.member; } }
 
-std::string example_name(Example e) { return e == Example::numerical ? "numerical" : "robot-arm"; }
+/// One value of a choice key: its name, and another spelling accepted on input.
+template <class E>
+struct Choice {
+  const char* name;
+  E value;
+  const char* alias = nullptr;
+};
+
+constexpr Choice<Example> kExamples[] = {{"numerical", Example::numerical},
+                                         {"robot-arm", Example::robot_arm, "robot_arm"}};
+constexpr Choice<Design> kDesigns[] = {{"fixed-time", Design::fixed_time}, {"finite-time", Design::finite_time}};
+constexpr Choice<ObserverForm> kObserverForms[] = {{"literal", ObserverForm::literal},
+                                                   {"implementable", ObserverForm::implementable}};
+constexpr Choice<TriggerMode> kTriggerModes[] = {
+    {"aetm", TriggerMode::aetm}, {"fixed", TriggerMode::fixed}, {"ttm", TriggerMode::ttm}};
+constexpr Choice<Monitor> kMonitors[] = {{"continuous", Monitor::continuous},
+                                         {"sampled", Monitor::sampled},
+                                         {"fixed-step", Monitor::fixed_step, "fixed_step"}};
+constexpr Choice<FixedStepMethod> kIntegrators[] = {{"euler", FixedStepMethod::euler}, {"rk4", FixedStepMethod::rk4}};
+constexpr Choice<Lmm> kLmms[] = {{"auto", Lmm::automatic}, {"adams", Lmm::adams}, {"bdf", Lmm::bdf}};
+constexpr Choice<Solver> kSolvers[] = {{"cvode", Solver::cvode}, {"erk", Solver::erk}, {"dopri5", Solver::dopri5}};
+constexpr Choice<ObserverSolver> kObserverSolvers[] = {{"cvode", ObserverSolver::cvode},
+                                                       {"radau5", ObserverSolver::radau5}};
+constexpr Choice<TrigMath> kTrigMaths[] = {{"libm", TrigMath::libm}, {"libmvec", TrigMath::libmvec}};
+
+template <class E, std::size_t N>
+std::string name_of(const Choice<E> (&table)[N], E v) {
+  for (const auto& c : table)
+    if (c.value == v) return c.name;
+  return "?";
+}
+
+/// A choice key over the enum that ref(scenario) reaches, named by a static table. One template
+/// serves every choice key: Key holds plain function pointers, so the table and the member
+/// access are template arguments and the lambdas capture nothing.
+template <auto& table, auto ref>
+Key choice_key(const char* name, const char* help) {
+  Key e{name, Kind::choice, help};
+  e.get_choice = [](const Scenario& s) { return name_of(table, ref(s)); };
+  e.set_choice = [](Scenario& s, std::string_view x) {
+    for (const auto& c : table)
+      if (x == c.name || (c.alias && x == c.alias)) {
+        ref(s) = c.value;
+        return true;
+      }
+    return false;
+  };
+  static const std::string names = [] {
+    std::string n;
+    for (const auto& c : table) n += (n.empty() ? "" : " | ") + std::string(c.name);
+    return n;
+  }();
+  e.choices = names.c_str();
+  return e;
+}
+
+std::string example_name(Example e) { return name_of(kExamples, e); }
 
 const std::vector<Key>& keys() {
   static const std::vector<Key> k = [] {
     std::vector<Key> v;
-    {
-      Key e{"example", Kind::choice, "plant: numerical (Sec. 4.1) | robot-arm (Sec. 4.2)"};
-      e.get_choice = [](const Scenario& s) { return example_name(s.example); };
-      e.set_choice = [](Scenario& s, std::string_view x) {
-        if (x == "numerical") s.example = Example::numerical;
-        else if (x == "robot-arm" || x == "robot_arm") s.example = Example::robot_arm;
-        else return false;
-        return true;
-      };
-      e.choices = "numerical | robot-arm";
-      v.push_back(e);
-    }
+    v.push_back(choice_key<kExamples, [](auto& s) -> auto& { return s.example; }>(
+        "example", "plant: numerical (Sec. 4.1) | robot-arm (Sec. 4.2)"));
     v.push_back(FT_REAL("plant.J", plant.J, "arm inertia J > 0 (default 0.5)"));
     v.push_back(FT_REAL("plant.B", plant.B, "arm damping B >= 0 (default 1)"));
     v.push_back(FT_REAL("plant.mgl", plant.mgl, "arm gravity term mgl (default 9.8)"));
@@ -81,55 +127,20 @@ const std::vector<Key>& keys() {
     }
     v.push_back(FT_REAL("control.v", control.v, "exponent v in (0, 1) (0.7)"));
     v.push_back(FT_REAL("control.w", control.w, "exponent w > 1 (2)"));
-    {
-      Key e{"control.design", Kind::choice, "fixed-time (paper) | finite-time (no w-terms)"};
-      e.get_choice = [](const Scenario& s) {
-        return std::string(s.control.design == Design::fixed_time ? "fixed-time" : "finite-time");
-      };
-      e.set_choice = [](Scenario& s, std::string_view x) {
-        if (x == "fixed-time") s.control.design = Design::fixed_time;
-        else if (x == "finite-time") s.control.design = Design::finite_time;
-        else return false;
-        return true;
-      };
-      e.choices = "fixed-time | finite-time";
-      v.push_back(e);
-    }
+    v.push_back(choice_key<kDesigns, [](auto& s) -> auto& { return s.control.design; }>(
+        "control.design", "fixed-time (paper) | finite-time (no w-terms)"));
     v.push_back(FT_REAL("reference.amplitude", reference.amplitude, "x_d = A sin(omega t): A (1)"));
     v.push_back(FT_REAL("reference.omega", reference.omega, "x_d = A sin(omega t): omega (1)"));
-    {
-      Key e{"observer.form", Kind::choice, "literal (needs true d) | implementable (from x2)"};
-      e.get_choice = [](const Scenario& s) {
-        return std::string(s.observer.form == ObserverForm::literal ? "literal" : "implementable");
-      };
-      e.set_choice = [](Scenario& s, std::string_view x) {
-        if (x == "literal") s.observer.form = ObserverForm::literal;
-        else if (x == "implementable") s.observer.form = ObserverForm::implementable;
-        else return false;
-        return true;
-      };
-      e.choices = "literal | implementable";
-      v.push_back(e);
-    }
+    v.push_back(choice_key<kObserverForms, [](auto& s) -> auto& { return s.observer.form; }>(
+        "observer.form", "literal (needs true d) | implementable (from x2)"));
     v.push_back(FT_REAL("observer.kd", observer.kd, "FTDO gain kd > 0 (15)"));
     v.push_back(FT_REAL("observer.c1", observer.c1, "FTDO gain c1 > 0 (2)"));
     v.push_back(FT_REAL("observer.c2", observer.c2, "FTDO gain c2 > 0 (2)"));
     v.push_back(FT_REAL("observer.iota", observer.iota, "FTDO exponent iota in (0, 1) (0.5, not in paper)"));
     v.push_back(FT_REAL("observer.varsigma", observer.varsigma, "FTDO exponent varsigma > 1 (1.5, not in paper)"));
     v.push_back(FT_REAL("observer.l", observer.l, "implementable FTDO: gain l > 0 of the x2 copy (4)"));
-    {
-      Key e{"trigger.mode", Kind::choice, "aetm (eqs. 48-49) | fixed (rho, h) | ttm (every Ts)"};
-      e.get_choice = [](const Scenario& s) { return to_string(s.trigger.mode); };
-      e.set_choice = [](Scenario& s, std::string_view x) {
-        if (x == "aetm") s.trigger.mode = TriggerMode::aetm;
-        else if (x == "fixed") s.trigger.mode = TriggerMode::fixed;
-        else if (x == "ttm") s.trigger.mode = TriggerMode::ttm;
-        else return false;
-        return true;
-      };
-      e.choices = "aetm | fixed | ttm";
-      v.push_back(e);
-    }
+    v.push_back(choice_key<kTriggerModes, [](auto& s) -> auto& { return s.trigger.mode; }>(
+        "trigger.mode", "aetm (eqs. 48-49) | fixed (rho, h) | ttm (every Ts)"));
     v.push_back(FT_REAL("trigger.rho", trigger.rho, "fixed relative threshold rho in [0, 1) (0.2)"));
     v.push_back(FT_REAL("trigger.h", trigger.h, "fixed absolute threshold h > 0 (0.4)"));
     v.push_back(FT_REAL("trigger.kappa", trigger.kappa, "tanh smoothing kappa > 0 (0.6)"));
@@ -151,98 +162,23 @@ const std::vector<Key>& keys() {
     v.push_back(FT_REAL("init.x1", init.x1, "x1(0), e1(0) inside (-ka1, kb1) (0.6; arm 0.5)"));
     v.push_back(FT_REAL("init.x2", init.x2, "x2(0), e2(0) inside (-ka2, kb2) (0)"));
     v.push_back(FT_REAL("init.dhat", init.dhat, "d_hat(0) (0)"));
-    {
-      Key e{"sim.monitor", Kind::choice, "continuous | sampled | fixed-step"};
-      e.get_choice = [](const Scenario& s) { return to_string(s.sim.monitor); };
-      e.set_choice = [](Scenario& s, std::string_view x) {
-        if (x == "continuous") s.sim.monitor = Monitor::continuous;
-        else if (x == "sampled") s.sim.monitor = Monitor::sampled;
-        else if (x == "fixed-step" || x == "fixed_step") s.sim.monitor = Monitor::fixed_step;
-        else return false;
-        return true;
-      };
-      e.choices = "continuous | sampled | fixed-step";
-      v.push_back(e);
-    }
-    {
-      Key e{"sim.integrator", Kind::choice, "fixed-step method: euler | rk4 (rk4)"};
-      e.get_choice = [](const Scenario& s) {
-        return std::string(s.sim.integrator == FixedStepMethod::euler ? "euler" : "rk4");
-      };
-      e.set_choice = [](Scenario& s, std::string_view x) {
-        if (x == "euler") s.sim.integrator = FixedStepMethod::euler;
-        else if (x == "rk4") s.sim.integrator = FixedStepMethod::rk4;
-        else return false;
-        return true;
-      };
-      e.choices = "euler | rk4";
-      v.push_back(e);
-    }
-    {
-      Key e{"sim.lmm", Kind::choice,
-            "CVODE family: auto | adams | bdf (auto: adams with the literal FTDO integrated on its own, bdf "
-            "for the coupled, stiff implementable FTDO)"};
-      e.get_choice = [](const Scenario& s) {
-        return std::string(s.sim.lmm == Lmm::adams ? "adams" : s.sim.lmm == Lmm::bdf ? "bdf" : "auto");
-      };
-      e.set_choice = [](Scenario& s, std::string_view x) {
-        if (x == "adams") s.sim.lmm = Lmm::adams;
-        else if (x == "bdf") s.sim.lmm = Lmm::bdf;
-        else if (x == "auto") s.sim.lmm = Lmm::automatic;
-        else return false;
-        return true;
-      };
-      e.choices = "auto | adams | bdf";
-      v.push_back(e);
-    }
-    {
-      Key e{"sim.solver", Kind::choice,
-            "plant integrator between events: cvode | erk | dopri5 (cvode; erk = ARKODE Dormand-Prince 5(4), "
-            "restart-free at events; dopri5 = the same method in Boost.Odeint, roots by TOMS 748)"};
-      e.get_choice = [](const Scenario& s) {
-        return std::string(s.sim.solver == Solver::erk ? "erk" : (s.sim.solver == Solver::dopri5 ? "dopri5" : "cvode"));
-      };
-      e.set_choice = [](Scenario& s, std::string_view x) {
-        if (x == "cvode") s.sim.solver = Solver::cvode;
-        else if (x == "erk") s.sim.solver = Solver::erk;
-        else if (x == "dopri5") s.sim.solver = Solver::dopri5;
-        else return false;
-        return true;
-      };
-      e.choices = "cvode | erk | dopri5";
-      v.push_back(e);
-    }
-    {
-      Key e{"sim.observer_solver", Kind::choice,
-            "literal FTDO's integrator when it runs on its own: cvode | radau5 (cvode = CVODE BDF; radau5 = "
-            "scalar Radau IIA(5), Newton in s = sig^iota(d~), src/sim/radau5_scalar.hpp)"};
-      e.get_choice = [](const Scenario& s) {
-        return std::string(s.sim.observer_solver == ObserverSolver::radau5 ? "radau5" : "cvode");
-      };
-      e.set_choice = [](Scenario& s, std::string_view x) {
-        if (x == "cvode") s.sim.observer_solver = ObserverSolver::cvode;
-        else if (x == "radau5") s.sim.observer_solver = ObserverSolver::radau5;
-        else return false;
-        return true;
-      };
-      e.choices = "cvode | radau5";
-      v.push_back(e);
-    }
-    {
-      Key e{"sim.trig", Kind::choice,
-            "sin and cos in the loop's hot path: libm | libmvec (libm = glibc's scalar functions, correctly "
+    v.push_back(choice_key<kMonitors, [](auto& s) -> auto& { return s.sim.monitor; }>(
+        "sim.monitor", "continuous | sampled | fixed-step"));
+    v.push_back(choice_key<kIntegrators, [](auto& s) -> auto& { return s.sim.integrator; }>(
+        "sim.integrator", "fixed-step method: euler | rk4 (rk4)"));
+    v.push_back(choice_key<kLmms, [](auto& s) -> auto& { return s.sim.lmm; }>(
+        "sim.lmm", "CVODE family: auto | adams | bdf (auto: adams with the literal FTDO integrated on its own, bdf "
+            "for the coupled, stiff implementable FTDO)"));
+    v.push_back(choice_key<kSolvers, [](auto& s) -> auto& { return s.sim.solver; }>(
+        "sim.solver", "plant integrator between events: cvode | erk | dopri5 (cvode; erk = ARKODE Dormand-Prince 5(4), "
+            "restart-free at events; dopri5 = the same method in Boost.Odeint, roots by TOMS 748)"));
+    v.push_back(choice_key<kObserverSolvers, [](auto& s) -> auto& { return s.sim.observer_solver; }>(
+        "sim.observer_solver", "literal FTDO's integrator when it runs on its own: cvode | radau5 (cvode = CVODE BDF; radau5 = "
+            "scalar Radau IIA(5), Newton in s = sig^iota(d~), src/sim/radau5_scalar.hpp)"));
+    v.push_back(choice_key<kTrigMaths, [](auto& s) -> auto& { return s.sim.trig; }>(
+        "sim.trig", "sin and cos in the loop's hot path: libm | libmvec (libm = glibc's scalar functions, correctly "
             "rounded, the same bits on every machine; libmvec = glibc's AVX2 vector functions, <= 4 ulp, "
-            "about 15 % faster, libm where the CPU lacks AVX2)"};
-      e.get_choice = [](const Scenario& s) { return to_string(s.sim.trig); };
-      e.set_choice = [](Scenario& s, std::string_view x) {
-        if (x == "libm") s.sim.trig = TrigMath::libm;
-        else if (x == "libmvec") s.sim.trig = TrigMath::libmvec;
-        else return false;
-        return true;
-      };
-      e.choices = "libm | libmvec";
-      v.push_back(e);
-    }
+            "about 15 % faster, libm where the CPU lacks AVX2)"));
     v.push_back(FT_REAL("sim.Ts", sim.Ts, "sampling period Ts > 0 (0.01)"));
     v.push_back(FT_REAL("sim.t_end", sim.t_end, "final time > 0, <= 1e4 (20)"));
     v.push_back(FT_REAL("sim.rtol", sim.rtol, "CVODE relative tolerance in [1e-14, 1e-2] (1e-8)"));
@@ -317,25 +253,11 @@ bool parse_long(const std::string& t, long& out) {
 }  // namespace
 
 std::string to_string(Example e) { return example_name(e); }
-std::string to_string(Monitor m) {
-  switch (m) {
-    case Monitor::continuous: return "continuous";
-    case Monitor::sampled: return "sampled";
-    case Monitor::fixed_step: return "fixed-step";
-  }
-  return "?";
-}
-std::string to_string(TriggerMode m) {
-  switch (m) {
-    case TriggerMode::aetm: return "aetm";
-    case TriggerMode::fixed: return "fixed";
-    case TriggerMode::ttm: return "ttm";
-  }
-  return "?";
-}
+std::string to_string(Monitor m) { return name_of(kMonitors, m); }
+std::string to_string(TriggerMode m) { return name_of(kTriggerModes, m); }
 Example parse_example(std::string_view x) {
-  if (x == "numerical") return Example::numerical;
-  if (x == "robot-arm" || x == "robot_arm") return Example::robot_arm;
+  for (const auto& c : kExamples)
+    if (x == c.name || (c.alias && x == c.alias)) return c.value;
   throw InvalidParameter("example", std::string(x), "numerical | robot-arm");
 }
 
