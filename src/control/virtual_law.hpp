@@ -81,11 +81,10 @@ struct VirtualLaw {
 
   /// Everything the controller computes from measured x1, x2, d_hat at time t.
   Eval eval(double t, double x1, double x2, double dhat) const {
-    return eval(t, x1, x2, dhat, sin_cos(ref.omega * t), sin_cos(x1), sin_cos(x2));
+    return eval(x1, x2, dhat, sin_cos(ref.omega * t), sin_cos(x1), sin_cos(x2));
   }
   /// The same from the sines and cosines of omega t, x1 and x2 (TrigPoint).
-  Eval eval(double t, double x1, double x2, double dhat, SinCos qt, SinCos q1, SinCos q2) const {
-    (void)t;
+  Eval eval(double x1, double x2, double dhat, SinCos qt, SinCos q1, SinCos q2) const {
     Eval E{};
     // One forward-mode pass; the value parts are the plain-double evaluations. x_d, x_d',
     // f1, g1 and f2, g2 come from one sine-cosine pair each (Reference::jet, Plant::at_x1/2:

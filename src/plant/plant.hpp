@@ -66,31 +66,16 @@ struct Plant {
     if (example == Example::robot_arm) return T(sg1);
     return T(sg1) * (T(1.0) + T(0.3) * sin(x1) + T(0.5) * cos(x1));
   }
-  double df1(double x1) const {
-    if (example == Example::robot_arm) return 0.0;
-    return sf1 * (std::cos(x1) - 0.1 * std::sin(x1));
-  }
-  double dg1(double x1) const {
-    if (example == Example::robot_arm) return 0.0;
-    return sg1 * (0.3 * std::cos(x1) - 0.5 * std::sin(x1));
-  }
-  double f2(double x1, double x2) const {
-    if (example == Example::robot_arm) return -sf2 * (p.mgl * std::sin(x1) + p.B * x2) / p.J;
-    return sf2 * (0.3 * std::sin(x2) + 0.2 * std::cos(x2));
-  }
-  double g2(double x1, double x2) const {
-    (void)x1;
-    if (example == Example::robot_arm) return sg2 / p.J;
-    return sg2 * (1.0 + 0.2 * std::sin(x2) + 0.4 * std::cos(x2));
-  }
-  /// f1, g1 and their x1-derivatives at x1.
+  double df1(double x1) const { return at_x1(x1).df1; }
+  double dg1(double x1) const { return at_x1(x1).dg1; }
+  double f2(double x1, double x2) const { return at_x2(x1, x2).f2; }
+  double g2(double x1, double x2) const { return at_x2(x1, x2).g2; }
+  /// f1, g1 and their x1-derivatives at x1 (f1, g1 themselves also as the templates above,
+  /// which the forward-mode checks differentiate).
   struct AtX1 {
     double f1, g1, df1, dg1;
   };
-  AtX1 at_x1(double x1) const {
-    if (example == Example::robot_arm) return {0.0, sg1, 0.0, 0.0};
-    return at_x1(sin_cos(x1));
-  }
+  AtX1 at_x1(double x1) const { return at_x1(example == Example::robot_arm ? SinCos{0.0, 1.0} : sin_cos(x1)); }
   /// The same from q = (sin x1, cos x1).
   AtX1 at_x1(SinCos q) const {
     if (example == Example::robot_arm) return {0.0, sg1, 0.0, 0.0};
@@ -102,8 +87,8 @@ struct Plant {
     double f2, g2;
   };
   AtX2 at_x2(double x1, double x2) const {
-    if (example == Example::robot_arm) return {f2(x1, x2), g2(x1, x2)};
-    return at_x2(x2, SinCos{0.0, 0.0}, sin_cos(x2));
+    const bool arm = example == Example::robot_arm;  // the arm's f2 needs sin x1, the example's x2
+    return at_x2(x2, arm ? sin_cos(x1) : SinCos{0.0, 1.0}, arm ? SinCos{0.0, 1.0} : sin_cos(x2));
   }
   /// The same from q1 = (sin x1, cos x1) and q2 = (sin x2, cos x2).
   AtX2 at_x2(double x2, SinCos q1, SinCos q2) const {

@@ -72,20 +72,11 @@ class Loop final : public OdeSystem {
   void rhs(double t, const double* y, double* yd) override {
     ++rhs_evals_;
     const double x1 = y[0], x2 = y[1];
-    double d;
-    Plant::AtX1 P1;
-    Plant::AtX2 P2;
-    if (trigm_ == TrigMath::libm) {
-      d = truth_.d(t);
-      P1 = truth_.at_x1(x1);
-      P2 = truth_.at_x2(x1, x2);
-    } else {  // one vector call for sin and cos of x1, x2 and sin(w1 t), cos(w2 t)
-      const double w1t = truth_.dist.w1 * t, w2t = truth_.dist.w2 * t;
-      const Trig4 r = sin_cos4({x1, x2, w1t, 0.0}, {x1, x2, w2t, 0.0}, trigm_);
-      d = truth_.d_of(r.s[2], r.c[2]);
-      P1 = truth_.at_x1(SinCos{r.s[0], r.c[0]});
-      P2 = truth_.at_x2(x2, SinCos{r.s[0], r.c[0]}, SinCos{r.s[1], r.c[1]});
-    }
+    // sin and cos of x1, x2 and sin(w1 t), cos(w2 t) in one call (src/core/vector_trig.hpp)
+    const Trig4 r = sin_cos4({x1, x2, truth_.dist.w1 * t, 0.0}, {x1, x2, truth_.dist.w2 * t, 0.0}, trigm_);
+    const double d = truth_.d_of(r.s[2], r.c[2]);
+    const Plant::AtX1 P1 = truth_.at_x1(SinCos{r.s[0], r.c[0]});
+    const Plant::AtX2 P2 = truth_.at_x2(x2, SinCos{r.s[0], r.c[0]}, SinCos{r.s[1], r.c[1]});
     yd[0] = P1.f1 + P1.g1 * x2;
     yd[1] = P2.f2 + P2.g2 * u_ + d;
     if (split_) return;  // y = (x1, x2): the FTDO is the ObserverTrack's
@@ -136,14 +127,12 @@ class Loop final : public OdeSystem {
   /// The sines and cosines at (t, x1, x2) (TrigPoint), remembered for the last point: full()
   /// and point() ask for the same one.
   const TrigPoint& trig_at(double t, double x1, double x2) const {
-    if (!(t == trig_memo_t_ && x1 == trig_memo_.x1v && x2 == trig_memo_.x2v)) {
-      trig_memo_t_ = t;
-      trig_memo_.x1v = x1;
-      trig_memo_.x2v = x2;
-      trig_memo_.q = TrigPoint::at(law_.ref, truth_, t, x1, x2, trigm_);
-      trig_memo_.d = truth_.d_of(trig_memo_.q.sin_w1t, trig_memo_.q.cos_w2t);
+    TrigMemo& m = trig_memo_;
+    if (!(t == m.t && x1 == m.x1 && x2 == m.x2)) {
+      m = {t, x1, x2, TrigPoint::at(law_.ref, truth_, t, x1, x2, trigm_), 0.0};
+      m.d = truth_.d_of(m.q.sin_w1t, m.q.cos_w2t);
     }
-    return trig_memo_.q;
+    return m.q;
   }
   /// truth_.d(t), through trig_at().
   double d_at(double t, double x1, double x2) const {
@@ -190,7 +179,7 @@ class Loop final : public OdeSystem {
     p.x2 = y[1];
     p.dhat = y[2];
     const TrigPoint& q = trig_at(t, y[0], y[1]);
-    if (!keep_law) p.E = law_.eval(t, y[0], y[1], y[2], q.wt, q.x1, q.x2);
+    if (!keep_law) p.E = law_.eval(y[0], y[1], y[2], q.wt, q.x1, q.x2);
     const auto& E = p.E;
     p.d = d_at(t, y[0], y[1]);
     p.xd = E.xd;
@@ -290,11 +279,12 @@ class Loop final : public OdeSystem {
     track_.reset();
   }
   long track_rhs_ = 0, track_steps_ = 0;
-  mutable double trig_memo_t_ = std::numeric_limits<double>::quiet_NaN();
-  mutable struct {
-    double x1v, x2v, d;
+  struct TrigMemo {
+    double t, x1, x2;
     TrigPoint q;
-  } trig_memo_{};
+    double d;  // truth_.d(t)
+  };
+  mutable TrigMemo trig_memo_{std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0, {}, 0.0};
   mutable Point memo_{};
   mutable double memo_u_ = 0.0;
   mutable bool memo_ok_ = false;

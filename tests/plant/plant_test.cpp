@@ -51,9 +51,10 @@ TEST(Plant, TruthScalesTheModelMultiplicatively) {
   EXPECT_DOUBLE_EQ(t.g1(0.2), m.g1(0.2));
 }
 
-// The hot path's one-sincos forms must be the separate functions, bit for bit, for both
-// plants, the model and a mismatched truth, over many states (and the Dual evaluations of
-// x_d, x_d' for the reference jet): an ulp of difference would move every event time.
+// The hot path's one-sincos forms must be the formulas with separate sin and cos, bit for
+// bit, for both plants, the model and a mismatched truth, over many states (f1, g1 and their
+// derivatives against the Dual templates; x_d, x_d' of the reference jet against the Dual
+// evaluations): an ulp of difference would move every event time.
 TEST(Plant, OneSincosFormsGiveTheSeparateFunctionsBitForBit) {
   for (Example ex : {Example::numerical, Example::robot_arm}) {
     Scenario s = default_scenario(ex);
@@ -72,9 +73,14 @@ TEST(Plant, OneSincosFormsGiveTheSeparateFunctionsBitForBit) {
         const Dual f1u = p.f1(Dual(x1, 1.0)), g1u = p.g1(Dual(x1, 1.0));
         EXPECT_EQ(a.df1, f1u.d);
         EXPECT_EQ(a.dg1, g1u.d);
+        // f2, g2 are defined through at_x2: it is held to the formulas with separate sin, cos
         const Plant::AtX2 b = p.at_x2(x1, x2);
-        EXPECT_EQ(b.f2, p.f2(x1, x2));
-        EXPECT_EQ(b.g2, p.g2(x1, x2));
+        const bool arm = ex == Example::robot_arm;
+        EXPECT_EQ(b.f2, arm ? -p.sf2 * (p.p.mgl * std::sin(x1) + p.p.B * x2) / p.p.J
+                            : p.sf2 * (0.3 * std::sin(x2) + 0.2 * std::cos(x2)));
+        EXPECT_EQ(b.g2, arm ? p.sg2 / p.p.J : p.sg2 * (1.0 + 0.2 * std::sin(x2) + 0.4 * std::cos(x2)));
+        EXPECT_EQ(a.df1, arm ? 0.0 : p.sf1 * (std::cos(x1) - 0.1 * std::sin(x1)));
+        EXPECT_EQ(a.dg1, arm ? 0.0 : p.sg1 * (0.3 * std::cos(x1) - 0.5 * std::sin(x1)));
       }
   }
   const Reference ref{0.8, 1.7};
