@@ -278,16 +278,13 @@ struct JumpAtASwitch final : OdeSystem {
   void jacobian(double, const double*, double*) override {}
 };
 
+// The first root on (0, 1] from y = 0 (advance() above), NaN if there is none.
 double first_root(PlantSolver& S, double& t) {
   const double y0[2] = {0.0, 0.0};
-  if (S.init(0.0, y0) != 0) return NAN;
+  if (S.init(0.0, y0) != 0) return std::nan("");
   t = 0.0;
-  for (int k = 0; k < 100000 && t < 1.0; ++k) {
-    const int f = S.step(1.0, t);
-    if (f < 0) return NAN;
-    if (f == 2) return t;
-  }
-  return NAN;
+  double y[2];
+  return advance(S, 1.0, t, y) == 2 ? t : std::nan("");
 }
 
 TEST_P(PlantSolverContract, LocatesARootAtBeforeAndAfterTheJumpOfASwitchingFunction) {
