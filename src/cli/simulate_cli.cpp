@@ -83,6 +83,7 @@ struct Options {
   bool json = false;
   bool no_files = false;
   bool help_keys = false;
+  int threads = 1;
 };
 
 void run(const Options& o) {
@@ -90,14 +91,17 @@ void run(const Options& o) {
     std::cout << keys_footer();
     return;
   }
+  if (o.threads != 1 && o.threads != 2) throw InvalidParameter("--threads", std::to_string(o.threads), "1 or 2");
   const Scenario s = build_scenario(o.req);
   RunOptions ro;
+  ro.threads = o.threads;
   ro.record_trajectory = !o.no_files;
   ro.record_events = !o.no_files;
   const RunResult r = simulate(s, ro);
   nlohmann::json j = to_json(r.summary);
   j["command"] = "simulate";
   j["parameters"] = to_json(s);
+  j["threads"] = ro.threads;
   j["provenance"] = provenance_json();
   if (!o.no_files) {
     std::error_code ec;
@@ -146,6 +150,10 @@ void register_cli(CLI::App& app) {
   sub->add_option("--replay", opts->req.replay,
                   "DIR:INDEX: DIR/scenario.toml plus the set:<key> columns of row INDEX of DIR/samples.csv");
   sub->add_option("--out", opts->out, "output directory")->capture_default_str();
+  sub->add_option("--threads", opts->threads,
+                  "1 | 2: with 2, a second thread evaluates the output grid (the same bits; continuous and "
+                  "sampled monitoring)")
+      ->capture_default_str();
   sub->add_flag("--json", opts->json, "print the summary as one JSON object on stdout");
   sub->add_flag("--no-files", opts->no_files, "write no files (summary only)");
   sub->add_flag("--help-keys", opts->help_keys, "print every scenario key with its default and range, then exit");

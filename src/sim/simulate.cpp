@@ -8,6 +8,8 @@
 #include <fstream>
 #include <limits>
 #include <memory>
+#include <optional>
+#include <thread>
 
 #include <cvode/cvode.h>
 #include <sundials/sundials_context.h>
@@ -19,6 +21,7 @@
 #include "src/core/cvode_codes.hpp"
 #include "src/core/error.hpp"
 #include "src/core/provenance.hpp"
+#include "src/core/spsc_ring.hpp"
 #include "src/plant/plant.hpp"
 #include "src/sim/observer_track.hpp"
 #include "src/sim/plant_solver.hpp"
@@ -45,6 +48,92 @@ struct Point {
   VirtualLaw::Eval E;
 };
 
+/// The controller at one instant: the Point at (t, y) under the held u, with the last
+/// Point and the last sines and cosines remembered. One per thread that evaluates points
+/// (the loop's, and the grid worker's when RunOptions::threads = 2); the memo only saves
+/// work, it never changes a bit of the result.
+class PointEval {
+ public:
+  PointEval(const VirtualLaw& law, const Trigger& trig, const Plant& truth, TrigMath m)
+      : law_(law), trig_(trig), truth_(truth), trigm_(m) {}
+
+  /// The sines and cosines at (t, x1, x2) (TrigPoint), remembered for the last point: full()
+  /// and at() ask for the same one.
+  const TrigPoint& trig_at(double t, double x1, double x2) const {
+    TrigMemo& m = trig_memo_;
+    if (!(t == m.t && x1 == m.x1 && x2 == m.x2)) {
+      m = {t, x1, x2, TrigPoint::at(law_.ref, truth_, t, x1, x2, trigm_), 0.0};
+      m.d = truth_.d_of(m.q.sin_w1t, m.q.cos_w2t);
+    }
+    return m.q;
+  }
+  /// truth_.d(t), through trig_at().
+  double d_at(double t, double x1, double x2) const {
+    trig_at(t, x1, x2);
+    return trig_memo_.d;
+  }
+
+  /// y: the full state (x1, x2, d_hat[, z]). The Point is the remembered one, valid until the
+  /// next call (callers that keep it copy it).
+  /// Identical arguments (t, x1, x2, d_hat and u) give the remembered Point: at an event the
+  /// root finder's last evaluation and the loop's, and the restart's first root evaluation
+  /// and fire()'s, are the same instant.
+  const Point& at(double t, const double* y, double u) const {
+    const bool same_state = memo_ok_ && t == memo_.t && y[0] == memo_.x1 && y[1] == memo_.x2 && y[2] == memo_.dhat;
+    if (same_state && u == memo_u_) return memo_;
+    compute(memo_, same_state, t, y, u);
+    memo_u_ = u;
+    memo_ok_ = true;
+    return memo_;
+  }
+
+ private:
+  /// p at (t, y) under u, in place. The control law does not depend on u: with keep_law
+  /// (the same instant and state, only u changed by fire()), p.E is kept and only the
+  /// thresholds and the condition are computed again.
+  void compute(Point& p, bool keep_law, double t, const double* y, double u) const {
+    p.t = t;
+    p.x1 = y[0];
+    p.x2 = y[1];
+    p.dhat = y[2];
+    const TrigPoint& q = trig_at(t, y[0], y[1]);
+    if (!keep_law) p.E = law_.eval(y[0], y[1], y[2], q.wt, q.x1, q.x2);
+    const auto& E = p.E;
+    p.d = d_at(t, y[0], y[1]);
+    p.xd = E.xd;
+    p.e1 = E.e1;
+    p.e2 = E.e2;
+    p.Omega1 = E.Omega1;
+    p.Omega2 = E.Omega2;
+    p.alpha1 = E.alpha1;
+    p.alpha1_dot = E.alpha1_dot;
+    p.ubar = E.ubar;
+    // Delta(e2) = d|e2|/dt from measured signals (d_hat for d).
+    const double e2dot = E.f2 + E.g2 * u + p.dhat - E.alpha1_dot;
+    p.e2dot = e2dot;
+    const double delta = (E.e2 > 0.0 ? e2dot : (E.e2 < 0.0 ? -e2dot : 0.0));
+    const Thresholds th = trig_.thresholds(E.e2, delta);
+    p.rho = th.rho;
+    p.h = th.h;
+    p.varpi = trig_.varpi(E.e2, E.ubar, th.rho);
+    p.cond = Trigger::condition(p.varpi, u, th);
+  }
+
+  const VirtualLaw& law_;
+  const Trigger& trig_;
+  const Plant& truth_;
+  TrigMath trigm_;
+  struct TrigMemo {
+    double t, x1, x2;
+    TrigPoint q;
+    double d;  // truth_.d(t)
+  };
+  mutable TrigMemo trig_memo_{std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0, {}, 0.0};
+  mutable Point memo_{};
+  mutable double memo_u_ = 0.0;
+  mutable bool memo_ok_ = false;
+};
+
 class Loop final : public OdeSystem {
  public:
   Loop(const Scenario& s, const RunOptions& o)
@@ -61,7 +150,8 @@ class Loop final : public OdeSystem {
         // The literal FTDO does not depend on the plant or on u: integrated on its own
         // (ObserverTrack), never restarted; the naive baseline keeps the coupled loop.
         split_(s.observer.form == ObserverForm::literal && !o.naive_baseline && s.sim.monitor != Monitor::fixed_step),
-        ny_(split_ ? 2 : n_) {
+        ny_(split_ ? 2 : n_),
+        ev_(law_, trig_, truth_, trigm_) {
     if (o.mutation == Mutation::flip_alpha1_young_sign) law_.young_sign = +1.0;
     if (o.mutation == Mutation::flip_ubar_cross_sign) law_.cross_sign = +1.0;
   }
@@ -124,21 +214,7 @@ class Loop final : public OdeSystem {
     if (split_) f[2] = d_at(t, y[0], y[1]) - track_->dtilde(t);  // = track_->dhat(t)
     return f;
   }
-  /// The sines and cosines at (t, x1, x2) (TrigPoint), remembered for the last point: full()
-  /// and point() ask for the same one.
-  const TrigPoint& trig_at(double t, double x1, double x2) const {
-    TrigMemo& m = trig_memo_;
-    if (!(t == m.t && x1 == m.x1 && x2 == m.x2)) {
-      m = {t, x1, x2, TrigPoint::at(law_.ref, truth_, t, x1, x2, trigm_), 0.0};
-      m.d = truth_.d_of(m.q.sin_w1t, m.q.cos_w2t);
-    }
-    return m.q;
-  }
-  /// truth_.d(t), through trig_at().
-  double d_at(double t, double x1, double x2) const {
-    trig_at(t, x1, x2);
-    return trig_memo_.d;
-  }
+  double d_at(double t, double x1, double x2) const { return ev_.d_at(t, x1, x2); }
   /// full() for a failure report: d_hat is NaN where the observer has not reached t.
   std::array<double, 4> failure_state(double t, const double* y) const {
     std::array<double, 4> f{};
@@ -157,49 +233,8 @@ class Loop final : public OdeSystem {
     jac(t, y, [J, n = ny_](int i, int j, double v) { J[j * n + i] = v; });
   }
 
-  /// y: the full state (see full()). The Point is the loop's one remembered Point, valid
-  /// until the next call (callers that keep it copy it).
-  /// Identical arguments (t, x1, x2, d_hat and the held u) give the remembered Point: at an
-  /// event the root finder's last evaluation and the loop's, and the restart's first root
-  /// evaluation and fire()'s, are the same instant.
-  const Point& point(double t, const double* y) const {
-    const bool same_state = memo_ok_ && t == memo_.t && y[0] == memo_.x1 && y[1] == memo_.x2 && y[2] == memo_.dhat;
-    if (same_state && u_ == memo_u_) return memo_;
-    compute_point(memo_, same_state, t, y);
-    memo_u_ = u_;
-    memo_ok_ = true;
-    return memo_;
-  }
-  /// p at (t, y) under the held u, in place. The control law does not depend on u: with
-  /// keep_law (the same instant and state, only u changed by fire()), p.E is kept and only
-  /// the thresholds and the condition are computed again.
-  void compute_point(Point& p, bool keep_law, double t, const double* y) const {
-    p.t = t;
-    p.x1 = y[0];
-    p.x2 = y[1];
-    p.dhat = y[2];
-    const TrigPoint& q = trig_at(t, y[0], y[1]);
-    if (!keep_law) p.E = law_.eval(y[0], y[1], y[2], q.wt, q.x1, q.x2);
-    const auto& E = p.E;
-    p.d = d_at(t, y[0], y[1]);
-    p.xd = E.xd;
-    p.e1 = E.e1;
-    p.e2 = E.e2;
-    p.Omega1 = E.Omega1;
-    p.Omega2 = E.Omega2;
-    p.alpha1 = E.alpha1;
-    p.alpha1_dot = E.alpha1_dot;
-    p.ubar = E.ubar;
-    // Delta(e2) = d|e2|/dt from measured signals (d_hat for d).
-    const double e2dot = E.f2 + E.g2 * u_ + p.dhat - E.alpha1_dot;
-    p.e2dot = e2dot;
-    const double delta = (E.e2 > 0.0 ? e2dot : (E.e2 < 0.0 ? -e2dot : 0.0));
-    const Thresholds th = trig_.thresholds(E.e2, delta);
-    p.rho = th.rho;
-    p.h = th.h;
-    p.varpi = trig_.varpi(E.e2, E.ubar, th.rho);
-    p.cond = Trigger::condition(p.varpi, u_, th);
-  }
+  /// The Point at (t, y) under the held u (y: the full state, see full(); PointEval::at).
+  const Point& point(double t, const double* y) const { return ev_.at(t, y, u_); }
 
   // Root functions: [0] barrier margin of e1, [1] of e2, [2] event condition (continuous only).
   // y is the integrator's state; returns false when the observer track failed.
@@ -241,26 +276,39 @@ class Loop final : public OdeSystem {
 
   // --- events, metrics -------------------------------------------------------
   bool fire(double t, const double* y, Point& p);  // returns false when the run must stop
+  /// The metrics at an evaluation point (p at y under u, ne events so far), in time order.
+  void record_point(const Point& p, const double* y, double u, long ne, bool record);
+  /// record_point() at a Point the loop has computed (with the grid worker: queued for it).
   void observe(const Point& p, const double* y, bool record);
+  /// An output-grid point at t (y: the full state): its Point, check_finite() and
+  /// record_point(), or with the grid worker all three queued for it. false: stop the run.
+  bool observe_grid(double t, const double* y, bool record);
+  struct Unusable {
+    std::string message;
+    bool barrier;  // the state reached the barrier (constraints violated)
+  };
+  /// Why p (at the full state y) cannot be used, or nothing when it can.
+  std::optional<Unusable> unusable(const double* y, const Point& p) const;
   bool check_finite(double t, const double* y, const Point& p);
   void finish(RunResult& r);
   /// x1dot: the true x1' at p (observe() has it already).
-  double eq57_residual(const Point& p, const double* y, double x1dot) const;
+  double eq57_residual(const Point& p, const double* y, double u, double x1dot) const;
   /// The true x1' and x2' at p (y: its full state), from p.E's f_i, g_i when truth = model.
   double true_x1dot(const Point& p, const double* y) const {
     if (truth_is_model_) return p.E.f1 + p.E.g1 * y[1];
     const Plant::AtX1 P1 = truth_.at_x1(y[0]);
     return P1.f1 + P1.g1 * y[1];
   }
-  double true_x2dot(const Point& p, const double* y) const {
-    if (truth_is_model_) return p.E.f2 + p.E.g2 * u_ + p.d;
+  double true_x2dot(const Point& p, const double* y, double u) const {
+    if (truth_is_model_) return p.E.f2 + p.E.g2 * u + p.d;
     const Plant::AtX2 P2 = truth_.at_x2(y[0], y[1]);
-    return P2.f2 + P2.g2 * u_ + p.d;
+    return P2.f2 + P2.g2 * u + p.d;
   }
-  void consistency(const Point& p, const double* y);
+  void consistency(const Point& p, const double* y, double u);
   void fail(RunStatus st, const std::string& msg, double t, const double* y, int code = 0,
             const std::string& code_name = "") {
-    if (sum_.status != RunStatus::ok) return;
+    if (failed_) return;
+    failed_ = true;
     sum_.status = st;
     sum_.message = msg;
     sum_.fail_t = t;
@@ -271,6 +319,35 @@ class Loop final : public OdeSystem {
 
   bool run_cvode();
   bool run_fixed_step();
+
+  // --- the output grid on a second thread (RunOptions::threads = 2) -----------
+  // The grid's Points do not act on the loop (continuous monitoring never fires at a grid
+  // point; sampled monitoring computes its sampling instants' Points itself), so a worker
+  // thread computes them and does every record_point() in the sequential order, from a
+  // queue the loop fills. The two threads write disjoint state: the worker the metrics
+  // (record_point), the loop everything else. A grid point that check_finite() would stop
+  // the run at makes the worker stop; the loop then stops, and simulate() runs the scenario
+  // again on one thread, so a failed run reports exactly what the sequential run does.
+  struct GridItem {
+    enum class Kind : unsigned char { grid, point, end } kind = Kind::end;
+    bool record = false;
+    long ne = 0;      // events so far
+    double u = 0.0;   // the held control
+    double t = 0.0;   // kind grid: the instant
+    std::array<double, 4> y{};
+    Point p{};        // kind point: the loop's Point
+  };
+  void start_worker();
+  void stop_worker();
+  void work();
+  bool worker_failed() const { return worker_failed_.load(std::memory_order_acquire); }
+
+ public:
+  /// true when the grid worker met a point the run must stop at: the result is discarded.
+  bool grid_worker_failed() const { return worker_failed(); }
+  ~Loop() override { stop_worker(); }
+
+ private:
   void finish_track() {
     if (!track_) return;
     track_rhs_ = track_->rhs_evals();
@@ -278,17 +355,11 @@ class Loop final : public OdeSystem {
     if (track_->spliced()) sum_.observer_splice_s = track_->splice_time();
     track_.reset();
   }
-  long track_rhs_ = 0, track_steps_ = 0;
-  struct TrigMemo {
-    double t, x1, x2;
-    TrigPoint q;
-    double d;  // truth_.d(t)
-  };
-  mutable TrigMemo trig_memo_{std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0, {}, 0.0};
-  mutable Point memo_{};
-  mutable double memo_u_ = 0.0;
-  mutable bool memo_ok_ = false;
+  // The members come in three groups, each on cache lines of its own: what no thread writes
+  // during the run, what the loop writes, and what record_point() writes (the grid worker
+  // while it runs). Sharing a line between the last two cost more than the worker saved.
 
+  // --- read by both threads, written by none during the run --------------------
   const Scenario& s_;
   RunOptions opt_;
   Plant truth_;
@@ -300,21 +371,29 @@ class Loop final : public OdeSystem {
   int n_;
   bool split_;
   int ny_;  // length of the integrator's state: 2 with the split observer, else n_
+
+  // --- the loop's ---------------------------------------------------------------
+  alignas(64) PointEval ev_;  // the loop's points (the grid worker has its own)
   std::unique_ptr<ObserverTrack> track_;
   int nroots_ = 2;
   bool switches_ = false;  // roots() also writes the trigger's switching functions
   double u_ = 0.0;
-
-  // solver
   SUNContext ctx_ = nullptr;
   std::unique_ptr<PlantSolver> solver_;
-
   long rhs_evals_ = 0, root_evals_ = 0, steps_ = 0, restarts_ = 0;
-  Summary sum_;
+  long track_rhs_ = 0, track_steps_ = 0;
   RunResult* out_ = nullptr;
-
-  // metrics
   std::vector<double> ev_t_;
+  double max_abs_u_ = 0.0;    // finish() copies it to the summary
+  bool barrier_hit_ = false;  // the loop's finding that constraints_ok is false (finish() merges)
+  bool failed_ = false;       // fail() was called (sum_.status is not ok)
+  std::unique_ptr<SpscRing<GridItem>> ring_;
+  std::thread worker_;
+  alignas(64) std::atomic<bool> worker_failed_{false};
+
+  // --- record_point()'s (and the loop's on a failure: status, message, fail_*) ------
+  alignas(64) Summary sum_;
+  Trajectory traj_;                           // finish() moves it to the result
   std::vector<double> pt_t_, pt_e1_, pt_dt_;  // |e1| and |d~| at evaluation points
   double max_xd_ = 0.0, max_d_ = 0.0;
   bool have_prev_ = false;
@@ -322,6 +401,7 @@ class Loop final : public OdeSystem {
   long prev_event_count_ = -1;
   long eq57_points_ = 0;
   double prev_e1_ = 0.0, prev_e1dot_ = 0.0, prev_e1_t_ = -1.0;
+  alignas(64) char end_[1] = {};  // keeps the next object off record_point()'s last line
 };
 
 bool Loop::solver_ok(int flag, const char* what, double t, const double* y) {
@@ -341,28 +421,98 @@ PlantSolverKind Loop::solver_kind() const {
   return bdf ? PlantSolverKind::cvode_bdf : PlantSolverKind::cvode_adams;
 }
 
-bool Loop::check_finite(double t, const double* y, const Point& p) {
+std::optional<Loop::Unusable> Loop::unusable(const double* y, const Point& p) const {
   for (int i = 0; i < n_; ++i)
-    if (!std::isfinite(y[i])) {
-      fail(RunStatus::non_finite, "non-finite state", t, y);
-      return false;
-    }
+    if (!std::isfinite(y[i])) return Unusable{"non-finite state", false};
+  char buf[200];
   if (!law_.b1.inside(p.e1) || !law_.b2.inside(p.e2)) {
-    sum_.constraints_ok = false;
-    char buf[200];
     std::snprintf(buf, sizeof buf, "state reached the barrier (e1 = %.17g, e2 = %.17g): Omega, V undefined", p.e1,
                   p.e2);
-    fail(RunStatus::non_finite, buf, t, y);
-    return false;
+    return Unusable{buf, true};
   }
   if (!std::isfinite(p.varpi) || !std::isfinite(p.ubar) || !std::isfinite(p.alpha1_dot)) {
-    char buf[200];
     std::snprintf(buf, sizeof buf, "non-finite control (alpha1' = %g, u_bar = %g, varpi = %g, e1 = %g)",
                   p.alpha1_dot, p.ubar, p.varpi, p.e1);
-    fail(RunStatus::non_finite, buf, t, y);
-    return false;
+    return Unusable{buf, false};
   }
+  return std::nullopt;
+}
+
+bool Loop::check_finite(double t, const double* y, const Point& p) {
+  const auto bad = unusable(y, p);
+  if (!bad) return true;
+  if (bad->barrier) barrier_hit_ = true;
+  fail(RunStatus::non_finite, bad->message, t, y);
+  return false;
+}
+
+void Loop::observe(const Point& p, const double* y, bool record) {
+  const long ne = static_cast<long>(ev_t_.size());
+  if (!ring_) {
+    record_point(p, y, u_, ne, record);
+    return;
+  }
+  GridItem& it = ring_->slot();
+  it.kind = GridItem::Kind::point;
+  it.record = record;
+  it.ne = ne;
+  it.u = u_;
+  std::copy(y, y + n_, it.y.begin());
+  it.p = p;
+  ring_->publish();
+}
+
+bool Loop::observe_grid(double t, const double* y, bool record) {
+  const long ne = static_cast<long>(ev_t_.size());
+  if (!ring_) {
+    const Point& p = point(t, y);
+    if (!check_finite(t, y, p)) return false;
+    record_point(p, y, u_, ne, record);
+    return true;
+  }
+  if (worker_failed()) return false;
+  GridItem& it = ring_->slot();
+  it.kind = GridItem::Kind::grid;
+  it.record = record;
+  it.ne = ne;
+  it.u = u_;
+  it.t = t;
+  std::copy(y, y + n_, it.y.begin());
+  ring_->publish();
   return true;
+}
+
+void Loop::start_worker() {
+  ring_ = std::make_unique<SpscRing<GridItem>>(256);
+  worker_ = std::thread([this] { work(); });
+}
+
+void Loop::stop_worker() {
+  if (!worker_.joinable()) return;
+  ring_->slot().kind = GridItem::Kind::end;
+  ring_->publish();
+  worker_.join();
+}
+
+void Loop::work() {
+  const PointEval ev(law_, trig_, truth_, trigm_);  // its own memo
+  bool failed = false;
+  for (;;) {
+    const GridItem& it = ring_->front();
+    if (it.kind == GridItem::Kind::end) break;
+    if (!failed) {
+      const Point* p = &it.p;
+      if (it.kind == GridItem::Kind::grid) {
+        p = &ev.at(it.t, it.y.data(), it.u);
+        if (unusable(it.y.data(), *p)) {
+          failed = true;  // the loop stops at its next step; simulate() runs again on one thread
+          worker_failed_.store(true, std::memory_order_release);
+        }
+      }
+      if (!failed) record_point(*p, it.y.data(), it.u, it.ne, it.record);
+    }
+    ring_->pop();
+  }
 }
 
 // Control update at t: u = varpi(t). Zero thresholds: the infimum of eq. 47 is t
@@ -371,7 +521,7 @@ bool Loop::fire(double t, const double* y, Point& p) {
   for (;;) {
     if (!check_finite(t, y, p)) return false;
     u_ = p.varpi;
-    sum_.max_abs_u = std::max(sum_.max_abs_u, std::fabs(u_));
+    max_abs_u_ = std::max(max_abs_u_, std::fabs(u_));
     const std::size_t k = ev_t_.size();
     ev_t_.push_back(t);
     if (opt_.record_events) {
@@ -397,11 +547,11 @@ bool Loop::fire(double t, const double* y, Point& p) {
   }
 }
 
-double Loop::eq57_residual(const Point& p, const double* y, double x1dot) const {
+double Loop::eq57_residual(const Point& p, const double* y, double u, double x1dot) const {
   // V2' along the true closed loop vs the right-hand side of eq. 57.
   const int r = s_.control.r;
   const auto& E = p.E;
-  const double x2dot = true_x2dot(p, y);
+  const double x2dot = true_x2dot(p, y, u);
   // alpha_1 depends on (x1, t) only: along the true flow its derivative equals the
   // controller's E.alpha1_dot whenever the true x1' is the model's (no f1/g1 mismatch).
   const double x1dot_model = E.f1 + E.g1 * y[1];
@@ -426,12 +576,12 @@ T total_V(const VirtualLaw& L, const T& x1, const T& x2, const T& t) {
   return V(L.b1, e1) + V(L.b2, e2);
 }
 
-void Loop::consistency(const Point& p, const double* y) {
+void Loop::consistency(const Point& p, const double* y, double u) {
   // eq. 33: V1' from the closed loop (true flow) vs the paper's expression.
   const int r = s_.control.r;
   const auto& E = p.E;
   const double x1dot = true_x1dot(p, y);
-  const double x2dot = true_x2dot(p, y);
+  const double x2dot = true_x2dot(p, y, u);
   const double V1dot = E.Omega1 * ipow(E.e1, 2 * r - 1) * (x1dot - E.xd_dot);
   const double e33 = law_.eq33(E);
   const double scale33 = std::fabs(V1dot) + std::fabs(e33) + 1e-12;
@@ -440,12 +590,12 @@ void Loop::consistency(const Point& p, const double* y) {
   const Dual Vd = total_V(law_, Dual(y[0], x1dot), Dual(y[1], x2dot), Dual(p.t, 1.0));
   const double z = E.Omega2 * ipow(E.e2, 2 * r - 1);
   const double a1dot_true = law_.alpha1(Dual(y[0], x1dot), Dual(p.t, 1.0)).d;
-  const double e56 = V1dot + z * truth_.f2(y[0], y[1]) + z * truth_.g2(y[0], y[1]) * u_ + z * p.d - z * a1dot_true;
+  const double e56 = V1dot + z * truth_.f2(y[0], y[1]) + z * truth_.g2(y[0], y[1]) * u + z * p.d - z * a1dot_true;
   const double scale56 = std::fabs(Vd.d) + std::fabs(e56) + 1e-12;
   sum_.worst_eq56_residual = std::max(sum_.worst_eq56_residual, std::fabs(Vd.d - e56) / scale56);
 }
 
-void Loop::observe(const Point& p, const double* y, bool record) {
+void Loop::record_point(const Point& p, const double* y, double u, long ne, bool record) {
   const double ae1 = std::fabs(p.e1), ae2 = std::fabs(p.e2);
   sum_.max_abs_e1 = std::max(sum_.max_abs_e1, ae1);
   sum_.max_abs_e2 = std::max(sum_.max_abs_e2, ae2);
@@ -476,7 +626,6 @@ void Loop::observe(const Point& p, const double* y, bool record) {
   pt_e1_.push_back(ae1);
   pt_dt_.push_back(std::fabs(dtil));
   sum_.max_abs_varpi = std::max(sum_.max_abs_varpi, std::fabs(p.varpi));
-  const long ne = static_cast<long>(ev_t_.size());
   if (have_prev_ && ne == prev_event_count_ && p.t > prev_t_ && p.rho == prev_rho_)
     sum_.max_abs_varpi_dot = std::max(sum_.max_abs_varpi_dot, std::fabs(p.varpi - prev_varpi_) / (p.t - prev_t_));
   have_prev_ = true;
@@ -486,12 +635,12 @@ void Loop::observe(const Point& p, const double* y, bool record) {
   prev_event_count_ = ne;
   // eq. 57 holds where eq. 50 does (|varpi - u| <= rho|u| + h), with the true plant = model.
   if (p.cond <= 0.0) {
-    sum_.worst_eq57_residual = std::max(sum_.worst_eq57_residual, eq57_residual(p, y, x1dot));
+    sum_.worst_eq57_residual = std::max(sum_.worst_eq57_residual, eq57_residual(p, y, u, x1dot));
     ++eq57_points_;
   }
-  if (opt_.check_consistency) consistency(p, y);
+  if (opt_.check_consistency) consistency(p, y, u);
   if (record) {
-    auto& tr = out_->trajectory;
+    auto& tr = traj_;
     tr.t.push_back(p.t);
     tr.x1.push_back(p.x1);
     tr.x2.push_back(p.x2);
@@ -500,7 +649,7 @@ void Loop::observe(const Point& p, const double* y, bool record) {
     tr.e2.push_back(p.e2);
     tr.d.push_back(p.d);
     tr.dhat.push_back(p.dhat);
-    tr.u.push_back(u_);
+    tr.u.push_back(u);
     tr.varpi.push_back(p.varpi);
     tr.V.push_back(law_.b1.V(p.e1) + law_.b2.V(p.e2));
   }
@@ -576,7 +725,8 @@ bool Loop::run_cvode() {
   double tr = 0.0;
   for (;;) {
     const int flag = solver_->step(t_end, tr);
-    if (sum_.status != RunStatus::ok) return false;  // the observer track failed inside a callback
+    if (failed_) return false;                         // the observer track failed inside a callback
+    if (worker_failed()) return false;                 // the run is discarded (see GridItem)
     double* ys = solver_->y();
     if (!solver_ok(flag, "step", tr, ys)) return false;
     const bool root = flag == CV_ROOT_RETURN;  // == ARK_ROOT_RETURN
@@ -593,24 +743,26 @@ bool Loop::run_cvode() {
       if (!solver_ok(solver_->dense(tq, yq.data()), "dense output", tr, ys)) return false;
       if (!ensure_observer(tq, yq.data())) return false;
       std::array<double, 4> yf = full(tq, yq.data());
+      if (!at_samp) {  // the output grid (or t_end off it): its Point does not act on the loop
+        if (!observe_grid(tq, yf.data(), at_out && opt_.record_trajectory)) return false;
+        if (at_out) ++out.j;
+        continue;
+      }
       p = point(tq, yf.data());
       if (!check_finite(tq, yf.data(), p)) return false;
       if (at_out) {
         observe(p, yf.data(), opt_.record_trajectory);
         ++out.j;
       }
-      if (at_samp) {
-        ++samp.j;
-        if (tq < t_end && (s_.trigger.mode == TriggerMode::ttm || p.cond >= 0.0)) {
-          if (!at_out) observe(p, yf.data(), false);
-          if (!fire(tq, yf.data(), p)) return false;
-          ++restarts_;
-          if (!solver_ok(solver_->restart(tq, yq.data()), "restart", tq, yq.data())) return false;
-          restarted = true;
-          break;
-        }
+      ++samp.j;
+      if (tq < t_end && (s_.trigger.mode == TriggerMode::ttm || p.cond >= 0.0)) {
+        if (!at_out) observe(p, yf.data(), false);
+        if (!fire(tq, yf.data(), p)) return false;
+        ++restarts_;
+        if (!solver_ok(solver_->restart(tq, yq.data()), "restart", tq, yq.data())) return false;
+        restarted = true;
+        break;
       }
-      if (!at_out && !at_samp) observe(p, yf.data(), false);  // t_end off the grid
     }
     if (restarted) continue;
     if (end_done && out.done() && (!sampled || samp.done())) return true;
@@ -622,7 +774,7 @@ bool Loop::run_cvode() {
     p = point(tr, yf.data());
     if (found[0] || found[1]) {
       observe(p, yf.data(), false);
-      sum_.constraints_ok = false;
+      barrier_hit_ = true;
       char buf[200];
       std::snprintf(buf, sizeof buf, "%s reached the barrier (e1 = %.17g, e2 = %.17g)", found[0] ? "e1" : "e2", p.e1,
                     p.e2);
@@ -726,6 +878,9 @@ void Loop::finish(RunResult& r) {
     S.band_05pct_s = enter_and_stay(pt_t_, pt_e1_, 0.005 * max_xd_);
     S.observer_settling_s = enter_and_stay(pt_t_, pt_dt_, s_.sim.observer_band * max_d_);
   }
+  if (barrier_hit_) S.constraints_ok = false;
+  S.max_abs_u = max_abs_u_;
+  r.trajectory = std::move(traj_);
   if (eq57_points_ == 0) S.worst_eq57_residual = 0.0;
   rhs_evals_ += track_rhs_;
   steps_ += track_steps_;
@@ -753,7 +908,9 @@ RunResult Loop::run() {
       std::vector<double> y0{s_.init.x1, s_.init.x2, s_.init.dhat};
       fail(RunStatus::solver_failure, "SUNContext_Create failed", 0.0, y0.data());
     } else {
+      if (opt_.threads == 2) start_worker();
       run_cvode();
+      stop_worker();
       if (solver_) steps_ += solver_->steps();
       solver_.reset();
       finish_track();
@@ -770,8 +927,22 @@ RunResult Loop::run() {
 
 RunResult simulate(const Scenario& s, const RunOptions& opt) {
   validate(s);
-  Loop loop(s, opt);
-  return loop.run();
+  if (opt.threads != 1 && opt.threads != 2)
+    throw InvalidParameter("threads", std::to_string(opt.threads), "1 or 2");
+  RunResult r;
+  {
+    Loop loop(s, opt);
+    r = loop.run();
+    if (!loop.grid_worker_failed()) return r;
+  }
+  // The grid worker met a point the run stops at: the sequential run says what happens there.
+  RunOptions one = opt;
+  one.threads = 1;
+  const double first_s = r.summary.wall_s;
+  Loop loop(s, one);
+  r = loop.run();
+  r.summary.wall_s += first_s;
+  return r;
 }
 
 void raise_if_failed(const RunResult& r) {

@@ -39,6 +39,9 @@ struct RunOptions {
   /// sim.observer_splice: references shared between runs (a sweep's); nullptr = build one
   /// per run. The result is the same bits either way.
   ObserverReferenceCache* observer_cache = nullptr;
+  /// 1: one thread. 2: the output grid's Points and metrics on a second thread (CVODE-type
+  /// monitoring only; fixed-step runs stay on one). The result is the same bits either way.
+  int threads = 1;
 };
 
 enum class RunStatus { ok, solver_failure, non_finite, zeno_guard };
