@@ -287,9 +287,9 @@ class Loop final : public OdeSystem {
     std::string message;
     bool barrier;  // the state reached the barrier (constraints violated)
   };
-  /// Why p (at the full state y) cannot be used, or nothing when it can.
-  std::optional<Unusable> unusable(const double* y, const Point& p) const;
-  bool check_finite(double t, const double* y, const Point& p);
+  /// Why p (at the full state y; grid: an output-grid point) cannot be used, or nothing.
+  std::optional<Unusable> unusable(const double* y, const Point& p, bool grid = false) const;
+  bool check_finite(double t, const double* y, const Point& p, bool grid = false);
   void finish(RunResult& r);
   /// x1dot: the true x1' at p (observe() has it already).
   double eq57_residual(const Point& p, const double* y, double u, double x1dot) const;
@@ -421,7 +421,9 @@ PlantSolverKind Loop::solver_kind() const {
   return bdf ? PlantSolverKind::cvode_bdf : PlantSolverKind::cvode_adams;
 }
 
-std::optional<Loop::Unusable> Loop::unusable(const double* y, const Point& p) const {
+std::optional<Loop::Unusable> Loop::unusable(const double* y, const Point& p, bool grid) const {
+  if (grid && opt_.mutation == Mutation::unusable_grid_point && p.t > 1.0)
+    return Unusable{"an output-grid point after t = 1 s (Mutation::unusable_grid_point)", false};
   for (int i = 0; i < n_; ++i)
     if (!std::isfinite(y[i])) return Unusable{"non-finite state", false};
   char buf[200];
@@ -438,8 +440,8 @@ std::optional<Loop::Unusable> Loop::unusable(const double* y, const Point& p) co
   return std::nullopt;
 }
 
-bool Loop::check_finite(double t, const double* y, const Point& p) {
-  const auto bad = unusable(y, p);
+bool Loop::check_finite(double t, const double* y, const Point& p, bool grid) {
+  const auto bad = unusable(y, p, grid);
   if (!bad) return true;
   if (bad->barrier) barrier_hit_ = true;
   fail(RunStatus::non_finite, bad->message, t, y);
@@ -466,7 +468,7 @@ bool Loop::observe_grid(double t, const double* y, bool record) {
   const long ne = static_cast<long>(ev_t_.size());
   if (!ring_) {
     const Point& p = point(t, y);
-    if (!check_finite(t, y, p)) return false;
+    if (!check_finite(t, y, p, true)) return false;
     record_point(p, y, u_, ne, record);
     return true;
   }
@@ -504,7 +506,7 @@ void Loop::work() {
       const Point* p = &it.p;
       if (it.kind == GridItem::Kind::grid) {
         p = &ev.at(it.t, it.y.data(), it.u);
-        if (unusable(it.y.data(), *p)) {
+        if (unusable(it.y.data(), *p, true)) {
           failed = true;  // the loop stops at its next step; simulate() runs again on one thread
           worker_failed_.store(true, std::memory_order_release);
         }
@@ -933,7 +935,7 @@ RunResult simulate(const Scenario& s, const RunOptions& opt) {
   {
     Loop loop(s, opt);
     r = loop.run();
-    if (!loop.grid_worker_failed()) return r;
+    if (!loop.grid_worker_failed() || !opt.grid_worker_rerun) return r;
   }
   // The grid worker met a point the run stops at: the sequential run says what happens there.
   RunOptions one = opt;

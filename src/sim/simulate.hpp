@@ -28,6 +28,8 @@ enum class Mutation {
   none,
   flip_alpha1_young_sign,  // alpha_1 with +(2r-1)/(2r) g1 e1 instead of -: eq. 33 must fail
   flip_ubar_cross_sign,    // u_bar with + (1/2r) Omega2^-1 Omega1 g1 e2: eq. 57 must fail
+  unusable_grid_point,     // output-grid points after t = 1 s count as unusable: the run stops at
+                           // the first (with RunOptions::threads = 2, the grid worker's failure)
 };
 
 struct RunOptions {
@@ -42,6 +44,10 @@ struct RunOptions {
   /// 1: one thread. 2: the output grid's Points and metrics on a second thread (CVODE-type
   /// monitoring only; fixed-step runs stay on one). The result is the same bits either way.
   int threads = 1;
+  /// threads = 2 and the worker met a grid point the run stops at: run again on one thread
+  /// (the sequential result). false returns the two-thread attempt as it is (tests only:
+  /// what the re-run repairs).
+  bool grid_worker_rerun = true;
 };
 
 enum class RunStatus { ok, solver_failure, non_finite, zeno_guard };

@@ -71,6 +71,31 @@ TEST(SimulateCli, InvalidSetIsRejectedNamingTheField) {
   EXPECT_THROW(run_cli({"--monitor", "weekly", "--no-files"}), ftaudit::InvalidParameter);
 }
 
+TEST(SimulateCli, ThreadsTwoGivesTheSameSummaryAndOtherCountsAreRejected) {
+  const std::vector<std::string> base{"--example", "robot-arm", "--set", "sim.t_end=3", "--json", "--no-files"};
+  auto with = [&](const char* n) {
+    auto a = base;
+    a.insert(a.end(), {"--threads", n});
+    auto j = nlohmann::json::parse(run_cli(a));
+    EXPECT_EQ(j["threads"], std::atoi(n));
+    for (const char* k : {"wall_s", "threads", "provenance"}) j.erase(k);
+    return j.dump();
+  };
+  EXPECT_EQ(with("1"), with("2"));
+  for (const char* bad : {"0", "3"}) {
+    auto a = base;
+    a.insert(a.end(), {"--threads", bad});
+    try {
+      run_cli(a);
+      ADD_FAILURE() << "accepted --threads " << bad;
+    } catch (const ftaudit::InvalidParameter& e) {
+      EXPECT_EQ(e.field(), "--threads");
+      EXPECT_EQ(e.value(), bad);
+      EXPECT_EQ(e.allowed(), "1 or 2");
+    }
+  }
+}
+
 TEST(SimulateCli, WritesTrajectoryEventsScenarioAndSummaryFiles) {
   const fs::path d = temp_dir("out");
   run_cli({"--example", "robot-arm", "--set", "sim.t_end=1", "--out", d.string()});

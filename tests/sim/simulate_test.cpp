@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <thread>
 
@@ -339,6 +340,121 @@ TEST(Simulate, SameInputsGiveTheSameBytesSequentiallyAndConcurrently) {
   for (auto& t : th) t.join();
   EXPECT_EQ(seq, par);
   EXPECT_EQ(seq[0], strip(to_json(simulate(ss[0], quiet()).summary)).dump());
+}
+
+// Where two runs' results first differ: the summary (without wall_s), a trajectory column
+// or an event, bit for bit; "" when they are the same.
+std::string first_difference(const RunResult& a, const RunResult& b) {
+  const std::string sa = strip(to_json(a.summary)).dump(), sb = strip(to_json(b.summary)).dump();
+  if (sa != sb) return "summary: " + sa + "\n  vs " + sb;
+  const Trajectory &A = a.trajectory, &B = b.trajectory;
+  const std::pair<const char*, const std::vector<double>*> cols[][2] = {
+      {{"t", &A.t}, {"t", &B.t}},       {{"x1", &A.x1}, {"x1", &B.x1}},     {{"x2", &A.x2}, {"x2", &B.x2}},
+      {{"xd", &A.xd}, {"xd", &B.xd}},   {{"e1", &A.e1}, {"e1", &B.e1}},     {{"e2", &A.e2}, {"e2", &B.e2}},
+      {{"d", &A.d}, {"d", &B.d}},       {{"dhat", &A.dhat}, {"dhat", &B.dhat}}, {{"u", &A.u}, {"u", &B.u}},
+      {{"varpi", &A.varpi}, {"varpi", &B.varpi}}, {{"V", &A.V}, {"V", &B.V}}};
+  for (const auto& c : cols) {
+    const auto &va = *c[0].second, &vb = *c[1].second;
+    if (va.size() != vb.size())
+      return std::string("trajectory.") + c[0].first + ": " + std::to_string(va.size()) + " vs " +
+             std::to_string(vb.size()) + " points";
+    for (std::size_t i = 0; i < va.size(); ++i)
+      if (std::memcmp(&va[i], &vb[i], sizeof(double)) != 0) {
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "trajectory.%s[%zu]: %.17g vs %.17g", c[0].first, i, va[i], vb[i]);
+        return buf;
+      }
+  }
+  if (a.events.size() != b.events.size())
+    return "events: " + std::to_string(a.events.size()) + " vs " + std::to_string(b.events.size());
+  for (std::size_t k = 0; k < a.events.size(); ++k) {
+    const Event &x = a.events[k], &y = b.events[k];
+    if (std::memcmp(&x.t, &y.t, sizeof(double)) != 0 || std::memcmp(&x.u, &y.u, sizeof(double)) != 0 ||
+        x.inter_event_s != y.inter_event_s)
+      return "events[" + std::to_string(k) + "]";
+  }
+  return "";
+}
+
+// RunOptions::threads = 2 hands the output grid to a second thread; nothing a run gives may
+// change: both examples, continuous and sampled monitoring (with grid points between the
+// samples), both solver families, the implementable observer, TTM, a recorded trajectory.
+TEST(Simulate, TheGridWorkerGivesTheSameBytesAsOneThread) {
+  struct Case {
+    Example ex;
+    Monitor m;
+    bool fast;
+    double output_dt;
+    ObserverForm form;
+    TriggerMode tr;
+  };
+  const Case cases[] = {
+      {Example::numerical, Monitor::continuous, true, 0.01, ObserverForm::literal, TriggerMode::aetm},
+      {Example::numerical, Monitor::continuous, false, 0.01, ObserverForm::literal, TriggerMode::aetm},
+      {Example::robot_arm, Monitor::continuous, true, 0.01, ObserverForm::literal, TriggerMode::aetm},
+      {Example::numerical, Monitor::sampled, true, 0.005, ObserverForm::literal, TriggerMode::aetm},
+      {Example::robot_arm, Monitor::sampled, false, 0.01, ObserverForm::literal, TriggerMode::ttm},
+      {Example::numerical, Monitor::continuous, false, 0.01, ObserverForm::implementable, TriggerMode::fixed},
+  };
+  for (const Case& c : cases) {
+    Scenario s = default_scenario(c.ex);
+    s.sim.monitor = c.m;
+    s.sim.t_end = 8.0;
+    s.sim.output_dt = c.output_dt;
+    s.observer.form = c.form;
+    s.trigger.mode = c.tr;
+    if (c.fast) {
+      s.sim.solver = Solver::dopri5;
+      s.sim.observer_solver = ObserverSolver::radau5;
+    }
+    SCOPED_TRACE(to_string(c.ex) + " " + to_string(c.m) + (c.fast ? " dopri5+radau5" : " cvode") + " " +
+                 to_string(c.tr));
+    RunOptions one, two;
+    two.threads = 2;
+    const RunResult a = simulate(s, one), b = simulate(s, two);
+    ASSERT_EQ(a.summary.status, RunStatus::ok);
+    EXPECT_GT(a.trajectory.t.size(), 800u);
+    EXPECT_EQ(first_difference(a, b), "");
+  }
+}
+
+// A grid point the run stops at (the mutation makes the grid points after t = 1 s unusable):
+// the worker meets it, the loop stops, and simulate() runs again on one thread, so the result
+// is the sequential one. Its twin returns the two-thread attempt as it is, which must differ
+// (the worker does not report; the loop ran on past the point): the comparison can fail.
+TEST(Simulate, ARunThatStopsAtAGridPointGivesTheSequentialResultWithTheGridWorker) {
+  Scenario s = default_scenario(Example::numerical);
+  s.sim.solver = Solver::dopri5;
+  s.sim.observer_solver = ObserverSolver::radau5;
+  RunOptions one;
+  one.mutation = Mutation::unusable_grid_point;
+  RunOptions two = one;
+  two.threads = 2;
+  const RunResult a = simulate(s, one), b = simulate(s, two);
+  EXPECT_EQ(a.summary.status, RunStatus::non_finite);
+  EXPECT_NE(a.summary.message.find("unusable_grid_point"), std::string::npos) << a.summary.message;
+  EXPECT_NEAR(a.summary.fail_t, 1.01, 1e-12);
+  EXPECT_EQ(first_difference(a, b), "");
+  RunOptions twin = two;
+  twin.grid_worker_rerun = false;
+  const RunResult c = simulate(s, twin);
+  EXPECT_NE(first_difference(a, c), "");
+  EXPECT_EQ(c.summary.status, RunStatus::ok);  // what the re-run repairs: nobody reported the point
+}
+
+TEST(Simulate, ThreadsOtherThanOneOrTwoAreRejectedBeforeAnyWork) {
+  for (int n : {0, 3, -1}) {
+    RunOptions o;
+    o.threads = n;
+    try {
+      simulate(default_scenario(Example::numerical), o);
+      ADD_FAILURE() << "no throw for threads = " << n;
+    } catch (const ftaudit::InvalidParameter& e) {
+      EXPECT_EQ(e.field(), "threads");
+      EXPECT_EQ(e.value(), std::to_string(n));
+      EXPECT_EQ(e.allowed(), "1 or 2");
+    }
+  }
 }
 
 TEST(Simulate, TrajectoryIsOnAUniformGridAndEventsCarryInterEventTimes) {
