@@ -5,6 +5,9 @@
 //   the dopri5 plant solver (sim.solver = dopri5, Boost.Odeint, the same Dormand-Prince pair)
 //   dopri5 + radau5        (sim.observer_solver = radau5: the FTDO by the scalar Radau IIA(5))
 //   ... + libmvec          (sim.trig = libmvec: sin and cos by glibc's AVX2 vector functions)
+//   ... on two threads     (RunOptions::threads = 2, `simulate --threads 2`: the output grid's
+//                           Points and metrics on a second thread; the same bits), with libm
+//                           and with libmvec
 //   the sweep's settings   (dopri5 + radau5 + sim.observer_splice with a shared reference)
 //   the naive baseline     (one coupled CVODE BDF system, difference-quotient Jacobian,
 //                           CVODE memory rebuilt at every event: what a first loop does)
@@ -28,16 +31,33 @@
 namespace {
 using namespace ftaudit::sim;
 
-enum class Variant { reference, erk, dopri5, dopri5_radau5, dopri5_radau5_libmvec, sweep, naive };
+enum class Variant {
+  reference,
+  erk,
+  dopri5,
+  dopri5_radau5,
+  dopri5_radau5_libmvec,
+  dopri5_radau5_2threads,
+  dopri5_radau5_libmvec_2threads,
+  sweep,
+  naive
+};
+
+bool two_threads(Variant v) {
+  return v == Variant::dopri5_radau5_2threads || v == Variant::dopri5_radau5_libmvec_2threads;
+}
+bool libmvec(Variant v) {
+  return v == Variant::dopri5_radau5_libmvec || v == Variant::dopri5_radau5_libmvec_2threads;
+}
 
 Scenario make(Example ex, Monitor m, Variant v) {
   Scenario s = default_scenario(ex);
   s.sim.monitor = m;
   if (v == Variant::erk) s.sim.solver = Solver::erk;
-  const bool radau5 = v == Variant::dopri5_radau5 || v == Variant::dopri5_radau5_libmvec || v == Variant::sweep;
+  const bool radau5 = v == Variant::dopri5_radau5 || libmvec(v) || two_threads(v) || v == Variant::sweep;
   if (radau5 || v == Variant::dopri5) s.sim.solver = Solver::dopri5;
   if (radau5) s.sim.observer_solver = ObserverSolver::radau5;
-  if (v == Variant::dopri5_radau5_libmvec) s.sim.trig = ftaudit::TrigMath::libmvec;
+  if (libmvec(v)) s.sim.trig = ftaudit::TrigMath::libmvec;
   if (v == Variant::sweep) s.sim.observer_splice = true;
   return s;
 }
@@ -51,6 +71,7 @@ RunOptions options(Variant v) {
   RunOptions o;
   o.record_trajectory = o.record_events = false;
   o.naive_baseline = v == Variant::naive;
+  o.threads = two_threads(v) ? 2 : 1;
   if (v == Variant::sweep) o.observer_cache = &shared_cache();
   return o;
 }
@@ -101,7 +122,8 @@ void register_all() {
   const std::pair<const char*, Variant> vars[] = {
       {"reference", Variant::reference}, {"erk", Variant::erk}, {"dopri5", Variant::dopri5},
       {"dopri5_radau5", Variant::dopri5_radau5}, {"dopri5_radau5_libmvec", Variant::dopri5_radau5_libmvec},
-      {"sweep", Variant::sweep}};
+      {"dopri5_radau5_2threads", Variant::dopri5_radau5_2threads},
+      {"dopri5_radau5_libmvec_2threads", Variant::dopri5_radau5_libmvec_2threads}, {"sweep", Variant::sweep}};
   for (auto [en, ex] : exs) {
     for (auto [mn, m] : mons)
       for (auto [vn, v] : vars) {
@@ -161,6 +183,8 @@ int main(int argc, char** argv) {
   rows.push_back({"c-dopri5", sim_run(Monitor::continuous, Variant::dopri5), {}});
   rows.push_back({"c-dopri5-radau5", sim_run(Monitor::continuous, Variant::dopri5_radau5), {}});
   rows.push_back({"c-libmvec", sim_run(Monitor::continuous, Variant::dopri5_radau5_libmvec), {}});
+  rows.push_back({"c-2threads", sim_run(Monitor::continuous, Variant::dopri5_radau5_2threads), {}});
+  rows.push_back({"c-libmvec-2threads", sim_run(Monitor::continuous, Variant::dopri5_radau5_libmvec_2threads), {}});
   rows.push_back({"s-reference", sim_run(Monitor::sampled, Variant::reference), {}});
   rows.push_back({"s-erk", sim_run(Monitor::sampled, Variant::erk), {}});
   rows.push_back({"s-dopri5", sim_run(Monitor::sampled, Variant::dopri5), {}});
@@ -179,15 +203,19 @@ int main(int argc, char** argv) {
   };
   std::printf("numerical, rtol 1e-8, medians over %d interleaved rounds (ms) and ratio naive / variant (median of\n"
               "the rounds' ratios):\n", kRounds);
+  const char* avx = ftaudit::libmvec_available() ? "" : " (no AVX2: libm)";
   std::printf("  continuous  naive BDF + full re-init %.3f | reference %.3f (x%.1f) | erk %.3f (x%.1f) | "
-              "dopri5 %.3f (x%.1f) | dopri5 + radau5 %.3f (x%.1f) | + libmvec %.3f (x%.1f)%s  target 2 ms\n",
+              "dopri5 %.3f (x%.1f) | dopri5 + radau5 %.3f (x%.1f) | + libmvec %.3f (x%.1f)%s\n",
               ms(0), ms(1), ratio(0, 1), ms(2), ratio(0, 2), ms(3), ratio(0, 3), ms(4), ratio(0, 4), ms(5), ratio(0, 5),
-              ftaudit::libmvec_available() ? "" : " (no AVX2: libm)");
+              avx);
+  std::printf("  continuous, two threads (the output grid on the second): dopri5 + radau5 %.3f (x%.1f) | + libmvec "
+              "%.3f (x%.1f)%s  target 2 ms\n",
+              ms(6), ratio(0, 6), ms(7), ratio(0, 7), avx);
   std::printf("  sampled     reference %.3f (x%.1f) | erk %.3f (x%.1f) | dopri5 %.3f (x%.1f) | sweep settings %.3f "
               "(x%.1f)  budget for 1000 samples/s on 2 cores: 2 ms\n",
-              ms(6), ratio(0, 6), ms(7), ratio(0, 7), ms(8), ratio(0, 8), ms(9), ratio(0, 9));
+              ms(8), ratio(0, 8), ms(9), ratio(0, 9), ms(10), ratio(0, 10), ms(11), ratio(0, 11));
   std::printf("  observer alone (literal FTDO, 20 s): cvode %.3f ms | radau5 %.3f ms (x%.1f), the floor of a single "
               "run without the splice\n",
-              ms(10), ms(11), ratio(10, 11));
+              ms(12), ms(13), ratio(12, 13));
   return 0;
 }

@@ -280,9 +280,10 @@ class Loop final : public OdeSystem {
   void record_point(const Point& p, const double* y, double u, long ne, bool record);
   /// record_point() at a Point the loop has computed (with the grid worker: queued for it).
   void observe(const Point& p, const double* y, bool record);
-  /// An output-grid point at t (y: the full state): its Point, check_finite() and
-  /// record_point(), or with the grid worker all three queued for it. false: stop the run.
-  bool observe_grid(double t, const double* y, bool record);
+  /// An output-grid point at t (yi: the integrator's state): the full state, its Point,
+  /// check_finite() and record_point(), or with the grid worker all of it queued (with the
+  /// split observer the worker forms d_hat = d(t) - d~(t) itself). false: stop the run.
+  bool observe_grid(double t, const double* yi, bool record);
   struct Unusable {
     std::string message;
     bool barrier;  // the state reached the barrier (constraints violated)
@@ -328,15 +329,21 @@ class Loop final : public OdeSystem {
   // (record_point), the loop everything else. A grid point that check_finite() would stop
   // the run at makes the worker stop; the loop then stops, and simulate() runs the scenario
   // again on one thread, so a failed run reports exactly what the sequential run does.
-  struct GridItem {
+  // An item is one cache line (the line is what moves between the cores): the instant, the
+  // full state, the held u and the event count. The worker computes the Point itself, also
+  // for the loop's own Points (kind point): a Point is a function of (t, y, u), so it gets
+  // the same bits, and 31 doubles no longer cross over at every event.
+  struct alignas(64) GridItem {
     enum class Kind : unsigned char { grid, point, end } kind = Kind::end;
     bool record = false;
-    long ne = 0;      // events so far
+    bool dtilde = false;  // y[2] is the split observer's d~(t): the worker forms d_hat = d(t) - d~
+    int ne = 0;       // events so far
     double u = 0.0;   // the held control
-    double t = 0.0;   // kind grid: the instant
+    double t = 0.0;
     std::array<double, 4> y{};
-    Point p{};        // kind point: the loop's Point
   };
+  static_assert(sizeof(GridItem) == 64);
+  void queue(GridItem::Kind kind, double t, const double* y, long ne, bool record, bool dtilde = false);
   void start_worker();
   void stop_worker();
   void work();
@@ -454,38 +461,42 @@ void Loop::observe(const Point& p, const double* y, bool record) {
     record_point(p, y, u_, ne, record);
     return;
   }
+  queue(GridItem::Kind::point, p.t, y, ne, record);
+}
+
+void Loop::queue(GridItem::Kind kind, double t, const double* y, long ne, bool record, bool dtilde) {
   GridItem& it = ring_->slot();
-  it.kind = GridItem::Kind::point;
+  it.kind = kind;
   it.record = record;
-  it.ne = ne;
+  it.dtilde = dtilde;
+  it.ne = static_cast<int>(ne);
   it.u = u_;
-  std::copy(y, y + n_, it.y.begin());
-  it.p = p;
+  it.t = t;
+  it.y = {y[0], y[1], y[2], n_ == 4 ? y[3] : 0.0};  // four stores (a copy of n_ doubles called memmove)
   ring_->publish();
 }
 
-bool Loop::observe_grid(double t, const double* y, bool record) {
+bool Loop::observe_grid(double t, const double* yi, bool record) {
   const long ne = static_cast<long>(ev_t_.size());
   if (!ring_) {
-    const Point& p = point(t, y);
-    if (!check_finite(t, y, p, true)) return false;
-    record_point(p, y, u_, ne, record);
+    const std::array<double, 4> yf = full(t, yi);
+    const Point& p = point(t, yf.data());
+    if (!check_finite(t, yf.data(), p, true)) return false;
+    record_point(p, yf.data(), u_, ne, record);
     return true;
   }
   if (worker_failed()) return false;
-  GridItem& it = ring_->slot();
-  it.kind = GridItem::Kind::grid;
-  it.record = record;
-  it.ne = ne;
-  it.u = u_;
-  it.t = t;
-  std::copy(y, y + n_, it.y.begin());
-  ring_->publish();
+  if (!split_) {
+    queue(GridItem::Kind::grid, t, yi, ne, record);
+    return true;
+  }
+  const double y[3] = {yi[0], yi[1], track_->dtilde(t)};  // d(t) - d~(t) is full()'s d_hat
+  queue(GridItem::Kind::grid, t, y, ne, record, true);
   return true;
 }
 
 void Loop::start_worker() {
-  ring_ = std::make_unique<SpscRing<GridItem>>(256);
+  ring_ = std::make_unique<SpscRing<GridItem>>(1024, 8);
   worker_ = std::thread([this] { work(); });
 }
 
@@ -493,6 +504,7 @@ void Loop::stop_worker() {
   if (!worker_.joinable()) return;
   ring_->slot().kind = GridItem::Kind::end;
   ring_->publish();
+  ring_->flush();
   worker_.join();
 }
 
@@ -503,15 +515,15 @@ void Loop::work() {
     const GridItem& it = ring_->front();
     if (it.kind == GridItem::Kind::end) break;
     if (!failed) {
-      const Point* p = &it.p;
-      if (it.kind == GridItem::Kind::grid) {
-        p = &ev.at(it.t, it.y.data(), it.u);
-        if (unusable(it.y.data(), *p, true)) {
-          failed = true;  // the loop stops at its next step; simulate() runs again on one thread
-          worker_failed_.store(true, std::memory_order_release);
-        }
+      std::array<double, 4> y = it.y;
+      if (it.dtilde) y[2] = ev.d_at(it.t, y[0], y[1]) - y[2];  // as full() forms it
+      const Point& p = ev.at(it.t, y.data(), it.u);
+      if (it.kind == GridItem::Kind::grid && unusable(y.data(), p, true)) {
+        failed = true;  // the loop stops at its next step; simulate() runs again on one thread
+        worker_failed_.store(true, std::memory_order_release);
+      } else {
+        record_point(p, y.data(), it.u, it.ne, it.record);
       }
-      if (!failed) record_point(*p, it.y.data(), it.u, it.ne, it.record);
     }
     ring_->pop();
   }
@@ -744,12 +756,12 @@ bool Loop::run_cvode() {
       if (tq >= t_end) end_done = true;
       if (!solver_ok(solver_->dense(tq, yq.data()), "dense output", tr, ys)) return false;
       if (!ensure_observer(tq, yq.data())) return false;
-      std::array<double, 4> yf = full(tq, yq.data());
       if (!at_samp) {  // the output grid (or t_end off it): its Point does not act on the loop
-        if (!observe_grid(tq, yf.data(), at_out && opt_.record_trajectory)) return false;
+        if (!observe_grid(tq, yq.data(), at_out && opt_.record_trajectory)) return false;
         if (at_out) ++out.j;
         continue;
       }
+      std::array<double, 4> yf = full(tq, yq.data());
       p = point(tq, yf.data());
       if (!check_finite(tq, yf.data(), p)) return false;
       if (at_out) {
