@@ -9,7 +9,6 @@
 #include <limits>
 #include <memory>
 #include <optional>
-#include <thread>
 
 #include <cvode/cvode.h>
 #include <sundials/sundials_context.h>
@@ -22,6 +21,7 @@
 #include "src/core/error.hpp"
 #include "src/core/provenance.hpp"
 #include "src/core/spsc_ring.hpp"
+#include "src/core/worker_thread.hpp"
 #include "src/plant/plant.hpp"
 #include "src/sim/observer_track.hpp"
 #include "src/sim/plant_solver.hpp"
@@ -395,7 +395,7 @@ class Loop final : public OdeSystem {
   bool barrier_hit_ = false;  // the loop's finding that constraints_ok is false (finish() merges)
   bool failed_ = false;       // fail() was called (sum_.status is not ok)
   std::unique_ptr<SpscRing<GridItem>> ring_;
-  std::thread worker_;
+  std::optional<WorkerThread::Lease> worker_;  // the grid worker's thread, from the pool
   alignas(64) std::atomic<bool> worker_failed_{false};
 
   // --- record_point()'s (and the loop's on a failure: status, message, fail_*) ------
@@ -497,15 +497,17 @@ bool Loop::observe_grid(double t, const double* yi, bool record) {
 
 void Loop::start_worker() {
   ring_ = std::make_unique<SpscRing<GridItem>>(1024, 8);
-  worker_ = std::thread([this] { work(); });
+  worker_.emplace();
+  (*worker_)->start([this] { work(); });
 }
 
 void Loop::stop_worker() {
-  if (!worker_.joinable()) return;
+  if (!worker_) return;
   ring_->slot().kind = GridItem::Kind::end;
   ring_->publish();
   ring_->flush();
-  worker_.join();
+  (*worker_)->wait();
+  worker_.reset();
 }
 
 void Loop::work() {

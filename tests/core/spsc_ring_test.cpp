@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <stdexcept>
 #include <thread>
@@ -22,9 +24,9 @@ std::size_t first_wrong(const std::vector<Item>& received) {
   return received.size();
 }
 
-/// n items through a ring of the given capacity, produced and consumed on two threads.
-std::vector<Item> pass_through(std::size_t capacity, std::uint64_t n) {
-  ftaudit::SpscRing<Item> ring(capacity);
+/// n items through a ring of the given capacity and batch, produced and consumed on two threads.
+std::vector<Item> pass_through(std::size_t capacity, std::uint64_t n, std::size_t batch = 1) {
+  ftaudit::SpscRing<Item> ring(capacity, batch);
   std::vector<Item> got;
   got.reserve(n);
   std::thread consumer([&] {
@@ -39,6 +41,7 @@ std::vector<Item> pass_through(std::size_t capacity, std::uint64_t n) {
     it.check = i * kMix ^ 0x5555u;
     ring.publish();
   }
+  ring.flush();  // the last, incomplete batch
   consumer.join();
   return got;
 }
@@ -46,11 +49,42 @@ std::vector<Item> pass_through(std::size_t capacity, std::uint64_t n) {
 }  // namespace
 
 TEST(SpscRing, EveryItemArrivesOnceAndInOrderAcrossTwoThreads) {
-  for (std::size_t cap : {2u, 4u, 256u}) {
-    const auto got = pass_through(cap, 200000);
-    ASSERT_EQ(got.size(), 200000u);
-    EXPECT_EQ(first_wrong(got), got.size()) << "capacity " << cap;
+  const std::pair<std::size_t, std::size_t> shapes[] = {{2, 1}, {4, 1}, {256, 1}, {2, 2}, {16, 8}, {1024, 8}};
+  for (auto [cap, batch] : shapes) {
+    const auto got = pass_through(cap, 200001, batch);  // not a multiple of any batch
+    ASSERT_EQ(got.size(), 200001u);
+    EXPECT_EQ(first_wrong(got), got.size()) << "capacity " << cap << " batch " << batch;
   }
+}
+
+// With batch > 1 an item is visible only once its batch is complete or flush() is called.
+TEST(SpscRing, ABatchBecomesVisibleWhenCompleteOrFlushed) {
+  ftaudit::SpscRing<Item> ring(16, 4);
+  std::atomic<int> seen{0};
+  std::thread consumer([&] {
+    for (int i = 0; i < 6; ++i) {
+      (void)ring.front();
+      ring.pop();
+      ++seen;
+    }
+  });
+  for (int i = 0; i < 3; ++i) {
+    ring.slot().seq = static_cast<std::uint64_t>(i);
+    ring.publish();
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  EXPECT_EQ(seen.load(), 0);  // three of a batch of four: not yet visible
+  ring.slot().seq = 3;
+  ring.publish();  // the batch is complete
+  for (int k = 0; k < 1000 && seen.load() < 4; ++k) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  EXPECT_EQ(seen.load(), 4);
+  for (int i = 4; i < 6; ++i) {
+    ring.slot().seq = static_cast<std::uint64_t>(i);
+    ring.publish();
+  }
+  ring.flush();
+  consumer.join();
+  EXPECT_EQ(seen.load(), 6);
 }
 
 // The order check can fail: a swapped pair and a stale slot are both found.
@@ -61,6 +95,17 @@ TEST(SpscRing, TheOrderCheckRejectsASwapAndAStaleSlot) {
   got = pass_through(4, 1000);
   got[500].check = got[496].check;  // the slot's content from one lap before
   EXPECT_EQ(first_wrong(got), 500u);
+}
+
+TEST(SpscRing, ABatchOutsideOneToTheCapacityIsRejectedWithItsValue) {
+  for (std::size_t batch : {0u, 17u}) {
+    try {
+      ftaudit::SpscRing<int> r(16, batch);
+      ADD_FAILURE() << "no throw for " << batch;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("batch = " + std::to_string(batch)), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(SpscRing, ACapacityThatIsNotAPowerOfTwoIsRejectedWithItsValue) {
