@@ -21,6 +21,7 @@ endif()
 
 option(FTAUDIT_WERROR "Treat warnings as errors" ON)
 option(FTAUDIT_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(FTAUDIT_TSAN "Build with ThreadSanitizer" OFF)
 option(FTAUDIT_BUILD_BENCH "Build the Google Benchmark programs in bench/" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -48,6 +49,10 @@ endif()
 if(FTAUDIT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(FTAUDIT_TSAN)  # the tsan preset (`make tsan`; not in CI: its build alone takes minutes)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 # Commit, compiler and library versions for provenance (src/core/provenance.hpp).

@@ -4,7 +4,7 @@ BUILD  ?= build
 JOBS   ?= 2
 QUICK  ?=
 
-.PHONY: all deps configure build test asan report bench clean
+.PHONY: all deps configure build test asan tsan report bench clean
 all: build
 
 deps:
@@ -24,6 +24,13 @@ test: build
 asan:
 	@$(MAKE) --no-print-directory test PRESET=asan BUILD=build-asan
 
+# ThreadSanitizer on the tests that run two threads (RunOptions::threads, SpscRing,
+# WorkerThread); not part of CI.
+tsan: deps
+	@cmake --preset tsan >/dev/null
+	@cmake --build --preset tsan
+	@ctest --preset tsan
+
 # The full audit on the paper's defaults; outputs under report/.
 report: build
 	@bash scripts/report.sh $(QUICK)
@@ -32,4 +39,4 @@ bench: build
 	@bash scripts/bench.sh
 
 clean:
-	rm -rf build build-debug build-asan report
+	rm -rf build build-debug build-asan build-tsan report
