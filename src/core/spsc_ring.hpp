@@ -28,6 +28,26 @@
 
 namespace ftaudit {
 
+/// Waiting without work: kSpins pauses, then yields of the core between the checks.
+class Backoff {
+ public:
+  void wait() {
+    if (n_ < kSpins) {
+      ++n_;
+#if defined(__x86_64__) || defined(__i386__)
+      _mm_pause();
+#endif
+    } else {
+      std::this_thread::yield();
+    }
+  }
+  void reset() { n_ = 0; }
+
+ private:
+  static constexpr int kSpins = 4096;
+  int n_ = 0;
+};
+
 template <class T>
 class SpscRing {
  public:
@@ -56,6 +76,15 @@ class SpscRing {
     }
     return buf_[filled_ & mask_];
   }
+  /// slot() without waiting: nullptr while the ring is full.
+  T* try_slot() {
+    if (filled_ - tail_seen_ == buf_.size()) {
+      flush();
+      tail_seen_ = tail_.load(std::memory_order_acquire);
+      if (filled_ - tail_seen_ == buf_.size()) return nullptr;
+    }
+    return &buf_[filled_ & mask_];
+  }
   /// The slot from slot() is filled; visible to the consumer at the latest batch items later.
   void publish() {
     if (++filled_ - published_ >= batch_) flush();
@@ -74,21 +103,18 @@ class SpscRing {
     if (head_seen_ == t) wait_until([&] { return (head_seen_ = head_.load(std::memory_order_acquire)) != t; });
     return buf_[t & mask_];
   }
+  /// front() without waiting: nullptr while the ring is empty.
+  const T* try_front() {
+    const std::size_t t = tail_.load(std::memory_order_relaxed);
+    if (head_seen_ == t && (head_seen_ = head_.load(std::memory_order_acquire)) == t) return nullptr;
+    return &buf_[t & mask_];
+  }
   void pop() { tail_.store(tail_.load(std::memory_order_relaxed) + 1, std::memory_order_release); }
 
  private:
-  static void pause() {
-#if defined(__x86_64__) || defined(__i386__)
-    _mm_pause();
-#endif
-  }
   template <class Ready>
   static void wait_until(Ready ready) {
-    constexpr int kSpins = 4096;
-    for (int i = 0; !ready(); ++i) {
-      if (i < kSpins) pause();
-      else std::this_thread::yield();
-    }
+    for (Backoff b; !ready();) b.wait();
   }
 
   std::vector<T> buf_;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
@@ -206,6 +207,10 @@ bool ObserverTrack::ensure(double t) {
       break;
     }
     double tn = 0.0, yn = 0.0;
+    if (feed_) {
+      if (!advance_fed(tn)) break;
+      continue;  // fed: no reference (feed_from)
+    }
     if (!(solver_ == ObserverSolver::cvode ? advance_cvode(tn, yn) : advance_radau(tn, yn))) break;
     if (ref_) {
       if (tn <= ref_->reached() &&
@@ -234,6 +239,38 @@ double ObserverTrack::eval(double t, std::size_t& cursor) const {
   double v = 0.0;
   for (std::size_t k = b; k-- > a;) v = v * s + c_[k];
   return s_exp_ == 1.0 ? v : sigpow(v, s_exp_);
+}
+
+ObserverTrack::StepRecord ObserverTrack::last_step() const {
+  StepRecord r;
+  r.t = t_.back();
+  const std::size_t a = off_.back();
+  r.nc = static_cast<int>(c_.size() - a);
+  std::copy(c_.begin() + static_cast<std::ptrdiff_t>(a), c_.end(), r.c.begin());
+  r.code = code_;
+  r.rhs_evals = rhs_evals_;
+  return r;
+}
+
+void ObserverTrack::feed_from(Feed* feed) {
+  if (ref_) throw std::logic_error("ObserverTrack::feed_from: a track with a splice reference is not fed");
+  release_solver();
+  feed_ = feed;
+}
+
+bool ObserverTrack::advance_fed(double& tn) {
+  const StepRecord r = feed_->next();
+  if (r.code != 0) {
+    code_ = r.code;
+    msg_ = feed_->failure_message();
+    return false;
+  }
+  off_.push_back(c_.size());
+  c_.insert(c_.end(), r.c.begin(), r.c.begin() + r.nc);
+  t_.push_back(r.t);
+  rhs_evals_ = r.rhs_evals;
+  tn = r.t;
+  return true;
 }
 
 void ObserverTrack::release_solver() {

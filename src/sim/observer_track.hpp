@@ -41,6 +41,7 @@
 // adds at most that one tolerance to the error, and it does not grow afterwards.
 // The result depends only on the scenario: a reference is a deterministic function of
 // (d, gains, tolerances, t_end), so a cached one and a fresh one give the same bits.
+#include <array>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -88,6 +89,29 @@ class ObserverTrack {
   /// Frees the CVODE memory once the track is complete (the polynomials stay).
   void release_solver();
 
+  /// One stored step, as an integrating track hands it to a fed one (RunOptions::threads = 2:
+  /// the FTDO integrated on the second thread): its end time, its polynomial's coefficients,
+  /// the right-hand-side evaluations so far; or, code != 0, the integration's failure.
+  struct StepRecord {
+    double t = 0.0;
+    std::array<double, 6> c{};  // cvode: order <= 5; radau5: the cubic
+    int nc = 0;
+    int code = 0;
+    long rhs_evals = 0;
+  };
+  /// The last stored step of this (integrating) track.
+  StepRecord last_step() const;
+  /// Where a fed track takes its steps from, in order.
+  struct Feed {
+    virtual StepRecord next() = 0;              // blocks until the next step is there
+    virtual std::string failure_message() = 0;  // after a record with code != 0
+    virtual ~Feed() = default;
+  };
+  /// From now on ensure() takes its steps from feed instead of integrating them. The feed
+  /// must give the steps an identically constructed track integrates (no reference: no
+  /// splice), so that every query, count and failure is the same as without it.
+  void feed_from(Feed* feed);
+
   int code() const { return code_; }
   /// code() by name: CVODE's (CV_TOO_MUCH_WORK, ...) or RADAU5_* numbered as CVODE's.
   std::string code_name() const;
@@ -107,6 +131,8 @@ class ObserverTrack {
   bool record();
   bool advance_cvode(double& tn, double& yn);
   bool advance_radau(double& tn, double& yn);
+  bool advance_fed(double& tn);
+  Feed* feed_ = nullptr;
 
   ObserverSolver solver_;
   struct Radau;

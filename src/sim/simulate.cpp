@@ -396,6 +396,24 @@ class Loop final : public OdeSystem {
   bool failed_ = false;       // fail() was called (sum_.status is not ok)
   std::unique_ptr<SpscRing<GridItem>> ring_;
   std::optional<WorkerThread::Lease> worker_;  // the grid worker's thread, from the pool
+  // The FTDO on the worker (split observer without splice): the integrating track, its own
+  // SUNContext, the steps it hands over, and the loop's track's view of them.
+  struct WorkerFeed final : ObserverTrack::Feed {
+    WorkerFeed(SpscRing<ObserverTrack::StepRecord>& r, const ObserverTrack& s) : ring(r), src(s) {}
+    ObserverTrack::StepRecord next() override {
+      const ObserverTrack::StepRecord rec = ring.front();
+      ring.pop();
+      return rec;
+    }
+    std::string failure_message() override { return src.message(); }  // written before the record
+    SpscRing<ObserverTrack::StepRecord>& ring;
+    const ObserverTrack& src;
+  };
+  SUNContext src_ctx_ = nullptr;
+  std::unique_ptr<ObserverTrack> src_;
+  std::unique_ptr<SpscRing<ObserverTrack::StepRecord>> steps_ring_;
+  std::unique_ptr<WorkerFeed> feed_;
+  bool step_source(ObserverTrack::StepRecord& r);  // the worker: one step of src_ into r
   alignas(64) std::atomic<bool> worker_failed_{false};
 
   // --- record_point()'s (and the loop's on a failure: status, message, fail_*) ------
@@ -497,6 +515,20 @@ bool Loop::observe_grid(double t, const double* yi, bool record) {
 
 void Loop::start_worker() {
   ring_ = std::make_unique<SpscRing<GridItem>>(1024, 8);
+  if (split_ && !s_.sim.observer_splice) {
+    // The FTDO on the worker too: an identical track integrates there and hands its steps
+    // over; the loop's track takes them as it needs them (ObserverTrack::feed_from).
+    if (SUNContext_Create(nullptr, &src_ctx_) != 0) src_ctx_ = nullptr;
+    if (src_ctx_) {
+      ObserverTrack::Tuning tuning;
+      tuning.solver = s_.sim.observer_solver;
+      src_ = std::make_unique<ObserverTrack>(src_ctx_, obs_, truth_, s_.init.dhat, s_.sim.rtol, s_.sim.atol,
+                                             s_.sim.t_end, s_.sim.max_steps, tuning);
+      steps_ring_ = std::make_unique<SpscRing<ObserverTrack::StepRecord>>(256);
+      feed_ = std::make_unique<WorkerFeed>(*steps_ring_, *src_);
+      track_->feed_from(feed_.get());
+    }
+  }
   worker_.emplace();
   (*worker_)->start([this] { work(); });
 }
@@ -508,13 +540,43 @@ void Loop::stop_worker() {
   ring_->flush();
   (*worker_)->wait();
   worker_.reset();
+  // The loop's track keeps the steps it took; the feed and the integrating track go.
+  feed_.reset();
+  steps_ring_.reset();
+  src_.reset();
+  if (src_ctx_) SUNContext_Free(&src_ctx_);
+}
+
+bool Loop::step_source(ObserverTrack::StepRecord& r) {
+  if (!src_->ensure(std::nextafter(src_->reached(), HUGE_VAL))) {
+    r = ObserverTrack::StepRecord{};
+    r.code = src_->code();
+    return false;
+  }
+  r = src_->last_step();
+  return src_->reached() < s_.sim.t_end;
 }
 
 void Loop::work() {
   const PointEval ev(law_, trig_, truth_, trigm_);  // its own memo
   bool failed = false;
-  for (;;) {
-    const GridItem& it = ring_->front();
+  bool feeding = src_ != nullptr;  // the FTDO's steps go ahead of the loop, a step at a time
+  for (Backoff idle;;) {
+    bool worked = false;
+    if (feeding)
+      if (ObserverTrack::StepRecord* r = steps_ring_->try_slot()) {
+        feeding = step_source(*r);
+        steps_ring_->publish();
+        worked = true;
+      }
+    const GridItem* next = ring_->try_front();
+    if (!next) {
+      if (worked) idle.reset();
+      else idle.wait();
+      continue;
+    }
+    idle.reset();
+    const GridItem& it = *next;
     if (it.kind == GridItem::Kind::end) break;
     if (!failed) {
       std::array<double, 4> y = it.y;
@@ -703,8 +765,9 @@ bool Loop::run_cvode() {
               : ObserverReferenceCache::build(obs_, truth_, s_.sim.rtol, s_.sim.atol, t_end, s_.sim.max_steps, os);
       if (ref) track_->set_reference(std::move(ref));
     }
-    if (!ensure_observer(0.0, y0.data())) return false;
   }
+  if (opt_.threads == 2) start_worker();
+  if (split_ && !ensure_observer(0.0, y0.data())) return false;
   Point p = point(0.0, y0.data());
   if (!fire(0.0, y0.data(), p)) {
     observe(p, y0.data(), false);
@@ -924,8 +987,7 @@ RunResult Loop::run() {
       std::vector<double> y0{s_.init.x1, s_.init.x2, s_.init.dhat};
       fail(RunStatus::solver_failure, "SUNContext_Create failed", 0.0, y0.data());
     } else {
-      if (opt_.threads == 2) start_worker();
-      run_cvode();
+      run_cvode();  // starts the grid worker (RunOptions::threads = 2)
       stop_worker();
       if (solver_) steps_ += solver_->steps();
       solver_.reset();

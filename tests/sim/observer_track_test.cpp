@@ -5,6 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
+#include <stdexcept>
+#include <vector>
 
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
@@ -98,6 +101,81 @@ TEST_P(ObserverTrackContract, IntegratesOnDemandAndAnswersEarlierTimesFromTheSto
   ASSERT_TRUE(T.ensure(20.0));
   EXPECT_EQ(T.dhat(0.5), a);  // the same stored polynomial, whatever the cursor
   EXPECT_DOUBLE_EQ(T.dhat(0.0), -0.3);
+}
+
+// A track that steps an identically constructed one and hands over each step
+// (ObserverTrack::Feed, as the two-thread closed loop does through its ring).
+struct StepFeed final : ObserverTrack::Feed {
+  ObserverTrack& src;
+  long skip_at = -1;  // twin: drops the record of this step
+  long n = 0;
+  explicit StepFeed(ObserverTrack& s) : src(s) {}
+  ObserverTrack::StepRecord next() override {
+    for (;;) {
+      if (!src.ensure(std::nextafter(src.reached(), HUGE_VAL))) {
+        ObserverTrack::StepRecord r;
+        r.code = src.code();
+        return r;
+      }
+      if (n++ != skip_at) return src.last_step();
+    }
+  }
+  std::string failure_message() override { return src.message(); }
+};
+
+TEST_P(ObserverTrackContract, AFedTrackHasTheIntegratingTracksStepsCountsAndBits) {
+  const Scenario s = default_scenario(Example::numerical);
+  Ctx c;
+  auto make = [&] {
+    return std::make_unique<ObserverTrack>(c.ctx, Observer{s.observer}, Plant::truth(s), 0.1, 1e-8, 1e-10, 20.0,
+                                           1000000, tuning());
+  };
+  auto alone = make(), src = make(), fed = make(), src2 = make(), fed2 = make();
+  StepFeed feed(*src), twin(*src2);
+  twin.skip_at = 60;
+  fed->feed_from(&feed);
+  fed2->feed_from(&twin);
+  bool twin_differs = false, steps_differ = false;
+  for (double t : {0.0, 0.004, 0.3, 1.0, 1.0, 7.25, 19.9, 20.0}) {
+    ASSERT_TRUE(alone->ensure(t));
+    ASSERT_TRUE(fed->ensure(t)) << fed->message();
+    ASSERT_TRUE(fed2->ensure(t));
+    EXPECT_EQ(fed->steps(), alone->steps()) << "t = " << t;
+    EXPECT_EQ(fed->rhs_evals(), alone->rhs_evals()) << "t = " << t;
+    EXPECT_EQ(fed->reached(), alone->reached()) << "t = " << t;
+    std::vector<double> qs;
+    for (double q = 0.0; q <= alone->reached(); q += alone->reached() / 97.0 + 1e-3) qs.push_back(q);
+    for (int k = 0; k < 400; ++k) qs.push_back(std::min(alone->reached(), 2.5e-5 * k));  // the first steps
+    for (double q : qs) {
+      EXPECT_EQ(fed->dtilde(q), alone->dtilde(q)) << "q = " << q;
+      twin_differs |= fed2->dtilde(q) != alone->dtilde(q);
+    }
+    steps_differ |= fed2->steps() != alone->steps();
+  }
+  EXPECT_TRUE(steps_differ);  // the comparisons see the missing step, in the count
+  EXPECT_TRUE(twin_differs);  // and in the values
+}
+
+TEST_P(ObserverTrackContract, AFedTrackReportsTheFeedsFailureAndRefusesAReference) {
+  const Scenario s = default_scenario(Example::numerical);
+  Ctx c;
+  struct Failing final : ObserverTrack::Feed {
+    ObserverTrack::StepRecord next() override {
+      ObserverTrack::StepRecord r;
+      r.code = -4;
+      return r;
+    }
+    std::string failure_message() override { return "observer integration failed at t = 0.25"; }
+  } failing;
+  ObserverTrack T(c.ctx, Observer{s.observer}, Plant::truth(s), 0.0, 1e-8, 1e-10, 1.0, 1000, tuning());
+  T.feed_from(&failing);
+  EXPECT_FALSE(T.ensure(0.5));
+  EXPECT_EQ(T.code(), -4);
+  EXPECT_EQ(T.message(), "observer integration failed at t = 0.25");
+  ObserverTrack R(c.ctx, Observer{s.observer}, Plant::truth(s), 0.0, 1e-8, 1e-10, 1.0, 1000, tuning());
+  R.set_reference(ObserverReferenceCache::build(Observer{s.observer}, Plant::truth(s), 1e-8, 1e-10, 1.0, 1000,
+                                                GetParam()));
+  EXPECT_THROW(R.feed_from(&failing), std::logic_error);
 }
 
 TEST_P(ObserverTrackContract, ReportsTooMuchWorkWithItsName) {

@@ -418,6 +418,38 @@ TEST(Simulate, TheGridWorkerGivesTheSameBytesAsOneThread) {
   }
 }
 
+// Runs that fail give the same result on two threads: the observer's step budget (its
+// integration is then on the worker), the plant solver's budget, the barrier.
+TEST(Simulate, FailingRunsGiveTheSameResultWithTheGridWorker) {
+  std::vector<std::pair<std::string, Scenario>> cases;
+  for (ObserverSolver os : {ObserverSolver::cvode, ObserverSolver::radau5}) {
+    Scenario s = default_scenario(Example::numerical);
+    s.sim.observer_solver = os;
+    s.sim.solver = Solver::dopri5;
+    s.sim.max_steps = 40;
+    cases.emplace_back(std::string("observer budget, ") + (os == ObserverSolver::cvode ? "cvode" : "radau5"), s);
+  }
+  {
+    Scenario s = default_scenario(Example::numerical);
+    s.sim.max_steps = 30;
+    cases.emplace_back("plant budget, cvode", s);
+  }
+  {
+    Scenario s = default_scenario(Example::numerical);
+    s.trigger.mode = TriggerMode::fixed;
+    s.trigger.h = 1e300;
+    cases.emplace_back("barrier", s);
+  }
+  for (const auto& [name, s] : cases) {
+    SCOPED_TRACE(name);
+    RunOptions two;
+    two.threads = 2;
+    const RunResult a = simulate(s), b = simulate(s, two);
+    EXPECT_NE(a.summary.status, RunStatus::ok);
+    EXPECT_EQ(first_difference(a, b), "");
+  }
+}
+
 // A grid point the run stops at (the mutation makes the grid points after t = 1 s unusable):
 // the worker meets it, the loop stops, and simulate() runs again on one thread, so the result
 // is the sequential one. Its twin returns the two-thread attempt as it is, which must differ
