@@ -329,6 +329,7 @@ class Loop final : public OdeSystem {
   // (record_point), the loop everything else. A grid point that check_finite() would stop
   // the run at makes the worker stop; the loop then stops, and simulate() runs the scenario
   // again on one thread, so a failed run reports exactly what the sequential run does.
+  // With the literal FTDO (no splice) the worker also integrates it (start_worker()).
   // An item is one cache line (the line is what moves between the cores): the instant, the
   // full state, the held u and the event count. The worker computes the Point itself, also
   // for the loop's own Points (kind point): a Point is a function of (t, y, u), so it gets
@@ -337,7 +338,7 @@ class Loop final : public OdeSystem {
     enum class Kind : unsigned char { grid, point, end } kind = Kind::end;
     bool record = false;
     bool dtilde = false;  // y[2] is the split observer's d~(t): the worker forms d_hat = d(t) - d~
-    int ne = 0;       // events so far
+    long ne = 0;      // events so far
     double u = 0.0;   // the held control
     double t = 0.0;
     std::array<double, 4> y{};
@@ -352,7 +353,13 @@ class Loop final : public OdeSystem {
  public:
   /// true when the grid worker met a point the run must stop at: the result is discarded.
   bool grid_worker_failed() const { return worker_failed(); }
-  ~Loop() override { stop_worker(); }
+  ~Loop() override {
+    try {
+      stop_worker();  // only on an exception out of run(): run() stops the worker itself
+    } catch (...) {
+      // the worker's own exception was not asked for; the one in flight is the caller's
+    }
+  }
 
  private:
   void finish_track() {
@@ -487,7 +494,7 @@ void Loop::queue(GridItem::Kind kind, double t, const double* y, long ne, bool r
   it.kind = kind;
   it.record = record;
   it.dtilde = dtilde;
-  it.ne = static_cast<int>(ne);
+  it.ne = ne;
   it.u = u_;
   it.t = t;
   it.y = {y[0], y[1], y[2], n_ == 4 ? y[3] : 0.0};  // four stores (a copy of n_ doubles called memmove)
