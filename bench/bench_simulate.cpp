@@ -6,8 +6,8 @@
 //   dopri5 + radau5        (sim.observer_solver = radau5: the FTDO by the scalar Radau IIA(5))
 //   ... + libmvec          (sim.trig = libmvec: sin and cos by glibc's AVX2 vector functions)
 //   ... on two threads     (RunOptions::threads = 2, `simulate --threads 2`: the output grid's
-//                           Points and metrics on a second thread; the same bits), with libm
-//                           and with libmvec
+//                           Points and metrics and the FTDO on a second thread; the same bits),
+//                           with libm and with libmvec
 //   the sweep's settings   (dopri5 + radau5 + sim.observer_splice with a shared reference)
 //   the naive baseline     (one coupled CVODE BDF system, difference-quotient Jacobian,
 //                           CVODE memory rebuilt at every event: what a first loop does)
@@ -208,7 +208,7 @@ int main(int argc, char** argv) {
               "dopri5 %.3f (x%.1f) | dopri5 + radau5 %.3f (x%.1f) | + libmvec %.3f (x%.1f)%s\n",
               ms(0), ms(1), ratio(0, 1), ms(2), ratio(0, 2), ms(3), ratio(0, 3), ms(4), ratio(0, 4), ms(5), ratio(0, 5),
               avx);
-  std::printf("  continuous, two threads (the output grid on the second): dopri5 + radau5 %.3f (x%.1f) | + libmvec "
+  std::printf("  continuous, two threads (the output grid and the FTDO on the second): dopri5 + radau5 %.3f (x%.1f) | + libmvec "
               "%.3f (x%.1f)%s  target 2 ms\n",
               ms(6), ratio(0, 6), ms(7), ratio(0, 7), avx);
   std::printf("  sampled     reference %.3f (x%.1f) | erk %.3f (x%.1f) | dopri5 %.3f (x%.1f) | sweep settings %.3f "

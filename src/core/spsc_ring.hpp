@@ -11,12 +11,11 @@
 // cores about once per wait instead of once per item (measured here: 112 ns an item
 // with a fresh reading per item). A side that must wait spins with a pause and, after
 // kSpins rounds, yields its core between readings (std::atomic::wait on a 64-bit counter
-// goes through libstdc++'s mutex-based proxy wait: 400 ns an item). The closed loop uses it
-// to hand the output grid's evaluations to a second thread (src/sim/simulate.cpp,
-// RunOptions::threads).
+// goes through libstdc++'s mutex-based proxy wait: 400 ns an item). The closed loop uses two:
+// the output grid's evaluations go to a second thread, the FTDO's steps come back from it
+// (src/sim/simulate.cpp, RunOptions::threads).
 #include <atomic>
 #include <cstddef>
-#include <new>
 #include <stdexcept>
 #include <string>
 #include <thread>
