@@ -21,6 +21,7 @@
 #include <chrono>
 #include <cstdio>
 #include <functional>
+#include <tuple>
 #include <vector>
 
 #include <sundials/sundials_context.h>
@@ -177,18 +178,21 @@ int main(int argc, char** argv) {
   // machine's slow phases (+-30 % over minutes) fall on all rows alike. A row's figure is its
   // median over the rounds; its ratio, the median over the rounds of naive / row in the same round.
   std::vector<Row> rows;
-  rows.push_back({"naive", sim_run(Monitor::continuous, Variant::naive), {}});
-  rows.push_back({"c-reference", sim_run(Monitor::continuous, Variant::reference), {}});
-  rows.push_back({"c-erk", sim_run(Monitor::continuous, Variant::erk), {}});
-  rows.push_back({"c-dopri5", sim_run(Monitor::continuous, Variant::dopri5), {}});
-  rows.push_back({"c-dopri5-radau5", sim_run(Monitor::continuous, Variant::dopri5_radau5), {}});
-  rows.push_back({"c-libmvec", sim_run(Monitor::continuous, Variant::dopri5_radau5_libmvec), {}});
-  rows.push_back({"c-2threads", sim_run(Monitor::continuous, Variant::dopri5_radau5_2threads), {}});
-  rows.push_back({"c-libmvec-2threads", sim_run(Monitor::continuous, Variant::dopri5_radau5_libmvec_2threads), {}});
-  rows.push_back({"s-reference", sim_run(Monitor::sampled, Variant::reference), {}});
-  rows.push_back({"s-erk", sim_run(Monitor::sampled, Variant::erk), {}});
-  rows.push_back({"s-dopri5", sim_run(Monitor::sampled, Variant::dopri5), {}});
-  rows.push_back({"s-sweep", sim_run(Monitor::sampled, Variant::sweep), {}});
+  // rows 0-11, in the order the printout below indexes them
+  const std::tuple<const char*, Monitor, Variant> sims[] = {
+      {"naive", Monitor::continuous, Variant::naive},
+      {"c-reference", Monitor::continuous, Variant::reference},
+      {"c-erk", Monitor::continuous, Variant::erk},
+      {"c-dopri5", Monitor::continuous, Variant::dopri5},
+      {"c-dopri5-radau5", Monitor::continuous, Variant::dopri5_radau5},
+      {"c-libmvec", Monitor::continuous, Variant::dopri5_radau5_libmvec},
+      {"c-2threads", Monitor::continuous, Variant::dopri5_radau5_2threads},
+      {"c-libmvec-2threads", Monitor::continuous, Variant::dopri5_radau5_libmvec_2threads},
+      {"s-reference", Monitor::sampled, Variant::reference},
+      {"s-erk", Monitor::sampled, Variant::erk},
+      {"s-dopri5", Monitor::sampled, Variant::dopri5},
+      {"s-sweep", Monitor::sampled, Variant::sweep}};
+  for (const auto& [name, m, v] : sims) rows.push_back({name, sim_run(m, v), {}});
   rows.push_back({"obs-cvode", [] { benchmark::DoNotOptimize(observer_alone(Example::numerical, ObserverSolver::cvode)); }, {}});
   rows.push_back({"obs-radau5", [] { benchmark::DoNotOptimize(observer_alone(Example::numerical, ObserverSolver::radau5)); }, {}});
   constexpr int kRounds = 15;

@@ -421,6 +421,13 @@ class Loop final : public OdeSystem {
   std::unique_ptr<SpscRing<ObserverTrack::StepRecord>> steps_ring_;
   std::unique_ptr<WorkerFeed> feed_;
   bool step_source(ObserverTrack::StepRecord& r);  // the worker: one step of src_ into r
+  /// The split FTDO's track of this scenario (the loop's, and the worker's identical one).
+  std::unique_ptr<ObserverTrack> make_track(SUNContext ctx) const {
+    ObserverTrack::Tuning tuning;
+    tuning.solver = s_.sim.observer_solver;
+    return std::make_unique<ObserverTrack>(ctx, obs_, truth_, s_.init.dhat, s_.sim.rtol, s_.sim.atol, s_.sim.t_end,
+                                           s_.sim.max_steps, tuning);
+  }
   alignas(64) std::atomic<bool> worker_failed_{false};
 
   // --- record_point()'s (and the loop's on a failure: status, message, fail_*) ------
@@ -527,10 +534,7 @@ void Loop::start_worker() {
     // over; the loop's track takes them as it needs them (ObserverTrack::feed_from).
     if (SUNContext_Create(nullptr, &src_ctx_) != 0) src_ctx_ = nullptr;
     if (src_ctx_) {
-      ObserverTrack::Tuning tuning;
-      tuning.solver = s_.sim.observer_solver;
-      src_ = std::make_unique<ObserverTrack>(src_ctx_, obs_, truth_, s_.init.dhat, s_.sim.rtol, s_.sim.atol,
-                                             s_.sim.t_end, s_.sim.max_steps, tuning);
+      src_ = make_track(src_ctx_);  // constructed as track_ was
       steps_ring_ = std::make_unique<SpscRing<ObserverTrack::StepRecord>>(256);
       feed_ = std::make_unique<WorkerFeed>(*steps_ring_, *src_);
       track_->feed_from(feed_.get());
@@ -760,10 +764,7 @@ bool Loop::run_cvode() {
   y0[2] = s_.init.dhat;
   if (n_ == 4) y0[3] = s_.init.x2;  // the copy starts at the measured x2
   if (split_) {
-    ObserverTrack::Tuning tuning;
-    tuning.solver = s_.sim.observer_solver;
-    track_ = std::make_unique<ObserverTrack>(ctx_, obs_, truth_, s_.init.dhat, s_.sim.rtol, s_.sim.atol, t_end,
-                                             s_.sim.max_steps, tuning);
+    track_ = make_track(ctx_);
     if (s_.sim.observer_splice) {
       const ObserverSolver os = s_.sim.observer_solver;
       auto ref =
