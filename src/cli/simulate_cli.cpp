@@ -151,8 +151,8 @@ void register_cli(CLI::App& app) {
                   "DIR:INDEX: DIR/scenario.toml plus the set:<key> columns of row INDEX of DIR/samples.csv");
   sub->add_option("--out", opts->out, "output directory")->capture_default_str();
   sub->add_option("--threads", opts->threads,
-                  "1 | 2: with 2, a second thread evaluates the output grid (the same bits; continuous and "
-                  "sampled monitoring)")
+                  "1 | 2: with 2, a second thread evaluates the output grid and integrates the literal FTDO "
+                  "(the same bits; continuous and sampled monitoring)")
       ->capture_default_str();
   sub->add_flag("--json", opts->json, "print the summary as one JSON object on stdout");
   sub->add_flag("--no-files", opts->no_files, "write no files (summary only)");

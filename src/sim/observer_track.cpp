@@ -245,6 +245,9 @@ ObserverTrack::StepRecord ObserverTrack::last_step() const {
   StepRecord r;
   r.t = t_.back();
   const std::size_t a = off_.back();
+  if (c_.size() - a > r.c.size())
+    throw std::logic_error("ObserverTrack::last_step: " + std::to_string(c_.size() - a) +
+                           " coefficients (allowed: at most " + std::to_string(r.c.size()) + ")");
   r.nc = static_cast<int>(c_.size() - a);
   std::copy(c_.begin() + static_cast<std::ptrdiff_t>(a), c_.end(), r.c.begin());
   r.code = code_;
