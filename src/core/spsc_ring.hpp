@@ -69,16 +69,13 @@ class SpscRing {
   // --- producer ---------------------------------------------------------------
   /// The next free slot (waits while the ring is full); publish() hands it over.
   T& slot() {
-    if (filled_ - tail_seen_ == buf_.size()) {
-      flush();  // the consumer may be waiting for exactly these
-      wait_until([&] { return filled_ - (tail_seen_ = tail_.load(std::memory_order_acquire)) < buf_.size(); });
-    }
-    return buf_[filled_ & mask_];
+    for (Backoff b;; b.wait())
+      if (T* s = try_slot()) return *s;
   }
   /// slot() without waiting: nullptr while the ring is full.
   T* try_slot() {
     if (filled_ - tail_seen_ == buf_.size()) {
-      flush();
+      flush();  // the consumer may be waiting for exactly these
       tail_seen_ = tail_.load(std::memory_order_acquire);
       if (filled_ - tail_seen_ == buf_.size()) return nullptr;
     }
@@ -98,9 +95,8 @@ class SpscRing {
   // --- consumer ---------------------------------------------------------------
   /// The oldest published item (waits while the ring is empty); pop() frees its slot.
   const T& front() {
-    const std::size_t t = tail_.load(std::memory_order_relaxed);
-    if (head_seen_ == t) wait_until([&] { return (head_seen_ = head_.load(std::memory_order_acquire)) != t; });
-    return buf_[t & mask_];
+    for (Backoff b;; b.wait())
+      if (const T* f = try_front()) return *f;
   }
   /// front() without waiting: nullptr while the ring is empty.
   const T* try_front() {
@@ -111,11 +107,6 @@ class SpscRing {
   void pop() { tail_.store(tail_.load(std::memory_order_relaxed) + 1, std::memory_order_release); }
 
  private:
-  template <class Ready>
-  static void wait_until(Ready ready) {
-    for (Backoff b; !ready();) b.wait();
-  }
-
   std::vector<T> buf_;
   std::size_t mask_;
   std::size_t batch_;

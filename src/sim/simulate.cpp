@@ -348,11 +348,10 @@ class Loop final : public OdeSystem {
   void start_worker();
   void stop_worker();
   void work();
-  bool worker_failed() const { return worker_failed_.load(std::memory_order_acquire); }
 
  public:
   /// true when the grid worker met a point the run must stop at: the result is discarded.
-  bool grid_worker_failed() const { return worker_failed(); }
+  bool worker_failed() const { return worker_failed_.load(std::memory_order_acquire); }
   ~Loop() override {
     try {
       stop_worker();  // only on an exception out of run(): run() stops the worker itself
@@ -1019,7 +1018,7 @@ RunResult simulate(const Scenario& s, const RunOptions& opt) {
   {
     Loop loop(s, opt);
     r = loop.run();
-    if (!loop.grid_worker_failed() || !opt.grid_worker_rerun) return r;
+    if (!loop.worker_failed() || !opt.grid_worker_rerun) return r;
   }
   // The grid worker met a point the run stops at: the sequential run says what happens there.
   RunOptions one = opt;

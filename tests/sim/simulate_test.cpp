@@ -348,20 +348,20 @@ std::string first_difference(const RunResult& a, const RunResult& b) {
   const std::string sa = strip(to_json(a.summary)).dump(), sb = strip(to_json(b.summary)).dump();
   if (sa != sb) return "summary: " + sa + "\n  vs " + sb;
   const Trajectory &A = a.trajectory, &B = b.trajectory;
-  const std::pair<const char*, const std::vector<double>*> cols[][2] = {
-      {{"t", &A.t}, {"t", &B.t}},       {{"x1", &A.x1}, {"x1", &B.x1}},     {{"x2", &A.x2}, {"x2", &B.x2}},
-      {{"xd", &A.xd}, {"xd", &B.xd}},   {{"e1", &A.e1}, {"e1", &B.e1}},     {{"e2", &A.e2}, {"e2", &B.e2}},
-      {{"d", &A.d}, {"d", &B.d}},       {{"dhat", &A.dhat}, {"dhat", &B.dhat}}, {{"u", &A.u}, {"u", &B.u}},
-      {{"varpi", &A.varpi}, {"varpi", &B.varpi}}, {{"V", &A.V}, {"V", &B.V}}};
-  for (const auto& c : cols) {
-    const auto &va = *c[0].second, &vb = *c[1].second;
+  using Col = std::vector<double> Trajectory::*;
+  const std::pair<const char*, Col> cols[] = {
+      {"t", &Trajectory::t},   {"x1", &Trajectory::x1},     {"x2", &Trajectory::x2},     {"xd", &Trajectory::xd},
+      {"e1", &Trajectory::e1}, {"e2", &Trajectory::e2},     {"d", &Trajectory::d},       {"dhat", &Trajectory::dhat},
+      {"u", &Trajectory::u},   {"varpi", &Trajectory::varpi}, {"V", &Trajectory::V}};
+  for (const auto& [name, col] : cols) {
+    const auto &va = A.*col, &vb = B.*col;
     if (va.size() != vb.size())
-      return std::string("trajectory.") + c[0].first + ": " + std::to_string(va.size()) + " vs " +
+      return std::string("trajectory.") + name + ": " + std::to_string(va.size()) + " vs " +
              std::to_string(vb.size()) + " points";
     for (std::size_t i = 0; i < va.size(); ++i)
       if (std::memcmp(&va[i], &vb[i], sizeof(double)) != 0) {
         char buf[160];
-        std::snprintf(buf, sizeof buf, "trajectory.%s[%zu]: %.17g vs %.17g", c[0].first, i, va[i], vb[i]);
+        std::snprintf(buf, sizeof buf, "trajectory.%s[%zu]: %.17g vs %.17g", name, i, va[i], vb[i]);
         return buf;
       }
   }
