@@ -18,3 +18,11 @@ ftaudit_gtest(sim_test
   LIBS ftaudit_core
   ENV FTAUDIT_SOURCE_DIR=${PROJECT_SOURCE_DIR}
   TIMEOUT 120)
+# Outputs a refactoring must not change (tests/answers/output_digests.py): the 18 simulate
+# summaries with their trajectories and events, a 1 000-sample sweep; and its mutated twin
+# (one run's rtol moved), which the comparison must reject.
+add_test(NAME outputs_are_byte_identical_to_the_pinned_digests
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/answers/output_digests.py --ftaudit $<TARGET_FILE:ftaudit> --check)
+add_test(NAME outputs_digest_check_rejects_a_perturbed_run
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/answers/output_digests.py --ftaudit $<TARGET_FILE:ftaudit> --check --perturb)
+set_tests_properties(outputs_digest_check_rejects_a_perturbed_run PROPERTIES WILL_FAIL TRUE)
