@@ -26,6 +26,7 @@
 
 #include <sundials/sundials_context.h>
 
+#include "src/scenario/components.hpp"
 #include "src/sim/observer_track.hpp"
 #include "src/sim/simulate.hpp"
 
@@ -101,7 +102,7 @@ long observer_alone(Example ex, ObserverSolver solver) {
   SUNContext_Create(nullptr, &ctx);
   long steps = 0;
   {
-    ObserverTrack T(ctx, Observer{s.observer}, Plant::truth(s), s.init.dhat, s.sim.rtol, s.sim.atol, s.sim.t_end,
+    ObserverTrack T(ctx, Observer{s.observer}, true_plant(s), s.init.dhat, s.sim.rtol, s.sim.atol, s.sim.t_end,
                     s.sim.max_steps, tuning);
     T.ensure(s.sim.t_end);
     steps = T.steps();

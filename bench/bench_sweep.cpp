@@ -14,7 +14,7 @@
 
 #include "montecarlo/sim_model.hpp"
 #include "montecarlo/sweep.hpp"
-#include "src/sim/scenario.hpp"
+#include "src/scenario/scenario.hpp"
 
 namespace mc = ftaudit::montecarlo;
 namespace sim = ftaudit::sim;

@@ -1,5 +1,7 @@
 #include "montecarlo/checks.hpp"
 
+#include "src/core/stats.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -42,17 +44,7 @@ LineFit fit_line(const std::vector<double>& x, const std::vector<double>& y) {
 
 double median(std::vector<double> v) { return percentile(std::move(v), 0.5); }
 
-double percentile(std::vector<double> v, double q) {
-  v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return std::isnan(x); }), v.end());
-  if (v.empty()) return std::nan("");
-  std::sort(v.begin(), v.end());
-  const double pos = q * static_cast<double>(v.size() - 1);
-  const auto k = static_cast<std::size_t>(std::floor(pos));
-  if (k + 1 >= v.size()) return v.back();
-  const double w = pos - static_cast<double>(k);
-  if (w == 0.0 || !std::isfinite(v[k + 1])) return v[k];
-  return v[k] + w * (v[k + 1] - v[k]);
-}
+double percentile(std::vector<double> v, double q) { return ftaudit::percentile(std::move(v), q); }
 
 static nlohmann::json fit_json(const LineFit& f) {
   return {{"intercept", json_number(f.intercept)}, {"slope", json_number(f.slope)},

@@ -25,7 +25,7 @@
 #include "src/core/cli.hpp"
 #include "src/core/error.hpp"
 #include "src/core/provenance.hpp"
-#include "src/sim/scenario.hpp"
+#include "src/scenario/scenario.hpp"
 
 namespace ftaudit::montecarlo {
 namespace {

@@ -10,10 +10,11 @@
 
 #include "montecarlo/checks.hpp"
 #include "montecarlo/table.hpp"
+#include "src/scenario/components.hpp"
 #include "src/control/observer.hpp"
 #include "src/core/cvode_codes.hpp"
 #include "src/core/error.hpp"
-#include "src/plant/plant.hpp"
+#include "src/model/plant.hpp"
 
 namespace ftaudit::montecarlo {
 
@@ -62,7 +63,7 @@ ObserverRun observer_error_run(const sim::Scenario& s, double d0, bool c2_on, do
   ErrData data;
   data.obs.p = s.observer;
   if (!c2_on) data.obs.p.c2 = 0.0;
-  data.plant = sim::Plant::model(s);
+  data.plant = model_plant(s);
   const double maxd = std::fabs(s.disturbance.a1) + std::fabs(s.disturbance.a2);  // bound of max|d|
   const double band = s.sim.observer_band * (s.example == sim::Example::robot_arm ? maxd / s.plant.J : maxd);
   data.band2 = band * band;

@@ -17,7 +17,7 @@
 #include <optional>
 #include <vector>
 
-#include "src/sim/scenario.hpp"
+#include "src/scenario/scenario.hpp"
 
 namespace ftaudit::montecarlo {
 

@@ -1,5 +1,6 @@
 #include "montecarlo/sim_model.hpp"
 
+#include "src/scenario/components.hpp"
 #include "src/sim/observer_track.hpp"
 
 #include <algorithm>
@@ -146,7 +147,7 @@ SampleResult metrics_of(const sim::Scenario& s, const sim::RunResult& r, const Z
   if (!ok && m.t_final <= 0.0) {
     // Failed before the first step: the simulator's margins are not measurements.
     // Report the initial margins (a failure at t = 0 is not a barrier violation).
-    const auto law = sim::VirtualLaw::from(s);
+    const auto law = make_law(s);
     const double e1 = s.init.x1 - law.ref.xd(0.0);
     mg1 = law.b1.margin(e1), tm1 = 0.0;
     const double a1 = law.alpha1(s.init.x1, 0.0);
@@ -187,7 +188,7 @@ Model make_sim_model(const sim::Scenario& base, const SampleSpace& space, const 
   }
   const bool errors = ie1 >= 0 || ie2 >= 0;
   // e of the base scenario for a coordinate that is not sampled.
-  const auto base_law = sim::VirtualLaw::from(base);
+  const auto base_law = make_law(base);
   const double base_e1 = base.init.x1 - base_law.ref.xd(0.0);
   const double base_e2 = base.init.x2 - base_law.alpha1(base.init.x1, 0.0);
   m.map = [=](const std::vector<double>& c) {
@@ -196,7 +197,7 @@ Model make_sim_model(const sim::Scenario& base, const SampleSpace& space, const 
     out.reserve(2 + others.size());
     for (const auto& [name, k] : others) sim::set_value(s, name, format_number(c[k]));
     if (errors) {
-      const auto law = sim::VirtualLaw::from(s);
+      const auto law = make_law(s);
       const double e1 = ie1 >= 0 ? c[static_cast<std::size_t>(ie1)] : base_e1;
       const double e2 = ie2 >= 0 ? c[static_cast<std::size_t>(ie2)] : base_e2;
       const double x1 = law.ref.xd(0.0) + e1;
@@ -231,7 +232,7 @@ Model make_sim_model(const sim::Scenario& base, const SampleSpace& space, const 
       r.metrics.assign(sim_metric_names().size(), std::nan(""));
       r.status = std::string("invalid_scenario:") + e.field();
       // Margins at t = 0 (a start outside the barrier is a violation at t = 0).
-      const auto law = sim::VirtualLaw::from(s);
+      const auto law = make_law(s);
       const double e1 = s.init.x1 - law.ref.xd(0.0);
       r.metrics[0] = law.b1.margin(e1);
       r.metrics[1] = 0.0;

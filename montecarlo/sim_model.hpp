@@ -35,7 +35,7 @@
 
 #include "montecarlo/sweep.hpp"
 #include "montecarlo/zeno.hpp"
-#include "src/sim/scenario.hpp"
+#include "src/scenario/scenario.hpp"
 #include "src/sim/simulate.hpp"
 
 namespace ftaudit::montecarlo {

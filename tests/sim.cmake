@@ -5,11 +5,11 @@ ftaudit_gtest(core_error_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/core/error_tes
 # Reference closed loop (src/): one executable for plant, control, sim and the simulate CLI.
 ftaudit_gtest(sim_test
   SOURCES
-    ${CMAKE_CURRENT_SOURCE_DIR}/plant/plant_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/model/plant_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/control/barrier_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/control/virtual_law_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/control/trigger_test.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/sim/scenario_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/scenario/scenario_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/sim/simulate_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/sim/plant_solver_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/sim/observer_track_test.cpp

@@ -10,6 +10,7 @@
 
 #include "lemmas/bounds/interval_ops.hpp"
 #include "src/core/error.hpp"
+#include "src/core/text.hpp"
 
 namespace ftaudit::lemmas::bounds {
 namespace {
@@ -48,12 +49,6 @@ Interval enclose(const std::string& field, const std::string& text) {
 
 Interval hull(const Interval& a, const Interval& b) { return boost::numeric::hull(a, b); }
 
-std::string trim(std::string_view s) {
-  const auto b = s.find_first_not_of(" \t");
-  if (b == std::string_view::npos) return {};
-  const auto e = s.find_last_not_of(" \t");
-  return std::string(s.substr(b, e - b + 1));
-}
 
 std::string joined_interval_keys() {
   std::string out;

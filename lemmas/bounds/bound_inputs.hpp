@@ -1,6 +1,6 @@
 #pragma once
 // Inputs of the settling-time bounds (Lemma 1, Theorems 1-2 of Zhang et al.,
-// Actuators 2025, 14, 231): the scenario of src/sim/scenario.hpp is the source of
+// Actuators 2025, 14, 231): the scenario of src/scenario/scenario.hpp is the source of
 // truth for every parameter the bounds share with the closed loop, so
 // `--set key=value` means the same in `ftaudit simulate` and `ftaudit bounds`.
 //
@@ -27,7 +27,7 @@
 #include "lemmas/bounds/theorem1.hpp"
 #include "lemmas/bounds/theorem2.hpp"
 #include "lemmas/interval/interval.hpp"
-#include "src/sim/scenario.hpp"
+#include "src/scenario/scenario.hpp"
 
 namespace ftaudit::lemmas::bounds {
 

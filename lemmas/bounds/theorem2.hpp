@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "lemmas/bounds/lemma1.hpp"
+#include "src/core/ipow.hpp"
 #include "lemmas/bounds/scalar_ops.hpp"
 #include "lemmas/bounds/theorem1.hpp"
 
@@ -48,12 +49,6 @@ struct ControllerParams {
   T dtilde_bound;     // bound on |dt| after T1 (Theorem 1's residual set), corrected rho
 };
 
-template <class T>
-T ipow(const T& x, int k) {
-  T y(1);
-  for (int i = 0; i < k; ++i) y = y * x;
-  return y;
-}
 
 template <class T>
 T min_of(const std::vector<T>& xs) {

@@ -1,12 +1,12 @@
 #pragma once
-// `ftaudit simulate`: builds one Scenario (src/sim/scenario.hpp) from
+// `ftaudit simulate`: builds one Scenario (src/scenario/scenario.hpp) from
 //   --example -> --replay DIR:INDEX -> --config FILE -> --monitor/--trigger -> --set key=value (in order),
 // runs simulate() (src/sim/simulate.hpp) and writes DIR/trajectory.csv, DIR/events.csv,
 // DIR/summary.json, DIR/scenario.toml (lossless); --json prints the summary on stdout.
 #include <string>
 #include <vector>
 
-#include "src/sim/scenario.hpp"
+#include "src/scenario/scenario.hpp"
 
 namespace ftaudit::sim {
 

@@ -14,7 +14,7 @@
 #include <cmath>
 
 #include "src/control/sigpow.hpp"
-#include "src/sim/scenario.hpp"
+#include "src/model/params.hpp"
 
 namespace ftaudit::sim {
 

@@ -9,9 +9,12 @@
 // Dual overloads propagate d/dx sig^p(x) = p |x|^{p-1} x' (x' = 0 gives 0).
 #include <cmath>
 
-#include "src/control/dual.hpp"
+#include "src/core/dual.hpp"
+#include "src/core/ipow.hpp"
 
 namespace ftaudit::sim {
+
+using ftaudit::ipow;
 
 /// a^p for a >= 0, with the exponents the paper's examples use (1/2, -1/2, 3/2, 1, 2, 3)
 /// by sqrt and products (2-10x cheaper than pow; within 1.5 ulp of the exact value).
@@ -49,12 +52,6 @@ inline Dual sigpow(Dual x, double p) {
   if (p == 1.0) return x;  // the same numbers (m = x.v, m / x.v = 1) without a division
   const double m = upow(x.v, p);
   return {m, p * (m / x.v) * x.d};
-}
-template <class T>
-inline T ipow(T x, int n) {
-  T y(1.0);
-  for (int i = 0; i < n; ++i) y = y * x;
-  return y;
 }
 
 }  // namespace ftaudit::sim

@@ -8,13 +8,13 @@
 //   u_bar  = g2^{-1} ( -k21 Omega2^{(v-1)/2} sig^{r(v-1)+1}(e2) - k22 Omega2^{(w-1)/2} sig^{r(w-1)+1}(e2)
 //                       - f2 + alpha_1' - 1/(2r) Omega2^{-1} Omega1 g1 e2 - d_hat )  (eq. 55)
 // alpha_1' = d/dt alpha_1(x1(t), t) along x1' = f1 + g1 x2 (controller's model) is
-// computed exactly by forward-mode AD (src/control/dual.hpp).
+// computed exactly by forward-mode AD (src/core/dual.hpp).
 // The finite-time design (Design::finite_time) drops the w-terms (k12 = k22 = 0).
 #include "src/control/barrier.hpp"
-#include "src/control/dual.hpp"
+#include "src/core/dual.hpp"
 #include "src/control/sigpow.hpp"
-#include "src/plant/plant.hpp"
-#include "src/sim/scenario.hpp"
+#include "src/model/plant.hpp"
+#include "src/model/params.hpp"
 
 namespace ftaudit::sim {
 
@@ -29,22 +29,24 @@ struct VirtualLaw {
   // (2r-1)/(2r) and 1/(2r), computed once by from() (the same divisions as in the formulas)
   double young_c = 0.5, inv_2r = 0.5;
 
-  static VirtualLaw from(const Scenario& s) {
+  /// The laws of the controller's model plant with reference, barriers and gains.
+  static VirtualLaw from(const Plant& model, const ReferenceParams& ref, const BarrierParams& b,
+                         const ControlParams& c) {
     VirtualLaw L;
-    L.model = Plant::model(s);
-    L.ref = Reference{s.reference.amplitude, s.reference.omega};
-    L.r = s.control.r;
+    L.model = model;
+    L.ref = Reference{ref.amplitude, ref.omega};
+    L.r = c.r;
     L.young_c = (2.0 * L.r - 1.0) / (2.0 * L.r);
     L.inv_2r = 1.0 / (2.0 * L.r);
-    L.b1 = Barrier{s.barrier.ka1, s.barrier.kb1, s.control.r};
-    L.b2 = Barrier{s.barrier.ka2, s.barrier.kb2, s.control.r};
-    L.k11 = s.control.k11;
-    L.k21 = s.control.k21;
-    const bool ft = s.control.design == Design::finite_time;
-    L.k12 = ft ? 0.0 : s.control.k12;
-    L.k22 = ft ? 0.0 : s.control.k22;
-    L.v = s.control.v;
-    L.w = s.control.w;
+    L.b1 = Barrier{b.ka1, b.kb1, c.r};
+    L.b2 = Barrier{b.ka2, b.kb2, c.r};
+    L.k11 = c.k11;
+    L.k21 = c.k21;
+    const bool ft = c.design == Design::finite_time;
+    L.k12 = ft ? 0.0 : c.k12;
+    L.k22 = ft ? 0.0 : c.k22;
+    L.v = c.v;
+    L.w = c.w;
     return L;
   }
 

@@ -55,7 +55,7 @@
 #include <sundials/sundials_matrix.h>
 
 #include "src/control/observer.hpp"
-#include "src/plant/plant.hpp"
+#include "src/model/plant.hpp"
 
 namespace ftaudit::sim {
 

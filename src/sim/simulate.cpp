@@ -1,3 +1,4 @@
+#include "src/scenario/components.hpp"
 #include "src/sim/simulate.hpp"
 
 #include <algorithm>
@@ -22,7 +23,7 @@
 #include "src/core/provenance.hpp"
 #include "src/core/spsc_ring.hpp"
 #include "src/core/worker_thread.hpp"
-#include "src/plant/plant.hpp"
+#include "src/model/plant.hpp"
 #include "src/sim/observer_track.hpp"
 #include "src/sim/plant_solver.hpp"
 
@@ -139,10 +140,10 @@ class Loop final : public OdeSystem {
   Loop(const Scenario& s, const RunOptions& o)
       : s_(s),
         opt_(o),
-        truth_(Plant::truth(s)),
+        truth_(true_plant(s)),
         truth_is_model_(s.plant.f1_scale == 1.0 && s.plant.g1_scale == 1.0 && s.plant.f2_scale == 1.0 &&
                         s.plant.g2_scale == 1.0),
-        law_(VirtualLaw::from(s)),
+        law_(make_law(s)),
         trig_{s.trigger, s.control.r},
         trigm_(s.sim.trig == TrigMath::libmvec && libmvec_available() ? TrigMath::libmvec : TrigMath::libm),
         obs_{s.observer},

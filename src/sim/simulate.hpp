@@ -17,7 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "src/sim/scenario.hpp"
+#include "src/scenario/scenario.hpp"
 
 namespace ftaudit::sim {
 

@@ -1,3 +1,4 @@
+#include "src/scenario/components.hpp"
 #include "src/control/virtual_law.hpp"
 
 #include <gtest/gtest.h>
@@ -6,7 +7,7 @@
 #include <random>
 
 #include "src/control/sigpow.hpp"
-#include "src/sim/scenario.hpp"
+#include "src/scenario/scenario.hpp"
 
 using namespace ftaudit::sim;
 
@@ -29,7 +30,7 @@ TEST(VirtualLaw, Alpha1DotMatchesHighOrderFiniteDifferenceAlongTheFlow) {
       s.control.r = r;
       s.barrier.ka1 = 0.8;
       s.barrier.kb1 = 1.1;  // asymmetric
-      const VirtualLaw L = VirtualLaw::from(s);
+      const VirtualLaw L = make_law(s);
       std::mt19937_64 rng(42 + static_cast<unsigned>(r));
       std::uniform_real_distribution<double> Ut(0.0, 20.0), Ue(-0.7, 1.0), Ux2(-3.0, 3.0);
       int checked = 0;
@@ -52,7 +53,7 @@ TEST(VirtualLaw, Alpha1DotMatchesHighOrderFiniteDifferenceAlongTheFlow) {
 
 TEST(VirtualLaw, Alpha1SatisfiesEq33WithEquality) {
   const Scenario s = default_scenario(Example::numerical);
-  const VirtualLaw L = VirtualLaw::from(s);
+  const VirtualLaw L = make_law(s);
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> Ut(0.0, 20.0), Ue(-0.85, 0.85), Ux2(-3.0, 3.0);
   for (int i = 0; i < 200; ++i) {
@@ -66,7 +67,7 @@ TEST(VirtualLaw, Alpha1SatisfiesEq33WithEquality) {
 
 TEST(VirtualLaw, MutatedYoungSignBreaksEq33) {
   const Scenario s = default_scenario(Example::numerical);
-  VirtualLaw L = VirtualLaw::from(s);
+  VirtualLaw L = make_law(s);
   L.young_sign = +1.0;
   const double t = 1.0, x1 = std::sin(1.0) + 0.3, x2 = 0.2;
   const auto E = L.eval(t, x1, x2, 0.0);
@@ -77,7 +78,7 @@ TEST(VirtualLaw, MutatedYoungSignBreaksEq33) {
 TEST(VirtualLaw, FiniteTimeDesignDropsTheWTerms) {
   Scenario s = default_scenario(Example::numerical);
   s.control.design = Design::finite_time;
-  const VirtualLaw L = VirtualLaw::from(s);
+  const VirtualLaw L = make_law(s);
   EXPECT_EQ(L.k12, 0.0);
   EXPECT_EQ(L.k22, 0.0);
   EXPECT_EQ(L.k11, 5.0);
@@ -89,7 +90,7 @@ TEST(VirtualLaw, DecayTermsAreThePapersOmegaAndErrorPowers) {
   for (int r : {1, 2, 3}) {
     Scenario s = default_scenario(Example::numerical);
     s.control.r = r;
-    const VirtualLaw L = VirtualLaw::from(s);
+    const VirtualLaw L = make_law(s);
     std::mt19937_64 rng(11 + r);
     std::uniform_real_distribution<double> U1(-0.89, 0.89), U2(-5.9, 5.9);
     for (int i = 0; i < 300; ++i) {

@@ -11,8 +11,9 @@
 #include "montecarlo/checks.hpp"
 #include "montecarlo/falsify.hpp"
 #include "montecarlo/sweep.hpp"
+#include "src/scenario/components.hpp"
 #include "src/control/virtual_law.hpp"
-#include "src/sim/scenario.hpp"
+#include "src/scenario/scenario.hpp"
 
 namespace mc = ftaudit::montecarlo;
 namespace sim = ftaudit::sim;
@@ -81,7 +82,7 @@ TEST(SimSweep, SampledInitialStatesMapToTheRequestedErrors) {
   for (std::uint64_t i = 0; i < c.n; ++i) {
     const auto r = mc::make_sample(c, model, i);
     const auto s = mc::apply_overrides(base, model.set_keys, r.set);
-    const auto law = sim::VirtualLaw::from(s);
+    const auto law = make_law(s);
     EXPECT_DOUBLE_EQ(s.init.x1 - law.ref.xd(0.0), r.coords[0]);
     EXPECT_NEAR(s.init.x2 - law.alpha1(s.init.x1, 0.0), r.coords[1], 1e-12 * (1 + std::fabs(r.coords[1])));
     EXPECT_EQ(s.init.dhat, r.coords[2]);

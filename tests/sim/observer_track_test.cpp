@@ -1,5 +1,6 @@
 // ObserverTrack (src/sim/observer_track.hpp): the literal FTDO integrated on its own.
 // One contract suite, run over both integrators (sim.observer_solver = cvode | radau5).
+#include "src/scenario/components.hpp"
 #include "src/sim/observer_track.hpp"
 
 #include <gtest/gtest.h>
@@ -14,7 +15,7 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
-#include "src/sim/scenario.hpp"
+#include "src/scenario/scenario.hpp"
 
 namespace {
 using namespace ftaudit::sim;
@@ -31,7 +32,7 @@ double reference_dhat(const Scenario& s, double dhat0, double t_out) {
   struct U {
     Plant P;
     Observer O;
-  } u{Plant::truth(s), Observer{s.observer}};
+  } u{true_plant(s), Observer{s.observer}};
   Ctx c;
   N_Vector y = N_VNew_Serial(1, c.ctx);
   NV_Ith_S(y, 0) = dhat0;
@@ -70,7 +71,7 @@ class ObserverTrackContract : public ::testing::TestWithParam<ObserverSolver> {
 TEST_P(ObserverTrackContract, DenseOutputAgreesWithAnIndependentTightSolutionOfTheDhatEquation) {
   const Scenario s = default_scenario(Example::numerical);
   Ctx c;
-  ObserverTrack T(c.ctx, Observer{s.observer}, Plant::truth(s), 0.0, 1e-8, 1e-10, 5.0, 1000000, tuning());
+  ObserverTrack T(c.ctx, Observer{s.observer}, true_plant(s), 0.0, 1e-8, 1e-10, 5.0, 1000000, tuning());
   ASSERT_TRUE(T.ensure(5.0)) << T.message();
   EXPECT_EQ(T.reached(), 5.0);
   for (double t : {0.0, 0.013, 0.1, 0.77, 2.5, 4.999, 5.0}) {
@@ -85,7 +86,7 @@ TEST_P(ObserverTrackContract, AWrongInitialValueIsDetectedByTheSameComparison) {
   // mutated twin of the test above: the track starts from d_hat(0) = 0.5, the reference from 0.
   const Scenario s = default_scenario(Example::numerical);
   Ctx c;
-  ObserverTrack T(c.ctx, Observer{s.observer}, Plant::truth(s), 0.5, 1e-8, 1e-10, 1.0, 1000000, tuning());
+  ObserverTrack T(c.ctx, Observer{s.observer}, true_plant(s), 0.5, 1e-8, 1e-10, 1.0, 1000000, tuning());
   ASSERT_TRUE(T.ensure(0.01));
   EXPECT_GT(std::fabs(T.dhat(0.005) - reference_dhat(s, 0.0, 0.005)), 1e-3);
 }
@@ -93,7 +94,7 @@ TEST_P(ObserverTrackContract, AWrongInitialValueIsDetectedByTheSameComparison) {
 TEST_P(ObserverTrackContract, IntegratesOnDemandAndAnswersEarlierTimesFromTheStoredSteps) {
   const Scenario s = default_scenario(Example::numerical);
   Ctx c;
-  ObserverTrack T(c.ctx, Observer{s.observer}, Plant::truth(s), -0.3, 1e-8, 1e-10, 20.0, 1000000, tuning());
+  ObserverTrack T(c.ctx, Observer{s.observer}, true_plant(s), -0.3, 1e-8, 1e-10, 20.0, 1000000, tuning());
   ASSERT_TRUE(T.ensure(1.0));
   EXPECT_GE(T.reached(), 1.0);
   EXPECT_LT(T.reached(), 20.0);
@@ -127,7 +128,7 @@ TEST_P(ObserverTrackContract, AFedTrackHasTheIntegratingTracksStepsCountsAndBits
   const Scenario s = default_scenario(Example::numerical);
   Ctx c;
   auto make = [&] {
-    return std::make_unique<ObserverTrack>(c.ctx, Observer{s.observer}, Plant::truth(s), 0.1, 1e-8, 1e-10, 20.0,
+    return std::make_unique<ObserverTrack>(c.ctx, Observer{s.observer}, true_plant(s), 0.1, 1e-8, 1e-10, 20.0,
                                            1000000, tuning());
   };
   auto alone = make(), src = make(), fed = make(), src2 = make(), fed2 = make();
@@ -167,13 +168,13 @@ TEST_P(ObserverTrackContract, AFedTrackReportsTheFeedsFailureAndRefusesAReferenc
     }
     std::string failure_message() override { return "observer integration failed at t = 0.25"; }
   } failing;
-  ObserverTrack T(c.ctx, Observer{s.observer}, Plant::truth(s), 0.0, 1e-8, 1e-10, 1.0, 1000, tuning());
+  ObserverTrack T(c.ctx, Observer{s.observer}, true_plant(s), 0.0, 1e-8, 1e-10, 1.0, 1000, tuning());
   T.feed_from(&failing);
   EXPECT_FALSE(T.ensure(0.5));
   EXPECT_EQ(T.code(), -4);
   EXPECT_EQ(T.message(), "observer integration failed at t = 0.25");
-  ObserverTrack R(c.ctx, Observer{s.observer}, Plant::truth(s), 0.0, 1e-8, 1e-10, 1.0, 1000, tuning());
-  R.set_reference(ObserverReferenceCache::build(Observer{s.observer}, Plant::truth(s), 1e-8, 1e-10, 1.0, 1000,
+  ObserverTrack R(c.ctx, Observer{s.observer}, true_plant(s), 0.0, 1e-8, 1e-10, 1.0, 1000, tuning());
+  R.set_reference(ObserverReferenceCache::build(Observer{s.observer}, true_plant(s), 1e-8, 1e-10, 1.0, 1000,
                                                 GetParam()));
   EXPECT_THROW(R.feed_from(&failing), std::logic_error);
 }
@@ -181,7 +182,7 @@ TEST_P(ObserverTrackContract, AFedTrackReportsTheFeedsFailureAndRefusesAReferenc
 TEST_P(ObserverTrackContract, ReportsTooMuchWorkWithItsName) {
   const Scenario s = default_scenario(Example::numerical);
   Ctx c;
-  ObserverTrack T(c.ctx, Observer{s.observer}, Plant::truth(s), 0.0, 1e-8, 1e-10, 20.0, 5, tuning());
+  ObserverTrack T(c.ctx, Observer{s.observer}, true_plant(s), 0.0, 1e-8, 1e-10, 20.0, 5, tuning());
   EXPECT_FALSE(T.ensure(20.0));
   const std::string name = GetParam() == ObserverSolver::cvode ? "CV_TOO_MUCH_WORK" : "RADAU5_TOO_MUCH_WORK";
   EXPECT_NE(T.message().find(name), std::string::npos) << T.message();
@@ -195,7 +196,7 @@ TEST_P(ObserverTrackContract, ADisturbanceWithoutAnyZeroOfItsDerivativeIsFollowe
   Scenario s = default_scenario(Example::robot_arm);
   s.observer.kd = 40.0;
   Ctx c;
-  ObserverTrack T(c.ctx, Observer{s.observer}, Plant::truth(s), 3.0, 1e-8, 1e-10, 3.0, 1000000, tuning());
+  ObserverTrack T(c.ctx, Observer{s.observer}, true_plant(s), 3.0, 1e-8, 1e-10, 3.0, 1000000, tuning());
   ASSERT_TRUE(T.ensure(3.0)) << T.message();
   for (double t : {0.001, 0.05, 0.3, 1.7, 3.0}) EXPECT_NEAR(T.dhat(t), reference_dhat(s, 3.0, t), 2e-7) << "t = " << t;
 }
@@ -213,9 +214,9 @@ TEST(ObserverTrack, Radau5IsMoreAccurateThanCvodeAtTheSameToleranceWithFewerStep
   Ctx c;
   ObserverTrack::Tuning tr;
   tr.solver = ObserverSolver::radau5;
-  ObserverTrack C(c.ctx, Observer{s.observer}, Plant::truth(s), 0.0, 1e-8, 1e-10, 5.0, 1000000, {});
-  ObserverTrack R(c.ctx, Observer{s.observer}, Plant::truth(s), 0.0, 1e-8, 1e-10, 5.0, 1000000, tr);
-  ObserverTrack ref(c.ctx, Observer{s.observer}, Plant::truth(s), 0.0, 1e-12, 1e-14, 5.0, 100000000, {});
+  ObserverTrack C(c.ctx, Observer{s.observer}, true_plant(s), 0.0, 1e-8, 1e-10, 5.0, 1000000, {});
+  ObserverTrack R(c.ctx, Observer{s.observer}, true_plant(s), 0.0, 1e-8, 1e-10, 5.0, 1000000, tr);
+  ObserverTrack ref(c.ctx, Observer{s.observer}, true_plant(s), 0.0, 1e-12, 1e-14, 5.0, 100000000, {});
   ASSERT_TRUE(C.ensure(5.0) && R.ensure(5.0) && ref.ensure(5.0));
   double ec = 0.0, er = 0.0;
   for (int k = 0; k <= 400; ++k) {
@@ -250,7 +251,7 @@ TEST_P(ObserverSpliceContract, AHandedOverTrackAgreesWithTheTrackIntegratedAlone
   tuning.solver = GetParam();
   const Scenario s = default_scenario(Example::numerical);
   const Observer O{s.observer};
-  const Plant P = Plant::truth(s);
+  const Plant P = true_plant(s);
   auto ref = ObserverReferenceCache::build(O, P, 1e-8, 1e-10, 20.0, 1000000, GetParam());
   ASSERT_TRUE(ref);
   for (double dhat0 : {-1.0, -0.2, 0.0, 0.35, 1.0, 50.0}) {
@@ -281,10 +282,10 @@ TEST(ObserverSplice, AReferenceForAnotherDisturbanceIsNeverUsed) {
   // mutated twin: the reference is the solution for a1 = 0.2 instead of 0.1.
   Scenario s = default_scenario(Example::numerical);
   const Observer O{s.observer};
-  const Plant P = Plant::truth(s);
+  const Plant P = true_plant(s);
   Scenario wrong = s;
   wrong.disturbance.a1 = 0.2;
-  auto ref = ObserverReferenceCache::build(O, Plant::truth(wrong), 1e-8, 1e-10, 20.0, 1000000);
+  auto ref = ObserverReferenceCache::build(O, true_plant(wrong), 1e-8, 1e-10, 20.0, 1000000);
   ASSERT_TRUE(ref);
   Ctx c;
   ObserverTrack alone(c.ctx, O, P, 0.3, 1e-8, 1e-10, 20.0, 1000000, {});
@@ -299,7 +300,7 @@ TEST(ObserverSplice, AReferenceForAnotherDisturbanceIsNeverUsed) {
 TEST(ObserverSplice, TheCacheGivesTheBitsAFreshBuildGives) {
   const Scenario s = default_scenario(Example::robot_arm);
   const Observer O{s.observer};
-  const Plant P = Plant::truth(s);
+  const Plant P = true_plant(s);
   ObserverReferenceCache cache;
   auto a = cache.get(O, P, 1e-8, 1e-10, 5.0, 1000000);
   auto b = cache.get(O, P, 1e-8, 1e-10, 5.0, 1000000);

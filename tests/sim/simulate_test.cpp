@@ -1,3 +1,4 @@
+#include "src/scenario/components.hpp"
 #include "src/sim/simulate.hpp"
 #include "src/sim/observer_track.hpp"
 
@@ -149,7 +150,7 @@ FdCheck fd_check(Mutation m) {
   o.mutation = m;
   const RunResult r = simulate(s, o);
   EXPECT_EQ(r.summary.status, RunStatus::ok) << r.summary.message;
-  VirtualLaw L = VirtualLaw::from(s);
+  VirtualLaw L = make_law(s);
   if (m == Mutation::flip_alpha1_young_sign) L.young_sign = +1.0;
   const auto& T = r.trajectory;
   const double h = s.sim.output_dt;
@@ -168,7 +169,7 @@ FdCheck fd_check(Mutation m) {
     const double dV2 = fd([&](std::size_t k) { return L.b2.V(T.e2[k]); });
     const auto E = L.eval(t, T.x1[i], T.x2[i], T.dhat[i]);
     const double e33 = L.eq33(E);  // the paper's expression, never mutated
-    const Plant P = Plant::truth(s);
+    const Plant P = true_plant(s);
     const double u = T.u[i];
     const double e56_V2 = E.Omega2 * E.e2 * (P.f2(T.x1[i], T.x2[i]) + P.g2(T.x1[i], T.x2[i]) * u + T.d[i] - E.alpha1_dot);
     c.worst_v1 = std::max(c.worst_v1, std::fabs(dV1 - e33) / (1.0 + std::fabs(e33)));

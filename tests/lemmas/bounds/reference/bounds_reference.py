@@ -3,7 +3,7 @@
 
 Evaluates the corrected and printed settling-time formulas of docs/bounds.md at the
 paper's parameters (Zhang et al., Actuators 2025, 14, 231, Sec. 4.1; unspecified
-iota = 0.5, varsigma = 1.5 as in src/sim/scenario.hpp), with D1 = 0.11 pi exactly:
+iota = 0.5, varsigma = 1.5 as in src/scenario/scenario.hpp), with D1 = 0.11 pi exactly:
 d'(t) = 0.04 pi cos(0.4 pi t) - 0.07 pi sin(0.7 pi t) reaches the trivial bound
 0.04 pi + 0.07 pi at t = 5 s (cos 2pi = 1, sin 3.5pi = -1).
 

@@ -1,4 +1,4 @@
-#include "src/sim/scenario.hpp"
+#include "src/scenario/scenario.hpp"
 
 #include <gtest/gtest.h>
 

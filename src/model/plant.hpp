@@ -15,9 +15,9 @@
 // and right-hand-side call, where separate sin and cos calls were a fifth of the run.
 #include <cmath>
 
-#include "src/control/dual.hpp"
+#include "src/core/dual.hpp"
 #include "src/core/vector_trig.hpp"
-#include "src/sim/scenario.hpp"
+#include "src/model/params.hpp"
 
 namespace ftaudit::sim {
 
@@ -39,16 +39,15 @@ struct Plant {
   DisturbanceParams dist;
   double sf1 = 1.0, sg1 = 1.0, sf2 = 1.0, sg2 = 1.0;  // 1 for the model
 
-  static Plant model(const Scenario& s) {
-    Plant pl{s.example, s.plant, s.disturbance};
-    return pl;
-  }
-  static Plant truth(const Scenario& s) {
-    Plant pl{s.example, s.plant, s.disturbance};
-    pl.sf1 = s.plant.f1_scale;
-    pl.sg1 = s.plant.g1_scale;
-    pl.sf2 = s.plant.f2_scale;
-    pl.sg2 = s.plant.g2_scale;
+  /// What the controller believes (no scaling).
+  static Plant model(Example ex, const PlantParams& p, const DisturbanceParams& d) { return Plant{ex, p, d}; }
+  /// The simulated plant: f_i, g_i scaled by PlantParams::*_scale.
+  static Plant truth(Example ex, const PlantParams& p, const DisturbanceParams& d) {
+    Plant pl{ex, p, d};
+    pl.sf1 = p.f1_scale;
+    pl.sg1 = p.g1_scale;
+    pl.sf2 = p.f2_scale;
+    pl.sg2 = p.g2_scale;
     return pl;
   }
 

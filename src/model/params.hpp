@@ -1,20 +1,14 @@
 #pragma once
-// One scenario = every parameter of one closed-loop run of Zhang et al. (2025),
-// Actuators 14, 231: plant (Sec. 4.1 eq. numerical example / Sec. 4.2 arm
-// J q'' + B q' + mgl sin q = u + d), barrier bounds k_a,k_b of the BLF (eqs. 28, 31),
-// gains of alpha_1 (eq. 32) and u_bar (eq. 55), the FTDO (eq. 18), the event
-// trigger (eqs. 47-49), the monitoring scheme, solver tolerances and initial state.
-// Defaults are the values printed in Section 4; parameters the paper leaves out
-// (iota, varsigma, lambda_1..4, epsilon, solver, monitoring) are documented in
-// docs/reconstruction.md. Keys are dotted ("control.v", "init.x1") and are the
-// same in TOML files (table "control", key "v"), `--set key=value` and JSON.
-#include <filesystem>
-#include <string>
-#include <string_view>
-#include <vector>
-
-#include <nlohmann/json.hpp>
-
+// Every parameter of one closed-loop run of Zhang et al. (2025), Actuators 14, 231, as plain
+// structs with their one set of defaults: plant (Sec. 4.1 numerical example / Sec. 4.2 arm
+// J q'' + B q' + mgl sin q = u + d), barrier bounds k_a, k_b of the BLF (eqs. 28, 31), gains of
+// alpha_1 (eq. 32) and u_bar (eq. 55), the FTDO (eq. 18), the event trigger (eqs. 47-49), the
+// reference, the disturbance, the initial state and the simulation settings.
+// Defaults are the values printed in Section 4; parameters the paper leaves out (iota,
+// varsigma, lambda_1..4, epsilon, solver, monitoring) are documented in docs/reconstruction.md.
+// Each component takes only its own struct; src/scenario/ aggregates them (Scenario), names
+// them (dotted keys), reads and writes them (TOML, JSON) and checks their ranges.
+// A leaf: includes nothing of ftaudit's but src/core.
 #include "src/core/vector_trig.hpp"
 
 namespace ftaudit::sim {
@@ -95,51 +89,5 @@ struct SimParams {
   // same bits everywhere) or its vector libmvec (<= 4 ulp; src/core/vector_trig.hpp)
   ftaudit::TrigMath trig = ftaudit::TrigMath::libm;
 };
-
-struct Scenario {
-  Example example = Example::numerical;
-  PlantParams plant;
-  BarrierParams barrier;
-  ControlParams control;
-  ReferenceParams reference;
-  ObserverParams observer;
-  TriggerParams trigger;
-  DisturbanceParams disturbance;
-  InitialState init;
-  SimParams sim;
-};
-
-/// The paper's scenario for each example (Sec. 4.1; Sec. 4.2: x1(0) = 0.5).
-Scenario default_scenario(Example ex);
-
-/// Sets one dotted key from text (`--set key=value`, TOML leaves).
-/// Unknown key or unparsable value -> InvalidParameter(field, value, allowed).
-/// Range checks are done by validate().
-void set_value(Scenario& s, std::string_view key, std::string_view value);
-
-/// Every key in canonical order with its current value as text (%.17g).
-std::vector<std::pair<std::string, std::string>> key_values(const Scenario& s);
-
-/// Description of every key: {key, allowed range / meaning} in canonical order.
-std::vector<std::pair<std::string, std::string>> key_help();
-
-/// Loads TOML (tables plant, barrier, control, reference, observer, trigger,
-/// disturbance, init, sim; top-level `example`) over `base`. Malformed file,
-/// unknown key -> InvalidParameter.
-Scenario load_scenario_toml(const std::filesystem::path& file, Scenario base);
-Scenario parse_scenario_toml(std::string_view text, Scenario base, const std::string& origin = "toml");
-
-/// Every range check (v in (0,1), w > 1, bounds > 0, rho in [0,1), kappa > 0,
-/// initial e1, e2 inside the barrier, ...). Throws InvalidParameter.
-void validate(const Scenario& s);
-
-/// Lossless TOML (doubles as %.17g); load_scenario_toml(to_toml(s)) == s.
-std::string to_toml(const Scenario& s);
-nlohmann::json to_json(const Scenario& s);
-
-std::string to_string(Example);
-std::string to_string(Monitor);
-std::string to_string(TriggerMode);
-Example parse_example(std::string_view);  // "numerical" | "robot-arm" (also robot_arm)
 
 }  // namespace ftaudit::sim

@@ -1,4 +1,5 @@
-#include "src/plant/plant.hpp"
+#include "src/scenario/components.hpp"
+#include "src/model/plant.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +8,7 @@
 using namespace ftaudit::sim;
 
 TEST(Plant, NumericalExampleHasTheSection41Functions) {
-  const Plant p = Plant::model(default_scenario(Example::numerical));
+  const Plant p = model_plant(default_scenario(Example::numerical));
   const double x1 = 0.4, x2 = -0.7;
   EXPECT_DOUBLE_EQ(p.f1(x1), std::sin(x1) + 0.1 * std::cos(x1));
   EXPECT_DOUBLE_EQ(p.g1(x1), 1 + 0.3 * std::sin(x1) + 0.5 * std::cos(x1));
@@ -19,7 +20,7 @@ TEST(Plant, NumericalExampleHasTheSection41Functions) {
 TEST(Plant, RobotArmIsJqddotPlusBqdotPlusMglSinqEqualsUPlusD) {
   Scenario s = default_scenario(Example::robot_arm);
   EXPECT_EQ(s.init.x1, 0.5);
-  const Plant p = Plant::model(s);
+  const Plant p = model_plant(s);
   const double x1 = 0.3, x2 = 0.2, u = 1.7, t = 2.0;
   const double qdd = p.f2(x1, x2) + p.g2(x1, x2) * u + p.d(t);
   const double draw = 0.1 * std::sin(0.4 * M_PI * t) + 0.1 * std::cos(0.7 * M_PI * t);
@@ -30,7 +31,7 @@ TEST(Plant, RobotArmIsJqddotPlusBqdotPlusMglSinqEqualsUPlusD) {
 
 TEST(Plant, DerivativesMatchFiniteDifferences) {
   for (Example ex : {Example::numerical, Example::robot_arm}) {
-    const Plant p = Plant::truth(default_scenario(ex));
+    const Plant p = true_plant(default_scenario(ex));
     const double h = 1e-6, x1 = 0.37, x2 = -0.41, t = 3.3;
     EXPECT_NEAR(p.df1(x1), (p.f1(x1 + h) - p.f1(x1 - h)) / (2 * h), 1e-8);
     EXPECT_NEAR(p.dg1(x1), (p.g1(x1 + h) - p.g1(x1 - h)) / (2 * h), 1e-8);
@@ -45,7 +46,7 @@ TEST(Plant, TruthScalesTheModelMultiplicatively) {
   Scenario s = default_scenario(Example::numerical);
   s.plant.f1_scale = 1.5;
   s.plant.g2_scale = 0.5;
-  const Plant m = Plant::model(s), t = Plant::truth(s);
+  const Plant m = model_plant(s), t = true_plant(s);
   EXPECT_DOUBLE_EQ(t.f1(0.2), 1.5 * m.f1(0.2));
   EXPECT_DOUBLE_EQ(t.g2(0.2, 0.1), 0.5 * m.g2(0.2, 0.1));
   EXPECT_DOUBLE_EQ(t.g1(0.2), m.g1(0.2));
@@ -62,7 +63,7 @@ TEST(Plant, OneSincosFormsGiveTheSeparateFunctionsBitForBit) {
     s.plant.g1_scale = 0.9;
     s.plant.f2_scale = 0.7;
     s.plant.g2_scale = 1.1;
-    for (const Plant& p : {Plant::model(s), Plant::truth(s)})
+    for (const Plant& p : {model_plant(s), true_plant(s)})
       for (int i = -200; i <= 200; ++i) {
         const double x1 = 0.0173 * i, x2 = -0.031 * i + 0.2;
         const Plant::AtX1 a = p.at_x1(x1);

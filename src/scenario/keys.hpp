@@ -1,0 +1,33 @@
+#pragma once
+// The table of dotted scenario keys (internal to src/scenario/): one entry per key with its
+// kind, help text and member access. set_value(), key_values(), to_toml() and to_json()
+// all read it, so a key exists in every format or in none.
+#include <string>
+#include <vector>
+
+#include "src/scenario/scenario.hpp"
+
+namespace ftaudit::sim::detail {
+
+enum class Kind { real, integer, boolean, choice };
+
+struct Key {
+  const char* name;
+  Kind kind;
+  const char* help;
+  double& (*real)(Scenario&) = nullptr;
+  int& (*integer)(Scenario&) = nullptr;
+  long& (*longint)(Scenario&) = nullptr;
+  bool& (*boolean)(Scenario&) = nullptr;
+  // choice: get/set through strings
+  std::string (*get_choice)(const Scenario&) = nullptr;
+  bool (*set_choice)(Scenario&, std::string_view) = nullptr;
+  const char* choices = "";
+};
+
+const std::vector<Key>& keys();
+const Key* find_key(std::string_view name);
+/// "example, plant.J, ..." for error messages.
+std::string all_key_names();
+
+}  // namespace ftaudit::sim::detail

@@ -1,0 +1,64 @@
+#pragma once
+// One scenario = every parameter of one closed-loop run: the aggregate of the parameter
+// structs of src/model/params.hpp (which hold the defaults). This layer is the only code that
+// knows the configuration format: dotted keys ("control.v", "init.x1"), the same in TOML files
+// (table "control", key "v"), `--set key=value` and JSON (src/scenario/keys.cpp, toml_io.cpp,
+// json_io.cpp), and validate() (validate.cpp).
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "src/model/params.hpp"
+
+namespace ftaudit::sim {
+
+struct Scenario {
+  Example example = Example::numerical;
+  PlantParams plant;
+  BarrierParams barrier;
+  ControlParams control;
+  ReferenceParams reference;
+  ObserverParams observer;
+  TriggerParams trigger;
+  DisturbanceParams disturbance;
+  InitialState init;
+  SimParams sim;
+};
+
+/// The paper's scenario for each example (Sec. 4.1; Sec. 4.2: x1(0) = 0.5).
+Scenario default_scenario(Example ex);
+
+/// Sets one dotted key from text (`--set key=value`, TOML leaves).
+/// Unknown key or unparsable value -> InvalidParameter(field, value, allowed).
+/// Range checks are done by validate().
+void set_value(Scenario& s, std::string_view key, std::string_view value);
+
+/// Every key in canonical order with its current value as text (%.17g).
+std::vector<std::pair<std::string, std::string>> key_values(const Scenario& s);
+
+/// Description of every key: {key, allowed range / meaning} in canonical order.
+std::vector<std::pair<std::string, std::string>> key_help();
+
+/// Loads TOML (tables plant, barrier, control, reference, observer, trigger,
+/// disturbance, init, sim; top-level `example`) over `base`. Malformed file,
+/// unknown key -> InvalidParameter.
+Scenario load_scenario_toml(const std::filesystem::path& file, Scenario base);
+Scenario parse_scenario_toml(std::string_view text, Scenario base, const std::string& origin = "toml");
+
+/// Every range check (v in (0,1), w > 1, bounds > 0, rho in [0,1), kappa > 0,
+/// initial e1, e2 inside the barrier, ...). Throws InvalidParameter.
+void validate(const Scenario& s);
+
+/// Lossless TOML (doubles as %.17g); load_scenario_toml(to_toml(s)) == s.
+std::string to_toml(const Scenario& s);
+nlohmann::json to_json(const Scenario& s);
+
+std::string to_string(Example);
+std::string to_string(Monitor);
+std::string to_string(TriggerMode);
+Example parse_example(std::string_view);  // "numerical" | "robot-arm" (also robot_arm)
+
+}  // namespace ftaudit::sim

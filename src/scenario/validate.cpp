@@ -1,0 +1,100 @@
+// validate(Scenario): every range check, and the initial state inside the barriers
+// (e1(0) = x1(0) - x_d(0), e2(0) = x2(0) - alpha_1(x1(0), 0) of eqs. 26, 32).
+#include <cmath>
+#include <sstream>
+
+#include "src/core/error.hpp"
+#include "src/core/text.hpp"
+#include "src/scenario/components.hpp"
+
+namespace ftaudit::sim {
+
+void validate(const Scenario& s) {
+  auto R = [](const char* f, double x, bool ok, const char* allowed) { FTAUDIT_THROW_UNLESS(ok, f, x, allowed); };
+  auto pos = [&](const char* f, double x) { R(f, x, std::isfinite(x) && x > 0.0, "(0, inf)"); };
+  pos("plant.J", s.plant.J);
+  R("plant.B", s.plant.B, s.plant.B >= 0.0, "[0, inf)");
+  R("plant.mgl", s.plant.mgl, std::isfinite(s.plant.mgl), "finite");
+  pos("plant.g1_scale", s.plant.g1_scale);
+  pos("plant.g2_scale", s.plant.g2_scale);
+  pos("barrier.ka1", s.barrier.ka1);
+  pos("barrier.kb1", s.barrier.kb1);
+  pos("barrier.ka2", s.barrier.ka2);
+  pos("barrier.kb2", s.barrier.kb2);
+  pos("control.k11", s.control.k11);
+  pos("control.k12", s.control.k12);
+  pos("control.k21", s.control.k21);
+  pos("control.k22", s.control.k22);
+  FTAUDIT_THROW_UNLESS(s.control.r >= 1 && s.control.r <= 10, "control.r", s.control.r, "integer in [1, 10]");
+  R("control.v", s.control.v, s.control.v > 0.0 && s.control.v < 1.0, "(0, 1)");
+  R("control.w", s.control.w, s.control.w > 1.0 && s.control.w <= 10.0, "(1, 10]");
+  R("reference.amplitude", s.reference.amplitude, s.reference.amplitude >= 0.0, "[0, inf)");
+  R("reference.omega", s.reference.omega, s.reference.omega >= 0.0, "[0, inf)");
+  pos("observer.kd", s.observer.kd);
+  pos("observer.c1", s.observer.c1);
+  pos("observer.c2", s.observer.c2);
+  R("observer.iota", s.observer.iota, s.observer.iota > 0.0 && s.observer.iota < 1.0, "(0, 1)");
+  R("observer.varsigma", s.observer.varsigma, s.observer.varsigma > 1.0 && s.observer.varsigma <= 5.0, "(1, 5]");
+  pos("observer.l", s.observer.l);
+  pos("trigger.kappa", s.trigger.kappa);
+  if (s.trigger.mode == TriggerMode::fixed || s.trigger.mode == TriggerMode::ttm) {
+    R("trigger.rho", s.trigger.rho, s.trigger.rho >= 0.0 && s.trigger.rho < 1.0, "[0, 1)");
+    if (s.trigger.allow_zero_threshold && s.trigger.rho == 0.0)
+      R("trigger.h", s.trigger.h, s.trigger.h >= 0.0, "[0, inf) (allow_zero_threshold with rho = 0)");
+    else
+      R("trigger.h", s.trigger.h, s.trigger.h > 0.0, "(0, inf) (h = 0 needs rho = 0 and trigger.allow_zero_threshold)");
+  } else {
+    R("trigger.rho", s.trigger.rho, s.trigger.rho >= 0.0 && s.trigger.rho < 1.0, "[0, 1)");
+    R("trigger.h", s.trigger.h, s.trigger.h >= 0.0, "[0, inf)");
+    R("trigger.epsilon", s.trigger.epsilon, s.trigger.epsilon > 0.0 && s.trigger.epsilon < 1.0, "(0, 1)");
+    const double e = s.trigger.epsilon;
+    R("trigger.lambda1", s.trigger.lambda1, s.trigger.lambda1 > 0.0 && s.trigger.lambda1 < e,
+      "(0, epsilon) so that rho = lambda1/epsilon < 1");
+    R("trigger.lambda2", s.trigger.lambda2, s.trigger.lambda2 > 0.0 && s.trigger.lambda2 < e,
+      "(0, epsilon) so that rho = lambda2/epsilon < 1");
+    pos("trigger.lambda3", s.trigger.lambda3);
+    pos("trigger.lambda4", s.trigger.lambda4);
+    pos("trigger.Phi", s.trigger.Phi);
+  }
+  for (auto [f, x] : {std::pair{"disturbance.a1", s.disturbance.a1}, {"disturbance.w1", s.disturbance.w1},
+                      {"disturbance.a2", s.disturbance.a2}, {"disturbance.w2", s.disturbance.w2},
+                      {"init.x2", s.init.x2}, {"init.dhat", s.init.dhat}, {"plant.f1_scale", s.plant.f1_scale},
+                      {"plant.f2_scale", s.plant.f2_scale}})
+    R(f, x, std::isfinite(x), "finite");
+  pos("sim.Ts", s.sim.Ts);
+  R("sim.t_end", s.sim.t_end, s.sim.t_end > 0.0 && s.sim.t_end <= 1e4, "(0, 1e4]");
+  R("sim.Ts", s.sim.Ts, s.sim.Ts <= s.sim.t_end && s.sim.t_end / s.sim.Ts <= 1e8, "(0, t_end], t_end/Ts <= 1e8");
+  R("sim.rtol", s.sim.rtol, s.sim.rtol >= 1e-14 && s.sim.rtol <= 1e-2, "[1e-14, 1e-2]");
+  R("sim.atol", s.sim.atol, s.sim.atol > 0.0 && s.sim.atol <= 1e-2, "(0, 1e-2]");
+  R("sim.output_dt", s.sim.output_dt, s.sim.output_dt > 0.0 && s.sim.output_dt <= s.sim.t_end &&
+                                          s.sim.t_end / s.sim.output_dt <= 1e7, "(0, t_end], t_end/output_dt <= 1e7");
+  R("sim.settle_band", s.sim.settle_band, s.sim.settle_band > 0.0 && s.sim.settle_band < 1.0, "(0, 1)");
+  R("sim.observer_band", s.sim.observer_band, s.sim.observer_band > 0.0 && s.sim.observer_band < 1.0, "(0, 1)");
+  pos("sim.zeno_window", s.sim.zeno_window);
+  FTAUDIT_THROW_UNLESS(s.sim.zeno_max_events >= 2, "sim.zeno_max_events", s.sim.zeno_max_events, "[2, 2^31)");
+  FTAUDIT_THROW_UNLESS(s.sim.max_events >= 1, "sim.max_events", s.sim.max_events, "[1, 2^63)");
+  FTAUDIT_THROW_UNLESS(s.sim.max_steps >= 1, "sim.max_steps", s.sim.max_steps, "[1, 2^63)");
+  // Initial state inside the barrier: e1(0) = x1(0) - x_d(0), e2(0) = x2(0) - alpha1(x1(0), 0).
+  R("init.x1", s.init.x1, std::isfinite(s.init.x1), "finite");
+  const double xd0 = s.reference.amplitude * std::sin(0.0);
+  const double e10 = s.init.x1 - xd0;
+  if (!(e10 > -s.barrier.ka1 && e10 < s.barrier.kb1)) {
+    std::ostringstream os;
+    os.precision(17);
+    os << "e1(0) = x1(0) - x_d(0) in (-ka1, kb1) = (" << -s.barrier.ka1 << ", " << s.barrier.kb1 << "), i.e. x1(0) in ("
+       << xd0 - s.barrier.ka1 << ", " << xd0 + s.barrier.kb1 << ")";
+    throw InvalidParameter("init.x1", format_lossless(s.init.x1), os.str());
+  }
+  const VirtualLaw law = make_law(s);
+  const double a10 = law.alpha1(s.init.x1, 0.0);
+  const double e20 = s.init.x2 - a10;
+  if (!(e20 > -s.barrier.ka2 && e20 < s.barrier.kb2)) {
+    std::ostringstream os;
+    os.precision(17);
+    os << "e2(0) = x2(0) - alpha1(0) in (-ka2, kb2) = (" << -s.barrier.ka2 << ", " << s.barrier.kb2
+       << "), alpha1(0) = " << a10 << ", i.e. x2(0) in (" << a10 - s.barrier.ka2 << ", " << a10 + s.barrier.kb2 << ")";
+    throw InvalidParameter("init.x2", format_lossless(s.init.x2), os.str());
+  }
+}
+
+}  // namespace ftaudit::sim
