@@ -13,6 +13,8 @@ add_test(NAME report_rules_judge_mutated_claims_false_and_missing_data_untested
          COMMAND python3 ${_rep}/test_rules.py)
 add_test(NAME report_generator_judges_every_claim_on_synthetic_outputs
          COMMAND python3 ${_rep}/test_report_fake.py)
+add_test(NAME report_a_key_missing_from_a_run_output_fails_naming_the_run_and_the_key
+         COMMAND python3 ${_rep}/test_strict_keys.py)
 add_test(NAME report_quick_profile_is_generated_from_the_real_ftaudit
          COMMAND python3 ${_rep}/test_report_real.py generate --ftaudit $<TARGET_FILE:ftaudit> --dir ${_repdir})
 add_test(NAME report_quick_report_validates_and_judges_every_claim
@@ -38,6 +40,7 @@ set_tests_properties(
   report_schema_validator_rejects_every_mutated_report
   report_rules_judge_mutated_claims_false_and_missing_data_untested
   report_generator_judges_every_claim_on_synthetic_outputs
+  report_a_key_missing_from_a_run_output_fails_naming_the_run_and_the_key
   report_quick_profile_is_generated_from_the_real_ftaudit
   report_quick_report_validates_and_judges_every_claim
   report_every_reproduce_command_gives_the_cited_numbers

@@ -50,9 +50,6 @@ def validate(report):
 
 def evaluator_for(report_dir, report):
     """The generator's rule machinery over the runs stored in a written report."""
-    import tomllib
-    with open(os.path.join(ROOT, "scripts", "report", "claims.toml"), "rb") as f:
-        reg = tomllib.load(f)
     ns, dirs = {}, {}
     for run in report["runs"]:
         if run["status"] == "ok":
@@ -62,6 +59,5 @@ def evaluator_for(report_dir, report):
         od = run["out_dir"]
         if od:
             dirs[run["id"]] = od if os.path.isabs(od) else os.path.join(ROOT, od)
-    return rules.Evaluator(ns, data.make_lookup(reg.get("aliases", {})),
-                           data.make_functions(data.RunFiles(dirs)),
+    return rules.Evaluator(ns, data.make_functions(data.RunFiles(dirs)),
                            constants={"True": True, "False": False})

@@ -89,14 +89,10 @@ def cmd_reproduce(a):
                 out = replace_str(out, fresh_dirs[rid], original)
             fresh_ns[rid] = out
             done[rid] = True
-    import tomllib
-    with open(os.path.join(ROOT, "scripts", "report", "claims.toml"), "rb") as f:
-        reg = tomllib.load(f)
     for rid, x in runs.items():
         if rid not in fresh_ns and x["status"] != "ok":
             fresh_ns[rid] = rules.StageFailed(x["reason"] or "failed")
-    ev = rules.Evaluator(fresh_ns, data.make_lookup(reg.get("aliases", {})),
-                         data.make_functions(data.RunFiles(fresh_dirs)), constants={"True": True, "False": False})
+    ev = rules.Evaluator(fresh_ns, data.make_functions(data.RunFiles(fresh_dirs)), constants={"True": True, "False": False})
     for c in r["claims"]:
         if c["verdict"] == "untested" or not c["runs"]:
             continue

@@ -35,8 +35,7 @@ class RulesTest(unittest.TestCase):
                      "bad": rules.StageFailed("bad: exit code 1 from `ftaudit sweep`: not yet implemented"),
                      "lem": {"entries": [{"id": "lemma5", "status": "proved", "sharp_constant": [0.2784, 0.27847]},
                                          {"id": "lemma5_twin_a", "status": "refuted"}]}}
-        self.ev = rules.Evaluator(self.runs, data.make_lookup({"events": ["n_events"]}),
-                                  data.make_functions(data.RunFiles({"num": os.path.join(self.tmp, "num")})),
+        self.ev = rules.Evaluator(self.runs, data.make_functions(data.RunFiles({"num": os.path.join(self.tmp, "num")})),
                                   constants={"True": True, "False": False})
 
     def judge(self, text):
@@ -70,10 +69,12 @@ class RulesTest(unittest.TestCase):
         self.assertGreater(v, 0.05)
         self.assertLess(v, 0.2)
 
-    def test_a_missing_key_raises_missing_naming_the_key(self):
-        with self.assertRaises(rules.Missing) as cm:
+    def test_a_missing_key_raises_missing_key_naming_the_run_and_the_key(self):
+        with self.assertRaises(rules.MissingKey) as cm:
             self.judge("num.no_such_key > 0")
-        self.assertIn("no_such_key", str(cm.exception))
+        self.assertEqual((cm.exception.run, cm.exception.key), ("num", "no_such_key"))
+        self.assertIn("run num", str(cm.exception))
+        self.assertIn("'no_such_key'", str(cm.exception))
 
     def test_a_null_value_in_arithmetic_is_missing_and_in_a_comparison_false(self):
         with self.assertRaises(rules.Missing):
@@ -86,11 +87,13 @@ class RulesTest(unittest.TestCase):
             self.judge("bad.violations == 0")
         self.assertIn("exit code 1", str(cm.exception))
 
-    def test_aliases_are_tried(self):
-        ev = rules.Evaluator({"r": {"n_events": 5}}, data.make_lookup({"events": ["n_events"]}), {})
-        v, tr = ev.evaluate("r.events")
-        self.assertEqual(v, 5)
-        self.assertEqual(tr.evidence, [{"run": "r", "key": "n_events", "value": 5}])
+    def test_no_other_spelling_of_a_key_is_tried(self):
+        ev = rules.Evaluator({"r": {"n_events": 5, "settling": {"max": 1.0}}}, {})
+        with self.assertRaises(rules.MissingKey):
+            ev.evaluate("r.events")
+        with self.assertRaises(rules.MissingKey) as cm:
+            ev.evaluate("r.settling['min']")
+        self.assertIn("under r.settling", str(cm.exception))
 
     def test_entries_are_found_by_id_and_enclosures_read(self):
         ok, _ = self.judge("entry(lem, 'lemma5').status == 'proved' and 0.2785 >= hi(entry(lem, 'lemma5').sharp_constant)")
@@ -112,7 +115,7 @@ class RulesTest(unittest.TestCase):
         self.assertAlmostEqual(s["relative"], (731 - 700) / 731)
 
     def test_nan_never_satisfies_a_comparison(self):
-        ev = rules.Evaluator({"r": {"x": 0.0}}, data.make_lookup({}), {})
+        ev = rules.Evaluator({"r": {"x": 0.0}}, {})
         ok, _ = ev.evaluate("r.x / 0 <= 1")
         self.assertFalse(ok)
 

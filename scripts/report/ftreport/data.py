@@ -1,6 +1,7 @@
-"""Reading the outputs of ftaudit commands: JSON key lookup with aliases, the
-trajectory and events CSVs written under --out DIR, and the metric functions
-rules may call (each computed from those files, never typed in).
+"""Reading the outputs of ftaudit commands: the trajectory and events CSVs
+written under --out DIR, and the metric functions rules may call (each computed
+from those files, never typed in).  JSON keys are looked up strictly by
+rules.lookup_key.
 
 Column names are matched after normalisation (lower case, only [a-z0-9]), with
 synonyms, so `d_hat`, `dhat` and `d̂` all name the observer estimate.
@@ -36,32 +37,6 @@ COLUMN_SYNONYMS = {
 
 def norm(name: str) -> str:
     return re.sub(r"[^a-z0-9ϖα̂]", "", name.strip().lower())
-
-
-def make_lookup(aliases: dict):
-    """A lookup(obj, key, run, path) for the rule evaluator.
-
-    aliases: canonical key -> list of dotted candidate paths, tried in order
-    after the key itself.
-    """
-    def lookup(obj, key, run, path):
-        candidates = [key] + [c for c in aliases.get(key, []) if c != key]
-        for cand in candidates:
-            cur, ok, actual = obj, True, []
-            for part in cand.split("."):
-                if isinstance(cur, dict) and part in cur:
-                    cur = cur[part]
-                    actual.append(part)
-                else:
-                    ok = False
-                    break
-            if ok:
-                return cur, actual
-        where = run + "".join("." + str(p) for p in path)
-        keys = sorted(obj.keys()) if isinstance(obj, dict) else type(obj).__name__
-        raise Missing("output of %s has no key %r (tried %s; keys present: %s)"
-                      % (where, key, ", ".join(candidates), keys))
-    return lookup
 
 
 class Table:

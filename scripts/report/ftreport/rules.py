@@ -2,7 +2,7 @@
 
 A rule is a Python *expression* restricted to: numbers, strings, True/False/None,
 names (run ids of the registry, resolved to that run's JSON output), attribute
-access (`run.key` looks up a JSON key, with the registry's aliases), subscripts,
+access (`run.key` looks up a JSON key, strictly: no other spelling is tried), subscripts,
 arithmetic (+ - * / ** unary -), comparisons (chained), and/or/not, conditional
 expressions, lists/tuples, and calls to the whitelisted functions given by the
 caller.  Nothing else parses: no imports, no attribute access on Python objects,
@@ -12,8 +12,11 @@ While evaluating, every value read from a run output is recorded (the evidence),
 and every comparison a <= b, a < b, a >= b, a > b is recorded with its two sides
 (the slack: how far the run was from making the comparison flip).
 
-Missing data raises Missing (the claim becomes `untested` with the reason), a
-failed stage raises StageFailed, a malformed rule raises RuleError.
+A null or absent value (no such entry, column or CSV) raises Missing (the claim
+becomes `untested` with the reason); a key that a run's JSON output lacks raises
+MissingKey, naming the run and the key (the registry reads a key the producer
+does not emit: a defect, never guessed around); a failed stage raises
+StageFailed; a malformed rule raises RuleError.
 """
 from __future__ import annotations
 
@@ -21,7 +24,7 @@ import ast
 import math
 import operator
 from dataclasses import dataclass, field
-from typing import Any, Callable
+from typing import Any
 
 
 class RuleError(Exception):
@@ -30,6 +33,24 @@ class RuleError(Exception):
 
 class Missing(Exception):
     """A value the rule needs is absent from the outputs (key, run or column)."""
+
+
+class MissingKey(Exception):
+    """A run's JSON output lacks a key a rule reads (run and key named)."""
+
+    def __init__(self, run: str, key, path: tuple, obj):
+        self.run, self.key = run, key
+        where = "".join(("[%d]" % p) if isinstance(p, int) else ("." + str(p)) for p in path)
+        present = ", ".join(sorted(map(str, obj))) if isinstance(obj, dict) else type(obj).__name__
+        super().__init__("the output of run %s has no key %r%s (keys present: %s)"
+                         % (run, key, (" under " + run + where) if where else "", present))
+
+
+def lookup_key(obj, key, run: str, path: tuple):
+    """obj[key] of run's output at path; MissingKey when obj has no such key."""
+    if isinstance(obj, dict) and key in obj:
+        return obj[key]
+    raise MissingKey(run, key, path, obj)
 
 
 class StageFailed(Exception):
@@ -89,16 +110,13 @@ class Evaluator:
 
     runs: run id -> JSON output (dict/list), or an Exception (StageFailed) for a run
           that failed.
-    lookup(obj, key, run, path) -> (value, actual_path): key lookup with aliases;
-          raises Missing.
     functions: name -> callable(trace, *args, **kwargs) (the trace first, so
           functions can record evidence they compute).
     constants: extra names (e.g. paper numbers).
     """
 
-    def __init__(self, runs: dict, lookup: Callable, functions: dict, constants: dict | None = None):
+    def __init__(self, runs: dict, functions: dict, constants: dict | None = None):
         self.runs = runs
-        self.lookup = lookup
         self.functions = functions
         self.constants = constants or {}
 
@@ -141,13 +159,16 @@ class Evaluator:
             base = ev(node.value)
             if not isinstance(base, Ref):
                 raise RuleError("attribute .%s on a non-run value in %r" % (node.attr, text))
-            value, actual = self.lookup(base.value, node.attr, base.run, base.path)
-            return Ref(base.run, base.path + tuple(actual), value)
+            value = lookup_key(base.value, node.attr, base.run, base.path)
+            return Ref(base.run, base.path + (node.attr,), value)
         if isinstance(node, ast.Subscript):
             base = ev(node.value)
             key = val(node.slice)
             if isinstance(base, Ref):
                 obj = base.value
+                if isinstance(obj, dict):
+                    return Ref(base.run, base.path + (key,),
+                               lookup_key(obj, key, base.run, base.path))
                 try:
                     value = obj[key]
                 except (KeyError, IndexError, TypeError):
