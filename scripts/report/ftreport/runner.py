@@ -12,7 +12,7 @@ import time
 
 # Keys whose values depend on the machine's speed, not on the inputs.  They are
 # moved out of each command's output into report.json's `timing` section, so two
-# reports differ only under `timing` (tests/report/test_report.py checks it).
+# reports differ only under `timing` (tests/report/test_report_fake.py checks it).
 TIMING_KEYS = frozenset({
     "wall_s", "time_s", "samples_per_s", "elapsed_s", "cpu_s", "wall_time_s",
     "duration_s", "runtime_s", "timing", "sims_per_s",
@@ -21,7 +21,8 @@ TIMING_KEYS = frozenset({
 
 
 def is_timing_key(k: str) -> bool:
-    return k in TIMING_KEYS or k.endswith("_wall_s") or k.endswith("_per_s") or k.endswith("_time_ms")
+    return (k in TIMING_KEYS or k.endswith("_wall_s") or k.endswith("_per_s")
+            or k.endswith("_per_cpu_s") or k.endswith("_time_ms"))
 
 
 def split_timing(obj):
