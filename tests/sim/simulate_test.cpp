@@ -1,5 +1,6 @@
 #include "src/scenario/components.hpp"
 #include "src/sim/simulate.hpp"
+#include "tests/sim/mutants.hpp"
 #include "src/sim/observer_track.hpp"
 
 #include <gtest/gtest.h>
@@ -140,18 +141,17 @@ struct FdCheck {
 // of V1(e1(t)), V2(e2(t)) against eqs. 33 and 56 evaluated on the recorded state.
 // Points within 3h of an event (u jumps) or with |e1| < 2e-3 or a sign change of e1
 // inside the stencil (alpha_1 is only Hoelder there, sig^{0.7}) are skipped.
-FdCheck fd_check(Mutation m) {
+FdCheck fd_check(bool flip_alpha1) {
   Scenario s = default_scenario(Example::numerical);
   s.sim.t_end = 2.0;
   s.sim.output_dt = 1e-4;
   s.sim.rtol = 1e-11;
   s.sim.atol = 1e-13;
   RunOptions o;
-  o.mutation = m;
-  const RunResult r = simulate(s, o);
+  const RunResult r = flip_alpha1 ? simulate(s, o, mutants::flipped_alpha1_young_sign(s)) : simulate(s, o);
   EXPECT_EQ(r.summary.status, RunStatus::ok) << r.summary.message;
   VirtualLaw L = make_law(s);
-  if (m == Mutation::flip_alpha1_young_sign) L.young_sign = +1.0;
+  if (flip_alpha1) L.young_sign = +1.0;
   const auto& T = r.trajectory;
   const double h = s.sim.output_dt;
   std::vector<double> ev;
@@ -181,7 +181,7 @@ FdCheck fd_check(Mutation m) {
 }  // namespace
 
 TEST(SelfConsistency, VDotAlongTheSimulatedTrajectoryAgreesWithEqs33And56) {
-  const FdCheck c = fd_check(Mutation::none);
+  const FdCheck c = fd_check(false);
   RecordProperty("worst_v1", std::to_string(c.worst_v1));
   RecordProperty("worst_v2", std::to_string(c.worst_v2));
   std::printf("FD check: %d points, worst relative |V1' - eq.33| %.3g, |V2' - eq.56| %.3g\n", c.points, c.worst_v1,
@@ -192,7 +192,7 @@ TEST(SelfConsistency, VDotAlongTheSimulatedTrajectoryAgreesWithEqs33And56) {
 }
 
 TEST(SelfConsistency, MutatedTwinWithAFlippedSignInAlpha1IsRejected) {
-  const FdCheck c = fd_check(Mutation::flip_alpha1_young_sign);
+  const FdCheck c = fd_check(true);
   EXPECT_GT(c.worst_v1, 1e-2);  // the check that passes above must fail here
 }
 
@@ -205,8 +205,7 @@ TEST(SelfConsistency, InRunResidualsOfEqs33And56AreRoundingLevel) {
   EXPECT_LT(S.worst_eq33_residual, 1e-10);
   EXPECT_LT(S.worst_eq56_residual, 1e-8);
   EXPECT_LE(S.worst_eq57_residual, 1e-9);
-  o.mutation = Mutation::flip_alpha1_young_sign;
-  const Summary M = simulate(s, o).summary;
+  const Summary M = simulate(s, o, mutants::flipped_alpha1_young_sign(s)).summary;
   EXPECT_GT(M.worst_eq33_residual, 1e-3);
 }
 
@@ -214,8 +213,7 @@ TEST(SelfConsistency, Eq57HoldsWhereTheTriggerHoldsAndFailsForTheMutatedUbar) {
   Scenario s = default_scenario(Example::numerical);
   RunOptions o = quiet();
   EXPECT_LE(simulate(s, o).summary.worst_eq57_residual, 1e-9);
-  o.mutation = Mutation::flip_ubar_cross_sign;
-  EXPECT_GT(simulate(s, o).summary.worst_eq57_residual, 1e-6);
+  EXPECT_GT(simulate(s, o, mutants::flipped_ubar_cross_sign(s)).summary.worst_eq57_residual, 1e-6);
 }
 
 // --- guards, failures, determinism ----------------------------------------------
@@ -459,18 +457,18 @@ TEST(Simulate, ARunThatStopsAtAGridPointGivesTheSequentialResultWithTheGridWorke
   Scenario s = default_scenario(Example::numerical);
   s.sim.solver = Solver::dopri5;
   s.sim.observer_solver = ObserverSolver::radau5;
+  const RunParts mutant = mutants::unusable_grid_point(s);
   RunOptions one;
-  one.mutation = Mutation::unusable_grid_point;
   RunOptions two = one;
   two.threads = 2;
-  const RunResult a = simulate(s, one), b = simulate(s, two);
+  const RunResult a = simulate(s, one, mutant), b = simulate(s, two, mutant);
   EXPECT_EQ(a.summary.status, RunStatus::non_finite);
   EXPECT_NE(a.summary.message.find("unusable_grid_point"), std::string::npos) << a.summary.message;
   EXPECT_NEAR(a.summary.fail_t, 1.01, 1e-12);
   EXPECT_EQ(first_difference(a, b), "");
-  RunOptions twin = two;
-  twin.grid_worker_rerun = false;
-  const RunResult c = simulate(s, twin);
+  bool worker_failed = false;
+  const RunResult c = simulate_attempt(s, two, mutant, worker_failed);
+  EXPECT_TRUE(worker_failed);
   EXPECT_NE(first_difference(a, c), "");
   EXPECT_EQ(c.summary.status, RunStatus::ok);  // what the re-run repairs: nobody reported the point
 }

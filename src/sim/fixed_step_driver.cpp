@@ -1,0 +1,59 @@
+// The fixed-step driver: explicit Euler or the classical RK4 at h = Ts on the coupled state
+// (x1, x2, d_hat[, z]); the trigger is checked at every step t_k = k Ts, and the metrics are
+// recorded every round(output_dt / Ts) steps and at the last one.
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "src/sim/control_loop.hpp"
+
+namespace ftaudit::sim {
+
+bool run_fixed_step(ControlLoop& loop, bool record_trajectory, DriverStats& stats) {
+  const Scenario& s = loop.scenario();
+  ClosedLoopSystem& sys = loop.system();
+  const int n = sys.full_n();
+  const double Ts = s.sim.Ts, t_end = s.sim.t_end;
+  const long N = static_cast<long>(std::floor(t_end / Ts * (1 + 1e-12) + 1e-9));
+  const long stride = std::max(1L, std::lround(s.sim.output_dt / Ts));
+  std::vector<double> y(n), k1(n), k2(n), k3(n), k4(n), tmp(n);
+  y[0] = s.init.x1;
+  y[1] = s.init.x2;
+  y[2] = s.init.dhat;
+  if (n == 4) y[3] = s.init.x2;
+  Point p = sys.point(0.0, y.data());
+  if (!loop.fire(0.0, y.data(), p)) {
+    loop.observe(p, y.data(), false);
+    return false;
+  }
+  loop.observe(p, y.data(), record_trajectory);
+  const bool rk4 = s.sim.integrator == FixedStepMethod::rk4;
+  for (long k = 1; k <= N; ++k) {
+    const double t0 = static_cast<double>(k - 1) * Ts, t = static_cast<double>(k) * Ts;
+    const double hstep = t - t0;
+    sys.rhs(t0, y.data(), k1.data());
+    if (rk4) {
+      for (int i = 0; i < n; ++i) tmp[i] = y[i] + 0.5 * hstep * k1[i];
+      sys.rhs(t0 + 0.5 * hstep, tmp.data(), k2.data());
+      for (int i = 0; i < n; ++i) tmp[i] = y[i] + 0.5 * hstep * k2[i];
+      sys.rhs(t0 + 0.5 * hstep, tmp.data(), k3.data());
+      for (int i = 0; i < n; ++i) tmp[i] = y[i] + hstep * k3[i];
+      sys.rhs(t, tmp.data(), k4.data());
+      for (int i = 0; i < n; ++i) y[i] += hstep / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+    } else {
+      for (int i = 0; i < n; ++i) y[i] += hstep * k1[i];
+    }
+    ++stats.steps;
+    p = sys.point(t, y.data());
+    if (!loop.check(t, y.data(), p)) return false;
+    const bool at_out = (k % stride == 0) || k == N;
+    if (at_out) loop.observe(p, y.data(), record_trajectory);
+    if (k < N && (s.trigger.mode == TriggerMode::ttm || p.cond >= 0.0)) {
+      if (!at_out) loop.observe(p, y.data(), false);
+      if (!loop.fire(t, y.data(), p)) return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace ftaudit::sim
