@@ -26,3 +26,9 @@ add_test(NAME outputs_are_byte_identical_to_the_pinned_digests
 add_test(NAME outputs_digest_check_rejects_a_perturbed_run
          COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/answers/output_digests.py --ftaudit $<TARGET_FILE:ftaudit> --check --perturb)
 set_tests_properties(outputs_digest_check_rejects_a_perturbed_run PROPERTIES WILL_FAIL TRUE)
+# The include graph (scripts/architecture.py): layers one way, no cycle, files under src/ at
+# most 400 lines, docs/architecture.md's graph up to date; and its mutated twins.
+add_test(NAME architecture_includes_point_down_the_layers_without_cycles
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/architecture.py --check)
+add_test(NAME architecture_check_rejects_an_upward_include_a_cycle_and_a_long_file
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/architecture.py --self-test)
