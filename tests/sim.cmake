@@ -11,6 +11,10 @@ ftaudit_gtest(sim_test
     ${CMAKE_CURRENT_SOURCE_DIR}/control/trigger_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/scenario/scenario_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/sim/simulate_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/sim/control_updates_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/sim/output_schedule_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/sim/run_failure_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/sim/point_check_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/sim/plant_solver_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/sim/observer_track_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/sim/radau5_scalar_test.cpp
