@@ -36,3 +36,10 @@ add_test(NAME architecture_includes_point_down_the_layers_without_cycles
          COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/architecture.py --check)
 add_test(NAME architecture_check_rejects_an_upward_include_a_cycle_and_a_long_file
          COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/architecture.py --self-test)
+# Numbers in docs come from runs (scripts/docs_tables.py): the doc's generated blocks equal what
+# the build gives; the twin moves one run and must be caught.
+add_test(NAME docs_tables_hold_the_numbers_the_build_gives
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/docs_tables.py --ftaudit $<TARGET_FILE:ftaudit> --check)
+add_test(NAME docs_tables_check_rejects_a_moved_run
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/docs_tables.py --ftaudit $<TARGET_FILE:ftaudit> --check --perturb)
+set_tests_properties(docs_tables_check_rejects_a_moved_run PROPERTIES WILL_FAIL TRUE)

@@ -1,0 +1,147 @@
+#!/usr/bin/env python3
+"""Tables of numbers in docs/, generated from runs of the build, never typed.
+
+Each generated block sits between `<!-- docs_tables.py: NAME begin -->` and
+`<!-- docs_tables.py: NAME end -->` in a doc; this script computes it from `ftaudit simulate`
+runs (and from the recorded spread tests/answers/event_spread.json) and either writes it or
+checks that the doc holds exactly what the build gives.
+
+  docs_tables.py --ftaudit build/ftaudit --write    refresh every block
+  docs_tables.py --ftaudit build/ftaudit --check    exit 1 when a block differs (CTest)
+  docs_tables.py ... --check --perturb              the mutated twin: one run moved, must fail
+
+Blocks:
+  reconstruction-results   docs/reconstruction.md: events per example x monitor x trigger,
+                           the spread over solver settings and rounding-level moves of x1(0),
+                           the 0.5 % band time, constraint margins and the FTDO settling time.
+"""
+import argparse
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+SPREAD = os.path.join(ROOT, "tests", "answers", "event_spread.json")
+EXAMPLES = [("numerical", "numerical"), ("robot-arm", "arm")]
+MONITORS = [("continuous", "continuous"), ("sampled", "sampled"), ("fixed-step", "fixed-step RK4")]
+
+
+def run(ftaudit, tmp, ex, mon, trig, extra=()):
+    out = os.path.join(tmp, f"{ex}-{mon}-{trig}")
+    cmd = [ftaudit, "simulate", "--example", ex, "--monitor", mon, "--trigger", trig, "--json", "--out", out,
+           *extra]
+    return json.loads(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout)
+
+
+def fmt(x, digits=2):
+    return f"{x:.{digits}g}"
+
+
+def reconstruction_results(ftaudit, perturb):
+    with open(SPREAD) as f:
+        spread = json.load(f)
+    rows, margins1, margins2 = [], [], []
+    lo_hi = {}
+    with tempfile.TemporaryDirectory() as tmp:
+        runs = {}
+        for ex, _ in EXAMPLES:
+            for mon, _ in MONITORS:
+                for trig in ("aetm", "fixed", "ttm"):
+                    extra = ("--set", "sim.rtol=1.0000001e-8") if perturb and (ex, mon, trig) == (
+                        "numerical", "sampled", "aetm") else ()
+                    runs[ex, mon, trig] = run(ftaudit, tmp, ex, mon, trig, extra)
+    for ex, exname in EXAMPLES:
+        for mon, monname in MONITORS:
+            cells = []
+            for trig in ("aetm", "fixed"):
+                n = runs[ex, mon, trig]["events"]
+                sp = spread.get(f"{ex}_{mon}_{trig}", [])
+                counts = sp + [n]
+                lo_hi.setdefault(ex, []).extend(counts)
+                cells.append(f"{n} ({min(counts)}–{max(counts)})" if sp else f"{n}")
+            ttm = runs[ex, mon, "ttm"]["events"]
+            band = runs[ex, mon, "aetm"]["band_05pct_s"]
+            rows.append(f"| {exname} / {monname} | {cells[0]} | {cells[1]} | {ttm} | "
+                        f"{'never' if band is None else fmt(band) + ' s'} |")
+            for trig in ("aetm", "fixed", "ttm"):
+                margins1.append(runs[ex, mon, trig]["margin_e1"])
+                margins2.append(runs[ex, mon, trig]["margin_e2"])
+    ttm_updates = runs["numerical", "sampled", "aetm"]["ttm_updates"]
+
+    def saving(n):
+        return 100.0 * (1.0 - n / ttm_updates)
+
+    num, arm = lo_hi["numerical"], lo_hi["robot-arm"]
+    cont = runs["numerical", "continuous", "aetm"]
+    rk4 = runs["numerical", "fixed-step", "aetm"]
+    lines = [
+        "| example / monitor | aetm events | fixed (ρ=.2, h=.4) | ttm | e1 in 0.5 % band (aetm) from |",
+        "|---|---|---|---|---|",
+        *rows,
+        "",
+        "Reference solver (`sim.solver = cvode`), rtol 1e-8; in parentheses the range over the settings of",
+        "`tests/answers/event_spread.json` (CVODE Adams and BDF, ARKODE ERK and dopri5 at rtol 1e-8 and",
+        "1e-10, and x1(0) moved by ±1e-15 and ±1e-13): event counts are not converged in the solver",
+        "settings (docs/performance.md).",
+        "",
+        f"The paper's 715 AETM triggers (64.25 % saving) are **not** reproduced by any mode or solver",
+        f"setting: the numerical example gives {min(num)}–{max(num)} events "
+        f"({saving(max(num)):.0f}–{saving(min(num)):.0f} % saving) and the arm {min(arm)}–{max(arm)}.",
+        f"Constraints hold in every mode at the paper's initial state (smallest margin_e1 = {fmt(min(margins1), 3)},",
+        f"smallest margin_e2 = {fmt(min(margins2), 3)}). The FTDO enters its 0.5 % band at "
+        f"{fmt(cont['observer_settling_s'])} s under CVODE (paper: 0.2 s)"
+        + (" but never under fixed-step RK4 at Ts = 0.01." if rk4["observer_settling_s"] is None else
+           f" and at {fmt(rk4['observer_settling_s'])} s under fixed-step RK4 at Ts = 0.01."),
+        f"Eq. 57 holds wherever eq. 50 does (worst normalised residual {fmt(cont['worst_eq57_residual'], 1)},",
+        "numerical example, continuous monitoring); the mutated ū (flipped cross term) violates it.",
+    ]
+    return "\n".join(lines)
+
+
+BLOCKS = {"reconstruction-results": ("docs/reconstruction.md", reconstruction_results)}
+
+
+def markers(name):
+    return f"<!-- docs_tables.py: {name} begin -->", f"<!-- docs_tables.py: {name} end -->"
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--ftaudit", required=True)
+    g = ap.add_mutually_exclusive_group(required=True)
+    g.add_argument("--check", action="store_true")
+    g.add_argument("--write", action="store_true")
+    ap.add_argument("--perturb", action="store_true")
+    a = ap.parse_args()
+    ftaudit = os.path.abspath(a.ftaudit)
+    bad = 0
+    for name, (doc, make) in BLOCKS.items():
+        path = os.path.join(ROOT, doc)
+        text = open(path, encoding="utf-8").read()
+        begin, end = markers(name)
+        if begin not in text or end not in text:
+            print(f"docs_tables: {doc} has no block {name}")
+            bad += 1
+            continue
+        i, j = text.index(begin) + len(begin), text.index(end)
+        want = "\n" + make(ftaudit, a.perturb) + "\n"
+        if a.write:
+            with open(path, "w", encoding="utf-8") as f:
+                f.write(text[:i] + want + text[j:])
+            print(f"docs_tables: wrote {name} in {doc}")
+        elif text[i:j] != want:
+            print(f"docs_tables: {doc}: block {name} differs from the build's numbers "
+                  f"(scripts/docs_tables.py --write)")
+            for k, (x, y) in enumerate(zip(text[i:j].splitlines(), want.splitlines())):
+                if x != y:
+                    print(f"  line {k}: doc   {x}\n  line {k}: build {y}")
+            bad += 1
+    if not a.write:
+        print("docs_tables: " + ("ok" if not bad else f"{bad} block(s) differ"))
+    return 1 if bad else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
