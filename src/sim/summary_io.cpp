@@ -1,72 +1,36 @@
 // Summary to JSON, trajectory and events to CSV (src/sim/summary.hpp).
 #include <cstdio>
 
+#include "src/core/enum_names.hpp"
 #include "src/core/error.hpp"
 #include "src/sim/summary.hpp"
 
 namespace ftaudit::sim {
 
-std::string to_string(RunStatus s) {
-  switch (s) {
-    case RunStatus::ok: return "ok";
-    case RunStatus::solver_failure: return "solver_failure";
-    case RunStatus::non_finite: return "non_finite";
-    case RunStatus::zeno_guard: return "zeno_guard";
-  }
-  return "?";
-}
+namespace {
+constexpr EnumName<RunStatus> kRunStatusNames[] = {{"ok", RunStatus::ok},
+                                                   {"solver_failure", RunStatus::solver_failure},
+                                                   {"non_finite", RunStatus::non_finite},
+                                                   {"zeno_guard", RunStatus::zeno_guard}};
+}  // namespace
+
+std::string to_string(RunStatus s) { return name_of(kRunStatusNames, s); }
 
 namespace {
-nlohmann::json opt_json(const std::optional<double>& x) { return x ? nlohmann::json(*x) : nlohmann::json(nullptr); }
+nlohmann::json field_json(const RunStatus& x) { return to_string(x); }
+nlohmann::json field_json(const std::optional<double>& x) { return x ? nlohmann::json(*x) : nlohmann::json(nullptr); }
+template <class T>
+nlohmann::json field_json(const T& x) {
+  return x;
+}
 }  // namespace
 
 nlohmann::json to_json(const Summary& S) {
   nlohmann::json j;
-  j["status"] = to_string(S.status);
-  j["message"] = S.message;
-  if (S.status != RunStatus::ok) {
-    j["fail_t"] = S.fail_t;
-    j["fail_state"] = S.fail_state;
-    j["cvode_code"] = S.cvode_code;
-    j["cvode_code_name"] = S.cvode_code_name;
+  for (const auto& f : kSummaryFields) {
+    if (f.failure_only && S.status == RunStatus::ok) continue;
+    std::visit([&](auto member) { j[f.info.name] = field_json(S.*member); }, f.member);
   }
-  j["t_final"] = S.t_final;
-  j["events"] = S.events;
-  j["ttm_updates"] = S.ttm_updates;
-  j["saving_percent"] = S.saving_percent;
-  j["min_inter_event_s"] = opt_json(S.min_inter_event_s);
-  j["inter_event_p5_s"] = opt_json(S.inter_event_p5_s);
-  j["inter_event_p50_s"] = opt_json(S.inter_event_p50_s);
-  j["inter_event_p95_s"] = opt_json(S.inter_event_p95_s);
-  j["max_abs_e1"] = S.max_abs_e1;
-  j["max_abs_e2"] = S.max_abs_e2;
-  j["margin_e1"] = S.margin_e1;
-  j["margin_e2"] = S.margin_e2;
-  j["t_margin_e1"] = S.t_margin_e1;
-  j["t_margin_e2"] = S.t_margin_e2;
-  j["constraints_ok"] = S.constraints_ok;
-  j["max_abs_xd"] = S.max_abs_xd;
-  j["max_abs_d"] = S.max_abs_d;
-  j["settling_time_e1_s"] = opt_json(S.settling_time_e1_s);
-  j["band_5pct_s"] = opt_json(S.band_5pct_s);
-  j["band_1pct_s"] = opt_json(S.band_1pct_s);
-  j["band_05pct_s"] = opt_json(S.band_05pct_s);
-  j["observer_settling_s"] = opt_json(S.observer_settling_s);
-  j["max_abs_u"] = S.max_abs_u;
-  j["max_abs_varpi"] = S.max_abs_varpi;
-  j["max_abs_varpi_dot"] = S.max_abs_varpi_dot;
-  j["e1_transversal_crossings"] = S.e1_transversal_crossings;
-  j["worst_eq57_residual"] = S.worst_eq57_residual;
-  j["worst_eq33_residual"] = S.worst_eq33_residual;
-  j["worst_eq56_residual"] = S.worst_eq56_residual;
-  j["rhs_evals"] = S.rhs_evals;
-  j["root_evals"] = S.root_evals;
-  j["steps"] = S.steps;
-  j["restarts"] = S.restarts;
-  j["plant_solver"] = S.plant_solver;
-  j["trig_math"] = S.trig_math;
-  j["observer_splice_s"] = opt_json(S.observer_splice_s);
-  j["wall_s"] = S.wall_s;
   return j;
 }
 
