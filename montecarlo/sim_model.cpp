@@ -7,9 +7,11 @@
 #include <cmath>
 #include <limits>
 
+#include "montecarlo/sim_metrics.hpp"
 #include "montecarlo/table.hpp"
 #include "src/control/virtual_law.hpp"
 #include "src/core/error.hpp"
+#include "src/core/text.hpp"
 
 namespace ftaudit::montecarlo {
 
@@ -30,9 +32,9 @@ SampleSpace admissible_space(const sim::Scenario& b, double margin, double dhat_
 
 void apply_ranges(SampleSpace& space, const std::vector<std::string>& specs, const sim::Scenario& base) {
   for (const auto& spec : specs) {
-    const auto eq = spec.find('=');
-    FTAUDIT_THROW_UNLESS(eq != std::string::npos && eq > 0, "range", spec, "NAME=LO:HI or NAME=off");
-    const std::string name = spec.substr(0, eq), rest = spec.substr(eq + 1);
+    const auto name_rest = split_key_value(spec);
+    FTAUDIT_THROW_UNLESS(name_rest.has_value(), "range", spec, "NAME=LO:HI or NAME=off");
+    const auto& [name, rest] = *name_rest;
     auto it = std::find_if(space.coords.begin(), space.coords.end(), [&](const Coordinate& c) { return c.name == name; });
     if (rest == "off") {
       FTAUDIT_THROW_UNLESS(it != space.coords.end(), "range", spec, "an existing coordinate to switch off");
@@ -88,13 +90,11 @@ double smallest_h(const sim::Scenario& s) {
 }
 
 const std::vector<std::string>& sim_metric_names() {
-  static const std::vector<std::string> names = {
-      "margin_e1", "t_margin_e1", "margin_e2", "t_margin_e2", "max_abs_e1", "max_abs_e2",
-      "band_5pct_s", "band_1pct_s", "band_05pct_s", "observer_settling_s",
-      "events", "min_inter_event_s", "iet_p05_s", "iet_p50_s", "iet_p95_s", "iet_bound_s",
-      "max_abs_u", "max_abs_varpi", "max_abs_varpi_dot", "varpi_dot_implied", "min_event_jump",
-      "worst_eq57_residual", "t_final",
-      "zeno", "zeno_t", "zeno_x1", "zeno_x2"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const auto& f : kSimMetrics) n.emplace_back(f.info.name);
+    return n;
+  }();
   return names;
 }
 
@@ -153,16 +153,38 @@ SampleResult metrics_of(const sim::Scenario& s, const sim::RunResult& r, const Z
     const double a1 = law.alpha1(s.init.x1, 0.0);
     mg2 = std::isfinite(a1) ? law.b2.margin(s.init.x2 - a1) : nan, tm2 = 0.0;
   }
-  out.metrics = {mg1, tm1, mg2, tm2, m.max_abs_e1, m.max_abs_e2,
-                 opt_or(m.band_5pct_s, never), opt_or(m.band_1pct_s, never), opt_or(m.band_05pct_s, never),
-                 opt_or(m.observer_settling_s, never),
-                 static_cast<double>(m.events), opt_or(m.min_inter_event_s, nan), opt_or(m.inter_event_p5_s, nan),
-                 opt_or(m.inter_event_p50_s, nan), opt_or(m.inter_event_p95_s, nan), bound,
-                 m.max_abs_u, m.max_abs_varpi, m.max_abs_varpi_dot, implied, min_jump, m.worst_eq57_residual, m.t_final,
-                 z.detected ? 1.0 : 0.0, z.detected ? z.t : nan, zx1, zx2};
+  out.metrics.assign(kSimMetricCount, nan);
+  auto set = [&out](SimMetric k, double v) { out.metrics[column(k)] = v; };
+  set(SimMetric::margin_e1, mg1);
+  set(SimMetric::t_margin_e1, tm1);
+  set(SimMetric::margin_e2, mg2);
+  set(SimMetric::t_margin_e2, tm2);
+  set(SimMetric::max_abs_e1, m.max_abs_e1);
+  set(SimMetric::max_abs_e2, m.max_abs_e2);
+  set(SimMetric::band_5pct_s, opt_or(m.band_5pct_s, never));
+  set(SimMetric::band_1pct_s, opt_or(m.band_1pct_s, never));
+  set(SimMetric::band_05pct_s, opt_or(m.band_05pct_s, never));
+  set(SimMetric::observer_settling_s, opt_or(m.observer_settling_s, never));
+  set(SimMetric::events, static_cast<double>(m.events));
+  set(SimMetric::min_inter_event_s, opt_or(m.min_inter_event_s, nan));
+  set(SimMetric::iet_p05_s, opt_or(m.inter_event_p5_s, nan));
+  set(SimMetric::iet_p50_s, opt_or(m.inter_event_p50_s, nan));
+  set(SimMetric::iet_p95_s, opt_or(m.inter_event_p95_s, nan));
+  set(SimMetric::iet_bound_s, bound);
+  set(SimMetric::max_abs_u, m.max_abs_u);
+  set(SimMetric::max_abs_varpi, m.max_abs_varpi);
+  set(SimMetric::max_abs_varpi_dot, m.max_abs_varpi_dot);
+  set(SimMetric::varpi_dot_implied, implied);
+  set(SimMetric::min_event_jump, min_jump);
+  set(SimMetric::worst_eq57_residual, m.worst_eq57_residual);
+  set(SimMetric::t_final, m.t_final);
+  set(SimMetric::zeno, z.detected ? 1.0 : 0.0);
+  set(SimMetric::zeno_t, z.detected ? z.t : nan);
+  set(SimMetric::zeno_x1, zx1);
+  set(SimMetric::zeno_x2, zx2);
   // No NaN where a number is expected: a non-finite "measured" value becomes a status.
-  for (std::size_t k : {0U, 2U, 16U, 17U, 18U})
-    if (!std::isfinite(out.metrics[k]) && ok) out.status = "non_finite";
+  for (const auto& f : kSimMetrics)
+    if (f.finite_when_ok && !std::isfinite(out.metrics[column(f.id)]) && ok) out.status = "non_finite";
   return out;
 }
 
@@ -229,16 +251,16 @@ Model make_sim_model(const sim::Scenario& base, const SampleSpace& space, const 
       // Outside the scenario's admissible set (e.g. a range beyond the barrier on
       // purpose): the run starts violated. Report it as such, not as a crash.
       SampleResult r;
-      r.metrics.assign(sim_metric_names().size(), std::nan(""));
+      r.metrics.assign(kSimMetricCount, std::nan(""));
       r.status = std::string("invalid_scenario:") + e.field();
       // Margins at t = 0 (a start outside the barrier is a violation at t = 0).
       const auto law = make_law(s);
       const double e1 = s.init.x1 - law.ref.xd(0.0);
-      r.metrics[0] = law.b1.margin(e1);
-      r.metrics[1] = 0.0;
+      r.metrics[column(SimMetric::margin_e1)] = law.b1.margin(e1);
+      r.metrics[column(SimMetric::t_margin_e1)] = 0.0;
       if (law.b1.inside(e1)) {
-        r.metrics[2] = law.b2.margin(s.init.x2 - law.alpha1(s.init.x1, 0.0));
-        r.metrics[3] = 0.0;
+        r.metrics[column(SimMetric::margin_e2)] = law.b2.margin(s.init.x2 - law.alpha1(s.init.x1, 0.0));
+        r.metrics[column(SimMetric::t_margin_e2)] = 0.0;
       }
       return r;
     }

@@ -14,22 +14,8 @@
 // through sim::set_value, exactly what `ftaudit simulate --replay DIR:INDEX` does
 // with the `set:` columns of DIR/samples.csv, so a replay reproduces the row bit for bit.
 //
-// Metrics per sample (NaN = undefined, +inf = never happened within the horizon):
-//   margin_e1, t_margin_e1, margin_e2, t_margin_e2   min_t distance to the barrier, where
-//   max_abs_e1, max_abs_e2
-//   band_5pct_s, band_1pct_s, band_05pct_s           enter-and-stay times of |e1| in
-//                                                    5 %, 1 %, 0.5 % of max|x_d|
-//   observer_settling_s                              |d~| band sim.observer_band max|d|
-//   events, min_inter_event_s, iet_p05_s, iet_p50_s, iet_p95_s
-//   iet_bound_s = h_min / varpi_bar                   eq. 70, per run; h_min the smallest
-//                                                    threshold the trigger can use, varpi_bar =
-//                                                    max(max_abs_varpi_dot, varpi_dot_implied)
-//   max_abs_u, max_abs_varpi, max_abs_varpi_dot       (the simulator's difference-quotient estimate)
-//   varpi_dot_implied = max_k |u_{k+1} - u_k| / tau_k  (mean value theorem: a lower bound of sup|varpi'|)
-//   min_event_jump = min_k |u_{k+1} - u_k|            (continuous monitoring: >= h_min unless an
-//                                                    event fired below the threshold)
-//   worst_eq57_residual, t_final
-//   zeno, zeno_t, zeno_x1, zeno_x2                   Zeno-like accumulation (zeno.hpp)
+// Metrics per sample: montecarlo/sim_metrics.hpp (the field table kSimMetrics), computed
+// by metrics_of from the run's Summary, its control updates and the Zeno detector (zeno.hpp).
 #include <string>
 #include <vector>
 
@@ -58,6 +44,7 @@ sim::Scenario apply_overrides(const sim::Scenario& base, const std::vector<std::
 /// Smallest event threshold h the trigger can use (eqs. 48-49; fixed mode: h).
 double smallest_h(const sim::Scenario& s);
 
+/// The names of kSimMetrics, in column order.
 const std::vector<std::string>& sim_metric_names();
 
 /// Metrics of one simulated run (see the header comment).
