@@ -19,12 +19,14 @@
 
 #include "montecarlo/checks.hpp"
 #include "montecarlo/falsify.hpp"
+#include "montecarlo/falsify_verdict.hpp"
 #include "montecarlo/observer_sweep.hpp"
 #include "montecarlo/sim_model.hpp"
 #include "montecarlo/sweep.hpp"
 #include "src/core/cli.hpp"
 #include "src/core/error.hpp"
 #include "src/core/provenance.hpp"
+#include "src/core/text.hpp"
 #include "src/scenario/scenario.hpp"
 
 namespace ftaudit::montecarlo {
@@ -79,9 +81,9 @@ sim::Scenario base_scenario(const Common& c) {
   if (!c.scenario_file.empty()) s = sim::load_scenario_toml(c.scenario_file, s);
   if (!c.monitor.empty()) sim::set_value(s, "sim.monitor", c.monitor);
   for (const auto& kv : c.sets) {
-    const auto eq = kv.find('=');
-    FTAUDIT_THROW_UNLESS(eq != std::string::npos && eq > 0, "set", kv, "KEY=VALUE");
-    sim::set_value(s, kv.substr(0, eq), kv.substr(eq + 1));
+    const auto key_value = split_key_value(kv);
+    FTAUDIT_THROW_UNLESS(key_value.has_value(), "set", kv, "KEY=VALUE");
+    sim::set_value(s, key_value->first, key_value->second);
   }
   sim::validate(s);
   return s;
@@ -346,14 +348,11 @@ void run_falsify_cmd(const FalsifyArgs& a) {
   j["montecarlo_worst"] = describe(mrun.table, mb.first, mb.second, mdir);
   j["montecarlo_sampler"] = a.mc_sampler;
   j["optimizer_beats_montecarlo"] = fr.best_f < mb.second;
-  std::string verdict = "not_refuted";
-  const double worst = std::fmin(fr.best_f, mb.second);
-  if (fc.objective == Objective::margin && worst <= 0) verdict = "refuted: a barrier is reached";
   std::size_t zeno_runs = 0, failed_runs = 0;
   nlohmann::json first_failure = nullptr;
   for (const auto* t : {&fr.evaluations, &mrun.table})
     for (const auto& r : t->rows) {
-      if (r.status == "zeno_guard" || t->metric(r, "zeno") > 0) ++zeno_runs;
+      if (zeno_flagged(*t, r)) ++zeno_runs;
       if (r.status != "ok") {
         if (failed_runs++ == 0)
           first_failure = {{"index", r.index}, {"status", r.status},
@@ -364,15 +363,8 @@ void run_falsify_cmd(const FalsifyArgs& a) {
   j["failed_runs"] = failed_runs;
   j["first_failed_run"] = first_failure;
   j["zeno_flagged_runs"] = zeno_runs;
-  if (fc.objective == Objective::inter_event && worst <= 0) verdict = "refuted: zero inter-event time";
-  else if (fc.objective == Objective::inter_event && zeno_runs > 0)
-    verdict = "refuted: Zeno-like accumulation in " + std::to_string(zeno_runs) + " run(s), worst inter-event time " +
-              format_number(worst) + " s";
-  if (fc.objective == Objective::settling) {
-    if (worst <= -1e9) verdict = "refuted: a run never settles within the horizon";
-    else if (std::isfinite(a.c.t_bound) && -worst > a.c.t_bound) verdict = "refuted: settling time exceeds --t-bound";
-    else if (!std::isfinite(a.c.t_bound)) verdict = "no bound given (--t-bound): worst settling time reported";
-  }
+  const FalsifyEvidence evidence{fc.objective, std::fmin(fr.best_f, mb.second), zeno_runs, a.c.t_bound};
+  const std::string verdict = to_string(falsify_verdict(evidence));
   j["verdict"] = verdict;
   j["summary_of_evaluations"] = summarize(fr.evaluations, summary_options(base, a.c, a.c.out));
   j["model"] = model_json(base, a.c);

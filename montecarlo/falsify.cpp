@@ -7,25 +7,23 @@
 #include <exception>
 #include <limits>
 
+#include "src/core/enum_names.hpp"
 #include "src/core/error.hpp"
 
 namespace ftaudit::montecarlo {
 
+namespace {
+constexpr EnumName<Objective> kObjectiveNames[] = {{"margin", Objective::margin},
+                                                   {"inter-event", Objective::inter_event, "inter_event"},
+                                                   {"settling", Objective::settling}};
+}  // namespace
+
 Objective parse_objective(const std::string& n) {
-  if (n == "margin") return Objective::margin;
-  if (n == "inter-event" || n == "inter_event") return Objective::inter_event;
-  if (n == "settling") return Objective::settling;
-  throw InvalidParameter("objective", n, "margin | inter-event | settling");
+  if (const auto o = parse_name(kObjectiveNames, n)) return *o;
+  throw InvalidParameter("objective", n, names_of(kObjectiveNames));
 }
 
-std::string to_string(Objective o) {
-  switch (o) {
-    case Objective::margin: return "margin";
-    case Objective::inter_event: return "inter-event";
-    case Objective::settling: return "settling";
-  }
-  return "?";
-}
+std::string to_string(Objective o) { return name_of(kObjectiveNames, o); }
 
 namespace {
 constexpr double kPenalty = 1e300;
@@ -108,7 +106,7 @@ double objective_value(Objective o, const SweepTable& t, const SampleRecord& r, 
     case Objective::settling: {
       const double v = t.metric(r, settle_metric);
       if (std::isnan(v)) return kPenalty;
-      return std::isinf(v) ? -1e9 : -v;
+      return std::isinf(v) ? kNeverSettledF : -v;
     }
   }
   return kPenalty;

@@ -22,6 +22,8 @@
 namespace ftaudit::montecarlo {
 
 enum class Objective { margin, inter_event, settling };
+/// f of a run that never settles within the horizon (settling objective): the worst possible.
+inline constexpr double kNeverSettledF = -1e9;
 Objective parse_objective(const std::string& name);
 std::string to_string(Objective o);
 

@@ -4,6 +4,7 @@ ftaudit_gtest(montecarlo_test
           ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/checks_test.cpp
           ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/observer_sweep_test.cpp
           ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/sim_model_test.cpp
+          ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/falsify_verdict_test.cpp
   LIBS ftaudit_montecarlo ftaudit_core
   TIMEOUT 120)
 # End-to-end: thread-count determinism, shards + merge == whole, replay == row, exit codes.
