@@ -7,25 +7,22 @@
 #include <random>
 #include <set>
 
+#include "src/core/enum_names.hpp"
 #include "src/core/error.hpp"
 
 namespace ftaudit::montecarlo {
 
+namespace {
+constexpr EnumName<SamplerKind> kSamplerNames[] = {
+    {"uniform", SamplerKind::uniform}, {"lhs", SamplerKind::lhs}, {"sobol", SamplerKind::sobol}};
+}  // namespace
+
 SamplerKind parse_sampler(std::string_view name) {
-  if (name == "uniform") return SamplerKind::uniform;
-  if (name == "lhs") return SamplerKind::lhs;
-  if (name == "sobol") return SamplerKind::sobol;
+  if (const auto k = parse_name(kSamplerNames, name)) return *k;
   throw InvalidParameter("sampler", std::string(name), "uniform|lhs|sobol");
 }
 
-std::string to_string(SamplerKind kind) {
-  switch (kind) {
-    case SamplerKind::uniform: return "uniform";
-    case SamplerKind::lhs: return "lhs";
-    case SamplerKind::sobol: return "sobol";
-  }
-  return "?";
-}
+std::string to_string(SamplerKind kind) { return name_of(kSamplerNames, kind); }
 
 void SampleSpace::validate() const {
   std::set<std::string> seen;

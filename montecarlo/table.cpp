@@ -9,6 +9,7 @@
 
 #include "src/core/csv.hpp"
 #include "src/core/error.hpp"
+#include "src/core/text.hpp"
 
 namespace ftaudit::montecarlo {
 
@@ -26,9 +27,7 @@ double SweepTable::metric(const SampleRecord& r, const std::string& name) const 
 std::string format_number(double v) {
   if (std::isnan(v)) return "";
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
+  return format_17g(v);
 }
 
 double parse_number(const std::string& text, const std::string& field) {

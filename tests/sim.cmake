@@ -1,6 +1,7 @@
 ftaudit_gtest(core_error_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/core/error_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/core/vector_trig_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/core/spsc_ring_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/core/worker_thread_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/core/text_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/core/stats_test.cpp
   LIBS ftaudit_core)
 # Reference closed loop (src/): one executable for plant, control, sim and the simulate CLI.
 ftaudit_gtest(sim_test

@@ -17,6 +17,7 @@
 #include "lemmas/interval/interval.hpp"
 #include "src/core/error.hpp"
 #include "src/core/provenance.hpp"
+#include "src/core/text.hpp"
 
 namespace ftaudit::lemmas {
 namespace {
@@ -32,9 +33,9 @@ struct BoundsCliOptions {
 std::vector<std::pair<std::string, std::string>> split_sets(const std::vector<std::string>& sets) {
   std::vector<std::pair<std::string, std::string>> out;
   for (const auto& s : sets) {
-    const auto eq = s.find('=');
-    if (eq == std::string::npos || eq == 0) throw InvalidParameter("--set", s, "key=value or key=[lo,hi]");
-    out.emplace_back(s.substr(0, eq), s.substr(eq + 1));
+    auto key_value = split_key_value(s);
+    if (!key_value) throw InvalidParameter("--set", s, "key=value or key=[lo,hi]");
+    out.push_back(std::move(*key_value));
   }
   return out;
 }

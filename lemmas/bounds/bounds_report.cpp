@@ -11,6 +11,7 @@
 #include "lemmas/bounds/theorem1.hpp"
 #include "lemmas/bounds/theorem2.hpp"
 #include "src/core/error.hpp"
+#include "src/core/text.hpp"
 
 namespace ftaudit::lemmas::bounds {
 namespace {
@@ -318,15 +319,11 @@ std::string format_tradeoff_tsv(const std::vector<json>& reports) {
   os << "example\ttheta";
   for (const char* c : cols) os << '\t' << c << "_lo\t" << c << "_hi";
   os << '\n';
-  char buf[64];
   for (const auto& r : reports) {
     for (const auto& row : r.at("tradeoff")) {
       os << row.at("example").get<std::string>() << '\t' << row.at("theta").dump();
       for (const char* c : cols) {
-        for (int k = 0; k < 2; ++k) {
-          std::snprintf(buf, sizeof buf, "%.17g", row.at(c)[static_cast<std::size_t>(k)].get<double>());
-          os << '\t' << buf;
-        }
+        for (std::size_t k = 0; k < 2; ++k) os << '\t' << format_17g(row.at(c)[k].get<double>());
       }
       os << '\n';
     }

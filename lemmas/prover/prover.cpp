@@ -6,6 +6,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "src/core/enum_names.hpp"
+
 namespace ftaudit::lemmas::prover {
 namespace {
 
@@ -47,14 +49,12 @@ Box centre(const Box& b) {
 
 }  // namespace
 
-std::string to_string(Status s) {
-  switch (s) {
-    case Status::proved: return "proved";
-    case Status::refuted: return "refuted";
-    case Status::undecided: return "undecided";
-  }
-  return "undecided";
-}
+namespace {
+constexpr EnumName<Status> kStatusNames[] = {
+    {"proved", Status::proved}, {"refuted", Status::refuted}, {"undecided", Status::undecided}};
+}  // namespace
+
+std::string to_string(Status s) { return name_of(kStatusNames, s); }
 
 Result prove(const Claim& claim, const Options& options) {
   const auto t0 = std::chrono::steady_clock::now();

@@ -1,0 +1,70 @@
+// src/core/text.hpp: trimming, KEY=VALUE splitting, lossless doubles, strict number parsing.
+#include "src/core/text.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+
+using namespace ftaudit;
+
+TEST(Text, TrimRemovesLeadingAndTrailingWhiteSpaceOnly) {
+  EXPECT_EQ(trim("  a b \t\n"), "a b");
+  EXPECT_EQ(trim(""), "");
+  EXPECT_EQ(trim(" \t "), "");
+  EXPECT_EQ(trim("x"), "x");
+}
+
+TEST(Text, SplitKeyValueSplitsAtTheFirstEqualsSign) {
+  const auto kv = split_key_value("sim.t_end=2=3");
+  ASSERT_TRUE(kv);
+  EXPECT_EQ(kv->first, "sim.t_end");
+  EXPECT_EQ(kv->second, "2=3");
+  const auto empty_value = split_key_value("a=");
+  ASSERT_TRUE(empty_value);
+  EXPECT_EQ(empty_value->second, "");
+}
+
+TEST(Text, SplitKeyValueRejectsAMissingKeyOrEqualsSign) {
+  EXPECT_FALSE(split_key_value("=1"));
+  EXPECT_FALSE(split_key_value("novalue"));
+  EXPECT_FALSE(split_key_value(""));
+}
+
+TEST(Text, FormatLosslessIsTheShortestRoundTrippingForm) {
+  EXPECT_EQ(format_lossless(0.1), "0.1");
+  EXPECT_EQ(format_lossless(1.0), "1");
+  for (double x : {0.1 + 0.2, 1.0 / 3.0, 6.02214076e23, -2.5e-300, 5e-324}) {
+    const std::string s = format_lossless(x);
+    EXPECT_EQ(std::strtod(s.c_str(), nullptr), x) << s;
+    EXPECT_LE(s.size(), format_17g(x).size()) << s;
+  }
+  EXPECT_EQ(format_lossless(0.1 + 0.2), "0.30000000000000004");
+}
+
+TEST(Text, Format17gAlwaysPrintsSeventeenSignificantDigits) {
+  EXPECT_EQ(format_17g(0.1), "0.10000000000000001");
+  EXPECT_EQ(format_17g(1.0), "1");
+  EXPECT_EQ(format_17g(-0.5), "-0.5");
+}
+
+TEST(Text, ParseDoubleAcceptsOnlyAWholeNumber) {
+  double x = 0.0;
+  EXPECT_TRUE(parse_double("1.5e-3", x));
+  EXPECT_EQ(x, 1.5e-3);
+  EXPECT_TRUE(parse_double("inf", x));
+  EXPECT_TRUE(std::isinf(x));
+  EXPECT_FALSE(parse_double("", x));
+  EXPECT_FALSE(parse_double("1.5x", x));
+  EXPECT_FALSE(parse_double("abc", x));
+}
+
+TEST(Text, ParseLongAcceptsOnlyAWholeDecimalInteger) {
+  long n = 0;
+  EXPECT_TRUE(parse_long("-42", n));
+  EXPECT_EQ(n, -42);
+  EXPECT_FALSE(parse_long("", n));
+  EXPECT_FALSE(parse_long("4.2", n));
+  EXPECT_FALSE(parse_long("42 ", n));
+  EXPECT_FALSE(parse_long("99999999999999999999999", n));
+}
