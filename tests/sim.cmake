@@ -12,6 +12,7 @@ ftaudit_gtest(sim_test
     ${CMAKE_CURRENT_SOURCE_DIR}/control/trigger_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/scenario/scenario_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/sim/simulate_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/sim/summary_io_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/sim/plant_solver_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/sim/observer_track_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/sim/radau5_scalar_test.cpp
