@@ -14,7 +14,7 @@
 //   the observer alone     (ObserverTrack over 20 s, cvode and radau5: the floor of a single
 //                           run with the literal FTDO at this tolerance)
 // and, last, the medians and ratios against the naive loop measured in the same run
-// (issue 2 target: <= 2 ms for numerical/continuous at rtol 1e-8). docs/performance.md.
+// (target: <= 2 ms for numerical/continuous at rtol 1e-8). docs/performance.md.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// Sweep throughput (issue 5 target: >= 1000 samples/s on 2 cores, numerical
+// Sweep throughput (target: >= 1000 samples/s on 2 cores, numerical
 // example, sampled monitoring). Counters: samples_per_s (wall clock).
 //   BM_SweepSampled/threads:2          the sweep's defaults (apply_sweep_defaults: dopri5 plant
 //                                      solver, radau5 observer, observer splice), paper

@@ -189,7 +189,7 @@ SampleResult metrics_of(const sim::Scenario& s, const sim::RunResult& r, const Z
 }
 
 void apply_sweep_defaults(sim::Scenario& s) {
-  sim::set_value(s, "sim.monitor", "sampled");  // issue 5's performance target
+  sim::set_value(s, "sim.monitor", "sampled");  // the sweep's performance target (docs/performance.md)
   sim::set_value(s, "sim.solver", "dopri5");
   sim::set_value(s, "sim.observer_splice", "true");
   sim::set_value(s, "sim.observer_solver", "radau5");

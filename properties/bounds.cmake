@@ -1,4 +1,4 @@
-# Property tests of lemmas/bounds (issue 4): grid containment of the settling-time
+# Property tests of lemmas/bounds: grid containment of the settling-time
 # enclosures over random parameter boxes, and refutation of the mutated twins.
 # Fixed seed (same inputs => same cases); no shrinking (bounded run time).
 if(FTAUDIT_SANITIZE)

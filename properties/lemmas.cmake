@@ -1,4 +1,4 @@
-# Property tests of Lemmas 2-5 (issue 3): RapidCheck properties whose sides are
+# Property tests of Lemmas 2-5: RapidCheck properties whose sides are
 # outward-rounded enclosures (lemmas/interval), one source per lemma, and the
 # mutated twins each property must refute. One executable (link time).
 #

@@ -14,6 +14,8 @@ Blocks:
   reconstruction-results   docs/reconstruction.md: events per example x monitor x trigger,
                            the spread over solver settings and rounding-level moves of x1(0),
                            the 0.5 % band time, constraint margins and the FTDO settling time.
+  reconstruction-kick      docs/reconstruction.md: the sampled-monitoring kick at a zero crossing
+                           of e1 (sample 78426 of the 1e5 sweep), replayed.
 """
 import argparse
 import json
@@ -100,7 +102,44 @@ def reconstruction_results(ftaudit, perturb):
     return "\n".join(lines)
 
 
-BLOCKS = {"reconstruction-results": ("docs/reconstruction.md", reconstruction_results)}
+KICK_INIT = ("0.70065360074113148", "-6.7715734454254539", "-0.26024817138378165")  # sample 78426
+
+
+def reconstruction_kick(ftaudit, perturb):
+    """Sample 78426 of the 1e5-sample sweep (seed 1), replayed from its initial state."""
+    sets = ["sim.solver=dopri5", "sim.observer_solver=radau5", "sim.observer_splice=true",
+            f"init.x1={KICK_INIT[0]}", f"init.x2={KICK_INIT[1]}", f"init.dhat={KICK_INIT[2]}"]
+    if perturb:
+        sets.append("sim.rtol=1.0000001e-8")
+    extra = [a for kv in sets for a in ("--set", kv)]
+    with tempfile.TemporaryDirectory() as tmp:
+        j = run(ftaudit, tmp, "numerical", "sampled", "aetm", extra)
+        paper = run(ftaudit, os.path.join(tmp, "paper"), "numerical", "sampled", "aetm",
+                    ["--set", "sim.solver=dopri5", "--set", "sim.observer_solver=radau5",
+                     "--set", "sim.observer_splice=true"])
+        with open(os.path.join(tmp, "numerical-sampled-aetm", "trajectory.csv")) as f:
+            head = f.readline().strip().split(",")
+            rows = [dict(zip(head, map(float, line.split(",")))) for line in f]
+    late = [r for r in rows if r["t"] >= 17.0]
+    quiet = [r for r in rows if 10.0 <= r["t"] < 17.0]
+    top = max(late, key=lambda r: abs(r["e1"]))
+    cmd = ("build/ftaudit simulate --example numerical --monitor sampled " +
+           " ".join(f"--set {kv}" for kv in sets if not kv.startswith("sim.rtol")) + " --json")
+    return "\n".join([
+        f"- 1 %-band settling time {fmt(j['band_1pct_s'], 4)} s ({fmt(paper['band_1pct_s'])} s from the paper's "
+        "initial state with the same settings);",
+        f"- |e1| reaches {fmt(abs(top['e1']))} at t = {fmt(top['t'], 4)} s, |e2| up to "
+        f"{fmt(max(abs(r['e2']) for r in late))} after t = 17 s, against at most "
+        f"{fmt(max(abs(r['e2']) for r in quiet))} over 10–17 s;",
+        f"- |u| up to {fmt(max(abs(r['u']) for r in late), 3)} after t = 17 s, against at most "
+        f"{fmt(max(abs(r['u']) for r in quiet))} over 10–17 s.",
+        "",
+        f"Replay: `{cmd}`.",
+    ])
+
+
+BLOCKS = {"reconstruction-results": ("docs/reconstruction.md", reconstruction_results),
+          "reconstruction-kick": ("docs/reconstruction.md", reconstruction_kick)}
 
 
 def markers(name):

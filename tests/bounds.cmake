@@ -1,4 +1,4 @@
-# Tests of lemmas/bounds (issue 4): enclosures vs 256-bit MPFR and 60-digit Python
+# Tests of lemmas/bounds: enclosures vs 256-bit MPFR and 60-digit Python
 # decimal references (tests/lemmas/bounds/reference/bounds_reference.py, regenerate
 # with `python3 bounds_reference.py > bounds_reference.json`), mutated twins,
 # input validation, and the comparison with the reference closed loop.

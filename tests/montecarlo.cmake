@@ -1,4 +1,4 @@
-# Monte Carlo sweeps, falsification (issue 5): one executable, small sweeps.
+# Monte Carlo sweeps, falsification: one executable, small sweeps.
 ftaudit_gtest(montecarlo_test
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/sweep_test.cpp
           ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/checks_test.cpp

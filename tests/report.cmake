@@ -1,4 +1,4 @@
-# Report tests (issue 6): Python 3 stdlib scripts under tests/report/, label `report`.
+# Report tests: Python 3 stdlib scripts under tests/report/, label `report`.
 # The synthetic-fixture tests check the generator's machinery; the `report_quick`
 # fixture runs the quick report on the real ftaudit, and the tests that need it
 # check the schema, the reproduce commands and the mutated claims on real runs.

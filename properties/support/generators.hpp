@@ -1,5 +1,5 @@
 #pragma once
-// RapidCheck generators shared by the Lemma 2-5 properties (issue 3; Zhang et
+// RapidCheck generators shared by the Lemma 2-5 properties (Zhang et
 // al., Actuators 2025, 14, 231, Section 2, Lemmas 2-5).
 //
 // Mathematics. Every real-valued input is built from integers so that shrinking

@@ -1,5 +1,5 @@
 #pragma once
-// The property machinery of the Lemma 2-5 RapidCheck suite (issue 3; Zhang et
+// The property machinery of the Lemma 2-5 RapidCheck suite (Zhang et
 // al., Actuators 2025, 14, 231, Section 2, Lemmas 2-5).
 //
 // Mathematics. A lemma is checked at a generated point c as a list of

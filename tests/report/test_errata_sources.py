@@ -1,7 +1,7 @@
 """Every erratum document the report cites really yields its errata.
 
 The report lists the errata of docs/reconstruction.md and docs/bounds.md with
-their corrections (issue 6). A document whose markers were lost or mangled
+their corrections. A document whose markers were lost or mangled
 would silently drop them from the report; this test fails instead. Its mutated
 twin: the same parser on a copy of the document with the markers removed must
 find nothing.
