@@ -27,7 +27,7 @@
 #include <sundials/sundials_context.h>
 
 #include "src/scenario/components.hpp"
-#include "src/sim/observer_track.hpp"
+#include "src/observer/observer_track.hpp"
 #include "src/sim/simulate.hpp"
 
 namespace {

@@ -12,7 +12,7 @@
 #include "montecarlo/table.hpp"
 #include "src/scenario/components.hpp"
 #include "src/control/observer.hpp"
-#include "src/core/cvode_codes.hpp"
+#include "src/solvers/sundials_codes.hpp"
 #include "src/core/error.hpp"
 #include "src/model/plant.hpp"
 

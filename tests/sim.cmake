@@ -11,9 +11,10 @@ ftaudit_gtest(sim_test
     ${CMAKE_CURRENT_SOURCE_DIR}/control/trigger_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/scenario/scenario_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/sim/simulate_test.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/sim/plant_solver_test.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/sim/observer_track_test.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/sim/radau5_scalar_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/solvers/plant_solver_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/solvers/radau5_scalar_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/solvers/sundials_codes_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/observer/observer_track_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/cli/simulate_cli_test.cpp
   LIBS ftaudit_core
   ENV FTAUDIT_SOURCE_DIR=${PROJECT_SOURCE_DIR}

@@ -19,9 +19,9 @@ enum class TriggerMode { aetm, fixed, ttm };
 enum class Monitor { continuous, sampled, fixed_step };
 enum class FixedStepMethod { euler, rk4 };
 enum class Lmm { automatic, adams, bdf };
-/// Integrator of the plant part between events (src/sim/plant_solver.hpp).
+/// Integrator of the plant part between events (src/solvers/plant_solver.hpp).
 enum class Solver { cvode, erk, dopri5 };
-enum class ObserverSolver { cvode, radau5 };  // the literal FTDO's integrator (src/sim/observer_track.hpp)
+enum class ObserverSolver { cvode, radau5 };  // the literal FTDO's integrator (src/observer/observer_track.hpp)
 /// fixed_time: the paper's law (both exponents v and w); finite_time: the
 /// single-exponent baseline (the w-terms k12, k22 switched off).
 enum class Design { fixed_time, finite_time };
@@ -81,7 +81,7 @@ struct SimParams {
   long max_events = 1000000;
   long max_steps = 5000000;      // CVODE internal steps in total
   // literal FTDO: hand over to a shared reference solution once they agree to one local
-  // tolerance (src/sim/observer_track.hpp; exact by contraction; for sweeps)
+  // tolerance (src/observer/observer_track.hpp; exact by contraction; for sweeps)
   bool observer_splice = false;
   // literal FTDO's integrator when it runs on its own: CVODE BDF or the scalar Radau IIA(5)
   ObserverSolver observer_solver = ObserverSolver::cvode;

@@ -108,7 +108,7 @@ const std::vector<Key>& keys() {
             "restart-free at events; dopri5 = the same method in Boost.Odeint, roots by TOMS 748)"));
     v.push_back(choice_key<kObserverSolvers, [](auto& s) -> auto& { return s.sim.observer_solver; }>(
         "sim.observer_solver", "literal FTDO's integrator when it runs on its own: cvode | radau5 (cvode = CVODE BDF; radau5 = "
-            "scalar Radau IIA(5), Newton in s = sig^iota(d~), src/sim/radau5_scalar.hpp)"));
+            "scalar Radau IIA(5), Newton in s = sig^iota(d~), src/solvers/radau5_scalar.hpp)"));
     v.push_back(choice_key<kTrigMaths, [](auto& s) -> auto& { return s.sim.trig; }>(
         "sim.trig", "sin and cos in the loop's hot path: libm | libmvec (libm = glibc's scalar functions, correctly "
             "rounded, the same bits on every machine; libmvec = glibc's AVX2 vector functions, <= 4 ulp, "

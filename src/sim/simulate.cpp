@@ -18,14 +18,14 @@
 #include "src/control/observer.hpp"
 #include "src/control/trigger.hpp"
 #include "src/control/virtual_law.hpp"
-#include "src/core/cvode_codes.hpp"
 #include "src/core/error.hpp"
 #include "src/core/provenance.hpp"
 #include "src/core/spsc_ring.hpp"
 #include "src/core/worker_thread.hpp"
 #include "src/model/plant.hpp"
-#include "src/sim/observer_track.hpp"
-#include "src/sim/plant_solver.hpp"
+#include "src/observer/observer_track.hpp"
+#include "src/solvers/plant_solver.hpp"
+#include "src/solvers/sundials_codes.hpp"
 
 namespace ftaudit::sim {
 

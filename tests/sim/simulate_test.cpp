@@ -1,6 +1,6 @@
 #include "src/scenario/components.hpp"
 #include "src/sim/simulate.hpp"
-#include "src/sim/observer_track.hpp"
+#include "src/observer/observer_track.hpp"
 
 #include <gtest/gtest.h>
 

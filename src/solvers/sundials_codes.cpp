@@ -1,4 +1,4 @@
-#include "src/core/cvode_codes.hpp"
+#include "src/solvers/sundials_codes.hpp"
 
 #include <arkode/arkode.h>
 #include <cvode/cvode.h>

@@ -1,7 +1,7 @@
-// ObserverTrack (src/sim/observer_track.hpp): the literal FTDO integrated on its own.
+// ObserverTrack (src/observer/observer_track.hpp): the literal FTDO integrated on its own.
 // One contract suite, run over both integrators (sim.observer_solver = cvode | radau5).
 #include "src/scenario/components.hpp"
-#include "src/sim/observer_track.hpp"
+#include "src/observer/observer_track.hpp"
 
 #include <gtest/gtest.h>
 

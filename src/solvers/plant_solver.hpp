@@ -3,23 +3,27 @@
 //   y' = F(t, y)   (u held, so F is smooth between events and jumps at them),
 //   g(t, y) = 0    root functions located by the solver (barrier margins, eq. 47's condition),
 // restarted at every control event, where u (hence F) jumps.
-// Implementations (one contract suite, tests/sim/plant_solver_test.cpp):
-//   cvode-adams, cvode-bdf  SUNDIALS CVODE linear multistep (bdf: dense Newton with the
-//                           system's analytic Jacobian). Restart = CVodeReInit: the
-//                           history is discarded and the order starts again at 1.
-//   erk                     SUNDIALS ARKODE ERKStep, Dormand-Prince 5(4) with Hermite dense
-//                           output. Restart = ERKStepReset: a one-step method has no history
-//                           to lose, and the last accepted step is the first one tried.
-//   naive (cvode-bdf)       the in-run baseline of bench/: difference-quotient Jacobian and
-//                           CVODE memory freed and rebuilt at every event.
-//   dopri5                  Boost.Odeint's Dormand-Prince 5(4) on std::array (no N_Vector
-//                           calls), its order-4 continuous extension as interpolant, roots
-//                           located on it by TOMS 748 (Boost.Math) to CVODE's tolerance
-//                           100 eps (|t| + |h|), a jump of a root function through the
-//                           zero of the switching function that causes it (settings'
-//                           `switches`). Restart = the step size proposed last.
+// Implementations, one per file under src/solvers/ (one contract suite,
+// tests/solvers/plant_solver_test.cpp):
+//   cvode-adams, cvode-bdf  cvode_solver.cpp: SUNDIALS CVODE linear multistep (bdf: dense
+//                           Newton with the system's analytic Jacobian). Restart =
+//                           CVodeReInit: the history is discarded and the order starts
+//                           again at 1.
+//   erk                     erk_solver.cpp: SUNDIALS ARKODE ERKStep, Dormand-Prince 5(4) with
+//                           Hermite dense output. Restart = ERKStepReset: a one-step method
+//                           has no history to lose, and the last accepted step is the first
+//                           one tried.
+//   naive (cvode-bdf)       naive_solver.cpp: the in-run baseline of bench/: difference-
+//                           quotient Jacobian and CVODE memory freed and rebuilt at every event.
+//   dopri5                  dopri5_solver.hpp: Boost.Odeint's Dormand-Prince 5(4) on std::array
+//                           (no N_Vector calls), its order-4 continuous extension as
+//                           interpolant, roots located on it by TOMS 748 (Boost.Math;
+//                           root_locator.hpp) to CVODE's tolerance 100 eps (|t| + |h|), a jump
+//                           of a root function through the zero of the switching function
+//                           that causes it (settings' `switches`). Restart = the step size
+//                           proposed last.
 // Every return code is a SUNDIALS code (dopri5: numbered as CVODE's), named by code_name()
-// (src/core/cvode_codes.hpp for the SUNDIALS ones).
+// (src/solvers/sundials_codes.hpp for the SUNDIALS ones).
 #include <memory>
 #include <string>
 #include <vector>
@@ -74,6 +78,9 @@ class PlantSolver {
   /// The solver's own message for the last failure ("" if none).
   virtual const std::string& message() const = 0;
 };
+
+/// The message of every plant solver that has used up sim.max_steps.
+std::string step_budget_message(long max_steps);
 
 std::unique_ptr<PlantSolver> make_plant_solver(const PlantSolverSettings& s, OdeSystem& sys, SUNContext ctx);
 

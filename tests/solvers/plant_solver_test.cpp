@@ -1,8 +1,8 @@
-// Contract of PlantSolver (src/sim/plant_solver.hpp), run over every implementation:
+// Contract of PlantSolver (src/solvers/plant_solver.hpp), run over every implementation:
 // reaches tout to the requested accuracy, locates a root with its direction, restarts
 // from a new state and right-hand side, keeps counting steps across restarts, and
 // reports a failure as a named negative SUNDIALS code.
-#include "src/sim/plant_solver.hpp"
+#include "src/solvers/plant_solver.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "src/sim/observer_track.hpp"
+#include "src/observer/observer_track.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,8 +10,8 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
-#include "src/core/cvode_codes.hpp"
-#include "src/sim/radau5_scalar.hpp"
+#include "src/solvers/sundials_codes.hpp"
+#include "src/solvers/radau5_scalar.hpp"
 
 namespace ftaudit::sim {
 
@@ -33,7 +33,7 @@ int track_ewt(N_Vector y, N_Vector w, void* ud) {
 }
 }  // namespace
 
-// radau5: the FTDO error equation in s = sig^iota(d~) (src/sim/radau5_scalar.hpp's P).
+// radau5: the FTDO error equation in s = sig^iota(d~) (src/solvers/radau5_scalar.hpp's P).
 struct FtdoInS {
   Observer O;
   Plant P;

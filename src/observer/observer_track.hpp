@@ -21,7 +21,7 @@
 //  - cvode: CVODE BDF. Every accepted step n stores CVODE's interpolating polynomial on
 //    [t_{n-1}, t_n] (CVodeGetDky, k = 0..q at t_n), so d_hat(t) is exactly what CVodeGetDky
 //    would return for CVODE's own observer solution.
-//  - radau5: Radau IIA of order 5 for this one scalar equation (src/sim/radau5_scalar.hpp),
+//  - radau5: Radau IIA of order 5 for this one scalar equation (src/solvers/radau5_scalar.hpp),
 //    Newton in s = sig^iota(d~), where F = d' - kd (c1 s + c2 sig^{varsigma/iota}(s)) is smooth
 //    although d~' is not Lipschitz in d~ at 0. Each step stores the collocation cubic of s, and
 //    d~(t) = sig^{1/iota}(s(t)): s is smooth through a zero of d~ (there d~ ~ sig^{1/iota}(d'/(kd c1))),

@@ -1,7 +1,7 @@
-// ScalarRadau5 (src/sim/radau5_scalar.hpp): Radau IIA(5) for one scalar ODE, Newton in s.
+// ScalarRadau5 (src/solvers/radau5_scalar.hpp): Radau IIA(5) for one scalar ODE, Newton in s.
 // Each problem has a closed-form solution; the checks are on the step ends and on the dense
 // output between them, and each has a mutated twin that must fail the same check.
-#include "src/sim/radau5_scalar.hpp"
+#include "src/solvers/radau5_scalar.hpp"
 
 #include <gtest/gtest.h>
 

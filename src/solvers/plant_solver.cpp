@@ -1,0 +1,30 @@
+// The factory of the plant solvers (plant_solver.hpp): one implementation per file.
+#include "src/solvers/plant_solver.hpp"
+
+#include "src/solvers/backends.hpp"
+
+namespace ftaudit::sim {
+
+std::string to_string(PlantSolverKind k) {
+  switch (k) {
+    case PlantSolverKind::cvode_adams: return "cvode-adams";
+    case PlantSolverKind::cvode_bdf: return "cvode-bdf";
+    case PlantSolverKind::erk: return "erk";
+    case PlantSolverKind::naive: return "naive";
+    case PlantSolverKind::dopri5: return "dopri5";
+  }
+  return "?";
+}
+
+std::string step_budget_message(long max_steps) {
+  return "more than max_steps = " + std::to_string(max_steps) + " steps in total";
+}
+
+std::unique_ptr<PlantSolver> make_plant_solver(const PlantSolverSettings& s, OdeSystem& sys, SUNContext ctx) {
+  if (s.kind == PlantSolverKind::erk) return make_erk_solver(s, sys, ctx);
+  if (s.kind == PlantSolverKind::dopri5) return make_dopri5_solver(s, sys);
+  if (s.kind == PlantSolverKind::naive) return make_naive_solver(s, sys, ctx);
+  return make_cvode_solver(s, sys, ctx);
+}
+
+}  // namespace ftaudit::sim
