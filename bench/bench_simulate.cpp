@@ -28,6 +28,7 @@
 
 #include "src/scenario/components.hpp"
 #include "src/observer/observer_track.hpp"
+#include "src/observer/reference_cache.hpp"
 #include "src/sim/simulate.hpp"
 
 namespace {
@@ -102,8 +103,13 @@ long observer_alone(Example ex, ObserverSolver solver) {
   SUNContext_Create(nullptr, &ctx);
   long steps = 0;
   {
-    ObserverTrack T(ctx, Observer{s.observer}, true_plant(s), s.init.dhat, s.sim.rtol, s.sim.atol, s.sim.t_end,
-                    s.sim.max_steps, tuning);
+    ObserverTrack T(ctx, Observer{s.observer}, true_plant(s),
+                    {.dhat0 = s.init.dhat,
+                     .rtol = s.sim.rtol,
+                     .atol = s.sim.atol,
+                     .t_end = s.sim.t_end,
+                     .max_steps = s.sim.max_steps,
+                     .tuning = tuning});
     T.ensure(s.sim.t_end);
     steps = T.steps();
   }

@@ -1,7 +1,7 @@
 #include "montecarlo/sim_model.hpp"
 
 #include "src/scenario/components.hpp"
-#include "src/observer/observer_track.hpp"
+#include "src/observer/reference_cache.hpp"
 
 #include <algorithm>
 #include <cmath>

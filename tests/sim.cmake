@@ -14,7 +14,9 @@ ftaudit_gtest(sim_test
     ${CMAKE_CURRENT_SOURCE_DIR}/solvers/plant_solver_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/solvers/radau5_scalar_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/solvers/sundials_codes_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/observer/piecewise_poly_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/observer/observer_track_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/observer/reference_cache_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/cli/simulate_cli_test.cpp
   LIBS ftaudit_core
   ENV FTAUDIT_SOURCE_DIR=${PROJECT_SOURCE_DIR}

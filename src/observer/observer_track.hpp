@@ -17,15 +17,16 @@
 // Newton: exact Jacobian -kd phi2'(d~) (capped as in Observer::dphi2), refreshed
 // at every step because it varies like |d~|^{iota-1} (docs/performance.md).
 //
-// Two integrators (sim.observer_solver):
+// Two integrators (sim.observer_solver; ftdo_steppers.hpp), the steps stored as polynomials
+// (piecewise_poly.hpp):
 //  - cvode: CVODE BDF. Every accepted step n stores CVODE's interpolating polynomial on
 //    [t_{n-1}, t_n] (CVodeGetDky, k = 0..q at t_n), so d_hat(t) is exactly what CVodeGetDky
 //    would return for CVODE's own observer solution.
 //  - radau5: Radau IIA of order 5 for this one scalar equation (src/solvers/radau5_scalar.hpp),
 //    Newton in s = sig^iota(d~), where F = d' - kd (c1 s + c2 sig^{varsigma/iota}(s)) is smooth
 //    although d~' is not Lipschitz in d~ at 0. Each step stores the collocation cubic of s, and
-//    d~(t) = sig^{1/iota}(s(t)): s is smooth through a zero of d~ (there d~ ~ sig^{1/iota}(d'/(kd c1))),
-//    where a cubic in d~ itself is not accurate. A step is accepted only if RADAU5's error
+//    d~(t) = sig^{1/iota}(s(t)): s is smooth through a zero of d~ (there d~ ~ sig^{1/iota}(d'/(kd
+//    c1))), where a cubic in d~ itself is not accurate. A step is accepted only if RADAU5's error
 //    estimate and the gap between the two cubics (of d~ and of s) are both below one local
 //    tolerance (w above). Measured against CVODE at rtol 1e-12 (docs/performance.md): 10-20x
 //    fewer steps than cvode and a smaller error at the same rtol.
@@ -40,22 +41,21 @@
 // one local tolerance, and answers every t > t_s from the reference. The hand-over
 // adds at most that one tolerance to the error, and it does not grow afterwards.
 // The result depends only on the scenario: a reference is a deterministic function of
-// (d, gains, tolerances, t_end), so a cached one and a fresh one give the same bits.
+// (d, gains, tolerances, t_end), so a cached one (reference_cache.hpp) and a fresh one give
+// the same bits.
+// Feed (RunOptions::threads = 2): a track may take its steps, in order, from an identically
+// constructed track integrating on another thread instead of integrating them itself.
 #include <array>
-#include <map>
 #include <memory>
-#include <mutex>
 #include <string>
-#include <tuple>
-#include <vector>
 
 #include <sundials/sundials_context.h>
-#include <sundials/sundials_nvector.h>
-#include <sundials/sundials_linearsolver.h>
-#include <sundials/sundials_matrix.h>
 
 #include "src/control/observer.hpp"
+#include "src/model/params.hpp"
 #include "src/model/plant.hpp"
+#include "src/observer/ftdo_steppers.hpp"
+#include "src/observer/piecewise_poly.hpp"
 
 namespace ftaudit::sim {
 
@@ -63,11 +63,17 @@ class ObserverTrack {
  public:
   struct Tuning {
     ObserverSolver solver = ObserverSolver::cvode;
-    long lsetup_frequency = 1;    // cvode: CVodeSetLSetupFrequency (CVODE default 20)
+    long lsetup_frequency = 1;      // cvode: CVodeSetLSetupFrequency (CVODE default 20)
     double nonlin_conv_coef = 0.1;  // cvode: CVodeSetNonlinConvCoef (CVODE default 0.1)
   };
-  ObserverTrack(SUNContext ctx, const Observer& obs, const Plant& truth, double dhat0, double rtol, double atol,
-                double t_end, long max_steps, Tuning tuning);
+  struct Settings {
+    double dhat0 = 0.0;  // d_hat(0)
+    double rtol = 0.0, atol = 0.0;
+    double t_end = 0.0;
+    long max_steps = 1;  // steps in total (at least 1 is allowed)
+    Tuning tuning{};
+  };
+  ObserverTrack(SUNContext ctx, const Observer& obs, const Plant& truth, const Settings& s);
   ObserverTrack(const ObserverTrack&) = delete;
   ObserverTrack& operator=(const ObserverTrack&) = delete;
   ~ObserverTrack();
@@ -75,9 +81,11 @@ class ObserverTrack {
   /// Integrates until reached() >= min(t, t_end). false on a CVODE failure (see code(), message()).
   bool ensure(double t);
   /// d~(t) and d_hat(t) = d(t) - d~(t) for 0 <= t <= reached().
-  double dtilde(double t) const { return spliced() && t > t_.back() ? ref_->eval(t, ref_cursor_) : eval(t, cursor_); }
-  double dhat(double t) const { return truth_.d(t) - dtilde(t); }
-  double reached() const { return spliced() ? t_end_ : (t_.empty() ? 0.0 : t_.back()); }
+  double dtilde(double t) const {
+    return spliced() && t > poly_.back() ? ref_->eval(t, ref_cursor_) : eval(t, cursor_);
+  }
+  double dhat(double t) const { return p_.truth.d(t) - dtilde(t); }
+  double reached() const { return spliced() ? p_.t_end : (poly_.empty() ? 0.0 : poly_.back()); }
   /// The stored polynomial at t with a caller-owned cursor (thread-safe on a const track).
   double eval(double t, std::size_t& cursor) const;
 
@@ -86,7 +94,7 @@ class ObserverTrack {
   void set_reference(std::shared_ptr<const ObserverTrack> ref) { ref_ = std::move(ref); }
   bool spliced() const { return splice_t_ >= 0.0; }
   double splice_time() const { return splice_t_; }
-  /// Frees the CVODE memory once the track is complete (the polynomials stay).
+  /// Frees the integrator once the track is complete (the polynomials stay).
   void release_solver();
 
   /// One stored step, as an integrating track hands it to a fed one (RunOptions::threads = 2:
@@ -117,65 +125,26 @@ class ObserverTrack {
   std::string code_name() const;
   const std::string& message() const { return msg_; }
   ObserverSolver solver() const { return solver_; }
-  long steps() const { return static_cast<long>(t_.size()) - 1; }
+  long steps() const { return poly_.steps(); }
   long rhs_evals() const { return rhs_evals_; }
 
-  // CVODE callbacks (public for the C trampolines).
-  void rhs(double t, double y, double& yd);
-  double jac(double t, double y) const;
-  double weight(double t, double y) const;
-  void* mem() const { return mem_; }
-  std::string cvode_msg;
-
  private:
-  bool record();
-  bool advance_cvode(double& tn, double& yn);
-  bool advance_radau(double& tn, double& yn);
   bool advance_fed(double& tn);
   Feed* feed_ = nullptr;
 
   ObserverSolver solver_;
-  struct Radau;
-  std::unique_ptr<Radau> radau_;
+  FtdoProblem p_;                             // what the steppers integrate (max_steps >= 1)
+  std::unique_ptr<FtdoCvodeStepper> cvode_;   // refers to p_
+  std::unique_ptr<FtdoRadau5Stepper> radau_;  // has its own copy
   double s_exp_ = 1.0;  // radau5: d~ = sig^{s_exp_}(stored polynomial), s_exp_ = 1/iota; cvode: 1
 
-  Observer obs_;
-  Plant truth_;
-  double rtol_, atol_, t_end_;
-  long max_steps_;
-  SUNContext ctx_;
-  N_Vector y_ = nullptr, dky_ = nullptr;
-  void* mem_ = nullptr;
-  SUNMatrix A_ = nullptr;
-  SUNLinearSolver LS_ = nullptr;
   int code_ = 0;
   std::string msg_;
   long rhs_evals_ = 0;
-  // step n: polynomial sum_k c_[off_[n] + k] (t - t_[n])^k, valid on [t_[n-1], t_[n]].
-  std::vector<double> t_, c_;
-  std::vector<std::size_t> off_;
+  PiecewisePoly poly_;
   mutable std::size_t cursor_ = 0, ref_cursor_ = 0;
   std::shared_ptr<const ObserverTrack> ref_;
   double splice_t_ = -1.0;
-};
-
-/// References for the splice, shared by the runs of a sweep (thread-safe). Key: every
-/// input of the reference solution.
-class ObserverReferenceCache {
- public:
-  /// The reference for (truth's d, obs, rtol, atol, t_end, max_steps, solver); built on first use.
-  /// nullptr when its integration failed (the caller then integrates without a splice).
-  std::shared_ptr<const ObserverTrack> get(const Observer& obs, const Plant& truth, double rtol, double atol,
-                                           double t_end, long max_steps,
-                                           ObserverSolver solver = ObserverSolver::cvode);
-  /// Builds one without caching (what a single run does).
-  static std::shared_ptr<const ObserverTrack> build(const Observer& obs, const Plant& truth, double rtol, double atol,
-                                                    double t_end, long max_steps,
-                                                    ObserverSolver solver = ObserverSolver::cvode);
-
- private:
-  std::mutex m_;
-  std::map<std::vector<double>, std::shared_ptr<const ObserverTrack>> refs_;
 };
 
 }  // namespace ftaudit::sim

@@ -24,6 +24,7 @@
 #include "src/core/worker_thread.hpp"
 #include "src/model/plant.hpp"
 #include "src/observer/observer_track.hpp"
+#include "src/observer/reference_cache.hpp"
 #include "src/solvers/plant_solver.hpp"
 #include "src/solvers/sundials_codes.hpp"
 
@@ -415,8 +416,13 @@ class Loop final : public OdeSystem {
   std::unique_ptr<ObserverTrack> make_track(SUNContext ctx) const {
     ObserverTrack::Tuning tuning;
     tuning.solver = s_.sim.observer_solver;
-    return std::make_unique<ObserverTrack>(ctx, obs_, truth_, s_.init.dhat, s_.sim.rtol, s_.sim.atol, s_.sim.t_end,
-                                           s_.sim.max_steps, tuning);
+    return std::make_unique<ObserverTrack>(ctx, obs_, truth_,
+                                           ObserverTrack::Settings{.dhat0 = s_.init.dhat,
+                                                                   .rtol = s_.sim.rtol,
+                                                                   .atol = s_.sim.atol,
+                                                                   .t_end = s_.sim.t_end,
+                                                                   .max_steps = s_.sim.max_steps,
+                                                                   .tuning = tuning});
   }
   alignas(64) std::atomic<bool> worker_failed_{false};
 

@@ -57,7 +57,9 @@ int CvodeSolver::dense(double t, double* y) {
   return f;
 }
 
-int CvodeSolver::root_info(int* found) { return CVodeGetRootInfo(mem_, found); }
+int CvodeSolver::root_info(int* found) {
+  return CVodeGetRootInfo(mem_, found);
+}
 
 int CvodeSolver::restart(double t, const double* y) {
   accumulate();  // CVodeReInit resets the counters
@@ -71,7 +73,9 @@ long CvodeSolver::steps() const {
   return steps_ + ns;
 }
 
-std::string CvodeSolver::code_name(int code) const { return cvode_name(code); }
+std::string CvodeSolver::code_name(int code) const {
+  return cvode_name(code);
+}
 
 void CvodeSolver::accumulate() {
   long ns = 0;
@@ -84,7 +88,8 @@ void CvodeSolver::free() {
   mem_ = nullptr;
 }
 
-std::unique_ptr<PlantSolver> make_cvode_solver(const PlantSolverSettings& s, OdeSystem& sys, SUNContext ctx) {
+std::unique_ptr<PlantSolver> make_cvode_solver(const PlantSolverSettings& s, OdeSystem& sys,
+                                               SUNContext ctx) {
   return std::make_unique<CvodeSolver>(s, sys, ctx);
 }
 

@@ -11,10 +11,15 @@ namespace ftaudit::sim {
 
 std::unique_ptr<PlantSolver> make_dopri5_solver(const PlantSolverSettings& s, OdeSystem& sys) {
   switch (s.n) {
-    case 2: return std::make_unique<Dopri5<2>>(s, sys);
-    case 3: return std::make_unique<Dopri5<3>>(s, sys);
-    case 4: return std::make_unique<Dopri5<4>>(s, sys);
-    default: throw std::invalid_argument("dopri5 plant solver: n = " + std::to_string(s.n) + " (allowed: 2, 3, 4)");
+    case 2:
+      return std::make_unique<Dopri5<2>>(s, sys);
+    case 3:
+      return std::make_unique<Dopri5<3>>(s, sys);
+    case 4:
+      return std::make_unique<Dopri5<4>>(s, sys);
+    default:
+      throw std::invalid_argument("dopri5 plant solver: n = " + std::to_string(s.n) +
+                                  " (allowed: 2, 3, 4)");
   }
 }
 

@@ -7,11 +7,16 @@ namespace ftaudit::sim {
 
 std::string to_string(PlantSolverKind k) {
   switch (k) {
-    case PlantSolverKind::cvode_adams: return "cvode-adams";
-    case PlantSolverKind::cvode_bdf: return "cvode-bdf";
-    case PlantSolverKind::erk: return "erk";
-    case PlantSolverKind::naive: return "naive";
-    case PlantSolverKind::dopri5: return "dopri5";
+    case PlantSolverKind::cvode_adams:
+      return "cvode-adams";
+    case PlantSolverKind::cvode_bdf:
+      return "cvode-bdf";
+    case PlantSolverKind::erk:
+      return "erk";
+    case PlantSolverKind::naive:
+      return "naive";
+    case PlantSolverKind::dopri5:
+      return "dopri5";
   }
   return "?";
 }
@@ -20,7 +25,8 @@ std::string step_budget_message(long max_steps) {
   return "more than max_steps = " + std::to_string(max_steps) + " steps in total";
 }
 
-std::unique_ptr<PlantSolver> make_plant_solver(const PlantSolverSettings& s, OdeSystem& sys, SUNContext ctx) {
+std::unique_ptr<PlantSolver> make_plant_solver(const PlantSolverSettings& s, OdeSystem& sys,
+                                               SUNContext ctx) {
   if (s.kind == PlantSolverKind::erk) return make_erk_solver(s, sys, ctx);
   if (s.kind == PlantSolverKind::dopri5) return make_dopri5_solver(s, sys);
   if (s.kind == PlantSolverKind::naive) return make_naive_solver(s, sys, ctx);

@@ -1,7 +1,8 @@
 // ObserverTrack (src/observer/observer_track.hpp): the literal FTDO integrated on its own.
 // One contract suite, run over both integrators (sim.observer_solver = cvode | radau5).
-#include "src/scenario/components.hpp"
 #include "src/observer/observer_track.hpp"
+#include "src/observer/reference_cache.hpp"
+#include "src/scenario/components.hpp"
 
 #include <gtest/gtest.h>
 
@@ -71,7 +72,13 @@ class ObserverTrackContract : public ::testing::TestWithParam<ObserverSolver> {
 TEST_P(ObserverTrackContract, DenseOutputAgreesWithAnIndependentTightSolutionOfTheDhatEquation) {
   const Scenario s = default_scenario(Example::numerical);
   Ctx c;
-  ObserverTrack T(c.ctx, Observer{s.observer}, true_plant(s), 0.0, 1e-8, 1e-10, 5.0, 1000000, tuning());
+  ObserverTrack T(c.ctx, Observer{s.observer}, true_plant(s),
+                  {.dhat0 = 0.0,
+                   .rtol = 1e-8,
+                   .atol = 1e-10,
+                   .t_end = 5.0,
+                   .max_steps = 1000000,
+                   .tuning = tuning()});
   ASSERT_TRUE(T.ensure(5.0)) << T.message();
   EXPECT_EQ(T.reached(), 5.0);
   for (double t : {0.0, 0.013, 0.1, 0.77, 2.5, 4.999, 5.0}) {
@@ -86,7 +93,13 @@ TEST_P(ObserverTrackContract, AWrongInitialValueIsDetectedByTheSameComparison) {
   // mutated twin of the test above: the track starts from d_hat(0) = 0.5, the reference from 0.
   const Scenario s = default_scenario(Example::numerical);
   Ctx c;
-  ObserverTrack T(c.ctx, Observer{s.observer}, true_plant(s), 0.5, 1e-8, 1e-10, 1.0, 1000000, tuning());
+  ObserverTrack T(c.ctx, Observer{s.observer}, true_plant(s),
+                  {.dhat0 = 0.5,
+                   .rtol = 1e-8,
+                   .atol = 1e-10,
+                   .t_end = 1.0,
+                   .max_steps = 1000000,
+                   .tuning = tuning()});
   ASSERT_TRUE(T.ensure(0.01));
   EXPECT_GT(std::fabs(T.dhat(0.005) - reference_dhat(s, 0.0, 0.005)), 1e-3);
 }
@@ -94,7 +107,13 @@ TEST_P(ObserverTrackContract, AWrongInitialValueIsDetectedByTheSameComparison) {
 TEST_P(ObserverTrackContract, IntegratesOnDemandAndAnswersEarlierTimesFromTheStoredSteps) {
   const Scenario s = default_scenario(Example::numerical);
   Ctx c;
-  ObserverTrack T(c.ctx, Observer{s.observer}, true_plant(s), -0.3, 1e-8, 1e-10, 20.0, 1000000, tuning());
+  ObserverTrack T(c.ctx, Observer{s.observer}, true_plant(s),
+                  {.dhat0 = -0.3,
+                   .rtol = 1e-8,
+                   .atol = 1e-10,
+                   .t_end = 20.0,
+                   .max_steps = 1000000,
+                   .tuning = tuning()});
   ASSERT_TRUE(T.ensure(1.0));
   EXPECT_GE(T.reached(), 1.0);
   EXPECT_LT(T.reached(), 20.0);
@@ -128,8 +147,13 @@ TEST_P(ObserverTrackContract, AFedTrackHasTheIntegratingTracksStepsCountsAndBits
   const Scenario s = default_scenario(Example::numerical);
   Ctx c;
   auto make = [&] {
-    return std::make_unique<ObserverTrack>(c.ctx, Observer{s.observer}, true_plant(s), 0.1, 1e-8, 1e-10, 20.0,
-                                           1000000, tuning());
+    return std::make_unique<ObserverTrack>(c.ctx, Observer{s.observer}, true_plant(s),
+                                           {.dhat0 = 0.1,
+                                            .rtol = 1e-8,
+                                            .atol = 1e-10,
+                                            .t_end = 20.0,
+                                            .max_steps = 1000000,
+                                            .tuning = tuning()});
   };
   auto alone = make(), src = make(), fed = make(), src2 = make(), fed2 = make();
   StepFeed feed(*src), twin(*src2);
@@ -145,8 +169,10 @@ TEST_P(ObserverTrackContract, AFedTrackHasTheIntegratingTracksStepsCountsAndBits
     EXPECT_EQ(fed->rhs_evals(), alone->rhs_evals()) << "t = " << t;
     EXPECT_EQ(fed->reached(), alone->reached()) << "t = " << t;
     std::vector<double> qs;
-    for (double q = 0.0; q <= alone->reached(); q += alone->reached() / 97.0 + 1e-3) qs.push_back(q);
-    for (int k = 0; k < 400; ++k) qs.push_back(std::min(alone->reached(), 2.5e-5 * k));  // the first steps
+    for (double q = 0.0; q <= alone->reached(); q += alone->reached() / 97.0 + 1e-3)
+      qs.push_back(q);
+    for (int k = 0; k < 400; ++k)
+      qs.push_back(std::min(alone->reached(), 2.5e-5 * k));  // the first steps
     for (double q : qs) {
       EXPECT_EQ(fed->dtilde(q), alone->dtilde(q)) << "q = " << q;
       twin_differs |= fed2->dtilde(q) != alone->dtilde(q);
@@ -168,23 +194,42 @@ TEST_P(ObserverTrackContract, AFedTrackReportsTheFeedsFailureAndRefusesAReferenc
     }
     std::string failure_message() override { return "observer integration failed at t = 0.25"; }
   } failing;
-  ObserverTrack T(c.ctx, Observer{s.observer}, true_plant(s), 0.0, 1e-8, 1e-10, 1.0, 1000, tuning());
+  ObserverTrack T(c.ctx, Observer{s.observer}, true_plant(s),
+                  {.dhat0 = 0.0,
+                   .rtol = 1e-8,
+                   .atol = 1e-10,
+                   .t_end = 1.0,
+                   .max_steps = 1000,
+                   .tuning = tuning()});
   T.feed_from(&failing);
   EXPECT_FALSE(T.ensure(0.5));
   EXPECT_EQ(T.code(), -4);
   EXPECT_EQ(T.message(), "observer integration failed at t = 0.25");
-  ObserverTrack R(c.ctx, Observer{s.observer}, true_plant(s), 0.0, 1e-8, 1e-10, 1.0, 1000, tuning());
-  R.set_reference(ObserverReferenceCache::build(Observer{s.observer}, true_plant(s), 1e-8, 1e-10, 1.0, 1000,
-                                                GetParam()));
+  ObserverTrack R(c.ctx, Observer{s.observer}, true_plant(s),
+                  {.dhat0 = 0.0,
+                   .rtol = 1e-8,
+                   .atol = 1e-10,
+                   .t_end = 1.0,
+                   .max_steps = 1000,
+                   .tuning = tuning()});
+  R.set_reference(ObserverReferenceCache::build(Observer{s.observer}, true_plant(s), 1e-8, 1e-10,
+                                                1.0, 1000, GetParam()));
   EXPECT_THROW(R.feed_from(&failing), std::logic_error);
 }
 
 TEST_P(ObserverTrackContract, ReportsTooMuchWorkWithItsName) {
   const Scenario s = default_scenario(Example::numerical);
   Ctx c;
-  ObserverTrack T(c.ctx, Observer{s.observer}, true_plant(s), 0.0, 1e-8, 1e-10, 20.0, 5, tuning());
+  ObserverTrack T(c.ctx, Observer{s.observer}, true_plant(s),
+                  {.dhat0 = 0.0,
+                   .rtol = 1e-8,
+                   .atol = 1e-10,
+                   .t_end = 20.0,
+                   .max_steps = 5,
+                   .tuning = tuning()});
   EXPECT_FALSE(T.ensure(20.0));
-  const std::string name = GetParam() == ObserverSolver::cvode ? "CV_TOO_MUCH_WORK" : "RADAU5_TOO_MUCH_WORK";
+  const std::string name =
+      GetParam() == ObserverSolver::cvode ? "CV_TOO_MUCH_WORK" : "RADAU5_TOO_MUCH_WORK";
   EXPECT_NE(T.message().find(name), std::string::npos) << T.message();
   EXPECT_NE(T.code_name().find(name), std::string::npos) << T.code_name();
   EXPECT_LT(T.code(), 0);
@@ -196,15 +241,23 @@ TEST_P(ObserverTrackContract, ADisturbanceWithoutAnyZeroOfItsDerivativeIsFollowe
   Scenario s = default_scenario(Example::robot_arm);
   s.observer.kd = 40.0;
   Ctx c;
-  ObserverTrack T(c.ctx, Observer{s.observer}, true_plant(s), 3.0, 1e-8, 1e-10, 3.0, 1000000, tuning());
+  ObserverTrack T(c.ctx, Observer{s.observer}, true_plant(s),
+                  {.dhat0 = 3.0,
+                   .rtol = 1e-8,
+                   .atol = 1e-10,
+                   .t_end = 3.0,
+                   .max_steps = 1000000,
+                   .tuning = tuning()});
   ASSERT_TRUE(T.ensure(3.0)) << T.message();
-  for (double t : {0.001, 0.05, 0.3, 1.7, 3.0}) EXPECT_NEAR(T.dhat(t), reference_dhat(s, 3.0, t), 2e-7) << "t = " << t;
+  for (double t : {0.001, 0.05, 0.3, 1.7, 3.0})
+    EXPECT_NEAR(T.dhat(t), reference_dhat(s, 3.0, t), 2e-7) << "t = " << t;
 }
 
 INSTANTIATE_TEST_SUITE_P(BothIntegrators, ObserverTrackContract,
                          ::testing::Values(ObserverSolver::cvode, ObserverSolver::radau5),
                          [](const ::testing::TestParamInfo<ObserverSolver>& i) {
-                           return std::string(i.param == ObserverSolver::cvode ? "cvode" : "radau5");
+                           return std::string(i.param == ObserverSolver::cvode ? "cvode"
+                                                                               : "radau5");
                          });
 
 TEST(ObserverTrack, Radau5IsMoreAccurateThanCvodeAtTheSameToleranceWithFewerSteps) {
@@ -214,9 +267,18 @@ TEST(ObserverTrack, Radau5IsMoreAccurateThanCvodeAtTheSameToleranceWithFewerStep
   Ctx c;
   ObserverTrack::Tuning tr;
   tr.solver = ObserverSolver::radau5;
-  ObserverTrack C(c.ctx, Observer{s.observer}, true_plant(s), 0.0, 1e-8, 1e-10, 5.0, 1000000, {});
-  ObserverTrack R(c.ctx, Observer{s.observer}, true_plant(s), 0.0, 1e-8, 1e-10, 5.0, 1000000, tr);
-  ObserverTrack ref(c.ctx, Observer{s.observer}, true_plant(s), 0.0, 1e-12, 1e-14, 5.0, 100000000, {});
+  ObserverTrack C(c.ctx, Observer{s.observer}, true_plant(s),
+                  {.dhat0 = 0.0, .rtol = 1e-8, .atol = 1e-10, .t_end = 5.0, .max_steps = 1000000});
+  ObserverTrack R(c.ctx, Observer{s.observer}, true_plant(s),
+                  {.dhat0 = 0.0,
+                   .rtol = 1e-8,
+                   .atol = 1e-10,
+                   .t_end = 5.0,
+                   .max_steps = 1000000,
+                   .tuning = tr});
+  ObserverTrack ref(
+      c.ctx, Observer{s.observer}, true_plant(s),
+      {.dhat0 = 0.0, .rtol = 1e-12, .atol = 1e-14, .t_end = 5.0, .max_steps = 100000000});
   ASSERT_TRUE(C.ensure(5.0) && R.ensure(5.0) && ref.ensure(5.0));
   double ec = 0.0, er = 0.0;
   for (int k = 0; k <= 400; ++k) {
@@ -226,6 +288,8 @@ TEST(ObserverTrack, Radau5IsMoreAccurateThanCvodeAtTheSameToleranceWithFewerStep
   }
   EXPECT_LT(er, ec);
   EXPECT_LT(R.steps() * 3, C.steps());
+}
+
 }
 
 }  // namespace
@@ -246,7 +310,8 @@ double worst_gap(const ObserverTrack& a, const ObserverTrack& b, double t_end) {
 
 class ObserverSpliceContract : public ::testing::TestWithParam<ObserverSolver> {};
 
-TEST_P(ObserverSpliceContract, AHandedOverTrackAgreesWithTheTrackIntegratedAloneForEveryInitialValue) {
+TEST_P(ObserverSpliceContract,
+       AHandedOverTrackAgreesWithTheTrackIntegratedAloneForEveryInitialValue) {
   ObserverTrack::Tuning tuning;
   tuning.solver = GetParam();
   const Scenario s = default_scenario(Example::numerical);
@@ -256,15 +321,28 @@ TEST_P(ObserverSpliceContract, AHandedOverTrackAgreesWithTheTrackIntegratedAlone
   ASSERT_TRUE(ref);
   for (double dhat0 : {-1.0, -0.2, 0.0, 0.35, 1.0, 50.0}) {
     Ctx c;
-    ObserverTrack alone(c.ctx, O, P, dhat0, 1e-8, 1e-10, 20.0, 1000000, tuning);
-    ObserverTrack spliced(c.ctx, O, P, dhat0, 1e-8, 1e-10, 20.0, 1000000, tuning);
+    ObserverTrack alone(c.ctx, O, P,
+                        {.dhat0 = dhat0,
+                         .rtol = 1e-8,
+                         .atol = 1e-10,
+                         .t_end = 20.0,
+                         .max_steps = 1000000,
+                         .tuning = tuning});
+    ObserverTrack spliced(c.ctx, O, P,
+                          {.dhat0 = dhat0,
+                           .rtol = 1e-8,
+                           .atol = 1e-10,
+                           .t_end = 20.0,
+                           .max_steps = 1000000,
+                           .tuning = tuning});
     spliced.set_reference(ref);
     ASSERT_TRUE(alone.ensure(20.0));
     ASSERT_TRUE(spliced.ensure(20.0));
     ASSERT_TRUE(spliced.spliced()) << "d_hat(0) = " << dhat0;
     EXPECT_LT(spliced.splice_time(), 1.0) << "d_hat(0) = " << dhat0;
     // radau5 takes few steps after the transient, so the splice saves less there
-    EXPECT_LT(spliced.steps(), GetParam() == ObserverSolver::cvode ? alone.steps() / 2 : alone.steps())
+    EXPECT_LT(spliced.steps(),
+              GetParam() == ObserverSolver::cvode ? alone.steps() / 2 : alone.steps())
         << "d_hat(0) = " << dhat0;
     // Both are within their own global error of the exact solution (about 1e-7 here, see
     // the dense-output test): the hand-over adds one local tolerance, never more.
@@ -275,7 +353,8 @@ TEST_P(ObserverSpliceContract, AHandedOverTrackAgreesWithTheTrackIntegratedAlone
 INSTANTIATE_TEST_SUITE_P(BothIntegrators, ObserverSpliceContract,
                          ::testing::Values(ObserverSolver::cvode, ObserverSolver::radau5),
                          [](const ::testing::TestParamInfo<ObserverSolver>& i) {
-                           return std::string(i.param == ObserverSolver::cvode ? "cvode" : "radau5");
+                           return std::string(i.param == ObserverSolver::cvode ? "cvode"
+                                                                               : "radau5");
                          });
 
 TEST(ObserverSplice, AReferenceForAnotherDisturbanceIsNeverUsed) {
@@ -288,32 +367,18 @@ TEST(ObserverSplice, AReferenceForAnotherDisturbanceIsNeverUsed) {
   auto ref = ObserverReferenceCache::build(O, true_plant(wrong), 1e-8, 1e-10, 20.0, 1000000);
   ASSERT_TRUE(ref);
   Ctx c;
-  ObserverTrack alone(c.ctx, O, P, 0.3, 1e-8, 1e-10, 20.0, 1000000, {});
-  ObserverTrack guarded(c.ctx, O, P, 0.3, 1e-8, 1e-10, 20.0, 1000000, {});
+  ObserverTrack alone(
+      c.ctx, O, P,
+      {.dhat0 = 0.3, .rtol = 1e-8, .atol = 1e-10, .t_end = 20.0, .max_steps = 1000000});
+  ObserverTrack guarded(
+      c.ctx, O, P,
+      {.dhat0 = 0.3, .rtol = 1e-8, .atol = 1e-10, .t_end = 20.0, .max_steps = 1000000});
   guarded.set_reference(ref);
   ASSERT_TRUE(alone.ensure(20.0));
   ASSERT_TRUE(guarded.ensure(20.0));
   EXPECT_FALSE(guarded.spliced());
   EXPECT_EQ(worst_gap(alone, guarded, 20.0), 0.0);  // the same bits: the reference was not used
 }
-
-TEST(ObserverSplice, TheCacheGivesTheBitsAFreshBuildGives) {
-  const Scenario s = default_scenario(Example::robot_arm);
-  const Observer O{s.observer};
-  const Plant P = true_plant(s);
-  ObserverReferenceCache cache;
-  auto a = cache.get(O, P, 1e-8, 1e-10, 5.0, 1000000);
-  auto b = cache.get(O, P, 1e-8, 1e-10, 5.0, 1000000);
-  auto fresh = ObserverReferenceCache::build(O, P, 1e-8, 1e-10, 5.0, 1000000);
-  ASSERT_TRUE(a && fresh);
-  EXPECT_EQ(a.get(), b.get());  // built once
-  EXPECT_EQ(worst_gap(*a, *fresh, 5.0), 0.0);
-  auto other = cache.get(O, P, 1e-6, 1e-8, 5.0, 1000000);  // another tolerance: another reference
-  EXPECT_NE(other.get(), a.get());
-  auto radau = cache.get(O, P, 1e-8, 1e-10, 5.0, 1000000, ObserverSolver::radau5);  // another integrator
-  ASSERT_TRUE(radau);
-  EXPECT_NE(radau.get(), a.get());
-  EXPECT_EQ(radau->solver(), ObserverSolver::radau5);
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 #include "src/scenario/components.hpp"
 #include "src/sim/simulate.hpp"
-#include "src/observer/observer_track.hpp"
+#include "src/observer/reference_cache.hpp"
 
 #include <gtest/gtest.h>
 

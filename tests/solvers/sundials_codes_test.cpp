@@ -11,5 +11,6 @@ TEST(CvodeCodes, ACodeNumberedAsCvodesIsNamedWithTheIntegratorsPrefixAndItsNumbe
   EXPECT_EQ(ftaudit::cvode_numbered_name("DOPRI5", -22), "DOPRI5_ILL_INPUT (-22)");
   EXPECT_EQ(ftaudit::cvode_numbered_name("RADAU5", -3), "RADAU5_ERR_FAILURE (-3)");
   EXPECT_EQ(ftaudit::cvode_numbered_name("RADAU5", -4), "RADAU5_CONV_FAILURE (-4)");
-  EXPECT_EQ(ftaudit::cvode_numbered_name("RADAU5", -999), "RADAU5_UNKNOWN (-999)");  // not a CVODE code
+  EXPECT_EQ(ftaudit::cvode_numbered_name("RADAU5", -999),
+            "RADAU5_UNKNOWN (-999)");  // not a CVODE code
 }
