@@ -148,12 +148,12 @@ TEST_P(ObserverTrackContract, AFedTrackHasTheIntegratingTracksStepsCountsAndBits
   Ctx c;
   auto make = [&] {
     return std::make_unique<ObserverTrack>(c.ctx, Observer{s.observer}, true_plant(s),
-                                           {.dhat0 = 0.1,
-                                            .rtol = 1e-8,
-                                            .atol = 1e-10,
-                                            .t_end = 20.0,
-                                            .max_steps = 1000000,
-                                            .tuning = tuning()});
+                                           ObserverTrack::Settings{.dhat0 = 0.1,
+                                                                   .rtol = 1e-8,
+                                                                   .atol = 1e-10,
+                                                                   .t_end = 20.0,
+                                                                   .max_steps = 1000000,
+                                                                   .tuning = tuning()});
   };
   auto alone = make(), src = make(), fed = make(), src2 = make(), fed2 = make();
   StepFeed feed(*src), twin(*src2);
@@ -290,8 +290,6 @@ TEST(ObserverTrack, Radau5IsMoreAccurateThanCvodeAtTheSameToleranceWithFewerStep
   EXPECT_LT(R.steps() * 3, C.steps());
 }
 
-}
-
 }  // namespace
 
 namespace {
@@ -378,7 +376,6 @@ TEST(ObserverSplice, AReferenceForAnotherDisturbanceIsNeverUsed) {
   ASSERT_TRUE(guarded.ensure(20.0));
   EXPECT_FALSE(guarded.spliced());
   EXPECT_EQ(worst_gap(alone, guarded, 20.0), 0.0);  // the same bits: the reference was not used
-}
 }
 
 }  // namespace
