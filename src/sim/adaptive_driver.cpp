@@ -11,7 +11,7 @@
 
 #include <cvode/cvode.h>
 
-#include "src/core/cvode_codes.hpp"
+#include "src/solvers/sundials_codes.hpp"
 #include "src/sim/control_loop.hpp"
 #include "src/sim/output_schedule.hpp"
 

@@ -6,12 +6,12 @@
 // its analytic Jacobian, and the root functions: the barrier margins of e1, e2 (eqs. 28-31),
 // with continuous monitoring the event condition of eq. 47 and the adaptive thresholds'
 // switching functions (eqs. 48-49). With the split observer the literal FTDO is not part of
-// y: it is integrated on its own (src/sim/observer_track.hpp) and y = (x1, x2).
+// y: it is integrated on its own (src/observer/observer_track.hpp) and y = (x1, x2).
 #include <array>
 
 #include "src/control/observer.hpp"
-#include "src/sim/observer_track.hpp"
-#include "src/sim/plant_solver.hpp"
+#include "src/observer/observer_track.hpp"
+#include "src/solvers/plant_solver.hpp"
 #include "src/sim/point.hpp"
 #include "src/sim/run_failure.hpp"
 

@@ -1,6 +1,6 @@
 #include "src/sim/run_failure.hpp"
 
-#include "src/core/cvode_codes.hpp"
+#include "src/solvers/sundials_codes.hpp"
 
 namespace ftaudit::sim {
 

@@ -10,7 +10,8 @@
 #include "src/scenario/components.hpp"
 #include "src/sim/control_loop.hpp"
 #include "src/sim/grid_worker.hpp"
-#include "src/sim/observer_track.hpp"
+#include "src/observer/observer_track.hpp"
+#include "src/observer/reference_cache.hpp"
 
 namespace ftaudit::sim {
 namespace {
@@ -27,8 +28,13 @@ PlantSolverKind solver_kind(const Scenario& s, const RunOptions& opt, bool split
 std::unique_ptr<ObserverTrack> make_track(const Scenario& s, const Observer& obs, const Plant& truth, SUNContext ctx) {
   ObserverTrack::Tuning tuning;
   tuning.solver = s.sim.observer_solver;
-  return std::make_unique<ObserverTrack>(ctx, obs, truth, s.init.dhat, s.sim.rtol, s.sim.atol, s.sim.t_end,
-                                         s.sim.max_steps, tuning);
+  return std::make_unique<ObserverTrack>(ctx, obs, truth,
+                                         ObserverTrack::Settings{.dhat0 = s.init.dhat,
+                                                                 .rtol = s.sim.rtol,
+                                                                 .atol = s.sim.atol,
+                                                                 .t_end = s.sim.t_end,
+                                                                 .max_steps = s.sim.max_steps,
+                                                                 .tuning = tuning});
 }
 
 /// sim.observer_splice: the shared (or a fresh) reference solution for the track.

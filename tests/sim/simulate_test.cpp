@@ -1,7 +1,7 @@
 #include "src/scenario/components.hpp"
 #include "src/sim/simulate.hpp"
+#include "src/observer/reference_cache.hpp"
 #include "tests/sim/mutants.hpp"
-#include "src/sim/observer_track.hpp"
 
 #include <gtest/gtest.h>
 
