@@ -6,7 +6,7 @@ Modules are folders: src/<part> (core, model, control, scenario, solvers, observ
 app), lemmas/<part>, montecarlo. Each module has a layer; a file may include headers of its own
 module or of a lower layer only, so the data flow goes one way:
 
-    core -> model -> control -> scenario -> solvers, observer -> sim -> cli, lemmas -> montecarlo -> app
+    core -> model -> control -> scenario -> solvers -> observer -> sim -> cli, lemmas -> montecarlo -> app
 
 (an arrow: "is included by"). Checked here:
   1. every `#include "src/..."`, `"lemmas/..."`, `"montecarlo/..."` of src/, lemmas/, montecarlo/
@@ -37,16 +37,16 @@ LAYERS = {
     "src/control": 2,
     "src/scenario": 3,
     "src/solvers": 4,
-    "src/observer": 4,
-    "src/sim": 5,
-    "src/cli": 6,
-    "lemmas/interval": 6,
-    "lemmas/prover": 7,
-    "lemmas/proofs": 8,
-    "lemmas/bounds": 8,
-    "lemmas": 9,
-    "montecarlo": 10,
-    "src/app": 11,
+    "src/observer": 5,
+    "src/sim": 6,
+    "src/cli": 7,
+    "lemmas/interval": 7,
+    "lemmas/prover": 8,
+    "lemmas/proofs": 9,
+    "lemmas/bounds": 9,
+    "lemmas": 10,
+    "montecarlo": 11,
+    "src/app": 12,
 }
 SCANNED = ("src", "lemmas", "montecarlo")
 INCLUDE = re.compile(r'^\s*#\s*include\s+"((?:src|lemmas|montecarlo)/[^"]+)"', re.M)
