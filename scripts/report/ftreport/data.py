@@ -152,17 +152,19 @@ def make_functions(files: RunFiles):
         rid = _run_id(run)
         return files.table(rid, kind).column(name)
 
-    def f_max_abs(trace, run, name, after=None, kind="traj"):
+    def f_max_abs(trace, run, name, after=None, kind="traj", before=None):
         rid = _run_id(run)
         tab = files.table(rid, kind)
         y = tab.column(name)
-        if after is not None:
+        if after is not None or before is not None:
             t = tab.column("t" if kind == "traj" else "t_k")
-            y = [yy for tt, yy in zip(t, y) if tt >= after]
+            y = [yy for tt, yy in zip(t, y) if (after is None or tt >= after)
+                 and (before is None or tt < before)]
         y = _finite(y)
         if not y:
             raise Missing("no samples of %s in run %s" % (name, rid))
-        what = "csv:max_abs(%s%s)" % (name, "" if after is None else ", t>=%g" % after)
+        what = "csv:max_abs(%s%s%s)" % (name, "" if after is None else ", t>=%g" % after,
+                                       "" if before is None else ", t<%g" % before)
         return rec(trace, rid, what, max(abs(v) for v in y))
 
     def f_diff_max_abs(trace, run, a, b, after=None):

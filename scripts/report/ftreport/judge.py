@@ -12,7 +12,7 @@ import ast
 import math
 import shlex
 
-from . import data, rules
+from . import consistency, data, plain, rules
 
 VERDICTS = ("holds", "holds-after-correction", "fails", "not-reproducible", "untested")
 
@@ -43,8 +43,27 @@ def judge_all(claims, ev, rec, errata_list, weak_slack):
             _untested(entry, ("registry defect: %s" % exc) if defect else (
                 "the outputs have an unexpected shape for this rule: %s: %s" % (type(exc).__name__, exc)))
             entry.update({"reproduce": "", "runs": [], "errata": []})
+        _words(c, entry, ev, errors)
         entries.append(entry)
+    errors += consistency.check_declared(claims) + consistency.check_verdicts(entries)
     return entries, errors
+
+
+def _words(claim, entry, ev, errors):
+    """The plain-language fields: title, finding, grade, margin, severity, reading."""
+    entry["title"] = claim.get("title") or claim["id"]
+    entry["severity"] = claim.get("severity", "cosmetic")
+    entry["reading"] = claim.get("reading")
+    entry["statement"] = consistency.statement_of(claim)
+    entry["figures"] = list(claim.get("figures", []))
+    try:
+        entry["finding"] = plain.finding(claim, entry, ev)
+        entry["grade"] = plain.grade(claim, entry, ev)
+    except (rules.MissingKey, rules.RuleError, plain.TemplateError) as exc:
+        errors.append("%s: finding template: %s" % (claim["id"], exc))
+        entry["finding"] = "(the finding could not be written: %s)" % exc
+        entry["grade"] = {"kind": claim.get("grade", "none"), "text": claim.get("grade", "none")}
+    entry["margin"] = plain.margin_words(claim, entry)
 
 
 def counts(entries):

@@ -11,7 +11,7 @@ import shutil
 import subprocess
 import sys
 
-from . import render, schema
+from . import plain, render, schema
 
 SCHEMA_VERSION = "1.0"
 
@@ -106,6 +106,7 @@ def assemble(reg, rec, claims, counts, registry_errors, errata, figs, ctx):
         "profile": ctx["profile_name"],
         "summary": {"claims": len(claims), "verdicts": counts,
                     "weak_evidence": sum(1 for c in claims if c["weak_evidence"]),
+                    "findings": [c["id"] for c in plain.ranked_findings(claims)],
                     "registry_errors": registry_errors},
         "claims": claims,
         "errata": errata[0],

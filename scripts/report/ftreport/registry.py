@@ -5,6 +5,8 @@ from __future__ import annotations
 import json
 import tomllib
 
+from .plain import GRADES, SEVERITIES
+
 
 def load(path):
     """The registry at path; SystemExit naming the defect when a claim is malformed."""
@@ -21,6 +23,21 @@ def load(path):
         if not c.get("rule") and not c.get("untested_reason"):
             raise SystemExit("registry %s: claim %r has neither rule nor untested_reason"
                              % (path, c["id"]))
+    for c in reg.get("claim", []):
+        for k in ("title", "severity", "grade"):
+            if not c.get(k):
+                raise SystemExit("registry %s: claim %r lacks %r" % (path, c["id"], k))
+        if c["severity"] not in SEVERITIES:
+            raise SystemExit("registry %s: claim %r: severity %r is not one of %s"
+                             % (path, c["id"], c["severity"], ", ".join(SEVERITIES)))
+        if c["grade"] not in GRADES:
+            raise SystemExit("registry %s: claim %r: grade %r is not one of %s"
+                             % (path, c["id"], c["grade"], ", ".join(GRADES)))
+        if c["grade"] == "swept" and not all(c.get(k) for k in ("grade_n", "grade_sampler", "grade_bad")):
+            raise SystemExit("registry %s: claim %r: a swept grade needs grade_n, grade_sampler "
+                             "and grade_bad" % (path, c["id"]))
+        if c.get("rule") and not c.get("finding"):
+            raise SystemExit("registry %s: claim %r has a rule but no `finding` template" % (path, c["id"]))
     if "aliases" in reg:
         raise SystemExit("registry %s: [aliases] is not supported: a rule names the key the "
                          "command emits" % path)
