@@ -88,9 +88,42 @@ class FakeReportTest(unittest.TestCase):
     def test_markdown_has_the_verdict_table(self):
         with open(os.path.join(self.out, "report.md")) as f:
             md = f.read()
-        self.assertIn("| id | location | verdict | evidence | slack |", md)
+        self.assertIn("| claim | verdict | finding | evidence |", md)
         for c in self.r1["claims"]:
-            self.assertIn("| %s |" % c["id"], md)
+            self.assertIn("](#%s) |" % c["id"], md)
+        self.assertLess(md.index("## Findings"), md.index("## Verdicts"))
+
+    def test_every_claim_has_a_title_a_filled_finding_and_a_grade(self):
+        for c in self.r1["claims"]:
+            self.assertTrue(c["title"] and c["finding"], c["id"])
+            self.assertNotRegex(c["finding"], r"[{}]", c["id"])          # every field filled
+            self.assertIn(c["grade"]["kind"], ("proved", "exhaustive", "swept", "single-run",
+                                               "arithmetic", "formula-enclosure", "none"), c["id"])
+            if c["grade"]["kind"] == "swept":
+                self.assertIsInstance(c["grade"]["n"], int, c["id"])
+                self.assertIn("95 %", c["grade"]["text"], c["id"])
+        v = {c["id"]: c for c in self.r1["claims"]}
+        # numbers come from the runs: the fake's 700 triggers, not the paper's 715
+        self.assertIn("700 times", v["s41_triggers_aetm"]["finding"])
+        self.assertIn("no Zeno behaviour, trivially", v["s41_event_intervals"]["finding"])
+
+    def test_findings_list_every_failed_or_corrected_claim_ranked_by_severity(self):
+        order = {"theorem": 0, "headline": 1, "cosmetic": 2}
+        v = {c["id"]: c for c in self.r1["claims"]}
+        f = self.r1["summary"]["findings"]
+        expect = {c["id"] for c in self.r1["claims"]
+                  if c["verdict"] in ("fails", "holds-after-correction", "not-reproducible")}
+        self.assertEqual(set(f), expect)
+        ranks = [order[v[i]["severity"]] for i in f]
+        self.assertEqual(ranks, sorted(ranks))
+        with open(os.path.join(self.out, "index.html")) as fh:
+            page = fh.read()
+        self.assertLess(page.index("id='findings'"), page.index("id='verdicts'"))
+        for cid in f:
+            self.assertIn("data-claim='%s'" % cid, page)
+        # the machine evidence is folded under each claim
+        self.assertEqual(page.count("<details>"), len(self.r1["claims"]))
+        self.assertFalse("class='weak'" in page)   # the old label is replaced by grade + margin
 
     def test_two_runs_give_identical_json_apart_from_timing(self):
         out2 = os.path.join(self.tmp, "a")    # same place: commands cite the same paths

@@ -14,13 +14,16 @@ MINIMAL_CLAIM = {
     "evidence": [{"run": "num", "key": "events", "value": 716}], "reproduce": "build/ftaudit simulate",
     "runs": ["num"], "errata": [], "slack": None, "weak_evidence": False, "failed_comparison": None,
     "sensitivity": None, "rule": "abs(num.events - 715) <= 7.15", "corrected_rule": None,
-    "sound_if": None, "counterexample": None,
+    "sound_if": None, "counterexample": None, "title": "715 AETM triggers",
+    "finding": "The AETM run triggers 716 times.", "severity": "headline",
+    "grade": {"kind": "single-run", "text": "single run"}, "margin": None, "reading": None,
+    "statement": "c1", "figures": [],
 }
 MINIMAL = {
     "schema_version": "1.0", "paper": "Zhang et al., Actuators 2025", "profile": "quick",
     "summary": {"claims": 1, "verdicts": {"holds": 1, "holds-after-correction": 0, "fails": 0,
                                           "not-reproducible": 0, "untested": 0},
-                "weak_evidence": 0, "registry_errors": []},
+                "weak_evidence": 0, "registry_errors": [], "findings": []},
     "claims": [MINIMAL_CLAIM], "errata": [], "errata_notes": [],
     "stages": [{"id": "simulate", "runs": ["num"], "ok": 1, "failed": 0, "status": "ok"}],
     "runs": [], "sensitivity": [], "figures": [],
@@ -48,6 +51,14 @@ class SchemaValidatorTest(unittest.TestCase):
 
     def test_a_claim_with_empty_evidence_is_rejected(self):
         self.assertTrue(self.mutate(lambda d: d["claims"][0].__setitem__("evidence", [])))
+
+    def test_an_unknown_grade_or_severity_is_rejected(self):
+        self.assertTrue(self.mutate(lambda d: d["claims"][0]["grade"].__setitem__("kind", "vibes")))
+        self.assertTrue(self.mutate(lambda d: d["claims"][0].__setitem__("severity", "urgent")))
+        self.assertTrue(self.mutate(lambda d: d["claims"][0]["grade"].__setitem__("rate_upper_95", 1.5)))
+
+    def test_a_claim_without_a_finding_is_rejected(self):
+        self.assertTrue(self.mutate(lambda d: d["claims"][0].pop("finding")))
 
     def test_an_unknown_verdict_is_rejected(self):
         self.assertTrue(self.mutate(lambda d: d["claims"][0].__setitem__("verdict", "probably")))

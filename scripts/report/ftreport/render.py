@@ -5,6 +5,8 @@ import base64
 import html as _html
 import json
 
+SEVERITY_TEXT = {"theorem": "changes a theorem", "headline": "changes a headline number or bound",
+                 "cosmetic": "a cosmetic erratum"}
 COLORS = {"holds": "#1a7f37", "holds-after-correction": "#9a6700", "fails": "#cf222e",
           "not-reproducible": "#8250df", "untested": "#6e7781"}
 
@@ -39,8 +41,29 @@ def _md_cell(s):
     return str(s).replace("|", "\\|").replace("\n", " ")
 
 
+def _grade_line(c):
+    g = c.get("grade") or {}
+    return g.get("text", "")
+
+
+def _verdict_words(c):
+    return {"holds": "holds", "holds-after-correction": "holds only after a correction",
+            "fails": "fails", "not-reproducible": "not reproducible from what the paper states",
+            "untested": "not tested"}[c["verdict"]]
+
+
+def findings(r):
+    by_id = {c["id"]: c for c in r["claims"]}
+    return [by_id[i] for i in r["summary"].get("findings", []) if i in by_id]
+
+
+def _fig_titles(r):
+    return {f["id"]: f for f in r["figures"]}
+
+
 def markdown(r) -> str:
     out = []
+    figs = _fig_titles(r)
     out.append("# ftaudit verification report\n")
     out.append("Paper: %s\n" % r["paper"])
     p = r["provenance"]
@@ -48,33 +71,43 @@ def markdown(r) -> str:
                % (r["profile"], p.get("repository_commit"), p.get("commit", "unknown"),
                   p.get("compiler", "unknown")))
     v = r["summary"]["verdicts"]
-    out.append("**%d claims:** %s; %d passes labelled weak evidence.\n" % (
-        r["summary"]["claims"], ", ".join("%d %s" % (n, k) for k, n in v.items()),
-        r["summary"]["weak_evidence"]))
+    out.append("**%d claims:** %s.\n" % (
+        r["summary"]["claims"], ", ".join("%d %s" % (n, k) for k, n in v.items())))
+    out.append("## Findings\n")
+    fs = findings(r)
+    if not fs:
+        out.append("No claim fails or needs a correction.\n")
+    for i, c in enumerate(fs, 1):
+        fig = ", ".join("%s (`%s`)" % (figs[f]["title"], f) for f in c.get("figures", []) if f in figs)
+        out.append("%d. **%s** — %s (%s). %s Evidence: %s.%s Replay: `%s`\n" % (
+            i, c["title"], _verdict_words(c), SEVERITY_TEXT.get(c.get("severity"), ""), c["finding"],
+            _grade_line(c), (" Figure: %s." % fig) if fig else "", c["reproduce"]))
     out.append("## Verdicts\n")
-    out.append("| id | location | verdict | evidence | slack |")
-    out.append("|---|---|---|---|---|")
+    out.append("| claim | verdict | finding | evidence |")
+    out.append("|---|---|---|---|")
     for c in r["claims"]:
-        verdict = c["verdict"] + (" (weak evidence)" if c.get("weak_evidence") else "")
-        out.append("| %s | %s | **%s** | %s | %s |" % (
-            c["id"], _md_cell(c["location"]), verdict, _md_cell(_ev_text(c))[:400],
-            _md_cell(_slack_text(c))))
+        out.append("| [%s](#%s) | **%s** | %s | %s%s |" % (
+            _md_cell(c["title"]), c["id"], c["verdict"], _md_cell(c["finding"]),
+            _md_cell((c.get("grade") or {}).get("kind", "")),
+            ("; " + _md_cell(c["margin"])) if c.get("margin") else ""))
     out.append("\n## Claims\n")
     for c in r["claims"]:
-        out.append("### %s — %s\n" % (c["id"], c["verdict"]))
-        out.append("*%s*\n" % c["location"])
+        out.append("<a id=\"%s\"></a>\n### %s — %s\n" % (c["id"], c["title"], c["verdict"]))
+        out.append("*%s* (`%s`%s)\n" % (c["location"], c["id"],
+                                        (", reading: " + c["reading"]) if c.get("reading") else ""))
         out.append("> %s\n" % c["quote"])
+        out.append("**Finding.** %s\n" % c["finding"])
+        out.append("**Evidence.** %s%s\n" % (_grade_line(c), (". " + c["margin"].capitalize()) if c.get("margin") else ""))
+        out.append("<details><summary>Machine evidence</summary>\n")
         out.append("- Check: %s" % c["check"])
         if c.get("rule"):
             out.append("- Rule: `%s`" % c["rule"])
         if c.get("corrected_rule"):
             out.append("- Corrected rule: `%s`" % c["corrected_rule"])
         out.append("- Reason: %s" % c["reason"])
-        out.append("- Evidence: %s" % _ev_text(c))
+        out.append("- Values: %s" % _ev_text(c))
         if c.get("slack"):
-            out.append("- Slack: %s%s" % (_slack_text(c) or "n/a",
-                                          (" — weak evidence: " + c.get("weak_reason", ""))
-                                          if c.get("weak_evidence") else ""))
+            out.append("- Slack: %s" % (_slack_text(c) or "n/a"))
         if c.get("errata"):
             out.append("- Errata: %s" % ", ".join(c["errata"]))
         if c.get("sensitivity"):
@@ -83,6 +116,7 @@ def markdown(r) -> str:
                        % (s["metric"], s["n"], _v(s["min"]), _v(s["max"]), s["closest"]["setting"],
                           _v(s["closest"]["value"])))
         out.append("- Reproduce: `%s`\n" % c["reproduce"])
+        out.append("</details>\n")
     out.append("## Errata\n")
     if r["errata"]:
         for e in r["errata"]:
@@ -123,52 +157,106 @@ def markdown(r) -> str:
     return "\n".join(out) + "\n"
 
 
+CSS = (
+    "*{box-sizing:border-box}"
+    "body{font-family:system-ui,sans-serif;max-width:1100px;margin:2em auto;padding:0 1em;color:#1f2328;"
+    "line-height:1.45;overflow-wrap:anywhere}"
+    "table{border-collapse:collapse;width:100%;font-size:0.9em}td,th{border:1px solid #d0d7de;padding:4px 6px;"
+    "vertical-align:top;text-align:left}th{background:#f6f8fa}.scroll{overflow-x:auto;max-width:100%}"
+    ".v{color:#fff;border-radius:4px;padding:1px 6px;white-space:nowrap;font-weight:600}"
+    "code{font-size:0.85em;background:#f6f8fa;padding:1px 3px;word-break:break-all;white-space:pre-wrap}"
+    "pre{white-space:pre-wrap;word-break:break-all;font-size:0.8em}"
+    "blockquote{border-left:4px solid #d0d7de;margin:0.5em 0;padding:0 1em;color:#57606a}"
+    "figure{margin:1em 0}img{max-width:100%;height:auto;border:1px solid #d0d7de}"
+    ".note{color:#57606a;font-size:0.9em}.finding{margin:0.6em 0 1.2em}.finding h3{margin:0 0 0.2em;font-size:1.05em}"
+    "ol.findings>li{margin-bottom:1em}nav.toc{background:#f6f8fa;padding:0.5em 1em;border-radius:6px}"
+    "nav.toc li{display:inline;margin-right:1em}details{margin:0.4em 0 1em}summary{cursor:pointer;color:#0969da}"
+    ".claim{border-top:1px solid #d0d7de;padding-top:0.5em}"
+    "@media (max-width:600px){body{margin:0.5em auto}.hide-narrow{display:none}td,th{padding:3px}}"
+    "@media print{body{max-width:none;margin:0}nav.toc,.noprint{display:none}details{display:block}"
+    "details>*{display:block}.claim,figure,ol.findings>li{break-inside:avoid}a{color:inherit;text-decoration:none}}"
+)
+
+
+def _badge(c):
+    return "<span class='v' style='background:%s'>%s</span>" % (COLORS[c["verdict"]], _html.escape(c["verdict"]))
+
+
+def _fig_links(c, figs):
+    e = _html.escape
+    ok = {f["id"]: f for f in figs if f["status"] == "ok"}
+    links = ["<a href='#f-%s'>%s</a>" % (e(f), e(ok[f]["title"])) for f in c.get("figures", []) if f in ok]
+    return ("Figure: " + "; ".join(links)) if links else ""
+
+
 def html(r, figs) -> str:
     e = _html.escape
     parts = []
     parts.append("<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'>"
-                 "<title>ftaudit verification report</title><style>"
-                 "body{font-family:system-ui,sans-serif;max-width:1100px;margin:2em auto;padding:0 1em;color:#1f2328}"
-                 "table{border-collapse:collapse;width:100%;font-size:0.9em}td,th{border:1px solid #d0d7de;padding:4px 6px;vertical-align:top}"
-                 "th{background:#f6f8fa}.v{color:#fff;border-radius:4px;padding:1px 6px;white-space:nowrap;font-weight:600}"
-                 "code{font-size:0.85em;background:#f6f8fa;padding:1px 3px;word-break:break-all}blockquote{border-left:4px solid #d0d7de;margin:0;padding:0 1em;color:#57606a}"
-                 "figure{margin:1em 0}img{max-width:100%;border:1px solid #d0d7de}.weak{color:#9a6700;font-size:0.85em}"
-                 "</style></head><body>")
+                 "<meta name='viewport' content='width=device-width, initial-scale=1'>"
+                 "<title>ftaudit verification report</title><style>%s</style></head><body>" % CSS)
     parts.append("<h1>ftaudit verification report</h1><p>%s</p>" % e(r["paper"]))
     p = r["provenance"]
-    parts.append("<p>Profile <b>%s</b>; repository commit <code>%s</code>; ftaudit commit <code>%s</code>; %s.</p>"
+    parts.append("<p class='note'>Profile <b>%s</b>; repository commit <code>%s</code>; ftaudit commit <code>%s</code>; %s.</p>"
                  % (e(r["profile"]), e(str(p.get("repository_commit"))), e(str(p.get("commit", "unknown"))),
                     e(str(p.get("compiler", "compiler unknown")))))
     v = r["summary"]["verdicts"]
-    parts.append("<p>" + " ".join("<span class='v' style='background:%s'>%d %s</span>" % (COLORS[k], n, e(k))
-                                  for k, n in v.items()) + "</p>")
-    parts.append("<h2 id='verdicts'>Verdicts</h2><table><tr><th>id</th><th>location</th><th>verdict</th>"
-                 "<th>evidence</th><th>slack</th></tr>")
+    parts.append("<p id='verdict-counts'>%d claims: " % r["summary"]["claims"] + " ".join(
+        "<span class='v' data-verdict='%s' data-count='%d' style='background:%s'>%d %s</span>"
+        % (e(k), n, COLORS[k], n, e(k)) for k, n in v.items()) + "</p>")
+    parts.append("<nav class='toc'><b>Contents</b><ul><li><a href='#findings'>Findings</a></li>"
+                 "<li><a href='#verdicts'>Verdicts</a></li><li><a href='#claims'>Claims</a></li>"
+                 "<li><a href='#errata'>Errata</a></li><li><a href='#sensitivity'>Sensitivity</a></li>"
+                 "<li><a href='#figures'>Figures</a></li><li><a href='#provenance'>Runs and provenance</a></li></ul></nav>")
+    # Findings first: what fails or needs a correction, ranked by what it changes
+    parts.append("<h2 id='findings'>Findings</h2>")
+    fs = findings(r)
+    if not fs:
+        parts.append("<p>No claim fails or needs a correction.</p>")
+    else:
+        parts.append("<p class='note'>Every claim that fails, holds only after a correction, or is not "
+                     "reproducible, ranked by what it changes (declared per claim in claims.toml). The "
+                     "numbers are filled in from this report's runs.</p><ol class='findings'>")
+        for c in fs:
+            fl = _fig_links(c, figs)
+            parts.append("<li class='finding' data-claim='%s'><h3><a href='#c-%s'>%s</a> %s</h3>"
+                         "<p>%s <i>(%s.)</i></p><p class='note'>Evidence: %s.%s</p>"
+                         "<p class='note'>Replay: <code>%s</code></p></li>" % (
+                             e(c["id"]), e(c["id"]), e(c["title"]), _badge(c), e(c["finding"]),
+                             e(SEVERITY_TEXT.get(c.get("severity"), "")), e(_grade_line(c)),
+                             (" " + fl) if fl else "", e(c["reproduce"])))
+        parts.append("</ol>")
+    parts.append("<h2 id='verdicts'>Verdicts</h2><div class='scroll'><table><tr><th>claim</th><th>verdict</th>"
+                 "<th>finding</th><th class='hide-narrow'>evidence</th></tr>")
     for c in r["claims"]:
-        parts.append("<tr><td><a href='#c-%s'>%s</a></td><td>%s</td><td><span class='v' style='background:%s'>%s</span>%s</td>"
-                     "<td>%s</td><td>%s</td></tr>" % (
-                         e(c["id"]), e(c["id"]), e(c["location"]), COLORS[c["verdict"]], e(c["verdict"]),
-                         "<br><span class='weak'>weak evidence</span>" if c.get("weak_evidence") else "",
-                         e(_ev_text(c))[:600], e(_slack_text(c))))
-    parts.append("</table><h2>Claims</h2>")
+        parts.append("<tr data-verdict='%s'><td><a href='#c-%s'>%s</a></td><td>%s</td><td>%s</td>"
+                     "<td class='hide-narrow'>%s%s</td></tr>" % (
+                         e(c["verdict"]), e(c["id"]), e(c["title"]), _badge(c), e(c["finding"]),
+                         e((c.get("grade") or {}).get("kind", "")),
+                         ("<br><span class='note'>%s</span>" % e(c["margin"])) if c.get("margin") else ""))
+    parts.append("</table></div><h2 id='claims'>Claims</h2>")
     for c in r["claims"]:
-        parts.append("<h3 id='c-%s'>%s <span class='v' style='background:%s'>%s</span></h3><p><i>%s</i></p>"
-                     "<blockquote>%s</blockquote><ul><li>Check: %s</li>" % (
-                         e(c["id"]), e(c["id"]), COLORS[c["verdict"]], e(c["verdict"]), e(c["location"]),
-                         e(c["quote"]), e(c["check"])))
+        fl = _fig_links(c, figs)
+        parts.append("<section class='claim' id='c-%s'><h3>%s %s</h3><p class='note'><i>%s</i> · <code>%s</code>%s</p>"
+                     "<blockquote>%s</blockquote><p><b>Finding.</b> %s</p><p><b>Evidence.</b> %s%s</p>%s" % (
+                         e(c["id"]), e(c["title"]), _badge(c), e(c["location"]), e(c["id"]),
+                         (" · reading: " + e(c["reading"])) if c.get("reading") else "",
+                         e(c["quote"]), e(c["finding"]), e(_grade_line(c)),
+                         (". " + e(c["margin"][:1].upper() + c["margin"][1:]) + ".") if c.get("margin") else "",
+                         ("<p class='note'>%s</p>" % fl) if fl else ""))
+        parts.append("<details><summary>Machine evidence (rule, values, slack, replay)</summary><ul><li>Check: %s</li>"
+                     % e(c["check"]))
         if c.get("rule"):
             parts.append("<li>Rule: <code>%s</code></li>" % e(c["rule"]))
         if c.get("corrected_rule"):
             parts.append("<li>Corrected rule: <code>%s</code></li>" % e(c["corrected_rule"]))
-        parts.append("<li>Reason: %s</li><li>Evidence: %s</li>" % (e(c["reason"]), e(_ev_text(c))))
+        parts.append("<li>Reason: %s</li><li>Values: %s</li>" % (e(c["reason"]), e(_ev_text(c))))
         if c.get("slack"):
-            parts.append("<li>Slack: %s%s</li>" % (e(_slack_text(c) or "n/a"),
-                                                   (" — <span class='weak'>weak evidence: %s</span>" % e(c.get("weak_reason", "")))
-                                                   if c.get("weak_evidence") else ""))
+            parts.append("<li>Slack: %s</li>" % e(_slack_text(c) or "n/a"))
         if c.get("errata"):
             parts.append("<li>Errata: %s</li>" % ", ".join("<a href='#e-%s'>%s</a>" % (e(x), e(x)) for x in c["errata"]))
-        parts.append("<li>Reproduce: <code>%s</code></li></ul>" % e(c["reproduce"]))
-    parts.append("<h2>Errata</h2>")
+        parts.append("<li>Reproduce: <code>%s</code></li></ul></details></section>" % e(c["reproduce"]))
+    parts.append("<h2 id='errata'>Errata</h2>")
     if r["errata"]:
         parts.append("<ul>")
         for x in r["errata"]:
@@ -179,8 +267,8 @@ def html(r, figs) -> str:
     else:
         parts.append("<p>No erratum marker found.</p>")
     for n in r.get("errata_notes", []):
-        parts.append("<p class='weak'>%s</p>" % e(n))
-    parts.append("<h2>Sensitivity</h2><table>")
+        parts.append("<p class='note'>%s</p>" % e(n))
+    parts.append("<h2 id='sensitivity'>Sensitivity</h2><div class='scroll'><table>")
     metrics = sorted({m for row in r["sensitivity"] for m in row["metrics"]})
     parts.append("<tr><th>example</th><th>parameter</th><th>value</th><th>status</th>" +
                  "".join("<th>%s</th>" % e(m) for m in metrics) + "</tr>")
@@ -189,7 +277,7 @@ def html(r, figs) -> str:
             e(row["example"]), e(row["label"]), e(row["value"]),
             e(row["status"]) + ("" if row["status"] == "ok" else ": " + e((row["reason"] or "")[:200])),
             "".join("<td>%s</td>" % e(_v(row["metrics"].get(m))) for m in metrics)))
-    parts.append("</table><h2>Figures</h2>")
+    parts.append("</table></div><h2 id='figures'>Figures</h2>")
     n_img = 0
     for f in figs:
         if f["status"] == "ok":
@@ -199,12 +287,12 @@ def html(r, figs) -> str:
             parts.append("<figure id='f-%s'><img alt='%s' src='data:image/png;base64,%s'><figcaption>%s</figcaption></figure>"
                          % (e(f["id"]), e(f["title"]), b64, e(f["title"])))
         else:
-            parts.append("<p class='weak'>Figure %s not made: %s</p>" % (e(f["id"]), e(f["reason"] or "")))
-    parts.append("<h2>Stages, runs and provenance</h2><table><tr><th>stage</th><th>status</th><th>ok</th><th>failed</th><th>wall s</th></tr>")
+            parts.append("<p class='note'>Figure %s not made: %s</p>" % (e(f["id"]), e(f["reason"] or "")))
+    parts.append("<h2 id='provenance'>Stages, runs and provenance</h2><div class='scroll'><table><tr><th>stage</th><th>status</th><th>ok</th><th>failed</th><th>wall s</th></tr>")
     for s in r["stages"]:
         parts.append("<tr><td>%s</td><td>%s</td><td>%d</td><td>%d</td><td>%.1f</td></tr>" % (
             e(s["id"]), e(s["status"]), s["ok"], s["failed"], r["timing"]["stages"].get(s["id"], 0.0)))
-    parts.append("</table><ul>")
+    parts.append("</table></div><ul>")
     for run in r["runs"]:
         parts.append("<li><code>%s</code>: %s</li>" % (
             e(run["command"]), "ok" if run["status"] == "ok" else "<b>failed</b>: " + e(run["reason"] or "")))
