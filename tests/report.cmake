@@ -23,6 +23,10 @@ add_test(NAME report_every_reproduce_command_gives_the_cited_numbers
          COMMAND python3 ${_rep}/test_report_real.py reproduce --ftaudit $<TARGET_FILE:ftaudit> --dir ${_repdir})
 add_test(NAME report_mutated_claims_are_judged_false_on_real_runs
          COMMAND python3 ${_rep}/test_report_real.py mutated --dir ${_repdir})
+add_test(NAME report_claims_on_one_statement_and_reading_must_agree_and_the_check_can_fail
+         COMMAND python3 ${_rep}/test_consistency.py)
+add_test(NAME report_old_zeno_rule_contradicts_theorem2_on_real_runs
+         COMMAND python3 ${_rep}/test_report_real.py consistency --ftaudit $<TARGET_FILE:ftaudit> --dir ${_repdir})
 add_test(NAME report_html_renders_in_headless_chromium_with_every_figure
          COMMAND python3 ${_rep}/test_html_chromium.py --dir ${_repdir})
 
@@ -31,11 +35,14 @@ set_tests_properties(report_quick_profile_is_generated_from_the_real_ftaudit PRO
 set_tests_properties(report_quick_report_validates_and_judges_every_claim
   report_every_reproduce_command_gives_the_cited_numbers
   report_mutated_claims_are_judged_false_on_real_runs
+  report_old_zeno_rule_contradicts_theorem2_on_real_runs
   report_html_renders_in_headless_chromium_with_every_figure PROPERTIES
   FIXTURES_REQUIRED report_quick)
 set_tests_properties(report_html_renders_in_headless_chromium_with_every_figure PROPERTIES
   SKIP_RETURN_CODE 77 TIMEOUT 240)
 set_tests_properties(
+  report_claims_on_one_statement_and_reading_must_agree_and_the_check_can_fail
+  report_old_zeno_rule_contradicts_theorem2_on_real_runs
   report_errata_of_reconstruction_and_bounds_docs_are_all_parsed
   report_schema_validator_rejects_every_mutated_report
   report_rules_judge_mutated_claims_false_and_missing_data_untested
@@ -55,6 +62,7 @@ set_tests_properties(
   report_quick_report_validates_and_judges_every_claim
   report_every_reproduce_command_gives_the_cited_numbers
   report_mutated_claims_are_judged_false_on_real_runs
+  report_old_zeno_rule_contradicts_theorem2_on_real_runs
   report_html_renders_in_headless_chromium_with_every_figure
   PROPERTIES LABELS "report;slow")
 set_tests_properties(report_every_reproduce_command_gives_the_cited_numbers PROPERTIES TIMEOUT 300)

@@ -161,13 +161,32 @@ def cmd_mutated(a):
         print("mutant %-45s judged false (evidence %s)" % (repr(text), tr.evidence))
 
 
+def cmd_consistency(a):
+    """On the real runs: the quick report has no consistency defect, and the registry
+    with the old s41_event_intervals rule (continuous-time reading) makes the
+    generator exit 1 naming the contradiction with theorem2_no_zeno."""
+    from test_consistency import registry_with_old_rule
+    r = load(a.dir)
+    bad = [e for e in r["summary"]["registry_errors"] if "consistency" in e]
+    if bad:
+        fail("the quick report has consistency defects: %s" % bad)
+    tmp = tempfile.mkdtemp(prefix="ftreport-cons-")
+    reg = registry_with_old_rule(os.path.join(tmp, "old.toml"))
+    p = generate(os.path.join(tmp, "rep"), a.ftaudit, quick=True, extra=["--registry", reg, "--no-figures"])
+    want = "consistency: s41_event_intervals is holds but theorem2_no_zeno is fails"
+    if p.returncode != 1 or want not in p.stderr:
+        fail("the old rule did not fail the consistency check (exit %d): %s" % (p.returncode, p.stderr[-1500:]))
+    print("consistency: the new registry passes; the old s41_event_intervals rule fails the check")
+
+
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("what", choices=["generate", "schema", "reproduce", "mutated"])
+    ap.add_argument("what", choices=["generate", "schema", "reproduce", "mutated", "consistency"])
     ap.add_argument("--ftaudit")
     ap.add_argument("--dir", required=True)
     a = ap.parse_args()
-    {"generate": cmd_generate, "schema": cmd_schema, "reproduce": cmd_reproduce, "mutated": cmd_mutated}[a.what](a)
+    {"generate": cmd_generate, "schema": cmd_schema, "reproduce": cmd_reproduce, "mutated": cmd_mutated,
+     "consistency": cmd_consistency}[a.what](a)
     return 0
 
 
