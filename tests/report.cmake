@@ -23,6 +23,8 @@ add_test(NAME report_every_reproduce_command_gives_the_cited_numbers
          COMMAND python3 ${_rep}/test_report_real.py reproduce --ftaudit $<TARGET_FILE:ftaudit> --dir ${_repdir})
 add_test(NAME report_mutated_claims_are_judged_false_on_real_runs
          COMMAND python3 ${_rep}/test_report_real.py mutated --dir ${_repdir})
+add_test(NAME report_every_rule_of_the_registry_is_false_on_a_fixture
+         COMMAND python3 ${_rep}/test_rules_can_fail.py)
 add_test(NAME report_claims_on_one_statement_and_reading_must_agree_and_the_check_can_fail
          COMMAND python3 ${_rep}/test_consistency.py)
 add_test(NAME report_old_zeno_rule_contradicts_theorem2_on_real_runs
@@ -41,6 +43,7 @@ set_tests_properties(report_quick_report_validates_and_judges_every_claim
 set_tests_properties(report_html_renders_in_headless_chromium_with_every_figure PROPERTIES
   SKIP_RETURN_CODE 77 TIMEOUT 240)
 set_tests_properties(
+  report_every_rule_of_the_registry_is_false_on_a_fixture
   report_claims_on_one_statement_and_reading_must_agree_and_the_check_can_fail
   report_old_zeno_rule_contradicts_theorem2_on_real_runs
   report_errata_of_reconstruction_and_bounds_docs_are_all_parsed
