@@ -1,17 +1,19 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages ftaudit needs, only those that are missing.
 # Idempotent: with everything present it only runs dpkg-query and exits.
-#   scripts/deps.sh            build, test and report dependencies
-#   scripts/deps.sh --chromium also Debian's chromium (for the HTML screenshot test)
+#   scripts/deps.sh            build, test and report dependencies, including Debian's
+#                              chromium and poppler-utils: the report's browser test
+#                              (tests/report/test_html_chromium.py) and its PDF
+#                              (headless --print-to-pdf, checked with pdftotext) need them
+#   scripts/deps.sh --chromium accepted for compatibility (chromium is always installed)
 set -euo pipefail
 pkgs=(
   g++ make cmake pkg-config git python3
   libeigen3-dev libboost-dev libsundials-dev libmpfr-dev libgmp-dev
   libgtest-dev libgmock-dev librapidcheck-dev libbenchmark-dev
   nlohmann-json3-dev libcli11-dev libtomlplusplus-dev libnlopt-dev libnlopt-cxx-dev
-  gnuplot-nox
+  gnuplot-nox chromium poppler-utils
 )
-if [[ "${1:-}" == "--chromium" ]]; then pkgs+=(chromium); fi
 missing=()
 for p in "${pkgs[@]}"; do
   status=$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null || true)

@@ -2,10 +2,14 @@
 # The verification report: `make report` (full profile, <= 10 min on 2 cores) or
 # `make report QUICK=--quick` (CI profile, <= 60 s).  Runs every ftaudit command
 # the claim registry needs (scripts/report/claims.toml), judges every claim and
-# writes report/index.html, report/report.md, report/report.json, figures under
+# writes report/index.html, report/report.md, report/report.json, report/report.pdf
+# (headless Chromium, unless --no-pdf or --no-figures), figures under
 # report/figures/ and raw runs under report/runs/.  Progress per stage on stderr.
 #
-#   bash scripts/report.sh [--quick] [--no-figures] [--out DIR]
+#   bash scripts/report.sh [--quick] [--no-figures] [--out DIR] [--no-pdf] [--check-lock|--write-lock]
+#   --check-lock: exit 3 with a readable diff when a verdict or grade differs from
+#                 scripts/report/verdicts.lock (the profile's section); --write-lock
+#                 rewrites that section (after reviewing the change).
 #   FTAUDIT=path/to/ftaudit bash scripts/report.sh      (default: build/ftaudit)
 #
 # A command that is missing or fails does not stop the report: the claims that
@@ -15,13 +19,17 @@ cd "$(dirname "$0")/.."
 FTAUDIT="${FTAUDIT:-build/ftaudit}"
 OUT="report"
 args=()
+pdf=(--pdf)
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --quick) args+=(--quick) ;;
-    --no-figures) args+=(--no-figures) ;;
+    --no-figures) args+=(--no-figures); pdf=() ;;
+    --no-pdf) pdf=() ;;
+    --check-lock) args+=(--check-lock scripts/report/verdicts.lock) ;;
+    --write-lock) args+=(--write-lock scripts/report/verdicts.lock) ;;
     --out) OUT="$2"; shift ;;
-    -h|--help) sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
-    *) echo "report.sh: error: unknown argument '$1' (allowed: --quick, --no-figures, --out DIR)" >&2; exit 2 ;;
+    -h|--help) sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *) echo "report.sh: error: unknown argument '$1' (allowed: --quick, --no-figures, --no-pdf, --out DIR, --check-lock, --write-lock)" >&2; exit 2 ;;
   esac
   shift
 done
@@ -35,4 +43,4 @@ if [[ ! -x "$FTAUDIT" ]]; then
   echo "report.sh: warning: $FTAUDIT is not an executable: every claim that needs it will be untested" >&2
 fi
 echo "report.sh: ftaudit = $FTAUDIT, output = $OUT/, profile = ${args[*]:-full}" >&2
-exec python3 scripts/report/generate.py ${args[@]+"${args[@]}"} --ftaudit "$FTAUDIT" --out "$OUT"
+exec python3 scripts/report/generate.py ${args[@]+"${args[@]}"} ${pdf[@]+"${pdf[@]}"} --ftaudit "$FTAUDIT" --out "$OUT"

@@ -23,6 +23,13 @@ add_test(NAME report_every_reproduce_command_gives_the_cited_numbers
          COMMAND python3 ${_rep}/test_report_real.py reproduce --ftaudit $<TARGET_FILE:ftaudit> --dir ${_repdir})
 add_test(NAME report_mutated_claims_are_judged_false_on_real_runs
          COMMAND python3 ${_rep}/test_report_real.py mutated --dir ${_repdir})
+add_test(NAME report_check_lock_passes_unchanged_verdicts_and_fails_a_mutated_rule
+         COMMAND python3 ${_rep}/test_lock.py)
+add_test(NAME report_quick_profile_verdicts_equal_the_checked_in_lock
+         COMMAND env FTAUDIT=$<TARGET_FILE:ftaudit> bash ${CMAKE_SOURCE_DIR}/scripts/report.sh --quick --no-figures
+                 --check-lock --out ${CMAKE_BINARY_DIR}/report-lock-check)
+add_test(NAME report_check_lock_fails_when_a_claims_rule_is_mutated_on_real_runs
+         COMMAND python3 ${_rep}/test_lock.py --ftaudit $<TARGET_FILE:ftaudit>)
 add_test(NAME report_every_rule_of_the_registry_is_false_on_a_fixture
          COMMAND python3 ${_rep}/test_rules_can_fail.py)
 add_test(NAME report_claims_on_one_statement_and_reading_must_agree_and_the_check_can_fail
@@ -30,7 +37,8 @@ add_test(NAME report_claims_on_one_statement_and_reading_must_agree_and_the_chec
 add_test(NAME report_old_zeno_rule_contradicts_theorem2_on_real_runs
          COMMAND python3 ${_rep}/test_report_real.py consistency --ftaudit $<TARGET_FILE:ftaudit> --dir ${_repdir})
 add_test(NAME report_html_renders_in_headless_chromium_with_every_figure
-         COMMAND python3 ${_rep}/test_html_chromium.py --dir ${_repdir})
+         COMMAND python3 ${_rep}/test_html_chromium.py --dir ${_repdir}
+                 --screenshots ${CMAKE_SOURCE_DIR}/docs/report-screenshots)
 
 set_tests_properties(report_quick_profile_is_generated_from_the_real_ftaudit PROPERTIES
   FIXTURES_SETUP report_quick TIMEOUT 180)
@@ -43,6 +51,9 @@ set_tests_properties(report_quick_report_validates_and_judges_every_claim
 set_tests_properties(report_html_renders_in_headless_chromium_with_every_figure PROPERTIES
   SKIP_RETURN_CODE 77 TIMEOUT 240)
 set_tests_properties(
+  report_check_lock_passes_unchanged_verdicts_and_fails_a_mutated_rule
+  report_quick_profile_verdicts_equal_the_checked_in_lock
+  report_check_lock_fails_when_a_claims_rule_is_mutated_on_real_runs
   report_every_rule_of_the_registry_is_false_on_a_fixture
   report_claims_on_one_statement_and_reading_must_agree_and_the_check_can_fail
   report_old_zeno_rule_contradicts_theorem2_on_real_runs
@@ -66,6 +77,10 @@ set_tests_properties(
   report_every_reproduce_command_gives_the_cited_numbers
   report_mutated_claims_are_judged_false_on_real_runs
   report_old_zeno_rule_contradicts_theorem2_on_real_runs
+  report_quick_profile_verdicts_equal_the_checked_in_lock
+  report_check_lock_fails_when_a_claims_rule_is_mutated_on_real_runs
   report_html_renders_in_headless_chromium_with_every_figure
   PROPERTIES LABELS "report;slow")
+set_tests_properties(report_quick_profile_verdicts_equal_the_checked_in_lock
+  report_check_lock_fails_when_a_claims_rule_is_mutated_on_real_runs PROPERTIES TIMEOUT 240)
 set_tests_properties(report_every_reproduce_command_gives_the_cited_numbers PROPERTIES TIMEOUT 300)

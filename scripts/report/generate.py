@@ -10,7 +10,9 @@ fails makes the claims that need it `untested` with its exit code and stderr;
 nothing is invented.  Exit code: 0 when the report was written (whatever the
 verdicts), 1 when the registry itself is defective (a malformed rule, or a rule
 or sensitivity metric reading a key that a run's output lacks: the report is
-still written, naming the run and the key), 2 for bad arguments.
+still written, naming the run and the key, or two claims on one statement and
+reading disagree), 2 for bad arguments, 3 when --check-lock finds verdicts that
+differ from the lock (the diff on stderr).
 
 Running the commands is ftreport/stages.py, judging the claims ftreport/judge.py,
 writing the report ftreport/output.py; this file only composes them.
@@ -27,7 +29,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.dont_write_bytecode = True   # no __pycache__ in the source tree
 sys.path.insert(0, HERE)
 
-from ftreport import errata, figures, judge, output, registry, stages  # noqa: E402
+from ftreport import errata, figures, judge, lock, output, registry, stages  # noqa: E402
 from ftreport.progress import Progress  # noqa: E402
 
 
@@ -43,6 +45,12 @@ def parse_args(argv):
     ap.add_argument("--extra-claims", default=None,
                     help="a TOML file with more [[claim]] entries (tests use it for mutated claims)")
     ap.add_argument("--no-figures", action="store_true")
+    ap.add_argument("--pdf", action="store_true",
+                    help="print report.pdf from index.html with headless Chromium (when installed)")
+    ap.add_argument("--check-lock", metavar="LOCK", default=None,
+                    help="compare the verdicts with the lock file (exit 3 with a diff when they differ)")
+    ap.add_argument("--write-lock", metavar="LOCK", default=None,
+                    help="write this profile's verdicts into the lock file")
     ap.add_argument("--profile-set", action="append", default=[], metavar="KEY=VALUE",
                     help="override a value of the profile (tests use it to shrink a run)")
     return ap.parse_args(argv)
@@ -98,12 +106,26 @@ def main(argv=None):
         registry_errors.append(schema_error)
     output.write(report, figs, tool.out)
     prog.done("report.json, report.md, index.html (%d figures embedded)" % n_fig)
+    if args.pdf:
+        note = output.write_pdf(tool.out)
+        print("[report] %s" % note, file=sys.stderr)
     print("[report] %s in %.1f s: %s" % (tool.out_disp, time.monotonic() - t_start,
                                          ", ".join("%d %s" % (n, v) for v, n in counts.items() if n)),
           file=sys.stderr)
     for e in registry_errors:
         print("report: error: %s" % e, file=sys.stderr)
-    return 1 if registry_errors else 0
+    if registry_errors:
+        return 1
+    if args.write_lock:
+        lock.write(args.write_lock, profile_name, claims)
+        print("[report] verdict lock %s [%s] written" % (args.write_lock, profile_name), file=sys.stderr)
+    if args.check_lock:
+        diff = lock.check(args.check_lock, profile_name, claims)
+        if diff:
+            print("report: error: %s" % diff, file=sys.stderr)
+            return 3
+        print("[report] verdicts equal the lock %s [%s]" % (args.check_lock, profile_name), file=sys.stderr)
+    return 0
 
 
 if __name__ == "__main__":

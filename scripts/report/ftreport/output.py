@@ -144,3 +144,31 @@ def write(report, figs, out):
         f.write(render.markdown(report))
     with open(os.path.join(out, "index.html"), "w") as f:
         f.write(render.html(report, figs))
+
+
+CHROMIUM_FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+                  "--disable-background-networking", "--disable-component-update", "--disable-sync",
+                  "--no-pdf-header-footer"]
+
+
+def write_pdf(out, timeout=180):
+    """report.pdf printed from index.html by headless Chromium (a fresh profile);
+    returns a line saying what was done (no Chromium: not made, never an error)."""
+    import tempfile
+    exe = next((shutil.which(n) for n in ("chromium", "chromium-browser", "google-chrome")
+                if shutil.which(n)), None)
+    if exe is None:
+        return "report.pdf not made: chromium is not installed (scripts/deps.sh)"
+    pdf = os.path.join(out, "report.pdf")
+    prof = tempfile.mkdtemp(prefix="ftreport-chromium-")
+    try:
+        p = subprocess.run([exe] + CHROMIUM_FLAGS + ["--user-data-dir=" + prof, "--print-to-pdf=" + pdf,
+                                                     "file://" + os.path.abspath(os.path.join(out, "index.html"))],
+                           capture_output=True, text=True, timeout=timeout)
+    except (OSError, subprocess.TimeoutExpired) as exc:
+        return "report.pdf not made: %s" % exc
+    finally:
+        shutil.rmtree(prof, ignore_errors=True)
+    if p.returncode != 0 or not os.path.isfile(pdf):
+        return "report.pdf not made: chromium exit %d: %s" % (p.returncode, p.stderr[-300:])
+    return "report.pdf printed by headless Chromium (%d bytes)" % os.path.getsize(pdf)

@@ -297,11 +297,25 @@ def html(r, figs) -> str:
         parts.append("<li><code>%s</code>: %s</li>" % (
             e(run["command"]), "ok" if run["status"] == "ok" else "<b>failed</b>: " + e(run["reason"] or "")))
     parts.append("</ul><pre>%s</pre>" % e(json.dumps(r["provenance"], indent=1, sort_keys=True, ensure_ascii=False)))
-    # Render check for the headless-browser test: counts the figures that loaded.
-    parts.append("<div id='render-check' data-total='%d' data-loaded='pending'></div>" % n_img)
-    parts.append("<script>window.addEventListener('load',function(){var im=document.images,n=0;"
+    # Render check for the headless-browser test (tests/report/test_html_chromium.py):
+    # figures decoded, horizontal overflow, internal links, verdict counts, errors.
+    parts.append("<div id='render-check' class='noprint' data-total='%d' data-loaded='pending'></div>" % n_img)
+    parts.append("<script>var ftErrors=0;window.addEventListener('error',function(){ftErrors++;});"
+                 "window.addEventListener('load',function(){var im=document.images,n=0;"
                  "for(var i=0;i<im.length;i++){if(im[i].complete&&im[i].naturalWidth>0)n++;}"
-                 "var d=document.getElementById('render-check');d.setAttribute('data-loaded',String(n));"
+                 "var bad=[],a=document.querySelectorAll('a[href^=\"#\"]');"
+                 "for(var j=0;j<a.length;j++){var id=decodeURIComponent(a[j].getAttribute('href').slice(1));"
+                 "if(!document.getElementById(id))bad.push(id);}"
+                 "var counts={},rows=document.querySelectorAll('tr[data-verdict]');"
+                 "for(var k=0;k<rows.length;k++){var v=rows[k].getAttribute('data-verdict');counts[v]=(counts[v]||0)+1;}"
+                 "var de=document.documentElement,d=document.getElementById('render-check');"
+                 "d.setAttribute('data-loaded',String(n));d.setAttribute('data-images',String(im.length));"
+                 "d.setAttribute('data-viewport',String(window.innerWidth));"
+                 "d.setAttribute('data-scroll-width',String(Math.max(de.scrollWidth,document.body.scrollWidth)));"
+                 "d.setAttribute('data-broken-links',bad.join(' ')||'none');"
+                 "d.setAttribute('data-links',String(a.length));"
+                 "d.setAttribute('data-counts',JSON.stringify(counts).replace(/\"/g,''));"
+                 "d.setAttribute('data-errors',String(ftErrors));"
                  "d.textContent='figures loaded: '+n+' of '+im.length;});</script>")
     parts.append("</body></html>\n")
     return "".join(parts)
