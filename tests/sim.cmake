@@ -1,7 +1,7 @@
 ftaudit_gtest(core_error_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/core/error_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/core/vector_trig_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/core/spsc_ring_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/core/worker_thread_test.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/core/text_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/core/stats_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/core/jet_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/core/text_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/core/stats_test.cpp
   LIBS ftaudit_core)
 # Reference closed loop (src/): one executable for plant, control, sim and the simulate CLI.
 ftaudit_gtest(sim_test
@@ -10,6 +10,7 @@ ftaudit_gtest(sim_test
     ${CMAKE_CURRENT_SOURCE_DIR}/control/barrier_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/control/virtual_law_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/control/trigger_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/control/backstepping_n_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/scenario/scenario_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/sim/simulate_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/sim/control_updates_test.cpp

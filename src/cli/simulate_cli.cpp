@@ -10,6 +10,7 @@
 #include "src/core/csv.hpp"
 #include "src/core/provenance.hpp"
 #include "src/sim/simulate.hpp"
+#include "src/sim/simulate_n.hpp"
 
 namespace ftaudit::sim {
 namespace {
@@ -86,6 +87,47 @@ struct Options {
   int threads = 1;
 };
 
+/// The order-n examples (chain, motor-arm): simulate_n, the same outputs.
+void run_order_n(const Options& o, const Scenario& s) {
+  const RunResultN r = simulate_n(s, !o.no_files);
+  nlohmann::json j = to_json(r.summary);
+  j["command"] = "simulate";
+  j["parameters"] = to_json(s);
+  j["threads"] = 1;
+  j["provenance"] = provenance_json();
+  if (!o.no_files) {
+    std::error_code ec;
+    std::filesystem::create_directories(o.out, ec);
+    if (ec) throw CommandFailed("cannot create " + o.out + ": " + ec.message());
+    const std::filesystem::path dir = o.out;
+    write_trajectory_csv(r.trajectory, (dir / "trajectory.csv").string());
+    write_events_csv(r.events, (dir / "events.csv").string());
+    {
+      std::ofstream f(dir / "scenario.toml");
+      f << to_toml(s);
+      if (!f) throw CommandFailed("cannot write " + (dir / "scenario.toml").string());
+    }
+    j["files"] = {{"trajectory", (dir / "trajectory.csv").string()},
+                  {"events", (dir / "events.csv").string()},
+                  {"scenario", (dir / "scenario.toml").string()},
+                  {"summary", (dir / "summary.json").string()}};
+    std::ofstream f(dir / "summary.json");
+    f << j.dump(2) << '\n';
+    if (!f) throw CommandFailed("cannot write " + (dir / "summary.json").string());
+  }
+  const SummaryN& S = r.summary;
+  if (o.json) {
+    std::cout << j.dump(2) << std::endl;
+  } else {
+    std::cout << "simulate " << to_string(s.example) << " n=" << S.n << " monitor=" << to_string(s.sim.monitor)
+              << " trigger=" << to_string(s.trigger.mode) << ": status " << to_string(S.status) << ", " << S.events
+              << " events, constraints " << (S.constraints_ok ? "hold" : "VIOLATED") << ", wall " << S.wall_s
+              << " s\n";
+  }
+  if (S.status != RunStatus::ok)
+    throw SolverFailure(to_string(S.status) + ": " + S.message, S.fail_t, S.fail_state, 0, to_string(S.status));
+}
+
 void run(const Options& o) {
   if (o.help_keys) {
     std::cout << keys_footer();
@@ -93,6 +135,10 @@ void run(const Options& o) {
   }
   if (o.threads != 1 && o.threads != 2) throw InvalidParameter("--threads", std::to_string(o.threads), "1 or 2");
   const Scenario s = build_scenario(o.req);
+  if (is_order_n(s.example)) {
+    run_order_n(o, s);
+    return;
+  }
   RunOptions ro;
   ro.threads = o.threads;
   ro.record_trajectory = !o.no_files;
@@ -142,7 +188,7 @@ void run(const Options& o) {
 void register_cli(CLI::App& app) {
   auto opts = std::make_shared<Options>();
   auto* sub = app.add_subcommand("simulate", "Run the paper's closed loop (Sec. 4 examples) on SUNDIALS CVODE");
-  sub->add_option("--example", opts->req.example, "numerical | robot-arm")->capture_default_str();
+  sub->add_option("--example", opts->req.example, "numerical | robot-arm | chain | motor-arm")->capture_default_str();
   sub->add_option("--monitor", opts->req.monitor, "continuous | sampled | fixed-step (default: sim.monitor = continuous)");
   sub->add_option("--trigger", opts->req.trigger, "aetm | fixed | ttm (default: trigger.mode = aetm)");
   sub->add_option("--config", opts->req.config, "TOML scenario file applied over the example's defaults");

@@ -9,11 +9,18 @@
 // Each component takes only its own struct; src/scenario/ aggregates them (Scenario), names
 // them (dotted keys), reads and writes them (TOML, JSON) and checks their ranges.
 // A leaf: includes nothing of ftaudit's but src/core.
+#include <array>
+
 #include "src/core/vector_trig.hpp"
 
 namespace ftaudit::sim {
 
-enum class Example { numerical, robot_arm };
+/// numerical, robot_arm: the two examples of Section 4 (n = 2). chain: a synthetic
+/// strict-feedback chain of order plant.n = 2..6; motor_arm: a single-link arm driven by a DC
+/// motor (n = 3). The last two run on the order-n closed loop (src/sim/simulate_n.hpp).
+enum class Example { numerical, robot_arm, chain, motor_arm };
+/// true for the examples of order n run by simulate_n().
+inline bool is_order_n(Example e) { return e == Example::chain || e == Example::motor_arm; }
 enum class ObserverForm { literal, implementable };
 enum class TriggerMode { aetm, fixed, ttm };
 enum class Monitor { continuous, sampled, fixed_step };
@@ -26,16 +33,36 @@ enum class ObserverSolver { cvode, radau5 };  // the literal FTDO's integrator (
 /// single-exponent baseline (the w-terms k12, k22 switched off).
 enum class Design { fixed_time, finite_time };
 
+/// A single-link robot arm turned by a brush DC motor (Dawson, Carroll and Schneider, IEEE
+/// Trans. Control Syst. Technol. 2(3), 1994), in the units of that model:
+///   M q'' + B q' + N sin q = I,   L I' + R I + K_B q' = V
+/// with J = 1.625e-3, m = 0.506, L0 = 0.305, M0 = 0.434, R0 = 0.023, B0 = 16.25e-3,
+/// K_tau = 0.9, G = 9.8: M = J/K_tau + m L0^2/(3 K_tau) + M0 L0^2/K_tau + 2 M0 R0^2/(5 K_tau),
+/// N = m L0 G/(2 K_tau) + M0 L0 G/K_tau, B = B0/K_tau (docs/reconstruction.md).
+struct MotorArmParams {
+  static constexpr double kJ = 1.625e-3, km = 0.506, kL0 = 0.305, kM0 = 0.434, kR0 = 0.023, kB0 = 16.25e-3,
+                          kKtau = 0.9, kG = 9.8;
+  double M = kJ / kKtau + km * kL0 * kL0 / (3.0 * kKtau) + kM0 * kL0 * kL0 / kKtau +
+             2.0 * kM0 * kR0 * kR0 / (5.0 * kKtau);
+  double N = km * kL0 * kG / (2.0 * kKtau) + kM0 * kL0 * kG / kKtau;
+  double B = kB0 / kKtau;
+  double L = 25e-3, R = 5.0, KB = 0.9;
+};
+
 struct PlantParams {
+  int n = 2;                           // order (chain: 2..6; the other examples fix it)
   double J = 0.5, B = 1.0, mgl = 9.8;  // robot arm (Sec. 4.2)
+  MotorArmParams motor;
   // True plant = scale * controller's model (1 = no model mismatch).
   double f1_scale = 1.0, g1_scale = 1.0, f2_scale = 1.0, g2_scale = 1.0;
 };
 struct BarrierParams {
   double ka1 = 0.9, kb1 = 0.9, ka2 = 6.0, kb2 = 6.0;  // -ka_i < e_i < kb_i
+  std::array<double, 4> ka_hi{6.0, 6.0, 6.0, 6.0}, kb_hi{6.0, 6.0, 6.0, 6.0};  // steps 3..6 (order n)
 };
 struct ControlParams {
   double k11 = 5.0, k12 = 7.0, k21 = 4.0, k22 = 4.0;
+  std::array<double, 4> k1_hi{4.0, 4.0, 4.0, 4.0}, k2_hi{4.0, 4.0, 4.0, 4.0};  // k_i1, k_i2, steps 3..6
   int r = 1;  // BLF exponent, positive integer
   double v = 0.7, w = 2.0;
   Design design = Design::fixed_time;
@@ -62,6 +89,7 @@ struct DisturbanceParams {
 };
 struct InitialState {
   double x1 = 0.6, x2 = 0.0, dhat = 0.0;
+  std::array<double, 4> x_hi{0.0, 0.0, 0.0, 0.0};  // x3(0)..x6(0) (order n)
 };
 struct SimParams {
   Monitor monitor = Monitor::continuous;

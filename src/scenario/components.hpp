@@ -1,6 +1,7 @@
 #pragma once
 // The components of a scenario, each built from its own parameter structs: the controller's
 // model plant, the simulated (true) plant and the virtual laws (eqs. 32, 55).
+#include "src/control/backstepping_n.hpp"
 #include "src/control/virtual_law.hpp"
 #include "src/model/plant.hpp"
 #include "src/scenario/scenario.hpp"
@@ -14,6 +15,17 @@ inline Plant true_plant(const Scenario& s) { return Plant::truth(s.example, s.pl
 /// alpha_1 and u_bar on the model plant.
 inline VirtualLaw make_law(const Scenario& s) {
   return VirtualLaw::from(model_plant(s), s.reference, s.barrier, s.control);
+}
+
+/// The order-n plant (any example) and its laws (src/control/backstepping_n.hpp).
+inline OrderNPlant model_plant_n(const Scenario& s) { return OrderNPlant::model(s.example, s.plant, s.disturbance); }
+inline OrderNPlant true_plant_n(const Scenario& s) { return OrderNPlant::truth(s.example, s.plant, s.disturbance); }
+inline BacksteppingN make_laws_n(const Scenario& s) {
+  return BacksteppingN::from(model_plant_n(s), s.reference, s.barrier, s.control);
+}
+/// x(0) of the order-n loop: init.x1, init.x2, init.x3..x6.
+inline std::array<double, BacksteppingN::kMaxN> initial_state_n(const Scenario& s) {
+  return {s.init.x1, s.init.x2, s.init.x_hi[0], s.init.x_hi[1], s.init.x_hi[2], s.init.x_hi[3]};
 }
 
 }  // namespace ftaudit::sim

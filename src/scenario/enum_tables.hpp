@@ -7,7 +7,9 @@
 namespace ftaudit::sim {
 
 constexpr EnumName<Example> kExamples[] = {{"numerical", Example::numerical},
-                                         {"robot-arm", Example::robot_arm, "robot_arm"}};
+                                         {"robot-arm", Example::robot_arm, "robot_arm"},
+                                           {"chain", Example::chain},
+                                           {"motor-arm", Example::motor_arm, "motor_arm"}};
 constexpr EnumName<Design> kDesigns[] = {{"fixed-time", Design::fixed_time}, {"finite-time", Design::finite_time}};
 constexpr EnumName<ObserverForm> kObserverForms[] = {{"literal", ObserverForm::literal},
                                                    {"implementable", ObserverForm::implementable}};

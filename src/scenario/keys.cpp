@@ -12,6 +12,10 @@ namespace ftaudit::sim {
 namespace detail {
 namespace {
 
+/// A real key on element I of an array member (the order-n steps 3..6).
+#define FT_REAL_AT(key, member, I, help) \
+  Key { key, Kind::real, help, [](Scenario& s) -> double& { return s.member[I]; } }
+
 #define FT_REAL(key, member, help) \
   Key { key, Kind::real, help, [](Scenario& s) -> double& { return s.member; } }
 
@@ -38,10 +42,21 @@ const std::vector<Key>& keys() {
   static const std::vector<Key> k = [] {
     std::vector<Key> v;
     v.push_back(choice_key<kExamples, [](auto& s) -> auto& { return s.example; }>(
-        "example", "plant: numerical (Sec. 4.1) | robot-arm (Sec. 4.2)"));
+        "example", "plant: numerical (Sec. 4.1) | robot-arm (Sec. 4.2) | chain (order plant.n) | motor-arm (n = 3)"));
+    {
+      Key e{"plant.n", Kind::integer, "order n of the chain example, 2..6 (the other examples fix it) (2; chain 3)"};
+      e.integer = [](Scenario& s) -> int& { return s.plant.n; };
+      v.push_back(e);
+    }
     v.push_back(FT_REAL("plant.J", plant.J, "arm inertia J > 0 (default 0.5)"));
     v.push_back(FT_REAL("plant.B", plant.B, "arm damping B >= 0 (default 1)"));
     v.push_back(FT_REAL("plant.mgl", plant.mgl, "arm gravity term mgl (default 9.8)"));
+    v.push_back(FT_REAL("plant.motor_M", plant.motor.M, "motor-arm: inertia term M > 0 (0.0642, Dawson et al. 1994)"));
+    v.push_back(FT_REAL("plant.motor_N", plant.motor.N, "motor-arm: gravity term N (2.2816)"));
+    v.push_back(FT_REAL("plant.motor_B", plant.motor.B, "motor-arm: damping B >= 0 (0.01806)"));
+    v.push_back(FT_REAL("plant.motor_L", plant.motor.L, "motor-arm: armature inductance L > 0 (0.025)"));
+    v.push_back(FT_REAL("plant.motor_R", plant.motor.R, "motor-arm: armature resistance R >= 0 (5)"));
+    v.push_back(FT_REAL("plant.motor_KB", plant.motor.KB, "motor-arm: back-emf constant K_B (0.9)"));
     v.push_back(FT_REAL("plant.f1_scale", plant.f1_scale, "true f1 = scale * model f1 (default 1)"));
     v.push_back(FT_REAL("plant.g1_scale", plant.g1_scale, "true g1 = scale * model g1, > 0 (default 1)"));
     v.push_back(FT_REAL("plant.f2_scale", plant.f2_scale, "true f2 = scale * model f2 (default 1)"));
@@ -50,10 +65,26 @@ const std::vector<Key>& keys() {
     v.push_back(FT_REAL("barrier.kb1", barrier.kb1, "upper bound of e1: e1 < kb1, kb1 > 0 (0.9)"));
     v.push_back(FT_REAL("barrier.ka2", barrier.ka2, "lower bound of e2, > 0 (6)"));
     v.push_back(FT_REAL("barrier.kb2", barrier.kb2, "upper bound of e2, > 0 (6)"));
+    v.push_back(FT_REAL_AT("barrier.ka3", barrier.ka_hi, 0, "lower bound of e3 (order n >= 3), > 0 (6)"));
+    v.push_back(FT_REAL_AT("barrier.kb3", barrier.kb_hi, 0, "upper bound of e3, > 0 (6)"));
+    v.push_back(FT_REAL_AT("barrier.ka4", barrier.ka_hi, 1, "lower bound of e4 (order n >= 4), > 0 (6)"));
+    v.push_back(FT_REAL_AT("barrier.kb4", barrier.kb_hi, 1, "upper bound of e4, > 0 (6)"));
+    v.push_back(FT_REAL_AT("barrier.ka5", barrier.ka_hi, 2, "lower bound of e5 (order n >= 5), > 0 (6)"));
+    v.push_back(FT_REAL_AT("barrier.kb5", barrier.kb_hi, 2, "upper bound of e5, > 0 (6)"));
+    v.push_back(FT_REAL_AT("barrier.ka6", barrier.ka_hi, 3, "lower bound of e6 (order n = 6), > 0 (6)"));
+    v.push_back(FT_REAL_AT("barrier.kb6", barrier.kb_hi, 3, "upper bound of e6, > 0 (6)"));
     v.push_back(FT_REAL("control.k11", control.k11, "gain of the v-term of alpha1, > 0 (5)"));
     v.push_back(FT_REAL("control.k12", control.k12, "gain of the w-term of alpha1, > 0 (7)"));
     v.push_back(FT_REAL("control.k21", control.k21, "gain of the v-term of u_bar, > 0 (4)"));
     v.push_back(FT_REAL("control.k22", control.k22, "gain of the w-term of u_bar, > 0 (4)"));
+    v.push_back(FT_REAL_AT("control.k31", control.k1_hi, 0, "order n >= 3: v-term gain of step 3, > 0 (4)"));
+    v.push_back(FT_REAL_AT("control.k32", control.k2_hi, 0, "order n >= 3: w-term gain of step 3, > 0 (4)"));
+    v.push_back(FT_REAL_AT("control.k41", control.k1_hi, 1, "order n >= 4: v-term gain of step 4, > 0 (4)"));
+    v.push_back(FT_REAL_AT("control.k42", control.k2_hi, 1, "order n >= 4: w-term gain of step 4, > 0 (4)"));
+    v.push_back(FT_REAL_AT("control.k51", control.k1_hi, 2, "order n >= 5: v-term gain of step 5, > 0 (4)"));
+    v.push_back(FT_REAL_AT("control.k52", control.k2_hi, 2, "order n >= 5: w-term gain of step 5, > 0 (4)"));
+    v.push_back(FT_REAL_AT("control.k61", control.k1_hi, 3, "order n = 6: v-term gain of step 6, > 0 (4)"));
+    v.push_back(FT_REAL_AT("control.k62", control.k2_hi, 3, "order n = 6: w-term gain of step 6, > 0 (4)"));
     {
       Key e{"control.r", Kind::integer, "BLF exponent r, positive integer (1)"};
       e.integer = [](Scenario& s) -> int& { return s.control.r; };
@@ -95,6 +126,10 @@ const std::vector<Key>& keys() {
     v.push_back(FT_REAL("disturbance.w2", disturbance.w2, "w2 (0.7 pi)"));
     v.push_back(FT_REAL("init.x1", init.x1, "x1(0), e1(0) inside (-ka1, kb1) (0.6; arm 0.5)"));
     v.push_back(FT_REAL("init.x2", init.x2, "x2(0), e2(0) inside (-ka2, kb2) (0)"));
+    v.push_back(FT_REAL_AT("init.x3", init.x_hi, 0, "order n >= 3: x3(0), e3(0) inside (-ka3, kb3) (0)"));
+    v.push_back(FT_REAL_AT("init.x4", init.x_hi, 1, "order n >= 4: x4(0) (0)"));
+    v.push_back(FT_REAL_AT("init.x5", init.x_hi, 2, "order n >= 5: x5(0) (0)"));
+    v.push_back(FT_REAL_AT("init.x6", init.x_hi, 3, "order n = 6: x6(0) (0)"));
     v.push_back(FT_REAL("init.dhat", init.dhat, "d_hat(0) (0)"));
     v.push_back(choice_key<kMonitors, [](auto& s) -> auto& { return s.sim.monitor; }>(
         "sim.monitor", "continuous | sampled | fixed-step"));

@@ -8,6 +8,65 @@
 #include "src/scenario/components.hpp"
 
 namespace ftaudit::sim {
+namespace {
+
+/// e_i(0) inside (-ka_i, kb_i) for i = 1..n, in order (each e_i needs alpha_{i-1}).
+void check_initial_errors_n(const Scenario& s, int n) {
+  const BacksteppingN L = make_laws_n(s);
+  const auto x0 = initial_state_n(s);
+  const BacksteppingN::Eval E = L.eval(0.0, x0.data(), s.init.dhat);
+  for (int i = 1; i <= n; ++i) {
+    const auto k = static_cast<std::size_t>(i - 1);
+    const Barrier& b = L.step(i).b;
+    if (b.inside(E.e[k])) continue;
+    std::ostringstream os;
+    os.precision(17);
+    const double ref = i == 1 ? E.xd : E.alpha[k - 1];
+    os << "e" << i << "(0) = x" << i << "(0) - " << (i == 1 ? "x_d(0)" : "alpha" + std::to_string(i - 1) + "(0)")
+       << " in (-ka" << i << ", kb" << i << ") = (" << -b.ka << ", " << b.kb << "), i.e. x" << i << "(0) in ("
+       << ref - b.ka << ", " << ref + b.kb << ")";
+    throw InvalidParameter("init.x" + std::to_string(i), format_lossless(x0[k]), os.str());
+  }
+}
+
+/// The order-n examples: n, the gains and barriers of steps 3..n, the motor, the monitors and
+/// observer the order-n loop has, and e_i(0) inside every barrier.
+void validate_order_n(const Scenario& s) {
+  const int n = OrderNPlant::order_of(s.example, s.plant);
+  if (s.example == Example::chain)
+    FTAUDIT_THROW_UNLESS(s.plant.n >= 2 && s.plant.n <= BacksteppingN::kMaxN, "plant.n", s.plant.n,
+                         "integer in [2, 6] (chain)");
+  else
+    FTAUDIT_THROW_UNLESS(s.plant.n == n, "plant.n", s.plant.n, "3 (motor-arm has order 3)");
+  for (int i = 3; i <= n; ++i) {
+    const auto k = static_cast<std::size_t>(i - 3);
+    const std::string si = std::to_string(i);
+    auto pos = [&](const std::string& f, double x) {
+      FTAUDIT_THROW_UNLESS(std::isfinite(x) && x > 0.0, f, x, "(0, inf)");
+    };
+    pos("control.k" + si + "1", s.control.k1_hi[k]);
+    pos("control.k" + si + "2", s.control.k2_hi[k]);
+    pos("barrier.ka" + si, s.barrier.ka_hi[k]);
+    pos("barrier.kb" + si, s.barrier.kb_hi[k]);
+    FTAUDIT_THROW_UNLESS(std::isfinite(s.init.x_hi[k]), "init.x" + si, s.init.x_hi[k], "finite");
+  }
+  if (s.example == Example::motor_arm) {
+    const MotorArmParams& m = s.plant.motor;
+    FTAUDIT_THROW_UNLESS(std::isfinite(m.M) && m.M > 0.0, "plant.motor_M", m.M, "(0, inf)");
+    FTAUDIT_THROW_UNLESS(std::isfinite(m.N), "plant.motor_N", m.N, "finite");
+    FTAUDIT_THROW_UNLESS(std::isfinite(m.B) && m.B >= 0.0, "plant.motor_B", m.B, "[0, inf)");
+    FTAUDIT_THROW_UNLESS(std::isfinite(m.L) && m.L > 0.0, "plant.motor_L", m.L, "(0, inf)");
+    FTAUDIT_THROW_UNLESS(std::isfinite(m.R) && m.R >= 0.0, "plant.motor_R", m.R, "[0, inf)");
+    FTAUDIT_THROW_UNLESS(std::isfinite(m.KB), "plant.motor_KB", m.KB, "finite");
+  }
+  FTAUDIT_THROW_UNLESS(s.sim.monitor != Monitor::continuous, "sim.monitor", "continuous",
+                       "sampled | fixed-step (the order-n loop has no continuous monitoring)");
+  FTAUDIT_THROW_UNLESS(s.observer.form == ObserverForm::literal, "observer.form", "implementable",
+                       "literal (the order-n loop integrates the literal FTDO)");
+  check_initial_errors_n(s, n);
+}
+
+}  // namespace
 
 void validate(const Scenario& s) {
   auto R = [](const char* f, double x, bool ok, const char* allowed) { FTAUDIT_THROW_UNLESS(ok, f, x, allowed); };
@@ -84,6 +143,10 @@ void validate(const Scenario& s) {
     os << "e1(0) = x1(0) - x_d(0) in (-ka1, kb1) = (" << -s.barrier.ka1 << ", " << s.barrier.kb1 << "), i.e. x1(0) in ("
        << xd0 - s.barrier.ka1 << ", " << xd0 + s.barrier.kb1 << ")";
     throw InvalidParameter("init.x1", format_lossless(s.init.x1), os.str());
+  }
+  if (is_order_n(s.example)) {
+    validate_order_n(s);
+    return;
   }
   const VirtualLaw law = make_law(s);
   const double a10 = law.alpha1(s.init.x1, 0.0);

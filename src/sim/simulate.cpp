@@ -154,6 +154,8 @@ namespace {
 /// simulate() after validation: one attempt, and with threads = 2 a second on one thread
 /// when the grid worker met a point the run stops at (the sequential run says what happens).
 RunResult run_validated(const Scenario& s, const RunOptions& opt, const RunParts& parts) {
+  if (is_order_n(s.example))
+    throw InvalidParameter("example", to_string(s.example), "numerical | robot-arm (chain and motor-arm: simulate_n)");
   if (opt.threads != 1 && opt.threads != 2) throw InvalidParameter("threads", std::to_string(opt.threads), "1 or 2");
   bool worker_failed = false;
   RunResult r = simulate_attempt(s, opt, parts, worker_failed);

@@ -1,0 +1,166 @@
+#include "src/control/backstepping_n.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "src/core/ipow.hpp"
+
+namespace ftaudit::sim {
+
+BacksteppingN BacksteppingN::from(const OrderNPlant& model, const ReferenceParams& ref, const BarrierParams& b,
+                                  const ControlParams& c) {
+  BacksteppingN L;
+  L.model_ = model;
+  L.ref_ = Reference{ref.amplitude, ref.omega};
+  L.v_ = c.v;
+  L.w_ = c.w;
+  L.r_ = c.r;
+  const bool ft = c.design == Design::finite_time;
+  for (int i = 1; i <= model.n; ++i) {
+    Step s{};
+    if (i == 1) s = {c.k11, c.k12, Barrier{b.ka1, b.kb1, c.r}};
+    else if (i == 2) s = {c.k21, c.k22, Barrier{b.ka2, b.kb2, c.r}};
+    else {
+      const auto k = static_cast<std::size_t>(i - 3);
+      s = {c.k1_hi[k], c.k2_hi[k], Barrier{b.ka_hi[k], b.kb_hi[k], c.r}};
+    }
+    if (ft) s.k2 = 0.0;
+    L.steps_.push_back(s);
+  }
+  L.cross_sign_.fill(-1.0);
+  return L;
+}
+
+template <class T>
+T BacksteppingN::power_terms(const T& Om, const T& e, double k1, double k2) const {
+  const double rd = static_cast<double>(r_);
+  return T(k1) * ppow(Om, (v_ - 1.0) / 2.0) * sigpow(e, rd * (v_ - 1.0) + 1.0) +
+         T(k2) * ppow(Om, (w_ - 1.0) / 2.0) * sigpow(e, rd * (w_ - 1.0) + 1.0);
+}
+
+BacksteppingN::Eval BacksteppingN::eval_impl(double t, const double* x, double dhat, int upto) const {
+  const int n = model_.n, K = n - 1;
+  Eval E;
+  E.n = n;
+  std::copy(x, x + n, E.x.begin());
+  // Taylor series of x_1..x_n along the flow, order by order (x_n: its value only).
+  std::array<Jet, kMaxN> X;
+  for (int j = 0; j < n; ++j) X[static_cast<std::size_t>(j)] = Jet::constant(K, x[j]);
+  std::array<Jet, kMaxN> Xm;
+  for (int m = 0; m < K; ++m) {
+    for (int j = 1; j <= n - 1; ++j) {
+      for (int q = 0; q <= j; ++q) Xm[static_cast<std::size_t>(q)] = X[static_cast<std::size_t>(q)].with_order(m);
+      const Jet F = model_.f(j, Xm.data()) + model_.g(j, Xm.data()) * Xm[static_cast<std::size_t>(j)];
+      X[static_cast<std::size_t>(j - 1)][m + 1] = F[m] / (m + 1);
+    }
+  }
+  const Jet tj = Jet::variable(K, t);
+  const Jet wt = Jet(ref_.omega) * tj;
+  const auto [sw, cw] = sin_cos(wt);
+  const Jet xd = Jet(ref_.A) * sw, xd_dot = Jet(ref_.A * ref_.omega) * cw;
+  E.xd = xd.value();
+  E.xd_dot = xd_dot.value();
+  const double young_c = (2.0 * r_ - 1.0) / (2.0 * r_), inv_2r = 1.0 / (2.0 * r_);
+  Jet alpha_prev, alpha_prev_dot, Om_prev, g_prev;
+  for (int i = 1; i <= std::min(n - 1, upto); ++i) {
+    const int ord = n - i;
+    std::array<Jet, kMaxN> Xi;
+    for (int q = 0; q < i; ++q) Xi[static_cast<std::size_t>(q)] = X[static_cast<std::size_t>(q)].with_order(ord);
+    const Step& S = step(i);
+    const Jet xi = Xi[static_cast<std::size_t>(i - 1)];
+    const Jet e = i == 1 ? xi - xd.with_order(ord) : xi - alpha_prev.with_order(ord);
+    const Jet Om = S.b.Omega(e);
+    const Jet fi = model_.f(i, Xi.data()), gi = model_.g(i, Xi.data());
+    Jet N = -power_terms(Om, e, S.k1, S.k2) - Jet(young_c) * gi * e - fi +
+            (i == 1 ? xd_dot.with_order(ord) : alpha_prev_dot.with_order(ord));
+    if (i >= 2)
+      N = N + Jet(cross_sign_[static_cast<std::size_t>(i - 1)] * inv_2r) * Om_prev.with_order(ord) *
+                  g_prev.with_order(ord) * e / Om;
+    const Jet a = N / gi;
+    const auto k = static_cast<std::size_t>(i - 1);
+    E.e[k] = e.value();
+    E.Omega[k] = Om.value();
+    E.f[k] = fi.value();
+    E.g[k] = gi.value();
+    E.alpha[k] = a.value();
+    E.alpha_dot[k] = a[1];
+    alpha_prev = a;
+    alpha_prev_dot = a.derivative_series();
+    Om_prev = Om;
+    g_prev = gi;
+  }
+  if (upto < n) return E;
+  // Step n: values only.
+  const auto k = static_cast<std::size_t>(n - 1);
+  const Step& S = step(n);
+  const double en = x[n - 1] - E.alpha[k - 1];
+  const double Omn = S.b.Omega(en);
+  const double fn = model_.f(n, x), gn = model_.g(n, x);
+  E.e[k] = en;
+  E.Omega[k] = Omn;
+  E.f[k] = fn;
+  E.g[k] = gn;
+  const Jet P = power_terms(Jet(Omn), Jet(en), S.k1, S.k2);
+  const double N = -P.value() - fn + E.alpha_dot[k - 1] +
+                   cross_sign_[k] * inv_2r * E.Omega[k - 1] * E.g[k - 1] * en / Omn - dhat;
+  E.ubar = N / gn;
+  return E;
+}
+
+BacksteppingN::Eval BacksteppingN::eval(double t, const double* x, double dhat) const {
+  return eval_impl(t, x, dhat, model_.n);
+}
+
+double BacksteppingN::alpha(int i, double t, const double* x) const {
+  return eval_impl(t, x, 0.0, i).alpha[static_cast<std::size_t>(i - 1)];
+}
+
+double BacksteppingN::V(const Eval& E) const {
+  double s = 0.0;
+  for (int i = 1; i <= E.n; ++i) s += step(i).b.V(E.e[static_cast<std::size_t>(i - 1)]);
+  return s;
+}
+
+double BacksteppingN::decay(const Eval& E, int i) const {
+  const auto k = static_cast<std::size_t>(i - 1);
+  const double rd = static_cast<double>(r_);
+  const Step& S = step(i);
+  const double Om = E.Omega[k], e = E.e[k];
+  return S.k1 * std::pow(Om, (v_ + 1.0) / 2.0) * std::pow(std::fabs(e), rd * (v_ + 1.0)) +
+         S.k2 * std::pow(Om, (w_ + 1.0) / 2.0) * std::pow(std::fabs(e), rd * (w_ + 1.0));
+}
+
+BacksteppingN::Values BacksteppingN::step_residuals(const Eval& E) const {
+  Values res{};
+  double Vdot = 0.0, decays = 0.0;
+  for (int i = 1; i <= E.n - 1; ++i) {
+    const auto k = static_cast<std::size_t>(i - 1);
+    // x_i' along the model's flow and e_i' = x_i' - (x_d' or alpha_{i-1}').
+    const double xdot = E.f[k] + E.g[k] * E.x[k + 1];
+    const double edot = xdot - (i == 1 ? E.xd_dot : E.alpha_dot[k - 1]);
+    Vdot += E.Omega[k] * ipow(E.e[k], 2 * r_ - 1) * edot;
+    decays += decay(E, i);
+    const double bound = 1.0 / (2.0 * r_) * E.Omega[k] * E.g[k] * ipow(E.e[k + 1], 2 * r_) - decays;
+    res[k] = (Vdot - bound) / std::max({1.0, std::fabs(Vdot), std::fabs(bound)});
+  }
+  return res;
+}
+
+double BacksteppingN::last_step_residual(const Eval& E, double u, double d, double dhat, double kappa,
+                                         double h) const {
+  constexpr double kLemma5 = 0.2785;  // Lemma 5: 0 <= |x| - x tanh(x/k) <= 0.2785 k
+  double Vdot = 0.0, decays = 0.0;
+  for (int i = 1; i <= E.n; ++i) {
+    const auto k = static_cast<std::size_t>(i - 1);
+    const double xdot = i < E.n ? E.f[k] + E.g[k] * E.x[k + 1] : E.f[k] + E.g[k] * u + d;
+    const double edot = xdot - (i == 1 ? E.xd_dot : E.alpha_dot[k - 1]);
+    Vdot += E.Omega[k] * ipow(E.e[k], 2 * r_ - 1) * edot;
+    decays += decay(E, i);
+  }
+  const auto k = static_cast<std::size_t>(E.n - 1);
+  const double z = E.Omega[k] * ipow(E.e[k], 2 * r_ - 1);
+  const double bound = -decays + z * (d - dhat) + E.Omega[k] * E.g[k] * (kLemma5 * kappa + 0.5 * h * h);
+  return (Vdot - bound) / std::max({1.0, std::fabs(Vdot), std::fabs(bound)});
+}
+
+}  // namespace ftaudit::sim

@@ -1,0 +1,135 @@
+#include "src/control/backstepping_n.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "src/control/trigger.hpp"
+#include "src/scenario/components.hpp"
+
+namespace ftaudit::sim {
+namespace {
+
+Scenario chain(int n) {
+  Scenario s = default_scenario(Example::chain);
+  s.plant.n = n;
+  set_order_n_initial_errors(s, 0.1);
+  return s;
+}
+
+/// A state with errors e_i drawn inside 80 % of every barrier (x_i = alpha_{i-1} + e_i).
+std::array<double, 6> random_state(const BacksteppingN& L, double t, std::mt19937_64& rng, double floor = 1e-3) {
+  std::array<double, 6> x{};
+  std::uniform_real_distribution<double> u(-0.8, 0.8);
+  for (int i = 1; i <= L.n(); ++i) {
+    const Barrier& b = L.step(i).b;
+    double e = u(rng);
+    e = e > 0 ? e * b.kb : e * b.ka;
+    if (std::fabs(e) < floor) e = e < 0 ? -floor : floor;  // away from the sig-power singularity at e = 0
+    const double base = i == 1 ? std::sin(t) : L.alpha(i - 1, t, x.data());
+    x[static_cast<std::size_t>(i - 1)] = base + e;
+  }
+  return x;
+}
+
+TEST(BacksteppingN, OrderTwoGivesTheLawsOfTheNumericalExampleToRounding) {
+  const Scenario s = default_scenario(Example::numerical);
+  const VirtualLaw V = make_law(s);
+  const BacksteppingN L = make_laws_n(s);
+  std::mt19937_64 rng(7);
+  for (int k = 0; k < 200; ++k) {
+    const double t = 0.1 * k;
+    const auto x = random_state(L, t, rng);
+    const auto E = L.eval(t, x.data(), 0.05);
+    const auto W = V.eval(t, x[0], x[1], 0.05);
+    EXPECT_NEAR(E.alpha[0], W.alpha1, 1e-12 * (1 + std::fabs(W.alpha1)));
+    EXPECT_NEAR(E.alpha_dot[0], W.alpha1_dot, 1e-10 * (1 + std::fabs(W.alpha1_dot)));
+    EXPECT_NEAR(E.ubar, W.ubar, 1e-10 * (1 + std::fabs(W.ubar)));
+  }
+}
+
+// alpha_i' along the flow against a 8th-order central difference of alpha_i(x + h x', t + h):
+// the directional derivative along the vector field is the flow derivative, and alpha_i needs
+// x_1..x_i only, whose derivatives do not involve u. States keep |e_j| >= 0.1 (alpha_i'
+// grows like |e_1|^{r(v-1)-(i-1)} near e_1 = 0, where no fixed difference step is accurate);
+// the best of the steps h = 1e-3 .. 1e-10 must agree to 1e-7 relative (x_{i+1}', hence the
+// difference step that resolves alpha_i, scales with alpha_i, which reaches 1e7 at n = 4).
+void expect_alpha_dot_matches_differences(const Scenario& s) {
+  const BacksteppingN L = make_laws_n(s);
+  const OrderNPlant& P = L.model();
+  std::mt19937_64 rng(11);
+  double worst = 0.0;
+  for (int k = 0; k < 100; ++k) {
+    const double t = 0.2 * k;
+    const auto x = random_state(L, t, rng, 0.1);
+    const auto E = L.eval(t, x.data(), 0.0);
+    std::array<double, 6> xdot{};
+    for (int j = 1; j < L.n(); ++j)
+      xdot[static_cast<std::size_t>(j - 1)] = P.f(j, x.data()) + P.g(j, x.data()) * x[static_cast<std::size_t>(j)];
+    for (int i = 1; i < L.n(); ++i) {
+      auto g = [&](double h) {
+        std::array<double, 6> y = x;
+        for (int j = 0; j < i; ++j) y[static_cast<std::size_t>(j)] += h * xdot[static_cast<std::size_t>(j)];
+        return L.alpha(i, t + h, y.data());
+      };
+      const double a = E.alpha_dot[static_cast<std::size_t>(i - 1)];
+      double rel = HUGE_VAL, fd = 0.0;
+      for (double h : {1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10}) {
+        const double q = (4.0 / 5.0 * (g(h) - g(-h)) - 1.0 / 5.0 * (g(2 * h) - g(-2 * h)) +
+                          4.0 / 105.0 * (g(3 * h) - g(-3 * h)) - 1.0 / 280.0 * (g(4 * h) - g(-4 * h))) / h;
+        if (std::fabs(a - q) / (1.0 + std::fabs(a)) < rel) rel = std::fabs(a - q) / (1.0 + std::fabs(a)), fd = q;
+      }
+      worst = std::max(worst, rel);
+      EXPECT_LT(rel, 1e-7) << "i = " << i << " t = " << t << " exact " << a << " fd " << fd;
+    }
+  }
+  std::printf("alpha' vs central differences (n = %d): worst relative difference %.2g\n", L.n(), worst);
+}
+
+TEST(BacksteppingN, AlphaDotIsTheFlowDerivativeForNEqualsThreeAndFour) {
+  expect_alpha_dot_matches_differences(chain(3));
+  expect_alpha_dot_matches_differences(chain(4));
+  expect_alpha_dot_matches_differences(default_scenario(Example::motor_arm));
+}
+
+double worst_step(const BacksteppingN& L, const Scenario& s, int step) {
+  std::mt19937_64 rng(3);
+  const Trigger trig{s.trigger, s.control.r};
+  double worst = -HUGE_VAL;
+  for (int k = 0; k < 400; ++k) {
+    const double t = 0.05 * k;
+    const auto x = random_state(L, t, rng);
+    const double dhat = 0.3 * std::sin(0.1 * k), d = 0.1 * std::cos(0.3 * k);
+    const auto E = L.eval(t, x.data(), dhat);
+    if (step < L.n()) {
+      worst = std::max(worst, L.step_residuals(E)[static_cast<std::size_t>(step - 1)]);
+    } else {
+      const auto kn = static_cast<std::size_t>(L.n() - 1);
+      const Thresholds th = trig.thresholds(E.e[kn], 0.0);
+      const double u = trig.varpi(E.e[kn], E.ubar, th.rho);  // eq. 50 holds with xi = 0
+      worst = std::max(worst, L.last_step_residual(E, u, d, dhat, s.trigger.kappa, th.h));
+    }
+  }
+  return worst;
+}
+
+TEST(BacksteppingN, EveryStepInequalityHoldsAtRandomStatesForNEqualsTwoToFour) {
+  for (int n = 2; n <= 4; ++n) {
+    const Scenario s = chain(n);
+    const BacksteppingN L = make_laws_n(s);
+    for (int i = 1; i <= n; ++i) EXPECT_LE(worst_step(L, s, i), 1e-9) << "n = " << n << ", step " << i;
+  }
+}
+
+TEST(BacksteppingN, AFlippedCrossTermAtStepTwoViolatesItsInequality) {
+  for (int n = 2; n <= 4; ++n) {
+    const Scenario s = chain(n);
+    BacksteppingN L = make_laws_n(s);
+    L.set_cross_sign(2, +1.0);
+    EXPECT_GT(worst_step(L, s, 2), 1e-3) << "n = " << n;
+  }
+}
+
+}  // namespace
+}  // namespace ftaudit::sim
