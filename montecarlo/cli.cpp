@@ -15,6 +15,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "montecarlo/checks.hpp"
@@ -25,6 +26,7 @@
 #include "montecarlo/sweep.hpp"
 #include "src/core/cli.hpp"
 #include "src/core/error.hpp"
+#include "src/core/out_dir.hpp"
 #include "src/core/provenance.hpp"
 #include "src/core/text.hpp"
 #include "src/scenario/scenario.hpp"
@@ -40,12 +42,32 @@ struct Common {
   std::vector<std::string> ranges;
   double margin = 0.01;
   std::string settle_metric = "band_1pct_s";
+  std::string t_bound_text;  // as typed; "" = no bound
   double t_bound = std::nan("");
   double zeno_window = 1e-3;
   std::size_t zeno_max_events = 200;
   std::string out;
+  bool force = false;
   bool json = false;
 };
+
+/// A whole decimal number in [lo, hi], reported as typed otherwise (no wrapping of -1, no
+/// saturation of 99999999999999999999999, no hex).
+std::uint64_t parse_count(const std::string& field, const std::string& text, std::uint64_t lo, std::uint64_t hi,
+                          const std::string& allowed) {
+  std::uint64_t v = 0;
+  if (!parse_u64(text, v) || v < lo || v > hi) throw InvalidParameter(field, text, allowed);
+  return v;
+}
+
+/// An optional time bound: "" = none; otherwise a finite number > 0 (nan, inf, 0, -1 refused).
+double parse_bound(const std::string& field, const std::string& text) {
+  if (text.empty()) return std::nan("");
+  double v = 0;
+  if (!parse_double(text, v) || !std::isfinite(v) || v <= 0)
+    throw InvalidParameter(field, text, "a finite number of seconds > 0 (omit the option for no bound)");
+  return v;
+}
 
 void add_common(CLI::App* sub, Common& c) {
   sub->add_option("--example", c.example, "numerical | robot-arm")->capture_default_str();
@@ -58,24 +80,36 @@ void add_common(CLI::App* sub, Common& c) {
                   "NAME=off drops a coordinate (repeatable)");
   sub->add_option("--margin", c.margin, "relative margin kept inside the barrier for e1(0), e2(0)")->capture_default_str();
   sub->add_option("--settle-metric", c.settle_metric, "band_5pct_s | band_1pct_s | band_05pct_s")->capture_default_str();
-  sub->add_option("--t-bound", c.t_bound, "corrected settling-time bound T (from `ftaudit bounds`) to compare with");
+  sub->add_option("--t-bound", c.t_bound_text,
+                  "corrected settling-time bound T > 0 [s] (from `ftaudit bounds`) to compare with");
   sub->add_option("--zeno-window", c.zeno_window, "Zeno rule: window length [s]")->capture_default_str();
   sub->add_option("--zeno-max-events", c.zeno_max_events, "Zeno rule: max events per window")->capture_default_str();
-  sub->add_option("--out", c.out, "output directory")->required();
+  sub->add_option("--out", c.out, "output directory (locked while the run writes it)")->required();
+  sub->add_flag("--force", c.force, "clear --out first when it holds another run or other files");
   sub->add_flag("--json", c.json, "print the summary as JSON on stdout");
 }
 
-/// Fails with InvalidParameter before any work when the output directory cannot be created.
-void prepare_out(const std::string& dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  FTAUDIT_THROW_UNLESS(!ec && std::filesystem::is_directory(dir), "out", dir, "a writable directory");
-  const std::string probe = dir + "/.ftaudit_write_probe";
-  { std::ofstream f(probe); FTAUDIT_THROW_UNLESS(static_cast<bool>(f), "out", dir, "a writable directory"); }
-  std::filesystem::remove(probe, ec);
+/// The spec of an output directory: its kind, what identifies the run, and a description.
+OutDirSpec out_spec(const std::string& kind, const std::string& defining_text, const std::string& toml,
+                    std::optional<std::uint64_t> seed, const std::string& describe, bool force) {
+  OutDirSpec o;
+  o.kind = kind;
+  o.identity = digest_of(defining_text + "\n" + toml);
+  o.scenario_sha256 = digest_of(toml);
+  o.seed = seed;
+  o.describe = describe;
+  o.force = force;
+  return o;
 }
 
-sim::Scenario base_scenario(const Common& c) {
+std::string describe_sweep(const nlohmann::json& sweep, const std::string& what) {
+  return what + " (n " + sweep.at("n").dump() + ", sampler " + sweep.at("sampler").get<std::string>() + ", seed " +
+         sweep.at("seed").dump() + ", shard " + sweep.at("shard").at("index").dump() + "/" +
+         sweep.at("shard").at("count").dump() + ")";
+}
+
+sim::Scenario base_scenario(Common& c) {
+  c.t_bound = parse_bound("t-bound", c.t_bound_text);
   sim::Scenario s = sim::default_scenario(sim::parse_example(c.example));
   apply_sweep_defaults(s);  // sampled, dopri5, radau5 observer, splice (docs/performance.md)
   if (!c.scenario_file.empty()) s = sim::load_scenario_toml(c.scenario_file, s);
@@ -178,6 +212,7 @@ void emit(const nlohmann::json& s, bool json) {
 
 struct SweepArgs {
   Common c;
+  std::string n_text = "1000", seed_text = "1", t1_bound_text;
   std::uint64_t n = 1000;
   std::string sampler = "sobol";
   std::uint64_t seed = 1;
@@ -190,19 +225,24 @@ struct SweepArgs {
   double t1_bound = std::nan("");
 };
 
-void run_observer(const SweepArgs& a) {
+void run_observer(SweepArgs& a) {
   const sim::Scenario base = base_scenario(a.c);
-  prepare_out(a.c.out);
   ObserverSweepConfig oc;
   oc.lo = a.observer_lo;
   oc.hi = a.observer_hi;
   oc.per_decade = a.observer_per_decade;
   if (std::isfinite(a.t1_bound)) oc.t1_bound_s = a.t1_bound;
+  check_observer_config(base, oc);
+  const std::string toml = sim::to_toml(base);
+  const nlohmann::json defining = {{"lo", format_number(oc.lo)}, {"hi", format_number(oc.hi)},
+                                   {"per_decade", oc.per_decade}, {"t1_bound", a.t1_bound_text}};
+  OutDir out(a.c.out, out_spec("observer", defining.dump(), toml, std::nullopt, "an observer sweep " + defining.dump(),
+                               a.c.force));
   auto j = observer_sweep(base, oc);
   j["provenance"] = provenance_json();
-  std::filesystem::create_directories(a.c.out);
-  write_text_file(a.c.out + "/observer.json", j.dump(2) + "\n");
-  write_text_file(a.c.out + "/scenario.toml", sim::to_toml(base));
+  out.write("observer.json", j.dump(2) + "\n");
+  out.write("scenario.toml", toml);
+  out.finish("complete");
   if (a.c.json) {
     std::cout << j.dump(2) << "\n";
   } else {
@@ -213,7 +253,10 @@ void run_observer(const SweepArgs& a) {
   }
 }
 
-void run_sweep_cmd(const SweepArgs& a) {
+void run_sweep_cmd(SweepArgs& a) {
+  a.t1_bound = parse_bound("t1-bound", a.t1_bound_text);
+  a.n = parse_count("n", a.n_text, 1, 1000000000ULL, "an integer 1..1000000000");
+  a.seed = parse_count("seed", a.seed_text, 0, UINT64_MAX, "an integer 0..18446744073709551615");
   if (a.observer) return run_observer(a);
   check_settle_metric(a.c.settle_metric);
   const sim::Scenario base = base_scenario(a.c);
@@ -229,33 +272,35 @@ void run_sweep_cmd(const SweepArgs& a) {
                        "an unsharded sweep (run the baseline as its own sweep with --set control.design=finite-time)");
   const auto zeno = zeno_options(a.c);
   const Model model = make_sim_model(base, cfg.space, zeno);
+  check_sweep_config(cfg, model);
   { const Sampler probe(cfg.sampler, cfg.space.dimension(), cfg.n, cfg.seed); }  // sampler limits
-  prepare_out(a.c.out);
-  const auto run = run_sweep(cfg, model, terminal_progress("sweep"));
   const auto sweep = sweep_json(cfg, model_json(base, a.c));
-  write_sweep_dir(a.c.out, run.table, sweep, sim::to_toml(base));
+  const std::string toml = sim::to_toml(base);
+  OutDir out(a.c.out, out_spec("sweep", sweep.dump(), toml, cfg.seed, describe_sweep(sweep, "a sweep"), a.c.force));
+  const auto run = run_sweep(cfg, model, terminal_progress("sweep"));
+  write_sweep_dir(out, "", run.table, sweep, toml);
   auto s = full_summary(run.table, sweep, summary_options(base, a.c, ""));
   if (a.baseline) {
     sim::Scenario ft = base;
     sim::set_value(ft, "control.design", "finite-time");
     const Model bm = make_sim_model(ft, cfg.space, zeno);
     const auto brun = run_sweep(cfg, bm, terminal_progress("baseline"));
-    const std::string bdir = a.c.out + "/baseline";
     const auto bsweep = sweep_json(cfg, model_json(ft, a.c));
-    write_sweep_dir(bdir, brun.table, bsweep, sim::to_toml(ft));
+    write_sweep_dir(out, "baseline", brun.table, bsweep, sim::to_toml(ft));
     auto bs = full_summary(brun.table, bsweep, summary_options(ft, a.c, ""));
-    write_text_file(bdir + "/summary.json", bs.dump(2) + "\n");
+    out.write("baseline/summary.json", bs.dump(2) + "\n");
     s["baseline"] = {{"design", "finite-time"},
                      {"dir", "DIR/baseline"},
                      {"settling_time_s", bs["settling_time_s"]},
                      {"controller_independence", bs["checks"].value("controller_independence", nlohmann::json())}};
   }
-  write_text_file(a.c.out + "/summary.json", s.dump(2) + "\n");
+  out.write("summary.json", s.dump(2) + "\n");
   const nlohmann::json runinfo = {{"samples", run.table.rows.size()}, {"wall_s", run.wall_s},
                                   {"samples_per_s", run.samples_per_s()}, {"threads", run.threads},
                                   {"cpu_s", run.cpu_s}, {"samples_per_cpu_s", run.samples_per_cpu_s()},
                                   {"provenance", provenance_json()}};
-  write_text_file(a.c.out + "/run.json", runinfo.dump(2) + "\n");
+  out.write("run.json", runinfo.dump(2) + "\n");
+  out.finish("complete", {{"samples", run.table.rows.size()}});
   s = with_dir(s, a.c.out);
   s["samples_per_s"] = run.samples_per_s();
   s["wall_s"] = run.wall_s;
@@ -268,15 +313,23 @@ void run_sweep_cmd(const SweepArgs& a) {
 struct MergeArgs {
   std::vector<std::string> inputs;
   std::string out;
+  bool force = false;
   bool json = false;
 };
 
 void run_merge_cmd(const MergeArgs& a) {
   auto m = merge_sweeps(a.inputs);
-  prepare_out(a.out);
-  write_sweep_dir(a.out, m.table, m.sweep, m.scenario_toml);
+  for (const auto& in : a.inputs) {
+    std::error_code ec;
+    FTAUDIT_THROW_UNLESS(!std::filesystem::equivalent(in, a.out, ec), "out", a.out,
+                         "a directory other than the shard " + in);
+  }
+  OutDir out(a.out, out_spec("merge", m.sweep.dump(), m.scenario_toml, m.sweep.at("seed").get<std::uint64_t>(),
+                             describe_sweep(m.sweep, "a merge of a sweep"), a.force));
+  write_sweep_dir(out, "", m.table, m.sweep, m.scenario_toml);
   auto s = full_summary(m.table, m.sweep, summary_options_from(m.sweep.at("model"), ""));
-  write_text_file(a.out + "/summary.json", s.dump(2) + "\n");
+  out.write("summary.json", s.dump(2) + "\n");
+  out.finish("complete", {{"samples", m.table.rows.size()}, {"merged_from", a.inputs}});
   s = with_dir(s, a.out);
   s["merged_from"] = a.inputs;
   emit(s, a.json);
@@ -286,13 +339,17 @@ struct FalsifyArgs {
   Common c;
   std::string objective = "margin";
   std::string algorithm = "GN_DIRECT_L";
+  std::string budget_text = "200", seed_text = "1";
   std::uint64_t budget = 200;
   std::uint64_t seed = 1;
   std::string mc_sampler = "sobol";
   int threads = 0;
 };
 
-void run_falsify_cmd(const FalsifyArgs& a) {
+void run_falsify_cmd(FalsifyArgs& a) {
+  a.budget = parse_count("budget", a.budget_text, 2, 10000000ULL, "an integer 2..10000000");
+  a.seed = parse_count("seed", a.seed_text, 0, UINT64_MAX, "an integer 0..18446744073709551615");
+  FTAUDIT_THROW_UNLESS(a.threads >= 0 && a.threads <= 1024, "threads", a.threads, "0 (all cores)..1024");
   check_settle_metric(a.c.settle_metric);
   const sim::Scenario base = base_scenario(a.c);
   FalsifyConfig fc;
@@ -304,24 +361,28 @@ void run_falsify_cmd(const FalsifyArgs& a) {
   fc.space = admissible_space(base, a.c.margin);
   apply_ranges(fc.space, a.c.ranges, base);
   const Model model = make_sim_model(base, fc.space, zeno_options(a.c));
-  prepare_out(a.c.out);
+  check_falsify_config(fc);
+  const auto mc_sampler = parse_sampler(a.mc_sampler);
+  const std::string toml = sim::to_toml(base);
+  nlohmann::json fsweep = {{"falsify", {{"objective", to_string(fc.objective)}, {"algorithm", fc.algorithm},
+                                         {"budget", fc.budget}, {"seed", fc.seed}}},
+                           {"model", model_json(base, a.c)}};
+  OutDir out(a.c.out, out_spec("falsify", fsweep.dump() + a.mc_sampler, toml, fc.seed,
+                               "a falsification " + fsweep["falsify"].dump(), a.c.force));
   const auto fr = falsify(fc, model);
   // Monte Carlo at the same number of simulations.
   SweepConfig mc;
   mc.n = std::max<std::uint64_t>(1, fr.evaluations.rows.size());
-  mc.sampler = parse_sampler(a.mc_sampler);
+  mc.sampler = mc_sampler;
   mc.seed = a.seed;
   mc.threads = a.threads;
   mc.space = fc.space;
   const auto mrun = run_sweep(mc, model, terminal_progress("monte-carlo"));
   const std::string mdir = a.c.out + "/montecarlo";
   const auto msweep = sweep_json(mc, model_json(base, a.c));
-  write_sweep_dir(mdir, mrun.table, msweep, sim::to_toml(base));
+  write_sweep_dir(out, "montecarlo", mrun.table, msweep, toml);
   // The optimiser's evaluations: replayable like a sweep.
-  nlohmann::json fsweep = {{"falsify", {{"objective", to_string(fc.objective)}, {"algorithm", fc.algorithm},
-                                         {"budget", fc.budget}, {"seed", fc.seed}}},
-                           {"model", model_json(base, a.c)}};
-  write_sweep_dir(a.c.out, fr.evaluations, fsweep, sim::to_toml(base));
+  write_sweep_dir(out, "", fr.evaluations, fsweep, toml);
   const auto mb = best_of(fc.objective, mrun.table, fc.settle_metric);
   auto describe = [&](const SweepTable& t, std::uint64_t idx, double f, const std::string& dir) {
     nlohmann::json j;
@@ -369,7 +430,8 @@ void run_falsify_cmd(const FalsifyArgs& a) {
   j["summary_of_evaluations"] = summarize(fr.evaluations, summary_options(base, a.c, a.c.out));
   j["model"] = model_json(base, a.c);
   j["provenance"] = provenance_json();
-  write_text_file(a.c.out + "/falsify.json", j.dump(2) + "\n");
+  out.write("falsify.json", j.dump(2) + "\n");
+  out.finish("complete");
   j["wall_s"] = fr.wall_s + mrun.wall_s;
   if (a.c.json) {
     std::cout << j.dump(2) << "\n";
@@ -389,9 +451,9 @@ void register_cli(CLI::App& app) {
     auto a = std::make_shared<SweepArgs>();
     auto* sub = app.add_subcommand("sweep", "Monte Carlo sweep over the admissible initial set (Theorem 2)");
     add_common(sub, a->c);
-    sub->add_option("--n", a->n, "number of samples")->capture_default_str();
+    sub->add_option("--n", a->n_text, "number of samples, 1..1e9")->capture_default_str();
     sub->add_option("--sampler", a->sampler, "uniform | lhs | sobol")->capture_default_str();
-    sub->add_option("--seed", a->seed, "seed (samples depend on (seed, index) only)")->capture_default_str();
+    sub->add_option("--seed", a->seed_text, "seed, 0..2^64-1 (samples depend on (seed, index) only)")->capture_default_str();
     sub->add_option("--threads", a->threads, "worker threads (0 = all cores)")->capture_default_str();
     sub->add_option("--shard", a->shard, "run slice i of N (0-based), e.g. for a Slurm job array")->capture_default_str();
     sub->add_flag("--baseline", a->baseline, "also sweep the finite-time baseline (control.design=finite-time)");
@@ -399,14 +461,15 @@ void register_cli(CLI::App& app) {
     sub->add_option("--observer-min", a->observer_lo, "smallest |d~(0)|")->capture_default_str();
     sub->add_option("--observer-max", a->observer_hi, "largest |d~(0)|")->capture_default_str();
     sub->add_option("--observer-per-decade", a->observer_per_decade, "points per decade")->capture_default_str();
-    sub->add_option("--t1-bound", a->t1_bound, "corrected T1 (from `ftaudit bounds`) to compare with");
+    sub->add_option("--t1-bound", a->t1_bound_text, "corrected T1 > 0 [s] (from `ftaudit bounds`) to compare with");
     sub->callback([a] { run_sweep_cmd(*a); });
   }
   {
     auto a = std::make_shared<MergeArgs>();
     auto* sub = app.add_subcommand("merge", "merge sweep shards (--shard i/N) into the single-run result");
     sub->add_option("inputs", a->inputs, "shard output directories")->required();
-    sub->add_option("--out", a->out, "merged output directory")->required();
+    sub->add_option("--out", a->out, "merged output directory (locked while the merge writes it)")->required();
+    sub->add_flag("--force", a->force, "clear --out first when it holds another run or other files");
     sub->add_flag("--json", a->json, "print the summary as JSON on stdout");
     sub->callback([a] { run_merge_cmd(*a); });
   }
@@ -416,8 +479,8 @@ void register_cli(CLI::App& app) {
     add_common(sub, a->c);
     sub->add_option("--objective", a->objective, "margin | inter-event | settling")->capture_default_str();
     sub->add_option("--algorithm", a->algorithm, "GN_DIRECT_L | GN_CRS2_LM | GN_ISRES")->capture_default_str();
-    sub->add_option("--budget", a->budget, "number of simulations")->capture_default_str();
-    sub->add_option("--seed", a->seed, "nlopt_srand seed and Monte Carlo seed")->capture_default_str();
+    sub->add_option("--budget", a->budget_text, "number of simulations, 2..1e7")->capture_default_str();
+    sub->add_option("--seed", a->seed_text, "nlopt_srand seed and Monte Carlo seed")->capture_default_str();
     sub->add_option("--mc-sampler", a->mc_sampler, "sampler of the Monte Carlo comparison")->capture_default_str();
     sub->add_option("--threads", a->threads, "threads of the Monte Carlo comparison")->capture_default_str();
     sub->callback([a] { run_falsify_cmd(*a); });

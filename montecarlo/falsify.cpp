@@ -121,10 +121,15 @@ std::pair<std::uint64_t, double> best_of(Objective o, const SweepTable& t, const
   return best;
 }
 
-FalsifyResult falsify(const FalsifyConfig& cfg, const Model& model) {
+void check_falsify_config(const FalsifyConfig& cfg) {
   cfg.space.validate();
   FTAUDIT_THROW_UNLESS(cfg.space.dimension() >= 1, "space", 0, ">= 1 coordinate");
   FTAUDIT_THROW_UNLESS(cfg.budget >= 2 && cfg.budget <= 10000000, "budget", cfg.budget, "2..1e7");
+  (void)parse_algorithm(cfg.algorithm);
+}
+
+FalsifyResult falsify(const FalsifyConfig& cfg, const Model& model) {
+  check_falsify_config(cfg);
   const nlopt_algorithm alg = parse_algorithm(cfg.algorithm);
   FalsifyResult out;
   out.evaluations.set_keys = model.set_keys;

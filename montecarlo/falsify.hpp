@@ -48,6 +48,8 @@ struct FalsifyResult {
 };
 
 /// Runs the optimiser serially (NLopt is sequential). Throws InvalidParameter on bad config.
+/// Throws InvalidParameter on a bad space, budget (2..1e7) or algorithm, before any work.
+void check_falsify_config(const FalsifyConfig& cfg);
 FalsifyResult falsify(const FalsifyConfig& cfg, const Model& model);
 
 /// Lowest f over a table (index, f); NaN if empty.

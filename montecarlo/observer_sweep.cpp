@@ -10,10 +10,12 @@
 
 #include "montecarlo/checks.hpp"
 #include "montecarlo/table.hpp"
+#include "src/core/text.hpp"
 #include "src/scenario/components.hpp"
 #include "src/control/observer.hpp"
 #include "src/core/cvode_codes.hpp"
 #include "src/core/error.hpp"
+#include "src/core/text.hpp"
 #include "src/model/plant.hpp"
 
 namespace ftaudit::montecarlo {
@@ -115,12 +117,16 @@ ObserverRun observer_error_run(const sim::Scenario& s, double d0, bool c2_on, do
   return run;
 }
 
-nlohmann::json observer_sweep(const sim::Scenario& s, const ObserverSweepConfig& cfg) {
-  FTAUDIT_THROW_UNLESS(cfg.lo > 0 && cfg.hi > cfg.lo && std::isfinite(cfg.hi), "observer-range",
-                       std::to_string(cfg.lo) + ":" + std::to_string(cfg.hi), "0 < min < max < inf");
+void check_observer_config(const sim::Scenario& s, const ObserverSweepConfig& cfg) {
+  FTAUDIT_THROW_UNLESS(cfg.lo > 0 && cfg.hi > cfg.lo && std::isfinite(cfg.hi), "observer-min:observer-max",
+                       format_lossless(cfg.lo) + ":" + format_lossless(cfg.hi), "0 < min < max < inf");
   FTAUDIT_THROW_UNLESS(cfg.per_decade >= 1 && cfg.per_decade <= 100, "observer-per-decade", cfg.per_decade, "1..100");
   FTAUDIT_THROW_UNLESS(s.observer.form == sim::ObserverForm::literal, "observer.form", "implementable",
                        "literal (the error dynamics of the implementable form involve the plant)");
+}
+
+nlohmann::json observer_sweep(const sim::Scenario& s, const ObserverSweepConfig& cfg) {
+  check_observer_config(s, cfg);
   const double horizon = cfg.horizon_s > 0 ? cfg.horizon_s : s.sim.t_end;
   const double l0 = std::log10(cfg.lo), l1 = std::log10(cfg.hi);
   const int steps = static_cast<int>(std::ceil((l1 - l0) * cfg.per_decade - 1e-9));

@@ -40,6 +40,8 @@ struct ObserverRun {
 ObserverRun observer_error_run(const sim::Scenario& s, double d0, bool c2_on, double horizon_s);
 
 /// Both sweeps with verdicts and the runs themselves.
+/// Throws InvalidParameter unless 0 < lo < hi < inf, 1 <= per_decade <= 100, literal FTDO.
+void check_observer_config(const sim::Scenario& s, const ObserverSweepConfig& cfg);
 nlohmann::json observer_sweep(const sim::Scenario& s, const ObserverSweepConfig& cfg);
 
 }  // namespace ftaudit::montecarlo

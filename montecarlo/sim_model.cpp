@@ -52,9 +52,14 @@ void apply_ranges(SampleSpace& space, const std::vector<std::string>& specs, con
       FTAUDIT_THROW_UNLESS(name != "init.x1" && name != "init.x2", "range", name,
                            "e1 / e2 (x1(0), x2(0) are sampled through the errors)");
     } else {
+      // Theorem 2 assumes a start inside the constraint set: a start outside it is no
+      // counterexample, so such a range is refused (shrink the barrier with --set for the twin).
       const double a = name == "e1" ? base.barrier.ka1 : base.barrier.ka2;
       const double b = name == "e1" ? base.barrier.kb1 : base.barrier.kb2;
-      (void)a, (void)b;  // ranges beyond the barrier are allowed on purpose (mutated twins)
+      const std::string ka = name == "e1" ? "ka1" : "ka2", kb = name == "e1" ? "kb1" : "kb2";
+      FTAUDIT_THROW_UNLESS(lo > -a && hi < b, "range " + name, rest,
+                           "LO:HI inside the admissible interval (-" + ka + ", " + kb + ") = (" + format_lossless(-a) +
+                               ", " + format_lossless(b) + ")");
     }
     if (it == space.coords.end())
       space.coords.push_back({name, lo, hi});

@@ -43,15 +43,13 @@ double SweepRun::samples_per_cpu_s() const {
   return cpu_s > 0 ? static_cast<double>(table.rows.size()) / cpu_s : 0.0;
 }
 
-namespace {
-void check_config(const SweepConfig& cfg, const Model& model) {
+void check_sweep_config(const SweepConfig& cfg, const Model& model) {
   FTAUDIT_THROW_UNLESS(cfg.n >= 1 && cfg.n <= 1000000000ULL, "n", cfg.n, "1..1e9");
   FTAUDIT_THROW_UNLESS(cfg.threads >= 0 && cfg.threads <= 1024, "threads", cfg.threads, "0 (all cores)..1024");
   FTAUDIT_THROW_UNLESS(cfg.space.dimension() >= 1, "space", cfg.space.dimension(), ">= 1 coordinate");
   cfg.space.validate();
   FTAUDIT_THROW_UNLESS(model.map && model.evaluate, "model", "empty", "map and evaluate");
 }
-}  // namespace
 
 SampleRecord make_sample(const SweepConfig& cfg, const Model& model, std::uint64_t index) {
   const Sampler sampler(cfg.sampler, cfg.space.dimension(), cfg.n, cfg.seed);
@@ -63,7 +61,7 @@ SampleRecord make_sample(const SweepConfig& cfg, const Model& model, std::uint64
 }
 
 SweepRun run_sweep(const SweepConfig& cfg, const Model& model, const ProgressFn& progress) {
-  check_config(cfg, model);
+  check_sweep_config(cfg, model);
   const Sampler sampler(cfg.sampler, cfg.space.dimension(), cfg.n, cfg.seed);
   SweepRun run;
   run.threads = resolve_threads(cfg.threads);
@@ -117,7 +115,18 @@ void write_sweep_dir(const std::string& dir, const SweepTable& table, const nloh
   write_text_file(dir + "/sweep.json", sweep.dump(2) + "\n");
 }
 
+void write_sweep_dir(OutDir& out, const std::string& sub, const SweepTable& table, const nlohmann::json& sweep,
+                     const std::string& scenario_toml) {
+  const std::string p = sub.empty() ? "" : sub + "/";
+  std::ostringstream csv;
+  write_csv(csv, table);
+  out.write(p + "samples.csv", csv.str());
+  out.write(p + "scenario.toml", scenario_toml);
+  out.write(p + "sweep.json", sweep.dump(2) + "\n");
+}
+
 LoadedSweep load_sweep_dir(const std::string& dir) {
+  verify_manifest(dir, {"sweep.json", "samples.csv", "scenario.toml"});
   LoadedSweep s;
   try {
     s.sweep = nlohmann::json::parse(read_text_file(dir + "/sweep.json"));
@@ -140,8 +149,22 @@ LoadedSweep merge_sweeps(const std::vector<std::string>& dirs) {
   };
   const auto ref = strip(parts[0].sweep);
   for (std::size_t k = 0; k < parts.size(); ++k) {
-    FTAUDIT_THROW_UNLESS(strip(parts[k].sweep) == ref, dirs[k] + "/sweep.json", "differs",
-                         "the same sweep as " + dirs[0] + " apart from the shard");
+    const auto here = strip(parts[k].sweep);
+    if (here != ref) {
+      // Name the first field that differs, with both values (e.g. seed = 12, not 11).
+      const auto patch = nlohmann::json::diff(ref, here);
+      std::string field = "sweep.json", value = "differs", want;
+      if (!patch.empty()) {
+        const std::string ptr = patch[0].value("path", std::string());
+        field = "sweep.json" + ptr;
+        const nlohmann::json::json_pointer jp(ptr);
+        value = here.contains(jp) ? here.at(jp).dump() : "(absent)";
+        want = ref.contains(jp) ? ref.at(jp).dump() : "(absent)";
+      }
+      throw InvalidParameter(dirs[k] + ": " + field, value,
+                             "the same sweep as " + dirs[0] + " apart from the shard" +
+                                 (want.empty() ? "" : " (there " + want + ")"));
+    }
     FTAUDIT_THROW_UNLESS(parts[k].scenario_toml == parts[0].scenario_toml, dirs[k] + "/scenario.toml",
                          "differs", "the same scenario as " + dirs[0]);
     const auto& t = parts[k].table;

@@ -25,6 +25,7 @@
 #include "montecarlo/pool.hpp"
 #include "montecarlo/sampler.hpp"
 #include "montecarlo/table.hpp"
+#include "src/core/out_dir.hpp"
 
 namespace ftaudit::montecarlo {
 
@@ -72,6 +73,10 @@ struct SweepRun {
   double samples_per_cpu_s() const;
 };
 
+/// Throws InvalidParameter on a bad configuration (n, threads, space, model); run_sweep calls
+/// it too, the CLI before it takes the output directory.
+void check_sweep_config(const SweepConfig& cfg, const Model& model);
+
 /// Runs the shard's slice of the sweep. Throws InvalidParameter on bad config.
 SweepRun run_sweep(const SweepConfig& cfg, const Model& model, const ProgressFn& progress = {});
 
@@ -85,11 +90,17 @@ nlohmann::json sweep_json(const SweepConfig& cfg, const nlohmann::json& extra);
 void write_sweep_dir(const std::string& dir, const SweepTable& table, const nlohmann::json& sweep,
                      const std::string& scenario_toml);
 
+/// The same into DIR/sub of an owned output directory (digests go into its manifest).
+void write_sweep_dir(OutDir& out, const std::string& sub, const SweepTable& table, const nlohmann::json& sweep,
+                     const std::string& scenario_toml);
+
 struct LoadedSweep {
   nlohmann::json sweep;
   SweepTable table;
   std::string scenario_toml;
 };
+/// Reads a sweep directory; with a manifest.json, its files must match their digests
+/// (InvalidParameter naming the file otherwise).
 LoadedSweep load_sweep_dir(const std::string& dir);
 
 /// Merges shard directories (any order) into one table covering [0, n).

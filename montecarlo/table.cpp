@@ -9,6 +9,7 @@
 
 #include "src/core/csv.hpp"
 #include "src/core/error.hpp"
+#include "src/core/out_dir.hpp"
 #include "src/core/text.hpp"
 
 namespace ftaudit::montecarlo {
@@ -109,15 +110,6 @@ std::string read_text_file(const std::string& path) {
   return ss.str();
 }
 
-void write_text_file(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw CommandFailed("cannot write " + tmp);
-    out << text;
-    if (!out) throw CommandFailed("cannot write " + tmp);
-  }
-  std::filesystem::rename(tmp, path);
-}
+void write_text_file(const std::string& path, const std::string& text) { write_file_atomically(path, text); }
 
 }  // namespace ftaudit::montecarlo

@@ -47,7 +47,7 @@ void write_csv(std::ostream& os, const SweepTable& t);
 SweepTable read_csv(std::istream& is, const std::string& source);
 
 std::string read_text_file(const std::string& path);
-/// Writes atomically enough for our purposes (write then rename).
+/// Writes through a unique temporary and an atomic rename (src/core/out_dir.hpp).
 void write_text_file(const std::string& path, const std::string& text);
 
 }  // namespace ftaudit::montecarlo

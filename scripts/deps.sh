@@ -3,6 +3,7 @@
 # Idempotent: with everything present it only runs dpkg-query and exits.
 #   scripts/deps.sh            build, test and report dependencies
 #   scripts/deps.sh --chromium also Debian's chromium (for the HTML screenshot test)
+#   scripts/deps.sh --cluster  also slurm-wlm and munge (the single-node Slurm test, label cluster)
 set -euo pipefail
 pkgs=(
   g++ make cmake pkg-config git python3
@@ -11,7 +12,13 @@ pkgs=(
   nlohmann-json3-dev libcli11-dev libtomlplusplus-dev libnlopt-dev libnlopt-cxx-dev
   gnuplot-nox
 )
-if [[ "${1:-}" == "--chromium" ]]; then pkgs+=(chromium); fi
+for arg in "$@"; do
+  case "$arg" in
+    --chromium) pkgs+=(chromium) ;;
+    --cluster) pkgs+=(slurm-wlm munge) ;;
+    *) echo "deps: error: unknown argument '$arg' (allowed: --chromium, --cluster)" >&2; exit 2 ;;
+  esac
+done
 missing=()
 for p in "${pkgs[@]}"; do
   status=$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null || true)

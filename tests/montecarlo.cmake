@@ -6,6 +6,7 @@ ftaudit_gtest(montecarlo_test
           ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/sim_model_test.cpp
           ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/falsify_verdict_test.cpp
           ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/sim_metrics_test.cpp
+          ${CMAKE_CURRENT_SOURCE_DIR}/core/out_dir_test.cpp
   LIBS ftaudit_montecarlo ftaudit_core
   ENV FTAUDIT_SOURCE_DIR=${PROJECT_SOURCE_DIR}
   TIMEOUT 120)
@@ -16,4 +17,15 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME montecarlo_cli_sweep_merge_and_replay_reproduce_the_single_run
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/cli_test.py $<TARGET_FILE:ftaudit>)
   set_tests_properties(montecarlo_cli_sweep_merge_and_replay_reproduce_the_single_run PROPERTIES TIMEOUT 120)
+  # Issue 19: output directories that cannot mix runs; bad input refused before any work.
+  add_test(NAME montecarlo_cli_outdir_lock_manifest_and_bad_input_refused
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/outdir_test.py $<TARGET_FILE:ftaudit>)
+  set_tests_properties(montecarlo_cli_outdir_lock_manifest_and_bad_input_refused PROPERTIES TIMEOUT 120)
 endif()
+# Issue 19: a 4-shard sweep array + dependent merge on a real single-node Slurm cluster
+# (slurm-wlm, munge: `bash scripts/deps.sh --cluster`); skips outside CI when they are absent.
+add_test(NAME cluster_slurm_array_merge_equals_single_run
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/slurm_test.sh $<TARGET_FILE:ftaudit> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/cluster_test)
+set_tests_properties(cluster_slurm_array_merge_equals_single_run PROPERTIES
+                     LABELS cluster TIMEOUT 180 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)

@@ -2,6 +2,7 @@
 // The only translation unit that links every folder: it registers each folder's
 // subcommands and maps errors to exit codes (src/core/cli.hpp).
 #include <iostream>
+#include <string>
 
 #include "src/core/cli.hpp"
 #include "src/core/error.hpp"
@@ -13,6 +14,17 @@ int main(int argc, char** argv) {
   ftaudit::sim::register_cli(app);
   ftaudit::lemmas::register_cli(app);
   ftaudit::montecarlo::register_cli(app);
+  if (argc > 1 && argv[1][0] != '-') {  // CLI11 would say "A subcommand is required"
+    std::string known;
+    for (const auto* sub : app.get_subcommands({})) known += (known.empty() ? "" : " | ") + sub->get_name();
+    bool found = false;
+    for (const auto* sub : app.get_subcommands({})) found = found || sub->check_name(argv[1]);
+    if (!found) {
+      std::cerr << "ftaudit: error: "
+                << ftaudit::InvalidParameter("subcommand", argv[1], known).what() << '\n';
+      return static_cast<int>(ftaudit::ExitCode::invalid_input);
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

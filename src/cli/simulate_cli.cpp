@@ -3,10 +3,12 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "src/core/cli.hpp"
 #include "src/core/error.hpp"
+#include "src/core/out_dir.hpp"
 #include "src/core/csv.hpp"
 #include "src/core/provenance.hpp"
 #include "src/sim/simulate.hpp"
@@ -14,6 +16,7 @@
 namespace ftaudit::sim {
 namespace {
 
+bool S_ok(const RunResult& r) { return r.summary.status == RunStatus::ok; }
 
 }  // namespace
 
@@ -26,6 +29,7 @@ Scenario apply_replay(const std::string& spec, Scenario base) {
   const std::string index = spec.substr(colon + 1);
   for (char c : index)
     if (c < '0' || c > '9') throw InvalidParameter("--replay", spec, allowed + " (INDEX a non-negative integer)");
+  verify_manifest(dir.string(), {"scenario.toml", "samples.csv"});  // files changed after the run are refused
   Scenario s = load_scenario_toml(dir / "scenario.toml", std::move(base));
   std::ifstream in(dir / "samples.csv");
   if (!in) throw InvalidParameter("--replay", spec, allowed + " (cannot read " + (dir / "samples.csv").string() + ")");
@@ -84,6 +88,7 @@ struct Options {
   bool no_files = false;
   bool help_keys = false;
   int threads = 1;
+  bool force = false;
 };
 
 void run(const Options& o) {
@@ -93,6 +98,16 @@ void run(const Options& o) {
   }
   if (o.threads != 1 && o.threads != 2) throw InvalidParameter("--threads", std::to_string(o.threads), "1 or 2");
   const Scenario s = build_scenario(o.req);
+  // The output directory is taken (created, locked, checked) before any work.
+  std::optional<OutDir> out;
+  if (!o.no_files) {
+    OutDirSpec spec;
+    spec.kind = "simulate";
+    spec.scenario_sha256 = digest_of(to_toml(s));
+    spec.describe = "a simulate run";
+    spec.force = o.force;
+    out.emplace(o.out, spec);
+  }
   RunOptions ro;
   ro.threads = o.threads;
   ro.record_trajectory = !o.no_files;
@@ -103,25 +118,21 @@ void run(const Options& o) {
   j["parameters"] = to_json(s);
   j["threads"] = ro.threads;
   j["provenance"] = provenance_json();
-  if (!o.no_files) {
-    std::error_code ec;
-    std::filesystem::create_directories(o.out, ec);
-    if (ec) throw CommandFailed("cannot create " + o.out + ": " + ec.message());
+  if (out) {
     const std::filesystem::path dir = o.out;
-    write_trajectory_csv(r.trajectory, (dir / "trajectory.csv").string());
-    write_events_csv(r.events, (dir / "events.csv").string());
-    {
-      std::ofstream f(dir / "scenario.toml");
-      f << to_toml(s);
-      if (!f) throw CommandFailed("cannot write " + (dir / "scenario.toml").string());
-    }
+    const std::string tr = out->temp_for("trajectory.csv");
+    write_trajectory_csv(r.trajectory, tr);
+    out->commit("trajectory.csv", tr);
+    const std::string ev = out->temp_for("events.csv");
+    write_events_csv(r.events, ev);
+    out->commit("events.csv", ev);
+    out->write("scenario.toml", to_toml(s));
     j["files"] = {{"trajectory", (dir / "trajectory.csv").string()},
                   {"events", (dir / "events.csv").string()},
                   {"scenario", (dir / "scenario.toml").string()},
                   {"summary", (dir / "summary.json").string()}};
-    std::ofstream f(dir / "summary.json");
-    f << j.dump(2) << '\n';
-    if (!f) throw CommandFailed("cannot write " + (dir / "summary.json").string());
+    out->write("summary.json", j.dump(2) + "\n");
+    out->finish(S_ok(r) ? "complete" : "failed", {{"run_status", to_string(r.summary.status)}});
   }
   if (o.json) {
     std::cout << j.dump(2) << std::endl;
@@ -129,9 +140,12 @@ void run(const Options& o) {
     const Summary& S = r.summary;
     std::cout << "simulate " << to_string(s.example) << " monitor=" << to_string(s.sim.monitor)
               << " trigger=" << to_string(s.trigger.mode) << ": status " << to_string(S.status) << ", " << S.events
-              << " events (TTM " << S.ttm_updates << ", saving " << S.saving_percent << " %), constraints "
-              << (S.constraints_ok ? "hold" : "VIOLATED") << ", max|e1| " << S.max_abs_e1 << ", wall " << S.wall_s
-              << " s\n";
+              << " events (TTM " << S.ttm_updates;
+    if (S_ok(r))  // a run that stopped early has no saving and no verdict on the constraints
+      std::cout << ", saving " << S.saving_percent << " %), constraints " << (S.constraints_ok ? "hold" : "VIOLATED");
+    else
+      std::cout << "; the run stopped at t = " << S.t_final << " s: no saving, constraints undecided)";
+    std::cout << ", max|e1| " << S.max_abs_e1 << ", wall " << S.wall_s << " s\n";
     if (!o.no_files) std::cout << "outputs in " << o.out << "\n";
   }
   raise_if_failed(r);
@@ -149,7 +163,8 @@ void register_cli(CLI::App& app) {
   sub->add_option("--set", opts->req.sets, "key=value override (repeatable; keys below)")->allow_extra_args(false);
   sub->add_option("--replay", opts->req.replay,
                   "DIR:INDEX: DIR/scenario.toml plus the set:<key> columns of row INDEX of DIR/samples.csv");
-  sub->add_option("--out", opts->out, "output directory")->capture_default_str();
+  sub->add_option("--out", opts->out, "output directory (locked while the run writes it)")->capture_default_str();
+  sub->add_flag("--force", opts->force, "clear --out first when it holds another kind of run or other files");
   sub->add_option("--threads", opts->threads,
                   "1 | 2: with 2, a second thread evaluates the output grid and integrates the literal FTDO "
                   "(the same bits; continuous and sampled monitoring)")

@@ -22,15 +22,19 @@ enum class ExitCode : int { ok = 0, failure = 1, invalid_input = 2 };
 class InvalidParameter : public std::invalid_argument {
  public:
   InvalidParameter(std::string field, std::string value, std::string allowed)
-      : std::invalid_argument("invalid " + field + " = " + value + " (allowed: " + allowed + ")"),
+      : std::invalid_argument("invalid " + field + " = " + shorten(value) + " (allowed: " + allowed + ")"),
         field_(std::move(field)),
-        value_(std::move(value)),
+        value_(shorten(value)),
         allowed_(std::move(allowed)) {}
   const std::string& field() const noexcept { return field_; }
   const std::string& value() const noexcept { return value_; }
   const std::string& allowed() const noexcept { return allowed_; }
 
  private:
+  /// The value as typed, cut to 200 characters (a 10 MB string is not echoed in full).
+  static std::string shorten(const std::string& v) {
+    return v.size() <= 200 ? v : v.substr(0, 200) + "... (" + std::to_string(v.size()) + " characters)";
+  }
   std::string field_, value_, allowed_;
 };
 

@@ -1,7 +1,11 @@
 #pragma once
 // Text helpers shared by every layer: trimming, KEY=VALUE splitting, lossless doubles and
 // strict number parsing.
+#include <algorithm>
+#include <cerrno>
 #include <charconv>
+#include <cmath>
+#include <cstdint>
 #include <cctype>
 #include <cstdio>
 #include <cstdlib>
@@ -9,6 +13,7 @@
 #include <string>
 #include <string_view>
 #include <utility>
+#include <vector>
 
 namespace ftaudit {
 
@@ -44,12 +49,49 @@ inline std::string format_17g(double x) {
   return buf;
 }
 
-/// The whole of t as a double (strtod syntax), or false.
+/// The whole of t as a decimal double (strtod syntax without hex, leading blanks, or an
+/// underflow of a non-zero number to 0 or a subnormal), or false. inf and nan parse; callers
+/// that need a finite number check std::isfinite.
 inline bool parse_double(const std::string& t, double& out) {
-  if (t.empty()) return false;
+  if (t.empty() || std::isspace(static_cast<unsigned char>(t.front()))) return false;
+  if (t.find_first_of("xXpP") != std::string::npos) return false;  // hexadecimal floats
   char* end = nullptr;
+  errno = 0;
   out = std::strtod(t.c_str(), &end);
+  if (errno == ERANGE && std::fabs(out) < 2.2250738585072014e-308) return false;  // underflow
   return end == t.c_str() + t.size();
+}
+
+/// The whole of t as a decimal unsigned 64-bit integer (digits only: no sign, no blanks, no
+/// overflow), or false.
+inline bool parse_u64(const std::string& t, std::uint64_t& out) {
+  if (t.empty() || t.size() > 20) return false;
+  for (char c : t)
+    if (c < '0' || c > '9') return false;
+  auto [p, ec] = std::from_chars(t.data(), t.data() + t.size(), out);
+  return ec == std::errc() && p == t.data() + t.size();
+}
+
+/// x cut to at most n characters, with a note of the full length ("... (10485760 characters)").
+inline std::string truncate_text(const std::string& x, std::size_t n = 200) {
+  if (x.size() <= n) return x;
+  return x.substr(0, n) + "... (" + std::to_string(x.size()) + " characters)";
+}
+
+/// Levenshtein distance (insertions, deletions, substitutions) between a and b.
+inline std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0U : 1U)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
 }
 
 /// The whole of t as a decimal long, or false.

@@ -2,6 +2,7 @@
 // one key as text: set_value(), key_values(), key_help().
 #include "src/scenario/keys.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "src/core/error.hpp"
@@ -163,6 +164,24 @@ std::string all_key_names() {
   return s;
 }
 
+/// "unknown key kd; did you mean observer.kd? (known keys: ...)": the key whose last part
+/// equals the name, else the nearest key by edit distance.
+std::string unknown_key_hint(const std::string& name) {
+  const Key* best = nullptr;
+  std::size_t best_d = 0;
+  for (const auto& k : keys()) {
+    const std::string_view full = k.name;
+    const auto dot = full.rfind('.');
+    const std::string_view last = dot == std::string_view::npos ? full : full.substr(dot + 1);
+    const std::size_t d = last == name ? 0 : edit_distance(name, full);
+    if (!best || d < best_d) best = &k, best_d = d;
+  }
+  std::string hint = "unknown key";
+  if (!name.empty()) hint += " " + name;
+  if (best && best_d <= std::max<std::size_t>(3, name.size() / 2)) hint += std::string("; did you mean ") + best->name + "?";
+  return hint + " (known keys: " + all_key_names() + ")";
+}
+
 }  // namespace detail
 
 using namespace detail;
@@ -171,7 +190,7 @@ void set_value(Scenario& s, std::string_view key_in, std::string_view value_in) 
   const std::string key = trim(key_in);
   const std::string val = trim(value_in);
   const Key* k = find_key(key);
-  if (!k) throw InvalidParameter(key.empty() ? std::string("<key>") : key, val, "a known key: " + all_key_names());
+  if (!k) throw InvalidParameter(key.empty() ? std::string("<key>") : key, val, unknown_key_hint(key));
   switch (k->kind) {
     case Kind::real: {
       double x;

@@ -29,5 +29,7 @@ const std::vector<Key>& keys();
 const Key* find_key(std::string_view name);
 /// "example, plant.J, ..." for error messages.
 std::string all_key_names();
+/// "unknown key NAME; did you mean KEY? (known keys: ...)" (nearest key by last part, then edit distance).
+std::string unknown_key_hint(const std::string& name);
 
 }  // namespace ftaudit::sim::detail

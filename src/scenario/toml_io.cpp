@@ -1,5 +1,6 @@
 // Scenarios from and to TOML: tables plant, barrier, control, ..., sim and the top-level
 // `example`, every leaf set through set_value(); to_toml() is lossless.
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <toml++/toml.h>
@@ -47,6 +48,9 @@ Scenario parse_scenario_toml(std::string_view text, Scenario base, const std::st
 }
 
 Scenario load_scenario_toml(const std::filesystem::path& file, Scenario base) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec))
+    throw InvalidParameter("config", file.string(), "a readable TOML file, not a directory");
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InvalidParameter("config", file.string(), "a readable TOML file");
   std::stringstream ss;

@@ -31,6 +31,12 @@ nlohmann::json to_json(const Summary& S) {
     if (f.failure_only && S.status == RunStatus::ok) continue;
     std::visit([&](auto member) { j[f.info.name] = field_json(S.*member); }, f.member);
   }
+  if (S.status != RunStatus::ok) {
+    // A run that stopped early has no saving over the TTM, and "constraints held" only up to
+    // the stop is no verdict: null (a violation seen before the stop stays false).
+    j["saving_percent"] = nullptr;
+    if (S.constraints_ok) j["constraints_ok"] = nullptr;
+  }
   return j;
 }
 

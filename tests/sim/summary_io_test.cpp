@@ -48,6 +48,27 @@ TEST(SummaryFields, JsonOfAFailedRunAlsoHasTheFailureDetails) {
   EXPECT_EQ(j.at("fail_state"), nlohmann::json::array({1.0, 2.0}));
 }
 
+// Issue 19 (11): a run stopped early (e.g. by the Zeno guard at t = 0) reports no saving and
+// no "constraints hold"; a violation seen before the stop is still reported.
+TEST(SummaryFields, AFailedRunReportsNoSavingAndNoConstraintVerdict) {
+  sim::Summary s;
+  s.status = sim::RunStatus::zeno_guard;
+  s.saving_percent = 89.95;
+  s.constraints_ok = true;
+  auto j = sim::to_json(s);
+  EXPECT_TRUE(j.at("saving_percent").is_null());
+  EXPECT_TRUE(j.at("constraints_ok").is_null());
+  EXPECT_EQ(keys_of(j), table_names(true));
+  s.constraints_ok = false;
+  EXPECT_EQ(sim::to_json(s).at("constraints_ok"), false);
+  // Twin: the same figures of a run that ended ok are reported.
+  s.status = sim::RunStatus::ok;
+  s.constraints_ok = true;
+  j = sim::to_json(s);
+  EXPECT_EQ(j.at("saving_percent"), 89.95);
+  EXPECT_EQ(j.at("constraints_ok"), true);
+}
+
 TEST(SummaryFields, ValuesKeepTheirJsonTypesAndAnEmptyOptionalIsNull) {
   sim::Summary s;
   s.events = 715;

@@ -1,0 +1,79 @@
+#pragma once
+// An output directory that one run owns (issue 19): results of two runs never mix.
+//
+// - Lock: DIR/.ftaudit.lock, flock(LOCK_EX | LOCK_NB) held for the life of the OutDir;
+//   the holder writes its pid there. A second run on the same DIR is refused
+//   (InvalidParameter, exit 2) naming the holder's pid. The kernel drops the lock when the
+//   process dies, so a killed run never leaves the directory locked.
+// - Ownership: DIR/manifest.json names the kind of run (simulate | sweep | observer |
+//   merge | falsify) and its identity (the sha256 of what defines it: sweep.json and
+//   scenario.toml for a sweep; empty for simulate, where any simulate may replace another).
+//   A directory holding another kind of run, a different run, or files without a manifest
+//   is refused unless force, which clears it first. A rerun of the same run first removes
+//   the files the old manifest lists (no stale baseline/ beside new rows).
+// - Files: written to a unique temporary in the target's directory (mkstemp) and renamed
+//   atomically; their sha256 digests go into the manifest.
+// - manifest.json: written when the directory is taken (status "running") and last, by
+//   finish(status): command line (/proc/self/cmdline), scenario digest, seed, files with
+//   digests, status complete | interrupted | failed. An OutDir destroyed without finish()
+//   (an exception) writes status "failed".
+// verify_manifest() checks files read back (--replay, merge) against the digests.
+#include <cstdint>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ftaudit {
+
+struct OutDirSpec {
+  std::string kind;             ///< simulate | sweep | observer | merge | falsify
+  std::string identity;         ///< "" = any run of this kind may replace the directory's run
+  std::string scenario_sha256;  ///< of scenario.toml
+  std::optional<std::uint64_t> seed;
+  std::string describe;         ///< one line for refusals, e.g. "sweep n=200 seed=11 shard 0/1"
+  bool force = false;           ///< clear a directory holding something else instead of refusing
+};
+
+class OutDir {
+ public:
+  /// Creates DIR (and parents), takes its lock and checks what it holds. Throws
+  /// InvalidParameter("out", DIR, ...) when it cannot be created or written, another process
+  /// holds it, or it holds another run (unless spec.force).
+  OutDir(std::string dir, OutDirSpec spec);
+  ~OutDir();
+  OutDir(const OutDir&) = delete;
+  OutDir& operator=(const OutDir&) = delete;
+
+  const std::string& path() const { return dir_; }
+  /// DIR/rel, written atomically (unique temporary + rename); its digest is recorded.
+  void write(const std::string& rel, const std::string& text);
+  /// A unique temporary for DIR/rel, for writers that take a path; then commit(rel, tmp).
+  std::string temp_for(const std::string& rel);
+  void commit(const std::string& rel, const std::string& tmp);
+  /// Writes manifest.json with the status (complete | interrupted | failed) and extra fields.
+  void finish(const std::string& status, const nlohmann::json& extra = nlohmann::json::object());
+
+ private:
+  void write_manifest(const std::string& status, const nlohmann::json& extra);
+  std::string dir_;
+  OutDirSpec spec_;
+  int lock_fd_ = -1;
+  bool finished_ = false;
+  std::map<std::string, std::string> files_;  ///< rel path -> sha256
+};
+
+/// Checks DIR/<file> against the digests of DIR/manifest.json (or of the parent's manifest,
+/// as <DIR name>/<file>, for DIR/baseline and DIR/montecarlo). Throws InvalidParameter naming
+/// the file when a digest differs or a listed run did not complete. Without a manifest
+/// (directories of older versions) there is nothing to check.
+void verify_manifest(const std::string& dir, const std::vector<std::string>& files);
+
+/// Writes path through a unique temporary next to it (mkstemp) and an atomic rename.
+void write_file_atomically(const std::string& path, const std::string& text);
+
+/// sha256 of scenario text and the like: a digest of a string.
+std::string digest_of(const std::string& text);
+
+}  // namespace ftaudit

@@ -1,0 +1,102 @@
+#!/usr/bin/env bash
+# A sweep on a real single-node Slurm cluster (issue 19): munged + slurmctld + slurmd on
+# localhost, configured under a temporary directory; scripts/slurm/sweep-array.sh submits a
+# 4-shard array of a 2 000-sample sweep and a merge job with --dependency=afterok; the merged
+# samples.csv and summary.json must be byte-identical to a single-machine run.
+#   slurm_test.sh path/to/ftaudit SOURCE_DIR WORK_DIR
+# Exit 77 (CTest SKIP_RETURN_CODE) when slurm-wlm/munge are absent or we are not root, unless
+# the environment variable CI is set: then a missing cluster is a failure.
+set -euo pipefail
+ftaudit=$(realpath "$1") src=$(realpath "$2") work="$3"
+skip() {
+  if [[ -n "${CI:-}" ]]; then echo "slurm_test: FAIL (CI is set, so no skip): $*" >&2; exit 1; fi
+  echo "slurm_test: SKIP: $* (bash scripts/deps.sh --cluster installs slurm-wlm and munge)"; exit 77
+}
+for c in munged slurmctld slurmd sbatch squeue sinfo scancel; do command -v "$c" >/dev/null || skip "$c not found"; done
+[[ $(id -u) -eq 0 ]] || skip "not root (the test cluster runs SlurmUser=root)"
+id munge >/dev/null 2>&1 || skip "no munge user"
+
+rm -rf "$work"; mkdir -p "$work"
+T=$(realpath "$work")
+mkdir -p "$T/munge" "$T/state" "$T/spool" "$T/log" "$T/run"
+pids=()
+cleanup() {
+  set +e
+  [[ -n "${SLURM_CONF:-}" ]] && scancel --quiet -u root 2>/dev/null
+  for f in "$T/run/slurmd.pid" "$T/run/slurmctld.pid" "$T/munge/munged.pid"; do
+    [[ -f "$f" ]] && kill "$(cat "$f")" 2>/dev/null
+  done
+  for p in "${pids[@]}"; do kill "$p" 2>/dev/null; done
+  sleep 0.5
+  for f in "$T/run/slurmd.pid" "$T/run/slurmctld.pid" "$T/munge/munged.pid"; do
+    [[ -f "$f" ]] && kill -9 "$(cat "$f")" 2>/dev/null
+  done
+}
+trap cleanup EXIT
+fail() { echo "slurm_test: FAIL: $*" >&2; for l in "$T"/log/*.log; do echo "--- $l"; tail -20 "$l"; done >&2; exit 1; }
+
+# munge: a 1 KiB key, run as the munge user with everything under $T/munge.
+dd if=/dev/urandom of="$T/munge/munge.key" bs=1024 count=1 status=none
+chown -R munge:munge "$T/munge"; chmod 700 "$T/munge"; chmod 400 "$T/munge/munge.key"
+runuser -u munge -- munged --force --key-file="$T/munge/munge.key" --socket="$T/munge/munge.socket" \
+  --pid-file="$T/munge/munged.pid" --log-file="$T/munge/munged.log" --seed-file="$T/munge/munged.seed" \
+  || fail "munged did not start"
+
+free_port() { python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1",0)); print(s.getsockname()[1])'; }
+host=$(hostname -s)
+cpus=$(nproc)
+cat > "$T/slurm.conf" <<CONF
+ClusterName=ftaudit
+SlurmctldHost=$host
+SlurmUser=root
+SlurmdUser=root
+SlurmctldPort=$(free_port)
+SlurmdPort=$(free_port)
+AuthType=auth/munge
+CredType=cred/munge
+AuthInfo=socket=$T/munge/munge.socket
+StateSaveLocation=$T/state
+SlurmdSpoolDir=$T/spool
+SlurmctldPidFile=$T/run/slurmctld.pid
+SlurmdPidFile=$T/run/slurmd.pid
+SlurmctldLogFile=$T/log/slurmctld.log
+SlurmdLogFile=$T/log/slurmd.log
+ProctrackType=proctrack/linuxproc
+TaskPlugin=task/none
+SelectType=select/cons_tres
+SelectTypeParameters=CR_Core
+JobAcctGatherType=jobacct_gather/none
+AccountingStorageType=accounting_storage/none
+MpiDefault=none
+ReturnToService=2
+SchedulerType=sched/backfill
+SlurmctldTimeout=30
+SlurmdTimeout=30
+NodeName=$host CPUs=$cpus State=UNKNOWN
+PartitionName=debug Nodes=$host Default=YES MaxTime=INFINITE State=UP
+CONF
+export SLURM_CONF="$T/slurm.conf"
+slurmctld -f "$SLURM_CONF" -i || fail "slurmctld did not start"
+slurmd -f "$SLURM_CONF" || fail "slurmd did not start"
+for _ in $(seq 1 60); do
+  state=$(sinfo -h -N -o '%T' 2>/dev/null | head -1 || true)
+  [[ "$state" == idle* ]] && break
+  sleep 0.5
+done
+[[ "${state:-}" == idle* ]] || fail "the node is not idle after 30 s (state '${state:-}')"
+
+SWEEP=(--n 2000 --seed 7 --sampler sobol --set sim.t_end=2)
+"$ftaudit" sweep "${SWEEP[@]}" --threads 1 --out "$T/single" >/dev/null || fail "single-machine sweep failed"
+timeout 150 bash "$src/scripts/slurm/sweep-array.sh" --shards 4 --out "$T/cluster" --ftaudit "$ftaudit" --wait \
+  -- "${SWEEP[@]}" || fail "the array + merge did not complete"
+for f in samples.csv summary.json sweep.json scenario.toml; do
+  cmp -s "$T/single/$f" "$T/cluster/merged/$f" || fail "merged $f differs from the single-machine run"
+done
+for i in 0 1 2 3; do
+  grep -q '"status": "complete"' "$T/cluster/shard_$i/manifest.json" || fail "shard $i has no complete manifest"
+done
+# Mutated twin: a merge missing one shard is refused, so the comparison above can fail.
+if "$ftaudit" merge --out "$T/twin" "$T/cluster/shard_0" "$T/cluster/shard_1" "$T/cluster/shard_2" >/dev/null 2>&1; then
+  fail "a merge of 3 of 4 shards was accepted"
+fi
+echo "slurm_test: passed (4 shards on $host, merged == single run)"
