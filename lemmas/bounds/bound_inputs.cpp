@@ -168,8 +168,9 @@ BoundInputs make_inputs(sim::Example ex,
     in.intervals[key] = x;
     endpoints[key] = {lo, hi};
   }
-  sim::validate(in.scenario);
-  // Each endpoint of each interval must pass the scenario's own range checks.
+  // Each endpoint of each interval must pass the scenario's own range checks; checked before
+  // the point scenario (which holds the midpoints) so that kd=[-1,1] is reported as typed,
+  // not as its midpoint kd = 0. A failure of another key is left to the check below.
   for (const auto& [key, ends] : endpoints) {
     for (const auto& e : {ends.first, ends.second}) {
       sim::Scenario s = in.scenario;
@@ -177,11 +178,13 @@ BoundInputs make_inputs(sim::Example ex,
       try {
         sim::validate(s);
       } catch (const InvalidParameter& err) {
+        if (err.field() != key) continue;
         throw InvalidParameter(key, in.given[key],
                                "every point of the interval valid (" + std::string(err.what()) + ")");
       }
     }
   }
+  sim::validate(in.scenario);
   return in;
 }
 

@@ -13,7 +13,7 @@ Each case reproduces a defect of the issue (numbers in brackets) and asserts the
     falsify --scenario DIR, --seed -1 and 99999999999999999999999, --n -5 shown as typed,
     simulate --out /proc/x and --out FILE (exit 2, no work), no empty --out left behind,
     unknown keys with a suggestion, 1e-400 and hex refused as typed, 10 MB values truncated,
-    unknown subcommands named [2, 3, 4, 5, 6, 10, 12];
+    unknown subcommands named, bounds intervals reported as typed [2, 3, 4, 5, 6, 10, 12];
   - a run stopped by the Zeno guard reports no saving and no constraint verdict [11].
 Usage: outdir_test.py path/to/ftaudit
 """
@@ -205,6 +205,8 @@ expect_in(p.stderr, "not a directory", "simulate --config DIR")
 for target in ("/proc/x", cfg):
     p = run(["simulate", "--out", target], code=2, what=f"simulate --out {target}")
     expect_in(p.stderr, "invalid out", f"simulate --out {target}")
+p = run(["bounds", "--set", "observer.kd=[-1,1]"], code=2, what="bounds kd=[-1,1]")
+expect_in(p.stderr, "observer.kd = [-1,1] ", "bounds kd=[-1,1] (the interval as typed, not its midpoint 0)")
 p = run(["frobnicate"], code=2)
 expect_in(p.stderr, "subcommand = frobnicate", "ftaudit frobnicate")
 
