@@ -26,6 +26,7 @@
 #include "montecarlo/sweep.hpp"
 #include "src/core/cli.hpp"
 #include "src/core/error.hpp"
+#include "src/core/interrupt.hpp"
 #include "src/core/out_dir.hpp"
 #include "src/core/provenance.hpp"
 #include "src/core/text.hpp"
@@ -84,7 +85,7 @@ void add_common(CLI::App* sub, Common& c) {
                   "corrected settling-time bound T > 0 [s] (from `ftaudit bounds`) to compare with");
   sub->add_option("--zeno-window", c.zeno_window, "Zeno rule: window length [s]")->capture_default_str();
   sub->add_option("--zeno-max-events", c.zeno_max_events, "Zeno rule: max events per window")->capture_default_str();
-  sub->add_option("--out", c.out, "output directory (locked while the run writes it)")->required();
+  sub->add_option("--out", c.out, "output directory (locked while the run writes it; required)");
   sub->add_flag("--force", c.force, "clear --out first when it holds another run or other files");
   sub->add_flag("--json", c.json, "print the summary as JSON on stdout");
 }
@@ -223,6 +224,7 @@ struct SweepArgs {
   double observer_lo = 1e-3, observer_hi = 1e9;
   int observer_per_decade = 2;
   double t1_bound = std::nan("");
+  std::string resume;  ///< --resume DIR
 };
 
 void run_observer(SweepArgs& a) {
@@ -253,46 +255,72 @@ void run_observer(SweepArgs& a) {
   }
 }
 
-void run_sweep_cmd(SweepArgs& a) {
-  a.t1_bound = parse_bound("t1-bound", a.t1_bound_text);
-  a.n = parse_count("n", a.n_text, 1, 1000000000ULL, "an integer 1..1000000000");
-  a.seed = parse_count("seed", a.seed_text, 0, UINT64_MAX, "an integer 0..18446744073709551615");
-  if (a.observer) return run_observer(a);
-  check_settle_metric(a.c.settle_metric);
-  const sim::Scenario base = base_scenario(a.c);
+/// What a sweep needs to run (or to continue): built from the options, or from the
+/// directory of an interrupted sweep (--resume).
+struct SweepJob {
   SweepConfig cfg;
-  cfg.n = a.n;
-  cfg.sampler = parse_sampler(a.sampler);
-  cfg.seed = a.seed;
-  cfg.threads = a.threads;
-  cfg.shard = Shard::parse(a.shard);
-  cfg.space = admissible_space(base, a.c.margin);
-  apply_ranges(cfg.space, a.c.ranges, base);
-  FTAUDIT_THROW_UNLESS(!(a.baseline && cfg.shard.count > 1), "baseline", "with --shard",
-                       "an unsharded sweep (run the baseline as its own sweep with --set control.design=finite-time)");
-  const auto zeno = zeno_options(a.c);
-  const Model model = make_sim_model(base, cfg.space, zeno);
-  check_sweep_config(cfg, model);
-  { const Sampler probe(cfg.sampler, cfg.space.dimension(), cfg.n, cfg.seed); }  // sampler limits
-  const auto sweep = sweep_json(cfg, model_json(base, a.c));
-  const std::string toml = sim::to_toml(base);
-  OutDir out(a.c.out, out_spec("sweep", sweep.dump(), toml, cfg.seed, describe_sweep(sweep, "a sweep"), a.c.force));
-  const auto run = run_sweep(cfg, model, terminal_progress("sweep"));
-  write_sweep_dir(out, "", run.table, sweep, toml);
-  auto s = full_summary(run.table, sweep, summary_options(base, a.c, ""));
-  if (a.baseline) {
-    sim::Scenario ft = base;
+  sim::Scenario base;
+  ZenoOptions zeno;
+  nlohmann::json sweep;
+  std::string toml;
+  bool baseline = false;
+  std::vector<SampleRecord> done;  ///< rows of an interrupted run, a prefix of the slice
+};
+
+constexpr const char* kPartial = "samples.partial.csv";
+
+[[noreturn]] void stop_interrupted(OutDir& out, const SweepJob& job, const SweepTable& rows, const std::string& dir) {
+  std::ostringstream csv;
+  write_csv(csv, rows);
+  out.write("sweep.json", job.sweep.dump(2) + "\n");
+  out.write("scenario.toml", job.toml);
+  out.write(kPartial, csv.str());
+  const std::uint64_t b = job.cfg.shard.begin(job.cfg.n), e = job.cfg.shard.end(job.cfg.n);
+  out.finish("interrupted", {{"baseline", job.baseline},
+                             {"resume", {{"rows_done", rows.rows.size()}, {"rows_total", e - b},
+                                         {"next_index", b + rows.rows.size()},
+                                         {"command", "ftaudit sweep --resume " + dir}}}});
+  const int sig = interrupt_requested();
+  throw CommandFailed("sweep interrupted by signal " + std::to_string(sig) + " after " +
+                          std::to_string(rows.rows.size()) + " of " + std::to_string(e - b) +
+                          " samples; the rows are in " + dir + "/" + kPartial + "; continue with: ftaudit sweep --resume " +
+                          dir,
+                      static_cast<ExitCode>(128 + sig));
+}
+
+void execute_sweep(SweepJob& job, OutDir& out, const std::string& dir, int threads, bool json) {
+  job.cfg.threads = threads;
+  job.cfg.stop = [] { return interrupt_requested() != 0; };
+  job.cfg.resume_from = job.cfg.shard.begin(job.cfg.n) + job.done.size();
+  const Model model = make_sim_model(job.base, job.cfg.space, job.zeno);
+  auto run = run_sweep(job.cfg, model, terminal_progress("sweep"));
+  std::vector<SampleRecord> rows = std::move(job.done);
+  for (auto& r : run.table.rows) rows.push_back(std::move(r));
+  run.table.rows = std::move(rows);
+  if (run.interrupted) stop_interrupted(out, job, run.table, dir);
+  nlohmann::json s = full_summary(run.table, job.sweep, summary_options_from(job.sweep.at("model"), ""));
+  nlohmann::json bs;
+  SweepTable btable;
+  nlohmann::json bsweep = job.sweep;
+  sim::Scenario ft = job.base;
+  if (job.baseline) {
     sim::set_value(ft, "control.design", "finite-time");
-    const Model bm = make_sim_model(ft, cfg.space, zeno);
-    const auto brun = run_sweep(cfg, bm, terminal_progress("baseline"));
-    const auto bsweep = sweep_json(cfg, model_json(ft, a.c));
-    write_sweep_dir(out, "baseline", brun.table, bsweep, sim::to_toml(ft));
-    auto bs = full_summary(brun.table, bsweep, summary_options(ft, a.c, ""));
-    out.write("baseline/summary.json", bs.dump(2) + "\n");
+    bsweep["model"]["design"] = "finite-time";
+    SweepConfig bcfg = job.cfg;
+    bcfg.resume_from = 0;
+    auto brun = run_sweep(bcfg, make_sim_model(ft, bcfg.space, job.zeno), terminal_progress("baseline"));
+    if (brun.interrupted) stop_interrupted(out, job, run.table, dir);  // the baseline restarts on resume
+    btable = std::move(brun.table);
+    bs = full_summary(btable, bsweep, summary_options_from(bsweep.at("model"), ""));
     s["baseline"] = {{"design", "finite-time"},
                      {"dir", "DIR/baseline"},
                      {"settling_time_s", bs["settling_time_s"]},
                      {"controller_independence", bs["checks"].value("controller_independence", nlohmann::json())}};
+  }
+  write_sweep_dir(out, "", run.table, job.sweep, job.toml);
+  if (job.baseline) {
+    write_sweep_dir(out, "baseline", btable, bsweep, sim::to_toml(ft));
+    out.write("baseline/summary.json", bs.dump(2) + "\n");
   }
   out.write("summary.json", s.dump(2) + "\n");
   const nlohmann::json runinfo = {{"samples", run.table.rows.size()}, {"wall_s", run.wall_s},
@@ -300,14 +328,111 @@ void run_sweep_cmd(SweepArgs& a) {
                                   {"cpu_s", run.cpu_s}, {"samples_per_cpu_s", run.samples_per_cpu_s()},
                                   {"provenance", provenance_json()}};
   out.write("run.json", runinfo.dump(2) + "\n");
-  out.finish("complete", {{"samples", run.table.rows.size()}});
-  s = with_dir(s, a.c.out);
+  std::error_code ec;
+  std::filesystem::remove(std::filesystem::path(dir) / kPartial, ec);
+  out.finish("complete", {{"samples", run.table.rows.size()}, {"baseline", job.baseline}});
+  s = with_dir(s, dir);
   s["samples_per_s"] = run.samples_per_s();
   s["wall_s"] = run.wall_s;
   s["threads"] = run.threads;
   s["cpu_s"] = run.cpu_s;
   s["samples_per_cpu_s"] = run.samples_per_cpu_s();
-  emit(s, a.c.json);
+  emit(s, json);
+}
+
+/// The job of an interrupted sweep, rebuilt from its directory (sweep.json, scenario.toml,
+/// samples.partial.csv, all checked against manifest.json).
+SweepJob job_from_dir(const std::string& dir) {
+  const std::string want = "the directory of an interrupted sweep (manifest.json with status interrupted)";
+  nlohmann::json m;
+  try {
+    m = nlohmann::json::parse(read_text_file(dir + "/manifest.json"));
+  } catch (const std::exception&) {
+    throw InvalidParameter("resume", dir, want + "; it has no readable manifest.json");
+  }
+  const std::string status = m.value("status", std::string("?"));
+  FTAUDIT_THROW_UNLESS(m.value("kind", std::string()) == "sweep", "resume", dir,
+                       want + "; it holds " + m.value("describe", std::string("another run")));
+  FTAUDIT_THROW_UNLESS(status == "interrupted", "resume", dir,
+                       want + "; its status is " + status +
+                           (status == "running" ? " (killed without a chance to save: rerun it with --force)" : ""));
+  verify_manifest(dir, {"sweep.json", "scenario.toml", kPartial});
+  SweepJob job;
+  job.sweep = nlohmann::json::parse(read_text_file(dir + "/sweep.json"));
+  job.toml = read_text_file(dir + "/scenario.toml");
+  job.baseline = m.value("baseline", false);
+  const auto& model = job.sweep.at("model");
+  job.base = sim::parse_scenario_toml(job.toml, sim::default_scenario(sim::parse_example(model.at("example").get<std::string>())),
+                                      dir + "/scenario.toml");
+  FTAUDIT_THROW_UNLESS(sim::to_toml(job.base) == job.toml, dir + "/scenario.toml", "not reproduced by its own reading",
+                       "a scenario.toml written by ftaudit sweep");
+  job.cfg.n = job.sweep.at("n").get<std::uint64_t>();
+  job.cfg.sampler = parse_sampler(job.sweep.at("sampler").get<std::string>());
+  job.cfg.seed = job.sweep.at("seed").get<std::uint64_t>();
+  job.cfg.shard.index = job.sweep.at("shard").at("index").get<std::uint64_t>();
+  job.cfg.shard.count = job.sweep.at("shard").at("count").get<std::uint64_t>();
+  for (const auto& c : job.sweep.at("space"))
+    job.cfg.space.coords.push_back({c.at("name").get<std::string>(), parse_number(c.at("lo").get<std::string>(), "sweep.json"),
+                                    parse_number(c.at("hi").get<std::string>(), "sweep.json")});
+  job.zeno.window_s = parse_number(model.at("zeno").at("window_s").get<std::string>(), "sweep.json");
+  job.zeno.max_events = model.at("zeno").at("max_events").get<std::size_t>();
+  FTAUDIT_THROW_UNLESS(sweep_json(job.cfg, model) == job.sweep, dir + "/sweep.json", "not reproduced by its own reading",
+                       "a sweep.json written by ftaudit sweep");
+  std::istringstream csv(read_text_file(dir + "/" + kPartial));
+  SweepTable t = read_csv(csv, dir + "/" + kPartial);
+  const std::uint64_t b = job.cfg.shard.begin(job.cfg.n), e = job.cfg.shard.end(job.cfg.n);
+  for (std::size_t k = 0; k < t.rows.size(); ++k)
+    FTAUDIT_THROW_UNLESS(t.rows[k].index == b + k && t.rows[k].index < e, dir + "/" + kPartial,
+                         "row " + std::to_string(k) + " has index " + std::to_string(t.rows[k].index),
+                         "the indices " + std::to_string(b) + ", " + std::to_string(b + 1) + ", ... in order");
+  job.done = std::move(t.rows);
+  return job;
+}
+
+void run_sweep_cmd(SweepArgs& a, const CLI::App& sub) {
+  // From here on SIGINT/SIGTERM only ask to stop: a signal during validation or while the
+  // directory is taken stops the sweep before its first sample, with a manifest saying so.
+  install_interrupt_handlers();
+  if (!a.resume.empty()) {
+    for (const auto* opt : sub.get_options())
+      FTAUDIT_THROW_UNLESS(opt->count() == 0 || opt->check_name("--resume") || opt->check_name("--threads") ||
+                               opt->check_name("--json") || opt->check_name("--help"),
+                           "resume", opt->get_name() + " given",
+                           "--resume DIR alone (with --threads, --json): the rest comes from DIR");
+    FTAUDIT_THROW_UNLESS(a.threads >= 0 && a.threads <= 1024, "threads", a.threads, "0 (all cores)..1024");
+    SweepJob job = job_from_dir(a.resume);
+    OutDirSpec spec = out_spec("sweep", job.sweep.dump(), job.toml, job.cfg.seed, describe_sweep(job.sweep, "a sweep"), false);
+    spec.resume = true;
+    OutDir out(a.resume, spec);
+    return execute_sweep(job, out, a.resume, a.threads, a.c.json);
+  }
+  FTAUDIT_THROW_UNLESS(!a.c.out.empty(), "out", "(missing)", "an output directory: --out DIR (or --resume DIR)");
+  a.t1_bound = parse_bound("t1-bound", a.t1_bound_text);
+  a.n = parse_count("n", a.n_text, 1, 1000000000ULL, "an integer 1..1000000000");
+  a.seed = parse_count("seed", a.seed_text, 0, UINT64_MAX, "an integer 0..18446744073709551615");
+  if (a.observer) return run_observer(a);
+  check_settle_metric(a.c.settle_metric);
+  SweepJob job;
+  job.base = base_scenario(a.c);
+  SweepConfig& cfg = job.cfg;
+  cfg.n = a.n;
+  cfg.sampler = parse_sampler(a.sampler);
+  cfg.seed = a.seed;
+  cfg.threads = a.threads;
+  cfg.shard = Shard::parse(a.shard);
+  cfg.space = admissible_space(job.base, a.c.margin);
+  apply_ranges(cfg.space, a.c.ranges, job.base);
+  FTAUDIT_THROW_UNLESS(!(a.baseline && cfg.shard.count > 1), "baseline", "with --shard",
+                       "an unsharded sweep (run the baseline as its own sweep with --set control.design=finite-time)");
+  job.zeno = zeno_options(a.c);
+  check_sweep_config(cfg, make_sim_model(job.base, cfg.space, job.zeno));
+  { const Sampler probe(cfg.sampler, cfg.space.dimension(), cfg.n, cfg.seed); }  // sampler limits
+  job.sweep = sweep_json(cfg, model_json(job.base, a.c));
+  job.toml = sim::to_toml(job.base);
+  job.baseline = a.baseline;
+  OutDir out(a.c.out, out_spec("sweep", job.sweep.dump(), job.toml, cfg.seed, describe_sweep(job.sweep, "a sweep"),
+                               a.c.force));
+  execute_sweep(job, out, a.c.out, a.threads, a.c.json);
 }
 
 struct MergeArgs {
@@ -347,6 +472,7 @@ struct FalsifyArgs {
 };
 
 void run_falsify_cmd(FalsifyArgs& a) {
+  FTAUDIT_THROW_UNLESS(!a.c.out.empty(), "out", "(missing)", "an output directory: --out DIR");
   a.budget = parse_count("budget", a.budget_text, 2, 10000000ULL, "an integer 2..10000000");
   a.seed = parse_count("seed", a.seed_text, 0, UINT64_MAX, "an integer 0..18446744073709551615");
   FTAUDIT_THROW_UNLESS(a.threads >= 0 && a.threads <= 1024, "threads", a.threads, "0 (all cores)..1024");
@@ -462,7 +588,10 @@ void register_cli(CLI::App& app) {
     sub->add_option("--observer-max", a->observer_hi, "largest |d~(0)|")->capture_default_str();
     sub->add_option("--observer-per-decade", a->observer_per_decade, "points per decade")->capture_default_str();
     sub->add_option("--t1-bound", a->t1_bound_text, "corrected T1 > 0 [s] (from `ftaudit bounds`) to compare with");
-    sub->callback([a] { run_sweep_cmd(*a); });
+    sub->add_option("--resume", a->resume,
+                    "continue the interrupted sweep in DIR (SIGINT/SIGTERM save its rows): the same bytes as an "
+                    "uninterrupted run");
+    sub->callback([a, sub] { run_sweep_cmd(*a, *sub); });
   }
   {
     auto a = std::make_shared<MergeArgs>();

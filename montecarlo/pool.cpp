@@ -21,7 +21,9 @@ unsigned resolve_threads(int requested) {
 
 std::exception_ptr parallel_for_index(std::uint64_t begin, std::uint64_t end, unsigned threads,
                                       const std::function<void(std::uint64_t)>& task,
-                                      const ProgressFn& progress) {
+                                      const ProgressFn& progress, const std::function<bool()>& stop,
+                                      std::uint64_t* finished_end) {
+  if (finished_end) *finished_end = end;
   if (end <= begin) return nullptr;
   const std::uint64_t total = end - begin;
   threads = std::max(1U, std::min<unsigned>(threads, static_cast<unsigned>(std::min<std::uint64_t>(total, 4096))));
@@ -36,6 +38,7 @@ std::exception_ptr parallel_for_index(std::uint64_t begin, std::uint64_t end, un
 
   auto worker = [&] {
     for (;;) {
+      if (stop && stop()) break;
       const std::uint64_t lo = next.fetch_add(chunk);
       if (lo >= end) break;
       const std::uint64_t hi = std::min(end, lo + chunk);
@@ -76,6 +79,7 @@ std::exception_ptr parallel_for_index(std::uint64_t begin, std::uint64_t end, un
     }
   }
   for (auto& t : pool) t.join();
+  if (finished_end) *finished_end = std::min(next.load(), end);
   if (progress && drawn_partial)  // the final line (ends the bar with a newline)
     progress(total, total, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   return first_err;

@@ -68,7 +68,8 @@ SweepRun run_sweep(const SweepConfig& cfg, const Model& model, const ProgressFn&
   run.table.set_keys = model.set_keys;
   run.table.metric_names = model.metric_names;
   for (const auto& c : cfg.space.coords) run.table.coord_names.push_back(c.name);
-  const std::uint64_t b = cfg.shard.begin(cfg.n), e = cfg.shard.end(cfg.n);
+  const std::uint64_t e = cfg.shard.end(cfg.n);
+  const std::uint64_t b = std::min(e, std::max(cfg.shard.begin(cfg.n), cfg.resume_from));
   const auto t0 = std::chrono::steady_clock::now();
   const std::clock_t c0 = std::clock();
   std::function<SampleRecord(std::uint64_t)> f = [&](std::uint64_t i) {
@@ -84,7 +85,12 @@ SweepRun run_sweep(const SweepConfig& cfg, const Model& model, const ProgressFn&
     r.status = std::move(res.status);
     return r;
   };
-  run.table.rows = parallel_map<SampleRecord>(b, e, run.threads, f, progress);
+  if (cfg.stop) {
+    run.table.rows = parallel_map_until<SampleRecord>(b, e, run.threads, f, progress, cfg.stop);
+    run.interrupted = b + run.table.rows.size() < e;
+  } else {
+    run.table.rows = parallel_map<SampleRecord>(b, e, run.threads, f, progress);
+  }
   run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   run.cpu_s = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
   return run;

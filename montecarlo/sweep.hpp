@@ -61,6 +61,12 @@ struct SweepConfig {
   int threads = 0;  ///< 0 = all cores
   Shard shard;
   SampleSpace space;
+  /// Resume: evaluate only [max(shard begin, resume_from), shard end) (the rows before it
+  /// exist already). Rows depend on their index only, so the union is the whole run.
+  std::uint64_t resume_from = 0;
+  /// Stop early (SIGINT/SIGTERM): no new sample starts once stop() is true; the rows are
+  /// then a prefix of the slice and SweepRun::interrupted is set.
+  std::function<bool()> stop;
 };
 
 struct SweepRun {
@@ -68,6 +74,7 @@ struct SweepRun {
   double wall_s = 0.0;
   double cpu_s = 0.0;  ///< process CPU time (all threads) during the sweep
   unsigned threads = 1;
+  bool interrupted = false;  ///< stopped before the end of the slice (rows: a prefix)
   double samples_per_s() const;
   /// Samples per CPU-second: the rate one uncontended core would give.
   double samples_per_cpu_s() const;

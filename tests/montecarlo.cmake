@@ -21,6 +21,11 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME montecarlo_cli_outdir_lock_manifest_and_bad_input_refused
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/outdir_test.py $<TARGET_FILE:ftaudit>)
   set_tests_properties(montecarlo_cli_outdir_lock_manifest_and_bad_input_refused PROPERTIES TIMEOUT 120)
+  # Issue 19: a sweep stopped by SIGINT/SIGTERM >= 20 times and resumed gives the same bytes.
+  add_test(NAME montecarlo_cli_sweep_killed_20_times_and_resumed_gives_the_same_bytes
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/resume_test.py $<TARGET_FILE:ftaudit> 20)
+  set_tests_properties(montecarlo_cli_sweep_killed_20_times_and_resumed_gives_the_same_bytes PROPERTIES
+                       TIMEOUT 180 RUN_SERIAL TRUE)
 endif()
 # Issue 19: a 4-shard sweep array + dependent merge on a real single-node Slurm cluster
 # (slurm-wlm, munge: `bash scripts/deps.sh --cluster`); skips outside CI when they are absent.

@@ -150,7 +150,9 @@ OutDir::OutDir(std::string dir, OutDirSpec spec) : dir_(std::move(dir)), spec_(s
       nlohmann::json old = nlohmann::json::parse(mtext, nullptr, false);
       const bool same_kind = old.is_object() && old.value("kind", std::string()) == spec_.kind;
       const bool same_run = same_kind && (spec_.identity.empty() || old.value("identity", std::string()) == spec_.identity);
-      if (same_run) {
+      if (same_run && spec_.resume) {
+        // An interrupted run continues: its files stay until they are rewritten.
+      } else if (same_run) {
         // A rerun of the same run: drop what the old run wrote, so nothing stale stays.
         if (old.contains("files") && old["files"].is_object())
           for (const auto& [rel, sha] : old["files"].items()) {

@@ -34,6 +34,7 @@ struct OutDirSpec {
   std::optional<std::uint64_t> seed;
   std::string describe;         ///< one line for refusals, e.g. "sweep n=200 seed=11 shard 0/1"
   bool force = false;           ///< clear a directory holding something else instead of refusing
+  bool resume = false;          ///< the same run continues: keep the files it holds
 };
 
 class OutDir {

@@ -1,0 +1,128 @@
+#!/usr/bin/env python3
+"""Issue 19: interrupted sweeps resume to the same bytes.
+
+A 20 000-sample sweep is started and stopped with SIGINT or SIGTERM at random points
+(>= 20 times; random delays, seeded), then continued with `ftaudit sweep --resume DIR`
+(which may be stopped again) until it completes. Asserts:
+  - every stopped run exits 128 + signal and leaves manifest.json with status interrupted,
+    its rows in samples.partial.csv (a prefix of the slice, matching the manifest digest);
+  - the completed directory's samples.csv, summary.json, sweep.json, scenario.toml are
+    byte-identical to an uninterrupted run, and samples.partial.csv is gone;
+  - mutated twin: a partial file edited after the stop is refused (exit 2, naming it);
+  - --resume of a complete run, and --resume with other sweep options, are refused (exit 2).
+Usage: resume_test.py path/to/ftaudit [kills]
+"""
+import hashlib
+import json
+import os
+import random
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+exe = sys.argv[1]
+kills_wanted = int(sys.argv[2]) if len(sys.argv) > 2 else 20
+tmp = tempfile.mkdtemp(prefix="ftaudit_resume_")
+fail = []
+SWEEP = ["sweep", "--n", "20000", "--seed", "5", "--sampler", "sobol", "--set", "sim.t_end=1", "--threads", "2"]
+FILES = ("samples.csv", "summary.json", "sweep.json", "scenario.toml")
+rng = random.Random(19)
+
+
+def read(p):
+    with open(p, "rb") as f:
+        return f.read()
+
+
+def manifest(d):
+    p = os.path.join(d, "manifest.json")
+    return json.loads(read(p)) if os.path.exists(p) else None
+
+
+ref = os.path.join(tmp, "ref")
+subprocess.run([exe] + SWEEP + ["--out", ref], check=True, capture_output=True)
+
+d = os.path.join(tmp, "killed")
+kills = attempts = 0
+done = False
+while not done and attempts < 200:
+    attempts += 1
+    m = manifest(d)
+    if m is None:
+        cmd = [exe] + SWEEP + ["--out", d]
+    elif m.get("status") == "interrupted":
+        cmd = [exe, "sweep", "--resume", d, "--threads", "2"]
+    else:
+        fail.append(f"attempt {attempts}: manifest status {m.get('status')!r} before a restart")
+        break
+    p = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    sig = signal.SIGINT if attempts % 2 else signal.SIGTERM
+    time.sleep(rng.uniform(0.02, 0.25) if kills < kills_wanted else 0)
+    if kills < kills_wanted and p.poll() is None:
+        p.send_signal(sig)
+        kills += 1
+    err = p.communicate()[1]
+    rc = p.returncode
+    if rc == 0:
+        done = True
+        break
+    m = manifest(d)
+    if rc == -sig:  # killed before main() installed the handlers: nothing may have changed
+        continue
+    if rc != 128 + sig:
+        fail.append(f"attempt {attempts}: exit {rc} after signal {int(sig)}: {err.strip()[:300]}")
+        break
+    if m is None or m.get("status") != "interrupted":
+        fail.append(f"attempt {attempts}: stopped run left manifest {m and m.get('status')!r}")
+        break
+    part = os.path.join(d, "samples.partial.csv")
+    if hashlib.sha256(read(part)).hexdigest() != m["files"].get("samples.partial.csv"):
+        fail.append(f"attempt {attempts}: samples.partial.csv does not match its digest")
+    rows = read(part).decode().splitlines()[1:]
+    if [int(r.split(",", 1)[0]) for r in rows] != list(range(len(rows))):
+        fail.append(f"attempt {attempts}: samples.partial.csv is not a prefix of the indices")
+    if m["resume"]["rows_done"] != len(rows):
+        fail.append(f"attempt {attempts}: manifest says {m['resume']['rows_done']} rows, file has {len(rows)}")
+if kills < kills_wanted:
+    fail.append(f"only {kills} kills landed (wanted {kills_wanted})")
+if not done:
+    fail.append(f"not complete after {attempts} attempts")
+else:
+    for f in FILES:
+        if read(os.path.join(d, f)) != read(os.path.join(ref, f)):
+            fail.append(f"{f} after {kills} kills and resumes differs from the uninterrupted run")
+    if os.path.exists(os.path.join(d, "samples.partial.csv")):
+        fail.append("samples.partial.csv left after completion")
+    if (manifest(d) or {}).get("status") != "complete":
+        fail.append("the resumed run's manifest is not complete")
+
+# refusals
+p = subprocess.run([exe, "sweep", "--resume", d], capture_output=True, text=True)
+if p.returncode != 2 or "status is complete" not in p.stderr:
+    fail.append(f"--resume of a complete run: exit {p.returncode}: {p.stderr.strip()}")
+p = subprocess.run([exe, "sweep", "--resume", d, "--seed", "3"], capture_output=True, text=True)
+if p.returncode != 2 or "--seed" not in p.stderr:
+    fail.append(f"--resume with --seed: exit {p.returncode}: {p.stderr.strip()}")
+# mutated twin: an edited partial file is refused
+e = os.path.join(tmp, "edited")
+p = subprocess.Popen([exe] + SWEEP + ["--out", e], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+time.sleep(0.4)
+p.send_signal(signal.SIGINT)
+p.wait()
+if (manifest(e) or {}).get("status") == "interrupted":
+    with open(os.path.join(e, "samples.partial.csv"), "a") as f:
+        f.write("\n")
+    p = subprocess.run([exe, "sweep", "--resume", e], capture_output=True, text=True)
+    if p.returncode != 2 or "samples.partial.csv" not in p.stderr:
+        fail.append(f"--resume of an edited partial file: exit {p.returncode}: {p.stderr.strip()}")
+else:
+    fail.append("the twin's sweep was not interrupted")
+
+shutil.rmtree(tmp)
+for f in fail:
+    print("FAIL:", f)
+print(f"resume_test: {kills} kills, {attempts} runs:", "FAILED" if fail else "passed")
+sys.exit(1 if fail else 0)
