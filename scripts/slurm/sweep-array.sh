@@ -6,7 +6,10 @@
 #
 # Submits one array job (tasks 0..N-1): task i runs
 #   ftaudit sweep SWEEP OPTIONS --shard i/N --threads T --out DIR/shard_i
-# and one merge job with --dependency=afterok:<array job>:
+# (a shard already complete is kept, an interrupted one -- scancel sends SIGTERM, and the
+# sweep saves its rows -- continues with `ftaudit sweep --resume`, so resubmitting the same
+# command after a cancellation redoes only what is missing) and one merge job with
+# --dependency=afterok:<array job>:
 #   ftaudit merge --out DIR/merged DIR/shard_*
 # Prints "array <id>" and "merge <id>"; with --wait, waits for the merge and exits with its
 # status. Logs: DIR/logs/. SWEEP OPTIONS must not contain --shard or --out.
@@ -34,7 +37,13 @@ command -v sbatch >/dev/null || { echo "sweep-array.sh: error: sbatch not found 
 mkdir -p "$out/logs"
 out=$(cd "$out" && pwd)
 q() { printf '%q ' "$@"; }
-sweep_cmd="$(q "$ftaudit" sweep "$@") --threads $threads --shard \${SLURM_ARRAY_TASK_ID}/$shards --out $(printf '%q' "$out")/shard_\${SLURM_ARRAY_TASK_ID}"
+# A shard whose manifest says complete is kept; one that says interrupted (scancel sends
+# SIGTERM: the sweep saves its rows) resumes; any other starts afresh.
+d="$(printf '%q' "$out")/shard_\${SLURM_ARRAY_TASK_ID}"
+sweep_cmd="d=$d; m=\"\$d/manifest.json\";
+if grep -q '\"status\": \"complete\"' \"\$m\" 2>/dev/null; then echo shard complete; exit 0; fi;
+if grep -q '\"status\": \"interrupted\"' \"\$m\" 2>/dev/null; then echo resuming; exec $(q "$ftaudit") sweep --resume \"\$d\" --threads $threads; fi;
+exec $(q "$ftaudit" sweep "$@") --threads $threads --shard \${SLURM_ARRAY_TASK_ID}/$shards --out \"\$d\"; "
 merge_inputs=""
 for ((i = 0; i < shards; ++i)); do merge_inputs+="$(q "$out/shard_$i")"; done
 merge_cmd="$(q "$ftaudit" merge --out "$out/merged") $merge_inputs"

@@ -2,7 +2,8 @@
 # A sweep on a real single-node Slurm cluster (issue 19): munged + slurmctld + slurmd on
 # localhost, configured under a temporary directory; scripts/slurm/sweep-array.sh submits a
 # 4-shard array of a 2 000-sample sweep and a merge job with --dependency=afterok; the merged
-# samples.csv and summary.json must be byte-identical to a single-machine run.
+# samples.csv and summary.json must be byte-identical to a single-machine run; a shard
+# cancelled with scancel and resubmitted resumes from its manifest to the same bytes.
 #   slurm_test.sh path/to/ftaudit SOURCE_DIR WORK_DIR
 # Exit 77 (CTest SKIP_RETURN_CODE) when slurm-wlm/munge are absent or we are not root, unless
 # the environment variable CI is set: then a missing cluster is a failure.
@@ -99,4 +100,27 @@ done
 if "$ftaudit" merge --out "$T/twin" "$T/cluster/shard_0" "$T/cluster/shard_1" "$T/cluster/shard_2" >/dev/null 2>&1; then
   fail "a merge of 3 of 4 shards was accepted"
 fi
-echo "slurm_test: passed (4 shards on $host, merged == single run)"
+
+# scancel + resubmit: a shard cancelled mid-way (SIGTERM) saves its rows and the same
+# submission again resumes it; the merged result equals a single-machine run.
+LONG=(--n 30000 --seed 9 --sampler sobol --set sim.t_end=1)
+sub=$(bash "$src/scripts/slurm/sweep-array.sh" --shards 1 --out "$T/cancel" --ftaudit "$ftaudit" -- "${LONG[@]}") \
+  || fail "submission of the sweep to cancel failed"
+array=$(awk '/^array/ {print $2}' <<<"$sub")
+for _ in $(seq 1 100); do
+  grep -q '"status": "running"' "$T/cancel/shard_0/manifest.json" 2>/dev/null && break
+  sleep 0.1
+done
+sleep 1
+scancel "$array"
+for _ in $(seq 1 100); do squeue -h 2>/dev/null | grep -q . || break; sleep 0.2; done
+grep -q '"status": "interrupted"' "$T/cancel/shard_0/manifest.json" ||
+  fail "the cancelled shard did not save an interrupted manifest: $(grep status "$T/cancel/shard_0/manifest.json" 2>&1)"
+timeout 120 bash "$src/scripts/slurm/sweep-array.sh" --shards 1 --out "$T/cancel" --ftaudit "$ftaudit" --wait \
+  -- "${LONG[@]}" || fail "the resubmitted sweep did not complete"
+grep -q resuming "$T/cancel/logs/shard_0.out" || fail "the resubmitted shard did not resume"
+"$ftaudit" sweep "${LONG[@]}" --threads 2 --out "$T/single_long" >/dev/null || fail "single-machine sweep failed"
+for f in samples.csv summary.json; do
+  cmp -s "$T/single_long/$f" "$T/cancel/merged/$f" || fail "cancelled-and-resumed $f differs from the single run"
+done
+echo "slurm_test: passed (4 shards on $host, merged == single run; a cancelled shard resumed to the same bytes)"
