@@ -27,6 +27,12 @@ if(Python3_Interpreter_FOUND)
   set_tests_properties(montecarlo_cli_sweep_killed_20_times_and_resumed_gives_the_same_bytes PROPERTIES
                        TIMEOUT 180 RUN_SERIAL TRUE)
 endif()
+# Issue 19: docs/reliability.md's table (input class -> exit code -> message) comes from runs.
+add_test(NAME docs_reliability_table_is_generated
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/reliability_table.py --ftaudit $<TARGET_FILE:ftaudit> --check)
+add_test(NAME docs_reliability_table_check_rejects_an_input_made_valid
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/reliability_table.py --ftaudit $<TARGET_FILE:ftaudit> --check --perturb)
+set_tests_properties(docs_reliability_table_check_rejects_an_input_made_valid PROPERTIES WILL_FAIL TRUE)
 # Issue 19: a 4-shard sweep array + dependent merge on a real single-node Slurm cluster
 # (slurm-wlm, munge: `bash scripts/deps.sh --cluster`); skips outside CI when they are absent.
 add_test(NAME cluster_slurm_array_merge_equals_single_run
