@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -102,6 +103,12 @@ void atomic_write(const fs::path& target, const std::string& text) {
 }
 
 void clear_dir(const fs::path& dir) {
+  // --force never clears the root, the home directory or the working directory.
+  std::error_code guard;
+  const fs::path abs = fs::weakly_canonical(fs::absolute(dir), guard);
+  const char* home = std::getenv("HOME");
+  if (abs == abs.root_path() || (home && fs::equivalent(abs, home, guard)) || fs::equivalent(abs, fs::current_path(), guard))
+    throw InvalidParameter("out", dir.string(), "with --force, a directory other than /, $HOME and the working directory");
   for (const auto& e : fs::directory_iterator(dir)) {
     if (e.path().filename() == kLock) continue;
     std::error_code ec;

@@ -136,6 +136,16 @@ od = path("other")
 os.makedirs(od)
 open(os.path.join(od, "notes.txt"), "w").write("mine\n")
 run(["simulate", "--set", "sim.t_end=0.3", "--out", od], code=2, what="simulate --out a directory of other files")
+# --force never clears the working directory (twin: a named directory is cleared)
+cw = path("cwd")
+os.makedirs(cw)
+open(os.path.join(cw, "keep.txt"), "w").write("x\n")
+p = subprocess.run([exe, "sweep", "--n", "4", "--force", "--out", "."] + FAST, cwd=cw, capture_output=True, text=True)
+if p.returncode != 2 or not os.path.exists(os.path.join(cw, "keep.txt")):
+    fail.append(f"sweep --force --out . cleared the working directory (exit {p.returncode})")
+run(["sweep", "--n", "4", "--force", "--out", cw] + FAST, what="sweep --force into a named directory")
+if os.path.exists(os.path.join(cw, "keep.txt")):
+    fail.append("--force did not clear a named directory of other files")
 # [7] a rerun without --baseline drops the old baseline/
 bd = path("baseline")
 run(["sweep", "--n", "6", "--baseline", "--out", bd] + FAST)
