@@ -26,7 +26,7 @@ import subprocess
 import sys
 import tempfile
 
-exe = sys.argv[1]
+exe = os.path.abspath(sys.argv[1])
 tmp = tempfile.mkdtemp(prefix="ftaudit_outdir_")
 fail = []
 FAST = ["--threads", "1", "--set", "sim.t_end=0.3", "--sampler", "lhs"]
