@@ -72,12 +72,6 @@ inline bool parse_u64(const std::string& t, std::uint64_t& out) {
   return ec == std::errc() && p == t.data() + t.size();
 }
 
-/// x cut to at most n characters, with a note of the full length ("... (10485760 characters)").
-inline std::string truncate_text(const std::string& x, std::size_t n = 200) {
-  if (x.size() <= n) return x;
-  return x.substr(0, n) + "... (" + std::to_string(x.size()) + " characters)";
-}
-
 /// Levenshtein distance (insertions, deletions, substitutions) between a and b.
 inline std::size_t edit_distance(std::string_view a, std::string_view b) {
   std::vector<std::size_t> row(b.size() + 1);

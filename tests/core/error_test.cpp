@@ -17,6 +17,15 @@ TEST(Error, ThrowUnlessNamesFieldValueAndRange) {
   }
 }
 
+// Issue 19: a huge value is cut to 200 characters with its length; a short one is kept whole.
+TEST(Error, AHugeValueIsCutTo200CharactersWithItsLength) {
+  const ftaudit::InvalidParameter big("sim.monitor", std::string(10 * 1024 * 1024, 'x'), "continuous | sampled");
+  EXPECT_EQ(big.value(), std::string(200, 'x') + "... (10485760 characters)");
+  EXPECT_LT(std::string(big.what()).size(), 400U);
+  const ftaudit::InvalidParameter small("n", std::string(200, '9'), "1..1e9");
+  EXPECT_EQ(small.value(), std::string(200, '9'));
+}
+
 TEST(Error, ThrowUnlessPassesWhenConditionHolds) {
   EXPECT_NO_THROW(FTAUDIT_THROW_UNLESS(true, "v", 0.5, "(0, 1)"));
 }

@@ -59,6 +59,42 @@ TEST(Text, ParseDoubleAcceptsOnlyAWholeNumber) {
   EXPECT_FALSE(parse_double("abc", x));
 }
 
+// Issue 19: hex floats, leading blanks and underflow (1e-400 -> 0) are refused; the twin
+// (the same digits in decimal, a tiny but normal number) is accepted.
+TEST(Text, ParseDoubleRefusesHexBlanksAndUnderflow) {
+  double x = 0.0;
+  EXPECT_FALSE(parse_double("0x10", x));
+  EXPECT_FALSE(parse_double("0x1p3", x));
+  EXPECT_FALSE(parse_double(" 1", x));
+  EXPECT_FALSE(parse_double("1e-400", x));
+  EXPECT_TRUE(parse_double("16", x));
+  EXPECT_TRUE(parse_double("1e-300", x));
+  EXPECT_TRUE(parse_double("0", x));
+  EXPECT_EQ(x, 0.0);
+}
+
+TEST(Text, ParseU64TakesDigitsOnlyWithoutWrapOrSaturation) {
+  std::uint64_t n = 0;
+  EXPECT_TRUE(parse_u64("18446744073709551615", n));
+  EXPECT_EQ(n, UINT64_MAX);
+  EXPECT_FALSE(parse_u64("18446744073709551616", n));
+  EXPECT_FALSE(parse_u64("99999999999999999999999", n));
+  EXPECT_FALSE(parse_u64("-1", n));
+  EXPECT_FALSE(parse_u64("+1", n));
+  EXPECT_FALSE(parse_u64("0x10", n));
+  EXPECT_FALSE(parse_u64("1e8", n));
+  EXPECT_FALSE(parse_u64("", n));
+  EXPECT_TRUE(parse_u64("007", n));
+  EXPECT_EQ(n, 7U);
+}
+
+TEST(Text, EditDistanceCountsInsertionsDeletionsAndSubstitutions) {
+  EXPECT_EQ(edit_distance("", ""), 0U);
+  EXPECT_EQ(edit_distance("kitten", "sitting"), 3U);
+  EXPECT_EQ(edit_distance("sim.tend", "sim.t_end"), 1U);
+  EXPECT_EQ(edit_distance("abc", ""), 3U);
+}
+
 TEST(Text, ParseLongAcceptsOnlyAWholeDecimalInteger) {
   long n = 0;
   EXPECT_TRUE(parse_long("-42", n));
