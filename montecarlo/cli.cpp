@@ -15,6 +15,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "montecarlo/checks.hpp"
@@ -25,6 +26,8 @@
 #include "montecarlo/sweep.hpp"
 #include "src/core/cli.hpp"
 #include "src/core/error.hpp"
+#include "src/core/interrupt.hpp"
+#include "src/core/out_dir.hpp"
 #include "src/core/provenance.hpp"
 #include "src/core/text.hpp"
 #include "src/scenario/scenario.hpp"
@@ -40,12 +43,32 @@ struct Common {
   std::vector<std::string> ranges;
   double margin = 0.01;
   std::string settle_metric = "band_1pct_s";
+  std::string t_bound_text;  // as typed; "" = no bound
   double t_bound = std::nan("");
   double zeno_window = 1e-3;
   std::size_t zeno_max_events = 200;
   std::string out;
+  bool force = false;
   bool json = false;
 };
+
+/// A whole decimal number in [lo, hi], reported as typed otherwise (no wrapping of -1, no
+/// saturation of 99999999999999999999999, no hex).
+std::uint64_t parse_count(const std::string& field, const std::string& text, std::uint64_t lo, std::uint64_t hi,
+                          const std::string& allowed) {
+  std::uint64_t v = 0;
+  if (!parse_u64(text, v) || v < lo || v > hi) throw InvalidParameter(field, text, allowed);
+  return v;
+}
+
+/// An optional time bound: "" = none; otherwise a finite number > 0 (nan, inf, 0, -1 refused).
+double parse_bound(const std::string& field, const std::string& text) {
+  if (text.empty()) return std::nan("");
+  double v = 0;
+  if (!parse_double(text, v) || !std::isfinite(v) || v <= 0)
+    throw InvalidParameter(field, text, "a finite number of seconds > 0 (omit the option for no bound)");
+  return v;
+}
 
 void add_common(CLI::App* sub, Common& c) {
   sub->add_option("--example", c.example, "numerical | robot-arm")->capture_default_str();
@@ -58,24 +81,36 @@ void add_common(CLI::App* sub, Common& c) {
                   "NAME=off drops a coordinate (repeatable)");
   sub->add_option("--margin", c.margin, "relative margin kept inside the barrier for e1(0), e2(0)")->capture_default_str();
   sub->add_option("--settle-metric", c.settle_metric, "band_5pct_s | band_1pct_s | band_05pct_s")->capture_default_str();
-  sub->add_option("--t-bound", c.t_bound, "corrected settling-time bound T (from `ftaudit bounds`) to compare with");
+  sub->add_option("--t-bound", c.t_bound_text,
+                  "corrected settling-time bound T > 0 [s] (from `ftaudit bounds`) to compare with");
   sub->add_option("--zeno-window", c.zeno_window, "Zeno rule: window length [s]")->capture_default_str();
   sub->add_option("--zeno-max-events", c.zeno_max_events, "Zeno rule: max events per window")->capture_default_str();
-  sub->add_option("--out", c.out, "output directory")->required();
+  sub->add_option("--out", c.out, "output directory (locked while the run writes it; required)");
+  sub->add_flag("--force", c.force, "clear --out first when it holds another run or other files");
   sub->add_flag("--json", c.json, "print the summary as JSON on stdout");
 }
 
-/// Fails with InvalidParameter before any work when the output directory cannot be created.
-void prepare_out(const std::string& dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  FTAUDIT_THROW_UNLESS(!ec && std::filesystem::is_directory(dir), "out", dir, "a writable directory");
-  const std::string probe = dir + "/.ftaudit_write_probe";
-  { std::ofstream f(probe); FTAUDIT_THROW_UNLESS(static_cast<bool>(f), "out", dir, "a writable directory"); }
-  std::filesystem::remove(probe, ec);
+/// The spec of an output directory: its kind, what identifies the run, and a description.
+OutDirSpec out_spec(const std::string& kind, const std::string& defining_text, const std::string& toml,
+                    std::optional<std::uint64_t> seed, const std::string& describe, bool force) {
+  OutDirSpec o;
+  o.kind = kind;
+  o.identity = digest_of(defining_text + "\n" + toml);
+  o.scenario_sha256 = digest_of(toml);
+  o.seed = seed;
+  o.describe = describe;
+  o.force = force;
+  return o;
 }
 
-sim::Scenario base_scenario(const Common& c) {
+std::string describe_sweep(const nlohmann::json& sweep, const std::string& what) {
+  return what + " (n " + sweep.at("n").dump() + ", sampler " + sweep.at("sampler").get<std::string>() + ", seed " +
+         sweep.at("seed").dump() + ", shard " + sweep.at("shard").at("index").dump() + "/" +
+         sweep.at("shard").at("count").dump() + ")";
+}
+
+sim::Scenario base_scenario(Common& c) {
+  c.t_bound = parse_bound("t-bound", c.t_bound_text);
   sim::Scenario s = sim::default_scenario(sim::parse_example(c.example));
   apply_sweep_defaults(s);  // sampled, dopri5, radau5 observer, splice (docs/performance.md)
   if (!c.scenario_file.empty()) s = sim::load_scenario_toml(c.scenario_file, s);
@@ -178,6 +213,7 @@ void emit(const nlohmann::json& s, bool json) {
 
 struct SweepArgs {
   Common c;
+  std::string n_text = "1000", seed_text = "1", t1_bound_text;
   std::uint64_t n = 1000;
   std::string sampler = "sobol";
   std::uint64_t seed = 1;
@@ -188,21 +224,27 @@ struct SweepArgs {
   double observer_lo = 1e-3, observer_hi = 1e9;
   int observer_per_decade = 2;
   double t1_bound = std::nan("");
+  std::string resume;  ///< --resume DIR
 };
 
-void run_observer(const SweepArgs& a) {
+void run_observer(SweepArgs& a) {
   const sim::Scenario base = base_scenario(a.c);
-  prepare_out(a.c.out);
   ObserverSweepConfig oc;
   oc.lo = a.observer_lo;
   oc.hi = a.observer_hi;
   oc.per_decade = a.observer_per_decade;
   if (std::isfinite(a.t1_bound)) oc.t1_bound_s = a.t1_bound;
+  check_observer_config(base, oc);
+  const std::string toml = sim::to_toml(base);
+  const nlohmann::json defining = {{"lo", format_number(oc.lo)}, {"hi", format_number(oc.hi)},
+                                   {"per_decade", oc.per_decade}, {"t1_bound", a.t1_bound_text}};
+  OutDir out(a.c.out, out_spec("observer", defining.dump(), toml, std::nullopt, "an observer sweep " + defining.dump(),
+                               a.c.force));
   auto j = observer_sweep(base, oc);
   j["provenance"] = provenance_json();
-  std::filesystem::create_directories(a.c.out);
-  write_text_file(a.c.out + "/observer.json", j.dump(2) + "\n");
-  write_text_file(a.c.out + "/scenario.toml", sim::to_toml(base));
+  out.write("observer.json", j.dump(2) + "\n");
+  out.write("scenario.toml", toml);
+  out.finish("complete");
   if (a.c.json) {
     std::cout << j.dump(2) << "\n";
   } else {
@@ -213,70 +255,206 @@ void run_observer(const SweepArgs& a) {
   }
 }
 
-void run_sweep_cmd(const SweepArgs& a) {
-  if (a.observer) return run_observer(a);
-  check_settle_metric(a.c.settle_metric);
-  const sim::Scenario base = base_scenario(a.c);
+/// What a sweep needs to run (or to continue): built from the options, or from the
+/// directory of an interrupted sweep (--resume).
+struct SweepJob {
   SweepConfig cfg;
-  cfg.n = a.n;
-  cfg.sampler = parse_sampler(a.sampler);
-  cfg.seed = a.seed;
-  cfg.threads = a.threads;
-  cfg.shard = Shard::parse(a.shard);
-  cfg.space = admissible_space(base, a.c.margin);
-  apply_ranges(cfg.space, a.c.ranges, base);
-  FTAUDIT_THROW_UNLESS(!(a.baseline && cfg.shard.count > 1), "baseline", "with --shard",
-                       "an unsharded sweep (run the baseline as its own sweep with --set control.design=finite-time)");
-  const auto zeno = zeno_options(a.c);
-  const Model model = make_sim_model(base, cfg.space, zeno);
-  { const Sampler probe(cfg.sampler, cfg.space.dimension(), cfg.n, cfg.seed); }  // sampler limits
-  prepare_out(a.c.out);
-  const auto run = run_sweep(cfg, model, terminal_progress("sweep"));
-  const auto sweep = sweep_json(cfg, model_json(base, a.c));
-  write_sweep_dir(a.c.out, run.table, sweep, sim::to_toml(base));
-  auto s = full_summary(run.table, sweep, summary_options(base, a.c, ""));
-  if (a.baseline) {
-    sim::Scenario ft = base;
+  sim::Scenario base;
+  ZenoOptions zeno;
+  nlohmann::json sweep;
+  std::string toml;
+  bool baseline = false;
+  std::vector<SampleRecord> done;  ///< rows of an interrupted run, a prefix of the slice
+};
+
+constexpr const char* kPartial = "samples.partial.csv";
+
+[[noreturn]] void stop_interrupted(OutDir& out, const SweepJob& job, const SweepTable& rows, const std::string& dir) {
+  std::ostringstream csv;
+  write_csv(csv, rows);
+  out.write("sweep.json", job.sweep.dump(2) + "\n");
+  out.write("scenario.toml", job.toml);
+  out.write(kPartial, csv.str());
+  const std::uint64_t b = job.cfg.shard.begin(job.cfg.n), e = job.cfg.shard.end(job.cfg.n);
+  out.finish("interrupted", {{"baseline", job.baseline},
+                             {"resume", {{"rows_done", rows.rows.size()}, {"rows_total", e - b},
+                                         {"next_index", b + rows.rows.size()},
+                                         {"command", "ftaudit sweep --resume " + dir}}}});
+  const int sig = interrupt_requested();
+  throw CommandFailed("sweep interrupted by signal " + std::to_string(sig) + " after " +
+                          std::to_string(rows.rows.size()) + " of " + std::to_string(e - b) +
+                          " samples; the rows are in " + dir + "/" + kPartial + "; continue with: ftaudit sweep --resume " +
+                          dir,
+                      static_cast<ExitCode>(128 + sig));
+}
+
+void execute_sweep(SweepJob& job, OutDir& out, const std::string& dir, int threads, bool json) {
+  job.cfg.threads = threads;
+  job.cfg.stop = [] { return interrupt_requested() != 0; };
+  job.cfg.resume_from = job.cfg.shard.begin(job.cfg.n) + job.done.size();
+  const Model model = make_sim_model(job.base, job.cfg.space, job.zeno);
+  auto run = run_sweep(job.cfg, model, terminal_progress("sweep"));
+  std::vector<SampleRecord> rows = std::move(job.done);
+  for (auto& r : run.table.rows) rows.push_back(std::move(r));
+  run.table.rows = std::move(rows);
+  if (run.interrupted) stop_interrupted(out, job, run.table, dir);
+  nlohmann::json s = full_summary(run.table, job.sweep, summary_options_from(job.sweep.at("model"), ""));
+  nlohmann::json bs;
+  SweepTable btable;
+  nlohmann::json bsweep = job.sweep;
+  sim::Scenario ft = job.base;
+  if (job.baseline) {
     sim::set_value(ft, "control.design", "finite-time");
-    const Model bm = make_sim_model(ft, cfg.space, zeno);
-    const auto brun = run_sweep(cfg, bm, terminal_progress("baseline"));
-    const std::string bdir = a.c.out + "/baseline";
-    const auto bsweep = sweep_json(cfg, model_json(ft, a.c));
-    write_sweep_dir(bdir, brun.table, bsweep, sim::to_toml(ft));
-    auto bs = full_summary(brun.table, bsweep, summary_options(ft, a.c, ""));
-    write_text_file(bdir + "/summary.json", bs.dump(2) + "\n");
+    bsweep["model"]["design"] = "finite-time";
+    SweepConfig bcfg = job.cfg;
+    bcfg.resume_from = 0;
+    auto brun = run_sweep(bcfg, make_sim_model(ft, bcfg.space, job.zeno), terminal_progress("baseline"));
+    if (brun.interrupted) stop_interrupted(out, job, run.table, dir);  // the baseline restarts on resume
+    btable = std::move(brun.table);
+    bs = full_summary(btable, bsweep, summary_options_from(bsweep.at("model"), ""));
     s["baseline"] = {{"design", "finite-time"},
                      {"dir", "DIR/baseline"},
                      {"settling_time_s", bs["settling_time_s"]},
                      {"controller_independence", bs["checks"].value("controller_independence", nlohmann::json())}};
   }
-  write_text_file(a.c.out + "/summary.json", s.dump(2) + "\n");
+  write_sweep_dir(out, "", run.table, job.sweep, job.toml);
+  if (job.baseline) {
+    write_sweep_dir(out, "baseline", btable, bsweep, sim::to_toml(ft));
+    out.write("baseline/summary.json", bs.dump(2) + "\n");
+  }
+  out.write("summary.json", s.dump(2) + "\n");
   const nlohmann::json runinfo = {{"samples", run.table.rows.size()}, {"wall_s", run.wall_s},
                                   {"samples_per_s", run.samples_per_s()}, {"threads", run.threads},
                                   {"cpu_s", run.cpu_s}, {"samples_per_cpu_s", run.samples_per_cpu_s()},
                                   {"provenance", provenance_json()}};
-  write_text_file(a.c.out + "/run.json", runinfo.dump(2) + "\n");
-  s = with_dir(s, a.c.out);
+  out.write("run.json", runinfo.dump(2) + "\n");
+  std::error_code ec;
+  std::filesystem::remove(std::filesystem::path(dir) / kPartial, ec);
+  out.finish("complete", {{"samples", run.table.rows.size()}, {"baseline", job.baseline}});
+  s = with_dir(s, dir);
   s["samples_per_s"] = run.samples_per_s();
   s["wall_s"] = run.wall_s;
   s["threads"] = run.threads;
   s["cpu_s"] = run.cpu_s;
   s["samples_per_cpu_s"] = run.samples_per_cpu_s();
-  emit(s, a.c.json);
+  emit(s, json);
+}
+
+/// The job of an interrupted sweep, rebuilt from its directory (sweep.json, scenario.toml,
+/// samples.partial.csv, all checked against manifest.json).
+SweepJob job_from_dir(const std::string& dir) {
+  const std::string want = "the directory of an interrupted sweep (manifest.json with status interrupted)";
+  nlohmann::json m;
+  try {
+    m = nlohmann::json::parse(read_text_file(dir + "/manifest.json"));
+  } catch (const std::exception&) {
+    throw InvalidParameter("resume", dir, want + "; it has no readable manifest.json");
+  }
+  const std::string status = m.value("status", std::string("?"));
+  FTAUDIT_THROW_UNLESS(m.value("kind", std::string()) == "sweep", "resume", dir,
+                       want + "; it holds " + m.value("describe", std::string("another run")));
+  FTAUDIT_THROW_UNLESS(status == "interrupted", "resume", dir,
+                       want + "; its status is " + status +
+                           (status == "running" ? " (killed without a chance to save: rerun it with --force)" : ""));
+  verify_manifest(dir, {"sweep.json", "scenario.toml", kPartial});
+  SweepJob job;
+  job.sweep = nlohmann::json::parse(read_text_file(dir + "/sweep.json"));
+  job.toml = read_text_file(dir + "/scenario.toml");
+  job.baseline = m.value("baseline", false);
+  const auto& model = job.sweep.at("model");
+  job.base = sim::parse_scenario_toml(job.toml, sim::default_scenario(sim::parse_example(model.at("example").get<std::string>())),
+                                      dir + "/scenario.toml");
+  FTAUDIT_THROW_UNLESS(sim::to_toml(job.base) == job.toml, dir + "/scenario.toml", "not reproduced by its own reading",
+                       "a scenario.toml written by ftaudit sweep");
+  job.cfg.n = job.sweep.at("n").get<std::uint64_t>();
+  job.cfg.sampler = parse_sampler(job.sweep.at("sampler").get<std::string>());
+  job.cfg.seed = job.sweep.at("seed").get<std::uint64_t>();
+  job.cfg.shard.index = job.sweep.at("shard").at("index").get<std::uint64_t>();
+  job.cfg.shard.count = job.sweep.at("shard").at("count").get<std::uint64_t>();
+  for (const auto& c : job.sweep.at("space"))
+    job.cfg.space.coords.push_back({c.at("name").get<std::string>(), parse_number(c.at("lo").get<std::string>(), "sweep.json"),
+                                    parse_number(c.at("hi").get<std::string>(), "sweep.json")});
+  job.zeno.window_s = parse_number(model.at("zeno").at("window_s").get<std::string>(), "sweep.json");
+  job.zeno.max_events = model.at("zeno").at("max_events").get<std::size_t>();
+  FTAUDIT_THROW_UNLESS(sweep_json(job.cfg, model) == job.sweep, dir + "/sweep.json", "not reproduced by its own reading",
+                       "a sweep.json written by ftaudit sweep");
+  std::istringstream csv(read_text_file(dir + "/" + kPartial));
+  SweepTable t = read_csv(csv, dir + "/" + kPartial);
+  const std::uint64_t b = job.cfg.shard.begin(job.cfg.n), e = job.cfg.shard.end(job.cfg.n);
+  for (std::size_t k = 0; k < t.rows.size(); ++k)
+    FTAUDIT_THROW_UNLESS(t.rows[k].index == b + k && t.rows[k].index < e, dir + "/" + kPartial,
+                         "row " + std::to_string(k) + " has index " + std::to_string(t.rows[k].index),
+                         "the indices " + std::to_string(b) + ", " + std::to_string(b + 1) + ", ... in order");
+  job.done = std::move(t.rows);
+  return job;
+}
+
+void run_sweep_cmd(SweepArgs& a, const CLI::App& sub) {
+  // From here on SIGINT/SIGTERM only ask to stop: a signal during validation or while the
+  // directory is taken stops the sweep before its first sample, with a manifest saying so.
+  install_interrupt_handlers();
+  if (!a.resume.empty()) {
+    for (const auto* opt : sub.get_options())
+      FTAUDIT_THROW_UNLESS(opt->count() == 0 || opt->check_name("--resume") || opt->check_name("--threads") ||
+                               opt->check_name("--json") || opt->check_name("--help"),
+                           "resume", opt->get_name() + " given",
+                           "--resume DIR alone (with --threads, --json): the rest comes from DIR");
+    FTAUDIT_THROW_UNLESS(a.threads >= 0 && a.threads <= 1024, "threads", a.threads, "0 (all cores)..1024");
+    SweepJob job = job_from_dir(a.resume);
+    OutDirSpec spec = out_spec("sweep", job.sweep.dump(), job.toml, job.cfg.seed, describe_sweep(job.sweep, "a sweep"), false);
+    spec.resume = true;
+    OutDir out(a.resume, spec);
+    return execute_sweep(job, out, a.resume, a.threads, a.c.json);
+  }
+  FTAUDIT_THROW_UNLESS(!a.c.out.empty(), "out", "(missing)", "an output directory: --out DIR (or --resume DIR)");
+  a.t1_bound = parse_bound("t1-bound", a.t1_bound_text);
+  a.n = parse_count("n", a.n_text, 1, 1000000000ULL, "an integer 1..1000000000");
+  a.seed = parse_count("seed", a.seed_text, 0, UINT64_MAX, "an integer 0..18446744073709551615");
+  if (a.observer) return run_observer(a);
+  check_settle_metric(a.c.settle_metric);
+  SweepJob job;
+  job.base = base_scenario(a.c);
+  SweepConfig& cfg = job.cfg;
+  cfg.n = a.n;
+  cfg.sampler = parse_sampler(a.sampler);
+  cfg.seed = a.seed;
+  cfg.threads = a.threads;
+  cfg.shard = Shard::parse(a.shard);
+  cfg.space = admissible_space(job.base, a.c.margin);
+  apply_ranges(cfg.space, a.c.ranges, job.base);
+  FTAUDIT_THROW_UNLESS(!(a.baseline && cfg.shard.count > 1), "baseline", "with --shard",
+                       "an unsharded sweep (run the baseline as its own sweep with --set control.design=finite-time)");
+  job.zeno = zeno_options(a.c);
+  check_sweep_config(cfg, make_sim_model(job.base, cfg.space, job.zeno));
+  { const Sampler probe(cfg.sampler, cfg.space.dimension(), cfg.n, cfg.seed); }  // sampler limits
+  job.sweep = sweep_json(cfg, model_json(job.base, a.c));
+  job.toml = sim::to_toml(job.base);
+  job.baseline = a.baseline;
+  OutDir out(a.c.out, out_spec("sweep", job.sweep.dump(), job.toml, cfg.seed, describe_sweep(job.sweep, "a sweep"),
+                               a.c.force));
+  execute_sweep(job, out, a.c.out, a.threads, a.c.json);
 }
 
 struct MergeArgs {
   std::vector<std::string> inputs;
   std::string out;
+  bool force = false;
   bool json = false;
 };
 
 void run_merge_cmd(const MergeArgs& a) {
   auto m = merge_sweeps(a.inputs);
-  prepare_out(a.out);
-  write_sweep_dir(a.out, m.table, m.sweep, m.scenario_toml);
+  for (const auto& in : a.inputs) {
+    std::error_code ec;
+    FTAUDIT_THROW_UNLESS(!std::filesystem::equivalent(in, a.out, ec), "out", a.out,
+                         "a directory other than the shard " + in);
+  }
+  OutDir out(a.out, out_spec("merge", m.sweep.dump(), m.scenario_toml, m.sweep.at("seed").get<std::uint64_t>(),
+                             describe_sweep(m.sweep, "a merge of a sweep"), a.force));
+  write_sweep_dir(out, "", m.table, m.sweep, m.scenario_toml);
   auto s = full_summary(m.table, m.sweep, summary_options_from(m.sweep.at("model"), ""));
-  write_text_file(a.out + "/summary.json", s.dump(2) + "\n");
+  out.write("summary.json", s.dump(2) + "\n");
+  out.finish("complete", {{"samples", m.table.rows.size()}, {"merged_from", a.inputs}});
   s = with_dir(s, a.out);
   s["merged_from"] = a.inputs;
   emit(s, a.json);
@@ -286,13 +464,18 @@ struct FalsifyArgs {
   Common c;
   std::string objective = "margin";
   std::string algorithm = "GN_DIRECT_L";
+  std::string budget_text = "200", seed_text = "1";
   std::uint64_t budget = 200;
   std::uint64_t seed = 1;
   std::string mc_sampler = "sobol";
   int threads = 0;
 };
 
-void run_falsify_cmd(const FalsifyArgs& a) {
+void run_falsify_cmd(FalsifyArgs& a) {
+  FTAUDIT_THROW_UNLESS(!a.c.out.empty(), "out", "(missing)", "an output directory: --out DIR");
+  a.budget = parse_count("budget", a.budget_text, 2, 10000000ULL, "an integer 2..10000000");
+  a.seed = parse_count("seed", a.seed_text, 0, UINT64_MAX, "an integer 0..18446744073709551615");
+  FTAUDIT_THROW_UNLESS(a.threads >= 0 && a.threads <= 1024, "threads", a.threads, "0 (all cores)..1024");
   check_settle_metric(a.c.settle_metric);
   const sim::Scenario base = base_scenario(a.c);
   FalsifyConfig fc;
@@ -304,24 +487,28 @@ void run_falsify_cmd(const FalsifyArgs& a) {
   fc.space = admissible_space(base, a.c.margin);
   apply_ranges(fc.space, a.c.ranges, base);
   const Model model = make_sim_model(base, fc.space, zeno_options(a.c));
-  prepare_out(a.c.out);
+  check_falsify_config(fc);
+  const auto mc_sampler = parse_sampler(a.mc_sampler);
+  const std::string toml = sim::to_toml(base);
+  nlohmann::json fsweep = {{"falsify", {{"objective", to_string(fc.objective)}, {"algorithm", fc.algorithm},
+                                         {"budget", fc.budget}, {"seed", fc.seed}}},
+                           {"model", model_json(base, a.c)}};
+  OutDir out(a.c.out, out_spec("falsify", fsweep.dump() + a.mc_sampler, toml, fc.seed,
+                               "a falsification " + fsweep["falsify"].dump(), a.c.force));
   const auto fr = falsify(fc, model);
   // Monte Carlo at the same number of simulations.
   SweepConfig mc;
   mc.n = std::max<std::uint64_t>(1, fr.evaluations.rows.size());
-  mc.sampler = parse_sampler(a.mc_sampler);
+  mc.sampler = mc_sampler;
   mc.seed = a.seed;
   mc.threads = a.threads;
   mc.space = fc.space;
   const auto mrun = run_sweep(mc, model, terminal_progress("monte-carlo"));
   const std::string mdir = a.c.out + "/montecarlo";
   const auto msweep = sweep_json(mc, model_json(base, a.c));
-  write_sweep_dir(mdir, mrun.table, msweep, sim::to_toml(base));
+  write_sweep_dir(out, "montecarlo", mrun.table, msweep, toml);
   // The optimiser's evaluations: replayable like a sweep.
-  nlohmann::json fsweep = {{"falsify", {{"objective", to_string(fc.objective)}, {"algorithm", fc.algorithm},
-                                         {"budget", fc.budget}, {"seed", fc.seed}}},
-                           {"model", model_json(base, a.c)}};
-  write_sweep_dir(a.c.out, fr.evaluations, fsweep, sim::to_toml(base));
+  write_sweep_dir(out, "", fr.evaluations, fsweep, toml);
   const auto mb = best_of(fc.objective, mrun.table, fc.settle_metric);
   auto describe = [&](const SweepTable& t, std::uint64_t idx, double f, const std::string& dir) {
     nlohmann::json j;
@@ -369,7 +556,8 @@ void run_falsify_cmd(const FalsifyArgs& a) {
   j["summary_of_evaluations"] = summarize(fr.evaluations, summary_options(base, a.c, a.c.out));
   j["model"] = model_json(base, a.c);
   j["provenance"] = provenance_json();
-  write_text_file(a.c.out + "/falsify.json", j.dump(2) + "\n");
+  out.write("falsify.json", j.dump(2) + "\n");
+  out.finish("complete");
   j["wall_s"] = fr.wall_s + mrun.wall_s;
   if (a.c.json) {
     std::cout << j.dump(2) << "\n";
@@ -389,9 +577,9 @@ void register_cli(CLI::App& app) {
     auto a = std::make_shared<SweepArgs>();
     auto* sub = app.add_subcommand("sweep", "Monte Carlo sweep over the admissible initial set (Theorem 2)");
     add_common(sub, a->c);
-    sub->add_option("--n", a->n, "number of samples")->capture_default_str();
+    sub->add_option("--n", a->n_text, "number of samples, 1..1e9")->capture_default_str();
     sub->add_option("--sampler", a->sampler, "uniform | lhs | sobol")->capture_default_str();
-    sub->add_option("--seed", a->seed, "seed (samples depend on (seed, index) only)")->capture_default_str();
+    sub->add_option("--seed", a->seed_text, "seed, 0..2^64-1 (samples depend on (seed, index) only)")->capture_default_str();
     sub->add_option("--threads", a->threads, "worker threads (0 = all cores)")->capture_default_str();
     sub->add_option("--shard", a->shard, "run slice i of N (0-based), e.g. for a Slurm job array")->capture_default_str();
     sub->add_flag("--baseline", a->baseline, "also sweep the finite-time baseline (control.design=finite-time)");
@@ -399,14 +587,18 @@ void register_cli(CLI::App& app) {
     sub->add_option("--observer-min", a->observer_lo, "smallest |d~(0)|")->capture_default_str();
     sub->add_option("--observer-max", a->observer_hi, "largest |d~(0)|")->capture_default_str();
     sub->add_option("--observer-per-decade", a->observer_per_decade, "points per decade")->capture_default_str();
-    sub->add_option("--t1-bound", a->t1_bound, "corrected T1 (from `ftaudit bounds`) to compare with");
-    sub->callback([a] { run_sweep_cmd(*a); });
+    sub->add_option("--t1-bound", a->t1_bound_text, "corrected T1 > 0 [s] (from `ftaudit bounds`) to compare with");
+    sub->add_option("--resume", a->resume,
+                    "continue the interrupted sweep in DIR (SIGINT/SIGTERM save its rows): the same bytes as an "
+                    "uninterrupted run");
+    sub->callback([a, sub] { run_sweep_cmd(*a, *sub); });
   }
   {
     auto a = std::make_shared<MergeArgs>();
     auto* sub = app.add_subcommand("merge", "merge sweep shards (--shard i/N) into the single-run result");
     sub->add_option("inputs", a->inputs, "shard output directories")->required();
-    sub->add_option("--out", a->out, "merged output directory")->required();
+    sub->add_option("--out", a->out, "merged output directory (locked while the merge writes it)")->required();
+    sub->add_flag("--force", a->force, "clear --out first when it holds another run or other files");
     sub->add_flag("--json", a->json, "print the summary as JSON on stdout");
     sub->callback([a] { run_merge_cmd(*a); });
   }
@@ -416,8 +608,8 @@ void register_cli(CLI::App& app) {
     add_common(sub, a->c);
     sub->add_option("--objective", a->objective, "margin | inter-event | settling")->capture_default_str();
     sub->add_option("--algorithm", a->algorithm, "GN_DIRECT_L | GN_CRS2_LM | GN_ISRES")->capture_default_str();
-    sub->add_option("--budget", a->budget, "number of simulations")->capture_default_str();
-    sub->add_option("--seed", a->seed, "nlopt_srand seed and Monte Carlo seed")->capture_default_str();
+    sub->add_option("--budget", a->budget_text, "number of simulations, 2..1e7")->capture_default_str();
+    sub->add_option("--seed", a->seed_text, "nlopt_srand seed and Monte Carlo seed")->capture_default_str();
     sub->add_option("--mc-sampler", a->mc_sampler, "sampler of the Monte Carlo comparison")->capture_default_str();
     sub->add_option("--threads", a->threads, "threads of the Monte Carlo comparison")->capture_default_str();
     sub->callback([a] { run_falsify_cmd(*a); });

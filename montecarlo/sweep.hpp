@@ -25,6 +25,7 @@
 #include "montecarlo/pool.hpp"
 #include "montecarlo/sampler.hpp"
 #include "montecarlo/table.hpp"
+#include "src/core/out_dir.hpp"
 
 namespace ftaudit::montecarlo {
 
@@ -60,6 +61,12 @@ struct SweepConfig {
   int threads = 0;  ///< 0 = all cores
   Shard shard;
   SampleSpace space;
+  /// Resume: evaluate only [max(shard begin, resume_from), shard end) (the rows before it
+  /// exist already). Rows depend on their index only, so the union is the whole run.
+  std::uint64_t resume_from = 0;
+  /// Stop early (SIGINT/SIGTERM): no new sample starts once stop() is true; the rows are
+  /// then a prefix of the slice and SweepRun::interrupted is set.
+  std::function<bool()> stop;
 };
 
 struct SweepRun {
@@ -67,10 +74,15 @@ struct SweepRun {
   double wall_s = 0.0;
   double cpu_s = 0.0;  ///< process CPU time (all threads) during the sweep
   unsigned threads = 1;
+  bool interrupted = false;  ///< stopped before the end of the slice (rows: a prefix)
   double samples_per_s() const;
   /// Samples per CPU-second: the rate one uncontended core would give.
   double samples_per_cpu_s() const;
 };
+
+/// Throws InvalidParameter on a bad configuration (n, threads, space, model); run_sweep calls
+/// it too, the CLI before it takes the output directory.
+void check_sweep_config(const SweepConfig& cfg, const Model& model);
 
 /// Runs the shard's slice of the sweep. Throws InvalidParameter on bad config.
 SweepRun run_sweep(const SweepConfig& cfg, const Model& model, const ProgressFn& progress = {});
@@ -85,11 +97,17 @@ nlohmann::json sweep_json(const SweepConfig& cfg, const nlohmann::json& extra);
 void write_sweep_dir(const std::string& dir, const SweepTable& table, const nlohmann::json& sweep,
                      const std::string& scenario_toml);
 
+/// The same into DIR/sub of an owned output directory (digests go into its manifest).
+void write_sweep_dir(OutDir& out, const std::string& sub, const SweepTable& table, const nlohmann::json& sweep,
+                     const std::string& scenario_toml);
+
 struct LoadedSweep {
   nlohmann::json sweep;
   SweepTable table;
   std::string scenario_toml;
 };
+/// Reads a sweep directory; with a manifest.json, its files must match their digests
+/// (InvalidParameter naming the file otherwise).
 LoadedSweep load_sweep_dir(const std::string& dir);
 
 /// Merges shard directories (any order) into one table covering [0, n).

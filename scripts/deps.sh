@@ -6,6 +6,7 @@
 #                              (tests/report/test_html_chromium.py) and its PDF
 #                              (headless --print-to-pdf, checked with pdftotext) need them
 #   scripts/deps.sh --chromium accepted for compatibility (chromium is always installed)
+#   scripts/deps.sh --cluster  also slurm-wlm and munge (the single-node Slurm test, label cluster)
 set -euo pipefail
 pkgs=(
   g++ make cmake pkg-config git python3
@@ -14,6 +15,13 @@ pkgs=(
   nlohmann-json3-dev libcli11-dev libtomlplusplus-dev libnlopt-dev libnlopt-cxx-dev
   gnuplot-nox chromium poppler-utils
 )
+for arg in "$@"; do
+  case "$arg" in
+    --chromium) ;;
+    --cluster) pkgs+=(slurm-wlm munge) ;;
+    *) echo "deps: error: unknown argument '$arg' (allowed: --chromium, --cluster)" >&2; exit 2 ;;
+  esac
+done
 missing=()
 for p in "${pkgs[@]}"; do
   status=$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null || true)
