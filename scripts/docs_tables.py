@@ -14,6 +14,8 @@ Blocks:
   reconstruction-results   docs/reconstruction.md: events per example x monitor x trigger,
                            the spread over solver settings and rounding-level moves of x1(0),
                            the 0.5 % band time, constraint margins and the FTDO settling time.
+  order-n-results          docs/reconstruction.md: the order-n examples (chain n = 2..6,
+                           motor-arm) under sampled monitoring at Ts = 0.01 and 0.001.
   reconstruction-kick      docs/reconstruction.md: the sampled-monitoring kick at a zero crossing
                            of e1 (sample 78426 of the 1e5 sweep), replayed.
 """
@@ -138,8 +140,57 @@ def reconstruction_kick(ftaudit, perturb):
     ])
 
 
+def run_order_n(ftaudit, tmp, ex, sets):
+    out = os.path.join(tmp, ex + "-" + "-".join(x.replace("=", "") for x in sets))
+    cmd = [ftaudit, "simulate", "--example", ex, "--json", "--no-files"]
+    for kv in sets:
+        cmd += ["--set", kv]
+    res = subprocess.run(cmd, capture_output=True, text=True)
+    if res.returncode not in (0, 1):
+        raise RuntimeError(f"{' '.join(cmd)}: exit {res.returncode}: {res.stderr}")
+    return json.loads(res.stdout), " ".join(["ftaudit simulate --example", ex] + [f"--set {kv}" for kv in sets])
+
+
+def order_n_results(ftaudit, perturb):
+    """The order-n examples under sampled monitoring at the paper's Ts and at Ts / 10."""
+    with tempfile.TemporaryDirectory() as tmp:
+        out = os.path.join(tmp, "two")
+        subprocess.run([ftaudit, "simulate", "--example", "chain", "--set", "plant.n=2", "--out", out],
+                       check=True, capture_output=True)
+        with open(os.path.join(out, "trajectory.csv")) as f:
+            head = f.readline().strip().split(",")
+            first = dict(zip(head, map(float, f.readline().split(","))))
+    # x2(0) = 0 puts e2(0) = -alpha_1(0) near its barrier; the gentle start has e2(0) = 0.1 too
+    # (alpha_1(0) = x2(0) - e2(0) from the first row of the order-2 run's trajectory).
+    gentle = f"init.x2={first['x2'] - first['e2'] + 0.1!r}"
+    cases = [("chain", [f"plant.n={n}"]) for n in range(2, 7)] + [("motor-arm", [])]
+    cases += [("chain", [f"plant.n={n}", gentle]) for n in (3, 4)] + [("motor-arm", [gentle])]
+    lines = ["| example | Ts | status | stops at t | why | events | min \\|e1\\| at a sample | max \\|alpha_{n-1}\\| | max \\|u\\| |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    with tempfile.TemporaryDirectory() as tmp:
+        for ex, sets in cases:
+            for ts in ("0.01", "0.001"):
+                extra = list(sets) + [f"sim.Ts={ts}"]
+                if perturb and ex == "motor-arm" and ts == "0.001":
+                    extra.append("sim.rtol=1.0000001e-8")
+                j, _ = run_order_n(ftaudit, tmp, ex, extra)
+                n = j["n"]
+                name = f"{ex} (n = {n})" + (", e2(0) = 0.1" if gentle in sets else "")
+                stop = "—" if j["status"] == "ok" else fmt(j["fail_t"], 3) + " s"
+                why = "—" if j["status"] == "ok" else j["message"].split(" (")[0]
+                amax = j["max_abs_alpha"][-1] if j["max_abs_alpha"] else float("nan")
+                e1min = j["min_abs_e1_at_sample"]
+                lines.append(f"| {name} | {ts} | {j['status']} | {stop} | {why} | {j['events']} | "
+                             f"{'—' if e1min is None else fmt(e1min)} | {fmt(amax, 3)} | {fmt(j['max_abs_u'], 3)} |")
+    lines += ["", "Replay: `ftaudit simulate --example chain --set plant.n=N --set sim.Ts=TS --json` "
+              "(`--example motor-arm` for the arm; the gentle start adds " f"`--set {gentle}`); "
+              "defaults otherwise (`ftaudit simulate --help-keys`)."]
+    return "\n".join(lines)
+
+
 BLOCKS = {"reconstruction-results": ("docs/reconstruction.md", reconstruction_results),
-          "reconstruction-kick": ("docs/reconstruction.md", reconstruction_kick)}
+          "reconstruction-kick": ("docs/reconstruction.md", reconstruction_kick),
+          "order-n-results": ("docs/reconstruction.md", order_n_results)}
 
 
 def markers(name):

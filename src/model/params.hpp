@@ -89,7 +89,9 @@ struct DisturbanceParams {
 };
 struct InitialState {
   double x1 = 0.6, x2 = 0.0, dhat = 0.0;
-  std::array<double, 4> x_hi{0.0, 0.0, 0.0, 0.0};  // x3(0)..x6(0) (order n)
+  // Order n: e3(0)..e6(0), x_i(0) = alpha_{i-1}(x(0), 0) + e_i(0) (0.1: away from the
+  // sig-powers' singularity at e_i = 0, inside every default barrier).
+  std::array<double, 4> e_hi{0.1, 0.1, 0.1, 0.1};
 };
 struct SimParams {
   Monitor monitor = Monitor::continuous;

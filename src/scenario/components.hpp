@@ -23,9 +23,16 @@ inline OrderNPlant true_plant_n(const Scenario& s) { return OrderNPlant::truth(s
 inline BacksteppingN make_laws_n(const Scenario& s) {
   return BacksteppingN::from(model_plant_n(s), s.reference, s.barrier, s.control);
 }
-/// x(0) of the order-n loop: init.x1, init.x2, init.x3..x6.
+/// x(0) of the order-n loop: init.x1, init.x2, and x_i(0) = alpha_{i-1}(x(0), 0) + init.e_i for
+/// i = 3..n (the remaining entries 0).
 inline std::array<double, BacksteppingN::kMaxN> initial_state_n(const Scenario& s) {
-  return {s.init.x1, s.init.x2, s.init.x_hi[0], s.init.x_hi[1], s.init.x_hi[2], s.init.x_hi[3]};
+  std::array<double, BacksteppingN::kMaxN> x{s.init.x1, s.init.x2, 0.0, 0.0, 0.0, 0.0};
+  const int n = OrderNPlant::order_of(s.example, s.plant);
+  if (n < 3 || n > BacksteppingN::kMaxN) return x;
+  const BacksteppingN L = make_laws_n(s);
+  for (int i = 3; i <= n; ++i)
+    x[static_cast<std::size_t>(i - 1)] = L.alpha(i - 1, 0.0, x.data()) + s.init.e_hi[static_cast<std::size_t>(i - 3)];
+  return x;
 }
 
 }  // namespace ftaudit::sim

@@ -127,10 +127,10 @@ const std::vector<Key>& keys() {
     v.push_back(FT_REAL("disturbance.w2", disturbance.w2, "w2 (0.7 pi)"));
     v.push_back(FT_REAL("init.x1", init.x1, "x1(0), e1(0) inside (-ka1, kb1) (0.6; arm 0.5)"));
     v.push_back(FT_REAL("init.x2", init.x2, "x2(0), e2(0) inside (-ka2, kb2) (0)"));
-    v.push_back(FT_REAL_AT("init.x3", init.x_hi, 0, "order n >= 3: x3(0), e3(0) inside (-ka3, kb3) (0)"));
-    v.push_back(FT_REAL_AT("init.x4", init.x_hi, 1, "order n >= 4: x4(0) (0)"));
-    v.push_back(FT_REAL_AT("init.x5", init.x_hi, 2, "order n >= 5: x5(0) (0)"));
-    v.push_back(FT_REAL_AT("init.x6", init.x_hi, 3, "order n = 6: x6(0) (0)"));
+    v.push_back(FT_REAL_AT("init.e3", init.e_hi, 0, "order n >= 3: e3(0) = x3(0) - alpha2(0) in (-ka3, kb3) (0.1)"));
+    v.push_back(FT_REAL_AT("init.e4", init.e_hi, 1, "order n >= 4: e4(0) in (-ka4, kb4) (0.1)"));
+    v.push_back(FT_REAL_AT("init.e5", init.e_hi, 2, "order n >= 5: e5(0) in (-ka5, kb5) (0.1)"));
+    v.push_back(FT_REAL_AT("init.e6", init.e_hi, 3, "order n = 6: e6(0) in (-ka6, kb6) (0.1)"));
     v.push_back(FT_REAL("init.dhat", init.dhat, "d_hat(0) (0)"));
     v.push_back(choice_key<kMonitors, [](auto& s) -> auto& { return s.sim.monitor; }>(
         "sim.monitor", "continuous | sampled | fixed-step"));

@@ -29,10 +29,8 @@ struct Scenario {
 };
 
 /// The paper's scenario for each example (Sec. 4.1; Sec. 4.2: x1(0) = 0.5). chain (plant.n =
-/// 3) and motor-arm: x1(0), x2(0) as in Sec. 4, x_i(0) = alpha_{i-1}(0) + 0.1 for i >= 3.
+/// 3) and motor-arm: x1(0), x2(0) as in Sec. 4 and e_i(0) = 0.1 for i >= 3.
 Scenario default_scenario(Example ex);
-/// x_i(0) = alpha_{i-1}(x(0), 0) + e0 for i = 3..n (after changing plant.n or the gains).
-void set_order_n_initial_errors(Scenario& s, double e0);
 
 /// Sets one dotted key from text (`--set key=value`, TOML leaves).
 /// Unknown key or unparsable value -> InvalidParameter(field, value, allowed).

@@ -20,6 +20,10 @@ void check_initial_errors_n(const Scenario& s, int n) {
     const Barrier& b = L.step(i).b;
     if (b.inside(E.e[k])) continue;
     std::ostringstream os;
+    if (i >= 3) {
+      os << "(-ka" << i << ", kb" << i << ") = (" << -b.ka << ", " << b.kb << ")";
+      throw InvalidParameter("init.e" + std::to_string(i), format_lossless(E.e[k]), os.str());
+    }
     os.precision(17);
     const double ref = i == 1 ? E.xd : E.alpha[k - 1];
     os << "e" << i << "(0) = x" << i << "(0) - " << (i == 1 ? "x_d(0)" : "alpha" + std::to_string(i - 1) + "(0)")
@@ -48,7 +52,7 @@ void validate_order_n(const Scenario& s) {
     pos("control.k" + si + "2", s.control.k2_hi[k]);
     pos("barrier.ka" + si, s.barrier.ka_hi[k]);
     pos("barrier.kb" + si, s.barrier.kb_hi[k]);
-    FTAUDIT_THROW_UNLESS(std::isfinite(s.init.x_hi[k]), "init.x" + si, s.init.x_hi[k], "finite");
+    FTAUDIT_THROW_UNLESS(std::isfinite(s.init.e_hi[k]), "init.e" + si, s.init.e_hi[k], "finite");
   }
   if (s.example == Example::motor_arm) {
     const MotorArmParams& m = s.plant.motor;

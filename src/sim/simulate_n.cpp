@@ -157,7 +157,7 @@ bool LoopN::sample(double t, bool last) {
     S.worst_eq57_residual =
         std::max(S.worst_eq57_residual, law_.last_step_residual(E, u_, d, dhat, s_.trigger.kappa, th.h));
   if (!first) {
-    S.min_abs_e1_at_sample = pts_.t.size() == 1 ? std::fabs(E.e[0]) : std::min(S.min_abs_e1_at_sample, std::fabs(E.e[0]));
+    S.min_abs_e1_at_sample = std::min(S.min_abs_e1_at_sample.value_or(HUGE_VAL), std::fabs(E.e[0]));
     if ((E.e[0] > 0.0 && pts_.prev_e1 < 0.0) || (E.e[0] < 0.0 && pts_.prev_e1 > 0.0)) ++S.e1_sign_changes;
   }
   pts_.prev_e1 = E.e[0];
@@ -323,7 +323,7 @@ nlohmann::json to_json(const SummaryN& S) {
   j["constraints_ok"] = S.constraints_ok;
   j["max_abs_u"] = S.max_abs_u;
   j["max_abs_ubar"] = S.max_abs_ubar;
-  j["min_abs_e1_at_sample"] = S.min_abs_e1_at_sample;
+  j["min_abs_e1_at_sample"] = opt(S.min_abs_e1_at_sample);
   j["e1_sign_changes"] = S.e1_sign_changes;
   j["band_5pct_s"] = opt(S.band_5pct_s);
   j["band_1pct_s"] = opt(S.band_1pct_s);

@@ -14,7 +14,6 @@ namespace {
 Scenario chain(int n) {
   Scenario s = default_scenario(Example::chain);
   s.plant.n = n;
-  set_order_n_initial_errors(s, 0.1);
   return s;
 }
 
