@@ -30,9 +30,15 @@ void run_ids(benchmark::State& state, bool twins, const std::string& only) {
   state.counters["boxes"] = static_cast<double>(boxes);
 }
 
-void BM_Lemma(benchmark::State& state, const char* id) { run_ids(state, false, id); }
-void BM_AllFourLemmas(benchmark::State& state) { run_ids(state, false, ""); }
-void BM_AllTwins(benchmark::State& state) { run_ids(state, true, ""); }
+void BM_Lemma(benchmark::State& state, const char* id) {
+  run_ids(state, false, id);
+}
+void BM_AllFourLemmas(benchmark::State& state) {
+  run_ids(state, false, "");
+}
+void BM_AllTwins(benchmark::State& state) {
+  run_ids(state, true, "");
+}
 void BM_Lemma5SharpConstant(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(pf::catalogue());
 }

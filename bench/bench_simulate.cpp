@@ -26,9 +26,9 @@
 
 #include <sundials/sundials_context.h>
 
-#include "src/scenario/components.hpp"
 #include "src/observer/observer_track.hpp"
 #include "src/observer/reference_cache.hpp"
+#include "src/scenario/components.hpp"
 #include "src/sim/simulate.hpp"
 
 namespace {
@@ -128,10 +128,14 @@ void register_all() {
   const std::pair<const char*, Monitor> mons[] = {
       {"continuous", Monitor::continuous}, {"sampled", Monitor::sampled}, {"fixed_step", Monitor::fixed_step}};
   const std::pair<const char*, Variant> vars[] = {
-      {"reference", Variant::reference}, {"erk", Variant::erk}, {"dopri5", Variant::dopri5},
-      {"dopri5_radau5", Variant::dopri5_radau5}, {"dopri5_radau5_libmvec", Variant::dopri5_radau5_libmvec},
+      {"reference", Variant::reference},
+      {"erk", Variant::erk},
+      {"dopri5", Variant::dopri5},
+      {"dopri5_radau5", Variant::dopri5_radau5},
+      {"dopri5_radau5_libmvec", Variant::dopri5_radau5_libmvec},
       {"dopri5_radau5_2threads", Variant::dopri5_radau5_2threads},
-      {"dopri5_radau5_libmvec_2threads", Variant::dopri5_radau5_libmvec_2threads}, {"sweep", Variant::sweep}};
+      {"dopri5_radau5_libmvec_2threads", Variant::dopri5_radau5_libmvec_2threads},
+      {"sweep", Variant::sweep}};
   for (auto [en, ex] : exs) {
     for (auto [mn, m] : mons)
       for (auto [vn, v] : vars) {
@@ -172,7 +176,8 @@ struct Row {
   std::vector<double> t;
 };
 std::function<void()> sim_run(Monitor m, Variant v) {
-  return [s = make(Example::numerical, m, v), o = options(v)] { benchmark::DoNotOptimize(simulate(s, o).summary.events); };
+  return
+      [s = make(Example::numerical, m, v), o = options(v)] { benchmark::DoNotOptimize(simulate(s, o).summary.events); };
 }
 }  // namespace
 
@@ -200,8 +205,10 @@ int main(int argc, char** argv) {
       {"s-dopri5", Monitor::sampled, Variant::dopri5},
       {"s-sweep", Monitor::sampled, Variant::sweep}};
   for (const auto& [name, m, v] : sims) rows.push_back({name, sim_run(m, v), {}});
-  rows.push_back({"obs-cvode", [] { benchmark::DoNotOptimize(observer_alone(Example::numerical, ObserverSolver::cvode)); }, {}});
-  rows.push_back({"obs-radau5", [] { benchmark::DoNotOptimize(observer_alone(Example::numerical, ObserverSolver::radau5)); }, {}});
+  rows.push_back(
+      {"obs-cvode", [] { benchmark::DoNotOptimize(observer_alone(Example::numerical, ObserverSolver::cvode)); }, {}});
+  rows.push_back(
+      {"obs-radau5", [] { benchmark::DoNotOptimize(observer_alone(Example::numerical, ObserverSolver::radau5)); }, {}});
   constexpr int kRounds = 15;
   for (Row& r : rows) r.run();  // warm-up (the sweep row builds its shared reference here)
   for (int k = 0; k < kRounds; ++k)
@@ -209,24 +216,31 @@ int main(int argc, char** argv) {
   auto ms = [&](std::size_t i) { return median(rows[i].t); };
   auto ratio = [&](std::size_t num, std::size_t den) {
     std::vector<double> q;
-    for (int k = 0; k < kRounds; ++k) q.push_back(rows[num].t[static_cast<std::size_t>(k)] / rows[den].t[static_cast<std::size_t>(k)]);
+    for (int k = 0; k < kRounds; ++k)
+      q.push_back(rows[num].t[static_cast<std::size_t>(k)] / rows[den].t[static_cast<std::size_t>(k)]);
     return median(q);
   };
-  std::printf("numerical, rtol 1e-8, medians over %d interleaved rounds (ms) and ratio naive / variant (median of\n"
-              "the rounds' ratios):\n", kRounds);
+  std::printf(
+      "numerical, rtol 1e-8, medians over %d interleaved rounds (ms) and ratio naive / variant (median of\n"
+      "the rounds' ratios):\n",
+      kRounds);
   const char* avx = ftaudit::libmvec_available() ? "" : " (no AVX2: libm)";
-  std::printf("  continuous  naive BDF + full re-init %.3f | reference %.3f (x%.1f) | erk %.3f (x%.1f) | "
-              "dopri5 %.3f (x%.1f) | dopri5 + radau5 %.3f (x%.1f) | + libmvec %.3f (x%.1f)%s\n",
-              ms(0), ms(1), ratio(0, 1), ms(2), ratio(0, 2), ms(3), ratio(0, 3), ms(4), ratio(0, 4), ms(5), ratio(0, 5),
-              avx);
-  std::printf("  continuous, two threads (the output grid and the FTDO on the second): dopri5 + radau5 %.3f (x%.1f) | + libmvec "
-              "%.3f (x%.1f)%s  target 2 ms\n",
-              ms(6), ratio(0, 6), ms(7), ratio(0, 7), avx);
-  std::printf("  sampled     reference %.3f (x%.1f) | erk %.3f (x%.1f) | dopri5 %.3f (x%.1f) | sweep settings %.3f "
-              "(x%.1f)  budget for 1000 samples/s on 2 cores: 2 ms\n",
-              ms(8), ratio(0, 8), ms(9), ratio(0, 9), ms(10), ratio(0, 10), ms(11), ratio(0, 11));
-  std::printf("  observer alone (literal FTDO, 20 s): cvode %.3f ms | radau5 %.3f ms (x%.1f), the floor of a single "
-              "run without the splice\n",
-              ms(12), ms(13), ratio(12, 13));
+  std::printf(
+      "  continuous  naive BDF + full re-init %.3f | reference %.3f (x%.1f) | erk %.3f (x%.1f) | "
+      "dopri5 %.3f (x%.1f) | dopri5 + radau5 %.3f (x%.1f) | + libmvec %.3f (x%.1f)%s\n",
+      ms(0), ms(1), ratio(0, 1), ms(2), ratio(0, 2), ms(3), ratio(0, 3), ms(4), ratio(0, 4), ms(5), ratio(0, 5), avx);
+  std::printf(
+      "  continuous, two threads (the output grid and the FTDO on the second): dopri5 + radau5 %.3f (x%.1f) | + "
+      "libmvec "
+      "%.3f (x%.1f)%s  target 2 ms\n",
+      ms(6), ratio(0, 6), ms(7), ratio(0, 7), avx);
+  std::printf(
+      "  sampled     reference %.3f (x%.1f) | erk %.3f (x%.1f) | dopri5 %.3f (x%.1f) | sweep settings %.3f "
+      "(x%.1f)  budget for 1000 samples/s on 2 cores: 2 ms\n",
+      ms(8), ratio(0, 8), ms(9), ratio(0, 9), ms(10), ratio(0, 10), ms(11), ratio(0, 11));
+  std::printf(
+      "  observer alone (literal FTDO, 20 s): cvode %.3f ms | radau5 %.3f ms (x%.1f), the floor of a single "
+      "run without the splice\n",
+      ms(12), ms(13), ratio(12, 13));
   return 0;
 }

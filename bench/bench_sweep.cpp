@@ -47,9 +47,15 @@ void sweep_bench(benchmark::State& state, const char* monitor, std::uint64_t n, 
   if (which >= 0) g_rate[which] = samples / wall;
 }
 
-void BM_SweepSampled(benchmark::State& state) { sweep_bench(state, "sampled", 400, 0); }
-void BM_SweepSampledReference(benchmark::State& state) { sweep_bench(state, "sampled", 100, 1); }
-void BM_SweepFixedStep(benchmark::State& state) { sweep_bench(state, "fixed-step", 400); }
+void BM_SweepSampled(benchmark::State& state) {
+  sweep_bench(state, "sampled", 400, 0);
+}
+void BM_SweepSampledReference(benchmark::State& state) {
+  sweep_bench(state, "sampled", 100, 1);
+}
+void BM_SweepFixedStep(benchmark::State& state) {
+  sweep_bench(state, "fixed-step", 400);
+}
 
 void BM_SweepOverhead(benchmark::State& state) {
   mc::Model m;
@@ -81,8 +87,9 @@ int main(int argc, char** argv) {
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   if (g_rate[0] > 0.0 && g_rate[1] > 0.0)
-    std::printf("sweep numerical/sampled, 2 threads: %.0f samples/s with the sweep defaults (target 1000), "
-                "%.0f with the reference solver, ratio %.1f\n",
-                g_rate[0], g_rate[1], g_rate[0] / g_rate[1]);
+    std::printf(
+        "sweep numerical/sampled, 2 threads: %.0f samples/s with the sweep defaults (target 1000), "
+        "%.0f with the reference solver, ratio %.1f\n",
+        g_rate[0], g_rate[1], g_rate[0] / g_rate[1]);
   return 0;
 }

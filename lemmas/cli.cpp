@@ -1,8 +1,8 @@
 // Registers the lemmas folder's subcommands: `lemmas` (lemmas/proofs, owner of
 // Lemmas 2-5) and `bounds` (lemmas/bounds, Lemma 1 and Theorems 1-2).
+#include "src/core/cli.hpp"
 #include "lemmas/bounds/bounds_cli.hpp"
 #include "lemmas/proofs/lemmas_cli.hpp"
-#include "src/core/cli.hpp"
 
 namespace ftaudit::lemmas {
 

@@ -42,13 +42,19 @@ LineFit fit_line(const std::vector<double>& x, const std::vector<double>& y) {
   return f;
 }
 
-double median(std::vector<double> v) { return percentile(std::move(v), 0.5); }
+double median(std::vector<double> v) {
+  return percentile(std::move(v), 0.5);
+}
 
-double percentile(std::vector<double> v, double q) { return ftaudit::percentile(std::move(v), q); }
+double percentile(std::vector<double> v, double q) {
+  return ftaudit::percentile(std::move(v), q);
+}
 
 static nlohmann::json fit_json(const LineFit& f) {
-  return {{"intercept", json_number(f.intercept)}, {"slope", json_number(f.slope)},
-          {"r", json_number(f.r)}, {"points", f.points}};
+  return {{"intercept", json_number(f.intercept)},
+          {"slope", json_number(f.slope)},
+          {"r", json_number(f.r)},
+          {"points", f.points}};
 }
 
 nlohmann::json judge_independence(const std::vector<double>& size, const std::vector<double>& settle,
@@ -77,8 +83,10 @@ nlohmann::json judge_independence(const std::vector<double>& size, const std::ve
   for (std::size_t k = 0; k < lx.size(); ++k)
     if (lx[k] >= cut) tx.push_back(lx[k]), ty.push_back(ly[k]);
   const LineFit tail = fit_line(tx, ty);
-  j["trend"] = {{"model", "log10(T_s) = intercept + slope * log10(s)"}, {"all", fit_json(all)},
-                {"top_decades", opt.top_decades}, {"tail", fit_json(tail)}};
+  j["trend"] = {{"model", "log10(T_s) = intercept + slope * log10(s)"},
+                {"all", fit_json(all)},
+                {"top_decades", opt.top_decades},
+                {"tail", fit_json(tail)}};
   j["supremum_settling_s"] = json_number(tsup);
   j["size_at_supremum"] = json_number(s_at_sup);
   j["unsettled"] = unsettled;
@@ -93,8 +101,8 @@ nlohmann::json judge_independence(const std::vector<double>& size, const std::ve
     why = "fewer than two settled runs on the top decades";
   } else if (tail.slope > opt.max_elasticity) {
     verdict = "not_independent";
-    why = "settling time still grows on the top " + std::to_string(opt.top_decades) +
-          " decades (elasticity " + std::to_string(tail.slope) + " > " + std::to_string(opt.max_elasticity) + ")";
+    why = "settling time still grows on the top " + std::to_string(opt.top_decades) + " decades (elasticity " +
+          std::to_string(tail.slope) + " > " + std::to_string(opt.max_elasticity) + ")";
   } else if (opt.bound_s && tsup > *opt.bound_s) {
     verdict = "bound_exceeded";
     why = "settling time saturates but its supremum exceeds the bound";
@@ -124,7 +132,12 @@ nlohmann::json summarize(const SweepTable& t, const SummaryOptions& opt) {
 
   // 1. Constraints.
   std::size_t violations = 0;
-  struct Worst { double v = HUGE_VAL; std::uint64_t idx = 0; double t = std::nan(""); bool any = false; };
+  struct Worst {
+    double v = HUGE_VAL;
+    std::uint64_t idx = 0;
+    double t = std::nan("");
+    bool any = false;
+  };
   Worst w1, w2;
   std::vector<std::uint64_t> first_violators;
   for (const auto& r : t.rows) {
@@ -147,9 +160,11 @@ nlohmann::json summarize(const SweepTable& t, const SummaryOptions& opt) {
     c["failed_runs"] = failed;
     c["first_violating_samples"] = first_violators;
     if (w1.any)
-      c["worst_e1"] = {{"margin", json_number(w1.v)}, {"index", w1.idx}, {"t", json_number(w1.t)}, {"replay", replay(w1.idx)}};
+      c["worst_e1"] = {
+          {"margin", json_number(w1.v)}, {"index", w1.idx}, {"t", json_number(w1.t)}, {"replay", replay(w1.idx)}};
     if (w2.any)
-      c["worst_e2"] = {{"margin", json_number(w2.v)}, {"index", w2.idx}, {"t", json_number(w2.t)}, {"replay", replay(w2.idx)}};
+      c["worst_e2"] = {
+          {"margin", json_number(w2.v)}, {"index", w2.idx}, {"t", json_number(w2.t)}, {"replay", replay(w2.idx)}};
     s["checks"]["constraints"] = c;
   }
 
@@ -162,7 +177,10 @@ nlohmann::json summarize(const SweepTable& t, const SummaryOptions& opt) {
     for (const auto& r : t.rows) {
       const double v = t.metric(r, opt.settle_metric);
       if (std::isnan(v)) continue;
-      if (!std::isfinite(v)) { ++unsettled; continue; }
+      if (!std::isfinite(v)) {
+        ++unsettled;
+        continue;
+      }
       st.push_back(v);
       if (v > smax) smax = v, smax_idx = r.index;
     }
@@ -176,8 +194,16 @@ nlohmann::json summarize(const SweepTable& t, const SummaryOptions& opt) {
     s["settling_time_s"] = j;
 
     // 2. Controller independence over the (bounded) admissible set.
-    const int c1 = [&] { for (std::size_t k = 0; k < t.coord_names.size(); ++k) if (t.coord_names[k] == "e1") return static_cast<int>(k); return -1; }();
-    const int c2 = [&] { for (std::size_t k = 0; k < t.coord_names.size(); ++k) if (t.coord_names[k] == "e2") return static_cast<int>(k); return -1; }();
+    const int c1 = [&] {
+      for (std::size_t k = 0; k < t.coord_names.size(); ++k)
+        if (t.coord_names[k] == "e1") return static_cast<int>(k);
+      return -1;
+    }();
+    const int c2 = [&] {
+      for (std::size_t k = 0; k < t.coord_names.size(); ++k)
+        if (t.coord_names[k] == "e2") return static_cast<int>(k);
+      return -1;
+    }();
     if (c1 >= 0 || c2 >= 0) {
       std::vector<double> size, settle;
       for (const auto& r : t.rows) {
@@ -193,8 +219,9 @@ nlohmann::json summarize(const SweepTable& t, const SummaryOptions& opt) {
       auto ind = judge_independence(size, settle, io);
       ind["claim"] = "Theorem 2 (1): the tracking error converges within T (eq. 68) independent of the initial state";
       ind["size"] = "s = |(e1(0), e2(0))|_2 over the sampled admissible set";
-      ind["note"] = "the admissible set is bounded, so the supremum is finite for any convergent law; compare the "
-                    "trend with the finite-time baseline (--baseline) and the supremum with the corrected T (--t-bound)";
+      ind["note"] =
+          "the admissible set is bounded, so the supremum is finite for any convergent law; compare the "
+          "trend with the finite-time baseline (--baseline) and the supremum with the corrected T (--t-bound)";
       s["checks"]["controller_independence"] = ind;
     }
   }
@@ -232,17 +259,19 @@ nlohmann::json summarize(const SweepTable& t, const SummaryOptions& opt) {
       c["worst"] = {{"index", best_idx}, {"replay", replay(best_idx)}};
       for (const auto& r : t.rows)
         if (r.index == best_idx)
-          for (std::size_t k = 0; k < t.coord_names.size(); ++k) c["worst"]["coords"][t.coord_names[k]] = json_number(r.coords[k]);
+          for (std::size_t k = 0; k < t.coord_names.size(); ++k)
+            c["worst"]["coords"][t.coord_names[k]] = json_number(r.coords[k]);
     }
-    c["ratio_to_bound"] = {{"min", json_number(percentile(ratio, 0.0))}, {"median", json_number(median(ratio))},
-                           {"runs", ratio.size()}};
+    c["ratio_to_bound"] = {
+        {"min", json_number(percentile(ratio, 0.0))}, {"median", json_number(median(ratio))}, {"runs", ratio.size()}};
     c["below_bound"] = below;
     c["below_bound_samples"] = below_idx;
     if (!opt.continuous_monitoring) {
       c["verdict"] = "trivial";
-      c["reason"] = "under sampled monitoring every inter-event time is a multiple of the sampling period T_s = " +
-                    format_number(opt.sampling_period_s) +
-                    " s, so t* >= T_s holds by construction and is no evidence for eq. 70; rerun with --monitor continuous";
+      c["reason"] =
+          "under sampled monitoring every inter-event time is a multiple of the sampling period T_s = " +
+          format_number(opt.sampling_period_s) +
+          " s, so t* >= T_s holds by construction and is no evidence for eq. 70; rerun with --monitor continuous";
     } else if (miet.empty() || ratio.empty()) {
       c["verdict"] = "inconclusive";
       c["reason"] = "no run with two events and a finite varpi_bar estimate";
@@ -257,8 +286,9 @@ nlohmann::json summarize(const SweepTable& t, const SummaryOptions& opt) {
                           "holds per run; it is a positive bound only as long as varpi_bar is finite)";
     }
     c["uniform_lower_bound_s"] = miet.empty() ? nlohmann::json(nullptr) : json_number(best);
-    c["note"] = "eq. 70 bounds each run by h / varpi_bar, which depends on the run; the infimum over the sampled "
-                "set (uniform_lower_bound_s) is what Theorem 2 (2) needs to exclude Zeno behaviour uniformly";
+    c["note"] =
+        "eq. 70 bounds each run by h / varpi_bar, which depends on the run; the infimum over the sampled "
+        "set (uniform_lower_bound_s) is what Theorem 2 (2) needs to exclude Zeno behaviour uniformly";
     s["checks"]["inter_event"] = c;
   }
 
@@ -271,9 +301,12 @@ nlohmann::json summarize(const SweepTable& t, const SummaryOptions& opt) {
       const bool guard = r.status == "zeno_guard";
       if ((!std::isnan(z) && z > 0) || guard) {
         if (flagged == 0)
-          first = {{"index", r.index}, {"t", json_number(t.metric(r, "zeno_t"))},
-                   {"x1", json_number(t.metric(r, "zeno_x1"))}, {"x2", json_number(t.metric(r, "zeno_x2"))},
-                   {"status", r.status}, {"replay", replay(r.index)}};
+          first = {{"index", r.index},
+                   {"t", json_number(t.metric(r, "zeno_t"))},
+                   {"x1", json_number(t.metric(r, "zeno_x1"))},
+                   {"x2", json_number(t.metric(r, "zeno_x2"))},
+                   {"status", r.status},
+                   {"replay", replay(r.index)}};
         ++flagged;
       }
     }
@@ -283,7 +316,8 @@ nlohmann::json summarize(const SweepTable& t, const SummaryOptions& opt) {
     c["first"] = first;
     c["verdict"] = flagged > 0 ? "zeno_like_accumulation" : "none_detected";
     if (!opt.continuous_monitoring)
-      c["note"] = "sampled monitoring cannot accumulate events faster than 1/T_s; Zeno detection needs --monitor continuous";
+      c["note"] =
+          "sampled monitoring cannot accumulate events faster than 1/T_s; Zeno detection needs --monitor continuous";
     s["checks"]["zeno"] = c;
   }
   return s;

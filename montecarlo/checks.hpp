@@ -42,9 +42,9 @@ struct LineFit {
 LineFit fit_line(const std::vector<double>& x, const std::vector<double>& y);
 
 struct IndependenceOptions {
-  double max_elasticity = 0.05;  ///< p on the top decades below this => saturated
-  double top_decades = 3.0;      ///< decades of s (from the top) used for the tail fit
-  std::optional<double> bound_s; ///< corrected T (or T1) if known
+  double max_elasticity = 0.05;   ///< p on the top decades below this => saturated
+  double top_decades = 3.0;       ///< decades of s (from the top) used for the tail fit
+  std::optional<double> bound_s;  ///< corrected T (or T1) if known
 };
 
 /// Settling time against initial error size: verdict + fits. Unsettled runs
@@ -55,9 +55,9 @@ nlohmann::json judge_independence(const std::vector<double>& size, const std::ve
 struct SummaryOptions {
   std::string settle_metric = "settle_1pct_s";  ///< which band time is "settling_time_s"
   bool continuous_monitoring = false;
-  double sampling_period_s = 0.0;  ///< for the sampled-monitoring note
+  double sampling_period_s = 0.0;   ///< for the sampled-monitoring note
   std::optional<double> t_bound_s;  ///< corrected T of Theorem 2 (bounds issue), if given
-  std::string replay_dir;            ///< for replay commands in the evidence
+  std::string replay_dir;           ///< for replay commands in the evidence
 };
 
 /// The deterministic summary of a sweep table: statistics, checks and verdicts.

@@ -79,8 +79,10 @@ void add_common(CLI::App* sub, Common& c) {
   sub->add_option("--range", c.ranges,
                   "NAME=LO:HI sample range (NAME = e1, e2 or a scenario key, e.g. init.dhat, disturbance.a1); "
                   "NAME=off drops a coordinate (repeatable)");
-  sub->add_option("--margin", c.margin, "relative margin kept inside the barrier for e1(0), e2(0)")->capture_default_str();
-  sub->add_option("--settle-metric", c.settle_metric, "band_5pct_s | band_1pct_s | band_05pct_s")->capture_default_str();
+  sub->add_option("--margin", c.margin, "relative margin kept inside the barrier for e1(0), e2(0)")
+      ->capture_default_str();
+  sub->add_option("--settle-metric", c.settle_metric, "band_5pct_s | band_1pct_s | band_05pct_s")
+      ->capture_default_str();
   sub->add_option("--t-bound", c.t_bound_text,
                   "corrected settling-time bound T > 0 [s] (from `ftaudit bounds`) to compare with");
   sub->add_option("--zeno-window", c.zeno_window, "Zeno rule: window length [s]")->capture_default_str();
@@ -236,8 +238,10 @@ void run_observer(SweepArgs& a) {
   if (std::isfinite(a.t1_bound)) oc.t1_bound_s = a.t1_bound;
   check_observer_config(base, oc);
   const std::string toml = sim::to_toml(base);
-  const nlohmann::json defining = {{"lo", format_number(oc.lo)}, {"hi", format_number(oc.hi)},
-                                   {"per_decade", oc.per_decade}, {"t1_bound", a.t1_bound_text}};
+  const nlohmann::json defining = {{"lo", format_number(oc.lo)},
+                                   {"hi", format_number(oc.hi)},
+                                   {"per_decade", oc.per_decade},
+                                   {"t1_bound", a.t1_bound_text}};
   OutDir out(a.c.out, out_spec("observer", defining.dump(), toml, std::nullopt, "an observer sweep " + defining.dump(),
                                a.c.force));
   auto j = observer_sweep(base, oc);
@@ -277,14 +281,16 @@ constexpr const char* kPartial = "samples.partial.csv";
   out.write(kPartial, csv.str());
   const std::uint64_t b = job.cfg.shard.begin(job.cfg.n), e = job.cfg.shard.end(job.cfg.n);
   out.finish("interrupted", {{"baseline", job.baseline},
-                             {"resume", {{"rows_done", rows.rows.size()}, {"rows_total", e - b},
-                                         {"next_index", b + rows.rows.size()},
-                                         {"command", "ftaudit sweep --resume " + dir}}}});
+                             {"resume",
+                              {{"rows_done", rows.rows.size()},
+                               {"rows_total", e - b},
+                               {"next_index", b + rows.rows.size()},
+                               {"command", "ftaudit sweep --resume " + dir}}}});
   const int sig = interrupt_requested();
   throw CommandFailed("sweep interrupted by signal " + std::to_string(sig) + " after " +
                           std::to_string(rows.rows.size()) + " of " + std::to_string(e - b) +
-                          " samples; the rows are in " + dir + "/" + kPartial + "; continue with: ftaudit sweep --resume " +
-                          dir,
+                          " samples; the rows are in " + dir + "/" + kPartial +
+                          "; continue with: ftaudit sweep --resume " + dir,
                       static_cast<ExitCode>(128 + sig));
 }
 
@@ -323,10 +329,10 @@ void execute_sweep(SweepJob& job, OutDir& out, const std::string& dir, int threa
     out.write("baseline/summary.json", bs.dump(2) + "\n");
   }
   out.write("summary.json", s.dump(2) + "\n");
-  const nlohmann::json runinfo = {{"samples", run.table.rows.size()}, {"wall_s", run.wall_s},
-                                  {"samples_per_s", run.samples_per_s()}, {"threads", run.threads},
-                                  {"cpu_s", run.cpu_s}, {"samples_per_cpu_s", run.samples_per_cpu_s()},
-                                  {"provenance", provenance_json()}};
+  const nlohmann::json runinfo = {
+      {"samples", run.table.rows.size()}, {"wall_s", run.wall_s}, {"samples_per_s", run.samples_per_s()},
+      {"threads", run.threads},           {"cpu_s", run.cpu_s},   {"samples_per_cpu_s", run.samples_per_cpu_s()},
+      {"provenance", provenance_json()}};
   out.write("run.json", runinfo.dump(2) + "\n");
   std::error_code ec;
   std::filesystem::remove(std::filesystem::path(dir) / kPartial, ec);
@@ -362,7 +368,8 @@ SweepJob job_from_dir(const std::string& dir) {
   job.toml = read_text_file(dir + "/scenario.toml");
   job.baseline = m.value("baseline", false);
   const auto& model = job.sweep.at("model");
-  job.base = sim::parse_scenario_toml(job.toml, sim::default_scenario(sim::parse_example(model.at("example").get<std::string>())),
+  job.base = sim::parse_scenario_toml(job.toml,
+                                      sim::default_scenario(sim::parse_example(model.at("example").get<std::string>())),
                                       dir + "/scenario.toml");
   FTAUDIT_THROW_UNLESS(sim::to_toml(job.base) == job.toml, dir + "/scenario.toml", "not reproduced by its own reading",
                        "a scenario.toml written by ftaudit sweep");
@@ -372,12 +379,13 @@ SweepJob job_from_dir(const std::string& dir) {
   job.cfg.shard.index = job.sweep.at("shard").at("index").get<std::uint64_t>();
   job.cfg.shard.count = job.sweep.at("shard").at("count").get<std::uint64_t>();
   for (const auto& c : job.sweep.at("space"))
-    job.cfg.space.coords.push_back({c.at("name").get<std::string>(), parse_number(c.at("lo").get<std::string>(), "sweep.json"),
+    job.cfg.space.coords.push_back({c.at("name").get<std::string>(),
+                                    parse_number(c.at("lo").get<std::string>(), "sweep.json"),
                                     parse_number(c.at("hi").get<std::string>(), "sweep.json")});
   job.zeno.window_s = parse_number(model.at("zeno").at("window_s").get<std::string>(), "sweep.json");
   job.zeno.max_events = model.at("zeno").at("max_events").get<std::size_t>();
-  FTAUDIT_THROW_UNLESS(sweep_json(job.cfg, model) == job.sweep, dir + "/sweep.json", "not reproduced by its own reading",
-                       "a sweep.json written by ftaudit sweep");
+  FTAUDIT_THROW_UNLESS(sweep_json(job.cfg, model) == job.sweep, dir + "/sweep.json",
+                       "not reproduced by its own reading", "a sweep.json written by ftaudit sweep");
   std::istringstream csv(read_text_file(dir + "/" + kPartial));
   SweepTable t = read_csv(csv, dir + "/" + kPartial);
   const std::uint64_t b = job.cfg.shard.begin(job.cfg.n), e = job.cfg.shard.end(job.cfg.n);
@@ -401,7 +409,8 @@ void run_sweep_cmd(SweepArgs& a, const CLI::App& sub) {
                            "--resume DIR alone (with --threads, --json): the rest comes from DIR");
     FTAUDIT_THROW_UNLESS(a.threads >= 0 && a.threads <= 1024, "threads", a.threads, "0 (all cores)..1024");
     SweepJob job = job_from_dir(a.resume);
-    OutDirSpec spec = out_spec("sweep", job.sweep.dump(), job.toml, job.cfg.seed, describe_sweep(job.sweep, "a sweep"), false);
+    OutDirSpec spec =
+        out_spec("sweep", job.sweep.dump(), job.toml, job.cfg.seed, describe_sweep(job.sweep, "a sweep"), false);
     spec.resume = true;
     OutDir out(a.resume, spec);
     return execute_sweep(job, out, a.resume, a.threads, a.c.json);
@@ -430,8 +439,8 @@ void run_sweep_cmd(SweepArgs& a, const CLI::App& sub) {
   job.sweep = sweep_json(cfg, model_json(job.base, a.c));
   job.toml = sim::to_toml(job.base);
   job.baseline = a.baseline;
-  OutDir out(a.c.out, out_spec("sweep", job.sweep.dump(), job.toml, cfg.seed, describe_sweep(job.sweep, "a sweep"),
-                               a.c.force));
+  OutDir out(a.c.out,
+             out_spec("sweep", job.sweep.dump(), job.toml, cfg.seed, describe_sweep(job.sweep, "a sweep"), a.c.force));
   execute_sweep(job, out, a.c.out, a.threads, a.c.json);
 }
 
@@ -490,9 +499,10 @@ void run_falsify_cmd(FalsifyArgs& a) {
   check_falsify_config(fc);
   const auto mc_sampler = parse_sampler(a.mc_sampler);
   const std::string toml = sim::to_toml(base);
-  nlohmann::json fsweep = {{"falsify", {{"objective", to_string(fc.objective)}, {"algorithm", fc.algorithm},
-                                         {"budget", fc.budget}, {"seed", fc.seed}}},
-                           {"model", model_json(base, a.c)}};
+  nlohmann::json fsweep = {
+      {"falsify",
+       {{"objective", to_string(fc.objective)}, {"algorithm", fc.algorithm}, {"budget", fc.budget}, {"seed", fc.seed}}},
+      {"model", model_json(base, a.c)}};
   OutDir out(a.c.out, out_spec("falsify", fsweep.dump() + a.mc_sampler, toml, fc.seed,
                                "a falsification " + fsweep["falsify"].dump(), a.c.force));
   const auto fr = falsify(fc, model);
@@ -520,7 +530,8 @@ void run_falsify_cmd(FalsifyArgs& a) {
       for (std::size_t k = 0; k < t.set_keys.size(); ++k) j["set"][t.set_keys[k]] = format_number(r.set[k]);
       for (std::size_t k = 0; k < t.coord_names.size(); ++k) j["coords"][t.coord_names[k]] = json_number(r.coords[k]);
       j["status"] = r.status;
-      for (const char* m : {"margin_e1", "margin_e2", "min_inter_event_s", "band_5pct_s", "band_1pct_s", "band_05pct_s"})
+      for (const char* m :
+           {"margin_e1", "margin_e2", "min_inter_event_s", "band_5pct_s", "band_1pct_s", "band_05pct_s"})
         j["metrics"][m] = json_number(t.metric(r, m));
     }
     return j;
@@ -542,7 +553,8 @@ void run_falsify_cmd(FalsifyArgs& a) {
       if (zeno_flagged(*t, r)) ++zeno_runs;
       if (r.status != "ok") {
         if (failed_runs++ == 0)
-          first_failure = {{"index", r.index}, {"status", r.status},
+          first_failure = {{"index", r.index},
+                           {"status", r.status},
                            {"replay", "ftaudit simulate --replay " + (t == &fr.evaluations ? a.c.out : mdir) + ":" +
                                           std::to_string(r.index)}};
       }
@@ -562,8 +574,8 @@ void run_falsify_cmd(FalsifyArgs& a) {
   if (a.c.json) {
     std::cout << j.dump(2) << "\n";
   } else {
-    std::cout << "objective " << j["objective"].get<std::string>() << " (" << fc.algorithm << ", "
-              << j["simulations"] << " simulations): optimiser f = " << j["optimizer_worst"]["objective_f"]
+    std::cout << "objective " << j["objective"].get<std::string>() << " (" << fc.algorithm << ", " << j["simulations"]
+              << " simulations): optimiser f = " << j["optimizer_worst"]["objective_f"]
               << ", Monte Carlo f = " << j["montecarlo_worst"]["objective_f"] << "\n"
               << "verdict: " << verdict << "\n"
               << "replay worst: " << j["optimizer_worst"]["replay"].get<std::string>() << "\n";
@@ -579,9 +591,11 @@ void register_cli(CLI::App& app) {
     add_common(sub, a->c);
     sub->add_option("--n", a->n_text, "number of samples, 1..1e9")->capture_default_str();
     sub->add_option("--sampler", a->sampler, "uniform | lhs | sobol")->capture_default_str();
-    sub->add_option("--seed", a->seed_text, "seed, 0..2^64-1 (samples depend on (seed, index) only)")->capture_default_str();
+    sub->add_option("--seed", a->seed_text, "seed, 0..2^64-1 (samples depend on (seed, index) only)")
+        ->capture_default_str();
     sub->add_option("--threads", a->threads, "worker threads (0 = all cores)")->capture_default_str();
-    sub->add_option("--shard", a->shard, "run slice i of N (0-based), e.g. for a Slurm job array")->capture_default_str();
+    sub->add_option("--shard", a->shard, "run slice i of N (0-based), e.g. for a Slurm job array")
+        ->capture_default_str();
     sub->add_flag("--baseline", a->baseline, "also sweep the finite-time baseline (control.design=finite-time)");
     sub->add_flag("--observer", a->observer, "observer alone: d~(0) log-sweep of the literal FTDO (Theorem 1)");
     sub->add_option("--observer-min", a->observer_lo, "smallest |d~(0)|")->capture_default_str();

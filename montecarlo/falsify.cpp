@@ -23,7 +23,9 @@ Objective parse_objective(const std::string& n) {
   throw InvalidParameter("objective", n, names_of(kObjectiveNames));
 }
 
-std::string to_string(Objective o) { return name_of(kObjectiveNames, o); }
+std::string to_string(Objective o) {
+  return name_of(kObjectiveNames, o);
+}
 
 namespace {
 constexpr double kPenalty = 1e300;
@@ -37,18 +39,30 @@ nlopt_algorithm parse_algorithm(const std::string& a) {
 
 const char* result_name(nlopt_result r) {
   switch (r) {
-    case NLOPT_SUCCESS: return "success";
-    case NLOPT_STOPVAL_REACHED: return "stopval_reached";
-    case NLOPT_FTOL_REACHED: return "ftol_reached";
-    case NLOPT_XTOL_REACHED: return "xtol_reached";
-    case NLOPT_MAXEVAL_REACHED: return "maxeval_reached";
-    case NLOPT_MAXTIME_REACHED: return "maxtime_reached";
-    case NLOPT_FAILURE: return "failure";
-    case NLOPT_INVALID_ARGS: return "invalid_args";
-    case NLOPT_OUT_OF_MEMORY: return "out_of_memory";
-    case NLOPT_ROUNDOFF_LIMITED: return "roundoff_limited";
-    case NLOPT_FORCED_STOP: return "forced_stop";
-    default: return "unknown";
+    case NLOPT_SUCCESS:
+      return "success";
+    case NLOPT_STOPVAL_REACHED:
+      return "stopval_reached";
+    case NLOPT_FTOL_REACHED:
+      return "ftol_reached";
+    case NLOPT_XTOL_REACHED:
+      return "xtol_reached";
+    case NLOPT_MAXEVAL_REACHED:
+      return "maxeval_reached";
+    case NLOPT_MAXTIME_REACHED:
+      return "maxtime_reached";
+    case NLOPT_FAILURE:
+      return "failure";
+    case NLOPT_INVALID_ARGS:
+      return "invalid_args";
+    case NLOPT_OUT_OF_MEMORY:
+      return "out_of_memory";
+    case NLOPT_ROUNDOFF_LIMITED:
+      return "roundoff_limited";
+    case NLOPT_FORCED_STOP:
+      return "forced_stop";
+    default:
+      return "unknown";
   }
 }
 
@@ -152,9 +166,8 @@ FalsifyResult falsify(const FalsifyConfig& cfg, const Model& model) {
   nlopt_destroy(opt);
   if (ctx.err) std::rethrow_exception(ctx.err);
   // Our budget cap stops NLopt through nlopt_force_stop: report it as maxeval.
-  out.nlopt_result = (res == NLOPT_FORCED_STOP && out.evaluations.rows.size() >= cfg.budget)
-                         ? "maxeval_reached"
-                         : result_name(res);
+  out.nlopt_result =
+      (res == NLOPT_FORCED_STOP && out.evaluations.rows.size() >= cfg.budget) ? "maxeval_reached" : result_name(res);
   const auto b = best_of(cfg.objective, out.evaluations, cfg.settle_metric);
   out.best = b.first;
   out.best_f = b.second;

@@ -31,7 +31,9 @@ constexpr EnumName<FalsifyVerdictKind> kVerdictTexts[] = {
 };
 }  // namespace
 
-std::span<const FalsifyRule> falsify_rules() { return kRules; }
+std::span<const FalsifyRule> falsify_rules() {
+  return kRules;
+}
 
 bool FalsifyVerdict::refuted() const {
   return kind != FalsifyVerdictKind::not_refuted && kind != FalsifyVerdictKind::no_bound_given;

@@ -10,13 +10,12 @@
 
 #include "montecarlo/checks.hpp"
 #include "montecarlo/table.hpp"
-#include "src/core/text.hpp"
-#include "src/scenario/components.hpp"
 #include "src/control/observer.hpp"
-#include "src/solvers/sundials_codes.hpp"
 #include "src/core/error.hpp"
 #include "src/core/text.hpp"
 #include "src/model/plant.hpp"
+#include "src/scenario/components.hpp"
+#include "src/solvers/sundials_codes.hpp"
 
 namespace ftaudit::montecarlo {
 
@@ -105,8 +104,10 @@ ObserverRun observer_error_run(const sim::Scenario& s, double d0, bool c2_on, do
     if (flag == CV_ROOT_RETURN) {
       int dir = 0;
       CVodeGetRootInfo(cv.mem, &dir);
-      if (dir < 0) entered = t;                                    // entering the band
-      else if (dir > 0) entered = std::numeric_limits<double>::infinity();  // leaving it
+      if (dir < 0)
+        entered = t;  // entering the band
+      else if (dir > 0)
+        entered = std::numeric_limits<double>::infinity();  // leaving it
     }
     if (flag == CV_TSTOP_RETURN) break;
   }
@@ -135,8 +136,11 @@ nlohmann::json observer_sweep(const sim::Scenario& s, const ObserverSweepConfig&
   nlohmann::json out;
   out["claim"] = "Theorem 1: the literal FTDO's estimation error converges within T1 for every d~(0)";
   out["dynamics"] = "d~' = d'(t) - k_d (c1 sig^iota(d~) + c2 sig^varsigma(d~))";
-  out["parameters"] = {{"kd", s.observer.kd}, {"c1", s.observer.c1}, {"c2", s.observer.c2},
-                       {"iota", s.observer.iota}, {"varsigma", s.observer.varsigma}};
+  out["parameters"] = {{"kd", s.observer.kd},
+                       {"c1", s.observer.c1},
+                       {"c2", s.observer.c2},
+                       {"iota", s.observer.iota},
+                       {"varsigma", s.observer.varsigma}};
   out["band"] = "sim.observer_band * (|a1| + |a2|)";
   out["horizon_s"] = horizon;
   for (const bool c2_on : {true, false}) {
@@ -146,8 +150,11 @@ nlohmann::json observer_sweep(const sim::Scenario& s, const ObserverSweepConfig&
     for (double m : sizes)
       for (double sign : {1.0, -1.0}) {
         const auto r = observer_error_run(s, sign * m, c2_on, horizon);
-        runs.push_back({{"d0", sign * m}, {"settle_s", json_number(r.settle_s)},
-                        {"settled", std::isfinite(r.settle_s)}, {"steps", r.steps}, {"status", r.status}});
+        runs.push_back({{"d0", sign * m},
+                        {"settle_s", json_number(r.settle_s)},
+                        {"settled", std::isfinite(r.settle_s)},
+                        {"steps", r.steps},
+                        {"status", r.status}});
         if (r.status != "ok") {
           ++failures;
           continue;

@@ -20,9 +20,8 @@ unsigned resolve_threads(int requested) {
 }
 
 std::exception_ptr parallel_for_index(std::uint64_t begin, std::uint64_t end, unsigned threads,
-                                      const std::function<void(std::uint64_t)>& task,
-                                      const ProgressFn& progress, const std::function<bool()>& stop,
-                                      std::uint64_t* finished_end) {
+                                      const std::function<void(std::uint64_t)>& task, const ProgressFn& progress,
+                                      const std::function<bool()>& stop, std::uint64_t* finished_end) {
   if (finished_end) *finished_end = end;
   if (end <= begin) return nullptr;
   const std::uint64_t total = end - begin;
@@ -96,12 +95,13 @@ std::string progress_line(std::uint64_t done, std::uint64_t total, double elapse
   const double eta = rate > 0 ? static_cast<double>(total - done) / rate : 0.0;
   char buf[160];
   std::snprintf(buf, sizeof buf, "[%s] %llu/%llu  %.1f/s  ETA %.1f s", bar.c_str(),
-                static_cast<unsigned long long>(done), static_cast<unsigned long long>(total), rate,
-                eta);
+                static_cast<unsigned long long>(done), static_cast<unsigned long long>(total), rate, eta);
   return buf;
 }
 
-bool stderr_is_tty() { return ::isatty(STDERR_FILENO) == 1; }
+bool stderr_is_tty() {
+  return ::isatty(STDERR_FILENO) == 1;
+}
 
 ProgressFn terminal_progress(const std::string& label) {
   if (!stderr_is_tty()) return {};

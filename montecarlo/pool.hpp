@@ -26,17 +26,15 @@ unsigned resolve_threads(int requested);
 
 template <class R>
 std::vector<R> parallel_map(std::uint64_t begin, std::uint64_t end, unsigned threads,
-                            const std::function<R(std::uint64_t)>& f,
-                            const ProgressFn& progress = {});
+                            const std::function<R(std::uint64_t)>& f, const ProgressFn& progress = {});
 
 /// Implementation detail: runs task(i) for i in [begin, end); returns the
 /// exception of the smallest failing index (or null). With stop, no chunk is handed out
 /// once stop() is true; the chunks in flight finish, so the finished indices are exactly
 /// [begin, *finished_end) (chunks are handed out in index order).
 std::exception_ptr parallel_for_index(std::uint64_t begin, std::uint64_t end, unsigned threads,
-                                      const std::function<void(std::uint64_t)>& task,
-                                      const ProgressFn& progress, const std::function<bool()>& stop = {},
-                                      std::uint64_t* finished_end = nullptr);
+                                      const std::function<void(std::uint64_t)>& task, const ProgressFn& progress,
+                                      const std::function<bool()>& stop = {}, std::uint64_t* finished_end = nullptr);
 
 /// parallel_map that stops early when stop() becomes true: the results of [begin, k), in
 /// index order, for the finished prefix k <= end.

@@ -22,16 +22,17 @@ SamplerKind parse_sampler(std::string_view name) {
   throw InvalidParameter("sampler", std::string(name), "uniform|lhs|sobol");
 }
 
-std::string to_string(SamplerKind kind) { return name_of(kSamplerNames, kind); }
+std::string to_string(SamplerKind kind) {
+  return name_of(kSamplerNames, kind);
+}
 
 void SampleSpace::validate() const {
   std::set<std::string> seen;
   for (const auto& c : coords) {
     FTAUDIT_THROW_UNLESS(!c.name.empty(), "range.name", c.name, "non-empty");
     FTAUDIT_THROW_UNLESS(seen.insert(c.name).second, "range." + c.name, c.name, "each coordinate once");
-    FTAUDIT_THROW_UNLESS(std::isfinite(c.lo) && std::isfinite(c.hi) && c.lo <= c.hi,
-                         "range." + c.name, std::to_string(c.lo) + ":" + std::to_string(c.hi),
-                         "finite lo <= hi");
+    FTAUDIT_THROW_UNLESS(std::isfinite(c.lo) && std::isfinite(c.hi) && c.lo <= c.hi, "range." + c.name,
+                         std::to_string(c.lo) + ":" + std::to_string(c.hi), "finite lo <= hi");
   }
 }
 
@@ -69,13 +70,14 @@ Sampler::Sampler(SamplerKind kind, std::size_t dimension, std::uint64_t n, std::
         const std::uint64_t range = i + 1;
         const std::uint64_t limit = ~std::uint64_t{0} - (~std::uint64_t{0} % range);
         std::uint64_t r;
-        do { r = rng(); } while (r >= limit);
+        do {
+          r = rng();
+        } while (r >= limit);
         std::swap(p[i], p[r % range]);
       }
     }
   } else if (kind == SamplerKind::sobol) {
-    FTAUDIT_THROW_UNLESS(dimension >= 1 && dimension <= 3667, "sampler.dimension", dimension,
-                         "1..3667 for sobol");
+    FTAUDIT_THROW_UNLESS(dimension >= 1 && dimension <= 3667, "sampler.dimension", dimension, "1..3667 for sobol");
     shift_.assign(dim_, 0.0);
     if (seed != 0) {
       for (std::size_t j = 0; j < dim_; ++j) shift_[j] = stream_uniform(seed, ~std::uint64_t{0}, j);
@@ -113,8 +115,7 @@ std::vector<double> Sampler::unit_point(std::uint64_t index) const {
 }
 
 std::vector<double> Sampler::point(const SampleSpace& space, std::uint64_t index) const {
-  FTAUDIT_THROW_UNLESS(space.dimension() == dim_, "sampler.dimension", space.dimension(),
-                       std::to_string(dim_));
+  FTAUDIT_THROW_UNLESS(space.dimension() == dim_, "sampler.dimension", space.dimension(), std::to_string(dim_));
   auto u = unit_point(index);
   for (std::size_t j = 0; j < dim_; ++j) {
     const auto& c = space.coords[j];

@@ -16,12 +16,33 @@
 namespace ftaudit::montecarlo {
 
 enum class SimMetric : std::size_t {
-  margin_e1, t_margin_e1, margin_e2, t_margin_e2, max_abs_e1, max_abs_e2,
-  band_5pct_s, band_1pct_s, band_05pct_s, observer_settling_s,
-  events, min_inter_event_s, iet_p05_s, iet_p50_s, iet_p95_s, iet_bound_s,
-  max_abs_u, max_abs_varpi, max_abs_varpi_dot, varpi_dot_implied, min_event_jump,
-  worst_eq57_residual, t_final,
-  zeno, zeno_t, zeno_x1, zeno_x2,
+  margin_e1,
+  t_margin_e1,
+  margin_e2,
+  t_margin_e2,
+  max_abs_e1,
+  max_abs_e2,
+  band_5pct_s,
+  band_1pct_s,
+  band_05pct_s,
+  observer_settling_s,
+  events,
+  min_inter_event_s,
+  iet_p05_s,
+  iet_p50_s,
+  iet_p95_s,
+  iet_bound_s,
+  max_abs_u,
+  max_abs_varpi,
+  max_abs_varpi_dot,
+  varpi_dot_implied,
+  min_event_jump,
+  worst_eq57_residual,
+  t_final,
+  zeno,
+  zeno_t,
+  zeno_x1,
+  zeno_x2,
 };
 
 struct SimMetricField {
@@ -53,17 +74,18 @@ inline constexpr SimMetricField kSimMetrics[] = {
     {SimMetric::max_abs_u, {"max_abs_u", "1", "max |u|", Aggregation::max_over_grid}, true},
     {SimMetric::max_abs_varpi, {"max_abs_varpi", "1", "max |varpi|", Aggregation::max_over_grid}, true},
     {SimMetric::max_abs_varpi_dot,
-     {"max_abs_varpi_dot", "1/s", "max |varpi'| (difference quotients)", Aggregation::max_over_grid}, true},
+     {"max_abs_varpi_dot", "1/s", "max |varpi'| (difference quotients)", Aggregation::max_over_grid},
+     true},
     {SimMetric::varpi_dot_implied,
      {"varpi_dot_implied", "1/s", "max_k |u_{k+1} - u_k| / tau_k, a lower bound of sup|varpi'|",
       Aggregation::max_over_events}},
     {SimMetric::min_event_jump,
-     {"min_event_jump", "1", "min_k |u_{k+1} - u_k| (continuous monitoring: >= h_min)",
-      Aggregation::min_over_events}},
+     {"min_event_jump", "1", "min_k |u_{k+1} - u_k| (continuous monitoring: >= h_min)", Aggregation::min_over_events}},
     {SimMetric::worst_eq57_residual,
      {"worst_eq57_residual", "1", "max relative residual of eq. 57 (<= 0: held)", Aggregation::max_over_grid}},
     {SimMetric::t_final, {"t_final", "s", "time the run reached", Aggregation::final_value}},
-    {SimMetric::zeno, {"zeno", "1", "1 if Zeno-like accumulation was detected (zeno.hpp), else 0", Aggregation::derived}},
+    {SimMetric::zeno,
+     {"zeno", "1", "1 if Zeno-like accumulation was detected (zeno.hpp), else 0", Aggregation::derived}},
     {SimMetric::zeno_t, {"zeno_t", "s", "time of the detected accumulation", Aggregation::derived}},
     {SimMetric::zeno_x1, {"zeno_x1", "1", "x1 at zeno_t", Aggregation::derived}},
     {SimMetric::zeno_x2, {"zeno_x2", "1", "x2 at zeno_t", Aggregation::derived}},
@@ -72,7 +94,9 @@ inline constexpr SimMetricField kSimMetrics[] = {
 inline constexpr std::size_t kSimMetricCount = std::size(kSimMetrics);
 
 /// The column of a metric in a sample's metric vector.
-constexpr std::size_t column(SimMetric m) { return static_cast<std::size_t>(m); }
+constexpr std::size_t column(SimMetric m) {
+  return static_cast<std::size_t>(m);
+}
 
 namespace detail {
 constexpr bool table_follows_enum() {
@@ -84,6 +108,8 @@ constexpr bool table_follows_enum() {
 static_assert(detail::table_follows_enum(), "kSimMetrics lists SimMetric in order");
 static_assert(column(SimMetric::zeno_x2) + 1 == kSimMetricCount, "every SimMetric has a row");
 
-inline std::span<const SimMetricField> sim_metric_fields() { return kSimMetrics; }
+inline std::span<const SimMetricField> sim_metric_fields() {
+  return kSimMetrics;
+}
 
 }  // namespace ftaudit::montecarlo

@@ -1,7 +1,7 @@
 #include "montecarlo/sim_model.hpp"
 
-#include "src/scenario/components.hpp"
 #include "src/observer/reference_cache.hpp"
+#include "src/scenario/components.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -16,8 +16,12 @@
 namespace ftaudit::montecarlo {
 
 namespace {
-bool is_error_coord(const std::string& n) { return n == "e1" || n == "e2"; }
-double opt_or(const std::optional<double>& v, double none) { return v ? *v : none; }
+bool is_error_coord(const std::string& n) {
+  return n == "e1" || n == "e2";
+}
+double opt_or(const std::optional<double>& v, double none) {
+  return v ? *v : none;
+}
 }  // namespace
 
 SampleSpace admissible_space(const sim::Scenario& b, double margin, double dhat_lo, double dhat_hi) {
@@ -35,7 +39,8 @@ void apply_ranges(SampleSpace& space, const std::vector<std::string>& specs, con
     const auto name_rest = split_key_value(spec);
     FTAUDIT_THROW_UNLESS(name_rest.has_value(), "range", spec, "NAME=LO:HI or NAME=off");
     const auto& [name, rest] = *name_rest;
-    auto it = std::find_if(space.coords.begin(), space.coords.end(), [&](const Coordinate& c) { return c.name == name; });
+    auto it =
+        std::find_if(space.coords.begin(), space.coords.end(), [&](const Coordinate& c) { return c.name == name; });
     if (rest == "off") {
       FTAUDIT_THROW_UNLESS(it != space.coords.end(), "range", spec, "an existing coordinate to switch off");
       space.coords.erase(it);
@@ -70,7 +75,8 @@ void apply_ranges(SampleSpace& space, const std::vector<std::string>& specs, con
 
 std::vector<std::string> set_keys_for(const SampleSpace& space) {
   std::vector<std::string> keys;
-  const bool err = std::any_of(space.coords.begin(), space.coords.end(), [](const Coordinate& c) { return is_error_coord(c.name); });
+  const bool err =
+      std::any_of(space.coords.begin(), space.coords.end(), [](const Coordinate& c) { return is_error_coord(c.name); });
   if (err) keys = {"init.x1", "init.x2"};
   for (const auto& c : space.coords)
     if (!is_error_coord(c.name)) keys.push_back(c.name);
@@ -87,9 +93,12 @@ sim::Scenario apply_overrides(const sim::Scenario& base, const std::vector<std::
 double smallest_h(const sim::Scenario& s) {
   const auto& t = s.trigger;
   switch (t.mode) {
-    case sim::TriggerMode::fixed: return t.h;
-    case sim::TriggerMode::aetm: return std::min(t.lambda3, t.lambda4) * std::min(t.epsilon, 1.0 / t.epsilon);
-    case sim::TriggerMode::ttm: return std::nan("");
+    case sim::TriggerMode::fixed:
+      return t.h;
+    case sim::TriggerMode::aetm:
+      return std::min(t.lambda3, t.lambda4) * std::min(t.epsilon, 1.0 / t.epsilon);
+    case sim::TriggerMode::ttm:
+      return std::nan("");
   }
   return std::nan("");
 }
@@ -117,8 +126,10 @@ SampleResult metrics_of(const sim::Scenario& s, const sim::RunResult& r, const Z
   ZenoReport z = detect_zeno(ev, zopt);
   double zx1 = nan, zx2 = nan;
   if (m.status == sim::RunStatus::zeno_guard) {
-    if (!z.detected) z = {true, m.fail_t, r.events.empty() ? 0 : r.events.size() - 1, "guard"};
-    else z.t = std::min(z.t, m.fail_t);
+    if (!z.detected)
+      z = {true, m.fail_t, r.events.empty() ? 0 : r.events.size() - 1, "guard"};
+    else
+      z.t = std::min(z.t, m.fail_t);
     if (m.fail_state.size() >= 2) zx1 = m.fail_state[0], zx2 = m.fail_state[1];
   }
   if (z.detected && std::isnan(zx1)) {
@@ -209,9 +220,12 @@ Model make_sim_model(const sim::Scenario& base, const SampleSpace& space, const 
   std::vector<std::pair<std::string, std::size_t>> others;
   for (std::size_t k = 0; k < space.coords.size(); ++k) {
     const auto& n = space.coords[k].name;
-    if (n == "e1") ie1 = static_cast<int>(k);
-    else if (n == "e2") ie2 = static_cast<int>(k);
-    else others.emplace_back(n, k);
+    if (n == "e1")
+      ie1 = static_cast<int>(k);
+    else if (n == "e2")
+      ie2 = static_cast<int>(k);
+    else
+      others.emplace_back(n, k);
   }
   const bool errors = ie1 >= 0 || ie2 >= 0;
   // e of the base scenario for a coordinate that is not sampled.

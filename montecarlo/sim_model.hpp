@@ -28,8 +28,7 @@ namespace ftaudit::montecarlo {
 
 /// Theorem 2's admissible initial set shrunk by `margin` (0 <= margin < 1), plus
 /// d_hat(0) in [dhat_lo, dhat_hi] when dhat_lo < dhat_hi.
-SampleSpace admissible_space(const sim::Scenario& base, double margin, double dhat_lo = -1.0,
-                             double dhat_hi = 1.0);
+SampleSpace admissible_space(const sim::Scenario& base, double margin, double dhat_lo = -1.0, double dhat_hi = 1.0);
 
 /// Replaces or adds (or with "off" removes) coordinates from "NAME=LO:HI" specs.
 void apply_ranges(SampleSpace& space, const std::vector<std::string>& specs, const sim::Scenario& base);

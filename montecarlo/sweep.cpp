@@ -101,8 +101,10 @@ nlohmann::json sweep_json(const SweepConfig& cfg, const nlohmann::json& extra) {
   j["n"] = cfg.n;
   j["sampler"] = to_string(cfg.sampler);
   j["seed"] = cfg.seed;
-  j["shard"] = {{"index", cfg.shard.index}, {"count", cfg.shard.count},
-                {"begin", cfg.shard.begin(cfg.n)}, {"end", cfg.shard.end(cfg.n)}};
+  j["shard"] = {{"index", cfg.shard.index},
+                {"count", cfg.shard.count},
+                {"begin", cfg.shard.begin(cfg.n)},
+                {"end", cfg.shard.end(cfg.n)}};
   nlohmann::json sp = nlohmann::json::array();
   for (const auto& c : cfg.space.coords)
     sp.push_back({{"name", c.name}, {"lo", format_number(c.lo)}, {"hi", format_number(c.hi)}});
@@ -167,21 +169,22 @@ LoadedSweep merge_sweeps(const std::vector<std::string>& dirs) {
         value = here.contains(jp) ? here.at(jp).dump() : "(absent)";
         want = ref.contains(jp) ? ref.at(jp).dump() : "(absent)";
       }
-      throw InvalidParameter(dirs[k] + ": " + field, value,
-                             "the same sweep as " + dirs[0] + " apart from the shard" +
-                                 (want.empty() ? "" : " (there " + want + ")"));
+      throw InvalidParameter(
+          dirs[k] + ": " + field, value,
+          "the same sweep as " + dirs[0] + " apart from the shard" + (want.empty() ? "" : " (there " + want + ")"));
     }
-    FTAUDIT_THROW_UNLESS(parts[k].scenario_toml == parts[0].scenario_toml, dirs[k] + "/scenario.toml",
-                         "differs", "the same scenario as " + dirs[0]);
+    FTAUDIT_THROW_UNLESS(parts[k].scenario_toml == parts[0].scenario_toml, dirs[k] + "/scenario.toml", "differs",
+                         "the same scenario as " + dirs[0]);
     const auto& t = parts[k].table;
     FTAUDIT_THROW_UNLESS(t.set_keys == parts[0].table.set_keys && t.coord_names == parts[0].table.coord_names &&
                              t.metric_names == parts[0].table.metric_names,
                          dirs[k] + "/samples.csv", "header differs", "the same columns as " + dirs[0]);
     const auto b = parts[k].sweep.at("shard").at("begin").get<std::uint64_t>();
     const auto e = parts[k].sweep.at("shard").at("end").get<std::uint64_t>();
-    FTAUDIT_THROW_UNLESS(t.rows.size() == e - b && (t.rows.empty() || (t.rows.front().index == b && t.rows.back().index == e - 1)),
-                         dirs[k] + "/samples.csv", std::to_string(t.rows.size()) + " rows",
-                         "exactly the shard's indices [" + std::to_string(b) + ", " + std::to_string(e) + ")");
+    FTAUDIT_THROW_UNLESS(
+        t.rows.size() == e - b && (t.rows.empty() || (t.rows.front().index == b && t.rows.back().index == e - 1)),
+        dirs[k] + "/samples.csv", std::to_string(t.rows.size()) + " rows",
+        "exactly the shard's indices [" + std::to_string(b) + ", " + std::to_string(e) + ")");
   }
   std::sort(parts.begin(), parts.end(), [](const LoadedSweep& a, const LoadedSweep& b) {
     return a.sweep.at("shard").at("begin").get<std::uint64_t>() < b.sweep.at("shard").at("begin").get<std::uint64_t>();

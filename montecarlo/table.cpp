@@ -42,7 +42,6 @@ double parse_number(const std::string& text, const std::string& field) {
   return v;
 }
 
-
 void write_csv(std::ostream& os, const SweepTable& t) {
   os << "index";
   for (const auto& k : t.set_keys) os << ",set:" << k;
@@ -110,6 +109,8 @@ std::string read_text_file(const std::string& path) {
   return ss.str();
 }
 
-void write_text_file(const std::string& path, const std::string& text) { write_file_atomically(path, text); }
+void write_text_file(const std::string& path, const std::string& text) {
+  write_file_atomically(path, text);
+}
 
 }  // namespace ftaudit::montecarlo

@@ -18,14 +18,14 @@ struct ZenoOptions {
   double window_s = 1e-3;
   std::size_t max_events = 200;  // the simulator's guard (sim.zeno_*) uses the same default
   double ratio = 0.8;
-  std::size_t run = 30;          // 0.8^30 ~ 1e-3: three decades of geometric shrinking
+  std::size_t run = 30;  // 0.8^30 ~ 1e-3: three decades of geometric shrinking
 };
 
 struct ZenoReport {
   bool detected = false;
-  double t = 0.0;          ///< first instant at which a rule fired
-  std::size_t event = 0;   ///< index of that event
-  const char* rule = "";   ///< "window" | "geometric"
+  double t = 0.0;         ///< first instant at which a rule fired
+  std::size_t event = 0;  ///< index of that event
+  const char* rule = "";  ///< "window" | "geometric"
 };
 
 ZenoReport detect_zeno(const std::vector<double>& event_times, const ZenoOptions& opt = {});

@@ -13,7 +13,7 @@ pkgs=(
   libeigen3-dev libboost-dev libsundials-dev libmpfr-dev libgmp-dev
   libgtest-dev libgmock-dev librapidcheck-dev libbenchmark-dev
   nlohmann-json3-dev libcli11-dev libtomlplusplus-dev libnlopt-dev libnlopt-cxx-dev
-  gnuplot-nox chromium poppler-utils
+  gnuplot-nox chromium poppler-utils clang-format
 )
 for arg in "$@"; do
   case "$arg" in

@@ -49,3 +49,10 @@ add_test(NAME docs_tables_hold_the_numbers_the_build_gives
 add_test(NAME docs_tables_check_rejects_a_moved_run
          COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/docs_tables.py --ftaudit $<TARGET_FILE:ftaudit> --check --perturb)
 set_tests_properties(docs_tables_check_rejects_a_moved_run PROPERTIES WILL_FAIL TRUE)
+# Every C++ source in clang-format's layout (.clang-format, column limit 120), and the check's
+# twin: a badly laid out file must be named.
+add_test(NAME format_every_cpp_source_is_clang_formatted
+         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/format.sh --check)
+add_test(NAME format_check_names_a_badly_laid_out_file
+         COMMAND bash -c "printf 'int  main( ) {return 0 ;}\\n' > ${CMAKE_BINARY_DIR}/format_twin.cpp && bash ${PROJECT_SOURCE_DIR}/scripts/format.sh --check ${CMAKE_BINARY_DIR}/format_twin.cpp")
+set_tests_properties(format_check_names_a_badly_laid_out_file PROPERTIES WILL_FAIL TRUE)

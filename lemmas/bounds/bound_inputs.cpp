@@ -24,12 +24,8 @@ struct BoundsOnlyKey {
 };
 
 constexpr BoundsOnlyKey kBoundsOnly[] = {
-    {"bounds.young_eps", "0.5", "(0, 1)"},
-    {"bounds.barrier_frac", "0.9", "(0, 1)"},
-    {"lemma1.gamma1", "1", "> 0"},
-    {"lemma1.gamma2", "1", "> 0"},
-    {"lemma1.alpha", "0.5", "(0, 1)"},
-    {"lemma1.beta", "2", "> 1"},
+    {"bounds.young_eps", "0.5", "(0, 1)"}, {"bounds.barrier_frac", "0.9", "(0, 1)"}, {"lemma1.gamma1", "1", "> 0"},
+    {"lemma1.gamma2", "1", "> 0"},         {"lemma1.alpha", "0.5", "(0, 1)"},        {"lemma1.beta", "2", "> 1"},
     {"lemma1.vartheta", "0.1", "> 0"},
 };
 
@@ -47,8 +43,9 @@ Interval enclose(const std::string& field, const std::string& text) {
   }
 }
 
-Interval hull(const Interval& a, const Interval& b) { return boost::numeric::hull(a, b); }
-
+Interval hull(const Interval& a, const Interval& b) {
+  return boost::numeric::hull(a, b);
+}
 
 std::string joined_interval_keys() {
   std::string out;
@@ -71,8 +68,7 @@ void check_bounds_only(const std::string& key, const std::string& value, const I
   if (!ok) throw InvalidParameter(key, value, allowed);
 }
 
-const std::string* find_value(const std::vector<std::pair<std::string, std::string>>& kv,
-                              const std::string& key) {
+const std::string* find_value(const std::vector<std::pair<std::string, std::string>>& kv, const std::string& key) {
   for (const auto& [k, v] : kv) {
     if (k == key) return &v;
   }
@@ -100,12 +96,10 @@ std::array<double, 2> amplitude_box(double a) {
 
 const std::vector<std::string>& interval_keys() {
   static const std::vector<std::string> keys = {
-      "observer.kd",   "observer.c1",      "observer.c2",     "observer.iota",
-      "observer.varsigma", "control.k11",  "control.k12",     "control.k21",
-      "control.k22",   "control.v",        "control.w",       "barrier.ka1",
-      "barrier.kb1",   "barrier.ka2",      "barrier.kb2",     "trigger.kappa",
-      "trigger.h",     "trigger.lambda3",  "trigger.lambda4", "trigger.epsilon",
-      "plant.J",       "plant.g2_scale"};
+      "observer.kd",     "observer.c1",     "observer.c2", "observer.iota", "observer.varsigma", "control.k11",
+      "control.k12",     "control.k21",     "control.k22", "control.v",     "control.w",         "barrier.ka1",
+      "barrier.kb1",     "barrier.ka2",     "barrier.kb2", "trigger.kappa", "trigger.h",         "trigger.lambda3",
+      "trigger.lambda4", "trigger.epsilon", "plant.J",     "plant.g2_scale"};
   return keys;
 }
 
@@ -120,8 +114,7 @@ bool parse_bracket(std::string_view text, std::string& lo, std::string& hi) {
   return !lo.empty() && !hi.empty();
 }
 
-BoundInputs make_inputs(sim::Example ex,
-                        const std::vector<std::pair<std::string, std::string>>& sets) {
+BoundInputs make_inputs(sim::Example ex, const std::vector<std::pair<std::string, std::string>>& sets) {
   BoundInputs in;
   in.scenario = sim::default_scenario(ex);
   for (const auto& b : kBoundsOnly) in.intervals[b.key] = ia::enclose_decimal(b.def);
@@ -134,9 +127,8 @@ BoundInputs make_inputs(sim::Example ex,
     if (!is_interval && value.find('[') != std::string::npos) {
       throw InvalidParameter(key, value, "a number or [lo,hi]");
     }
-    const bool bounds_only =
-        std::any_of(std::begin(kBoundsOnly), std::end(kBoundsOnly),
-                    [&](const BoundsOnlyKey& b) { return key == b.key; });
+    const bool bounds_only = std::any_of(std::begin(kBoundsOnly), std::end(kBoundsOnly),
+                                         [&](const BoundsOnlyKey& b) { return key == b.key; });
     if (key.rfind("bounds.", 0) == 0 || key.rfind("lemma1.", 0) == 0) {
       if (!bounds_only) {
         std::string allowed;
@@ -158,8 +150,7 @@ BoundInputs make_inputs(sim::Example ex,
       continue;
     }
     if (std::find(interval_keys().begin(), interval_keys().end(), key) == interval_keys().end()) {
-      throw InvalidParameter(key, value, "a point value (intervals are accepted for: " +
-                                             joined_interval_keys() + ")");
+      throw InvalidParameter(key, value, "a point value (intervals are accepted for: " + joined_interval_keys() + ")");
     }
     const Interval xl = enclose(key, lo), xh = enclose(key, hi);
     if (xl.lower() > xh.upper()) throw InvalidParameter(key, value, "[lo,hi] with lo <= hi");
@@ -217,9 +208,8 @@ Interval observer_D1(const BoundInputs& in, RateEnclosure* detail) {
 }
 
 ObserverParams<Interval> observer_params(const BoundInputs& in, const Interval& D1) {
-  return {param(in, "observer.kd"),   param(in, "observer.c1"),
-          param(in, "observer.c2"),   param(in, "observer.iota"),
-          param(in, "observer.varsigma"), D1,
+  return {param(in, "observer.kd"),     param(in, "observer.c1"),       param(in, "observer.c2"),
+          param(in, "observer.iota"),   param(in, "observer.varsigma"), D1,
           param(in, "bounds.young_eps")};
 }
 
@@ -255,8 +245,7 @@ ControllerParams<Interval> controller_params(const BoundInputs& in, const Interv
 }
 
 Lemma1Constants<Interval> lemma1_params(const BoundInputs& in) {
-  return {param(in, "lemma1.gamma1"), param(in, "lemma1.gamma2"), param(in, "lemma1.alpha"),
-          param(in, "lemma1.beta")};
+  return {param(in, "lemma1.gamma1"), param(in, "lemma1.gamma2"), param(in, "lemma1.alpha"), param(in, "lemma1.beta")};
 }
 
 }  // namespace ftaudit::lemmas::bounds

@@ -32,9 +32,9 @@
 namespace ftaudit::lemmas::bounds {
 
 struct BoundInputs {
-  sim::Scenario scenario;                           // point values (closed loop)
-  std::map<std::string, ia::Interval> intervals;    // keys given as [lo,hi] and bounds-only keys
-  std::map<std::string, std::string> given;         // every --set as typed
+  sim::Scenario scenario;                         // point values (closed loop)
+  std::map<std::string, ia::Interval> intervals;  // keys given as [lo,hi] and bounds-only keys
+  std::map<std::string, std::string> given;       // every --set as typed
 };
 
 /// "[lo,hi]" -> {lo, hi} texts; anything else -> nullopt-like empty pair flag.
@@ -68,8 +68,7 @@ ia::Interval gn_max(const BoundInputs& in);
 /// (covers h = lambda eps^(+-1) of eq. 49 whichever branch is active).
 ia::Interval trigger_h_bound(const BoundInputs& in);
 
-ControllerParams<ia::Interval> controller_params(const BoundInputs& in,
-                                                 const ia::Interval& dtilde_bound);
+ControllerParams<ia::Interval> controller_params(const BoundInputs& in, const ia::Interval& dtilde_bound);
 
 Lemma1Constants<ia::Interval> lemma1_params(const BoundInputs& in);
 

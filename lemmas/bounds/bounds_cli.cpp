@@ -88,14 +88,13 @@ void run(const BoundsCliOptions& o) {
   }
   for (const auto& r : reports) std::cout << bounds::format_report(r);
   for (const auto& c : checks) {
-    std::cout << "closed loop (" << c.at("example").get<std::string>()
-              << "): " << c.at("verdict").get<std::string>() << '\n';
+    std::cout << "closed loop (" << c.at("example").get<std::string>() << "): " << c.at("verdict").get<std::string>()
+              << '\n';
     for (const auto& k : c.at("checks")) {
       std::cout << "  theta=" << k.at("theta").dump() << "  observer "
                 << k.at("observer").at("verdict").get<std::string>() << " (t_reach "
-                << k.at("observer").at("t_reach_s").dump() << " s vs T1 "
-                << k.at("observer").at("T1_hi_s").dump() << " s)  controller "
-                << k.at("controller").at("verdict").get<std::string>() << " (t_reach "
+                << k.at("observer").at("t_reach_s").dump() << " s vs T1 " << k.at("observer").at("T1_hi_s").dump()
+                << " s)  controller " << k.at("controller").at("verdict").get<std::string>() << " (t_reach "
                 << k.at("controller").at("t_reach_s").dump() << " s vs T1+T "
                 << k.at("controller").at("T_total_hi_s").dump() << " s)\n";
     }
@@ -106,10 +105,10 @@ void run(const BoundsCliOptions& o) {
 
 void register_bounds_cli(CLI::App& app) {
   auto opts = std::make_shared<BoundsCliOptions>();
-  auto* sub = app.add_subcommand(
-      "bounds",
-      "Rigorous enclosures of Lemma 1 and Theorems 1-2 (settling times T1, T; residual sets), "
-      "printed and corrected");
+  auto* sub =
+      app.add_subcommand("bounds",
+                         "Rigorous enclosures of Lemma 1 and Theorems 1-2 (settling times T1, T; residual sets), "
+                         "printed and corrected");
   sub->add_option("--example", opts->example, "numerical | robot-arm (default: both)");
   sub->add_option("--set", opts->sets,
                   "key=value or key=[lo,hi] (scenario keys as in `simulate`, plus bounds.young_eps, "

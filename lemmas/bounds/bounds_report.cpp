@@ -26,14 +26,16 @@ json iv(const Interval& x, const std::string& what) {
   return json::array({x.lower(), x.upper()});
 }
 
-std::string example_name(const BoundInputs& in) { return sim::to_string(in.scenario.example); }
+std::string example_name(const BoundInputs& in) {
+  return sim::to_string(in.scenario.example);
+}
 
 struct EntryBuilder {
   const BoundInputs& in;
   json entries = json::array();
 
-  json& add(const std::string& id, const std::string& form, const std::string* theta,
-            const Interval& x, const std::string& quantity, const std::string& equation) {
+  json& add(const std::string& id, const std::string& form, const std::string* theta, const Interval& x,
+            const std::string& quantity, const std::string& equation) {
     json e;
     e["id"] = id;
     e["example"] = example_name(in);
@@ -61,9 +63,12 @@ json constants_json(const Lemma1Constants<Interval>& c, const std::string& what)
 }
 
 json observer_params_json(const ObserverParams<Interval>& p) {
-  return {{"observer.kd", iv(p.kd, "kd")},          {"observer.c1", iv(p.c1, "c1")},
-          {"observer.c2", iv(p.c2, "c2")},          {"observer.iota", iv(p.iota, "iota")},
-          {"observer.varsigma", iv(p.varsigma, "varsigma")}, {"D1", iv(p.D1, "D1")},
+  return {{"observer.kd", iv(p.kd, "kd")},
+          {"observer.c1", iv(p.c1, "c1")},
+          {"observer.c2", iv(p.c2, "c2")},
+          {"observer.iota", iv(p.iota, "iota")},
+          {"observer.varsigma", iv(p.varsigma, "varsigma")},
+          {"D1", iv(p.D1, "D1")},
           {"bounds.young_eps", iv(p.eps, "eps")}};
 }
 
@@ -106,7 +111,9 @@ constexpr const char* kRhoNote =
     "Omega_n = 1/(k_n^2r - e_n^2r) is unbounded on the constraint set |e_n| < k_n, so rho "
     "(eq. 59) is bounded here over |e_n| <= barrier_frac k_n only.";
 
-Interval theta_of(const std::string& t) { return ia::enclose_decimal(t); }
+Interval theta_of(const std::string& t) {
+  return ia::enclose_decimal(t);
+}
 
 }  // namespace
 
@@ -116,9 +123,9 @@ const std::vector<std::string>& report_thetas() {
 }
 
 const std::vector<std::string>& tradeoff_thetas() {
-  static const std::vector<std::string> t = {"0.05", "0.1", "0.15", "0.2", "0.25", "0.3", "0.35",
-                                             "0.4",  "0.45", "0.5", "0.55", "0.6", "0.65", "0.7",
-                                             "0.75", "0.8", "0.85", "0.9", "0.95", "0.99"};
+  static const std::vector<std::string> t = {"0.05", "0.1",  "0.15", "0.2",  "0.25", "0.3",  "0.35",
+                                             "0.4",  "0.45", "0.5",  "0.55", "0.6",  "0.65", "0.7",
+                                             "0.75", "0.8",  "0.85", "0.9",  "0.95", "0.99"};
   return t;
 }
 
@@ -144,16 +151,16 @@ json bounds_report(const BoundInputs& in) {
       auto& e = b.add("lemma1_practical", form, &th, lemma1_practical_T(l1, t), "T_max (s)", "6");
       e["parameters"] = l1_params;
       e["parameters"]["lemma1.vartheta"] = iv(l1_vt, "vartheta");
-      auto& x = b.add("lemma1_practical_Xi", form, &th, lemma1_residual_level(l1, l1_vt, t),
-                      "V* of Xi = {V <= V*}", "7");
+      auto& x =
+          b.add("lemma1_practical_Xi", form, &th, lemma1_residual_level(l1, l1_vt, t), "V* of Xi = {V <= V*}", "7");
       x["parameters"] = b.entries[b.entries.size() - 2]["parameters"];
     }
   }
 
   // ---- Theorem 1 ----
   {
-    auto& e = b.add("theorem1_D1", "derived", nullptr, D1, "D1 = sup |d'(t)| seen by the observer",
-                    "Assumption 2 (15)");
+    auto& e =
+        b.add("theorem1_D1", "derived", nullptr, D1, "D1 = sup |d'(t)| seen by the observer", "Assumption 2 (15)");
     e["parameters"] = {{"horizon_s", disturbance_spec(in).horizon},
                        {"min_cell_s", rate.step},
                        {"evaluations", rate.nodes},
@@ -215,8 +222,7 @@ json bounds_report(const BoundInputs& in) {
     auto& rp = b.add("theorem2_rho", "printed", &th, rho_p, "rho >= Omega_n g_n (0.2785 kappa + h^2/2)", "59");
     rp["parameters"] = cpp_json;
     rp["note"] = kRhoNote;
-    auto& rc = b.add("theorem2_rho", "corrected", &th, rho_c,
-                     "rho incl. Omega_n |e_n|^(2r-1) |dt| after T1", "57, 59");
+    auto& rc = b.add("theorem2_rho", "corrected", &th, rho_c, "rho incl. Omega_n |e_n|^(2r-1) |dt| after T1", "57, 59");
     rc["parameters"] = cp_json;
     rc["note"] = kRhoNote;
     rc["relation_to_printed"] = relation(rho_p, rho_c);
@@ -233,8 +239,8 @@ json bounds_report(const BoundInputs& in) {
     c["relation_to_printed"] = relation(Tp, Tc);
 
     const Interval T1c = theorem1_T1(op, t, Form::corrected);
-    auto& tt = b.add("theorem2_T_total", "corrected", &th, T1c + Tc,
-                     "T1 + T (s): eq. 60 holds only after T1", "24, 68");
+    auto& tt =
+        b.add("theorem2_T_total", "corrected", &th, T1c + Tc, "T1 + T (s): eq. 60 holds only after T1", "24, 68");
     tt["parameters"] = cp_json;
 
     const Interval Xp = theorem2_residual_level(cp_printed, t, Form::printed);
@@ -285,8 +291,7 @@ json bounds_report(const BoundInputs& in) {
   return out;
 }
 
-const json& find_entry(const json& report, const std::string& id, const std::string& form,
-                       const std::string& theta) {
+const json& find_entry(const json& report, const std::string& id, const std::string& form, const std::string& theta) {
   for (const auto& e : report.at("entries")) {
     if (e.at("id") != id || e.at("form") != form) continue;
     if (theta.empty() ? e.at("theta").is_null()
@@ -304,8 +309,8 @@ std::string format_report(const json& report) {
   for (const auto& e : report.at("entries")) {
     const std::string th = e.at("theta").is_null() ? "-" : e.at("theta").dump();
     std::snprintf(buf, sizeof buf, "  %-22s %-9s theta=%-5s [%.10g, %.10g]  %s\n",
-                  e.at("id").get<std::string>().c_str(), e.at("form").get<std::string>().c_str(),
-                  th.c_str(), e.at("enclosure")[0].get<double>(), e.at("enclosure")[1].get<double>(),
+                  e.at("id").get<std::string>().c_str(), e.at("form").get<std::string>().c_str(), th.c_str(),
+                  e.at("enclosure")[0].get<double>(), e.at("enclosure")[1].get<double>(),
                   e.at("quantity").get<std::string>().c_str());
     os << buf;
   }
@@ -314,8 +319,8 @@ std::string format_report(const json& report) {
 
 std::string format_tradeoff_tsv(const std::vector<json>& reports) {
   std::ostringstream os;
-  const char* cols[] = {"theorem1_T1", "theorem1_residual", "theorem1_error_bound", "theorem2_T",
-                        "theorem2_T_total", "theorem2_Xi", "theorem2_e1_bound"};
+  const char* cols[] = {"theorem1_T1",      "theorem1_residual", "theorem1_error_bound", "theorem2_T",
+                        "theorem2_T_total", "theorem2_Xi",       "theorem2_e1_bound"};
   os << "example\ttheta";
   for (const char* c : cols) os << '\t' << c << "_lo\t" << c << "_hi";
   os << '\n';

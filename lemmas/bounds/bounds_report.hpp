@@ -29,8 +29,8 @@ nlohmann::json bounds_report(const BoundInputs& in);
 
 /// Finds the entry (id, form, theta text or "" for none) in a report; throws
 /// std::out_of_range when absent. For tests and the closed-loop check.
-const nlohmann::json& find_entry(const nlohmann::json& report, const std::string& id,
-                                 const std::string& form, const std::string& theta = "");
+const nlohmann::json& find_entry(const nlohmann::json& report, const std::string& id, const std::string& form,
+                                 const std::string& theta = "");
 
 /// Human-readable lines of a report.
 std::string format_report(const nlohmann::json& report);

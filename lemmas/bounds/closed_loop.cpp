@@ -11,7 +11,9 @@ namespace {
 
 using nlohmann::json;
 
-json opt(const std::optional<double>& x) { return x ? json(*x) : json(nullptr); }
+json opt(const std::optional<double>& x) {
+  return x ? json(*x) : json(nullptr);
+}
 
 std::string verdict(const std::optional<double>& t_reach, double bound_hi, double horizon) {
   if (t_reach && *t_reach <= bound_hi) return "holds";
@@ -19,12 +21,13 @@ std::string verdict(const std::optional<double>& t_reach, double bound_hi, doubl
   return "violated";
 }
 
-double hi(const json& e) { return e.at("enclosure")[1].get<double>(); }
+double hi(const json& e) {
+  return e.at("enclosure")[1].get<double>();
+}
 
 }  // namespace
 
-std::optional<double> reach_time(const std::vector<double>& t, const std::vector<double>& v,
-                                 double level) {
+std::optional<double> reach_time(const std::vector<double>& t, const std::vector<double>& v, double level) {
   if (t.empty() || t.size() != v.size()) return std::nullopt;
   for (std::size_t i = t.size(); i-- > 0;) {
     if (!(v[i] <= level)) {  // NaN counts as outside
@@ -40,8 +43,7 @@ json closed_loop_check(const BoundInputs& in, const json& report, const sim::Run
   const auto& S = run.summary;
   const auto& tr = run.trajectory;
   out["example"] = sim::to_string(in.scenario.example);
-  out["initial_state"] = {{"x1", in.scenario.init.x1}, {"x2", in.scenario.init.x2},
-                          {"dhat", in.scenario.init.dhat}};
+  out["initial_state"] = {{"x1", in.scenario.init.x1}, {"x2", in.scenario.init.x2}, {"dhat", in.scenario.init.dhat}};
   out["run_status"] = sim::to_string(S.status);
   out["run_message"] = S.message;
   out["horizon_s"] = S.t_final;

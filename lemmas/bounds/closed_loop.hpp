@@ -27,12 +27,10 @@
 namespace ftaudit::lemmas::bounds {
 
 /// First trajectory time from which v(t) stays <= level; nullopt if the last sample exceeds it.
-std::optional<double> reach_time(const std::vector<double>& t, const std::vector<double>& v,
-                                 double level);
+std::optional<double> reach_time(const std::vector<double>& t, const std::vector<double>& v, double level);
 
 /// The comparison for an existing run (its trajectory must be recorded).
-nlohmann::json closed_loop_check(const BoundInputs& in, const nlohmann::json& report,
-                                 const sim::RunResult& run);
+nlohmann::json closed_loop_check(const BoundInputs& in, const nlohmann::json& report, const sim::RunResult& run);
 
 /// Runs simulate(in.scenario) and compares.
 nlohmann::json closed_loop_check(const BoundInputs& in, const nlohmann::json& report);

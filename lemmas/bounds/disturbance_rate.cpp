@@ -3,12 +3,12 @@
 
 #include <mpfr.h>
 
-#include <cmath>
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <string>
 #include <utility>
 #include <vector>
-#include <string>
 
 #include "src/core/error.hpp"
 
@@ -132,10 +132,10 @@ MI from_box(const std::string& field, const std::array<double, 2>& box) {
 }  // namespace
 
 RateEnclosure enclose_disturbance_rate(const DisturbanceSpec& spec, long max_evaluations) {
-  FTAUDIT_THROW_UNLESS(std::isfinite(spec.horizon) && spec.horizon > 0.0 && spec.horizon <= 1e6,
-                       "disturbance.horizon", spec.horizon, "(0, 1e6] s");
-  FTAUDIT_THROW_UNLESS(max_evaluations >= 1 && max_evaluations <= (1L << 24), "max_evaluations",
-                       max_evaluations, "[1, 2^24]");
+  FTAUDIT_THROW_UNLESS(std::isfinite(spec.horizon) && spec.horizon > 0.0 && spec.horizon <= 1e6, "disturbance.horizon",
+                       spec.horizon, "(0, 1e6] s");
+  FTAUDIT_THROW_UNLESS(max_evaluations >= 1 && max_evaluations <= (1L << 24), "max_evaluations", max_evaluations,
+                       "[1, 2^24]");
   const MI a1 = from_box("disturbance.a1", spec.a1);
   const MI a2 = from_box("disturbance.a2", spec.a2);
   const MI w1 = from_box("disturbance.w1", spec.w1);

@@ -10,10 +10,11 @@ namespace ftaudit::lemmas::bounds {
 
 inline nlohmann::json errata_json() {
   using nlohmann::json;
-  auto e = [](const char* id, const char* eq, const char* printed, const char* corrected,
-              const char* reason, bool visible) {
-    return json{{"id", id},           {"equation", eq},         {"printed", printed},
-                {"corrected", corrected}, {"reason", reason}, {"visible_for_paper_parameters", visible}};
+  auto e = [](const char* id, const char* eq, const char* printed, const char* corrected, const char* reason,
+              bool visible) {
+    return json{{"id", id},           {"equation", eq},
+                {"printed", printed}, {"corrected", corrected},
+                {"reason", reason},   {"visible_for_paper_parameters", visible}};
   };
   return json::array({
       e("T1_c1_for_c2", "24",
@@ -39,9 +40,8 @@ inline nlohmann::json errata_json() {
         "With D1 > 0 the observer error does not vanish (vartheta > 0); the sig^iota term vanishes "
         "at dt = 0 and cannot dominate d'.",
         true),
-      e("xi1_exponent", "25", "exponent 2/(2 zeta + 1) in the second term",
-        "2/(varsigma + 1)", "Lemma 1: 1/beta with beta = (1+varsigma)/2 (zeta is a typo for varsigma).",
-        false),
+      e("xi1_exponent", "25", "exponent 2/(2 zeta + 1) in the second term", "2/(varsigma + 1)",
+        "Lemma 1: 1/beta with beta = (1+varsigma)/2 (zeta is a typo for varsigma).", false),
       e("omega_min_unused", "62", "Omega = min{Omega_i} substituted in eq. 61",
         "eq. 64 follows from eq. 61 directly (Omega_i e_i^2r = m_i^2r/(1-m_i^2r))",
         "Eq. 64 uses each Omega_i again through m_i, which does not follow from eq. 62 (Omega <= Omega_i); "

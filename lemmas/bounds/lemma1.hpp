@@ -44,8 +44,7 @@ T lemma1_T(const Lemma1Constants<T>& c, Lemma1Mutation m = Lemma1Mutation::none)
 
 /// T_max of Lemma 1(b), eq. (6), for 0 < theta < 1.
 template <class T>
-T lemma1_practical_T(const Lemma1Constants<T>& c, const T& theta,
-                     Lemma1Mutation m = Lemma1Mutation::none) {
+T lemma1_practical_T(const Lemma1Constants<T>& c, const T& theta, Lemma1Mutation m = Lemma1Mutation::none) {
   const T one(1);
   if (m == Lemma1Mutation::swap_exponents) {
     return one / (c.gamma1 * theta * (c.beta - one)) + one / (c.gamma2 * theta * (one - c.alpha));

@@ -64,8 +64,7 @@ Lemma1Constants<T> theorem1_constants(const ObserverParams<T>& p, Form f) {
   const T alpha = (p.iota + one) / two;
   const T beta = (p.varsigma + one) / two;
   const T scale = f == Form::corrected ? one - p.eps : one;
-  return {scale * O::pow(two, alpha) * p.kd * p.c1, scale * O::pow(two, beta) * p.kd * p.c2,
-          alpha, beta};
+  return {scale * O::pow(two, alpha) * p.kd * p.c1, scale * O::pow(two, beta) * p.kd * p.c2, alpha, beta};
 }
 
 /// T1: eq. (24) as printed, or Lemma 1(b) applied to the corrected constants.

@@ -27,9 +27,9 @@
 #include <vector>
 
 #include "lemmas/bounds/lemma1.hpp"
-#include "src/core/ipow.hpp"
 #include "lemmas/bounds/scalar_ops.hpp"
 #include "lemmas/bounds/theorem1.hpp"
+#include "src/core/ipow.hpp"
 
 namespace ftaudit::lemmas::bounds {
 
@@ -48,7 +48,6 @@ struct ControllerParams {
   T barrier_frac;     // delta: rho is bounded over |e_n| <= delta k_n
   T dtilde_bound;     // bound on |dt| after T1 (Theorem 1's residual set), corrected rho
 };
-
 
 template <class T>
 T min_of(const std::vector<T>& xs) {
@@ -71,8 +70,7 @@ Lemma1Constants<T> theorem2_constants(const ControllerParams<T>& p, Form f,
   if (f == Form::printed) return {A, B, alpha, beta};
   const T two_r(2 * p.r);
   const T nn(p.n);
-  return {A * O::pow(two_r, alpha), B * O::pow(two_r, beta) * O::pow(nn, (one - p.w) / two), alpha,
-          beta};
+  return {A * O::pow(two_r, alpha), B * O::pow(two_r, beta) * O::pow(nn, (one - p.w) / two), alpha, beta};
 }
 
 /// rho of eq. (59) bounded over |e_n| <= delta k_n (printed: without the dt term).
@@ -91,8 +89,7 @@ T theorem2_rho(const ControllerParams<T>& p, Form f) {
 
 /// T: eq. (68) as printed (gains swapped) or Lemma 1(b) with the corrected constants.
 template <class T>
-T theorem2_T(const ControllerParams<T>& p, const T& theta, Form f,
-             Theorem2Mutation m = Theorem2Mutation::none) {
+T theorem2_T(const ControllerParams<T>& p, const T& theta, Form f, Theorem2Mutation m = Theorem2Mutation::none) {
   const auto c = theorem2_constants(p, f, m);
   if (f == Form::printed) {
     const T one(1), two(2);

@@ -129,9 +129,13 @@ std::int64_t ordered(double d) {
 
 }  // namespace
 
-Interval exp(const Interval& x) { return increasing(&mpfr_exp, x); }
+Interval exp(const Interval& x) {
+  return increasing(&mpfr_exp, x);
+}
 
-Interval tanh(const Interval& x) { return increasing(&mpfr_tanh, x); }
+Interval tanh(const Interval& x) {
+  return increasing(&mpfr_tanh, x);
+}
 
 Interval log(const Interval& x) {
   if (!(x.upper() > 0.0)) throw std::domain_error("ia::log: interval entirely <= 0: " + to_string(x));
@@ -183,7 +187,9 @@ Interval sig_pow(const Interval& x, const Interval& p) {
   return Interval(lo, hi);
 }
 
-Interval powi(const Interval& x, int n) { return boost::numeric::pow(x, n); }
+Interval powi(const Interval& x, int n) {
+  return boost::numeric::pow(x, n);
+}
 
 Interval sqrt(const Interval& x) {
   if (x.upper() < 0.0) throw std::domain_error("ia::sqrt: interval entirely < 0: " + to_string(x));
@@ -192,8 +198,8 @@ Interval sqrt(const Interval& x) {
 
 Interval enclose_decimal(std::string_view decimal) {
   const std::string str(decimal);
-  const bool starts_ok = !str.empty() && (std::isdigit(static_cast<unsigned char>(str[0])) ||
-                                          str[0] == '-' || str[0] == '+' || str[0] == '.');
+  const bool starts_ok = !str.empty() && (std::isdigit(static_cast<unsigned char>(str[0])) || str[0] == '-' ||
+                                          str[0] == '+' || str[0] == '.');
   if (!starts_ok) throw InvalidParameter("decimal", "\"" + str + "\"", "a finite decimal number");
   NearestMode nm;
   Scratch& s = scratch();
@@ -258,8 +264,7 @@ namespace {
 
 /// lower < exact < upper, with exact a 256-bit MPFR value.
 bool strictly_encloses(const Interval& x, mpfr_srcptr exact) {
-  return mpfr_cmp_d(exact, x.lower()) > 0 && mpfr_cmp_d(exact, x.upper()) < 0 &&
-         width_ulps(x) == 1;
+  return mpfr_cmp_d(exact, x.lower()) > 0 && mpfr_cmp_d(exact, x.upper()) < 0 && width_ulps(x) == 1;
 }
 
 }  // namespace

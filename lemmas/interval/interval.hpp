@@ -78,9 +78,9 @@ using boost::numeric::zero_in;
 
 // ---- MPFR-backed transcendental functions (inclusion property, see above) ----
 Interval exp(const Interval& x);
-Interval log(const Interval& x);    // domain x > 0; see policy above
+Interval log(const Interval& x);  // domain x > 0; see policy above
 Interval tanh(const Interval& x);
-Interval pow(const Interval& x, const Interval& y);  // x >= 0
+Interval pow(const Interval& x, const Interval& y);      // x >= 0
 Interval sig_pow(const Interval& x, const Interval& p);  // sign(x)|x|^p
 
 // ---- exact-rounding algebraic operations (Boost, hardware directed rounding) ----

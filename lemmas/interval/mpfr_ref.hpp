@@ -25,10 +25,22 @@ inline constexpr mpfr_prec_t kPrecision = 256;
 /// RAII 256-bit MPFR number.
 class Real {
  public:
-  Real() { mpfr_init2(v_, kPrecision); mpfr_set_zero(v_, 1); }
-  explicit Real(double d) { mpfr_init2(v_, kPrecision); mpfr_set_d(v_, d, MPFR_RNDN); }
-  Real(const Real& o) { mpfr_init2(v_, kPrecision); mpfr_set(v_, o.v_, MPFR_RNDN); }
-  Real& operator=(const Real& o) { mpfr_set(v_, o.v_, MPFR_RNDN); return *this; }
+  Real() {
+    mpfr_init2(v_, kPrecision);
+    mpfr_set_zero(v_, 1);
+  }
+  explicit Real(double d) {
+    mpfr_init2(v_, kPrecision);
+    mpfr_set_d(v_, d, MPFR_RNDN);
+  }
+  Real(const Real& o) {
+    mpfr_init2(v_, kPrecision);
+    mpfr_set(v_, o.v_, MPFR_RNDN);
+  }
+  Real& operator=(const Real& o) {
+    mpfr_set(v_, o.v_, MPFR_RNDN);
+    return *this;
+  }
   ~Real() { mpfr_clear(v_); }
   mpfr_ptr get() { return v_; }
   mpfr_srcptr get() const { return v_; }
@@ -40,7 +52,7 @@ class Real {
 };
 
 Real exp(double x);
-Real log(double x);   // x > 0
+Real log(double x);  // x > 0
 Real tanh(double x);
 Real pow(double x, double y);      // x >= 0
 Real sig_pow(double x, double p);  // sign(x)|x|^p

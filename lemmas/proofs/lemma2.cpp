@@ -37,9 +37,7 @@ EntrySpec twin(const std::string& id, const std::string& statement, Variant v, I
   c.domain = {Interval(0.0, 2.0), Interval(0.0, 2.0), Interval(0.5, 2.0), a_range};
   c.value = [v](const Box& b) { return slack(b, v); };
   s.parts.push_back({"statement's variables", c});
-  s.witness_in_statement = [](std::size_t, const Box& w) {
-    return prover::box_json(w, {"x", "y", "q", "a"});
-  };
+  s.witness_in_statement = [](std::size_t, const Box& w) { return prover::box_json(w, {"x", "y", "q", "a"}); };
   return s;
 }
 
@@ -75,10 +73,10 @@ std::vector<EntrySpec> lemma2_entries() {
     s.parts.push_back({"weighted AM-GM on the unit square", c});
     out.push_back(std::move(s));
   }
-  out.push_back(twin("lemma2_twin_half_weight", "x y <= (q^a/(2a))|x|^a + |y|^b/(b q^b)",
-                     Variant::half_weight, Interval(1.5, 3.0)));
-  out.push_back(twin("lemma2_twin_exponent_a", "x y <= (q^a/a)|x|^a + |y|^a/(a q^a)",
-                     Variant::exponent_a, Interval(2.5, 4.0)));
+  out.push_back(twin("lemma2_twin_half_weight", "x y <= (q^a/(2a))|x|^a + |y|^b/(b q^b)", Variant::half_weight,
+                     Interval(1.5, 3.0)));
+  out.push_back(
+      twin("lemma2_twin_exponent_a", "x y <= (q^a/a)|x|^a + |y|^a/(a q^a)", Variant::exponent_a, Interval(2.5, 4.0)));
   return out;
 }
 

@@ -44,8 +44,7 @@ Interval twin_slack(const Box& b, Variant v) {
   return ia::pow(sum, s) - sum_pow;  // claims sum xi^s <= (sum xi)^s
 }
 
-EntrySpec twin(const std::string& id, const std::string& statement, Variant v, std::size_t n,
-               Interval s_range) {
+EntrySpec twin(const std::string& id, const std::string& statement, Variant v, std::size_t n, Interval s_range) {
   EntrySpec e;
   e.id = id;
   e.twin_of = "lemma3";
@@ -54,8 +53,7 @@ EntrySpec twin(const std::string& id, const std::string& statement, Variant v, s
   e.domain = "n = " + std::to_string(n) + ", xi_i in [0, 1], sigma in " + ia::to_string(s_range);
   e.reduction = "none: searched directly in the statement's variables";
   prover::Claim c;
-  c.name = v == Variant::n_pow_sigma_minus_1 ? "sum xi^s - n^(s-1)(sum xi)^s >= 0"
-                                              : "(sum xi)^s - sum xi^s >= 0";
+  c.name = v == Variant::n_pow_sigma_minus_1 ? "sum xi^s - n^(s-1)(sum xi)^s >= 0" : "(sum xi)^s - sum xi^s >= 0";
   for (std::size_t i = 0; i < n; ++i) {
     c.variables.push_back("xi" + std::to_string(i + 1));
     c.domain.push_back(Interval(0.0, 1.0));
@@ -87,17 +85,14 @@ std::vector<EntrySpec> lemma3_entries() {
     c1.name = "xi^s (1 - xi^(1-s)) >= 0";
     c1.variables = {"xi", "sigma1"};
     c1.domain = {Interval(0.0, 1.0), Interval(0.0, 1.0)};
-    c1.value = [](const Box& b) {
-      return ia::pow(b[0], b[1]) * (kOne - ia::pow(b[0], kOne - b[1]));
-    };
+    c1.value = [](const Box& b) { return ia::pow(b[0], b[1]) * (kOne - ia::pow(b[0], kOne - b[1])); };
     s.parts.push_back({"(i) xi^s1 >= xi on [0, 1]", c1});
     s.parts.push_back({"(ii) Bernoulli, t in [0, 1]", bernoulli_part(Interval(0.0, 1.0))});
-    s.parts.push_back({"(ii) Bernoulli, t in [1, inf]",
-                       bernoulli_part(Interval(1.0, std::numeric_limits<double>::infinity()))});
+    s.parts.push_back(
+        {"(ii) Bernoulli, t in [1, inf]", bernoulli_part(Interval(1.0, std::numeric_limits<double>::infinity()))});
     out.push_back(std::move(s));
   }
-  out.push_back(twin("lemma3_twin_n_pow_sigma_minus_1",
-                     "sum xi_i^s2 >= n^(s2-1) (sum xi_i)^s2 for s2 > 1",
+  out.push_back(twin("lemma3_twin_n_pow_sigma_minus_1", "sum xi_i^s2 >= n^(s2-1) (sum xi_i)^s2 for s2 > 1",
                      Variant::n_pow_sigma_minus_1, 3, Interval(1.5, 3.0)));
   out.push_back(twin("lemma3_twin_concave_reversed", "sum xi_i^s1 <= (sum xi_i)^s1 for 0 < s1 < 1",
                      Variant::concave_reversed, 2, Interval(0.25, 0.75)));

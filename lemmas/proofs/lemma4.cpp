@@ -23,8 +23,7 @@ EntrySpec twin(const std::string& id, const std::string& statement, Variant v, i
   prover::Claim c;
   c.variables = {"eta"};
   c.domain = {Interval(-0.99, 0.99)};
-  c.name = v == Variant::reversed ? "log(1/(1-s)) - s/(1-s) >= 0, s = eta^(2m)"
-                                  : "s - log(1/(1-s)) >= 0, s = eta^(2m)";
+  c.name = v == Variant::reversed ? "log(1/(1-s)) - s/(1-s) >= 0, s = eta^(2m)" : "s - log(1/(1-s)) >= 0, s = eta^(2m)";
   c.value = [v, m](const Box& b) {
     const Interval s = ia::powi(b[0], 2 * m);
     const Interval lhs = ia::log(kOne / (kOne - s));
@@ -49,8 +48,7 @@ std::vector<EntrySpec> lemma4_entries() {
     s.id = "lemma4";
     s.statement = "log(1/(1 - eta^(2m))) <= eta^(2m)/(1 - eta^(2m))";
     s.domain = "|eta| < 1, every integer m >= 1";
-    s.reduction =
-        "s = eta^(2m) covers [0, 1): F(s) = s/(1-s) + log(1-s) >= 0; s -> 1 via w = s/(1-s)";
+    s.reduction = "s = eta^(2m) covers [0, 1): F(s) = s/(1-s) + log(1-s) >= 0; s -> 1 via w = s/(1-s)";
     const double s1 = 1.0 - std::ldexp(1.0, -20);  // exact
     prover::Claim c1;
     c1.name = "s/(1-s) + log(1-s) >= 0";
@@ -67,16 +65,12 @@ std::vector<EntrySpec> lemma4_entries() {
     const double w1 = std::ldexp(1.0, 20) - 1.0;  // s1/(1 - s1), exact
     c2.domain = {Interval(w1, kInf)};
     c2.value = [](const Box& b) { return b[0] - ia::log(kOne + b[0]); };
-    c2.gradient = [](const Box& b) {
-      return std::vector<Interval>{or_whole([&] { return b[0] / (kOne + b[0]); })};
-    };
+    c2.gradient = [](const Box& b) { return std::vector<Interval>{or_whole([&] { return b[0] / (kOne + b[0]); })}; };
     s.parts.push_back({"s in [1 - 2^-20, 1) (the s -> 1 end)", c2});
     out.push_back(std::move(s));
   }
-  out.push_back(twin("lemma4_twin_reversed", "log(1/(1 - eta^(2m))) >= eta^(2m)/(1 - eta^(2m))",
-                     Variant::reversed, 2));
-  out.push_back(twin("lemma4_twin_no_denominator", "log(1/(1 - eta^(2m))) <= eta^(2m)",
-                     Variant::no_denominator, 1));
+  out.push_back(twin("lemma4_twin_reversed", "log(1/(1 - eta^(2m))) >= eta^(2m)/(1 - eta^(2m))", Variant::reversed, 2));
+  out.push_back(twin("lemma4_twin_no_denominator", "log(1/(1 - eta^(2m))) <= eta^(2m)", Variant::no_denominator, 1));
   return out;
 }
 

@@ -10,7 +10,9 @@ namespace {
 const Interval kOne(1.0);
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-Interval phi(const Interval& u) { return u - kOne - ia::exp(-u); }
+Interval phi(const Interval& u) {
+  return u - kOne - ia::exp(-u);
+}
 
 /// Claim c - h(x) >= 0 on [0, inf] (upper bound with constant c).
 prover::Claim upper_claim(const Interval& c, const std::string& cname) {
@@ -19,9 +21,7 @@ prover::Claim upper_claim(const Interval& c, const std::string& cname) {
   k.variables = {"x"};
   k.domain = {Interval(0.0, kInf)};
   k.value = [c](const Box& b) { return c - lemma5_h(b[0]); };
-  k.gradient = [](const Box& b) {
-    return std::vector<Interval>{or_whole([&] { return -lemma5_dh(b[0]); })};
-  };
+  k.gradient = [](const Box& b) { return std::vector<Interval>{or_whole([&] { return -lemma5_dh(b[0]); })}; };
   return k;
 }
 
@@ -32,9 +32,7 @@ prover::Claim lower_claim(const Interval& c, const std::string& cname) {
   k.variables = {"x"};
   k.domain = {Interval(0.0, kInf)};
   k.value = [c](const Box& b) { return lemma5_h(b[0]) - c; };
-  k.gradient = [](const Box& b) {
-    return std::vector<Interval>{or_whole([&] { return lemma5_dh(b[0]); })};
-  };
+  k.gradient = [](const Box& b) { return std::vector<Interval>{or_whole([&] { return lemma5_dh(b[0]); })}; };
   return k;
 }
 
@@ -42,10 +40,11 @@ prover::Claim lower_claim(const Interval& c, const std::string& cname) {
 using Slack = std::function<Interval(const Interval& upsilon, const Interval& tau)>;
 
 /// Interval value of |upsilon| - upsilon tanh(upsilon/tau).
-Interval middle(const Interval& u, const Interval& t) { return boost::numeric::abs(u) - u * ia::tanh(u / t); }
+Interval middle(const Interval& u, const Interval& t) {
+  return boost::numeric::abs(u) - u * ia::tanh(u / t);
+}
 
-EntrySpec twin(const std::string& id, const std::string& statement, prover::Claim claim,
-               Slack slack) {
+EntrySpec twin(const std::string& id, const std::string& statement, prover::Claim claim, Slack slack) {
   EntrySpec e;
   e.id = id;
   e.twin_of = "lemma5";
@@ -64,9 +63,8 @@ EntrySpec twin(const std::string& id, const std::string& statement, prover::Clai
       const Interval u = tau == 1.0 ? w[0] : -(w[0] * t);
       const Interval sl = slack(u, t);
       confirmed = confirmed && sl.upper() < 0.0;
-      j.push_back({{"upsilon", prover::interval_json(u)},
-                   {"tau", tau},
-                   {"statement_slack", prover::interval_json(sl)}});
+      j.push_back(
+          {{"upsilon", prover::interval_json(u)}, {"tau", tau}, {"statement_slack", prover::interval_json(sl)}});
     }
     return nlohmann::json{{"points", j}, {"violated_in_statement", confirmed}};
   };
@@ -75,7 +73,9 @@ EntrySpec twin(const std::string& id, const std::string& statement, prover::Clai
 
 }  // namespace
 
-Interval lemma5_h(const Interval& x) { return x * (kOne - ia::tanh(x)); }
+Interval lemma5_h(const Interval& x) {
+  return x * (kOne - ia::tanh(x));
+}
 
 Interval lemma5_dh(const Interval& x) {
   const Interval t = ia::tanh(x);
@@ -103,8 +103,8 @@ SharpConstant lemma5_sharp_constant() {
   }
   sc.u = Interval(a, b);
   sc.maximiser = sc.u / Interval(2.0);
-  const Interval v1 = sc.u - kOne;                 // c* = u* - 1
-  const Interval v2 = lemma5_h(sc.maximiser);      // c* = h(x*)
+  const Interval v1 = sc.u - kOne;             // c* = u* - 1
+  const Interval v2 = lemma5_h(sc.maximiser);  // c* = h(x*)
   const double lo = std::max(v1.lower(), v2.lower());
   const double hi = std::min(v1.upper(), v2.upper());
   if (lo <= hi) {
@@ -123,11 +123,9 @@ std::vector<EntrySpec> lemma5_entries() {
   {
     EntrySpec s;
     s.id = "lemma5";
-    s.statement =
-        "upsilon tanh(upsilon/tau) >= 0 and 0 <= |upsilon| - upsilon tanh(upsilon/tau) <= 0.2785 tau";
+    s.statement = "upsilon tanh(upsilon/tau) >= 0 and 0 <= |upsilon| - upsilon tanh(upsilon/tau) <= 0.2785 tau";
     s.domain = "upsilon in R, tau > 0";
-    s.reduction =
-        "x = upsilon/tau (homogeneity), x >= 0 (g even): 0 <= x(1 - tanh x) <= 0.2785 on [0, inf]";
+    s.reduction = "x = upsilon/tau (homogeneity), x >= 0 (g even): 0 <= x(1 - tanh x) <= 0.2785 on [0, inf]";
     prover::Claim nonneg;
     nonneg.name = "x tanh x >= 0";
     nonneg.variables = {"x"};
@@ -152,10 +150,8 @@ std::vector<EntrySpec> lemma5_entries() {
     };
     out.push_back(std::move(s));
   }
-  out.push_back(twin("lemma5_twin_0.2784",
-                     "|upsilon| - upsilon tanh(upsilon/tau) <= 0.2784 tau",
-                     upper_claim(ia::enclose_decimal("0.2784"), "0.2784"),
-                     [](const Interval& u, const Interval& t) {
+  out.push_back(twin("lemma5_twin_0.2784", "|upsilon| - upsilon tanh(upsilon/tau) <= 0.2784 tau",
+                     upper_claim(ia::enclose_decimal("0.2784"), "0.2784"), [](const Interval& u, const Interval& t) {
                        return ia::enclose_decimal("0.2784") * t - middle(u, t);
                      }));
   {
@@ -163,15 +159,12 @@ std::vector<EntrySpec> lemma5_entries() {
     const Interval below = Interval(sc.value.lower()) - ia::enclose_decimal("1e-10");
     const Interval cb(below.lower());
     out.push_back(twin("lemma5_twin_sharp_minus_1e-10",
-                       "|upsilon| - upsilon tanh(upsilon/tau) <= (c* - 1e-10) tau, c* - 1e-10 = " +
-                           ia::to_string(cb),
+                       "|upsilon| - upsilon tanh(upsilon/tau) <= (c* - 1e-10) tau, c* - 1e-10 = " + ia::to_string(cb),
                        upper_claim(cb, "(c* - 1e-10)"),
                        [cb](const Interval& u, const Interval& t) { return cb * t - middle(u, t); }));
   }
-  out.push_back(twin("lemma5_twin_lower_0.001",
-                     "0.001 tau <= |upsilon| - upsilon tanh(upsilon/tau)",
-                     lower_claim(ia::enclose_decimal("0.001"), "0.001"),
-                     [](const Interval& u, const Interval& t) {
+  out.push_back(twin("lemma5_twin_lower_0.001", "0.001 tau <= |upsilon| - upsilon tanh(upsilon/tau)",
+                     lower_claim(ia::enclose_decimal("0.001"), "0.001"), [](const Interval& u, const Interval& t) {
                        return middle(u, t) - ia::enclose_decimal("0.001") * t;
                      }));
   return out;

@@ -5,12 +5,12 @@
 // refuted); otherwise the report is still printed and the exit code is 1.
 #include "lemmas/proofs/lemmas_cli.hpp"
 
+#include <mpfr.h>
 #include <chrono>
 #include <cstdio>
 #include <iomanip>
 #include <iostream>
 #include <memory>
-#include <mpfr.h>
 
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -31,8 +31,8 @@ struct LemmasOptions {
 };
 
 void run_lemmas(const LemmasOptions& o) {
-  FTAUDIT_THROW_UNLESS(o.max_boxes >= 1 && o.max_boxes <= 1'000'000'000, "--max-boxes",
-                       o.max_boxes, "an integer in [1, 1e9]");
+  FTAUDIT_THROW_UNLESS(o.max_boxes >= 1 && o.max_boxes <= 1'000'000'000, "--max-boxes", o.max_boxes,
+                       "an integer in [1, 1e9]");
   std::vector<proofs::EntrySpec> specs = proofs::catalogue();
   if (!o.only.empty()) {
     std::vector<proofs::EntrySpec> chosen;
@@ -43,8 +43,9 @@ void run_lemmas(const LemmasOptions& o) {
     specs = std::move(chosen);
   }
   if (!ia::outward_rounding_self_test()) {
-    throw CommandFailed("lemmas: the outward-rounding self-test failed on this platform; "
-                        "no interval result can be trusted");
+    throw CommandFailed(
+        "lemmas: the outward-rounding self-test failed on this platform; "
+        "no interval result can be trusted");
   }
   prover::Options popt;
   popt.max_boxes = static_cast<std::size_t>(o.max_boxes);
@@ -54,22 +55,19 @@ void run_lemmas(const LemmasOptions& o) {
   bool all_as_expected = true;
   std::ostringstream text;
   char line[256];
-  std::snprintf(line, sizeof line, "%-34s %-10s %-10s %10s %9s\n", "id", "status", "expected",
-                "boxes", "time_s");
+  std::snprintf(line, sizeof line, "%-34s %-10s %-10s %10s %9s\n", "id", "status", "expected", "boxes", "time_s");
   text << line;
   for (const proofs::EntrySpec& s : specs) {
     const proofs::EntryResult r = proofs::run_entry(s, popt);
     nlohmann::json j = proofs::to_json(s, r);
     all_as_expected = all_as_expected && r.status == s.expected;
     std::snprintf(line, sizeof line, "%-34s %-10s %-10s %10zu %9.4f\n", s.id.c_str(),
-                  prover::to_string(r.status).c_str(), prover::to_string(s.expected).c_str(),
-                  r.boxes, r.time_s);
+                  prover::to_string(r.status).c_str(), prover::to_string(s.expected).c_str(), r.boxes, r.time_s);
     text << line;
     if (j.contains("sharp_constant")) {
       text << "    sharp constant max x(1 - tanh x) in [" << std::setprecision(17)
            << j["sharp_constant"][0].get<double>() << ", " << j["sharp_constant"][1].get<double>()
-           << "]; 0.2785 exceeds it: " << (j["constant_0.2785_exceeds_sharp"].get<bool>() ? "yes" : "no")
-           << "\n";
+           << "]; 0.2785 exceeds it: " << (j["constant_0.2785_exceeds_sharp"].get<bool>() ? "yes" : "no") << "\n";
     }
     for (const auto& p : j["parts"]) {
       if (p.contains("witness")) text << "    witness: " << p["witness"].dump() << "\n";
@@ -82,18 +80,16 @@ void run_lemmas(const LemmasOptions& o) {
     nlohmann::json out;
     out["command"] = "lemmas";
     out["outward_rounding_self_test"] = true;
-    out["interval_core"] = {
-        {"arithmetic", "Boost.Interval, save_state<rounded_arith_opp<double>>, -frounding-math"},
-        {"transcendentals", "MPFR directed rounding at 53 bits"},
-        {"mpfr", mpfr_get_version()}};
+    out["interval_core"] = {{"arithmetic", "Boost.Interval, save_state<rounded_arith_opp<double>>, -frounding-math"},
+                            {"transcendentals", "MPFR directed rounding at 53 bits"},
+                            {"mpfr", mpfr_get_version()}};
     out["all_as_expected"] = all_as_expected;
     out["total_time_s"] = total;
     out["entries"] = entries;
     out["provenance"] = provenance_json();
     std::cout << out.dump(2) << '\n';
   } else {
-    std::cout << text.str() << "total " << total << " s; all as expected: "
-              << (all_as_expected ? "yes" : "no") << '\n';
+    std::cout << text.str() << "total " << total << " s; all as expected: " << (all_as_expected ? "yes" : "no") << '\n';
   }
   if (!all_as_expected) {
     throw CommandFailed("lemmas: some entry does not have its expected status (see report)");
@@ -104,8 +100,8 @@ void run_lemmas(const LemmasOptions& o) {
 
 void register_lemmas_cli(CLI::App& app) {
   auto opts = std::make_shared<LemmasOptions>();
-  auto* sub = app.add_subcommand(
-      "lemmas", "Prove Lemmas 2-5 with interval branch and bound; refute their mutated twins");
+  auto* sub =
+      app.add_subcommand("lemmas", "Prove Lemmas 2-5 with interval branch and bound; refute their mutated twins");
   sub->add_flag("--json", opts->json, "Write the report as JSON on stdout");
   sub->add_option("--only", opts->only, "Run only the entry with this id (e.g. lemma5)");
   sub->add_option("--max-boxes", opts->max_boxes, "Box budget per proof part (default 2e6)");

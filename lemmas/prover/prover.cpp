@@ -36,9 +36,13 @@ double safe_mid(const Interval& x) {
   return split_point(x);
 }
 
-double width(const Interval& x) { return x.upper() - x.lower(); }
+double width(const Interval& x) {
+  return x.upper() - x.lower();
+}
 
-bool degenerate(const Interval& x) { return x.lower() == x.upper(); }
+bool degenerate(const Interval& x) {
+  return x.lower() == x.upper();
+}
 
 Box centre(const Box& b) {
   Box c;
@@ -54,7 +58,9 @@ constexpr EnumName<Status> kStatusNames[] = {
     {"proved", Status::proved}, {"refuted", Status::refuted}, {"undecided", Status::undecided}};
 }  // namespace
 
-std::string to_string(Status s) { return name_of(kStatusNames, s); }
+std::string to_string(Status s) {
+  return name_of(kStatusNames, s);
+}
 
 Result prove(const Claim& claim, const Options& options) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -178,13 +184,11 @@ Result prove(const Claim& claim, const Options& options) {
       }
     }
     const double m = box.empty() ? 0.0 : safe_mid(box[k]);
-    if (task.depth >= options.max_depth || box.empty() || wk <= 0.0 || !(m > box[k].lower()) ||
-        !(m < box[k].upper())) {
+    if (task.depth >= options.max_depth || box.empty() || wk <= 0.0 || !(m > box[k].lower()) || !(m < box[k].upper())) {
       keep_remaining(box);
       if (res.why.empty()) {
-        res.why = task.depth >= options.max_depth
-                      ? "maximum depth " + std::to_string(options.max_depth) + " reached"
-                      : "a box cannot be split further (width of one ulp or a point)";
+        res.why = task.depth >= options.max_depth ? "maximum depth " + std::to_string(options.max_depth) + " reached"
+                                                  : "a box cannot be split further (width of one ulp or a point)";
         if (!last_error.empty()) res.why += "; last evaluation error: " + last_error;
       }
       continue;

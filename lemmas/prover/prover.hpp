@@ -67,12 +67,12 @@ struct RuleCounts {
 
 struct Result {
   Status status = Status::undecided;
-  std::size_t boxes = 0;                // boxes examined
-  std::optional<Box> witness;           // refuted: g < 0 certainly on this box
+  std::size_t boxes = 0;                  // boxes examined
+  std::optional<Box> witness;             // refuted: g < 0 certainly on this box
   std::optional<Interval> witness_value;  // enclosure of g on the witness
-  std::vector<Box> remaining;           // undecided: unresolved boxes (at most 64 kept)
-  std::size_t remaining_count = 0;      // undecided: their total number
-  std::string why;                      // undecided: reason; proved/refuted: rule summary
+  std::vector<Box> remaining;             // undecided: unresolved boxes (at most 64 kept)
+  std::size_t remaining_count = 0;        // undecided: their total number
+  std::string why;                        // undecided: reason; proved/refuted: rule summary
   RuleCounts rules;
   double time_s = 0.0;
 };

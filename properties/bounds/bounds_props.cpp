@@ -40,8 +40,7 @@ struct Box {
 
 // Generates an axis inside [a, b]: centre uniform, width a random fraction (often 0).
 rc::Gen<Axis> axis(double a, double b) {
-  return rc::gen::map(rc::gen::tuple(rc::gen::inRange(0, 1000001), rc::gen::inRange(0, 4),
-                                     rc::gen::inRange(0, 1001)),
+  return rc::gen::map(rc::gen::tuple(rc::gen::inRange(0, 1000001), rc::gen::inRange(0, 4), rc::gen::inRange(0, 1001)),
                       [a, b](const std::tuple<int, int, int>& t) {
                         const double c = a + (b - a) * std::get<0>(t) / 1e6;
                         const double frac = std::get<1>(t) == 0 ? 0.0 : std::get<2>(t) / 1e4;
@@ -84,8 +83,8 @@ rc::Gen<Box> box(const std::vector<std::pair<double, double>>& ranges) {
 }
 
 // ---- Lemma 1: axes gamma1, gamma2, alpha, beta, vartheta, theta ----
-const std::vector<std::pair<double, double>> kLemma1 = {
-    {0.1, 50.0}, {0.1, 50.0}, {0.05, 0.95}, {1.05, 4.0}, {1e-4, 1.0}, {0.05, 0.95}};
+const std::vector<std::pair<double, double>> kLemma1 = {{0.1, 50.0}, {0.1, 50.0}, {0.05, 0.95},
+                                                        {1.05, 4.0}, {1e-4, 1.0}, {0.05, 0.95}};
 
 template <class T>
 std::vector<T> lemma1_values(const std::vector<T>& x, Lemma1Mutation m) {
@@ -94,8 +93,8 @@ std::vector<T> lemma1_values(const std::vector<T>& x, Lemma1Mutation m) {
 }
 
 // ---- Theorem 1: axes kd, c1, c2, iota, varsigma, D1, eps, theta ----
-const std::vector<std::pair<double, double>> kTheorem1 = {
-    {1.0, 40.0}, {0.5, 5.0}, {0.5, 5.0}, {0.1, 0.9}, {1.1, 3.0}, {0.01, 2.0}, {0.1, 0.9}, {0.05, 0.95}};
+const std::vector<std::pair<double, double>> kTheorem1 = {{1.0, 40.0}, {0.5, 5.0},  {0.5, 5.0}, {0.1, 0.9},
+                                                          {1.1, 3.0},  {0.01, 2.0}, {0.1, 0.9}, {0.05, 0.95}};
 
 template <class T>
 std::vector<T> theorem1_values(const std::vector<T>& x) {
@@ -112,7 +111,7 @@ std::vector<T> theorem1_values(const std::vector<T>& x) {
 // ---- Theorem 2 (n = 2, r in {1, 2}): axes k11, k21, k12, k22, v, w, ka, kb, gmax,
 // kappa, h, delta, dtilde, theta ----
 const std::vector<std::pair<double, double>> kTheorem2 = {
-    {0.5, 10.0}, {0.5, 10.0}, {0.5, 10.0}, {0.5, 10.0}, {0.1, 0.9}, {1.1, 3.0}, {0.5, 8.0},
+    {0.5, 10.0}, {0.5, 10.0}, {0.5, 10.0}, {0.5, 10.0}, {0.1, 0.9},  {1.1, 3.0},  {0.5, 8.0},
     {0.5, 8.0},  {0.5, 3.0},  {0.1, 1.0},  {0.0, 1.0},  {0.1, 0.95}, {0.0, 0.01}, {0.05, 0.95}};
 
 template <class T>
@@ -156,8 +155,8 @@ int expected_cases() {
 
 // The property: every grid point's reference value lies in the box enclosure.
 // `cases` counts the cases run (so a configuration that does not take effect is seen).
-bool grid_contained(const std::vector<std::pair<double, double>>& ranges, const Eval& enclose,
-                    const Ref& reference, const char* what, int* cases = nullptr) {
+bool grid_contained(const std::vector<std::pair<double, double>>& ranges, const Eval& enclose, const Ref& reference,
+                    const char* what, int* cases = nullptr) {
   return rc::check(what, [&] {
     if (cases != nullptr) ++*cases;
     const Box bx = *box(ranges);
@@ -193,8 +192,8 @@ TEST(BoundsProperties, Theorem1EnclosuresOverABoxContainEveryGridPointValue) {
   int cases = 0;
   EXPECT_TRUE(grid_contained(
       kTheorem1, [](const auto& x) { return theorem1_values<Interval>(x); },
-      [](const auto& x) { return theorem1_values<Mp>(x); },
-      "Theorem 1 enclosures contain every grid point value", &cases));
+      [](const auto& x) { return theorem1_values<Mp>(x); }, "Theorem 1 enclosures contain every grid point value",
+      &cases));
   EXPECT_GE(cases, expected_cases());
 }
 
@@ -202,8 +201,7 @@ TEST(BoundsProperties, Theorem2EnclosuresOverABoxContainEveryGridPointValueForRE
   for (int r : {1, 2}) {
     int cases = 0;
     EXPECT_TRUE(grid_contained(
-        kTheorem2,
-        [r](const auto& x) { return theorem2_values<Interval>(x, r, Theorem2Mutation::none); },
+        kTheorem2, [r](const auto& x) { return theorem2_values<Interval>(x, r, Theorem2Mutation::none); },
         [r](const auto& x) { return theorem2_values<Mp>(x, r, Theorem2Mutation::none); },
         "Theorem 2 enclosures contain every grid point value", &cases))
         << "r = " << r;
@@ -213,16 +211,14 @@ TEST(BoundsProperties, Theorem2EnclosuresOverABoxContainEveryGridPointValueForRE
 
 TEST(BoundsProperties, TheSwappedExponentTwinOfLemma1IsRefuted) {
   EXPECT_FALSE(grid_contained(
-      kLemma1,
-      [](const auto& x) { return lemma1_values<Interval>(x, Lemma1Mutation::swap_exponents); },
+      kLemma1, [](const auto& x) { return lemma1_values<Interval>(x, Lemma1Mutation::swap_exponents); },
       [](const auto& x) { return lemma1_values<Mp>(x, Lemma1Mutation::none); },
       "twin: Lemma 1 with swapped exponents"));
 }
 
 TEST(BoundsProperties, ThePrintedBEqualsMinKi1TwinOfTheorem2IsRefuted) {
   EXPECT_FALSE(grid_contained(
-      kTheorem2,
-      [](const auto& x) { return theorem2_values<Interval>(x, 1, Theorem2Mutation::b_from_k1); },
+      kTheorem2, [](const auto& x) { return theorem2_values<Interval>(x, 1, Theorem2Mutation::b_from_k1); },
       [](const auto& x) { return theorem2_values<Mp>(x, 1, Theorem2Mutation::none); },
       "twin: Theorem 2 with B = min k_i1"));
 }

@@ -40,8 +40,7 @@ struct Case {
 
 void showValue(const Case& c, std::ostream& os) {
   os.precision(17);
-  os << "x = " << c.x << ", y = " << c.y << ", q = " << c.q << ", a = " << c.a
-     << " (region: " << c.region << ")";
+  os << "x = " << c.x << ", y = " << c.y << ", q = " << c.q << ", a = " << c.a << " (region: " << c.region << ")";
 }
 
 enum class Form { stated, half_weight, swapped_exponents };
@@ -98,8 +97,7 @@ struct Lemma {
                  ia::pow(q, a) / a * ia::pow(ax, a) + ia::pow(ay, b) / (b * ia::pow(q, b))}};
       case Form::half_weight:
         return {{"x y <= (q^a/(2a))|x|^a + |y|^b/(b q^b)", lhs,
-                 ia::pow(q, a) / (Interval(2.0) * a) * ia::pow(ax, a) +
-                     ia::pow(ay, b) / (b * ia::pow(q, b))}};
+                 ia::pow(q, a) / (Interval(2.0) * a) * ia::pow(ax, a) + ia::pow(ay, b) / (b * ia::pow(q, b))}};
       case Form::swapped_exponents:
         return {{"x y <= (q^a/a)|x|^a + |y|^a/(a q^a)", lhs,
                  ia::pow(q, a) / a * ia::pow(ax, a) + ia::pow(ay, a) / (a * ia::pow(q, a))}};
@@ -117,9 +115,7 @@ TEST(Lemma2, TheProductXYIsAtMostTheWeightedYoungBoundForAllRealXYWeightsAndExpo
 TEST(Lemma2Twins, HalvingTheWeightOfTheXTermIsRefutedOnTheEqualityManifold) {
   expect_twin_refuted<Lemma>(
       kTwinHalfWeight, kStated,
-      [](const Case& c) {
-        return std::abs(c.x) <= 10.0 && std::abs(c.y) <= 100.0 && c.q >= 0.1 && c.q <= 10.0;
-      },
+      [](const Case& c) { return std::abs(c.x) <= 10.0 && std::abs(c.y) <= 100.0 && c.q >= 0.1 && c.q <= 10.0; },
       "|x| <= 10, |y| <= 100, 0.1 <= q <= 10");
 }
 
@@ -127,8 +123,7 @@ TEST(Lemma2Twins, SwappingTheExponentsOfTheYTermIsRefutedAwayFromAEqualsTwo) {
   expect_twin_refuted<Lemma>(
       kTwinSwapped, kStated,
       [](const Case& c) {
-        return std::abs(c.x) <= 1000.0 && std::abs(c.y) <= 1e4 && c.q >= 0.01 && c.q <= 100.0 &&
-               c.a != 2.0;
+        return std::abs(c.x) <= 1000.0 && std::abs(c.y) <= 1e4 && c.q >= 0.01 && c.q <= 100.0 && c.a != 2.0;
       },
       "|x| <= 1000, |y| <= 1e4, 0.01 <= q <= 100, a != 2 (near a = 2 the twin is nearly true, "
       "so the shrinker stops at a = 1.1 where it needs |x| or q away from 1)");

@@ -62,12 +62,9 @@ struct Claim {
 
 constexpr Claim kStatedSub{"lemma3_sigma1", Form::sub_stated, Range::below_one};
 constexpr Claim kStatedSuper{"lemma3_sigma2", Form::super_stated, Range::above_one};
-constexpr Claim kTwinSubReversed{"lemma3_twin_concave_reversed", Form::sub_reversed,
-                                 Range::below_one};
-constexpr Claim kTwinNFlipped{"lemma3_twin_n_pow_sigma_minus_1", Form::super_n_flipped,
-                              Range::above_one};
-constexpr Claim kTwinSubAboveOne{"lemma3_twin_sigma1_bound_above_one", Form::sub_stated,
-                                 Range::above_one};
+constexpr Claim kTwinSubReversed{"lemma3_twin_concave_reversed", Form::sub_reversed, Range::below_one};
+constexpr Claim kTwinNFlipped{"lemma3_twin_n_pow_sigma_minus_1", Form::super_n_flipped, Range::above_one};
+constexpr Claim kTwinSubAboveOne{"lemma3_twin_sigma1_bound_above_one", Form::sub_stated, Range::above_one};
 
 /// The xi vectors of every sigma range.
 struct Xi {
@@ -129,19 +126,20 @@ rc::Gen<Sigma> sigmas(Range range) {
     return rc::gen::exec([] {
       switch (*gen::mode({2, 1, 1})) {
         case 0:
-          return Sigma{static_cast<double>(*gen::uniform_toward(1, 999, 500)) / 1000.0,
-                       "sigma = k/1000"};
-        case 1: return Sigma{*gen::decades(-9, -1), "sigma -> 0"};
-        default: return Sigma{1.0 - *gen::decades(-9, -1), "sigma -> 1"};
+          return Sigma{static_cast<double>(*gen::uniform_toward(1, 999, 500)) / 1000.0, "sigma = k/1000"};
+        case 1:
+          return Sigma{*gen::decades(-9, -1), "sigma -> 0"};
+        default:
+          return Sigma{1.0 - *gen::decades(-9, -1), "sigma -> 1"};
       }
     });
   }
   return rc::gen::exec([] {
     switch (*gen::mode({1, 1})) {
       case 0:
-        return Sigma{static_cast<double>(*gen::uniform_toward(101, 1000, 200)) / 100.0,
-                     "sigma = k/100"};
-      default: return Sigma{1.0 + *gen::decades(-9, 0), "sigma -> 1"};  // up to 11
+        return Sigma{static_cast<double>(*gen::uniform_toward(101, 1000, 200)) / 100.0, "sigma = k/100"};
+      default:
+        return Sigma{1.0 + *gen::decades(-9, 0), "sigma -> 1"};  // up to 11
     }
   });
 }
@@ -178,11 +176,9 @@ struct LemmaIn {
       case Form::sub_reversed:
         return {{"sum xi^s <= (sum xi)^s", power_sum, sum_power}};
       case Form::super_stated:
-        return {{"n^(1-s) (sum xi)^s <= sum xi^s",
-                 ia::pow(n, Interval(1.0) - sigma) * sum_power, power_sum}};
+        return {{"n^(1-s) (sum xi)^s <= sum xi^s", ia::pow(n, Interval(1.0) - sigma) * sum_power, power_sum}};
       case Form::super_n_flipped:
-        return {{"n^(s-1) (sum xi)^s <= sum xi^s",
-                 ia::pow(n, sigma - Interval(1.0)) * sum_power, power_sum}};
+        return {{"n^(s-1) (sum xi)^s <= sum xi^s", ia::pow(n, sigma - Interval(1.0)) * sum_power, power_sum}};
     }
     return {};
   }
@@ -206,31 +202,26 @@ constexpr const char* kSmall = "n <= 5 and every xi in [0, 10]";
 
 TEST(Lemma3, TheSumOfPowersBelowOneIsAtLeastThePowerOfTheSum) {
   expect_holds<SigmaBelowOne>(kStatedSub, 0.3,
-                              {"sigma = k/1000", "sigma -> 0", "sigma -> 1", "xi generic",
-                               "xi one non-zero", "xi all equal,", "perturbed", "xi all zero",
-                               "one decade", "n = 1", "n > 64"});
+                              {"sigma = k/1000", "sigma -> 0", "sigma -> 1", "xi generic", "xi one non-zero",
+                               "xi all equal,", "perturbed", "xi all zero", "one decade", "n = 1", "n > 64"});
 }
 
 TEST(Lemma3, TheSumOfPowersAboveOneIsAtLeastNToTheOneMinusSigmaTimesThePowerOfTheSum) {
   expect_holds<SigmaAboveOne>(kStatedSuper, 0.3,
-                              {"sigma = k/100", "sigma -> 1", "xi generic", "xi one non-zero",
-                               "xi all equal,", "perturbed", "xi all zero", "one decade", "n = 1",
-                               "n > 64"});
+                              {"sigma = k/100", "sigma -> 1", "xi generic", "xi one non-zero", "xi all equal,",
+                               "perturbed", "xi all zero", "one decade", "n = 1", "n > 64"});
 }
 
 TEST(Lemma3Twins, TheReversedInequalityForSigmaBelowOneIsRefutedWithAFewTerms) {
-  expect_twin_refuted<SigmaBelowOne>(
-      kTwinSubReversed, kStatedSub, is_small, kSmall);
+  expect_twin_refuted<SigmaBelowOne>(kTwinSubReversed, kStatedSub, is_small, kSmall);
 }
 
 TEST(Lemma3Twins, TheFlippedExponentOfNIsRefutedWithAFewTerms) {
-  expect_twin_refuted<SigmaAboveOne>(
-      kTwinNFlipped, kStatedSuper, is_small, kSmall);
+  expect_twin_refuted<SigmaAboveOne>(kTwinNFlipped, kStatedSuper, is_small, kSmall);
 }
 
 TEST(Lemma3Twins, ThePartOneBoundClaimedForSigmaAboveOneIsRefutedWithAFewTerms) {
-  expect_twin_refuted<SigmaAboveOne>(
-      kTwinSubAboveOne, kStatedSuper, is_small, kSmall);
+  expect_twin_refuted<SigmaAboveOne>(kTwinSubAboveOne, kStatedSuper, is_small, kSmall);
 }
 
 }  // namespace ftaudit::props::lemma3

@@ -46,8 +46,7 @@ struct Claim {
 
 constexpr Claim kStated{"lemma4", Form::stated};
 constexpr Claim kTwinReversed{"lemma4_twin_reversed", Form::reversed};
-constexpr Claim kTwinDenominatorDropped{"lemma4_twin_no_denominator",
-                                        Form::denominator_dropped};
+constexpr Claim kTwinDenominatorDropped{"lemma4_twin_no_denominator", Form::denominator_dropped};
 
 struct Lemma {
   using Case = lemma4::Case;
@@ -92,9 +91,12 @@ struct Lemma {
     const Interval log_side = -ia::log(one_minus_s);  // log(1/(1-s))
     const Interval ratio = s / one_minus_s;
     switch (claim.form) {
-      case Form::stated: return {{"log(1/(1-s)) <= s/(1-s)", log_side, ratio}};
-      case Form::reversed: return {{"s/(1-s) <= log(1/(1-s))", ratio, log_side}};
-      case Form::denominator_dropped: return {{"log(1/(1-s)) <= s", log_side, s}};
+      case Form::stated:
+        return {{"log(1/(1-s)) <= s/(1-s)", log_side, ratio}};
+      case Form::reversed:
+        return {{"s/(1-s) <= log(1/(1-s))", ratio, log_side}};
+      case Form::denominator_dropped:
+        return {{"log(1/(1-s)) <= s", log_side, s}};
     }
     return {};
   }
@@ -105,8 +107,7 @@ struct Lemma {
 TEST(Lemma4, TheLogOfOneOverOneMinusEtaToTheTwoMIsAtMostTheRatioForAllEtaInsideTheUnitInterval) {
   // ~50% proved: where s = eta^(2m) < ~1e-15 (eta -> 0, large m) the gap
   // s^2/2 is below the enclosure width and the case is undecided.
-  expect_holds<Lemma>(kStated, 0.3,
-                      {"eta generic", "eta -> 1", "eta -> 0", "eta = 0", "m up to 1e6"});
+  expect_holds<Lemma>(kStated, 0.3, {"eta generic", "eta -> 1", "eta -> 0", "eta = 0", "m up to 1e6"});
 }
 
 TEST(Lemma4Twins, TheReversedInequalityIsRefutedWithMEqualToOne) {
@@ -116,8 +117,7 @@ TEST(Lemma4Twins, TheReversedInequalityIsRefutedWithMEqualToOne) {
 
 TEST(Lemma4Twins, DroppingTheDenominatorIsRefutedWithMEqualToOne) {
   expect_twin_refuted<Lemma>(
-      kTwinDenominatorDropped, kStated,
-      [](const Case& c) { return c.m == 1; }, "m = 1");
+      kTwinDenominatorDropped, kStated, [](const Case& c) { return c.m == 1; }, "m = 1");
 }
 
 }  // namespace ftaudit::props::lemma4

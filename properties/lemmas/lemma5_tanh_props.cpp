@@ -38,8 +38,8 @@ struct Case {
 
 void showValue(const Case& c, std::ostream& os) {
   os.precision(17);
-  os << "v = " << c.upsilon << ", tau = " << c.tau << " (v/tau = " << c.upsilon / c.tau
-     << "; region: " << c.region << ")";
+  os << "v = " << c.upsilon << ", tau = " << c.tau << " (v/tau = " << c.upsilon / c.tau << "; region: " << c.region
+     << ")";
 }
 
 struct Claim {
@@ -108,8 +108,7 @@ struct Lemma {
     return {
         {"0 <= v tanh(v/tau)", Interval(0.0), v_tanh},
         {std::string(claim.lower_constant) + " tau <= |v| - v tanh(v/tau)", lower, gap},
-        {"|v| - v tanh(v/tau) <= " + std::string(claim.upper_constant) +
-             (claim.upper_scales_with_tau ? " tau" : ""),
+        {"|v| - v tanh(v/tau) <= " + std::string(claim.upper_constant) + (claim.upper_scales_with_tau ? " tau" : ""),
          gap, upper},
     };
   }
@@ -127,8 +126,7 @@ void run_the_0_2784_twin_as_if_it_were_the_lemma() {
 TEST(PropertyMachinery, AFailingPropertyPrintsTheRcParamsLineThatReplaysIt) {
   EXPECT_NONFATAL_FAILURE(run_the_0_2784_twin_as_if_it_were_the_lemma(), "RC_PARAMS=\"");
   EXPECT_NONFATAL_FAILURE(run_the_0_2784_twin_as_if_it_were_the_lemma(), "reproduce=");
-  EXPECT_NONFATAL_FAILURE(run_the_0_2784_twin_as_if_it_were_the_lemma(),
-                          "lemma5_twin_0.2784 is PROVED violated");
+  EXPECT_NONFATAL_FAILURE(run_the_0_2784_twin_as_if_it_were_the_lemma(), "lemma5_twin_0.2784 is PROVED violated");
 }
 
 TEST(Lemma5, TheGapBetweenAbsVAndVTanhVOverTauLiesBetweenZeroAndPoint2785Tau) {
@@ -139,9 +137,7 @@ TEST(Lemma5Twins, TheConstantPoint2784BelowTheSharpConstantIsRefutedNearTheMaxim
   const double x_star = maximiser();
   expect_twin_refuted<Lemma>(
       kTwinConstant, kStated,
-      [&](const Case& c) {
-        return c.tau == 1.0 && std::abs(c.upsilon / c.tau - x_star) < 0.02;
-      },
+      [&](const Case& c) { return c.tau == 1.0 && std::abs(c.upsilon / c.tau - x_star) < 0.02; },
       "tau = 1 and v/tau within 0.02 of the maximiser");
 }
 

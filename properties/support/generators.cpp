@@ -15,8 +15,7 @@ rc::Gen<long> uniform_toward(long lo, long hi, long target) {
     rc::Random r(random);
     const auto span = static_cast<rc::Random::Number>(hi - lo) + 1;
     const long value = lo + static_cast<long>(r.next() % span);
-    return rc::shrinkable::shrinkRecur(value,
-                                       [=](long x) { return rc::shrink::towards<long>(x, target); });
+    return rc::shrinkable::shrinkRecur(value, [=](long x) { return rc::shrink::towards<long>(x, target); });
   });
 }
 
@@ -25,8 +24,7 @@ rc::Gen<double> sign() {
 }
 
 rc::Gen<bool> one_in(long den) {
-  return rc::gen::map(uniform_toward(0, den - 1, 1 % den == 0 ? 0 : 1),
-                      [](long k) { return k == 0; });
+  return rc::gen::map(uniform_toward(0, den - 1, 1 % den == 0 ? 0 : 1), [](long k) { return k == 0; });
 }
 
 rc::Gen<double> decades(int e_lo, int e_hi) {

@@ -28,9 +28,12 @@ Decision decide_all(const std::vector<Comparison>& cs) {
 
 std::string to_string(Decision d) {
   switch (d) {
-    case Decision::holds: return "holds";
-    case Decision::undecided: return "undecided";
-    case Decision::violated: return "violated";
+    case Decision::holds:
+      return "holds";
+    case Decision::undecided:
+      return "undecided";
+    case Decision::violated:
+      return "violated";
   }
   return "?";
 }
@@ -42,8 +45,7 @@ std::string describe(const Comparison& c) {
   } catch (const std::exception& e) {
     d = e.what();
   }
-  return c.relation + ": lhs in " + ia::to_string(c.lhs) + ", rhs in " + ia::to_string(c.rhs) +
-         " (" + d + ")";
+  return c.relation + ": lhs in " + ia::to_string(c.lhs) + ", rhs in " + ia::to_string(c.rhs) + " (" + d + ")";
 }
 
 std::string replay_params(const std::string& id, const rc::detail::Reproduce& reproduce) {
@@ -79,10 +81,10 @@ void report_holds(const std::string& id, const rc::detail::TestResult& result, c
   rc::detail::printResultMessage(result, os);
   if (result.is<rc::detail::FailureResult>()) {
     const auto& f = result.get<rc::detail::FailureResult>();
-    ADD_FAILURE() << os.str() << "\n\nReplay this case with:\n  RC_PARAMS=\""
-                  << replay_params(id, f.reproduce) << "\" <test-binary> --gtest_filter="
-                  << ::testing::UnitTest::GetInstance()->current_test_info()->test_suite_name()
-                  << "." << ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    ADD_FAILURE() << os.str() << "\n\nReplay this case with:\n  RC_PARAMS=\"" << replay_params(id, f.reproduce)
+                  << "\" <test-binary> --gtest_filter="
+                  << ::testing::UnitTest::GetInstance()->current_test_info()->test_suite_name() << "."
+                  << ::testing::UnitTest::GetInstance()->current_test_info()->name();
     return;
   }
   if (!result.is<rc::detail::SuccessResult>()) {
@@ -97,18 +99,15 @@ void report_holds(const std::string& id, const rc::detail::TestResult& result, c
         << "RapidCheck ran " << s.numSuccess << " cases but CI requires " << required
         << ": RC_PARAMS=max_success=" << required
         << " did not reach the test (set it, or FTAUDIT_RC_MIN_SUCCESS=0 for a quick local run)";
-    const double proved = tally.cases > 0 ? static_cast<double>(tally.holds) /
-                                                static_cast<double>(tally.cases)
-                                          : 0.0;
+    const double proved = tally.cases > 0 ? static_cast<double>(tally.holds) / static_cast<double>(tally.cases) : 0.0;
     EXPECT_GE(proved, min_proved_fraction)
         << "too few cases were proved to hold: the enclosures are too wide for the property "
            "to be able to fail";
   }
   EXPECT_EQ(tally.errors, 0);
-  std::cout << "[property] " << id << ": " << s.numSuccess << " cases passed; proved to hold "
-            << tally.holds << ", undecided (enclosures overlap) " << tally.undecided
-            << ", proved violated " << tally.violated << "; seed "
-            << rc::detail::configuration().testParams.seed << "\n";
+  std::cout << "[property] " << id << ": " << s.numSuccess << " cases passed; proved to hold " << tally.holds
+            << ", undecided (enclosures overlap) " << tally.undecided << ", proved violated " << tally.violated
+            << "; seed " << rc::detail::configuration().testParams.seed << "\n";
   for (const std::string& want : regions) {
     Tally::Counts n;
     for (const auto& [name, counts] : tally.regions) {
@@ -117,11 +116,11 @@ void report_holds(const std::string& id, const rc::detail::TestResult& result, c
       n.holds += counts.holds;
       n.undecided += counts.undecided;
     }
-    std::cout << "[property]   region \"" << want << "\": " << n.cases << " cases, proved "
-              << n.holds << ", undecided " << n.undecided << "\n";
+    std::cout << "[property]   region \"" << want << "\": " << n.cases << " cases, proved " << n.holds << ", undecided "
+              << n.undecided << "\n";
     if (!replaying) {
-      EXPECT_GE(100 * n.cases, tally.cases) << "the generator region \"" << want << "\" got only "
-                                            << n.cases << " of " << tally.cases << " cases (< 1%)";
+      EXPECT_GE(100 * n.cases, tally.cases)
+          << "the generator region \"" << want << "\" got only " << n.cases << " of " << tally.cases << " cases (< 1%)";
     }
   }
 }

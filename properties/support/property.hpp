@@ -162,16 +162,15 @@ void report_holds(const std::string& id, const rc::detail::TestResult& result, c
 /// proved to hold (the enclosures are tight enough for the property to bite).
 template <class L>
 void expect_holds_reporting_to(const typename L::Claim& claim, double min_proved_fraction,
-                               rc::detail::TestListener& listener,
-                               const std::vector<std::string>& regions = {}) {
+                               rc::detail::TestListener& listener, const std::vector<std::string>& regions = {}) {
   ASSERT_TRUE(ia::outward_rounding_self_test()) << "interval arithmetic is not outward rounded";
   Witness<typename L::Case> w;
   rc::detail::TestMetadata metadata;
   metadata.id = current_test_id();
   metadata.description = claim.id;
   const rc::detail::TestResult result = rc::detail::checkProperty(
-      rc::detail::toProperty([&] { check_claim<L>(claim, &w); }), metadata,
-      rc::detail::configuration().testParams, listener, rc::detail::configuration().reproduce);
+      rc::detail::toProperty([&] { check_claim<L>(claim, &w); }), metadata, rc::detail::configuration().testParams,
+      listener, rc::detail::configuration().reproduce);
   report_holds(metadata.id, result, w.tally, min_proved_fraction, regions);
 }
 
@@ -180,24 +179,22 @@ void expect_holds_reporting_to(const typename L::Claim& claim, double min_proved
 /// (progress printing; a failure is also listed with its reproduce string when
 /// the program exits): the way every true-lemma property runs.
 template <class L>
-void expect_holds(const typename L::Claim& claim, double min_proved_fraction,
-                  const std::vector<std::string>& regions) {
+void expect_holds(const typename L::Claim& claim, double min_proved_fraction, const std::vector<std::string>& regions) {
   ASSERT_TRUE(ia::outward_rounding_self_test()) << "interval arithmetic is not outward rounded";
   Witness<typename L::Case> w;
   rc::detail::TestMetadata metadata;
   metadata.id = current_test_id();
   metadata.description = claim.id;
-  const rc::detail::TestResult result =
-      rc::detail::checkTestable([&] { check_claim<L>(claim, &w); }, metadata);
+  const rc::detail::TestResult result = rc::detail::checkTestable([&] { check_claim<L>(claim, &w); }, metadata);
   report_holds(metadata.id, result, w.tally, min_proved_fraction, regions);
 }
 
 /// Outcome of running a (mutated) claim's property programmatically.
 template <class Case>
 struct Refutation {
-  bool refuted = false;       // RapidCheck found a failing case
-  std::string message;        // RapidCheck's failure message (counterexample included)
-  std::string replay;         // RC_PARAMS value replaying the shrunk case
+  bool refuted = false;         // RapidCheck found a failing case
+  std::string message;          // RapidCheck's failure message (counterexample included)
+  std::string replay;           // RC_PARAMS value replaying the shrunk case
   std::optional<Case> witness;  // the shrunk counterexample
   rc::detail::Reproduce reproduce;
   Tally tally;
@@ -206,8 +203,7 @@ struct Refutation {
 /// Runs the property of `claim` with the given seed and case budget, without
 /// global side effects. The same machinery as expect_holds.
 template <class L>
-Refutation<typename L::Case> refute(const typename L::Claim& claim, std::uint64_t seed,
-                                    int max_success = 10000) {
+Refutation<typename L::Case> refute(const typename L::Claim& claim, std::uint64_t seed, int max_success = 10000) {
   Witness<typename L::Case> w;
   rc::detail::TestParams params;
   params.seed = seed;
@@ -240,17 +236,15 @@ Refutation<typename L::Case> refute(const typename L::Claim& claim, std::uint64_
 /// Replays `reproduce` (as RC_PARAMS="reproduce=..." would) and returns the
 /// case the property fails on, if it fails.
 template <class L>
-std::optional<typename L::Case> replay(const typename L::Claim& claim,
-                                       const rc::detail::Reproduce& reproduce) {
+std::optional<typename L::Case> replay(const typename L::Claim& claim, const rc::detail::Reproduce& reproduce) {
   Witness<typename L::Case> w;
   rc::detail::TestMetadata metadata;
   metadata.id = current_test_id();
   metadata.description = claim.id;
   SilentListener silent;
   const std::unordered_map<std::string, rc::detail::Reproduce> map{{metadata.id, reproduce}};
-  const rc::detail::TestResult result =
-      rc::detail::checkProperty(rc::detail::toProperty([&] { check_claim<L>(claim, &w); }),
-                                metadata, rc::detail::TestParams{}, silent, map);
+  const rc::detail::TestResult result = rc::detail::checkProperty(
+      rc::detail::toProperty([&] { check_claim<L>(claim, &w); }), metadata, rc::detail::TestParams{}, silent, map);
   if (!result.template is<rc::detail::FailureResult>()) return std::nullopt;
   return w.last_failure;
 }
@@ -261,30 +255,27 @@ std::optional<typename L::Case> replay(const typename L::Claim& claim,
 /// the lemma there), the witness is small by `is_small`, and the printed
 /// RC_PARAMS replay reproduces the same witness.
 template <class L, class Small>
-void expect_twin_refuted(const typename L::Claim& twin, const typename L::Claim& stated,
-                         Small is_small, const char* small_description,
-                         std::initializer_list<std::uint64_t> seeds = {1, 2, 3}) {
+void expect_twin_refuted(const typename L::Claim& twin, const typename L::Claim& stated, Small is_small,
+                         const char* small_description, std::initializer_list<std::uint64_t> seeds = {1, 2, 3}) {
   for (const std::uint64_t seed : seeds) {
     SCOPED_TRACE("twin " + std::string(twin.id) + ", seed " + std::to_string(seed));
     const auto r = refute<L>(twin, seed);
-    ASSERT_TRUE(r.refuted) << "the property did not refute the false claim " << twin.id << " ("
-                           << r.tally.cases << " cases, " << r.tally.holds << " proved to hold, "
-                           << r.tally.undecided << " undecided):\n"
+    ASSERT_TRUE(r.refuted) << "the property did not refute the false claim " << twin.id << " (" << r.tally.cases
+                           << " cases, " << r.tally.holds << " proved to hold, " << r.tally.undecided
+                           << " undecided):\n"
                            << r.message;
     ASSERT_TRUE(r.witness.has_value());
     const auto& w = *r.witness;
     EXPECT_EQ(decide_all(L::compare(twin, w)), Decision::violated);
     EXPECT_NE(decide_all(L::compare(stated, w)), Decision::violated)
         << "the twin's counterexample also refutes the stated lemma";
-    EXPECT_TRUE(is_small(w)) << "shrunk counterexample is not small (" << small_description
-                             << "):\n"
-                             << r.message;
+    EXPECT_TRUE(is_small(w)) << "shrunk counterexample is not small (" << small_description << "):\n" << r.message;
     const auto again = replay<L>(twin, r.reproduce);
     ASSERT_TRUE(again.has_value()) << "RC_PARAMS=\"" << r.replay << "\" does not replay";
     EXPECT_EQ(rc::toString(*again), rc::toString(w));
-    std::cout << "[twin] " << twin.id << " seed=" << seed << " refuted after "
-              << r.tally.cases << " evaluations; shrunk counterexample " << rc::toString(w)
-              << "\n[twin] replay with RC_PARAMS=\"" << r.replay << "\"\n";
+    std::cout << "[twin] " << twin.id << " seed=" << seed << " refuted after " << r.tally.cases
+              << " evaluations; shrunk counterexample " << rc::toString(w) << "\n[twin] replay with RC_PARAMS=\""
+              << r.replay << "\"\n";
   }
 }
 

@@ -20,8 +20,7 @@ int main(int argc, char** argv) {
     bool found = false;
     for (const auto* sub : app.get_subcommands({})) found = found || sub->check_name(argv[1]);
     if (!found) {
-      std::cerr << "ftaudit: error: "
-                << ftaudit::InvalidParameter("subcommand", argv[1], known).what() << '\n';
+      std::cerr << "ftaudit: error: " << ftaudit::InvalidParameter("subcommand", argv[1], known).what() << '\n';
       return static_cast<int>(ftaudit::ExitCode::invalid_input);
     }
   }

@@ -7,9 +7,9 @@
 #include <sstream>
 
 #include "src/core/cli.hpp"
+#include "src/core/csv.hpp"
 #include "src/core/error.hpp"
 #include "src/core/out_dir.hpp"
-#include "src/core/csv.hpp"
 #include "src/core/provenance.hpp"
 #include "src/sim/simulate.hpp"
 #include "src/sim/simulate_n.hpp"
@@ -17,7 +17,9 @@
 namespace ftaudit::sim {
 namespace {
 
-bool S_ok(const RunResult& r) { return r.summary.status == RunStatus::ok; }
+bool S_ok(const RunResult& r) {
+  return r.summary.status == RunStatus::ok;
+}
 
 }  // namespace
 
@@ -124,8 +126,10 @@ void run_order_n(const Options& o, const Scenario& s, OutDir* out) {
     std::cout << "simulate " << to_string(s.example) << " n=" << S.n << " monitor=" << to_string(s.sim.monitor)
               << " trigger=" << to_string(s.trigger.mode) << ": status " << to_string(S.status) << ", " << S.events
               << " events";
-    if (ok) std::cout << ", constraints " << (S.constraints_ok ? "hold" : "VIOLATED");
-    else std::cout << "; the run stopped at t = " << S.fail_t << " s: " << S.message;
+    if (ok)
+      std::cout << ", constraints " << (S.constraints_ok ? "hold" : "VIOLATED");
+    else
+      std::cout << "; the run stopped at t = " << S.fail_t << " s: " << S.message;
     std::cout << ", wall " << S.wall_s << " s\n";
   }
   if (!ok) throw SolverFailure(to_string(S.status) + ": " + S.message, S.fail_t, S.fail_state, 0, to_string(S.status));
@@ -201,7 +205,8 @@ void register_cli(CLI::App& app) {
   auto opts = std::make_shared<Options>();
   auto* sub = app.add_subcommand("simulate", "Run the paper's closed loop (Sec. 4 examples) on SUNDIALS CVODE");
   sub->add_option("--example", opts->req.example, "numerical | robot-arm | chain | motor-arm")->capture_default_str();
-  sub->add_option("--monitor", opts->req.monitor, "continuous | sampled | fixed-step (default: sim.monitor = continuous)");
+  sub->add_option("--monitor", opts->req.monitor,
+                  "continuous | sampled | fixed-step (default: sim.monitor = continuous)");
   sub->add_option("--trigger", opts->req.trigger, "aetm | fixed | ttm (default: trigger.mode = aetm)");
   sub->add_option("--config", opts->req.config, "TOML scenario file applied over the example's defaults");
   sub->add_option("--set", opts->req.sets, "key=value override (repeatable; keys below)")->allow_extra_args(false);

@@ -12,10 +12,10 @@ namespace ftaudit::sim {
 
 struct SimulateRequest {
   std::string example = "numerical";
-  std::string monitor;   // empty: keep the scenario's
-  std::string trigger;   // empty: keep the scenario's
-  std::string config;    // TOML file
-  std::string replay;    // DIR:INDEX
+  std::string monitor;            // empty: keep the scenario's
+  std::string trigger;            // empty: keep the scenario's
+  std::string config;             // TOML file
+  std::string replay;             // DIR:INDEX
   std::vector<std::string> sets;  // key=value
 };
 

@@ -18,8 +18,10 @@ BacksteppingN BacksteppingN::from(const OrderNPlant& model, const ReferenceParam
   const bool ft = c.design == Design::finite_time;
   for (int i = 1; i <= model.n; ++i) {
     Step s{};
-    if (i == 1) s = {c.k11, c.k12, Barrier{b.ka1, b.kb1, c.r}};
-    else if (i == 2) s = {c.k21, c.k22, Barrier{b.ka2, b.kb2, c.r}};
+    if (i == 1)
+      s = {c.k11, c.k12, Barrier{b.ka1, b.kb1, c.r}};
+    else if (i == 2)
+      s = {c.k21, c.k22, Barrier{b.ka2, b.kb2, c.r}};
     else {
       const auto k = static_cast<std::size_t>(i - 3);
       s = {c.k1_hi[k], c.k2_hi[k], Barrier{b.ka_hi[k], b.kb_hi[k], c.r}};
@@ -101,8 +103,8 @@ BacksteppingN::Eval BacksteppingN::eval_impl(double t, const double* x, double d
   E.f[k] = fn;
   E.g[k] = gn;
   const Jet P = power_terms(Jet(Omn), Jet(en), S.k1, S.k2);
-  const double N = -P.value() - fn + E.alpha_dot[k - 1] +
-                   cross_sign_[k] * inv_2r * E.Omega[k - 1] * E.g[k - 1] * en / Omn - dhat;
+  const double N =
+      -P.value() - fn + E.alpha_dot[k - 1] + cross_sign_[k] * inv_2r * E.Omega[k - 1] * E.g[k - 1] * en / Omn - dhat;
   E.ubar = N / gn;
   return E;
 }
@@ -146,8 +148,7 @@ BacksteppingN::Values BacksteppingN::step_residuals(const Eval& E) const {
   return res;
 }
 
-double BacksteppingN::last_step_residual(const Eval& E, double u, double d, double dhat, double kappa,
-                                         double h) const {
+double BacksteppingN::last_step_residual(const Eval& E, double u, double d, double dhat, double kappa, double h) const {
   constexpr double kLemma5 = 0.2785;  // Lemma 5: 0 <= |x| - x tanh(x/k) <= 0.2785 k
   double Vdot = 0.0, decays = 0.0;
   for (int i = 1; i <= E.n; ++i) {

@@ -32,7 +32,9 @@ inline double sigpow(double x, double p) {
   const double m = upow(std::fabs(x), p);
   return x > 0.0 ? m : -m;
 }
-inline double abspow(double x, double p) { return upow(std::fabs(x), p); }
+inline double abspow(double x, double p) {
+  return upow(std::fabs(x), p);
+}
 inline Dual sigpow(Dual x, double p) {
   if (x.v == 0.0) {
     // p >= 1: derivative p|0|^{p-1} x' (0 for p > 1, x' for p = 1);
@@ -47,7 +49,9 @@ inline Dual sigpow(Dual x, double p) {
   return {x.v > 0.0 ? m : -m, p * (m / a) * x.d};
 }
 /// x^p for x > 0 (Omega^{(v-1)/2} and the like).
-[[gnu::always_inline]] inline double ppow(double x, double p) { return upow(x, p); }
+[[gnu::always_inline]] inline double ppow(double x, double p) {
+  return upow(x, p);
+}
 [[gnu::always_inline]] inline Dual ppow(Dual x, double p) {
   if (p == 1.0) return x;  // the same numbers (m = x.v, m / x.v = 1) without a division
   const double m = upow(x.v, p);

@@ -39,9 +39,7 @@ struct Trigger {
   }
   /// e2, e2', |e2| - Phi: thresholds() is constant while their signs are (aetm; none otherwise).
   static constexpr std::size_t kSwitches = 3;
-  std::array<double, kSwitches> switches(double e2, double e2dot) const {
-    return {e2, e2dot, std::fabs(e2) - p.Phi};
-  }
+  std::array<double, kSwitches> switches(double e2, double e2dot) const { return {e2, e2dot, std::fabs(e2) - p.Phi}; }
   /// varpi of eq. 47.
   double varpi(double e2, double ubar, double rho) const {
     const double z = ipow(e2, 2 * r - 1);

@@ -11,10 +11,10 @@
 // computed exactly by forward-mode AD (src/core/dual.hpp).
 // The finite-time design (Design::finite_time) drops the w-terms (k12 = k22 = 0).
 #include "src/control/barrier.hpp"
-#include "src/core/dual.hpp"
 #include "src/control/sigpow.hpp"
-#include "src/model/plant.hpp"
+#include "src/core/dual.hpp"
 #include "src/model/params.hpp"
+#include "src/model/plant.hpp"
 
 namespace ftaudit::sim {
 

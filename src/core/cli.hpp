@@ -9,7 +9,13 @@
 #include <CLI/CLI.hpp>
 
 namespace ftaudit {
-namespace sim { void register_cli(CLI::App& app); }         // src/cli/simulate_cli.cpp
-namespace lemmas { void register_cli(CLI::App& app); }      // lemmas/cli.cpp (lemmas, bounds)
-namespace montecarlo { void register_cli(CLI::App& app); }  // montecarlo/cli.cpp (sweep, falsify, merge)
+namespace sim {
+void register_cli(CLI::App& app);
+}  // namespace sim
+namespace lemmas {
+void register_cli(CLI::App& app);
+}  // namespace lemmas
+namespace montecarlo {
+void register_cli(CLI::App& app);
+}  // namespace montecarlo
 }  // namespace ftaudit

@@ -14,16 +14,36 @@ struct Dual {
   constexpr Dual(double value, double tangent = 0.0) : v(value), d(tangent) {}  // NOLINT
 };
 
-inline Dual operator+(Dual a, Dual b) { return {a.v + b.v, a.d + b.d}; }
-inline Dual operator-(Dual a, Dual b) { return {a.v - b.v, a.d - b.d}; }
-inline Dual operator-(Dual a) { return {-a.v, -a.d}; }
-inline Dual operator*(Dual a, Dual b) { return {a.v * b.v, a.d * b.v + a.v * b.d}; }
-inline Dual operator/(Dual a, Dual b) { return {a.v / b.v, (a.d * b.v - a.v * b.d) / (b.v * b.v)}; }
-inline Dual sin(Dual a) { return {std::sin(a.v), std::cos(a.v) * a.d}; }
-inline Dual cos(Dual a) { return {std::cos(a.v), -std::sin(a.v) * a.d}; }
-inline Dual log(Dual a) { return {std::log(a.v), a.d / a.v}; }
+inline Dual operator+(Dual a, Dual b) {
+  return {a.v + b.v, a.d + b.d};
+}
+inline Dual operator-(Dual a, Dual b) {
+  return {a.v - b.v, a.d - b.d};
+}
+inline Dual operator-(Dual a) {
+  return {-a.v, -a.d};
+}
+inline Dual operator*(Dual a, Dual b) {
+  return {a.v * b.v, a.d * b.v + a.v * b.d};
+}
+inline Dual operator/(Dual a, Dual b) {
+  return {a.v / b.v, (a.d * b.v - a.v * b.d) / (b.v * b.v)};
+}
+inline Dual sin(Dual a) {
+  return {std::sin(a.v), std::cos(a.v) * a.d};
+}
+inline Dual cos(Dual a) {
+  return {std::cos(a.v), -std::sin(a.v) * a.d};
+}
+inline Dual log(Dual a) {
+  return {std::log(a.v), a.d / a.v};
+}
 
-inline double value(double x) { return x; }
-inline double value(Dual x) { return x.v; }
+inline double value(double x) {
+  return x;
+}
+inline double value(Dual x) {
+  return x.v;
+}
 
 }  // namespace ftaudit::sim

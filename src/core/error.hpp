@@ -40,8 +40,7 @@ class InvalidParameter : public std::invalid_argument {
 
 class SolverFailure : public std::runtime_error {
  public:
-  SolverFailure(std::string what, double t, std::vector<double> state, int code,
-                std::string code_name)
+  SolverFailure(std::string what, double t, std::vector<double> state, int code, std::string code_name)
       : std::runtime_error(format(what, t, state, code, code_name)),
         t_(t),
         state_(std::move(state)),
@@ -53,8 +52,8 @@ class SolverFailure : public std::runtime_error {
   const std::string& code_name() const noexcept { return code_name_; }
 
  private:
-  static std::string format(const std::string& what, double t, const std::vector<double>& x,
-                            int code, const std::string& name) {
+  static std::string format(const std::string& what, double t, const std::vector<double>& x, int code,
+                            const std::string& name) {
     std::ostringstream os;
     os.precision(17);
     os << "solver failure: " << what << " at t = " << t << ", state = [";
@@ -92,9 +91,9 @@ std::string to_repr(const T& v) {
 }  // namespace ftaudit
 
 /// Throws InvalidParameter(field, value, allowed) unless cond holds.
-#define FTAUDIT_THROW_UNLESS(cond, field, value, allowed)                                  \
-  do {                                                                                     \
-    if (!(cond)) {                                                                         \
+#define FTAUDIT_THROW_UNLESS(cond, field, value, allowed)                                       \
+  do {                                                                                          \
+    if (!(cond)) {                                                                              \
       throw ::ftaudit::InvalidParameter((field), ::ftaudit::detail::to_repr(value), (allowed)); \
-    }                                                                                      \
+    }                                                                                           \
   } while (false)

@@ -8,17 +8,17 @@
 namespace ftaudit {
 
 enum class Aggregation {
-  value,           ///< one value of the run (status, a name, a configuration echo)
-  final_value,     ///< the value at the end of the run
-  count,           ///< a count over the run
-  max_over_grid,   ///< max over the output grid (or the evaluation points)
-  min_over_grid,   ///< min over the output grid (or the evaluation points)
-  time_of_min,     ///< the time at which the min over the grid occurs
-  min_over_events, ///< min over the control updates
-  max_over_events, ///< max over the control updates
-  percentile,      ///< a percentile over the control updates (type 7, src/core/stats.hpp)
-  enter_and_stay,  ///< the first time from which the quantity stays in its band (src/core/stats.hpp)
-  derived,         ///< a formula over other fields (see the meaning)
+  value,            ///< one value of the run (status, a name, a configuration echo)
+  final_value,      ///< the value at the end of the run
+  count,            ///< a count over the run
+  max_over_grid,    ///< max over the output grid (or the evaluation points)
+  min_over_grid,    ///< min over the output grid (or the evaluation points)
+  time_of_min,      ///< the time at which the min over the grid occurs
+  min_over_events,  ///< min over the control updates
+  max_over_events,  ///< max over the control updates
+  percentile,       ///< a percentile over the control updates (type 7, src/core/stats.hpp)
+  enter_and_stay,   ///< the first time from which the quantity stays in its band (src/core/stats.hpp)
+  derived,          ///< a formula over other fields (see the meaning)
 };
 
 inline constexpr EnumName<Aggregation> kAggregationNames[] = {

@@ -14,7 +14,9 @@ inline std::atomic<int>& interrupt_signal() {
 }
 
 /// The signal that asked to stop (SIGINT, SIGTERM), or 0.
-inline int interrupt_requested() { return interrupt_signal().load(std::memory_order_relaxed); }
+inline int interrupt_requested() {
+  return interrupt_signal().load(std::memory_order_relaxed);
+}
 
 extern "C" inline void ftaudit_on_interrupt(int sig) {
   interrupt_signal().store(sig, std::memory_order_relaxed);

@@ -7,7 +7,8 @@
 //   c = a / b:   c_k = (a_k - sum_{j=1..k} b_j c_{k-j}) / b_0
 //   c = a^p:     c_0 = a_0^p,  c_k = 1/(k a_0) sum_{j=1..k} (p j - (k - j)) a_j c_{k-j}   (a_0 > 0)
 //   s = sin a, c = cos a:  s_k = 1/k sum_{j=1..k} j a_j c_{k-j},  c_k = -1/k sum_{j=1..k} j a_j s_{k-j}
-//   e = exp a:   e_k = 1/k sum_{j=1..k} j a_j e_{k-j};   l = log a: l_k = (a_k - 1/k sum_{j=1..k-1} j l_j a_{k-j}) / a_0
+//   e = exp a:   e_k = 1/k sum_{j=1..k} j a_j e_{k-j};   l = log a: l_k = (a_k - 1/k sum_{j=1..k-1} j l_j a_{k-j}) /
+//   a_0
 // so that f(a(s)) is expanded to order K exactly (up to rounding) for any composition f.
 // Along a trajectory x(t + s) = sum_k x_k s^k, a jet of alpha(x(t + s), t + s) has
 // alpha'(t) = coefficient 1 and alpha''(t) = 2 coefficient 2: derivatives along the flow with
@@ -177,6 +178,8 @@ class Jet {
   std::array<double, kMaxOrder + 1> c_;
 };
 
-inline double value(const Jet& x) { return x.value(); }
+inline double value(const Jet& x) {
+  return x.value();
+}
 
 }  // namespace ftaudit

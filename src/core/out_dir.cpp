@@ -107,8 +107,10 @@ void clear_dir(const fs::path& dir) {
   std::error_code guard;
   const fs::path abs = fs::weakly_canonical(fs::absolute(dir), guard);
   const char* home = std::getenv("HOME");
-  if (abs == abs.root_path() || (home && fs::equivalent(abs, home, guard)) || fs::equivalent(abs, fs::current_path(), guard))
-    throw InvalidParameter("out", dir.string(), "with --force, a directory other than /, $HOME and the working directory");
+  if (abs == abs.root_path() || (home && fs::equivalent(abs, home, guard)) ||
+      fs::equivalent(abs, fs::current_path(), guard))
+    throw InvalidParameter("out", dir.string(),
+                           "with --force, a directory other than /, $HOME and the working directory");
   for (const auto& e : fs::directory_iterator(dir)) {
     if (e.path().filename() == kLock) continue;
     std::error_code ec;
@@ -125,9 +127,13 @@ std::string describe_manifest(const nlohmann::json& m) {
 
 }  // namespace
 
-std::string digest_of(const std::string& text) { return sha256_hex(text); }
+std::string digest_of(const std::string& text) {
+  return sha256_hex(text);
+}
 
-void write_file_atomically(const std::string& path, const std::string& text) { atomic_write(path, text); }
+void write_file_atomically(const std::string& path, const std::string& text) {
+  atomic_write(path, text);
+}
 
 OutDir::OutDir(std::string dir, OutDirSpec spec) : dir_(std::move(dir)), spec_(std::move(spec)) {
   const std::string writable = "a directory that can be created and written";
@@ -156,7 +162,8 @@ OutDir::OutDir(std::string dir, OutDirSpec spec) : dir_(std::move(dir)), spec_(s
     if (has_manifest) {
       nlohmann::json old = nlohmann::json::parse(mtext, nullptr, false);
       const bool same_kind = old.is_object() && old.value("kind", std::string()) == spec_.kind;
-      const bool same_run = same_kind && (spec_.identity.empty() || old.value("identity", std::string()) == spec_.identity);
+      const bool same_run =
+          same_kind && (spec_.identity.empty() || old.value("identity", std::string()) == spec_.identity);
       if (same_run && spec_.resume) {
         // An interrupted run continues: its files stay until they are rewritten.
       } else if (same_run) {

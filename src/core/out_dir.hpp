@@ -32,9 +32,9 @@ struct OutDirSpec {
   std::string identity;         ///< "" = any run of this kind may replace the directory's run
   std::string scenario_sha256;  ///< of scenario.toml
   std::optional<std::uint64_t> seed;
-  std::string describe;         ///< one line for refusals, e.g. "sweep n=200 seed=11 shard 0/1"
-  bool force = false;           ///< clear a directory holding something else instead of refusing
-  bool resume = false;          ///< the same run continues: keep the files it holds
+  std::string describe;  ///< one line for refusals, e.g. "sweep n=200 seed=11 shard 0/1"
+  bool force = false;    ///< clear a directory holding something else instead of refusing
+  bool resume = false;   ///< the same run continues: keep the files it holds
 };
 
 class OutDir {

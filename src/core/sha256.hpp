@@ -25,7 +25,8 @@ inline std::string sha256_hex(std::string_view data) {
     std::uint32_t w[64];
     for (int i = 0; i < 16; ++i) {
       const unsigned char* q = p + 4 * i;
-      w[i] = (std::uint32_t{q[0]} << 24) | (std::uint32_t{q[1]} << 16) | (std::uint32_t{q[2]} << 8) | std::uint32_t{q[3]};
+      w[i] =
+          (std::uint32_t{q[0]} << 24) | (std::uint32_t{q[1]} << 16) | (std::uint32_t{q[2]} << 8) | std::uint32_t{q[3]};
     }
     for (int i = 16; i < 64; ++i) {
       const std::uint32_t s0 = rotr(w[i - 15], 7) ^ rotr(w[i - 15], 18) ^ (w[i - 15] >> 3);
@@ -40,9 +41,23 @@ inline std::string sha256_hex(std::string_view data) {
       const std::uint32_t S0 = rotr(a, 2) ^ rotr(a, 13) ^ rotr(a, 22);
       const std::uint32_t maj = (a & b) ^ (a & c) ^ (b & c);
       const std::uint32_t t2 = S0 + maj;
-      hh = g; g = f; f = e; e = d + t1; d = c; c = b; b = a; a = t1 + t2;
+      hh = g;
+      g = f;
+      f = e;
+      e = d + t1;
+      d = c;
+      c = b;
+      b = a;
+      a = t1 + t2;
     }
-    h[0] += a; h[1] += b; h[2] += c; h[3] += d; h[4] += e; h[5] += f; h[6] += g; h[7] += hh;
+    h[0] += a;
+    h[1] += b;
+    h[2] += c;
+    h[3] += d;
+    h[4] += e;
+    h[5] += f;
+    h[6] += g;
+    h[7] += hh;
   };
   const auto* bytes = reinterpret_cast<const unsigned char*>(data.data());
   const std::size_t full = data.size() / 64 * 64;
@@ -52,7 +67,8 @@ inline std::string sha256_hex(std::string_view data) {
   tail.push_back(static_cast<char>(0x80));
   while (tail.size() % 64 != 56) tail.push_back('\0');
   for (int i = 7; i >= 0; --i) tail.push_back(static_cast<char>((bits >> (8 * i)) & 0xffU));
-  for (std::size_t off = 0; off < tail.size(); off += 64) block(reinterpret_cast<const unsigned char*>(tail.data()) + off);
+  for (std::size_t off = 0; off < tail.size(); off += 64)
+    block(reinterpret_cast<const unsigned char*>(tail.data()) + off);
   static constexpr char hex[] = "0123456789abcdef";
   std::string out;
   for (std::uint32_t v : h)

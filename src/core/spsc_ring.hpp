@@ -40,7 +40,9 @@ class Backoff {
       std::this_thread::yield();
     }
   }
-  void reset() { n_ = 0; }
+  void reset() {
+    n_ = 0;
+  }
 
  private:
   static constexpr int kSpins = 4096;
@@ -52,8 +54,7 @@ class SpscRing {
  public:
   /// batch: the producer makes its items visible batch at a time (flush() sooner), so the
   /// line holding the published count moves once per batch.
-  explicit SpscRing(std::size_t capacity, std::size_t batch = 1)
-      : buf_(capacity), mask_(capacity - 1), batch_(batch) {
+  explicit SpscRing(std::size_t capacity, std::size_t batch = 1) : buf_(capacity), mask_(capacity - 1), batch_(batch) {
     if (capacity < 2 || (capacity & (capacity - 1)) != 0)
       throw std::invalid_argument("SpscRing: capacity = " + std::to_string(capacity) +
                                   " (allowed: a power of two >= 2)");
@@ -115,8 +116,8 @@ class SpscRing {
   // shared one was a miss at every item (measured: the grid worker then saved nothing).
   alignas(64) std::atomic<std::size_t> head_{0};  // written by the producer: items visible
   alignas(64) std::size_t filled_ = 0;            // the producer's: items filled,
-  std::size_t published_ = 0;                      //   head_ as last stored,
-  std::size_t tail_seen_ = 0;                      //   its last reading of tail_
+  std::size_t published_ = 0;                     //   head_ as last stored,
+  std::size_t tail_seen_ = 0;                     //   its last reading of tail_
   alignas(64) std::atomic<std::size_t> tail_{0};  // written by the consumer: items consumed
   alignas(64) std::size_t head_seen_ = 0;         // the consumer's last reading of head_
   char pad_[64 - sizeof(std::size_t)] = {};       // keeps what follows the ring off that line

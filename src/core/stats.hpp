@@ -29,8 +29,7 @@ inline double percentile(std::vector<double> v, double q) {
 
 /// First time t[i] from which v stays <= level up to the last sample; none if the last
 /// sample is above it.
-inline std::optional<double> enter_and_stay(const std::vector<double>& t, const std::vector<double>& v,
-                                            double level) {
+inline std::optional<double> enter_and_stay(const std::vector<double>& t, const std::vector<double>& v, double level) {
   if (t.empty()) return std::nullopt;
   std::size_t last_above = t.size();
   for (std::size_t i = t.size(); i-- > 0;)

@@ -2,11 +2,11 @@
 // Text helpers shared by every layer: trimming, KEY=VALUE splitting, lossless doubles and
 // strict number parsing.
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
-#include <cctype>
 #include <cstdio>
 #include <cstdlib>
 #include <optional>

@@ -14,7 +14,9 @@ __attribute__((target("avx2,fma"))) __m256d _ZGVdN4v_cos(__m256d);
 
 namespace ftaudit {
 
-std::string to_string(TrigMath m) { return m == TrigMath::libm ? "libm" : "libmvec"; }
+std::string to_string(TrigMath m) {
+  return m == TrigMath::libm ? "libm" : "libmvec";
+}
 
 bool libmvec_available() {
 #ifdef FTAUDIT_LIBMVEC

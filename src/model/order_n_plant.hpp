@@ -30,9 +30,12 @@ struct OrderNPlant {
   static int order_of(Example ex, const PlantParams& p) {
     switch (ex) {
       case Example::numerical:
-      case Example::robot_arm: return 2;
-      case Example::motor_arm: return 3;
-      case Example::chain: return p.n;
+      case Example::robot_arm:
+        return 2;
+      case Example::motor_arm:
+        return 3;
+      case Example::chain:
+        return p.n;
     }
     return p.n;
   }
@@ -76,7 +79,8 @@ struct OrderNPlant {
     using std::sin;
     const double s = i == 1 ? sg1 : sg;
     switch (example) {
-      case Example::robot_arm: return i == 1 ? T(s) : T(s / p.J);
+      case Example::robot_arm:
+        return i == 1 ? T(s) : T(s / p.J);
       case Example::motor_arm:
         if (i == 1) return T(s);
         return T(s / (i == 2 ? p.motor.M : p.motor.L));

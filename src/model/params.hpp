@@ -20,7 +20,9 @@ namespace ftaudit::sim {
 /// motor (n = 3). The last two run on the order-n closed loop (src/sim/simulate_n.hpp).
 enum class Example { numerical, robot_arm, chain, motor_arm };
 /// true for the examples of order n run by simulate_n().
-inline bool is_order_n(Example e) { return e == Example::chain || e == Example::motor_arm; }
+inline bool is_order_n(Example e) {
+  return e == Example::chain || e == Example::motor_arm;
+}
 enum class ObserverForm { literal, implementable };
 enum class TriggerMode { aetm, fixed, ttm };
 enum class Monitor { continuous, sampled, fixed_step };
@@ -40,10 +42,10 @@ enum class Design { fixed_time, finite_time };
 /// K_tau = 0.9, G = 9.8: M = J/K_tau + m L0^2/(3 K_tau) + M0 L0^2/K_tau + 2 M0 R0^2/(5 K_tau),
 /// N = m L0 G/(2 K_tau) + M0 L0 G/K_tau, B = B0/K_tau (docs/reconstruction.md).
 struct MotorArmParams {
-  static constexpr double kJ = 1.625e-3, km = 0.506, kL0 = 0.305, kM0 = 0.434, kR0 = 0.023, kB0 = 16.25e-3,
-                          kKtau = 0.9, kG = 9.8;
-  double M = kJ / kKtau + km * kL0 * kL0 / (3.0 * kKtau) + kM0 * kL0 * kL0 / kKtau +
-             2.0 * kM0 * kR0 * kR0 / (5.0 * kKtau);
+  static constexpr double kJ = 1.625e-3, km = 0.506, kL0 = 0.305, kM0 = 0.434, kR0 = 0.023, kB0 = 16.25e-3, kKtau = 0.9,
+                          kG = 9.8;
+  double M =
+      kJ / kKtau + km * kL0 * kL0 / (3.0 * kKtau) + kM0 * kL0 * kL0 / kKtau + 2.0 * kM0 * kR0 * kR0 / (5.0 * kKtau);
   double N = km * kL0 * kG / (2.0 * kKtau) + kM0 * kL0 * kG / kKtau;
   double B = kB0 / kKtau;
   double L = 25e-3, R = 5.0, KB = 0.9;
@@ -57,13 +59,13 @@ struct PlantParams {
   double f1_scale = 1.0, g1_scale = 1.0, f2_scale = 1.0, g2_scale = 1.0;
 };
 struct BarrierParams {
-  double ka1 = 0.9, kb1 = 0.9, ka2 = 6.0, kb2 = 6.0;  // -ka_i < e_i < kb_i
+  double ka1 = 0.9, kb1 = 0.9, ka2 = 6.0, kb2 = 6.0;                           // -ka_i < e_i < kb_i
   std::array<double, 4> ka_hi{6.0, 6.0, 6.0, 6.0}, kb_hi{6.0, 6.0, 6.0, 6.0};  // steps 3..6 (order n)
 };
 struct ControlParams {
   double k11 = 5.0, k12 = 7.0, k21 = 4.0, k22 = 4.0;
   std::array<double, 4> k1_hi{4.0, 4.0, 4.0, 4.0}, k2_hi{4.0, 4.0, 4.0, 4.0};  // k_i1, k_i2, steps 3..6
-  int r = 1;  // BLF exponent, positive integer
+  int r = 1;                                                                   // BLF exponent, positive integer
   double v = 0.7, w = 2.0;
   Design design = Design::fixed_time;
 };
@@ -100,16 +102,16 @@ struct SimParams {
   // CVODE family; automatic: adams when the literal FTDO is integrated on its own
   // (the plant part is not stiff), bdf for the coupled implementable FTDO (stiff near sigma = 0)
   Lmm lmm = Lmm::automatic;
-  double Ts = 0.01;          // sampling period (sampled, fixed-step, ttm)
+  double Ts = 0.01;  // sampling period (sampled, fixed-step, ttm)
   double t_end = 20.0;
   double rtol = 1e-8, atol = 1e-10;
-  double output_dt = 0.01;   // uniform grid of the trajectory and of the metrics
+  double output_dt = 0.01;       // uniform grid of the trajectory and of the metrics
   double settle_band = 0.005;    // e1 band, fraction of max|x_d|
   double observer_band = 0.005;  // d_tilde band, fraction of max|d|
   double zeno_window = 1e-3;     // Zeno guard: more than zeno_max_events events
   int zeno_max_events = 200;     //   within zeno_window seconds stops the run
   long max_events = 1000000;
-  long max_steps = 5000000;      // CVODE internal steps in total
+  long max_steps = 5000000;  // CVODE internal steps in total
   // literal FTDO: hand over to a shared reference solution once they agree to one local
   // tolerance (src/observer/observer_track.hpp; exact by contraction; for sweeps)
   bool observer_splice = false;

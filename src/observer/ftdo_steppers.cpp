@@ -17,8 +17,7 @@ int track_rhs(sunrealtype t, N_Vector y, N_Vector yd, void* ud) {
   static_cast<FtdoCvodeStepper*>(ud)->rhs(t, NV_Ith_S(y, 0), NV_Ith_S(yd, 0));
   return 0;
 }
-int track_jac(sunrealtype t, N_Vector y, N_Vector, SUNMatrix J, void* ud, N_Vector, N_Vector,
-              N_Vector) {
+int track_jac(sunrealtype t, N_Vector y, N_Vector, SUNMatrix J, void* ud, N_Vector, N_Vector, N_Vector) {
   SM_ELEMENT_D(J, 0, 0) = static_cast<FtdoCvodeStepper*>(ud)->jac(t, NV_Ith_S(y, 0));
   return 0;
 }
@@ -42,9 +41,8 @@ double FtdoCvodeStepper::weight(double t, double y) const {
   return 1.0 / (p_.rtol * std::fabs(p_.truth.d(t) - y) + p_.atol);
 }
 
-FtdoCvodeStepper::FtdoCvodeStepper(SUNContext ctx, const FtdoProblem& p, double y0,
-                                   long lsetup_frequency, double nonlin_conv_coef, int& code,
-                                   std::string& msg)
+FtdoCvodeStepper::FtdoCvodeStepper(SUNContext ctx, const FtdoProblem& p, double y0, long lsetup_frequency,
+                                   double nonlin_conv_coef, int& code, std::string& msg)
     : p_(p) {
   y_ = N_VNew_Serial(1, ctx);
   dky_ = N_VNew_Serial(1, ctx);
@@ -65,8 +63,7 @@ FtdoCvodeStepper::FtdoCvodeStepper(SUNContext ctx, const FtdoProblem& p, double 
   A_ = SUNDenseMatrix(1, 1, ctx);
   LS_ = SUNLinSol_Dense(y_, A_, ctx);
   ok(CVodeSetErrHandlerFn(mem_, store_sundials_message, &cvode_msg), "CVodeSetErrHandlerFn") &&
-      ok(CVodeInit(mem_, track_rhs, 0.0, y_), "CVodeInit") &&
-      ok(CVodeSetUserData(mem_, this), "CVodeSetUserData") &&
+      ok(CVodeInit(mem_, track_rhs, 0.0, y_), "CVodeInit") && ok(CVodeSetUserData(mem_, this), "CVodeSetUserData") &&
       ok(CVodeWFtolerances(mem_, track_ewt), "CVodeWFtolerances") &&
       ok(CVodeSetMaxNumSteps(mem_, p_.max_steps), "CVodeSetMaxNumSteps") &&
       ok(CVodeSetStopTime(mem_, p_.t_end), "CVodeSetStopTime") &&
@@ -87,8 +84,7 @@ FtdoCvodeStepper::~FtdoCvodeStepper() {
 bool FtdoCvodeStepper::record(PiecewisePoly& poly) {
   sunrealtype tn = 0.0;
   int q = 0;
-  if (!cvode_ok(CVodeGetCurrentTime(mem_, &tn)) || !cvode_ok(CVodeGetLastOrder(mem_, &q)))
-    return false;
+  if (!cvode_ok(CVodeGetCurrentTime(mem_, &tn)) || !cvode_ok(CVodeGetLastOrder(mem_, &q))) return false;
   // The order is changed only at the start of the next step, so the Nordsieck array
   // at return has the last step's order q: CVodeGetDky accepts k = 0..q.
   poly.begin_step();
@@ -102,8 +98,7 @@ bool FtdoCvodeStepper::record(PiecewisePoly& poly) {
   return true;
 }
 
-bool FtdoCvodeStepper::step(PiecewisePoly& poly, double& tn, double& yn, int& code,
-                            std::string& msg) {
+bool FtdoCvodeStepper::step(PiecewisePoly& poly, double& tn, double& yn, int& code, std::string& msg) {
   sunrealtype tret = 0.0;
   cvode_msg.clear();
   const int flag = CVode(mem_, p_.t_end, y_, &tret, CV_ONE_STEP);
@@ -125,24 +120,21 @@ bool FtdoCvodeStepper::step(PiecewisePoly& poly, double& tn, double& yn, int& co
 
 namespace {
 FtdoInS in_s(const FtdoProblem& p) {
-  return FtdoInS{
-      p.obs, p.truth, p.rtol, p.atol, 1.0 / p.obs.p.iota, p.obs.p.varsigma / p.obs.p.iota};
+  return FtdoInS{p.obs, p.truth, p.rtol, p.atol, 1.0 / p.obs.p.iota, p.obs.p.varsigma / p.obs.p.iota};
 }
 }  // namespace
 
 FtdoRadau5Stepper::FtdoRadau5Stepper(const FtdoProblem& p, double y0)
     : t_end_(p.t_end), s0_(in_s(p).S(y0)), R_(in_s(p), 0.0, y0) {}
 
-bool FtdoRadau5Stepper::step(PiecewisePoly& poly, double& tn, double& yn, int& code,
-                             std::string& msg) {
+bool FtdoRadau5Stepper::step(PiecewisePoly& poly, double& tn, double& yn, int& code, std::string& msg) {
   using R5 = ScalarRadau5<FtdoInS>;
   R5::Step st{};
   const R5::Status status = R_.step(t_end_, st);
   if (status != R5::Status::ok) {
     code = status == R5::Status::newton_failures ? kRadauConvFailure : kRadauErrFailure;
     char buf[160];
-    std::snprintf(buf, sizeof buf, " at t = %.17g, d~ = %.17g: the step size fell below 16 eps |t|",
-                  R_.t(), R_.y());
+    std::snprintf(buf, sizeof buf, " at t = %.17g, d~ = %.17g: the step size fell below 16 eps |t|", R_.t(), R_.y());
     msg = "observer Radau5 returned " + cvode_numbered_name("RADAU5", code) + buf;
     return false;
   }

@@ -45,8 +45,8 @@ inline constexpr int kRadauTooMuchWork = CV_TOO_MUCH_WORK, kRadauErrFailure = CV
 class FtdoCvodeStepper {
  public:
   /// CVODE BDF from d~(0) = y0; a failing set-up sets code (CV_*) and msg.
-  FtdoCvodeStepper(SUNContext ctx, const FtdoProblem& p, double y0, long lsetup_frequency,
-                   double nonlin_conv_coef, int& code, std::string& msg);
+  FtdoCvodeStepper(SUNContext ctx, const FtdoProblem& p, double y0, long lsetup_frequency, double nonlin_conv_coef,
+                   int& code, std::string& msg);
   FtdoCvodeStepper(const FtdoCvodeStepper&) = delete;
   FtdoCvodeStepper& operator=(const FtdoCvodeStepper&) = delete;
   ~FtdoCvodeStepper();
@@ -81,9 +81,7 @@ struct FtdoInS {
   double Y(double s) const { return sigpow(s, p); }
   double dY(double s) const { return p * upow(std::fabs(s), p - 1.0); }
   double S(double y) const { return sigpow(y, O.p.iota); }
-  double F(double t, double s) const {
-    return ddot(t) - O.p.kd * (O.p.c1 * s + O.p.c2 * sigpow(s, q));
-  }
+  double F(double t, double s) const { return ddot(t) - O.p.kd * (O.p.c1 * s + O.p.c2 * sigpow(s, q)); }
   /// d'(t), remembered for the last three instants: every Newton iteration of a step asks for
   /// it at the same three stage times (and f0 of the next step at the last one).
   double ddot(double t) const {
@@ -96,9 +94,7 @@ struct FtdoInS {
   }
   mutable double memo_t[3] = {NAN, NAN, NAN}, memo_v[3] = {0.0, 0.0, 0.0};
   mutable int memo_next = 0;
-  double dF_ds(double, double s) const {
-    return -O.p.kd * (O.p.c1 + O.p.c2 * q * upow(std::fabs(s), q - 1.0));
-  }
+  double dF_ds(double, double s) const { return -O.p.kd * (O.p.c1 + O.p.c2 * q * upow(std::fabs(s), q - 1.0)); }
   double dfdy(double, double y) const { return -O.p.kd * O.dphi2(y); }  // capped at 1e12 (Observer)
   double scale(double t, double y) const { return rtol * std::fabs(P.d(t) - y) + atol; }
 };

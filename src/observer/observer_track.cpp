@@ -17,8 +17,7 @@ std::string ObserverTrack::code_name() const {
   return cvode_numbered_name("RADAU5", code_);
 }
 
-ObserverTrack::ObserverTrack(SUNContext ctx, const Observer& obs, const Plant& truth,
-                             const Settings& s)
+ObserverTrack::ObserverTrack(SUNContext ctx, const Observer& obs, const Plant& truth, const Settings& s)
     : solver_(s.tuning.solver), p_{obs, truth, s.rtol, s.atol, s.t_end, std::max(1L, s.max_steps)} {
   const double y0 = p_.truth.d(0.0) - s.dhat0;
   if (solver_ == ObserverSolver::radau5) {
@@ -28,8 +27,8 @@ ObserverTrack::ObserverTrack(SUNContext ctx, const Observer& obs, const Plant& t
     return;
   }
   poly_.start(0.0, y0);  // step 0: the constant y0 at t = 0
-  cvode_ = std::make_unique<FtdoCvodeStepper>(ctx, p_, y0, s.tuning.lsetup_frequency,
-                                              s.tuning.nonlin_conv_coef, code_, msg_);
+  cvode_ = std::make_unique<FtdoCvodeStepper>(ctx, p_, y0, s.tuning.lsetup_frequency, s.tuning.nonlin_conv_coef, code_,
+                                              msg_);
 }
 
 ObserverTrack::~ObserverTrack() = default;
@@ -39,8 +38,8 @@ bool ObserverTrack::ensure(double t) {
   while (code_ == 0 && !spliced() && reached() < target) {
     if (steps() >= p_.max_steps) {  // CV_ONE_STEP: CVODE's own mxstep counts per call
       code_ = solver_ == ObserverSolver::cvode ? CV_TOO_MUCH_WORK : kRadauTooMuchWork;
-      msg_ = std::string(solver_ == ObserverSolver::cvode ? "observer CVode" : "observer Radau5") +
-             " returned " + code_name() + ": sim.max_steps = " + std::to_string(p_.max_steps) +
+      msg_ = std::string(solver_ == ObserverSolver::cvode ? "observer CVode" : "observer Radau5") + " returned " +
+             code_name() + ": sim.max_steps = " + std::to_string(p_.max_steps) +
              " steps taken before t = " + std::to_string(target);
       break;
     }
@@ -58,8 +57,8 @@ bool ObserverTrack::ensure(double t) {
       rhs_evals_ = radau_->rhs_evals();
     }
     if (ref_) {
-      if (tn <= ref_->reached() && std::fabs(yn - ref_->eval(tn, ref_cursor_)) <=
-                                       p_.rtol * std::fabs(p_.truth.d(tn) - yn) + p_.atol) {
+      if (tn <= ref_->reached() &&
+          std::fabs(yn - ref_->eval(tn, ref_cursor_)) <= p_.rtol * std::fabs(p_.truth.d(tn) - yn) + p_.atol) {
         splice_t_ = tn;
         release_solver();
         break;
@@ -89,8 +88,7 @@ ObserverTrack::StepRecord ObserverTrack::last_step() const {
 }
 
 void ObserverTrack::feed_from(Feed* feed) {
-  if (ref_)
-    throw std::logic_error("ObserverTrack::feed_from: a track with a splice reference is not fed");
+  if (ref_) throw std::logic_error("ObserverTrack::feed_from: a track with a splice reference is not fed");
   release_solver();
   feed_ = feed;
 }

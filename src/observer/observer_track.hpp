@@ -136,7 +136,7 @@ class ObserverTrack {
   FtdoProblem p_;                             // what the steppers integrate (max_steps >= 1)
   std::unique_ptr<FtdoCvodeStepper> cvode_;   // refers to p_
   std::unique_ptr<FtdoRadau5Stepper> radau_;  // has its own copy
-  double s_exp_ = 1.0;  // radau5: d~ = sig^{s_exp_}(stored polynomial), s_exp_ = 1/iota; cvode: 1
+  double s_exp_ = 1.0;                        // radau5: d~ = sig^{s_exp_}(stored polynomial), s_exp_ = 1/iota; cvode: 1
 
   int code_ = 0;
   std::string msg_;

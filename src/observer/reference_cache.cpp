@@ -7,9 +7,8 @@
 
 namespace ftaudit::sim {
 
-ObserverReferenceKey ObserverReferenceKey::of(const Observer& obs, const Plant& truth, double rtol,
-                                              double atol, double t_end, long max_steps,
-                                              ObserverSolver solver) {
+ObserverReferenceKey ObserverReferenceKey::of(const Observer& obs, const Plant& truth, double rtol, double atol,
+                                              double t_end, long max_steps, ObserverSolver solver) {
   const auto& D = truth.dist;
   return {.example = truth.example,
           .J = truth.p.J,
@@ -41,10 +40,8 @@ struct OwnedReference {
 };
 }  // namespace
 
-std::shared_ptr<const ObserverTrack> ObserverReferenceCache::build(const Observer& obs,
-                                                                   const Plant& truth, double rtol,
-                                                                   double atol, double t_end,
-                                                                   long max_steps,
+std::shared_ptr<const ObserverTrack> ObserverReferenceCache::build(const Observer& obs, const Plant& truth, double rtol,
+                                                                   double atol, double t_end, long max_steps,
                                                                    ObserverSolver solver) {
   auto owner = std::make_shared<OwnedReference>();
   if (SUNContext_Create(nullptr, &owner->ctx) != 0) return nullptr;
@@ -63,13 +60,10 @@ std::shared_ptr<const ObserverTrack> ObserverReferenceCache::build(const Observe
                                               p);  // aliasing: keeps the context alive
 }
 
-std::shared_ptr<const ObserverTrack> ObserverReferenceCache::get(const Observer& obs,
-                                                                 const Plant& truth, double rtol,
-                                                                 double atol, double t_end,
-                                                                 long max_steps,
+std::shared_ptr<const ObserverTrack> ObserverReferenceCache::get(const Observer& obs, const Plant& truth, double rtol,
+                                                                 double atol, double t_end, long max_steps,
                                                                  ObserverSolver solver) {
-  ObserverReferenceKey key =
-      ObserverReferenceKey::of(obs, truth, rtol, atol, t_end, max_steps, solver);
+  ObserverReferenceKey key = ObserverReferenceKey::of(obs, truth, rtol, atol, t_end, max_steps, solver);
   std::lock_guard<std::mutex> lock(m_);
   auto it = refs_.find(key);
   if (it != refs_.end()) return it->second;

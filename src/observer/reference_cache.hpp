@@ -27,8 +27,8 @@ struct ObserverReferenceKey {
   long max_steps = 0;
   ObserverSolver solver = ObserverSolver::cvode;
 
-  static ObserverReferenceKey of(const Observer& obs, const Plant& truth, double rtol, double atol,
-                                 double t_end, long max_steps, ObserverSolver solver);
+  static ObserverReferenceKey of(const Observer& obs, const Plant& truth, double rtol, double atol, double t_end,
+                                 long max_steps, ObserverSolver solver);
   auto operator<=>(const ObserverReferenceKey&) const = default;
 };
 
@@ -37,13 +37,11 @@ class ObserverReferenceCache {
  public:
   /// The reference for (truth's d, obs, rtol, atol, t_end, max_steps, solver); built on first use.
   /// nullptr when its integration failed (the caller then integrates without a splice).
-  std::shared_ptr<const ObserverTrack> get(const Observer& obs, const Plant& truth, double rtol,
-                                           double atol, double t_end, long max_steps,
-                                           ObserverSolver solver = ObserverSolver::cvode);
+  std::shared_ptr<const ObserverTrack> get(const Observer& obs, const Plant& truth, double rtol, double atol,
+                                           double t_end, long max_steps, ObserverSolver solver = ObserverSolver::cvode);
   /// Builds one without caching (what a single run does).
-  static std::shared_ptr<const ObserverTrack> build(const Observer& obs, const Plant& truth,
-                                                    double rtol, double atol, double t_end,
-                                                    long max_steps,
+  static std::shared_ptr<const ObserverTrack> build(const Observer& obs, const Plant& truth, double rtol, double atol,
+                                                    double t_end, long max_steps,
                                                     ObserverSolver solver = ObserverSolver::cvode);
   /// References built so far.
   std::size_t size() const;

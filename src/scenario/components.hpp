@@ -9,17 +9,25 @@
 namespace ftaudit::sim {
 
 /// What the controller believes: the example's f_i, g_i unscaled.
-inline Plant model_plant(const Scenario& s) { return Plant::model(s.example, s.plant, s.disturbance); }
+inline Plant model_plant(const Scenario& s) {
+  return Plant::model(s.example, s.plant, s.disturbance);
+}
 /// The simulated plant: f_i, g_i scaled by plant.*_scale.
-inline Plant true_plant(const Scenario& s) { return Plant::truth(s.example, s.plant, s.disturbance); }
+inline Plant true_plant(const Scenario& s) {
+  return Plant::truth(s.example, s.plant, s.disturbance);
+}
 /// alpha_1 and u_bar on the model plant.
 inline VirtualLaw make_law(const Scenario& s) {
   return VirtualLaw::from(model_plant(s), s.reference, s.barrier, s.control);
 }
 
 /// The order-n plant (any example) and its laws (src/control/backstepping_n.hpp).
-inline OrderNPlant model_plant_n(const Scenario& s) { return OrderNPlant::model(s.example, s.plant, s.disturbance); }
-inline OrderNPlant true_plant_n(const Scenario& s) { return OrderNPlant::truth(s.example, s.plant, s.disturbance); }
+inline OrderNPlant model_plant_n(const Scenario& s) {
+  return OrderNPlant::model(s.example, s.plant, s.disturbance);
+}
+inline OrderNPlant true_plant_n(const Scenario& s) {
+  return OrderNPlant::truth(s.example, s.plant, s.disturbance);
+}
 inline BacksteppingN make_laws_n(const Scenario& s) {
   return BacksteppingN::from(model_plant_n(s), s.reference, s.barrier, s.control);
 }

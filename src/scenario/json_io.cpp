@@ -10,10 +10,18 @@ nlohmann::json to_json(const Scenario& s) {
   Scenario c = s;
   for (const auto& k : keys()) {
     switch (k.kind) {
-      case Kind::real: j[k.name] = k.real(c); break;
-      case Kind::integer: j[k.name] = k.integer ? static_cast<long>(k.integer(c)) : k.longint(c); break;
-      case Kind::boolean: j[k.name] = k.boolean(c); break;
-      case Kind::choice: j[k.name] = k.get_choice(c); break;
+      case Kind::real:
+        j[k.name] = k.real(c);
+        break;
+      case Kind::integer:
+        j[k.name] = k.integer ? static_cast<long>(k.integer(c)) : k.longint(c);
+        break;
+      case Kind::boolean:
+        j[k.name] = k.boolean(c);
+        break;
+      case Kind::choice:
+        j[k.name] = k.get_choice(c);
+        break;
     }
   }
   return j;

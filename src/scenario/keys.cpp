@@ -14,11 +14,15 @@ namespace detail {
 namespace {
 
 /// A real key on element I of an array member (the order-n steps 3..6).
-#define FT_REAL_AT(key, member, I, help) \
-  Key { key, Kind::real, help, [](Scenario& s) -> double& { return s.member[I]; } }
+#define FT_REAL_AT(key, member, I, help)                                      \
+  Key {                                                                       \
+    key, Kind::real, help, [](Scenario& s) -> double& { return s.member[I]; } \
+  }
 
-#define FT_REAL(key, member, help) \
-  Key { key, Kind::real, help, [](Scenario& s) -> double& { return s.member; } }
+#define FT_REAL(key, member, help)                                         \
+  Key {                                                                    \
+    key, Kind::real, help, [](Scenario& s) -> double& { return s.member; } \
+  }
 
 /// A choice key over the enum that ref(scenario) reaches, named by a static table. One template
 /// serves every choice key: Key holds plain function pointers, so the table and the member
@@ -137,18 +141,22 @@ const std::vector<Key>& keys() {
     v.push_back(choice_key<kIntegrators, [](auto& s) -> auto& { return s.sim.integrator; }>(
         "sim.integrator", "fixed-step method: euler | rk4 (rk4)"));
     v.push_back(choice_key<kLmms, [](auto& s) -> auto& { return s.sim.lmm; }>(
-        "sim.lmm", "CVODE family: auto | adams | bdf (auto: adams with the literal FTDO integrated on its own, bdf "
-            "for the coupled, stiff implementable FTDO)"));
+        "sim.lmm",
+        "CVODE family: auto | adams | bdf (auto: adams with the literal FTDO integrated on its own, bdf "
+        "for the coupled, stiff implementable FTDO)"));
     v.push_back(choice_key<kSolvers, [](auto& s) -> auto& { return s.sim.solver; }>(
-        "sim.solver", "plant integrator between events: cvode | erk | dopri5 (cvode; erk = ARKODE Dormand-Prince 5(4), "
-            "restart-free at events; dopri5 = the same method in Boost.Odeint, roots by TOMS 748)"));
+        "sim.solver",
+        "plant integrator between events: cvode | erk | dopri5 (cvode; erk = ARKODE Dormand-Prince 5(4), "
+        "restart-free at events; dopri5 = the same method in Boost.Odeint, roots by TOMS 748)"));
     v.push_back(choice_key<kObserverSolvers, [](auto& s) -> auto& { return s.sim.observer_solver; }>(
-        "sim.observer_solver", "literal FTDO's integrator when it runs on its own: cvode | radau5 (cvode = CVODE BDF; radau5 = "
-            "scalar Radau IIA(5), Newton in s = sig^iota(d~), src/solvers/radau5_scalar.hpp)"));
+        "sim.observer_solver",
+        "literal FTDO's integrator when it runs on its own: cvode | radau5 (cvode = CVODE BDF; radau5 = "
+        "scalar Radau IIA(5), Newton in s = sig^iota(d~), src/solvers/radau5_scalar.hpp)"));
     v.push_back(choice_key<kTrigMaths, [](auto& s) -> auto& { return s.sim.trig; }>(
-        "sim.trig", "sin and cos in the loop's hot path: libm | libmvec (libm = glibc's scalar functions, correctly "
-            "rounded, the same bits on every machine; libmvec = glibc's AVX2 vector functions, <= 4 ulp, "
-            "about 15 % faster, libm where the CPU lacks AVX2)"));
+        "sim.trig",
+        "sin and cos in the loop's hot path: libm | libmvec (libm = glibc's scalar functions, correctly "
+        "rounded, the same bits on every machine; libmvec = glibc's AVX2 vector functions, <= 4 ulp, "
+        "about 15 % faster, libm where the CPU lacks AVX2)"));
     v.push_back(FT_REAL("sim.Ts", sim.Ts, "sampling period Ts > 0 (0.01)"));
     v.push_back(FT_REAL("sim.t_end", sim.t_end, "final time > 0, <= 1e4 (20)"));
     v.push_back(FT_REAL("sim.rtol", sim.rtol, "CVODE relative tolerance in [1e-14, 1e-2] (1e-8)"));
@@ -213,7 +221,8 @@ std::string unknown_key_hint(const std::string& name) {
   }
   std::string hint = "unknown key";
   if (!name.empty()) hint += " " + name;
-  if (best && best_d <= std::max<std::size_t>(3, name.size() / 2)) hint += std::string("; did you mean ") + best->name + "?";
+  if (best && best_d <= std::max<std::size_t>(3, name.size() / 2))
+    hint += std::string("; did you mean ") + best->name + "?";
   return hint + " (known keys: " + all_key_names() + ")";
 }
 
@@ -246,9 +255,12 @@ void set_value(Scenario& s, std::string_view key_in, std::string_view value_in) 
       return;
     }
     case Kind::boolean: {
-      if (val == "true" || val == "1") k->boolean(s) = true;
-      else if (val == "false" || val == "0") k->boolean(s) = false;
-      else throw InvalidParameter(key, val, "true | false");
+      if (val == "true" || val == "1")
+        k->boolean(s) = true;
+      else if (val == "false" || val == "0")
+        k->boolean(s) = false;
+      else
+        throw InvalidParameter(key, val, "true | false");
       return;
     }
     case Kind::choice: {
@@ -266,10 +278,18 @@ std::vector<std::pair<std::string, std::string>> key_values(const Scenario& s_in
   for (const auto& k : keys()) {
     std::string v;
     switch (k.kind) {
-      case Kind::real: v = format_lossless(k.real(s)); break;
-      case Kind::integer: v = k.integer ? std::to_string(k.integer(s)) : std::to_string(k.longint(s)); break;
-      case Kind::boolean: v = k.boolean(s) ? "true" : "false"; break;
-      case Kind::choice: v = k.get_choice(s); break;
+      case Kind::real:
+        v = format_lossless(k.real(s));
+        break;
+      case Kind::integer:
+        v = k.integer ? std::to_string(k.integer(s)) : std::to_string(k.longint(s));
+        break;
+      case Kind::boolean:
+        v = k.boolean(s) ? "true" : "false";
+        break;
+      case Kind::choice:
+        v = k.get_choice(s);
+        break;
     }
     out.emplace_back(k.name, v);
   }

@@ -5,9 +5,15 @@
 
 namespace ftaudit::sim {
 
-std::string to_string(Example e) { return name_of(kExamples, e); }
-std::string to_string(Monitor m) { return name_of(kMonitors, m); }
-std::string to_string(TriggerMode m) { return name_of(kTriggerModes, m); }
+std::string to_string(Example e) {
+  return name_of(kExamples, e);
+}
+std::string to_string(Monitor m) {
+  return name_of(kMonitors, m);
+}
+std::string to_string(TriggerMode m) {
+  return name_of(kTriggerModes, m);
+}
 Example parse_example(std::string_view x) {
   if (const auto e = parse_name(kExamples, x)) return *e;
   throw InvalidParameter("example", std::string(x), names_of(kExamples));

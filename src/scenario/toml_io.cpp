@@ -1,9 +1,9 @@
 // Scenarios from and to TOML: tables plant, barrier, control, ..., sim and the top-level
 // `example`, every leaf set through set_value(); to_toml() is lossless.
+#include <toml++/toml.h>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <toml++/toml.h>
 
 #include "src/core/error.hpp"
 #include "src/core/text.hpp"
@@ -23,11 +23,16 @@ void apply_table(Scenario& s, const toml::table& t, const std::string& prefix, c
       continue;
     }
     std::string text;
-    if (auto d = node.value_exact<double>()) text = format_lossless(*d);
-    else if (auto i = node.value_exact<int64_t>()) text = std::to_string(*i);
-    else if (auto b = node.value_exact<bool>()) text = *b ? "true" : "false";
-    else if (auto str = node.value_exact<std::string>()) text = *str;
-    else throw InvalidParameter(key, "<unsupported TOML value> in " + origin, "number | string | boolean");
+    if (auto d = node.value_exact<double>())
+      text = format_lossless(*d);
+    else if (auto i = node.value_exact<int64_t>())
+      text = std::to_string(*i);
+    else if (auto b = node.value_exact<bool>())
+      text = *b ? "true" : "false";
+    else if (auto str = node.value_exact<std::string>())
+      text = *str;
+    else
+      throw InvalidParameter(key, "<unsupported TOML value> in " + origin, "number | string | boolean");
     // integer TOML values are accepted for real keys (set_value parses them).
     set_value(s, key, text);
   }
@@ -72,9 +77,12 @@ std::string to_toml(const Scenario& s) {
       section = sec;
     }
     os << leaf << " = ";
-    if (k->kind == Kind::choice) os << '"' << val << '"';
-    else if (k->kind == Kind::real && val.find_first_of(".eEn") == std::string::npos) os << val << ".0";
-    else os << val;
+    if (k->kind == Kind::choice)
+      os << '"' << val << '"';
+    else if (k->kind == Kind::real && val.find_first_of(".eEn") == std::string::npos)
+      os << val << ".0";
+    else
+      os << val;
     os << '\n';
   }
   return os.str();

@@ -119,9 +119,13 @@ void validate(const Scenario& s) {
     pos("trigger.lambda4", s.trigger.lambda4);
     pos("trigger.Phi", s.trigger.Phi);
   }
-  for (auto [f, x] : {std::pair{"disturbance.a1", s.disturbance.a1}, {"disturbance.w1", s.disturbance.w1},
-                      {"disturbance.a2", s.disturbance.a2}, {"disturbance.w2", s.disturbance.w2},
-                      {"init.x2", s.init.x2}, {"init.dhat", s.init.dhat}, {"plant.f1_scale", s.plant.f1_scale},
+  for (auto [f, x] : {std::pair{"disturbance.a1", s.disturbance.a1},
+                      {"disturbance.w1", s.disturbance.w1},
+                      {"disturbance.a2", s.disturbance.a2},
+                      {"disturbance.w2", s.disturbance.w2},
+                      {"init.x2", s.init.x2},
+                      {"init.dhat", s.init.dhat},
+                      {"plant.f1_scale", s.plant.f1_scale},
                       {"plant.f2_scale", s.plant.f2_scale}})
     R(f, x, std::isfinite(x), "finite");
   pos("sim.Ts", s.sim.Ts);
@@ -129,8 +133,9 @@ void validate(const Scenario& s) {
   R("sim.Ts", s.sim.Ts, s.sim.Ts <= s.sim.t_end && s.sim.t_end / s.sim.Ts <= 1e8, "(0, t_end], t_end/Ts <= 1e8");
   R("sim.rtol", s.sim.rtol, s.sim.rtol >= 1e-14 && s.sim.rtol <= 1e-2, "[1e-14, 1e-2]");
   R("sim.atol", s.sim.atol, s.sim.atol > 0.0 && s.sim.atol <= 1e-2, "(0, 1e-2]");
-  R("sim.output_dt", s.sim.output_dt, s.sim.output_dt > 0.0 && s.sim.output_dt <= s.sim.t_end &&
-                                          s.sim.t_end / s.sim.output_dt <= 1e7, "(0, t_end], t_end/output_dt <= 1e7");
+  R("sim.output_dt", s.sim.output_dt,
+    s.sim.output_dt > 0.0 && s.sim.output_dt <= s.sim.t_end && s.sim.t_end / s.sim.output_dt <= 1e7,
+    "(0, t_end], t_end/output_dt <= 1e7");
   R("sim.settle_band", s.sim.settle_band, s.sim.settle_band > 0.0 && s.sim.settle_band < 1.0, "(0, 1)");
   R("sim.observer_band", s.sim.observer_band, s.sim.observer_band > 0.0 && s.sim.observer_band < 1.0, "(0, 1)");
   pos("sim.zeno_window", s.sim.zeno_window);

@@ -11,9 +11,9 @@
 
 #include <cvode/cvode.h>
 
-#include "src/solvers/sundials_codes.hpp"
 #include "src/sim/control_loop.hpp"
 #include "src/sim/output_schedule.hpp"
+#include "src/solvers/sundials_codes.hpp"
 
 namespace ftaudit::sim {
 namespace {
@@ -43,8 +43,9 @@ bool AdaptiveDriver::ok(int flag, const char* what, double t, const double* y) {
   if (cvode_ok(flag)) return true;
   const std::string name = solver_->code_name(flag);
   const std::string& m = solver_->message();
-  loop_.failure().fail(RunStatus::solver_failure, std::string(what) + " returned " + name + (m.empty() ? "" : " (" + m + ")"),
-                       t, sys_.failure_state(t, y).data(), sys_.full_n(), flag, name);
+  loop_.failure().fail(RunStatus::solver_failure,
+                       std::string(what) + " returned " + name + (m.empty() ? "" : " (" + m + ")"), t,
+                       sys_.failure_state(t, y).data(), sys_.full_n(), flag, name);
   return false;
 }
 

@@ -7,7 +7,12 @@
 namespace ftaudit::sim {
 
 ClosedLoopSystem::ClosedLoopSystem(const LoopModel& m, int full_n, bool split, RunFailure& failure)
-    : m_(m), n_(full_n), split_(split), ny_(split ? 2 : full_n), failure_(failure), ev_(m.law, m.trig, m.truth, m.trigm) {}
+    : m_(m),
+      n_(full_n),
+      split_(split),
+      ny_(split ? 2 : full_n),
+      failure_(failure),
+      ev_(m.law, m.trig, m.truth, m.trigm) {}
 
 void ClosedLoopSystem::rhs(double t, const double* y, double* yd) {
   ++rhs_evals_;

@@ -11,9 +11,9 @@
 
 #include "src/control/observer.hpp"
 #include "src/observer/observer_track.hpp"
-#include "src/solvers/plant_solver.hpp"
 #include "src/sim/point.hpp"
 #include "src/sim/run_failure.hpp"
+#include "src/solvers/plant_solver.hpp"
 
 namespace ftaudit::sim {
 

@@ -33,13 +33,9 @@ class ControlLoop {
   /// until the Zeno guard stops it). p: updated to the Point under the new u. false: stop.
   bool fire(double t, const double* y, Point& p);
   /// Records p (at the full state y) under the held u.
-  void observe(const Point& p, const double* y, bool record) {
-    sink_.point(p, y, sys_.u(), updates_.count(), record);
-  }
+  void observe(const Point& p, const double* y, bool record) { sink_.point(p, y, sys_.u(), updates_.count(), record); }
   /// An output-grid point at t (yi: the integrator's state). false: stop.
-  bool observe_grid(double t, const double* yi, bool record) {
-    return sink_.grid(t, yi, updates_.count(), record);
-  }
+  bool observe_grid(double t, const double* yi, bool record) { return sink_.grid(t, yi, updates_.count(), record); }
 
  private:
   const Scenario& s_;

@@ -30,8 +30,8 @@ struct GridWorker::Feed final : ObserverTrack::Feed {
   }
 };
 
-GridWorker::GridWorker(const LoopModel& m, const ClosedLoopSystem& sys, const PointCheck& check,
-                       RunMetrics metrics, double t_end, TrackFactory make_track)
+GridWorker::GridWorker(const LoopModel& m, const ClosedLoopSystem& sys, const PointCheck& check, RunMetrics metrics,
+                       double t_end, TrackFactory make_track)
     : m_(m),
       sys_(sys),
       check_(check),
@@ -116,8 +116,10 @@ void GridWorker::work() {
       }
     const Item* next = ring_->try_front();
     if (!next) {
-      if (worked) idle.reset();
-      else idle.wait();
+      if (worked)
+        idle.reset();
+      else
+        idle.wait();
       continue;
     }
     idle.reset();

@@ -26,8 +26,8 @@ class GridWorker final : public PointSink {
  public:
   using TrackFactory = std::function<std::unique_ptr<ObserverTrack>(SUNContext)>;
   /// make_track: builds an ObserverTrack identical to the loop's (split observer, no splice).
-  GridWorker(const LoopModel& m, const ClosedLoopSystem& sys, const PointCheck& check, RunMetrics metrics,
-             double t_end, TrackFactory make_track);
+  GridWorker(const LoopModel& m, const ClosedLoopSystem& sys, const PointCheck& check, RunMetrics metrics, double t_end,
+             TrackFactory make_track);
   ~GridWorker() override;
 
   void start(ObserverTrack* track) override;

@@ -16,8 +16,8 @@ std::optional<Unusable> PointCheck::unusable(const double* y, int n, const Point
     return Unusable{buf, true};
   }
   if (!std::isfinite(p.varpi) || !std::isfinite(p.ubar) || !std::isfinite(p.alpha1_dot)) {
-    std::snprintf(buf, sizeof buf, "non-finite control (alpha1' = %g, u_bar = %g, varpi = %g, e1 = %g)",
-                  p.alpha1_dot, p.ubar, p.varpi, p.e1);
+    std::snprintf(buf, sizeof buf, "non-finite control (alpha1' = %g, u_bar = %g, varpi = %g, e1 = %g)", p.alpha1_dot,
+                  p.ubar, p.varpi, p.e1);
     return Unusable{buf, false};
   }
   return std::nullopt;

@@ -31,8 +31,8 @@ class PointCheck {
 namespace ftaudit::sim {
 
 /// check.unusable() as the loop acts on it: false, the run failed at t (a barrier hit noted).
-inline bool accept_point(const PointCheck& check, RunFailure& failure, double t, const double* y, int n,
-                         const Point& p, bool grid = false) {
+inline bool accept_point(const PointCheck& check, RunFailure& failure, double t, const double* y, int n, const Point& p,
+                         bool grid = false) {
   const auto bad = check.unusable(y, n, p, grid);
   if (!bad) return true;
   if (bad->barrier) failure.barrier_hit();

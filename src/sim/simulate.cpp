@@ -7,11 +7,11 @@
 #include <sundials/sundials_context.h>
 
 #include "src/core/error.hpp"
+#include "src/observer/observer_track.hpp"
+#include "src/observer/reference_cache.hpp"
 #include "src/scenario/components.hpp"
 #include "src/sim/control_loop.hpp"
 #include "src/sim/grid_worker.hpp"
-#include "src/observer/observer_track.hpp"
-#include "src/observer/reference_cache.hpp"
 
 namespace ftaudit::sim {
 namespace {
@@ -112,8 +112,7 @@ RunResult simulate_attempt(const Scenario& s, const RunOptions& opt, const RunPa
       }
       if (opt.threads == 2) {
         GridWorker::TrackFactory factory;
-        if (split && !s.sim.observer_splice)
-          factory = [&](SUNContext c) { return make_track(s, obs, truth, c); };
+        if (split && !s.sim.observer_splice) factory = [&](SUNContext c) { return make_track(s, obs, truth, c); };
         sink = std::make_unique<GridWorker>(model, sys, check, std::move(metrics), s.sim.t_end, std::move(factory));
       } else {
         sink = std::make_unique<DirectSink>(sys, check, failure, std::move(metrics));

@@ -27,7 +27,7 @@ class ObserverReferenceCache;
 class PointCheck;
 
 struct RunOptions {
-  bool record_trajectory = true;   // uniform grid sim.output_dt
+  bool record_trajectory = true;  // uniform grid sim.output_dt
   bool record_events = true;
   bool naive_baseline = false;     // BDF + dense Newton, CVODE memory rebuilt at each event
   bool check_consistency = false;  // evaluate eq. 33 / 56 residuals at the grid points
@@ -61,8 +61,7 @@ RunResult simulate(const Scenario& s, const RunOptions& opt, const RunParts& par
 /// One attempt: with threads = 2, a grid point the run must stop at leaves the attempt as
 /// it is (simulate() then runs the scenario again on one thread; this is what it repairs).
 /// worker_failed: set when that happened.
-RunResult simulate_attempt(const Scenario& s, const RunOptions& opt, const RunParts& parts,
-                           bool& worker_failed);
+RunResult simulate_attempt(const Scenario& s, const RunOptions& opt, const RunParts& parts, bool& worker_failed);
 
 /// Throws SolverFailure when r.summary.status != ok (used by the CLI).
 void raise_if_failed(const RunResult& r);

@@ -8,16 +8,16 @@
 #include <limits>
 #include <memory>
 
-#include <boost/numeric/odeint.hpp>
 #include <sundials/sundials_context.h>
+#include <boost/numeric/odeint.hpp>
 
 #include "src/control/observer.hpp"
 #include "src/control/trigger.hpp"
 #include "src/core/error.hpp"
 #include "src/core/stats.hpp"
+#include "src/observer/observer_track.hpp"
 #include "src/scenario/components.hpp"
 #include "src/sim/control_updates.hpp"
-#include "src/observer/observer_track.hpp"
 
 namespace ftaudit::sim {
 namespace {
@@ -31,7 +31,8 @@ struct PlantRhs {
   void operator()(const State& x, State& dx, double t) const {
     dx.fill(0.0);
     const int n = P.n;
-    for (int i = 1; i < n; ++i) dx[static_cast<std::size_t>(i - 1)] = P.f(i, x.data()) + P.g(i, x.data()) * x[static_cast<std::size_t>(i)];
+    for (int i = 1; i < n; ++i)
+      dx[static_cast<std::size_t>(i - 1)] = P.f(i, x.data()) + P.g(i, x.data()) * x[static_cast<std::size_t>(i)];
     dx[static_cast<std::size_t>(n - 1)] = P.f(n, x.data()) + P.g(n, x.data()) * u + P.d(t);
   }
 };
@@ -216,8 +217,8 @@ bool LoopN::advance(double t0, double t1) {
   } catch (const StopIntegration& stop) {
     out_.summary.constraints_ok = stop.why.find("barrier") == std::string::npos && out_.summary.constraints_ok;
     const double dhat = track_->ensure(stop.t) ? track_->dhat(stop.t) : std::nan("");
-    fail(stop.why.find("barrier") != std::string::npos ? RunStatus::non_finite : RunStatus::solver_failure,
-         stop.why, stop.t, stop.x, dhat);
+    fail(stop.why.find("barrier") != std::string::npos ? RunStatus::non_finite : RunStatus::solver_failure, stop.why,
+         stop.t, stop.x, dhat);
     return false;
   }
   return true;
@@ -288,7 +289,9 @@ void LoopN::finish() {
     if (w == -HUGE_VAL) w = 0.0;
 }
 
-nlohmann::json opt(const std::optional<double>& x) { return x ? nlohmann::json(*x) : nlohmann::json(nullptr); }
+nlohmann::json opt(const std::optional<double>& x) {
+  return x ? nlohmann::json(*x) : nlohmann::json(nullptr);
+}
 
 }  // namespace
 

@@ -38,7 +38,7 @@ struct SummaryN {
   bool constraints_ok = true;
   double max_abs_u = 0.0, max_abs_ubar = 0.0;
   std::optional<double> min_abs_e1_at_sample;  // smallest |e1| at a sampling instant after t = 0
-  long e1_sign_changes = 0;           // between consecutive sampling instants
+  long e1_sign_changes = 0;                    // between consecutive sampling instants
   std::optional<double> band_5pct_s, band_1pct_s, band_05pct_s, observer_settling_s;
   std::vector<double> worst_step_residual;  // steps 1..n-1: <= 0 where the inequality held
   double worst_eq57_residual = 0.0;         // step n where eq. 50 holds

@@ -36,9 +36,9 @@ struct Summary {
   double t_margin_e1 = 0.0, t_margin_e2 = 0.0;  // where it occurs
   bool constraints_ok = true;
   double max_abs_xd = 0.0, max_abs_d = 0.0;
-  std::optional<double> settling_time_e1_s;  // band sim.settle_band * max|x_d|
+  std::optional<double> settling_time_e1_s;                      // band sim.settle_band * max|x_d|
   std::optional<double> band_5pct_s, band_1pct_s, band_05pct_s;  // enter and stay
-  std::optional<double> observer_settling_s;  // band sim.observer_band * max|d|
+  std::optional<double> observer_settling_s;                     // band sim.observer_band * max|d|
   double max_abs_u = 0.0, max_abs_varpi = 0.0;
   double max_abs_varpi_dot = 0.0;  // difference-quotient estimate between events
   // Sign changes of e1 between consecutive evaluation points with e1' of one sign, |e1'| >= 1e-6,
@@ -51,8 +51,8 @@ struct Summary {
   double worst_eq33_residual = 0.0;  // check_consistency only: |Vdot_1 - eq. 33| (relative)
   double worst_eq56_residual = 0.0;  // check_consistency only: |Vdot_2 - eq. 56| (relative)
   long rhs_evals = 0, root_evals = 0, steps = 0, restarts = 0;
-  std::string plant_solver;  // cvode-adams | cvode-bdf | erk | dopri5 | naive | fixed-step
-  std::string trig_math;     // libm | libmvec: what sim.trig really used (libm where AVX2 is missing)
+  std::string plant_solver;                 // cvode-adams | cvode-bdf | erk | dopri5 | naive | fixed-step
+  std::string trig_math;                    // libm | libmvec: what sim.trig really used (libm where AVX2 is missing)
   std::optional<double> observer_splice_s;  // sim.observer_splice: hand-over time, none if never
   double wall_s = 0.0;
 };
@@ -137,7 +137,9 @@ inline constexpr SummaryField kSummaryFields[] = {
 };
 
 /// kSummaryFields as a span.
-inline std::span<const SummaryField> summary_fields() { return kSummaryFields; }
+inline std::span<const SummaryField> summary_fields() {
+  return kSummaryFields;
+}
 
 struct Trajectory {
   std::vector<double> t, x1, x2, xd, e1, e2, d, dhat, u, varpi, V;

@@ -14,11 +14,17 @@ constexpr EnumName<RunStatus> kRunStatusNames[] = {{"ok", RunStatus::ok},
                                                    {"zeno_guard", RunStatus::zeno_guard}};
 }  // namespace
 
-std::string to_string(RunStatus s) { return name_of(kRunStatusNames, s); }
+std::string to_string(RunStatus s) {
+  return name_of(kRunStatusNames, s);
+}
 
 namespace {
-nlohmann::json field_json(const RunStatus& x) { return to_string(x); }
-nlohmann::json field_json(const std::optional<double>& x) { return x ? nlohmann::json(*x) : nlohmann::json(nullptr); }
+nlohmann::json field_json(const RunStatus& x) {
+  return to_string(x);
+}
+nlohmann::json field_json(const std::optional<double>& x) {
+  return x ? nlohmann::json(*x) : nlohmann::json(nullptr);
+}
 template <class T>
 nlohmann::json field_json(const T& x) {
   return x;
@@ -55,8 +61,10 @@ void write_events_csv(const std::vector<Event>& ev, const std::string& path) {
   if (!f) throw CommandFailed("cannot write " + path);
   std::fprintf(f, "t_k,u_k,inter_event_s\n");
   for (const auto& e : ev) {
-    if (e.inter_event_s) std::fprintf(f, "%.17g,%.17g,%.17g\n", e.t, e.u, *e.inter_event_s);
-    else std::fprintf(f, "%.17g,%.17g,\n", e.t, e.u);
+    if (e.inter_event_s)
+      std::fprintf(f, "%.17g,%.17g,%.17g\n", e.t, e.u, *e.inter_event_s);
+    else
+      std::fprintf(f, "%.17g,%.17g,\n", e.t, e.u);
   }
   if (std::fclose(f) != 0) throw CommandFailed("cannot write " + path);
 }

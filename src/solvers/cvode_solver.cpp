@@ -88,8 +88,7 @@ void CvodeSolver::free() {
   mem_ = nullptr;
 }
 
-std::unique_ptr<PlantSolver> make_cvode_solver(const PlantSolverSettings& s, OdeSystem& sys,
-                                               SUNContext ctx) {
+std::unique_ptr<PlantSolver> make_cvode_solver(const PlantSolverSettings& s, OdeSystem& sys, SUNContext ctx) {
   return std::make_unique<CvodeSolver>(s, sys, ctx);
 }
 

@@ -18,8 +18,7 @@ std::unique_ptr<PlantSolver> make_dopri5_solver(const PlantSolverSettings& s, Od
     case 4:
       return std::make_unique<Dopri5<4>>(s, sys);
     default:
-      throw std::invalid_argument("dopri5 plant solver: n = " + std::to_string(s.n) +
-                                  " (allowed: 2, 3, 4)");
+      throw std::invalid_argument("dopri5 plant solver: n = " + std::to_string(s.n) + " (allowed: 2, 3, 4)");
   }
 }
 

@@ -35,21 +35,15 @@ template <std::size_t N>
 class Dopri5 final : public PlantSolver {
  public:
   using State = std::array<double, N>;
-  static constexpr int kSuccess = CV_SUCCESS, kRoot = CV_ROOT_RETURN,
-                       kTooMuchWork = CV_TOO_MUCH_WORK, kErrFailure = CV_ERR_FAILURE,
-                       kRootFail = CV_RTFUNC_FAIL, kIllInput = CV_ILL_INPUT;
+  static constexpr int kSuccess = CV_SUCCESS, kRoot = CV_ROOT_RETURN, kTooMuchWork = CV_TOO_MUCH_WORK,
+                       kErrFailure = CV_ERR_FAILURE, kRootFail = CV_RTFUNC_FAIL, kIllInput = CV_ILL_INPUT;
 
   using G = SwitchAwareRootLocator::G;  // root-function values, then the switching functions'
 
   Dopri5(const PlantSolverSettings& s, OdeSystem& sys)
-      : s_(s),
-        sys_(sys),
-        nr_(s.root_directions.size()),
-        nw_(s.switches),
-        roots_(s.root_directions, s.switches) {
+      : s_(s), sys_(sys), nr_(s.root_directions.size()), nw_(s.switches), roots_(s.root_directions, s.switches) {
     if (nr_ + nw_ > SwitchAwareRootLocator::kMaxFunctions)
-      throw std::invalid_argument("dopri5 plant solver: " + std::to_string(nr_) + " root and " +
-                                  std::to_string(nw_) +
+      throw std::invalid_argument("dopri5 plant solver: " + std::to_string(nr_) + " root and " + std::to_string(nw_) +
                                   " switching functions (allowed: at most 8 in all)");
   }
 
@@ -78,8 +72,7 @@ class Dopri5 final : public PlantSolver {
     }
     std::pair<double, double> span;
     try {
-      span = st_.do_step(
-          [this](const State& x, State& dx, double tt) { sys_.rhs(tt, x.data(), dx.data()); });
+      span = st_.do_step([this](const State& x, State& dx, double tt) { sys_.rhs(tt, x.data(), dx.data()); });
     } catch (const std::exception& e) {
       msg_ = std::string("odeint: ") + e.what();
       t = st_.current_time();
@@ -105,8 +98,7 @@ class Dopri5 final : public PlantSolver {
   }
 
   int dense(double t, double* y) override {
-    if (!(t >= st_.previous_time() - 1e-15 * std::fabs(t) &&
-          t <= st_.current_time() + 1e-15 * std::fabs(t))) {
+    if (!(t >= st_.previous_time() - 1e-15 * std::fabs(t) && t <= st_.current_time() + 1e-15 * std::fabs(t))) {
       msg_ = "dense output requested at t = " + std::to_string(t) + " outside the last step";
       return kIllInput;
     }
@@ -126,9 +118,8 @@ class Dopri5 final : public PlantSolver {
 
  private:
   using Stepper = boost::numeric::odeint::runge_kutta_dopri5<State>;
-  using Checker =
-      boost::numeric::odeint::default_error_checker<double, typename Stepper::algebra_type,
-                                                    typename Stepper::operations_type>;
+  using Checker = boost::numeric::odeint::default_error_checker<double, typename Stepper::algebra_type,
+                                                                typename Stepper::operations_type>;
   using Controlled = boost::numeric::odeint::controlled_runge_kutta<Stepper, Checker>;
   using Dense = boost::numeric::odeint::dense_output_runge_kutta<Controlled>;
 
@@ -172,8 +163,7 @@ class Dopri5 final : public PlantSolver {
     try {
       return locate(a, b, ga);
     } catch (const std::exception& e) {
-      msg_ = std::string("root location on [") + std::to_string(a) + ", " + std::to_string(b) +
-             "]: " + e.what();
+      msg_ = std::string("root location on [") + std::to_string(a) + ", " + std::to_string(b) + "]: " + e.what();
       return kRootFail;
     }
   }
@@ -197,8 +187,7 @@ class Dopri5 final : public PlantSolver {
       msg_ = "root function failed at t = " + std::to_string(b);
       return kRootFail;
     }
-    const double ttol =
-        100.0 * std::numeric_limits<double>::epsilon() * (std::fabs(b) + std::fabs(b - a));
+    const double ttol = 100.0 * std::numeric_limits<double>::epsilon() * (std::fabs(b) + std::fabs(b - a));
     auto eval = [this](double tt, G& g) { return g_at(tt, g); };
     roots_.begin(a, ga, b, ghi_);
     const double tbest = roots_.earliest(a, b, ga, ghi_, ttol, eval, found_);

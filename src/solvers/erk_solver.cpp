@@ -76,8 +76,7 @@ class ErkSolver final : public SundialsSolver {
 
 }  // namespace
 
-std::unique_ptr<PlantSolver> make_erk_solver(const PlantSolverSettings& s, OdeSystem& sys,
-                                             SUNContext ctx) {
+std::unique_ptr<PlantSolver> make_erk_solver(const PlantSolverSettings& s, OdeSystem& sys, SUNContext ctx) {
   return std::make_unique<ErkSolver>(s, sys, ctx);
 }
 

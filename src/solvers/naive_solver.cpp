@@ -28,8 +28,7 @@ class NaiveSolver final : public CvodeSolver {
 
 }  // namespace
 
-std::unique_ptr<PlantSolver> make_naive_solver(const PlantSolverSettings& s, OdeSystem& sys,
-                                               SUNContext ctx) {
+std::unique_ptr<PlantSolver> make_naive_solver(const PlantSolverSettings& s, OdeSystem& sys, SUNContext ctx) {
   return std::make_unique<NaiveSolver>(s, sys, ctx);
 }
 

@@ -25,8 +25,7 @@ std::string step_budget_message(long max_steps) {
   return "more than max_steps = " + std::to_string(max_steps) + " steps in total";
 }
 
-std::unique_ptr<PlantSolver> make_plant_solver(const PlantSolverSettings& s, OdeSystem& sys,
-                                               SUNContext ctx) {
+std::unique_ptr<PlantSolver> make_plant_solver(const PlantSolverSettings& s, OdeSystem& sys, SUNContext ctx) {
   if (s.kind == PlantSolverKind::erk) return make_erk_solver(s, sys, ctx);
   if (s.kind == PlantSolverKind::dopri5) return make_dopri5_solver(s, sys);
   if (s.kind == PlantSolverKind::naive) return make_naive_solver(s, sys, ctx);

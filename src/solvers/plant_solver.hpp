@@ -82,7 +82,6 @@ class PlantSolver {
 /// The message of every plant solver that has used up sim.max_steps.
 std::string step_budget_message(long max_steps);
 
-std::unique_ptr<PlantSolver> make_plant_solver(const PlantSolverSettings& s, OdeSystem& sys,
-                                               SUNContext ctx);
+std::unique_ptr<PlantSolver> make_plant_solver(const PlantSolverSettings& s, OdeSystem& sys, SUNContext ctx);
 
 }  // namespace ftaudit::sim

@@ -30,8 +30,7 @@ namespace ftaudit::sim {
 class SwitchAwareRootLocator {
  public:
   static constexpr std::size_t kMaxFunctions = 8;
-  using G =
-      std::array<double, kMaxFunctions>;  // root-function values, then the switching functions'
+  using G = std::array<double, kMaxFunctions>;  // root-function values, then the switching functions'
 
   SwitchAwareRootLocator(std::vector<int> directions, std::size_t switches)
       : dirs_(std::move(directions)), nr_(dirs_.size()), nw_(switches) {
@@ -94,11 +93,11 @@ class SwitchAwareRootLocator {
   /// in k, for at most max_evals evaluations: the final bracket (at most ttol wide unless
   /// the evaluations ran out).
   template <class Eval>
-  std::pair<double, double> narrow(std::size_t k, double l, double r, const G& gl, const G& gr,
-                                   double ttol, Eval& eval, std::uintmax_t max_evals = 200) {
-    return boost::math::tools::toms748_solve(
-        [&](double tt) { return at(tt, eval)[k]; }, l, r, gl[k], gr[k],
-        [ttol](double x, double y) { return std::fabs(y - x) <= ttol; }, max_evals);
+  std::pair<double, double> narrow(std::size_t k, double l, double r, const G& gl, const G& gr, double ttol, Eval& eval,
+                                   std::uintmax_t max_evals = 200) {
+    return boost::math::tools::toms748_solve([&](double tt) { return at(tt, eval)[k]; }, l, r, gl[k], gr[k],
+                                             [ttol](double x, double y) { return std::fabs(y - x) <= ttol; },
+                                             max_evals);
   }
   /// Evaluations TOMS 748 gets before a jump is suspected: a smooth crossing takes 5 to 9
   /// (the events of the paper's examples), one at a jump 30 to 85, bisecting it.

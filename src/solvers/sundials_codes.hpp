@@ -24,6 +24,8 @@ std::string cvode_numbered_name(const std::string& prefix, int code);
 void store_sundials_message(int error_code, const char* module, const char* function, char* msg, void* string_ptr);
 
 /// true for CV_SUCCESS, CV_TSTOP_RETURN, CV_ROOT_RETURN, CV_WARNING.
-inline bool cvode_ok(int code) { return code >= 0; }
+inline bool cvode_ok(int code) {
+  return code >= 0;
+}
 
 }  // namespace ftaudit

@@ -13,8 +13,7 @@ int sys_rhs(sunrealtype t, N_Vector y, N_Vector yd, void* ud) {
 int sys_root(sunrealtype t, N_Vector y, sunrealtype* g, void* ud) {
   return static_cast<OdeSystem*>(ud)->roots(t, N_VGetArrayPointer(y), g) ? 0 : -1;
 }
-int sys_jac(sunrealtype t, N_Vector y, N_Vector, SUNMatrix J, void* ud, N_Vector, N_Vector,
-            N_Vector) {
+int sys_jac(sunrealtype t, N_Vector y, N_Vector, SUNMatrix J, void* ud, N_Vector, N_Vector, N_Vector) {
   SUNMatZero(J);
   static_cast<OdeSystem*>(ud)->jacobian(t, N_VGetArrayPointer(y), SM_DATA_D(J));
   return 0;

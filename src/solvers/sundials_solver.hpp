@@ -21,15 +21,13 @@ namespace ftaudit::sim {
 /// The SUNDIALS callbacks; user data = the OdeSystem.
 int sys_rhs(sunrealtype t, N_Vector y, N_Vector yd, void* ud);
 int sys_root(sunrealtype t, N_Vector y, sunrealtype* g, void* ud);
-int sys_jac(sunrealtype t, N_Vector y, N_Vector, SUNMatrix J, void* ud, N_Vector, N_Vector,
-            N_Vector);
+int sys_jac(sunrealtype t, N_Vector y, N_Vector, SUNMatrix J, void* ud, N_Vector, N_Vector, N_Vector);
 
 /// The system as a SUNDIALS solver sees it: the wrapped roots() writes the root functions
 /// and then the switching functions, of which CVODE and ARKODE get the first part alone.
 class WithoutSwitches final : public OdeSystem {
  public:
-  WithoutSwitches(OdeSystem& sys, std::size_t nr, std::size_t nw)
-      : sys_(sys), nr_(nr), g_(nr + nw) {}
+  WithoutSwitches(OdeSystem& sys, std::size_t nr, std::size_t nw) : sys_(sys), nr_(nr), g_(nr + nw) {}
   void rhs(double t, const double* y, double* yd) override { sys_.rhs(t, y, yd); }
   bool roots(double t, const double* y, double* g) override {
     const bool ok = sys_.roots(t, y, g_.data());

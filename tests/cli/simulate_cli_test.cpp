@@ -48,11 +48,12 @@ std::string configs_dir() {
 }  // namespace
 
 TEST(SimulateCli, JsonSummaryHasEveryRequiredFieldAndTheParameters) {
-  const auto j = nlohmann::json::parse(run_cli({"--example", "numerical", "--set", "sim.t_end=2", "--json", "--no-files"}));
-  for (const char* k : {"events", "ttm_updates", "saving_percent", "min_inter_event_s", "max_abs_e1", "max_abs_e2",
-                        "margin_e1", "margin_e2", "constraints_ok", "settling_time_e1_s", "observer_settling_s",
-                        "max_abs_u", "max_abs_varpi", "rhs_evals", "steps", "wall_s", "parameters", "provenance",
-                        "status"})
+  const auto j =
+      nlohmann::json::parse(run_cli({"--example", "numerical", "--set", "sim.t_end=2", "--json", "--no-files"}));
+  for (const char* k :
+       {"events", "ttm_updates", "saving_percent", "min_inter_event_s", "max_abs_e1", "max_abs_e2", "margin_e1",
+        "margin_e2", "constraints_ok", "settling_time_e1_s", "observer_settling_s", "max_abs_u", "max_abs_varpi",
+        "rhs_evals", "steps", "wall_s", "parameters", "provenance", "status"})
     EXPECT_TRUE(j.contains(k)) << k;
   EXPECT_EQ(j["parameters"]["sim.t_end"], 2.0);
   EXPECT_EQ(j["status"], "ok");
@@ -132,7 +133,8 @@ TEST(SimulateCli, ReplayAppliesTheSetColumnsOfTheRequestedRow) {
   EXPECT_THROW(build_scenario(rq), ftaudit::InvalidParameter);
   rq.replay = d.string();
   EXPECT_THROW(build_scenario(rq), ftaudit::InvalidParameter);
-  const auto j = nlohmann::json::parse(run_cli({"--replay", d.string() + ":0", "--set", "sim.t_end=1", "--json", "--no-files"}));
+  const auto j =
+      nlohmann::json::parse(run_cli({"--replay", d.string() + ":0", "--set", "sim.t_end=1", "--json", "--no-files"}));
   EXPECT_EQ(j["parameters"]["init.x1"], 0.1);
   fs::remove_all(d);
 }

@@ -76,7 +76,8 @@ void expect_alpha_dot_matches_differences(const Scenario& s) {
       double rel = HUGE_VAL, fd = 0.0;
       for (double h : {1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10}) {
         const double q = (4.0 / 5.0 * (g(h) - g(-h)) - 1.0 / 5.0 * (g(2 * h) - g(-2 * h)) +
-                          4.0 / 105.0 * (g(3 * h) - g(-3 * h)) - 1.0 / 280.0 * (g(4 * h) - g(-4 * h))) / h;
+                          4.0 / 105.0 * (g(3 * h) - g(-3 * h)) - 1.0 / 280.0 * (g(4 * h) - g(-4 * h))) /
+                         h;
         if (std::fabs(a - q) / (1.0 + std::fabs(a)) < rel) rel = std::fabs(a - q) / (1.0 + std::fabs(a)), fd = q;
       }
       worst = std::max(worst, rel);

@@ -1,5 +1,5 @@
-#include "src/scenario/components.hpp"
 #include "src/control/virtual_law.hpp"
+#include "src/scenario/components.hpp"
 
 #include <gtest/gtest.h>
 
@@ -42,8 +42,8 @@ TEST(VirtualLaw, Alpha1DotMatchesHighOrderFiniteDifferenceAlongTheFlow) {
         const double x1dot = L.model.f1(x1) + L.model.g1(x1) * x2;
         auto phi = [&](double sft) { return L.alpha1(x1 + sft * x1dot, t + sft); };
         const double h = 2e-4;
-        const double fd = (phi(3 * h) - 9 * phi(2 * h) + 45 * phi(h) - 45 * phi(-h) + 9 * phi(-2 * h) - phi(-3 * h)) /
-                          (60 * h);
+        const double fd =
+            (phi(3 * h) - 9 * phi(2 * h) + 45 * phi(h) - 45 * phi(-h) + 9 * phi(-2 * h) - phi(-3 * h)) / (60 * h);
         EXPECT_NEAR(E.alpha1_dot, fd, 1e-6 * (1 + std::fabs(fd))) << "t=" << t << " e1=" << e1 << " r=" << r;
         ++checked;
       }
@@ -104,8 +104,8 @@ TEST(VirtualLaw, DecayTermsAreThePapersOmegaAndErrorPowers) {
                kb * std::pow(Om, (L.w + 1) / 2) * std::pow(std::fabs(e), r * (L.w + 1));
       };
       const double want = -paper(E.Omega1, E.e1, L.k11, L.k12) - paper(E.Omega2, E.e2, L.k21, L.k22);
-      EXPECT_NEAR(L.decay_terms(E), want, 1e-13 * std::fabs(want)) << "r = " << r << ", e1 = " << E.e1
-                                                                    << ", e2 = " << E.e2;
+      EXPECT_NEAR(L.decay_terms(E), want, 1e-13 * std::fabs(want))
+          << "r = " << r << ", e1 = " << E.e1 << ", e2 = " << E.e2;
     }
   }
 }

@@ -34,4 +34,3 @@ TEST(Provenance, RecordsCommitAndLibraries) {
   EXPECT_FALSE(j.at("commit").get<std::string>().empty());
   EXPECT_TRUE(j.at("libraries").contains("sundials"));
 }
-

@@ -17,8 +17,9 @@ TEST(Jet, CoefficientsOfACompositionAreItsTaylorCoefficients) {
   const Jet y = f(Jet::variable(4, x0));
   EXPECT_DOUBLE_EQ(y.value(), fd(x0));
   const double h = 1e-3;
-  const double d1 = (fd(x0 + 3 * h) - 9 * fd(x0 + 2 * h) + 45 * fd(x0 + h) - 45 * fd(x0 - h) + 9 * fd(x0 - 2 * h) -
-                     fd(x0 - 3 * h)) / (60 * h);
+  const double d1 =
+      (fd(x0 + 3 * h) - 9 * fd(x0 + 2 * h) + 45 * fd(x0 + h) - 45 * fd(x0 - h) + 9 * fd(x0 - 2 * h) - fd(x0 - 3 * h)) /
+      (60 * h);
   EXPECT_NEAR(y.derivative(1), d1, 1e-10);
   const double d2 = (-fd(x0 + 2 * h) + 16 * fd(x0 + h) - 30 * fd(x0) + 16 * fd(x0 - h) - fd(x0 - 2 * h)) / (12 * h * h);
   EXPECT_NEAR(y.derivative(2), d2, 1e-6);

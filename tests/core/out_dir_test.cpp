@@ -1,7 +1,7 @@
 // src/core/sha256.hpp and src/core/out_dir.hpp: digests, the lock, ownership, the manifest.
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <sys/file.h>
-#include <fcntl.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -99,7 +99,7 @@ TEST(OutDir, RefusesAnotherRunUnlessForcedAndClearsStaleFilesOfARerun) {
     o.write("samples.csv", "x\n");
     o.finish("complete");
   }
-  EXPECT_THROW(OutDir(d.string(), spec("sweep", "B")), ftaudit::InvalidParameter);   // a different sweep
+  EXPECT_THROW(OutDir(d.string(), spec("sweep", "B")), ftaudit::InvalidParameter);    // a different sweep
   EXPECT_THROW(OutDir(d.string(), spec("simulate", "")), ftaudit::InvalidParameter);  // another kind
   {
     OutDir rerun(d.string(), spec("sweep", "A"));  // the same sweep again: its old files go
@@ -108,7 +108,10 @@ TEST(OutDir, RefusesAnotherRunUnlessForcedAndClearsStaleFilesOfARerun) {
     rerun.finish("complete");
   }
   std::ofstream(d / "mine.txt") << "user file\n";
-  { OutDir forced(d.string(), spec("simulate", "", true)); forced.finish("complete"); }
+  {
+    OutDir forced(d.string(), spec("simulate", "", true));
+    forced.finish("complete");
+  }
   EXPECT_FALSE(fs::exists(d / "mine.txt"));
   const fs::path other = fresh("foreign");
   fs::create_directories(other);

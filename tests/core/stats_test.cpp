@@ -32,8 +32,8 @@ TEST(Stats, PercentileSortsAndDropsNaN) {
 TEST(Stats, EnterAndStayIsTheFirstTimeAfterTheLastExcursion) {
   const std::vector<double> t = {0, 1, 2, 3, 4};
   EXPECT_EQ(enter_and_stay(t, {5, 0.5, 2, 0.5, 0.1}, 1.0), 3.0);
-  EXPECT_EQ(enter_and_stay(t, {0, 0, 0, 0, 0}, 1.0), 0.0);        // inside from the start
-  EXPECT_EQ(enter_and_stay(t, {5, 5, 5, 5, 1.0}, 1.0), 4.0);      // == level counts as inside
+  EXPECT_EQ(enter_and_stay(t, {0, 0, 0, 0, 0}, 1.0), 0.0);            // inside from the start
+  EXPECT_EQ(enter_and_stay(t, {5, 5, 5, 5, 1.0}, 1.0), 4.0);          // == level counts as inside
   EXPECT_FALSE(enter_and_stay(t, {0, 0, 0, 0, 2}, 1.0).has_value());  // ends outside
   EXPECT_FALSE(enter_and_stay({}, {}, 1.0).has_value());
 }

@@ -1,5 +1,5 @@
-#include "src/scenario/components.hpp"
 #include "src/model/plant.hpp"
+#include "src/scenario/components.hpp"
 
 #include <gtest/gtest.h>
 

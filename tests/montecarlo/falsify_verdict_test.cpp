@@ -96,53 +96,63 @@ TEST(FalsifyVerdict, RefutedIsTrueExactlyForTheRefutingVerdicts) {
 
 // Mutated twins: each rule with a flipped (or off-by-boundary) comparison.
 TEST(FalsifyVerdict, MutatedTwinBarrierRuleWithAFlippedComparisonIsCaught) {
-  EXPECT_GT(disagreements(with_rule(FalsifyVerdictKind::barrier_reached,
-                                    [](const FalsifyEvidence& e) { return e.worst_f > 0; })), 0);
-  EXPECT_GT(disagreements(with_rule(FalsifyVerdictKind::barrier_reached,
-                                    [](const FalsifyEvidence& e) { return e.worst_f < 0; })), 0);
+  EXPECT_GT(disagreements(
+                with_rule(FalsifyVerdictKind::barrier_reached, [](const FalsifyEvidence& e) { return e.worst_f > 0; })),
+            0);
+  EXPECT_GT(disagreements(
+                with_rule(FalsifyVerdictKind::barrier_reached, [](const FalsifyEvidence& e) { return e.worst_f < 0; })),
+            0);
 }
 
 TEST(FalsifyVerdict, MutatedTwinZeroInterEventRuleWithAFlippedComparisonIsCaught) {
   EXPECT_GT(disagreements(with_rule(FalsifyVerdictKind::zero_inter_event,
-                                    [](const FalsifyEvidence& e) { return e.worst_f >= 0; })), 0);
+                                    [](const FalsifyEvidence& e) { return e.worst_f >= 0; })),
+            0);
   EXPECT_GT(disagreements(with_rule(FalsifyVerdictKind::zero_inter_event,
-                                    [](const FalsifyEvidence& e) { return e.worst_f < 0; })), 0);
+                                    [](const FalsifyEvidence& e) { return e.worst_f < 0; })),
+            0);
 }
 
 TEST(FalsifyVerdict, MutatedTwinZenoRuleWithAFlippedComparisonIsCaught) {
   EXPECT_GT(disagreements(with_rule(FalsifyVerdictKind::zeno_accumulation,
-                                    [](const FalsifyEvidence& e) { return e.zeno_runs == 0; })), 0);
+                                    [](const FalsifyEvidence& e) { return e.zeno_runs == 0; })),
+            0);
   EXPECT_GT(disagreements(with_rule(FalsifyVerdictKind::zeno_accumulation,
-                                    [](const FalsifyEvidence& e) { return e.zeno_runs > 1; })), 0);
+                                    [](const FalsifyEvidence& e) { return e.zeno_runs > 1; })),
+            0);
 }
 
 TEST(FalsifyVerdict, MutatedTwinNeverSettlesRuleWithAFlippedComparisonIsCaught) {
   EXPECT_GT(disagreements(with_rule(FalsifyVerdictKind::never_settles,
-                                    [](const FalsifyEvidence& e) { return e.worst_f > mc::kNeverSettledF; })), 0);
+                                    [](const FalsifyEvidence& e) { return e.worst_f > mc::kNeverSettledF; })),
+            0);
   EXPECT_GT(disagreements(with_rule(FalsifyVerdictKind::never_settles,
-                                    [](const FalsifyEvidence& e) { return e.worst_f < mc::kNeverSettledF; })), 0);
+                                    [](const FalsifyEvidence& e) { return e.worst_f < mc::kNeverSettledF; })),
+            0);
 }
 
 TEST(FalsifyVerdict, MutatedTwinSettlingBoundRuleWithAFlippedComparisonIsCaught) {
-  EXPECT_GT(disagreements(with_rule(FalsifyVerdictKind::settling_exceeds_bound,
-                                    [](const FalsifyEvidence& e) {
-                                      return std::isfinite(e.t_bound_s) && -e.worst_f < e.t_bound_s;
-                                    })), 0);
-  EXPECT_GT(disagreements(with_rule(FalsifyVerdictKind::settling_exceeds_bound,
-                                    [](const FalsifyEvidence& e) {
-                                      return std::isfinite(e.t_bound_s) && -e.worst_f >= e.t_bound_s;
-                                    })), 0);
+  EXPECT_GT(disagreements(with_rule(
+                FalsifyVerdictKind::settling_exceeds_bound,
+                [](const FalsifyEvidence& e) { return std::isfinite(e.t_bound_s) && -e.worst_f < e.t_bound_s; })),
+            0);
+  EXPECT_GT(disagreements(with_rule(
+                FalsifyVerdictKind::settling_exceeds_bound,
+                [](const FalsifyEvidence& e) { return std::isfinite(e.t_bound_s) && -e.worst_f >= e.t_bound_s; })),
+            0);
 }
 
 TEST(FalsifyVerdict, MutatedTwinNoBoundRuleWithAFlippedTestIsCaught) {
   EXPECT_GT(disagreements(with_rule(FalsifyVerdictKind::no_bound_given,
-                                    [](const FalsifyEvidence& e) { return std::isfinite(e.t_bound_s); })), 0);
+                                    [](const FalsifyEvidence& e) { return std::isfinite(e.t_bound_s); })),
+            0);
 }
 
 TEST(FalsifyVerdict, ZenoFlaggedCountsTheGuardStatusAndTheDetector) {
   mc::SweepTable t;
   t.metric_names = {"zeno"};
-  mc::SampleRecord guard{0, {}, {}, {0.0}, "zeno_guard"}, detected{1, {}, {}, {1.0}, "ok"}, clean{2, {}, {}, {0.0}, "ok"};
+  mc::SampleRecord guard{0, {}, {}, {0.0}, "zeno_guard"}, detected{1, {}, {}, {1.0}, "ok"},
+      clean{2, {}, {}, {0.0}, "ok"};
   EXPECT_TRUE(mc::zeno_flagged(t, guard));
   EXPECT_TRUE(mc::zeno_flagged(t, detected));
   EXPECT_FALSE(mc::zeno_flagged(t, clean));

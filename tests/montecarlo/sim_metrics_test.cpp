@@ -85,9 +85,12 @@ std::set<std::string> unknown_simulate_keys(const std::string& toml) {
   std::string line, current;
   while (std::getline(in, line)) {
     std::smatch m;
-    if (std::regex_search(line, m, run_head)) current = m[1];
-    else if (line.rfind('[', 0) == 0) current.clear();
-    else if (!current.empty() && std::regex_search(line, argv)) runs.insert(current);
+    if (std::regex_search(line, m, run_head))
+      current = m[1];
+    else if (line.rfind('[', 0) == 0)
+      current.clear();
+    else if (!current.empty() && std::regex_search(line, argv))
+      runs.insert(current);
   }
   std::set<std::string> fields = {"parameters"};
   for (const auto& f : sim::summary_fields()) fields.insert(f.info.name);

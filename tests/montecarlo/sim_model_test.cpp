@@ -11,8 +11,8 @@
 #include "montecarlo/checks.hpp"
 #include "montecarlo/falsify.hpp"
 #include "montecarlo/sweep.hpp"
-#include "src/scenario/components.hpp"
 #include "src/control/virtual_law.hpp"
+#include "src/scenario/components.hpp"
 #include "src/scenario/scenario.hpp"
 
 namespace mc = ftaudit::montecarlo;
@@ -142,7 +142,9 @@ TEST(SimSweep, ABarrierShrunkBelowTheTrajectoriesReachIsReportedViolated) {
 
 TEST(SimSweep, ATriggerWithZeroThresholdIsFlaggedForZenoLikeAccumulation) {
   auto base = short_scenario("continuous", 0.2);
-  for (auto [k, v] : {std::pair{"trigger.mode", "fixed"}, {"trigger.h", "0"}, {"trigger.rho", "0"},
+  for (auto [k, v] : {std::pair{"trigger.mode", "fixed"},
+                      {"trigger.h", "0"},
+                      {"trigger.rho", "0"},
                       {"trigger.allow_zero_threshold", "true"}})
     sim::set_value(base, k, v);
   mc::SweepConfig c;

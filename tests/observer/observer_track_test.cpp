@@ -73,12 +73,7 @@ TEST_P(ObserverTrackContract, DenseOutputAgreesWithAnIndependentTightSolutionOfT
   const Scenario s = default_scenario(Example::numerical);
   Ctx c;
   ObserverTrack T(c.ctx, Observer{s.observer}, true_plant(s),
-                  {.dhat0 = 0.0,
-                   .rtol = 1e-8,
-                   .atol = 1e-10,
-                   .t_end = 5.0,
-                   .max_steps = 1000000,
-                   .tuning = tuning()});
+                  {.dhat0 = 0.0, .rtol = 1e-8, .atol = 1e-10, .t_end = 5.0, .max_steps = 1000000, .tuning = tuning()});
   ASSERT_TRUE(T.ensure(5.0)) << T.message();
   EXPECT_EQ(T.reached(), 5.0);
   for (double t : {0.0, 0.013, 0.1, 0.77, 2.5, 4.999, 5.0}) {
@@ -94,12 +89,7 @@ TEST_P(ObserverTrackContract, AWrongInitialValueIsDetectedByTheSameComparison) {
   const Scenario s = default_scenario(Example::numerical);
   Ctx c;
   ObserverTrack T(c.ctx, Observer{s.observer}, true_plant(s),
-                  {.dhat0 = 0.5,
-                   .rtol = 1e-8,
-                   .atol = 1e-10,
-                   .t_end = 1.0,
-                   .max_steps = 1000000,
-                   .tuning = tuning()});
+                  {.dhat0 = 0.5, .rtol = 1e-8, .atol = 1e-10, .t_end = 1.0, .max_steps = 1000000, .tuning = tuning()});
   ASSERT_TRUE(T.ensure(0.01));
   EXPECT_GT(std::fabs(T.dhat(0.005) - reference_dhat(s, 0.0, 0.005)), 1e-3);
 }
@@ -107,13 +97,9 @@ TEST_P(ObserverTrackContract, AWrongInitialValueIsDetectedByTheSameComparison) {
 TEST_P(ObserverTrackContract, IntegratesOnDemandAndAnswersEarlierTimesFromTheStoredSteps) {
   const Scenario s = default_scenario(Example::numerical);
   Ctx c;
-  ObserverTrack T(c.ctx, Observer{s.observer}, true_plant(s),
-                  {.dhat0 = -0.3,
-                   .rtol = 1e-8,
-                   .atol = 1e-10,
-                   .t_end = 20.0,
-                   .max_steps = 1000000,
-                   .tuning = tuning()});
+  ObserverTrack T(
+      c.ctx, Observer{s.observer}, true_plant(s),
+      {.dhat0 = -0.3, .rtol = 1e-8, .atol = 1e-10, .t_end = 20.0, .max_steps = 1000000, .tuning = tuning()});
   ASSERT_TRUE(T.ensure(1.0));
   EXPECT_GE(T.reached(), 1.0);
   EXPECT_LT(T.reached(), 20.0);
@@ -147,13 +133,10 @@ TEST_P(ObserverTrackContract, AFedTrackHasTheIntegratingTracksStepsCountsAndBits
   const Scenario s = default_scenario(Example::numerical);
   Ctx c;
   auto make = [&] {
-    return std::make_unique<ObserverTrack>(c.ctx, Observer{s.observer}, true_plant(s),
-                                           ObserverTrack::Settings{.dhat0 = 0.1,
-                                                                   .rtol = 1e-8,
-                                                                   .atol = 1e-10,
-                                                                   .t_end = 20.0,
-                                                                   .max_steps = 1000000,
-                                                                   .tuning = tuning()});
+    return std::make_unique<ObserverTrack>(
+        c.ctx, Observer{s.observer}, true_plant(s),
+        ObserverTrack::Settings{
+            .dhat0 = 0.1, .rtol = 1e-8, .atol = 1e-10, .t_end = 20.0, .max_steps = 1000000, .tuning = tuning()});
   };
   auto alone = make(), src = make(), fed = make(), src2 = make(), fed2 = make();
   StepFeed feed(*src), twin(*src2);
@@ -169,10 +152,8 @@ TEST_P(ObserverTrackContract, AFedTrackHasTheIntegratingTracksStepsCountsAndBits
     EXPECT_EQ(fed->rhs_evals(), alone->rhs_evals()) << "t = " << t;
     EXPECT_EQ(fed->reached(), alone->reached()) << "t = " << t;
     std::vector<double> qs;
-    for (double q = 0.0; q <= alone->reached(); q += alone->reached() / 97.0 + 1e-3)
-      qs.push_back(q);
-    for (int k = 0; k < 400; ++k)
-      qs.push_back(std::min(alone->reached(), 2.5e-5 * k));  // the first steps
+    for (double q = 0.0; q <= alone->reached(); q += alone->reached() / 97.0 + 1e-3) qs.push_back(q);
+    for (int k = 0; k < 400; ++k) qs.push_back(std::min(alone->reached(), 2.5e-5 * k));  // the first steps
     for (double q : qs) {
       EXPECT_EQ(fed->dtilde(q), alone->dtilde(q)) << "q = " << q;
       twin_differs |= fed2->dtilde(q) != alone->dtilde(q);
@@ -195,25 +176,15 @@ TEST_P(ObserverTrackContract, AFedTrackReportsTheFeedsFailureAndRefusesAReferenc
     std::string failure_message() override { return "observer integration failed at t = 0.25"; }
   } failing;
   ObserverTrack T(c.ctx, Observer{s.observer}, true_plant(s),
-                  {.dhat0 = 0.0,
-                   .rtol = 1e-8,
-                   .atol = 1e-10,
-                   .t_end = 1.0,
-                   .max_steps = 1000,
-                   .tuning = tuning()});
+                  {.dhat0 = 0.0, .rtol = 1e-8, .atol = 1e-10, .t_end = 1.0, .max_steps = 1000, .tuning = tuning()});
   T.feed_from(&failing);
   EXPECT_FALSE(T.ensure(0.5));
   EXPECT_EQ(T.code(), -4);
   EXPECT_EQ(T.message(), "observer integration failed at t = 0.25");
   ObserverTrack R(c.ctx, Observer{s.observer}, true_plant(s),
-                  {.dhat0 = 0.0,
-                   .rtol = 1e-8,
-                   .atol = 1e-10,
-                   .t_end = 1.0,
-                   .max_steps = 1000,
-                   .tuning = tuning()});
-  R.set_reference(ObserverReferenceCache::build(Observer{s.observer}, true_plant(s), 1e-8, 1e-10,
-                                                1.0, 1000, GetParam()));
+                  {.dhat0 = 0.0, .rtol = 1e-8, .atol = 1e-10, .t_end = 1.0, .max_steps = 1000, .tuning = tuning()});
+  R.set_reference(
+      ObserverReferenceCache::build(Observer{s.observer}, true_plant(s), 1e-8, 1e-10, 1.0, 1000, GetParam()));
   EXPECT_THROW(R.feed_from(&failing), std::logic_error);
 }
 
@@ -221,15 +192,9 @@ TEST_P(ObserverTrackContract, ReportsTooMuchWorkWithItsName) {
   const Scenario s = default_scenario(Example::numerical);
   Ctx c;
   ObserverTrack T(c.ctx, Observer{s.observer}, true_plant(s),
-                  {.dhat0 = 0.0,
-                   .rtol = 1e-8,
-                   .atol = 1e-10,
-                   .t_end = 20.0,
-                   .max_steps = 5,
-                   .tuning = tuning()});
+                  {.dhat0 = 0.0, .rtol = 1e-8, .atol = 1e-10, .t_end = 20.0, .max_steps = 5, .tuning = tuning()});
   EXPECT_FALSE(T.ensure(20.0));
-  const std::string name =
-      GetParam() == ObserverSolver::cvode ? "CV_TOO_MUCH_WORK" : "RADAU5_TOO_MUCH_WORK";
+  const std::string name = GetParam() == ObserverSolver::cvode ? "CV_TOO_MUCH_WORK" : "RADAU5_TOO_MUCH_WORK";
   EXPECT_NE(T.message().find(name), std::string::npos) << T.message();
   EXPECT_NE(T.code_name().find(name), std::string::npos) << T.code_name();
   EXPECT_LT(T.code(), 0);
@@ -242,22 +207,15 @@ TEST_P(ObserverTrackContract, ADisturbanceWithoutAnyZeroOfItsDerivativeIsFollowe
   s.observer.kd = 40.0;
   Ctx c;
   ObserverTrack T(c.ctx, Observer{s.observer}, true_plant(s),
-                  {.dhat0 = 3.0,
-                   .rtol = 1e-8,
-                   .atol = 1e-10,
-                   .t_end = 3.0,
-                   .max_steps = 1000000,
-                   .tuning = tuning()});
+                  {.dhat0 = 3.0, .rtol = 1e-8, .atol = 1e-10, .t_end = 3.0, .max_steps = 1000000, .tuning = tuning()});
   ASSERT_TRUE(T.ensure(3.0)) << T.message();
-  for (double t : {0.001, 0.05, 0.3, 1.7, 3.0})
-    EXPECT_NEAR(T.dhat(t), reference_dhat(s, 3.0, t), 2e-7) << "t = " << t;
+  for (double t : {0.001, 0.05, 0.3, 1.7, 3.0}) EXPECT_NEAR(T.dhat(t), reference_dhat(s, 3.0, t), 2e-7) << "t = " << t;
 }
 
 INSTANTIATE_TEST_SUITE_P(BothIntegrators, ObserverTrackContract,
                          ::testing::Values(ObserverSolver::cvode, ObserverSolver::radau5),
                          [](const ::testing::TestParamInfo<ObserverSolver>& i) {
-                           return std::string(i.param == ObserverSolver::cvode ? "cvode"
-                                                                               : "radau5");
+                           return std::string(i.param == ObserverSolver::cvode ? "cvode" : "radau5");
                          });
 
 TEST(ObserverTrack, Radau5IsMoreAccurateThanCvodeAtTheSameToleranceWithFewerSteps) {
@@ -270,15 +228,9 @@ TEST(ObserverTrack, Radau5IsMoreAccurateThanCvodeAtTheSameToleranceWithFewerStep
   ObserverTrack C(c.ctx, Observer{s.observer}, true_plant(s),
                   {.dhat0 = 0.0, .rtol = 1e-8, .atol = 1e-10, .t_end = 5.0, .max_steps = 1000000});
   ObserverTrack R(c.ctx, Observer{s.observer}, true_plant(s),
-                  {.dhat0 = 0.0,
-                   .rtol = 1e-8,
-                   .atol = 1e-10,
-                   .t_end = 5.0,
-                   .max_steps = 1000000,
-                   .tuning = tr});
-  ObserverTrack ref(
-      c.ctx, Observer{s.observer}, true_plant(s),
-      {.dhat0 = 0.0, .rtol = 1e-12, .atol = 1e-14, .t_end = 5.0, .max_steps = 100000000});
+                  {.dhat0 = 0.0, .rtol = 1e-8, .atol = 1e-10, .t_end = 5.0, .max_steps = 1000000, .tuning = tr});
+  ObserverTrack ref(c.ctx, Observer{s.observer}, true_plant(s),
+                    {.dhat0 = 0.0, .rtol = 1e-12, .atol = 1e-14, .t_end = 5.0, .max_steps = 100000000});
   ASSERT_TRUE(C.ensure(5.0) && R.ensure(5.0) && ref.ensure(5.0));
   double ec = 0.0, er = 0.0;
   for (int k = 0; k <= 400; ++k) {
@@ -308,8 +260,7 @@ double worst_gap(const ObserverTrack& a, const ObserverTrack& b, double t_end) {
 
 class ObserverSpliceContract : public ::testing::TestWithParam<ObserverSolver> {};
 
-TEST_P(ObserverSpliceContract,
-       AHandedOverTrackAgreesWithTheTrackIntegratedAloneForEveryInitialValue) {
+TEST_P(ObserverSpliceContract, AHandedOverTrackAgreesWithTheTrackIntegratedAloneForEveryInitialValue) {
   ObserverTrack::Tuning tuning;
   tuning.solver = GetParam();
   const Scenario s = default_scenario(Example::numerical);
@@ -319,28 +270,19 @@ TEST_P(ObserverSpliceContract,
   ASSERT_TRUE(ref);
   for (double dhat0 : {-1.0, -0.2, 0.0, 0.35, 1.0, 50.0}) {
     Ctx c;
-    ObserverTrack alone(c.ctx, O, P,
-                        {.dhat0 = dhat0,
-                         .rtol = 1e-8,
-                         .atol = 1e-10,
-                         .t_end = 20.0,
-                         .max_steps = 1000000,
-                         .tuning = tuning});
-    ObserverTrack spliced(c.ctx, O, P,
-                          {.dhat0 = dhat0,
-                           .rtol = 1e-8,
-                           .atol = 1e-10,
-                           .t_end = 20.0,
-                           .max_steps = 1000000,
-                           .tuning = tuning});
+    ObserverTrack alone(
+        c.ctx, O, P,
+        {.dhat0 = dhat0, .rtol = 1e-8, .atol = 1e-10, .t_end = 20.0, .max_steps = 1000000, .tuning = tuning});
+    ObserverTrack spliced(
+        c.ctx, O, P,
+        {.dhat0 = dhat0, .rtol = 1e-8, .atol = 1e-10, .t_end = 20.0, .max_steps = 1000000, .tuning = tuning});
     spliced.set_reference(ref);
     ASSERT_TRUE(alone.ensure(20.0));
     ASSERT_TRUE(spliced.ensure(20.0));
     ASSERT_TRUE(spliced.spliced()) << "d_hat(0) = " << dhat0;
     EXPECT_LT(spliced.splice_time(), 1.0) << "d_hat(0) = " << dhat0;
     // radau5 takes few steps after the transient, so the splice saves less there
-    EXPECT_LT(spliced.steps(),
-              GetParam() == ObserverSolver::cvode ? alone.steps() / 2 : alone.steps())
+    EXPECT_LT(spliced.steps(), GetParam() == ObserverSolver::cvode ? alone.steps() / 2 : alone.steps())
         << "d_hat(0) = " << dhat0;
     // Both are within their own global error of the exact solution (about 1e-7 here, see
     // the dense-output test): the hand-over adds one local tolerance, never more.
@@ -351,8 +293,7 @@ TEST_P(ObserverSpliceContract,
 INSTANTIATE_TEST_SUITE_P(BothIntegrators, ObserverSpliceContract,
                          ::testing::Values(ObserverSolver::cvode, ObserverSolver::radau5),
                          [](const ::testing::TestParamInfo<ObserverSolver>& i) {
-                           return std::string(i.param == ObserverSolver::cvode ? "cvode"
-                                                                               : "radau5");
+                           return std::string(i.param == ObserverSolver::cvode ? "cvode" : "radau5");
                          });
 
 TEST(ObserverSplice, AReferenceForAnotherDisturbanceIsNeverUsed) {
@@ -365,12 +306,8 @@ TEST(ObserverSplice, AReferenceForAnotherDisturbanceIsNeverUsed) {
   auto ref = ObserverReferenceCache::build(O, true_plant(wrong), 1e-8, 1e-10, 20.0, 1000000);
   ASSERT_TRUE(ref);
   Ctx c;
-  ObserverTrack alone(
-      c.ctx, O, P,
-      {.dhat0 = 0.3, .rtol = 1e-8, .atol = 1e-10, .t_end = 20.0, .max_steps = 1000000});
-  ObserverTrack guarded(
-      c.ctx, O, P,
-      {.dhat0 = 0.3, .rtol = 1e-8, .atol = 1e-10, .t_end = 20.0, .max_steps = 1000000});
+  ObserverTrack alone(c.ctx, O, P, {.dhat0 = 0.3, .rtol = 1e-8, .atol = 1e-10, .t_end = 20.0, .max_steps = 1000000});
+  ObserverTrack guarded(c.ctx, O, P, {.dhat0 = 0.3, .rtol = 1e-8, .atol = 1e-10, .t_end = 20.0, .max_steps = 1000000});
   guarded.set_reference(ref);
   ASSERT_TRUE(alone.ensure(20.0));
   ASSERT_TRUE(guarded.ensure(20.0));

@@ -37,8 +37,7 @@ TEST(ObserverReferenceCache, TheCacheGivesTheBitsAFreshBuildGives) {
   EXPECT_EQ(worst_gap(*a, *fresh, 5.0), 0.0);
   auto other = cache.get(O, P, 1e-6, 1e-8, 5.0, 1000000);  // another tolerance: another reference
   EXPECT_NE(other.get(), a.get());
-  auto radau =
-      cache.get(O, P, 1e-8, 1e-10, 5.0, 1000000, ObserverSolver::radau5);  // another integrator
+  auto radau = cache.get(O, P, 1e-8, 1e-10, 5.0, 1000000, ObserverSolver::radau5);  // another integrator
   ASSERT_TRUE(radau);
   EXPECT_NE(radau.get(), a.get());
   EXPECT_EQ(radau->solver(), ObserverSolver::radau5);

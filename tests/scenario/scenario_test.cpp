@@ -19,21 +19,58 @@ struct Bad {
 
 // Each validated field rejected with a message naming field, value and allowed range.
 const Bad kBad[] = {
-    {"plant.J", "0"},           {"plant.B", "-1"},          {"plant.g1_scale", "0"},  {"plant.g2_scale", "-0.5"},
-    {"barrier.ka1", "0"},       {"barrier.kb1", "-1"},      {"barrier.ka2", "0"},     {"barrier.kb2", "-2"},
-    {"control.k11", "0"},       {"control.k12", "-1"},      {"control.k21", "0"},     {"control.k22", "-3"},
-    {"control.r", "0"},         {"control.v", "1"},         {"control.v", "0"},       {"control.w", "1"},
-    {"reference.amplitude", "-1"}, {"reference.omega", "-2"},
-    {"observer.kd", "0"},       {"observer.c1", "0"},       {"observer.c2", "-1"},    {"observer.iota", "1"},
-    {"observer.iota", "0"},     {"observer.varsigma", "1"}, {"observer.l", "0"},      {"trigger.kappa", "0"},
-    {"trigger.rho", "1", "trigger.mode", "fixed"},           {"trigger.rho", "-0.1", "trigger.mode", "fixed"},
-    {"trigger.h", "0", "trigger.mode", "fixed"},             {"trigger.epsilon", "1"}, {"trigger.lambda1", "0.9"},
-    {"trigger.lambda2", "0"},   {"trigger.lambda3", "0"},   {"trigger.lambda4", "-1"}, {"trigger.Phi", "0"},
-    {"sim.Ts", "0"},            {"sim.Ts", "30"},           {"sim.t_end", "0"},       {"sim.rtol", "0.5"},
-    {"sim.rtol", "1e-20"},      {"sim.atol", "0"},          {"sim.output_dt", "0"},   {"sim.settle_band", "0"},
-    {"sim.observer_band", "1"}, {"sim.zeno_window", "0"},   {"sim.zeno_max_events", "1"},
-    {"sim.max_events", "0"},    {"sim.max_steps", "0"},     {"init.x1", "1.6"},       {"init.x1", "-0.95"},
-    {"init.x2", "10"},          {"init.x2", "-20"},
+    {"plant.J", "0"},
+    {"plant.B", "-1"},
+    {"plant.g1_scale", "0"},
+    {"plant.g2_scale", "-0.5"},
+    {"barrier.ka1", "0"},
+    {"barrier.kb1", "-1"},
+    {"barrier.ka2", "0"},
+    {"barrier.kb2", "-2"},
+    {"control.k11", "0"},
+    {"control.k12", "-1"},
+    {"control.k21", "0"},
+    {"control.k22", "-3"},
+    {"control.r", "0"},
+    {"control.v", "1"},
+    {"control.v", "0"},
+    {"control.w", "1"},
+    {"reference.amplitude", "-1"},
+    {"reference.omega", "-2"},
+    {"observer.kd", "0"},
+    {"observer.c1", "0"},
+    {"observer.c2", "-1"},
+    {"observer.iota", "1"},
+    {"observer.iota", "0"},
+    {"observer.varsigma", "1"},
+    {"observer.l", "0"},
+    {"trigger.kappa", "0"},
+    {"trigger.rho", "1", "trigger.mode", "fixed"},
+    {"trigger.rho", "-0.1", "trigger.mode", "fixed"},
+    {"trigger.h", "0", "trigger.mode", "fixed"},
+    {"trigger.epsilon", "1"},
+    {"trigger.lambda1", "0.9"},
+    {"trigger.lambda2", "0"},
+    {"trigger.lambda3", "0"},
+    {"trigger.lambda4", "-1"},
+    {"trigger.Phi", "0"},
+    {"sim.Ts", "0"},
+    {"sim.Ts", "30"},
+    {"sim.t_end", "0"},
+    {"sim.rtol", "0.5"},
+    {"sim.rtol", "1e-20"},
+    {"sim.atol", "0"},
+    {"sim.output_dt", "0"},
+    {"sim.settle_band", "0"},
+    {"sim.observer_band", "1"},
+    {"sim.zeno_window", "0"},
+    {"sim.zeno_max_events", "1"},
+    {"sim.max_events", "0"},
+    {"sim.max_steps", "0"},
+    {"init.x1", "1.6"},
+    {"init.x1", "-0.95"},
+    {"init.x2", "10"},
+    {"init.x2", "-20"},
 };
 }  // namespace
 
@@ -139,4 +176,48 @@ TEST(Scenario, EveryKeyIsDocumentedAndSettable) {
     EXPECT_NO_THROW(set_value(s, help[i].first, vals[i].second)) << help[i].first;
     EXPECT_FALSE(help[i].second.empty());
   }
+}
+
+namespace {
+std::string invalid_field(Scenario s) {
+  try {
+    validate(s);
+  } catch (const InvalidParameter& e) {
+    return e.field() + " = " + e.value() + " (" + e.allowed() + ")";
+  }
+  return "";
+}
+}  // namespace
+
+TEST(Scenario, TheOrderOfTheChainIsTwoToSixAndFixedForTheOtherExamples) {
+  for (int n : {2, 3, 4, 5, 6}) {
+    Scenario s = default_scenario(Example::chain);
+    s.plant.n = n;
+    EXPECT_EQ(invalid_field(s), "") << n;
+  }
+  for (int n : {0, 1, 7, -3}) {
+    Scenario s = default_scenario(Example::chain);
+    s.plant.n = n;
+    EXPECT_EQ(invalid_field(s), "plant.n = " + std::to_string(n) + " (integer in [2, 6] (chain))");
+  }
+  Scenario m = default_scenario(Example::motor_arm);
+  m.plant.n = 4;
+  EXPECT_EQ(invalid_field(m), "plant.n = 4 (3 (motor-arm has order 3))");
+  Scenario c = default_scenario(Example::chain);
+  try {
+    set_value(c, "plant.n", "2.5");
+    ADD_FAILURE() << "a non-integer order was accepted";
+  } catch (const InvalidParameter& e) {
+    EXPECT_EQ(e.field(), "plant.n");
+    EXPECT_EQ(e.value(), "2.5");
+  }
+}
+
+TEST(Scenario, AnInitialErrorOfOrderNOutsideItsBarrierIsNamed) {
+  Scenario s = default_scenario(Example::chain);
+  s.init.e_hi[0] = 6.5;  // e3(0) beyond kb3 = 6
+  EXPECT_EQ(invalid_field(s), "init.e3 = 6.5 ((-ka3, kb3) = (-6, 6))");
+  s.init.e_hi[0] = 0.1;
+  s.sim.monitor = Monitor::continuous;
+  EXPECT_NE(invalid_field(s).find("sim.monitor"), std::string::npos);
 }

@@ -1,6 +1,6 @@
-#include "src/scenario/components.hpp"
 #include "src/sim/simulate.hpp"
 #include "src/observer/reference_cache.hpp"
+#include "src/scenario/components.hpp"
 #include "tests/sim/mutants.hpp"
 
 #include <gtest/gtest.h>
@@ -46,10 +46,18 @@ struct Tol {
   const char* field;
   double rtol, atol;
 };
-const Tol kTol[] = {{"events", 0.03, 2},          {"saving_percent", 0.0, 1.5},     {"max_abs_e1", 1e-6, 1e-9},
-                    {"max_abs_e2", 1e-6, 1e-9},   {"margin_e1", 1e-6, 1e-9},        {"margin_e2", 1e-6, 1e-9},
-                    {"settling_time_e1_s", 0.0, 0.03}, {"band_5pct_s", 0.0, 0.03}, {"band_1pct_s", 0.0, 0.03},
-                    {"observer_settling_s", 0.0, 0.03}, {"max_abs_u", 1e-3, 1e-6},   {"ttm_updates", 0.0, 0.0}};
+const Tol kTol[] = {{"events", 0.03, 2},
+                    {"saving_percent", 0.0, 1.5},
+                    {"max_abs_e1", 1e-6, 1e-9},
+                    {"max_abs_e2", 1e-6, 1e-9},
+                    {"margin_e1", 1e-6, 1e-9},
+                    {"margin_e2", 1e-6, 1e-9},
+                    {"settling_time_e1_s", 0.0, 0.03},
+                    {"band_5pct_s", 0.0, 0.03},
+                    {"band_1pct_s", 0.0, 0.03},
+                    {"observer_settling_s", 0.0, 0.03},
+                    {"max_abs_u", 1e-3, 1e-6},
+                    {"ttm_updates", 0.0, 0.0}};
 
 std::string answer_name(const Scenario& s) {
   return to_string(s.example) + "_" + to_string(s.sim.monitor) + "_" + to_string(s.trigger.mode) + ".json";
@@ -116,18 +124,18 @@ TEST_P(PaperExamples, KeepTheConstraintsAndMatchTheAnswerFile) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    AllModes, PaperExamples,
-    ::testing::Combine(::testing::Values(Example::numerical, Example::robot_arm),
-                       ::testing::Values(Monitor::continuous, Monitor::sampled, Monitor::fixed_step),
-                       ::testing::Values(TriggerMode::aetm, TriggerMode::fixed, TriggerMode::ttm)),
-    [](const ::testing::TestParamInfo<PaperExamples::ParamType>& pi) {
-      std::string m = to_string(std::get<1>(pi.param));
-      std::replace(m.begin(), m.end(), '-', '_');
-      std::string e = to_string(std::get<0>(pi.param));
-      std::replace(e.begin(), e.end(), '-', '_');
-      return e + "_" + m + "_" + to_string(std::get<2>(pi.param));
-    });
+INSTANTIATE_TEST_SUITE_P(AllModes, PaperExamples,
+                         ::testing::Combine(::testing::Values(Example::numerical, Example::robot_arm),
+                                            ::testing::Values(Monitor::continuous, Monitor::sampled,
+                                                              Monitor::fixed_step),
+                                            ::testing::Values(TriggerMode::aetm, TriggerMode::fixed, TriggerMode::ttm)),
+                         [](const ::testing::TestParamInfo<PaperExamples::ParamType>& pi) {
+                           std::string m = to_string(std::get<1>(pi.param));
+                           std::replace(m.begin(), m.end(), '-', '_');
+                           std::string e = to_string(std::get<0>(pi.param));
+                           std::replace(e.begin(), e.end(), '-', '_');
+                           return e + "_" + m + "_" + to_string(std::get<2>(pi.param));
+                         });
 
 // --- self-consistency of the reconstruction --------------------------------------
 
@@ -162,16 +170,15 @@ FdCheck fd_check(bool flip_alpha1) {
     auto it = std::lower_bound(ev.begin(), ev.end(), t - 3 * h);
     if (it != ev.end() && *it <= t + 3 * h) continue;
     if (std::fabs(T.e1[i]) < 2e-3 || T.e1[i - 2] * T.e1[i + 2] <= 0.0) continue;
-    auto fd = [&](auto V) {
-      return (-V(i + 2) + 8 * V(i + 1) - 8 * V(i - 1) + V(i - 2)) / (12 * h);
-    };
+    auto fd = [&](auto V) { return (-V(i + 2) + 8 * V(i + 1) - 8 * V(i - 1) + V(i - 2)) / (12 * h); };
     const double dV1 = fd([&](std::size_t k) { return L.b1.V(T.e1[k]); });
     const double dV2 = fd([&](std::size_t k) { return L.b2.V(T.e2[k]); });
     const auto E = L.eval(t, T.x1[i], T.x2[i], T.dhat[i]);
     const double e33 = L.eq33(E);  // the paper's expression, never mutated
     const Plant P = true_plant(s);
     const double u = T.u[i];
-    const double e56_V2 = E.Omega2 * E.e2 * (P.f2(T.x1[i], T.x2[i]) + P.g2(T.x1[i], T.x2[i]) * u + T.d[i] - E.alpha1_dot);
+    const double e56_V2 =
+        E.Omega2 * E.e2 * (P.f2(T.x1[i], T.x2[i]) + P.g2(T.x1[i], T.x2[i]) * u + T.d[i] - E.alpha1_dot);
     c.worst_v1 = std::max(c.worst_v1, std::fabs(dV1 - e33) / (1.0 + std::fabs(e33)));
     c.worst_v2 = std::max(c.worst_v2, std::fabs(dV2 - e56_V2) / (1.0 + std::fabs(e56_V2)));
     ++c.points;
@@ -349,14 +356,14 @@ std::string first_difference(const RunResult& a, const RunResult& b) {
   const Trajectory &A = a.trajectory, &B = b.trajectory;
   using Col = std::vector<double> Trajectory::*;
   const std::pair<const char*, Col> cols[] = {
-      {"t", &Trajectory::t},   {"x1", &Trajectory::x1},     {"x2", &Trajectory::x2},     {"xd", &Trajectory::xd},
-      {"e1", &Trajectory::e1}, {"e2", &Trajectory::e2},     {"d", &Trajectory::d},       {"dhat", &Trajectory::dhat},
+      {"t", &Trajectory::t},   {"x1", &Trajectory::x1},       {"x2", &Trajectory::x2}, {"xd", &Trajectory::xd},
+      {"e1", &Trajectory::e1}, {"e2", &Trajectory::e2},       {"d", &Trajectory::d},   {"dhat", &Trajectory::dhat},
       {"u", &Trajectory::u},   {"varpi", &Trajectory::varpi}, {"V", &Trajectory::V}};
   for (const auto& [name, col] : cols) {
     const auto &va = A.*col, &vb = B.*col;
     if (va.size() != vb.size())
-      return std::string("trajectory.") + name + ": " + std::to_string(va.size()) + " vs " +
-             std::to_string(vb.size()) + " points";
+      return std::string("trajectory.") + name + ": " + std::to_string(va.size()) + " vs " + std::to_string(vb.size()) +
+             " points";
     for (std::size_t i = 0; i < va.size(); ++i)
       if (std::memcmp(&va[i], &vb[i], sizeof(double)) != 0) {
         char buf[160];
@@ -494,7 +501,8 @@ TEST(Simulate, TrajectoryIsOnAUniformGridAndEventsCarryInterEventTimes) {
   s.sim.output_dt = 0.05;
   const RunResult r = simulate(s);
   ASSERT_EQ(r.trajectory.t.size(), 41u);
-  for (std::size_t i = 0; i < r.trajectory.t.size(); ++i) EXPECT_NEAR(r.trajectory.t[i], 0.05 * static_cast<double>(i), 1e-12);
+  for (std::size_t i = 0; i < r.trajectory.t.size(); ++i)
+    EXPECT_NEAR(r.trajectory.t[i], 0.05 * static_cast<double>(i), 1e-12);
   ASSERT_FALSE(r.events.empty());
   EXPECT_EQ(r.events.front().t, 0.0);
   EXPECT_FALSE(r.events.front().inter_event_s.has_value());
@@ -580,7 +588,8 @@ TEST_P(SweepSettings, WithTheSpliceAgreesWithTheReferenceSolverOnTheConvergedMet
   ASSERT_TRUE(fast.observer_settling_s && ref.observer_settling_s);
   EXPECT_NEAR(*fast.observer_settling_s, *ref.observer_settling_s, 0.011);
   // event counts: within the measured solver spread (tests/answers/event_spread.json)
-  EXPECT_NEAR(static_cast<double>(fast.events), static_cast<double>(ref.events), 0.25 * static_cast<double>(ref.events));
+  EXPECT_NEAR(static_cast<double>(fast.events), static_cast<double>(ref.events),
+              0.25 * static_cast<double>(ref.events));
 }
 
 INSTANTIATE_TEST_SUITE_P(OneStepSolvers, SweepSettings, ::testing::Values(Solver::erk, Solver::dopri5),
@@ -593,7 +602,7 @@ TEST(StructuralZenoEvidence, TransversalCrossingsOfE1AreCountedAndAbsentBeforeTh
   const Summary full = simulate(s, quiet()).summary;
   ASSERT_EQ(full.status, RunStatus::ok);
   EXPECT_GT(full.e1_transversal_crossings, 5);  // e1 changes sign repeatedly while it converges
-  s.sim.t_end = 0.05;  // e1(0) = 0.6: no crossing yet
+  s.sim.t_end = 0.05;                           // e1(0) = 0.6: no crossing yet
   const Summary early = simulate(s, quiet()).summary;
   EXPECT_EQ(early.e1_transversal_crossings, 0);
 }

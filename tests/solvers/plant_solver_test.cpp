@@ -63,8 +63,8 @@ int advance(PlantSolver& S, double tout, double& t, double* y) {
 
 class PlantSolverContract : public ::testing::TestWithParam<PlantSolverKind> {
  protected:
-  std::unique_ptr<PlantSolver> make(OdeSystem& sys, std::vector<int> dirs, long max_steps = 100000,
-                                    double rtol = 1e-10, double atol = 1e-12) {
+  std::unique_ptr<PlantSolver> make(OdeSystem& sys, std::vector<int> dirs, long max_steps = 100000, double rtol = 1e-10,
+                                    double atol = 1e-12) {
     PlantSolverSettings s;
     s.kind = GetParam();
     s.n = 2;
@@ -269,9 +269,9 @@ struct JumpAtASwitch final : OdeSystem {
     ++calls;
     const double w = y[0] - ts;
     const bool on = w > 0.0;
-    if (c == Case::jump) g[0] = on ? 0.5 : -0.5;                    // root at 0.3 (the jump)
-    if (c == Case::before) g[0] = y[0] - 0.2 + (on ? 1.0 : 0.0);    // root at 0.2
-    if (c == Case::after) g[0] = y[0] - 0.5 - (on ? 0.0 : 0.1);     // root at 0.5
+    if (c == Case::jump) g[0] = on ? 0.5 : -0.5;                  // root at 0.3 (the jump)
+    if (c == Case::before) g[0] = y[0] - 0.2 + (on ? 1.0 : 0.0);  // root at 0.2
+    if (c == Case::after) g[0] = y[0] - 0.5 - (on ? 0.0 : 0.1);   // root at 0.5
     if (with_switch) g[1] = w;
     return true;
   }
@@ -299,8 +299,7 @@ TEST_P(PlantSolverContract, LocatesARootAtBeforeAndAfterTheJumpOfASwitchingFunct
     st.atol = 1e-12;
     auto S = make_plant_solver(st, sys, c.ctx);
     double t = 0.0;
-    const double want =
-        kase == JumpAtASwitch::Case::jump ? 0.3 : (kase == JumpAtASwitch::Case::before ? 0.2 : 0.5);
+    const double want = kase == JumpAtASwitch::Case::jump ? 0.3 : (kase == JumpAtASwitch::Case::before ? 0.2 : 0.5);
     EXPECT_NEAR(first_root(*S, t), want, 1e-12) << "case " << static_cast<int>(kase);
     int found[1] = {0};
     ASSERT_EQ(S->root_info(found), 0);

@@ -42,7 +42,9 @@ struct Extinction {
   double S(double y) const { return s_factor * sigpow(y, 0.5); }
   double F(double, double s) const { return -k * s; }
   double dF_ds(double, double) const { return -k; }
-  double dfdy(double, double y) const { return y == 0.0 ? -1e12 : std::fmax(-1e12, -0.5 * k / std::sqrt(std::fabs(y))); }
+  double dfdy(double, double y) const {
+    return y == 0.0 ? -1e12 : std::fmax(-1e12, -0.5 * k / std::sqrt(std::fabs(y)));
+  }
   double scale(double, double y) const { return rtol * std::fabs(y) + atol; }
   static double exact(double t, double y0, double k) {
     const double r = std::sqrt(y0) - 0.5 * k * t;
@@ -89,7 +91,8 @@ TEST(ScalarRadau5, SolvesAStiffLinearEquationToItsToleranceAtStepEndsAndInBetwee
     const Linear p{lambda, 1e-8, 1e-10};
     // the dense output is checked after the initial layer e^{lambda t} (20 time constants):
     // inside it the cubic of a step much longer than 1/|lambda| does not resolve it
-    auto r = integrate(p, 1.0, 10.0, [&](double t) { return p.exact(t, 1.0); }, false, 20.0 / -lambda);
+    auto r = integrate(
+        p, 1.0, 10.0, [&](double t) { return p.exact(t, 1.0); }, false, 20.0 / -lambda);
     ASSERT_TRUE(r.ok) << "lambda = " << lambda;
     // one local tolerance is ~1e-8 here; a global error of a few tolerances is expected
     EXPECT_LT(r.worst_end, 1e-7) << "lambda = " << lambda;
@@ -100,8 +103,10 @@ TEST(ScalarRadau5, SolvesAStiffLinearEquationToItsToleranceAtStepEndsAndInBetwee
 
 TEST(ScalarRadau5, TightensWithTheTolerance) {
   const Linear loose{-50.0, 1e-5, 1e-7}, tight{-50.0, 1e-10, 1e-12};
-  auto a = integrate(loose, 1.0, 5.0, [&](double t) { return loose.exact(t, 1.0); }, false);
-  auto b = integrate(tight, 1.0, 5.0, [&](double t) { return tight.exact(t, 1.0); }, false);
+  auto a = integrate(
+      loose, 1.0, 5.0, [&](double t) { return loose.exact(t, 1.0); }, false);
+  auto b = integrate(
+      tight, 1.0, 5.0, [&](double t) { return tight.exact(t, 1.0); }, false);
   ASSERT_TRUE(a.ok && b.ok);
   EXPECT_GT(b.steps, a.steps);
   EXPECT_LT(b.worst_dense, 1e-3 * a.worst_dense + 1e-12);
@@ -110,7 +115,8 @@ TEST(ScalarRadau5, TightensWithTheTolerance) {
 TEST(ScalarRadau5, FollowsAFiniteTimeExtinctionThroughTheNonLipschitzPoint) {
   const double k = 3.0, y0 = 0.5;  // extinction at t* = 2 sqrt(0.5) / 3 = 0.4714
   const Extinction p{k, 1e-8, 1e-10};
-  auto r = integrate(p, y0, 2.0, [&](double t) { return Extinction::exact(t, y0, k); }, true);
+  auto r = integrate(
+      p, y0, 2.0, [&](double t) { return Extinction::exact(t, y0, k); }, true);
   ASSERT_TRUE(r.ok);
   EXPECT_LT(r.worst_end, 1e-9);
   EXPECT_LT(r.worst_dense, 1e-9);
@@ -121,7 +127,8 @@ TEST(ScalarRadau5, AStartValueOffByOnePercentInSIsDetectedByTheSameCheck) {
   const double k = 3.0, y0 = 0.5;
   Extinction p{k, 1e-8, 1e-10};
   p.s_factor = 1.01;
-  auto r = integrate(p, y0, 2.0, [&](double t) { return Extinction::exact(t, y0, k); }, true);
+  auto r = integrate(
+      p, y0, 2.0, [&](double t) { return Extinction::exact(t, y0, k); }, true);
   // either the run stops (y0 != Y(S(y0)): the two interpolants never agree) or it is far off
   EXPECT_TRUE(!r.ok || r.worst_dense > 1e-3) << r.worst_dense;
 }
@@ -130,8 +137,10 @@ TEST(ScalarRadau5, ACubicInYInsteadOfSIsLessAccurateThroughTheNonLipschitzPoint)
   // why the track stores the s-cubic: the y-cubic of the same steps across t* is worse
   const double k = 3.0, y0 = 0.5;
   const Extinction p{k, 1e-8, 1e-10};
-  auto in_s = integrate(p, y0, 2.0, [&](double t) { return Extinction::exact(t, y0, k); }, true);
-  auto in_y = integrate(p, y0, 2.0, [&](double t) { return Extinction::exact(t, y0, k); }, false);
+  auto in_s = integrate(
+      p, y0, 2.0, [&](double t) { return Extinction::exact(t, y0, k); }, true);
+  auto in_y = integrate(
+      p, y0, 2.0, [&](double t) { return Extinction::exact(t, y0, k); }, false);
   ASSERT_TRUE(in_s.ok && in_y.ok);
   EXPECT_EQ(in_s.steps, in_y.steps);
   EXPECT_LE(in_s.worst_dense, in_y.worst_dense);

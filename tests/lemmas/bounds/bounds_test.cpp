@@ -75,12 +75,11 @@ ControllerParams<Mp> paper_controller(sim::Example ex, const Mp& dtilde) {
   return p;
 }
 
-void expect_encloses(const json& report, const std::string& id, const std::string& form,
-                     const std::string& theta, const Mp& value, double tol) {
+void expect_encloses(const json& report, const std::string& id, const std::string& form, const std::string& theta,
+                     const Mp& value, double tol) {
   const Interval x = enc(find_entry(report, id, form, theta));
   EXPECT_TRUE(testing::contains(x, value))
-      << id << "/" << form << "/" << theta << ": " << ia::to_string(x) << " misses "
-      << value.to_double();
+      << id << "/" << form << "/" << theta << ": " << ia::to_string(x) << " misses " << value.to_double();
   EXPECT_LE(rel_width(x), tol) << id << "/" << form << "/" << theta << ": " << ia::to_string(x);
 }
 
@@ -100,16 +99,13 @@ TEST_P(BoundsReport, EveryEnclosureContainsThe256BitValueOfItsFormulaAndIsNarrow
     const Mp t = Mp::dec(th);
     for (const char* form : {"printed", "corrected"}) {
       expect_encloses(report, "lemma1_practical", form, th, lemma1_practical_T(l1, t), kTolExact);
-      expect_encloses(report, "lemma1_practical_Xi", form, th,
-                      lemma1_residual_level(l1, Mp::dec("0.1"), t), kTolExact);
+      expect_encloses(report, "lemma1_practical_Xi", form, th, lemma1_residual_level(l1, Mp::dec("0.1"), t), kTolExact);
     }
     for (Form f : {Form::printed, Form::corrected}) {
       const std::string form = f == Form::printed ? "printed" : "corrected";
       expect_encloses(report, "theorem1_T1", form, th, theorem1_T1(op, t, f), kTolExact);
-      expect_encloses(report, "theorem1_residual", form, th, theorem1_residual_level(op, t, f),
-                      kTolThroughD1);
-      expect_encloses(report, "theorem1_error_bound", form, th, theorem1_error_bound(op, t, f),
-                      kTolThroughD1);
+      expect_encloses(report, "theorem1_residual", form, th, theorem1_residual_level(op, t, f), kTolThroughD1);
+      expect_encloses(report, "theorem1_error_bound", form, th, theorem1_error_bound(op, t, f), kTolThroughD1);
       const Mp dbar = f == Form::corrected ? theorem1_error_bound(op, t, f) : Mp(0);
       const ControllerParams<Mp> cp = paper_controller(ex, dbar);
       const double tol_d1 = f == Form::corrected ? kTolThroughD1 : kTolExact;
@@ -117,11 +113,9 @@ TEST_P(BoundsReport, EveryEnclosureContainsThe256BitValueOfItsFormulaAndIsNarrow
       expect_encloses(report, "theorem2_rho", form, th, theorem2_rho(cp, f), tol_d1);
       const Mp lvl = theorem2_residual_level(cp, t, f);
       expect_encloses(report, "theorem2_Xi", form, th, lvl, tol_d1);
-      expect_encloses(report, "theorem2_e1_bound", form, th,
-                      theorem2_error_bound(Mp::dec("0.9"), 1, lvl), tol_d1);
+      expect_encloses(report, "theorem2_e1_bound", form, th, theorem2_error_bound(Mp::dec("0.9"), 1, lvl), tol_d1);
       if (f == Form::corrected) {
-        expect_encloses(report, "theorem2_T_total", form, th,
-                        theorem1_T1(op, t, f) + theorem2_T(cp, t, f), kTolExact);
+        expect_encloses(report, "theorem2_T_total", form, th, theorem1_T1(op, t, f) + theorem2_T(cp, t, f), kTolExact);
       }
     }
   }
@@ -149,12 +143,10 @@ TEST_P(BoundsReport, EveryIdComesInBothFormsAtEveryThetaAndNoEnclosureIsNonFinit
   const json report = bounds_report(make_inputs(GetParam(), {}));
   for (const auto& e : report.at("entries")) {
     const Interval x = enc(e);
-    EXPECT_TRUE(std::isfinite(x.lower()) && std::isfinite(x.upper()) && x.lower() <= x.upper())
-        << e.dump();
+    EXPECT_TRUE(std::isfinite(x.lower()) && std::isfinite(x.upper()) && x.lower() <= x.upper()) << e.dump();
   }
   for (const char* id : {"lemma1_practical", "lemma1_practical_Xi", "theorem1_T1", "theorem1_residual",
-                         "theorem1_error_bound", "theorem2_T", "theorem2_Xi", "theorem2_rho",
-                         "theorem2_e1_bound"}) {
+                         "theorem1_error_bound", "theorem2_T", "theorem2_Xi", "theorem2_rho", "theorem2_e1_bound"}) {
     for (const auto& th : report_thetas()) {
       EXPECT_NO_THROW(find_entry(report, id, "printed", th)) << id << " " << th;
       EXPECT_NO_THROW(find_entry(report, id, "corrected", th)) << id << " " << th;
@@ -231,11 +223,10 @@ TEST(BoundsMutatedTwin, SwappingLemma1ExponentsGivesADisjointEnclosure) {
   const auto k = theorem2_constants(controller_params(in, Interval(0.0)), Form::corrected);
   const Interval good = lemma1_T(k), twin = lemma1_T(k, Lemma1Mutation::swap_exponents);
   EXPECT_TRUE(disjoint(good, twin)) << ia::to_string(good) << " vs " << ia::to_string(twin);
-  EXPECT_TRUE(disjoint(lemma1_practical_T(k, th),
-                       lemma1_practical_T(k, th, Lemma1Mutation::swap_exponents)));
+  EXPECT_TRUE(disjoint(lemma1_practical_T(k, th), lemma1_practical_T(k, th, Lemma1Mutation::swap_exponents)));
   const Interval vt = ia::enclose_decimal("0.1");
-  EXPECT_TRUE(disjoint(lemma1_residual_level(k, vt, th),
-                       lemma1_residual_level(k, vt, th, Lemma1Mutation::swap_exponents)));
+  EXPECT_TRUE(
+      disjoint(lemma1_residual_level(k, vt, th), lemma1_residual_level(k, vt, th, Lemma1Mutation::swap_exponents)));
 }
 
 TEST(BoundsMutatedTwin, SwappingExponentsCannotShowInTheorem1WhenIotaPlusVarsigmaIsTwo) {
@@ -258,8 +249,8 @@ TEST(BoundsMutatedTwin, PrintedBEqualsMinKi1IsHiddenAtThePaperGainsAndCaughtWhen
   const BoundInputs paper = make_inputs(sim::Example::numerical, {});
   const auto cp = controller_params(paper, Interval(0.0));
   // min{k11, k21} = 4 = min{k12, k22}: the erratum changes no number here.
-  EXPECT_FALSE(disjoint(theorem2_T(cp, th, Form::corrected),
-                        theorem2_T(cp, th, Form::corrected, Theorem2Mutation::b_from_k1)));
+  EXPECT_FALSE(
+      disjoint(theorem2_T(cp, th, Form::corrected), theorem2_T(cp, th, Form::corrected, Theorem2Mutation::b_from_k1)));
   const BoundInputs other = make_inputs(sim::Example::numerical, {{"control.k22", "6"}});
   const auto cq = controller_params(other, Interval(0.0));
   const Interval good = theorem2_T(cq, th, Form::corrected);
@@ -305,17 +296,13 @@ TEST(BoundsInputs, AnIntervalGainGivesAnIntervalContainingBothEndpointAnswers) {
 
 TEST(BoundsInputs, BadInputIsRejectedWithInvalidParameter) {
   const std::vector<std::pair<std::string, std::string>> bad[] = {
-      {{"observer.kd", "[16,14]"}},
-      {{"observer.kd", "[14,16"}},
-      {{"observer.iota", "[0.5,1.2]"}},
-      {{"bounds.young_eps", "1.5"}},
-      {{"bounds.no_such_key", "1"}},
-      {{"disturbance.a1", "[0.1,0.2]"}},
-      {{"observer.kd", "abc"}},
-      {{"lemma1.beta", "0.9"}},
+      {{"observer.kd", "[16,14]"}},  {{"observer.kd", "[14,16"}},   {{"observer.iota", "[0.5,1.2]"}},
+      {{"bounds.young_eps", "1.5"}}, {{"bounds.no_such_key", "1"}}, {{"disturbance.a1", "[0.1,0.2]"}},
+      {{"observer.kd", "abc"}},      {{"lemma1.beta", "0.9"}},
   };
   for (const auto& sets : bad) {
-    EXPECT_THROW(make_inputs(sim::Example::numerical, sets), InvalidParameter) << sets[0].first << "=" << sets[0].second;
+    EXPECT_THROW(make_inputs(sim::Example::numerical, sets), InvalidParameter)
+        << sets[0].first << "=" << sets[0].second;
   }
 }
 

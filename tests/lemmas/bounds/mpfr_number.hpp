@@ -16,23 +16,66 @@ namespace ftaudit::lemmas::bounds::testing {
 
 class Mp {
  public:
-  Mp() { init(); mpfr_set_zero(v_, 1); }
-  Mp(int x) { init(); mpfr_set_si(v_, x, MPFR_RNDN); }           // NOLINT: implicit by design
-  Mp(double x) { init(); mpfr_set_d(v_, x, MPFR_RNDN); }         // NOLINT
-  static Mp dec(const std::string& s) { Mp r; mpfr_set_str(r.v_, s.c_str(), 10, MPFR_RNDN); return r; }
-  static Mp pi() { Mp r; mpfr_const_pi(r.v_, MPFR_RNDN); return r; }
-  Mp(const Mp& o) { init(); mpfr_set(v_, o.v_, MPFR_RNDN); }
-  Mp& operator=(const Mp& o) { mpfr_set(v_, o.v_, MPFR_RNDN); return *this; }
+  Mp() {
+    init();
+    mpfr_set_zero(v_, 1);
+  }
+  Mp(int x) {
+    init();
+    mpfr_set_si(v_, x, MPFR_RNDN);
+  }  // NOLINT: implicit by design
+  Mp(double x) {
+    init();
+    mpfr_set_d(v_, x, MPFR_RNDN);
+  }  // NOLINT
+  static Mp dec(const std::string& s) {
+    Mp r;
+    mpfr_set_str(r.v_, s.c_str(), 10, MPFR_RNDN);
+    return r;
+  }
+  static Mp pi() {
+    Mp r;
+    mpfr_const_pi(r.v_, MPFR_RNDN);
+    return r;
+  }
+  Mp(const Mp& o) {
+    init();
+    mpfr_set(v_, o.v_, MPFR_RNDN);
+  }
+  Mp& operator=(const Mp& o) {
+    mpfr_set(v_, o.v_, MPFR_RNDN);
+    return *this;
+  }
   ~Mp() { mpfr_clear(v_); }
   mpfr_ptr get() { return v_; }
   mpfr_srcptr get() const { return v_; }
   double to_double() const { return mpfr_get_d(v_, MPFR_RNDN); }
 
-  friend Mp operator+(const Mp& a, const Mp& b) { Mp r; mpfr_add(r.v_, a.v_, b.v_, MPFR_RNDN); return r; }
-  friend Mp operator-(const Mp& a, const Mp& b) { Mp r; mpfr_sub(r.v_, a.v_, b.v_, MPFR_RNDN); return r; }
-  friend Mp operator*(const Mp& a, const Mp& b) { Mp r; mpfr_mul(r.v_, a.v_, b.v_, MPFR_RNDN); return r; }
-  friend Mp operator/(const Mp& a, const Mp& b) { Mp r; mpfr_div(r.v_, a.v_, b.v_, MPFR_RNDN); return r; }
-  friend Mp operator-(const Mp& a) { Mp r; mpfr_neg(r.v_, a.v_, MPFR_RNDN); return r; }
+  friend Mp operator+(const Mp& a, const Mp& b) {
+    Mp r;
+    mpfr_add(r.v_, a.v_, b.v_, MPFR_RNDN);
+    return r;
+  }
+  friend Mp operator-(const Mp& a, const Mp& b) {
+    Mp r;
+    mpfr_sub(r.v_, a.v_, b.v_, MPFR_RNDN);
+    return r;
+  }
+  friend Mp operator*(const Mp& a, const Mp& b) {
+    Mp r;
+    mpfr_mul(r.v_, a.v_, b.v_, MPFR_RNDN);
+    return r;
+  }
+  friend Mp operator/(const Mp& a, const Mp& b) {
+    Mp r;
+    mpfr_div(r.v_, a.v_, b.v_, MPFR_RNDN);
+    return r;
+  }
+  friend Mp operator-(const Mp& a) {
+    Mp r;
+    mpfr_neg(r.v_, a.v_, MPFR_RNDN);
+    return r;
+  }
   friend bool operator<(const Mp& a, const Mp& b) { return mpfr_less_p(a.v_, b.v_) != 0; }
 
  private:
@@ -53,10 +96,26 @@ namespace ftaudit::lemmas::bounds {
 template <>
 struct ScalarOps<testing::Mp> {
   using M = testing::Mp;
-  static M pow(const M& x, const M& y) { M r; mpfr_pow(r.get(), x.get(), y.get(), MPFR_RNDN); return r; }
-  static M exp(const M& x) { M r; mpfr_exp(r.get(), x.get(), MPFR_RNDN); return r; }
-  static M log(const M& x) { M r; mpfr_log(r.get(), x.get(), MPFR_RNDN); return r; }
-  static M sqrt(const M& x) { M r; mpfr_sqrt(r.get(), x.get(), MPFR_RNDN); return r; }
+  static M pow(const M& x, const M& y) {
+    M r;
+    mpfr_pow(r.get(), x.get(), y.get(), MPFR_RNDN);
+    return r;
+  }
+  static M exp(const M& x) {
+    M r;
+    mpfr_exp(r.get(), x.get(), MPFR_RNDN);
+    return r;
+  }
+  static M log(const M& x) {
+    M r;
+    mpfr_log(r.get(), x.get(), MPFR_RNDN);
+    return r;
+  }
+  static M sqrt(const M& x) {
+    M r;
+    mpfr_sqrt(r.get(), x.get(), MPFR_RNDN);
+    return r;
+  }
   static M min(const M& a, const M& b) { return b < a ? b : a; }
   static M max(const M& a, const M& b) { return a < b ? b : a; }
   static M ratio(long p, long q) { return M(static_cast<int>(p)) / M(static_cast<int>(q)); }

@@ -35,8 +35,8 @@ void check_function(const char* name, Enc enc, Ref reference, const std::vector<
     const ref::Real r = reference(x);
     if (!ref::contains(e, r) || ia::width_ulps(e) > max_point_ulps) {
       ++failures;
-      ADD_FAILURE() << name << "(" << x << ") = " << r.str() << " not in " << ia::to_string(e)
-                    << " or wider than " << max_point_ulps << " ulp";
+      ADD_FAILURE() << name << "(" << x << ") = " << r.str() << " not in " << ia::to_string(e) << " or wider than "
+                    << max_point_ulps << " ulp";
     }
     const double lo = std::min(x, xs[i + 1]), hi = std::max(x, xs[i + 1]);
     const double mid = lo + (hi - lo) / 2;
@@ -86,8 +86,8 @@ TEST(IntervalCore, ExpEnclosesMpfr256AtOneHundredThousandPoints) {
   std::uniform_real_distribution<double> u(-745.0, 709.0);
   std::vector<double> xs = decades(g, -300, 2.8, true);
   for (std::size_t i = 0; i < xs.size(); i += 2) xs[i] = u(g);
-  check_function("exp", [](const Interval& x) { return ia::exp(x); },
-                 [](double x) { return ref::exp(x); }, xs, 1);
+  check_function(
+      "exp", [](const Interval& x) { return ia::exp(x); }, [](double x) { return ref::exp(x); }, xs, 1);
 }
 
 TEST(IntervalCore, LogEnclosesMpfr256AtOneHundredThousandPoints) {
@@ -95,8 +95,8 @@ TEST(IntervalCore, LogEnclosesMpfr256AtOneHundredThousandPoints) {
   std::vector<double> xs = decades(g, -307, 307, false);
   std::uniform_real_distribution<double> near1(0.5, 2.0);
   for (std::size_t i = 0; i < xs.size(); i += 3) xs[i] = near1(g);
-  check_function("log", [](const Interval& x) { return ia::log(x); },
-                 [](double x) { return ref::log(x); }, xs, 1);
+  check_function(
+      "log", [](const Interval& x) { return ia::log(x); }, [](double x) { return ref::log(x); }, xs, 1);
 }
 
 TEST(IntervalCore, TanhEnclosesMpfr256AtOneHundredThousandPoints) {
@@ -104,8 +104,8 @@ TEST(IntervalCore, TanhEnclosesMpfr256AtOneHundredThousandPoints) {
   std::vector<double> xs = decades(g, -20, 2.5, true);
   std::uniform_real_distribution<double> mid(-4.0, 4.0);
   for (std::size_t i = 0; i < xs.size(); i += 2) xs[i] = mid(g);
-  check_function("tanh", [](const Interval& x) { return ia::tanh(x); },
-                 [](double x) { return ref::tanh(x); }, xs, 1);
+  check_function(
+      "tanh", [](const Interval& x) { return ia::tanh(x); }, [](double x) { return ref::tanh(x); }, xs, 1);
 }
 
 TEST(IntervalCore, PowEnclosesMpfr256AtOneHundredThousandPoints) {

@@ -91,7 +91,7 @@ ref::Real sharp_reference() {
   ref::Real u(1.25), e, f, d;
   for (int i = 0; i < 20; ++i) {
     mpfr_neg(e.get(), u.get(), MPFR_RNDN);
-    mpfr_exp(e.get(), e.get(), MPFR_RNDN);           // e^(-u)
+    mpfr_exp(e.get(), e.get(), MPFR_RNDN);  // e^(-u)
     mpfr_sub_ui(f.get(), u.get(), 1, MPFR_RNDN);
     mpfr_sub(f.get(), f.get(), e.get(), MPFR_RNDN);  // phi
     mpfr_add_ui(d.get(), e.get(), 1, MPFR_RNDN);     // phi'
@@ -107,8 +107,8 @@ TEST(LemmaProofs, Lemma5SharpConstantIsEnclosedToWidth1em12AndBelow0_2785) {
   const pf::SharpConstant sc = pf::lemma5_sharp_constant();
   EXPECT_TRUE(sc.certified);
   EXPECT_LE(sc.value.upper() - sc.value.lower(), 1e-12);
-  EXPECT_TRUE(ref::contains(sc.value, sharp_reference())) << ia::to_string(sc.value) << " vs "
-                                                          << sharp_reference().str();
+  EXPECT_TRUE(ref::contains(sc.value, sharp_reference()))
+      << ia::to_string(sc.value) << " vs " << sharp_reference().str();
   EXPECT_LT(sc.value.upper(), ia::enclose_decimal("0.2785").lower());
   EXPECT_GT(sc.value.lower(), ia::enclose_decimal("0.2784").upper());
   // The maximiser is where h' changes sign.
@@ -151,8 +151,8 @@ TEST(LemmaProofs, HandDerivedGradientsAgreeWithFiniteDifferences) {
           b[k] = Interval(x + h);
           const double fd = (median(p.claim.value(b)) - median(p.claim.value(a))) / (2 * h);
           const double gm = median(grad[k]);
-          EXPECT_NEAR(fd, gm, 1e-4 * std::max(1.0, std::abs(gm))) << s.id << " / " << p.name << " d/d"
-                                                                  << p.claim.variables[k];
+          EXPECT_NEAR(fd, gm, 1e-4 * std::max(1.0, std::abs(gm)))
+              << s.id << " / " << p.name << " d/d" << p.claim.variables[k];
           ++checked;
         }
       }
@@ -211,8 +211,7 @@ TEST(LemmasCli, OutputIsByteIdenticalAcrossRunsApartFromTimes) {
     }
     return j.dump();
   };
-  EXPECT_EQ(strip(nlohmann::json::parse(run_cli({"--json"}))),
-            strip(nlohmann::json::parse(run_cli({"--json"}))));
+  EXPECT_EQ(strip(nlohmann::json::parse(run_cli({"--json"}))), strip(nlohmann::json::parse(run_cli({"--json"}))));
 }
 
 TEST(LemmasCli, BadOptionsAreInvalidParameterBeforeAnyWork) {

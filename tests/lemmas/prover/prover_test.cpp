@@ -24,9 +24,7 @@ pv::Claim square_claim(double lo, double hi, bool with_gradient) {
   c.domain = {Interval(lo, hi)};
   c.value = [](const pv::Box& b) { return b[0] * b[0] - Interval(2.0) * b[0] + kOne; };
   if (with_gradient) {
-    c.gradient = [](const pv::Box& b) {
-      return std::vector<Interval>{Interval(2.0) * b[0] - Interval(2.0)};
-    };
+    c.gradient = [](const pv::Box& b) { return std::vector<Interval>{Interval(2.0) * b[0] - Interval(2.0)}; };
   }
   return c;
 }
@@ -79,9 +77,7 @@ TEST(Prover, ReportsUndecidedWhenTheBoxBudgetIsExhausted) {
   c.name = "tight quadratic";
   c.variables = {"x"};
   c.domain = {Interval(0.0, 1.0)};
-  c.value = [](const pv::Box& b) {
-    return ia::enclose_decimal("1.0001") - Interval(4.0) * b[0] * (kOne - b[0]);
-  };
+  c.value = [](const pv::Box& b) { return ia::enclose_decimal("1.0001") - Interval(4.0) * b[0] * (kOne - b[0]); };
   pv::Options o;
   o.max_boxes = 3;
   const pv::Result r = pv::prove(c, o);
