@@ -106,6 +106,8 @@ def main(argv=None):
         registry_errors.append(schema_error)
     output.write(report, figs, tool.out)
     prog.done("report.json, report.md, index.html (%d figures embedded)" % n_fig)
+    if not args.pdf and os.path.exists(os.path.join(tool.out, "report.pdf")):
+        os.remove(os.path.join(tool.out, "report.pdf"))  # never leave a PDF of an older report beside this one
     if args.pdf:
         note = output.write_pdf(tool.out)
         print("[report] %s" % note, file=sys.stderr)

@@ -125,7 +125,7 @@ def main():
         print("%d px: %s of %d images, content %s px wide, %s links ok, counts %s"
               % (w, r["loaded"], n_img, r["scroll-width"], r["links"], r["counts"]))
     pdf = os.path.join(d, "report.pdf")
-    if not os.path.isfile(pdf):   # the generator prints it when chromium is present
+    if not os.path.isfile(pdf):   # the generator prints it with --pdf; otherwise it removes a stale one
         chromium(exe, os.path.join(tmp, "profile-pdf"), ["--no-pdf-header-footer",
                                                          "--print-to-pdf=" + pdf, "file://" + page])
     if not os.path.isfile(pdf) or os.path.getsize(pdf) < 1000:

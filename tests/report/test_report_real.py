@@ -79,7 +79,7 @@ def cmd_reproduce(a):
                 argv[i + 1] = os.path.join(tmp, rid)
                 fresh_dirs[rid] = argv[i + 1]
             p = subprocess.run(argv, capture_output=True, text=True, timeout=300, cwd=ROOT)
-            if p.returncode != 0:
+            if p.returncode != (runs[rid].get("exit_code") or 0):   # the exit code the report recorded
                 fail("claim %s: `%s` exited %d: %s" % (c["id"], part, p.returncode, p.stderr[-500:]))
             out, _ = data_split(json.loads(p.stdout))
             if isinstance(out, dict):

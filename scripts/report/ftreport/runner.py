@@ -66,8 +66,10 @@ class RunResult:
         return self.error
 
 
-def run_command(run_id, exe, display_exe, args, out_dir=None, timeout=300, cwd=None):
-    """Runs `exe args...` (adding `--out out_dir` when out_dir is given)."""
+def run_command(run_id, exe, display_exe, args, out_dir=None, timeout=300, cwd=None, accept_exit=(0,)):
+    """Runs `exe args...` (adding `--out out_dir` when out_dir is given). An exit code outside
+    accept_exit makes the run unusable; a registry run lists 1 there when a stopped
+    simulation (exit 1, its JSON still printed) is the evidence rather than a failure."""
     args = list(args)
     if out_dir is not None:
         os.makedirs(out_dir if os.path.isabs(out_dir) else os.path.join(cwd or ".", out_dir),
@@ -93,7 +95,7 @@ def run_command(run_id, exe, display_exe, args, out_dir=None, timeout=300, cwd=N
     res.rc = proc.returncode
     tail = proc.stderr.strip().splitlines()[-6:]
     res.stderr_tail = "\n".join(tail)
-    if proc.returncode != 0:
+    if proc.returncode not in accept_exit:
         res.error = "exit code %d from `%s`: %s" % (
             proc.returncode, display, res.stderr_tail or "(no stderr)")
         return res

@@ -60,11 +60,12 @@ def expand(argv, profile):
     return out
 
 
-def _run(tool, rid, argv, od, timeout):
+def _run(tool, rid, argv, od, timeout, accept_exit=(0,)):
     # the out dir is passed as cited (relative to the repository when inside it;
     # commands run from the repository root), so outputs do not depend on the
     # checkout's location
-    res = runner.run_command(rid, tool.exe, tool.display, argv, od, timeout=timeout, cwd=tool.root)
+    res = runner.run_command(rid, tool.exe, tool.display, argv, od, timeout=timeout, cwd=tool.root,
+                             accept_exit=tuple(accept_exit))
     res.out_dir = os.path.join(tool.root, od) if od and not os.path.isabs(od) else od
     return res
 
@@ -79,7 +80,7 @@ def run_registry(reg, profile, tool, prog, rec):
         for rid in ids:
             spec = reg["runs"][rid]
             od = os.path.join(tool.out_disp, "runs", rid) if spec.get("out") else None
-            res = _run(tool, rid, expand(spec["argv"], profile), od, timeout)
+            res = _run(tool, rid, expand(spec["argv"], profile), od, timeout, spec.get("accept_exit", [0]))
             rec.results[rid] = res
             rec.timing["runs"][rid] = round(res.wall_s, 3)
             if res.ok:
