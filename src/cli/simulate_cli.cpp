@@ -94,6 +94,27 @@ struct Options {
   bool force = false;
 };
 
+/// The run's files through its output directory: trajectory.csv (written by write_trajectory),
+/// events.csv, scenario.toml and summary.json (j, completed with "files"), then the manifest.
+template <class WriteTrajectory>
+void write_run_files(OutDir& out, const std::string& dir_name, WriteTrajectory write_trajectory,
+                     const std::vector<Event>& events, const Scenario& s, nlohmann::json& j, RunStatus status) {
+  const std::filesystem::path dir = dir_name;
+  const std::string tr = out.temp_for("trajectory.csv");
+  write_trajectory(tr);
+  out.commit("trajectory.csv", tr);
+  const std::string ev = out.temp_for("events.csv");
+  write_events_csv(events, ev);
+  out.commit("events.csv", ev);
+  out.write("scenario.toml", to_toml(s));
+  j["files"] = {{"trajectory", (dir / "trajectory.csv").string()},
+                {"events", (dir / "events.csv").string()},
+                {"scenario", (dir / "scenario.toml").string()},
+                {"summary", (dir / "summary.json").string()}};
+  out.write("summary.json", j.dump(2) + "\n");
+  out.finish(status == RunStatus::ok ? "complete" : "failed", {{"run_status", to_string(status)}});
+}
+
 /// The order-n examples (chain, motor-arm): simulate_n, the same files.
 void run_order_n(const Options& o, const Scenario& s, OutDir* out) {
   const RunResultN r = simulate_n(s, out != nullptr);
@@ -104,22 +125,10 @@ void run_order_n(const Options& o, const Scenario& s, OutDir* out) {
   j["parameters"] = to_json(s);
   j["threads"] = 1;
   j["provenance"] = provenance_json();
-  if (out) {
-    const std::filesystem::path dir = o.out;
-    const std::string tr = out->temp_for("trajectory.csv");
-    write_trajectory_csv(r.trajectory, tr);
-    out->commit("trajectory.csv", tr);
-    const std::string ev = out->temp_for("events.csv");
-    write_events_csv(r.events, ev);
-    out->commit("events.csv", ev);
-    out->write("scenario.toml", to_toml(s));
-    j["files"] = {{"trajectory", (dir / "trajectory.csv").string()},
-                  {"events", (dir / "events.csv").string()},
-                  {"scenario", (dir / "scenario.toml").string()},
-                  {"summary", (dir / "summary.json").string()}};
-    out->write("summary.json", j.dump(2) + "\n");
-    out->finish(ok ? "complete" : "failed", {{"run_status", to_string(S.status)}});
-  }
+  if (out)
+    write_run_files(
+        *out, o.out, [&](const std::string& path) { write_trajectory_csv(r.trajectory, path); }, r.events, s, j,
+        S.status);
   if (o.json) {
     std::cout << j.dump(2) << std::endl;
   } else {
@@ -166,22 +175,10 @@ void run(const Options& o) {
   j["parameters"] = to_json(s);
   j["threads"] = ro.threads;
   j["provenance"] = provenance_json();
-  if (out) {
-    const std::filesystem::path dir = o.out;
-    const std::string tr = out->temp_for("trajectory.csv");
-    write_trajectory_csv(r.trajectory, tr);
-    out->commit("trajectory.csv", tr);
-    const std::string ev = out->temp_for("events.csv");
-    write_events_csv(r.events, ev);
-    out->commit("events.csv", ev);
-    out->write("scenario.toml", to_toml(s));
-    j["files"] = {{"trajectory", (dir / "trajectory.csv").string()},
-                  {"events", (dir / "events.csv").string()},
-                  {"scenario", (dir / "scenario.toml").string()},
-                  {"summary", (dir / "summary.json").string()}};
-    out->write("summary.json", j.dump(2) + "\n");
-    out->finish(S_ok(r) ? "complete" : "failed", {{"run_status", to_string(r.summary.status)}});
-  }
+  if (out)
+    write_run_files(
+        *out, o.out, [&](const std::string& path) { write_trajectory_csv(r.trajectory, path); }, r.events, s, j,
+        r.summary.status);
   if (o.json) {
     std::cout << j.dump(2) << std::endl;
   } else {
