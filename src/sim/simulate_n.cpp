@@ -82,11 +82,10 @@ class LoopN {
   State x_{};
   double u_ = 0.0;
   std::unique_ptr<ObserverTrack> track_;
-  struct Samples {
+  struct Samples {  // at the sampling instants
     std::vector<double> t, abs_e1, abs_dtilde;
-    double prev_e1 = 0.0;
+    double prev_e1 = 0.0, max_xd = 0.0, max_d = 0.0;
   } pts_;
-  double max_xd_ = 0.0, max_d_ = 0.0, max_dt_ = 0.0;
   long steps_ = 0;
   bool failed_ = false;
 };
@@ -165,8 +164,8 @@ bool LoopN::sample(double t, bool last) {
   pts_.t.push_back(t);
   pts_.abs_e1.push_back(std::fabs(E.e[0]));
   pts_.abs_dtilde.push_back(std::fabs(d - dhat));
-  max_xd_ = std::max(max_xd_, std::fabs(E.xd));
-  max_d_ = std::max(max_d_, std::fabs(d));
+  pts_.max_xd = std::max(pts_.max_xd, std::fabs(E.xd));
+  pts_.max_d = std::max(pts_.max_d, std::fabs(d));
   if (record_) {
     TrajectoryN& tr = out_.trajectory;
     tr.t.push_back(t);
@@ -279,10 +278,10 @@ void LoopN::finish() {
   S.max_abs_u = U.max_abs_u;
   S.t_final = pts_.t.empty() ? 0.0 : pts_.t.back();
   if (S.status == RunStatus::ok) {
-    S.band_5pct_s = enter_and_stay(pts_.t, pts_.abs_e1, 0.05 * max_xd_);
-    S.band_1pct_s = enter_and_stay(pts_.t, pts_.abs_e1, 0.01 * max_xd_);
-    S.band_05pct_s = enter_and_stay(pts_.t, pts_.abs_e1, 0.005 * max_xd_);
-    S.observer_settling_s = enter_and_stay(pts_.t, pts_.abs_dtilde, s_.sim.observer_band * max_d_);
+    S.band_5pct_s = enter_and_stay(pts_.t, pts_.abs_e1, 0.05 * pts_.max_xd);
+    S.band_1pct_s = enter_and_stay(pts_.t, pts_.abs_e1, 0.01 * pts_.max_xd);
+    S.band_05pct_s = enter_and_stay(pts_.t, pts_.abs_e1, 0.005 * pts_.max_xd);
+    S.observer_settling_s = enter_and_stay(pts_.t, pts_.abs_dtilde, s_.sim.observer_band * pts_.max_d);
   }
   if (S.worst_eq57_residual == -HUGE_VAL) S.worst_eq57_residual = 0.0;
   for (double& w : S.worst_step_residual)
