@@ -18,6 +18,11 @@ Blocks:
                            motor-arm) under sampled monitoring at Ts = 0.01 and 0.001.
   reconstruction-kick      docs/reconstruction.md: the sampled-monitoring kick at a zero crossing
                            of e1 (sample 78426 of the 1e5 sweep), replayed.
+  bounds-n-table           docs/bounds.md: Theorem 2 for n = 2..16, r = 1, 2 (`ftaudit bounds
+                           --n-table`), between `<!-- bounds n-table begin -->` and `... end -->`;
+                           --perturb moves k22 by 1e-7.
+
+  docs_tables.py ... --block NAME                   only that block (repeatable)
 """
 import argparse
 import json
@@ -188,12 +193,25 @@ def order_n_results(ftaudit, perturb):
     return "\n".join(lines)
 
 
+def bounds_n_table(ftaudit, perturb):
+    """The order-n table of Theorem 2, as `ftaudit bounds --n-table` prints it (numerical example)."""
+    cmd = [ftaudit, "bounds", "--example", "numerical", "--n-table"]
+    if perturb:
+        cmd += ["--set", "control.k22=4.0000001"]
+    out = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout.rstrip("\n")
+    return out + "\n\nReproduce: `ftaudit bounds --example numerical --n-table` (`--json` for the full enclosures)."
+
+
 BLOCKS = {"reconstruction-results": ("docs/reconstruction.md", reconstruction_results),
           "reconstruction-kick": ("docs/reconstruction.md", reconstruction_kick),
-          "order-n-results": ("docs/reconstruction.md", order_n_results)}
+          "order-n-results": ("docs/reconstruction.md", order_n_results),
+          "bounds-n-table": ("docs/bounds.md", bounds_n_table)}
+MARKERS = {"bounds-n-table": ("<!-- bounds n-table begin -->", "<!-- bounds n-table end -->")}
 
 
 def markers(name):
+    if name in MARKERS:
+        return MARKERS[name]
     return f"<!-- docs_tables.py: {name} begin -->", f"<!-- docs_tables.py: {name} end -->"
 
 
@@ -204,10 +222,13 @@ def main():
     g.add_argument("--check", action="store_true")
     g.add_argument("--write", action="store_true")
     ap.add_argument("--perturb", action="store_true")
+    ap.add_argument("--block", action="append", choices=sorted(BLOCKS), help="only this block (repeatable)")
     a = ap.parse_args()
     ftaudit = os.path.abspath(a.ftaudit)
     bad = 0
     for name, (doc, make) in BLOCKS.items():
+        if a.block and name not in a.block:
+            continue
         path = os.path.join(ROOT, doc)
         text = open(path, encoding="utf-8").read()
         begin, end = markers(name)

@@ -28,3 +28,42 @@ add_test(NAME bounds_cli_rejects_an_unknown_example_with_exit_code_2
 set_tests_properties(bounds_cli_json_has_printed_and_corrected_entries_for_both_examples
   bounds_cli_rejects_a_reversed_interval_with_exit_code_2
   bounds_cli_rejects_an_unknown_example_with_exit_code_2 PROPERTIES TIMEOUT 60)
+
+# Theorem 2 for any n: --n N (2..16) and the order-n table (--n-table); bad n exits 2 naming
+# --n, the value as typed and the range.
+add_test(NAME bounds_cli_order_3_json_entries_carry_n
+  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ftaudit> -DEXPECT_RC=0
+          "-DARGS=bounds;--example;numerical;--n;3;--json"
+          "-DEXPECT_OUT=\"n\": 3;theorem2_T;k_i1;steps_beyond_2"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/bounds/cli_check.cmake)
+add_test(NAME bounds_cli_n_table_shows_where_the_printed_bounds_are_unsound
+  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ftaudit> -DEXPECT_RC=0
+          "-DARGS=bounds;--example;numerical;--n-table"
+          "-DEXPECT_OUT=| 1 | 9 |;unsound;conservative;first rigorously unsound at n = 9;below the corrected T at n = 50"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/bounds/cli_check.cmake)
+add_test(NAME bounds_cli_n_table_json
+  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ftaudit> -DEXPECT_RC=0
+          "-DARGS=bounds;--example;numerical;--n-table;--json"
+          "-DEXPECT_OUT=first_unsound;T_printed;T_corrected;gamma2_corrected;eq68"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/bounds/cli_check.cmake)
+set_tests_properties(bounds_cli_order_3_json_entries_carry_n bounds_cli_n_table_shows_where_the_printed_bounds_are_unsound
+  bounds_cli_n_table_json PROPERTIES TIMEOUT 60)
+foreach(bad 0 1 17 3.5 abc)
+  add_test(NAME bounds_cli_rejects_order_${bad}_with_exit_code_2
+    COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ftaudit> -DEXPECT_RC=2
+            "-DARGS=bounds;--n;${bad}"
+            "-DEXPECT_ERR=--n = ${bad};an integer in [2, 16]"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/bounds/cli_check.cmake)
+  set_tests_properties(bounds_cli_rejects_order_${bad}_with_exit_code_2 PROPERTIES TIMEOUT 60)
+endforeach()
+# The n-table of docs/bounds.md is the build's (scripts/docs_tables.py, block bounds-n-table); the
+# twin moves k22 by 1e-7 and must differ.
+add_test(NAME docs_bounds_n_table_holds_the_numbers_the_build_gives
+  COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/docs_tables.py --ftaudit $<TARGET_FILE:ftaudit> --check
+          --block bounds-n-table)
+add_test(NAME docs_bounds_n_table_check_rejects_a_moved_gain
+  COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/docs_tables.py --ftaudit $<TARGET_FILE:ftaudit> --check
+          --block bounds-n-table --perturb)
+set_tests_properties(docs_bounds_n_table_check_rejects_a_moved_gain PROPERTIES WILL_FAIL TRUE)
+set_tests_properties(docs_bounds_n_table_holds_the_numbers_the_build_gives
+  docs_bounds_n_table_check_rejects_a_moved_gain PROPERTIES TIMEOUT 120)

@@ -99,7 +99,10 @@ const std::vector<std::string>& interval_keys() {
       "observer.kd",     "observer.c1",     "observer.c2", "observer.iota", "observer.varsigma", "control.k11",
       "control.k12",     "control.k21",     "control.k22", "control.v",     "control.w",         "barrier.ka1",
       "barrier.kb1",     "barrier.ka2",     "barrier.kb2", "trigger.kappa", "trigger.h",         "trigger.lambda3",
-      "trigger.lambda4", "trigger.epsilon", "plant.J",     "plant.g2_scale"};
+      "trigger.lambda4", "trigger.epsilon", "plant.J",     "plant.g2_scale",    "control.k31",
+      "control.k32",     "control.k41",     "control.k42", "control.k51",   "control.k52",       "control.k61",
+      "control.k62",     "barrier.ka3",     "barrier.kb3", "barrier.ka4",   "barrier.kb4",       "barrier.ka5",
+      "barrier.kb5",     "barrier.ka6",     "barrier.kb6"};
   return keys;
 }
 
@@ -179,6 +182,17 @@ BoundInputs make_inputs(sim::Example ex, const std::vector<std::pair<std::string
   return in;
 }
 
+int parse_bounds_order(const std::string& field, const std::string& text) {
+  const std::string allowed =
+      "an integer in [" + std::to_string(kMinBoundsOrder) + ", " + std::to_string(kMaxBoundsOrder) + "]";
+  std::uint64_t v = 0;
+  if (!parse_u64(text, v) || v < static_cast<std::uint64_t>(kMinBoundsOrder) ||
+      v > static_cast<std::uint64_t>(kMaxBoundsOrder)) {
+    throw InvalidParameter(field, text, allowed);
+  }
+  return static_cast<int>(v);
+}
+
 Interval param(const BoundInputs& in, const std::string& key) {
   if (auto it = in.intervals.find(key); it != in.intervals.end()) return it->second;
   const auto kv = sim::key_values(in.scenario);
@@ -228,14 +242,29 @@ Interval trigger_h_bound(const BoundInputs& in) {
 
 ControllerParams<Interval> controller_params(const BoundInputs& in, const Interval& dtilde_bound) {
   ControllerParams<Interval> p;
-  p.n = 2;
+  if (in.n < kMinBoundsOrder || in.n > kMaxBoundsOrder) {
+    throw InvalidParameter("--n", std::to_string(in.n),
+                           "an integer in [" + std::to_string(kMinBoundsOrder) + ", " +
+                               std::to_string(kMaxBoundsOrder) + "]");
+  }
+  // Step i >= 3: its own scenario key when given (i <= 6), else step 2's (see the header).
+  auto step_key = [&](int i, const std::string& prefix, const std::string& suffix, const std::string& step2) {
+    const std::string key = prefix + std::to_string(i) + suffix;
+    if (i <= 6 && in.given.count(key) != 0) return param(in, key);
+    return param(in, step2);
+  };
+  p.n = in.n;
   p.r = in.scenario.control.r;
   p.k1 = {param(in, "control.k11"), param(in, "control.k21")};
   p.k2 = {param(in, "control.k12"), param(in, "control.k22")};
+  for (int i = 3; i <= in.n; ++i) {
+    p.k1.push_back(step_key(i, "control.k", "1", "control.k21"));
+    p.k2.push_back(step_key(i, "control.k", "2", "control.k22"));
+  }
   p.v = param(in, "control.v");
   p.w = param(in, "control.w");
-  p.ka_n = param(in, "barrier.ka2");
-  p.kb_n = param(in, "barrier.kb2");
+  p.ka_n = in.n == 2 ? param(in, "barrier.ka2") : step_key(in.n, "barrier.ka", "", "barrier.ka2");
+  p.kb_n = in.n == 2 ? param(in, "barrier.kb2") : step_key(in.n, "barrier.kb", "", "barrier.kb2");
   p.gn_max = gn_max(in);
   p.kappa = param(in, "trigger.kappa");
   p.h = trigger_h_bound(in);

@@ -31,8 +31,13 @@
 
 namespace ftaudit::lemmas::bounds {
 
+/// Orders n accepted by `ftaudit bounds --n` (Theorem 2 for an n-th order system).
+inline constexpr int kMinBoundsOrder = 2;
+inline constexpr int kMaxBoundsOrder = 16;
+
 struct BoundInputs {
   sim::Scenario scenario;                         // point values (closed loop)
+  int n = 2;                                      // order of Theorem 2 (steps 1..n); see controller_params
   std::map<std::string, ia::Interval> intervals;  // keys given as [lo,hi] and bounds-only keys
   std::map<std::string, std::string> given;       // every --set as typed
 };
@@ -44,6 +49,10 @@ bool parse_bracket(std::string_view text, std::string& lo, std::string& hi);
 /// or [lo,hi]). Throws InvalidParameter for an unknown key, an unparsable value,
 /// an interval on a key that cannot take one, or a value out of range.
 BoundInputs make_inputs(sim::Example ex, const std::vector<std::pair<std::string, std::string>>& sets);
+
+/// The order n as typed ("3"): digits only, in [kMinBoundsOrder, kMaxBoundsOrder]; otherwise
+/// InvalidParameter naming `field`, the text as typed and the range.
+int parse_bounds_order(const std::string& field, const std::string& text);
 
 /// Interval of one parameter (scenario key or bounds-only key).
 ia::Interval param(const BoundInputs& in, const std::string& key);
@@ -68,6 +77,11 @@ ia::Interval gn_max(const BoundInputs& in);
 /// (covers h = lambda eps^(+-1) of eq. 49 whichever branch is active).
 ia::Interval trigger_h_bound(const BoundInputs& in);
 
+/// Theorem 2's parameters at order in.n. Steps 1, 2: control.k11, k12, k21, k22. A step i >= 3
+/// takes control.k{i}1, k{i}2 when given by --set (i <= 6, the scenario's keys) and otherwise the
+/// paper's step-2 gains k21, k22 (the design of Section 3.3 repeats step 2 for i = 3..n-1 and the
+/// paper gives gains for n = 2 only). rho is taken over the last step: barrier.ka{n}, kb{n} when
+/// given (n <= 6), otherwise ka2, kb2, and g_nM of the example's g_2 (the last step's input gain).
 ControllerParams<ia::Interval> controller_params(const BoundInputs& in, const ia::Interval& dtilde_bound);
 
 Lemma1Constants<ia::Interval> lemma1_params(const BoundInputs& in);

@@ -1,5 +1,5 @@
-// `ftaudit bounds [--example numerical|robot-arm] [--set key=value]... [--json]
-//                 [--table] [--simulate]`
+// `ftaudit bounds [--example numerical|robot-arm] [--set key=value]... [--n N] [--json]
+//                 [--table] [--simulate] [--n-table]`
 // Rigorous enclosures of the settling-time bounds of Lemma 1 (eqs. 3-7),
 // Theorem 1 (eqs. 23-25) and Theorem 2 (eqs. 59, 66-68), printed and corrected
 // (lemmas/bounds/bounds_report.hpp). `--set key=[lo,hi]` gives interval answers.
@@ -28,6 +28,8 @@ struct BoundsCliOptions {
   bool json = false;
   bool table = false;
   bool simulate = false;
+  std::string n;  // order of Theorem 2 as typed ("" = 2)
+  bool n_table = false;
 };
 
 std::vector<std::pair<std::string, std::string>> split_sets(const std::vector<std::string>& sets) {
@@ -52,9 +54,36 @@ void run(const BoundsCliOptions& o) {
   const auto sets = split_sets(o.sets);
   // Validate every input for every example before any work.
   std::vector<bounds::BoundInputs> inputs;
-  for (auto ex : examples) inputs.push_back(bounds::make_inputs(ex, sets));
+  const int n = o.n.empty() ? 2 : bounds::parse_bounds_order("--n", o.n);
+  if (o.n_table && !o.n.empty()) throw InvalidParameter("--n", o.n, "no --n with --n-table (the table spans n = 2..16)");
+  if (o.simulate && n != 2) throw InvalidParameter("--n", o.n, "2 with --simulate (the reference closed loop is of order 2)");
+  for (auto ex : examples) {
+    inputs.push_back(bounds::make_inputs(ex, sets));
+    inputs.back().n = n;
+  }
   if (!ia::outward_rounding_self_test()) {
     throw CommandFailed("bounds: outward rounding self-test failed on this platform; no enclosure is reported");
+  }
+  if (o.n_table) {
+    std::vector<nlohmann::json> tables;
+    for (const auto& in : inputs) tables.push_back(bounds::n_table(in));
+    if (o.json) {
+      nlohmann::json j;
+      j["command"] = "bounds --n-table";
+      j["provenance"] = provenance_json();
+      nlohmann::json settings = nlohmann::json::object();
+      for (const auto& [k, v] : sets) settings[k] = v;
+      j["settings"] = settings;
+      j["tables"] = tables;
+      std::cout << j.dump(2) << '\n';
+      return;
+    }
+    for (const auto& t : tables) {
+      if (tables.size() > 1) std::cout << "example " << t.at("example").get<std::string>() << "\n\n";
+      std::cout << bounds::format_n_table_md(t);
+      if (tables.size() > 1) std::cout << '\n';
+    }
+    return;
   }
   std::vector<nlohmann::json> reports;
   for (const auto& in : inputs) reports.push_back(bounds::bounds_report(in));
@@ -75,6 +104,7 @@ void run(const BoundsCliOptions& o) {
     nlohmann::json settings = nlohmann::json::object();
     for (const auto& [k, v] : sets) settings[k] = v;
     j["settings"] = settings;
+    j["n"] = n;
     j["entries"] = nlohmann::json::array();
     j["tradeoff"] = nlohmann::json::array();
     for (const auto& r : reports) {
@@ -113,6 +143,12 @@ void register_bounds_cli(CLI::App& app) {
   sub->add_option("--set", opts->sets,
                   "key=value or key=[lo,hi] (scenario keys as in `simulate`, plus bounds.young_eps, "
                   "bounds.barrier_frac, lemma1.gamma1|gamma2|alpha|beta|vartheta)");
+  sub->add_option("--n", opts->n,
+                  "order n of Theorem 2, 2..16 (default 2); steps i >= 3 take control.k{i}1, k{i}2 when set "
+                  "(i <= 6), else k21, k22; rho over the last step");
+  sub->add_flag("--n-table", opts->n_table,
+                "table over n = 2..16, r = 1, 2: printed and corrected gamma2 (eq. 66) and T (eq. 68) "
+                "enclosures, and where the printed bound is rigorously unsound (markdown, or JSON with --json)");
   sub->add_flag("--json", opts->json, "JSON output (entries, tradeoff, errata, provenance)");
   sub->add_flag("--table", opts->table, "tab-separated theta trade-off table (corrected forms)");
   sub->add_flag("--simulate", opts->simulate,

@@ -1,6 +1,8 @@
 // `ftaudit bounds` report; see bounds_report.hpp.
 #include "lemmas/bounds/bounds_report.hpp"
 
+#include <mpfr.h>
+
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -39,6 +41,7 @@ struct EntryBuilder {
     json e;
     e["id"] = id;
     e["example"] = example_name(in);
+    e["n"] = in.n;
     e["form"] = form;
     e["theta"] = theta ? json(std::stod(*theta)) : json(nullptr);
     e["enclosure"] = iv(x, id);
@@ -73,7 +76,8 @@ json observer_params_json(const ObserverParams<Interval>& p) {
 }
 
 json controller_params_json(const ControllerParams<Interval>& p) {
-  return {{"n", p.n},
+  const bool two = p.n == 2;
+  json j = {{"n", p.n},
           {"control.r", p.r},
           {"control.k11", iv(p.k1[0], "k11")},
           {"control.k21", iv(p.k1[1], "k21")},
@@ -81,13 +85,24 @@ json controller_params_json(const ControllerParams<Interval>& p) {
           {"control.k22", iv(p.k2[1], "k22")},
           {"control.v", iv(p.v, "v")},
           {"control.w", iv(p.w, "w")},
-          {"barrier.ka2", iv(p.ka_n, "ka2")},
-          {"barrier.kb2", iv(p.kb_n, "kb2")},
+          {two ? "barrier.ka2" : "ka_n", iv(p.ka_n, "ka_n")},
+          {two ? "barrier.kb2" : "kb_n", iv(p.kb_n, "kb_n")},
           {"g2_max", iv(p.gn_max, "g2max")},
           {"trigger.kappa", iv(p.kappa, "kappa")},
           {"h_bound", iv(p.h, "h")},
           {"bounds.barrier_frac", iv(p.barrier_frac, "barrier_frac")},
           {"dtilde_bound", iv(p.dtilde_bound, "dtilde_bound")}};
+  if (!two) {
+    json k1 = json::array(), k2 = json::array();
+    for (const auto& k : p.k1) k1.push_back(iv(k, "k_i1"));
+    for (const auto& k : p.k2) k2.push_back(iv(k, "k_i2"));
+    j["k_i1"] = k1;
+    j["k_i2"] = k2;
+    j["steps_beyond_2"] =
+        "step i >= 3 uses control.k{i}1, k{i}2 when set (i <= 6), else k21, k22; ka_n, kb_n: barrier.ka{n}, "
+        "kb{n} when set (n <= 6), else ka2, kb2; g_nM of the example's g_2";
+  }
+  return j;
 }
 
 constexpr const char* kT1Erratum =
@@ -272,6 +287,7 @@ json bounds_report(const BoundInputs& in) {
     const Interval X2 = theorem2_residual_level(cp, t, Form::corrected);
     const Interval k1 = boost::numeric::min(param(in, "barrier.ka1"), param(in, "barrier.kb1"));
     tradeoff.push_back({{"example", example_name(in)},
+                        {"n", in.n},
                         {"form", "corrected"},
                         {"theta", std::stod(th)},
                         {"theorem1_T1", iv(T1, "T1")},
@@ -285,10 +301,124 @@ json bounds_report(const BoundInputs& in) {
 
   json out;
   out["example"] = example_name(in);
+  out["n"] = in.n;
   out["entries"] = std::move(b.entries);
   out["tradeoff"] = std::move(tradeoff);
   out["vartheta_below_one"] = vt.upper() < 1.0;  // Lemma 1 asks 0 < vartheta < 1
   return out;
+}
+
+namespace {
+
+std::string verdict_below(const Interval& printed, const Interval& corrected) {  // eq. 68: printed T too small
+  if (printed.upper() < corrected.lower()) return "unsound";
+  if (printed.lower() > corrected.upper()) return "conservative";
+  return "undecided";
+}
+
+std::string verdict_above(const Interval& printed, const Interval& corrected) {  // eq. 66: printed gain too large
+  if (printed.lower() > corrected.upper()) return "unsound";
+  if (printed.upper() < corrected.lower()) return "conservative";
+  return "undecided";
+}
+
+// x rounded toward -inf (down) or +inf (up) to `digits` significant decimal digits (MPFR, exact).
+std::string outward(double x, bool up, int digits = 10) {
+  mpfr_t t;
+  mpfr_init2(t, 53);
+  mpfr_set_d(t, x, MPFR_RNDN);  // exact: 53 bits
+  char buf[64];
+  mpfr_snprintf(buf, sizeof buf, up ? "%.*RUg" : "%.*RDg", digits, t);
+  mpfr_clear(t);
+  return buf;
+}
+
+std::string md_iv(const json& e) {
+  std::string out(1, '[');  // (appends: GCC 12's -Wrestrict misfires on "[" + std::string)
+  out.append(outward(e[0].get<double>(), false));
+  out.append(", ");
+  out.append(outward(e[1].get<double>(), true));
+  out.push_back(']');
+  return out;
+}
+
+}  // namespace
+
+json n_table(const BoundInputs& base, Theorem2Mutation m) {
+  const std::string th = "0.5";
+  const Interval t = theta_of(th);
+  const Interval zero(0.0);
+  json rows = json::array(), first = json::array();
+  for (int r : {1, 2}) {
+    BoundInputs in = base;
+    in.scenario.control.r = r;
+    for (int n = kMinBoundsOrder; n <= kMaxBoundsOrder; ++n) {
+      in.n = n;
+      const ControllerParams<Interval> cp = controller_params(in, zero);
+      const auto cpr = theorem2_constants(cp, Form::printed);
+      const auto cco = theorem2_constants(cp, Form::corrected, m);
+      const Interval Tp = theorem2_T(cp, t, Form::printed);
+      const Interval Tc = theorem2_T(cp, t, Form::corrected, m);
+      rows.push_back({{"example", example_name(in)},
+                      {"r", r},
+                      {"n", n},
+                      {"theta", std::stod(th)},
+                      {"gamma1_printed", iv(cpr.gamma1, "gamma1p")},
+                      {"gamma1_corrected", iv(cco.gamma1, "gamma1c")},
+                      {"gamma2_printed", iv(cpr.gamma2, "gamma2p")},
+                      {"gamma2_corrected", iv(cco.gamma2, "gamma2c")},
+                      {"eq66", verdict_above(cpr.gamma2, cco.gamma2)},
+                      {"T_printed", iv(Tp, "Tp")},
+                      {"T_corrected", iv(Tc, "Tc")},
+                      {"eq68", verdict_below(Tp, Tc)}});
+    }
+    // The scan: at n >= 16 every step beyond 2 carries k21, k22 (no scenario key beyond step 6),
+    // so the parameters of n = 16 with p.n = N are those of order N.
+    in.n = kMaxBoundsOrder;
+    ControllerParams<Interval> cp = controller_params(in, zero);
+    json f = {{"r", r}, {"eq66", nullptr}, {"eq68", nullptr}, {"scan_max", kFirstUnsoundScan}};
+    for (int n = kMinBoundsOrder; n <= kFirstUnsoundScan && (f["eq66"].is_null() || f["eq68"].is_null()); ++n) {
+      if (n <= kMaxBoundsOrder) {
+        in.n = n;
+        cp = controller_params(in, zero);
+      } else {
+        cp.n = n;
+      }
+      if (f["eq66"].is_null() &&
+          verdict_above(theorem2_constants(cp, Form::printed).gamma2,
+                        theorem2_constants(cp, Form::corrected, m).gamma2) == "unsound") {
+        f["eq66"] = n;
+      }
+      if (f["eq68"].is_null() &&
+          verdict_below(theorem2_T(cp, t, Form::printed), theorem2_T(cp, t, Form::corrected, m)) == "unsound") {
+        f["eq68"] = n;
+      }
+    }
+    first.push_back(f);
+  }
+  return {{"example", example_name(base)}, {"theta", std::stod(th)}, {"rows", rows}, {"first_unsound", first}};
+}
+
+std::string format_n_table_md(const json& table) {
+  std::ostringstream os;
+  os << "| r | n | γ₂ printed (eq. 66) | γ₂ corrected | eq. 66 | T printed (eq. 68, s) | T corrected (s) | eq. 68 |\n";
+  os << "|---|---|---|---|---|---|---|---|\n";
+  for (const auto& row : table.at("rows")) {
+    os << "| " << row.at("r").get<int>() << " | " << row.at("n").get<int>() << " | " << md_iv(row.at("gamma2_printed"))
+       << " | " << md_iv(row.at("gamma2_corrected")) << " | " << row.at("eq66").get<std::string>() << " | "
+       << md_iv(row.at("T_printed")) << " | " << md_iv(row.at("T_corrected")) << " | "
+       << row.at("eq68").get<std::string>() << " |\n";
+  }
+  os << "\n";
+  for (const auto& f : table.at("first_unsound")) {
+    auto say = [&](const char* k) {
+      return f.at(k).is_null() ? "none up to n = " + std::to_string(f.at("scan_max").get<int>())
+                               : "n = " + std::to_string(f.at(k).get<int>());
+    };
+    os << "- r = " << f.at("r").get<int>() << ": printed eq. 66 first rigorously unsound at " << say("eq66")
+       << "; printed eq. 68 first rigorously below the corrected T at " << say("eq68") << ".\n";
+  }
+  return os.str();
 }
 
 const json& find_entry(const json& report, const std::string& id, const std::string& form, const std::string& theta) {

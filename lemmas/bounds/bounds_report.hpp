@@ -32,6 +32,23 @@ nlohmann::json bounds_report(const BoundInputs& in);
 const nlohmann::json& find_entry(const nlohmann::json& report, const std::string& id, const std::string& form,
                                  const std::string& theta = "");
 
+/// The order-n table of Theorem 2 (docs/bounds.md, "Theorem 2 for any n"): for r in {1, 2} and
+/// n = 2..16 at theta = 0.5 (the decisions do not depend on theta: both T are proportional to
+/// 1/theta), the enclosures of gamma2 (eq. 66) and T (eq. 68), printed and corrected, and the
+/// verdicts
+///   eq66: "unsound" when lo(printed gamma2) > hi(corrected gamma2) (the printed inequality claims
+///         a faster decay than Lemmas 3-4 prove), "conservative" when hi(printed) < lo(corrected),
+///         "undecided" when the enclosures overlap;
+///   eq68: "unsound" when hi(printed T) < lo(corrected T), "conservative" when
+///         lo(printed T) > hi(corrected T), "undecided" otherwise.
+/// "first_unsound" per r: the smallest n <= kFirstUnsoundScan with each verdict "unsound" (null if
+/// none), found by a scan over every n (steps beyond 16 reuse k21, k22, so A, B stay those of n = 16).
+/// {"example", "theta", "rows": [...], "first_unsound": [{"r", "eq66", "eq68", "scan_max"}]}.
+inline constexpr int kFirstUnsoundScan = 100000;
+nlohmann::json n_table(const BoundInputs& in, Theorem2Mutation m = Theorem2Mutation::none);
+/// Markdown of n_table (enclosures printed outward-rounded to 10 significant digits).
+std::string format_n_table_md(const nlohmann::json& table);
+
 /// Human-readable lines of a report.
 std::string format_report(const nlohmann::json& report);
 /// Tab-separated trade-off table (header + one row per theta and example).

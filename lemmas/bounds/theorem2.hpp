@@ -33,7 +33,9 @@
 
 namespace ftaudit::lemmas::bounds {
 
-enum class Theorem2Mutation { none, b_from_k1 };
+// b_from_k1: eq. 65's B = min k_i1 in the corrected form; drop_n_factor: the corrected gamma2
+// without Lemma 3's n^((1-w)/2) (the mutated twin of the order-n table).
+enum class Theorem2Mutation { none, b_from_k1, drop_n_factor };
 
 template <class T>
 struct ControllerParams {
@@ -70,7 +72,8 @@ Lemma1Constants<T> theorem2_constants(const ControllerParams<T>& p, Form f,
   if (f == Form::printed) return {A, B, alpha, beta};
   const T two_r(2 * p.r);
   const T nn(p.n);
-  return {A * O::pow(two_r, alpha), B * O::pow(two_r, beta) * O::pow(nn, (one - p.w) / two), alpha, beta};
+  const T n_factor = m == Theorem2Mutation::drop_n_factor ? one : O::pow(nn, (one - p.w) / two);
+  return {A * O::pow(two_r, alpha), B * O::pow(two_r, beta) * n_factor, alpha, beta};
 }
 
 /// rho of eq. (59) bounded over |e_n| <= delta k_n (printed: without the dt term).

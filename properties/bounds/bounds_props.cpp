@@ -114,13 +114,18 @@ const std::vector<std::pair<double, double>> kTheorem2 = {
     {0.5, 10.0}, {0.5, 10.0}, {0.5, 10.0}, {0.5, 10.0}, {0.1, 0.9},  {1.1, 3.0},  {0.5, 8.0},
     {0.5, 8.0},  {0.5, 3.0},  {0.1, 1.0},  {0.0, 1.0},  {0.1, 0.95}, {0.0, 0.01}, {0.05, 0.95}};
 
+// Order n >= 3 (`ftaudit bounds --n`): steps 3..n carry step 2's gains, as bound_inputs does by default.
 template <class T>
-std::vector<T> theorem2_values(const std::vector<T>& x, int r, Theorem2Mutation m) {
+std::vector<T> theorem2_values(const std::vector<T>& x, int r, Theorem2Mutation m, int n = 2) {
   ControllerParams<T> p;
-  p.n = 2;
+  p.n = n;
   p.r = r;
   p.k1 = {x[0], x[1]};
   p.k2 = {x[2], x[3]};
+  for (int i = 3; i <= n; ++i) {
+    p.k1.push_back(x[1]);
+    p.k2.push_back(x[3]);
+  }
   p.v = x[4];
   p.w = x[5];
   p.ka_n = x[6];
@@ -206,6 +211,28 @@ TEST(BoundsProperties, Theorem2EnclosuresOverABoxContainEveryGridPointValueForRE
         "Theorem 2 enclosures contain every grid point value", &cases))
         << "r = " << r;
     EXPECT_GE(cases, expected_cases());
+  }
+}
+
+TEST(BoundsProperties, Theorem2EnclosuresAtOrderNContainEveryGridPointValue) {
+  for (int n : {3, 8, 16}) {
+    for (int r : {1, 2}) {
+      EXPECT_TRUE(grid_contained(
+          kTheorem2, [r, n](const auto& x) { return theorem2_values<Interval>(x, r, Theorem2Mutation::none, n); },
+          [r, n](const auto& x) { return theorem2_values<Mp>(x, r, Theorem2Mutation::none, n); },
+          "Theorem 2 at order n: enclosures contain every grid point value"))
+          << "n = " << n << ", r = " << r;
+    }
+  }
+}
+
+TEST(BoundsProperties, TheTwinWithoutLemma3sNFactorOfTheorem2IsRefutedAtOrderN) {
+  for (int n : {3, 16}) {
+    EXPECT_FALSE(grid_contained(
+        kTheorem2, [n](const auto& x) { return theorem2_values<Interval>(x, 1, Theorem2Mutation::drop_n_factor, n); },
+        [n](const auto& x) { return theorem2_values<Mp>(x, 1, Theorem2Mutation::none, n); },
+        "twin: Theorem 2 without n^((1-w)/2)"))
+        << "n = " << n;
   }
 }
 

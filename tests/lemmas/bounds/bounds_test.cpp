@@ -275,6 +275,149 @@ TEST(BoundsMutatedTwin, PrintedT1WithC1TwiceEqualsTheFullGainFormOnlyWhenC1Equal
   EXPECT_TRUE(disjoint(printed_T1(c2), full_gain_T1(c2)));
 }
 
+// ---- Theorem 2 for any n: the order-n table ----
+
+// The paper's controller at order n and exponent r: steps 3..n carry k21 = 4, k22 = 4.
+ControllerParams<Mp> paper_controller_n(int n, int r) {
+  ControllerParams<Mp> p = paper_controller(sim::Example::numerical, Mp(0));
+  p.n = n;
+  p.r = r;
+  for (int i = 3; i <= n; ++i) {
+    p.k1.push_back(Mp(4));
+    p.k2.push_back(Mp(4));
+  }
+  return p;
+}
+
+Interval jiv(const json& a) {
+  return Interval(a[0].get<double>(), a[1].get<double>());
+}
+
+// The 256-bit verdict, for comparison with the table's (which must never contradict it). Values
+// within 1e-70 relative are "equal" (n = 8, r = 1: 2^(3/2) 8^(-1/2) = 1 exactly, up to the 256-bit
+// rounding of pow).
+std::string mp_verdict(const Mp& printed, const Mp& corrected, bool printed_too_small_is_unsound) {
+  const Mp d = printed - corrected, tol = printed * Mp::dec("1e-70");
+  if (!(tol < d) && !(d < -tol)) return "equal";
+  return (printed < corrected) == printed_too_small_is_unsound ? "unsound" : "conservative";
+}
+
+TEST(BoundsNTable, EveryEnclosureContainsThe256BitValueAndEveryVerdictIsThe256BitOne) {
+  const json table = n_table(make_inputs(sim::Example::numerical, {}));
+  ASSERT_EQ(table.at("rows").size(), 2u * 15u);
+  const Mp th = Mp::dec("0.5");
+  for (const auto& row : table.at("rows")) {
+    const int n = row.at("n").get<int>(), r = row.at("r").get<int>();
+    const std::string where = "n=" + std::to_string(n) + " r=" + std::to_string(r);
+    const ControllerParams<Mp> cp = paper_controller_n(n, r);
+    const auto pr = theorem2_constants(cp, Form::printed);
+    const auto co = theorem2_constants(cp, Form::corrected);
+    const Mp Tp = theorem2_T(cp, th, Form::printed), Tc = theorem2_T(cp, th, Form::corrected);
+    const std::pair<const char*, Mp> checks[] = {{"gamma1_printed", pr.gamma1}, {"gamma1_corrected", co.gamma1},
+                                                 {"gamma2_printed", pr.gamma2}, {"gamma2_corrected", co.gamma2},
+                                                 {"T_printed", Tp},             {"T_corrected", Tc}};
+    for (const auto& [key, value] : checks) {
+      const Interval x = jiv(row.at(key));
+      EXPECT_TRUE(testing::contains(x, value)) << where << " " << key << ": " << ia::to_string(x) << " misses "
+                                               << value.to_double();
+      EXPECT_LE(rel_width(x), kTolExact) << where << " " << key << ": " << ia::to_string(x);
+    }
+    // A decided verdict is the 256-bit one; "undecided" only where the two are equal.
+    const std::string v66 = mp_verdict(pr.gamma2, co.gamma2, false), v68 = mp_verdict(Tp, Tc, true);
+    const std::string t66 = row.at("eq66"), t68 = row.at("eq68");
+    EXPECT_EQ(t66, v66 == "equal" ? "undecided" : v66) << where;
+    EXPECT_EQ(t68, v68 == "equal" ? "undecided" : v68) << where;
+    // The decisions at the paper's gains (docs/bounds.md): eq. 68 stays conservative for n <= 16;
+    // eq. 66 (the printed gamma2 = B without n^((1-w)/2)) claims too fast a decay from n = 9 at
+    // r = 1 (n = 8: 2^(3/2) 8^(-1/2) = 1, equal) and is conservative for every n <= 16 at r = 2.
+    EXPECT_EQ(t68, "conservative") << where;
+    const std::string want66 = r == 2 || n < 8 ? "conservative" : n == 8 ? "undecided" : "unsound";
+    EXPECT_EQ(t66, want66) << where;
+  }
+  // First unsound n, and the 256-bit values on either side of it (eq. 68: n = 50 at r = 1, 701 at
+  // r = 2; eq. 66: 9 and 65).
+  const auto& first = table.at("first_unsound");
+  ASSERT_EQ(first.size(), 2u);
+  const int want[2][2] = {{9, 50}, {65, 701}};
+  for (int k = 0; k < 2; ++k) {
+    const int r = first[k].at("r").get<int>();
+    ASSERT_EQ(r, k + 1);
+    EXPECT_EQ(first[k].at("eq66").get<int>(), want[k][0]) << "r=" << r;
+    EXPECT_EQ(first[k].at("eq68").get<int>(), want[k][1]) << "r=" << r;
+    const int n68 = want[k][1];
+    const ControllerParams<Mp> below = paper_controller_n(n68 - 1, r), at = paper_controller_n(n68, r);
+    EXPECT_FALSE(theorem2_T(below, th, Form::printed) < theorem2_T(below, th, Form::corrected)) << r;
+    EXPECT_TRUE(theorem2_T(at, th, Form::printed) < theorem2_T(at, th, Form::corrected)) << r;
+  }
+}
+
+TEST(BoundsNTable, TheTwinWithoutLemma3sFactorMissesTheTruthAndChangesTheDecisions) {
+  const BoundInputs in = make_inputs(sim::Example::numerical, {});
+  const json good = n_table(in), twin = n_table(in, Theorem2Mutation::drop_n_factor);
+  const Mp th = Mp::dec("0.5");
+  int changed66 = 0;
+  for (std::size_t i = 0; i < good.at("rows").size(); ++i) {
+    const auto& g = good.at("rows")[i];
+    const auto& t = twin.at("rows")[i];
+    const int n = g.at("n").get<int>(), r = g.at("r").get<int>();
+    const ControllerParams<Mp> cp = paper_controller_n(n, r);
+    // The twin's corrected enclosures miss the 256-bit values of the true formula at every n >= 2
+    // (n^((1-w)/2) = n^(-1/2) != 1); its printed ones are the same.
+    EXPECT_FALSE(testing::contains(jiv(t.at("T_corrected")), theorem2_T(cp, th, Form::corrected))) << n << " " << r;
+    EXPECT_FALSE(testing::contains(jiv(t.at("gamma2_corrected")), theorem2_constants(cp, Form::corrected).gamma2));
+    EXPECT_EQ(g.at("T_printed"), t.at("T_printed"));
+    if (g.at("eq66") != t.at("eq66")) ++changed66;
+  }
+  EXPECT_EQ(changed66, 8 + 1);  // r = 1: n = 9..16 unsound -> conservative, n = 8 undecided -> conservative
+  EXPECT_TRUE(twin.at("first_unsound")[0].at("eq68").is_null());
+  EXPECT_TRUE(twin.at("first_unsound")[0].at("eq66").is_null());
+}
+
+TEST(BoundsNTable, TheReportAtOrderNCarriesNAndUsesEveryStepsGains) {
+  BoundInputs in = make_inputs(sim::Example::numerical, {});
+  in.n = 3;
+  const json r3 = bounds_report(in);
+  EXPECT_EQ(r3.at("n").get<int>(), 3);
+  for (const auto& e : r3.at("entries")) EXPECT_EQ(e.at("n").get<int>(), 3) << e.at("id");
+  const Mp th = Mp::dec("0.5");
+  const ControllerParams<Mp> cp = paper_controller_n(3, 1);
+  expect_encloses(r3, "theorem2_T", "printed", "0.5", theorem2_T(cp, th, Form::printed), kTolExact);
+  expect_encloses(r3, "theorem2_T", "corrected", "0.5", theorem2_T(cp, th, Form::corrected), kTolExact);
+  // A step-3 gain given by --set enters A = min k_i1 (here 3 < 4).
+  BoundInputs k = make_inputs(sim::Example::numerical, {{"control.k31", "3"}});
+  k.n = 3;
+  ControllerParams<Mp> cq = paper_controller_n(3, 1);
+  cq.k1[2] = Mp(3);
+  expect_encloses(bounds_report(k), "theorem2_T", "corrected", "0.5", theorem2_T(cq, th, Form::corrected), kTolExact);
+  // rho over the last step: barrier.ka3 given moves it; at n = 2 the key is ignored.
+  BoundInputs b = make_inputs(sim::Example::numerical, {{"barrier.ka3", "3"}, {"barrier.kb3", "3"}});
+  b.n = 3;
+  const Interval rho3 = enc(find_entry(bounds_report(b), "theorem2_rho", "printed", "0.5"));
+  b.n = 2;
+  const Interval rho2 = enc(find_entry(bounds_report(b), "theorem2_rho", "printed", "0.5"));
+  EXPECT_TRUE(disjoint(rho3, rho2)) << ia::to_string(rho3) << " vs " << ia::to_string(rho2);
+  ControllerParams<Mp> cb = paper_controller_n(3, 1);
+  cb.ka_n = Mp(3);
+  cb.kb_n = Mp(3);
+  cb.dtilde_bound = Mp(0);
+  EXPECT_TRUE(testing::contains(rho3, theorem2_rho(cb, Form::printed))) << ia::to_string(rho3);
+}
+
+TEST(BoundsNTable, TheOrderIsParsedStrictlyAndABadOneNamesTheFieldTheValueAndTheRange) {
+  EXPECT_EQ(parse_bounds_order("--n", "2"), 2);
+  EXPECT_EQ(parse_bounds_order("--n", "16"), 16);
+  for (const char* bad : {"0", "1", "17", "3.5", "abc", "", " 3", "+3", "-3", "99999999999999999999999"}) {
+    try {
+      parse_bounds_order("--n", bad);
+      ADD_FAILURE() << "accepted " << bad;
+    } catch (const InvalidParameter& e) {
+      EXPECT_EQ(e.field(), "--n");
+      EXPECT_EQ(e.value(), bad);
+      EXPECT_NE(std::string(e.what()).find("[2, 16]"), std::string::npos) << e.what();
+    }
+  }
+}
+
 // ---- inputs ----
 
 TEST(BoundsInputs, AnIntervalGainGivesAnIntervalContainingBothEndpointAnswers) {

@@ -1,5 +1,5 @@
-# cmake -DEXE=... -DARGS=a;b -DEXPECT_RC=n [-DEXPECT_OUT=s1;s2] -P cli_check.cmake
-# Runs EXE ARGS, fails unless the exit code is EXPECT_RC and stdout contains every s_i.
+# cmake -DEXE=... -DARGS=a;b -DEXPECT_RC=n [-DEXPECT_OUT=s1;s2] [-DEXPECT_ERR=e1;e2] -P cli_check.cmake
+# Runs EXE ARGS, fails unless the exit code is EXPECT_RC, stdout contains every s_i and stderr every e_i.
 execute_process(COMMAND ${EXE} ${ARGS} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL EXPECT_RC)
   message(FATAL_ERROR "exit code ${rc}, expected ${EXPECT_RC}\nstderr: ${err}")
@@ -8,6 +8,12 @@ foreach(s IN LISTS EXPECT_OUT)
   string(FIND "${out}" "${s}" pos)
   if(pos EQUAL -1)
     message(FATAL_ERROR "stdout lacks '${s}'")
+  endif()
+endforeach()
+foreach(s IN LISTS EXPECT_ERR)
+  string(FIND "${err}" "${s}" pos)
+  if(pos EQUAL -1)
+    message(FATAL_ERROR "stderr lacks '${s}'\nstderr: ${err}")
   endif()
 endforeach()
 message(STATUS "ok: exit ${rc}")
