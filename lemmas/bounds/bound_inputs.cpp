@@ -96,13 +96,13 @@ std::array<double, 2> amplitude_box(double a) {
 
 const std::vector<std::string>& interval_keys() {
   static const std::vector<std::string> keys = {
-      "observer.kd",     "observer.c1",     "observer.c2", "observer.iota", "observer.varsigma", "control.k11",
-      "control.k12",     "control.k21",     "control.k22", "control.v",     "control.w",         "barrier.ka1",
-      "barrier.kb1",     "barrier.ka2",     "barrier.kb2", "trigger.kappa", "trigger.h",         "trigger.lambda3",
-      "trigger.lambda4", "trigger.epsilon", "plant.J",     "plant.g2_scale",    "control.k31",
-      "control.k32",     "control.k41",     "control.k42", "control.k51",   "control.k52",       "control.k61",
-      "control.k62",     "barrier.ka3",     "barrier.kb3", "barrier.ka4",   "barrier.kb4",       "barrier.ka5",
-      "barrier.kb5",     "barrier.ka6",     "barrier.kb6"};
+      "observer.kd",     "observer.c1",     "observer.c2", "observer.iota",  "observer.varsigma", "control.k11",
+      "control.k12",     "control.k21",     "control.k22", "control.v",      "control.w",         "barrier.ka1",
+      "barrier.kb1",     "barrier.ka2",     "barrier.kb2", "trigger.kappa",  "trigger.h",         "trigger.lambda3",
+      "trigger.lambda4", "trigger.epsilon", "plant.J",     "plant.g2_scale", "control.k31",       "control.k32",
+      "control.k41",     "control.k42",     "control.k51", "control.k52",    "control.k61",       "control.k62",
+      "barrier.ka3",     "barrier.kb3",     "barrier.ka4", "barrier.kb4",    "barrier.ka5",       "barrier.kb5",
+      "barrier.ka6",     "barrier.kb6"};
   return keys;
 }
 
@@ -243,9 +243,9 @@ Interval trigger_h_bound(const BoundInputs& in) {
 ControllerParams<Interval> controller_params(const BoundInputs& in, const Interval& dtilde_bound) {
   ControllerParams<Interval> p;
   if (in.n < kMinBoundsOrder || in.n > kMaxBoundsOrder) {
-    throw InvalidParameter("--n", std::to_string(in.n),
-                           "an integer in [" + std::to_string(kMinBoundsOrder) + ", " +
-                               std::to_string(kMaxBoundsOrder) + "]");
+    throw InvalidParameter(
+        "--n", std::to_string(in.n),
+        "an integer in [" + std::to_string(kMinBoundsOrder) + ", " + std::to_string(kMaxBoundsOrder) + "]");
   }
   // Step i >= 3: its own scenario key when given (i <= 6), else step 2's (see the header).
   auto step_key = [&](int i, const std::string& prefix, const std::string& suffix, const std::string& step2) {

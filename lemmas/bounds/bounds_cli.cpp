@@ -55,8 +55,10 @@ void run(const BoundsCliOptions& o) {
   // Validate every input for every example before any work.
   std::vector<bounds::BoundInputs> inputs;
   const int n = o.n.empty() ? 2 : bounds::parse_bounds_order("--n", o.n);
-  if (o.n_table && !o.n.empty()) throw InvalidParameter("--n", o.n, "no --n with --n-table (the table spans n = 2..16)");
-  if (o.simulate && n != 2) throw InvalidParameter("--n", o.n, "2 with --simulate (the reference closed loop is of order 2)");
+  if (o.n_table && !o.n.empty())
+    throw InvalidParameter("--n", o.n, "no --n with --n-table (the table spans n = 2..16)");
+  if (o.simulate && n != 2)
+    throw InvalidParameter("--n", o.n, "2 with --simulate (the reference closed loop is of order 2)");
   for (auto ex : examples) {
     inputs.push_back(bounds::make_inputs(ex, sets));
     inputs.back().n = n;

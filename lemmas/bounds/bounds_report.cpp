@@ -78,20 +78,20 @@ json observer_params_json(const ObserverParams<Interval>& p) {
 json controller_params_json(const ControllerParams<Interval>& p) {
   const bool two = p.n == 2;
   json j = {{"n", p.n},
-          {"control.r", p.r},
-          {"control.k11", iv(p.k1[0], "k11")},
-          {"control.k21", iv(p.k1[1], "k21")},
-          {"control.k12", iv(p.k2[0], "k12")},
-          {"control.k22", iv(p.k2[1], "k22")},
-          {"control.v", iv(p.v, "v")},
-          {"control.w", iv(p.w, "w")},
-          {two ? "barrier.ka2" : "ka_n", iv(p.ka_n, "ka_n")},
-          {two ? "barrier.kb2" : "kb_n", iv(p.kb_n, "kb_n")},
-          {"g2_max", iv(p.gn_max, "g2max")},
-          {"trigger.kappa", iv(p.kappa, "kappa")},
-          {"h_bound", iv(p.h, "h")},
-          {"bounds.barrier_frac", iv(p.barrier_frac, "barrier_frac")},
-          {"dtilde_bound", iv(p.dtilde_bound, "dtilde_bound")}};
+            {"control.r", p.r},
+            {"control.k11", iv(p.k1[0], "k11")},
+            {"control.k21", iv(p.k1[1], "k21")},
+            {"control.k12", iv(p.k2[0], "k12")},
+            {"control.k22", iv(p.k2[1], "k22")},
+            {"control.v", iv(p.v, "v")},
+            {"control.w", iv(p.w, "w")},
+            {two ? "barrier.ka2" : "ka_n", iv(p.ka_n, "ka_n")},
+            {two ? "barrier.kb2" : "kb_n", iv(p.kb_n, "kb_n")},
+            {"g2_max", iv(p.gn_max, "g2max")},
+            {"trigger.kappa", iv(p.kappa, "kappa")},
+            {"h_bound", iv(p.h, "h")},
+            {"bounds.barrier_frac", iv(p.barrier_frac, "barrier_frac")},
+            {"dtilde_bound", iv(p.dtilde_bound, "dtilde_bound")}};
   if (!two) {
     json k1 = json::array(), k2 = json::array();
     for (const auto& k : p.k1) k1.push_back(iv(k, "k_i1"));
@@ -384,9 +384,8 @@ json n_table(const BoundInputs& base, Theorem2Mutation m) {
       } else {
         cp.n = n;
       }
-      if (f["eq66"].is_null() &&
-          verdict_above(theorem2_constants(cp, Form::printed).gamma2,
-                        theorem2_constants(cp, Form::corrected, m).gamma2) == "unsound") {
+      if (f["eq66"].is_null() && verdict_above(theorem2_constants(cp, Form::printed).gamma2,
+                                               theorem2_constants(cp, Form::corrected, m).gamma2) == "unsound") {
         f["eq66"] = n;
       }
       if (f["eq68"].is_null() &&

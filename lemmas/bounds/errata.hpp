@@ -54,7 +54,9 @@ inline nlohmann::json errata_json() {
         "Lemma 4 gives m^2r/(1-m^2r) >= 2r V_(i) (factor (2r)^s), Lemma 3 with exponent (w+1)/2 > 1 "
         "gives the factor n^((1-w)/2) < 1. Omitting n^((1-w)/2) is unsound in general; at the paper's "
         "n = 2, r = 1, w = 2 the product 2^(3/2) 2^(-1/2) = 2 >= 1, so the printed inequality still holds "
-        "(loosely).",
+        "(loosely). At the paper's gains (steps >= 3 with k21, k22) the printed eq. 66 is rigorously unsound "
+        "from n = 9 at r = 1 (n = 65 at r = 2), the printed T of eq. 68 only from n = 50 (r = 1) and n = 701 "
+        "(r = 2): `ftaudit bounds --n-table`.",
         true),
       e("T_gamma_swap", "68", "T <= 2/(gamma2 theta (1-v)) + 2/(gamma1 theta (w-1))",
         "T <= 2/(gamma1 theta (1-v)) + 2/(gamma2 theta (w-1))",

@@ -14,6 +14,7 @@
 #include "lemmas/bounds/bound_inputs.hpp"
 #include "lemmas/bounds/bounds_report.hpp"
 #include "lemmas/bounds/disturbance_rate.hpp"
+#include "lemmas/bounds/errata.hpp"
 #include "lemmas/bounds/interval_ops.hpp"
 #include "lemmas/bounds/lemma1.hpp"
 #include "lemmas/bounds/theorem1.hpp"
@@ -313,13 +314,16 @@ TEST(BoundsNTable, EveryEnclosureContainsThe256BitValueAndEveryVerdictIsThe256Bi
     const auto pr = theorem2_constants(cp, Form::printed);
     const auto co = theorem2_constants(cp, Form::corrected);
     const Mp Tp = theorem2_T(cp, th, Form::printed), Tc = theorem2_T(cp, th, Form::corrected);
-    const std::pair<const char*, Mp> checks[] = {{"gamma1_printed", pr.gamma1}, {"gamma1_corrected", co.gamma1},
-                                                 {"gamma2_printed", pr.gamma2}, {"gamma2_corrected", co.gamma2},
-                                                 {"T_printed", Tp},             {"T_corrected", Tc}};
+    const std::pair<const char*, Mp> checks[] = {{"gamma1_printed", pr.gamma1},
+                                                 {"gamma1_corrected", co.gamma1},
+                                                 {"gamma2_printed", pr.gamma2},
+                                                 {"gamma2_corrected", co.gamma2},
+                                                 {"T_printed", Tp},
+                                                 {"T_corrected", Tc}};
     for (const auto& [key, value] : checks) {
       const Interval x = jiv(row.at(key));
-      EXPECT_TRUE(testing::contains(x, value)) << where << " " << key << ": " << ia::to_string(x) << " misses "
-                                               << value.to_double();
+      EXPECT_TRUE(testing::contains(x, value))
+          << where << " " << key << ": " << ia::to_string(x) << " misses " << value.to_double();
       EXPECT_LE(rel_width(x), kTolExact) << where << " " << key << ": " << ia::to_string(x);
     }
     // A decided verdict is the 256-bit one; "undecided" only where the two are equal.
@@ -348,6 +352,21 @@ TEST(BoundsNTable, EveryEnclosureContainsThe256BitValueAndEveryVerdictIsThe256Bi
     const ControllerParams<Mp> below = paper_controller_n(n68 - 1, r), at = paper_controller_n(n68, r);
     EXPECT_FALSE(theorem2_T(below, th, Form::printed) < theorem2_T(below, th, Form::corrected)) << r;
     EXPECT_TRUE(theorem2_T(at, th, Form::printed) < theorem2_T(at, th, Form::corrected)) << r;
+  }
+}
+
+TEST(BoundsNTable, TheErratumOfEq66StatesTheFirstUnsoundOrdersTheTableFinds) {
+  const json table = n_table(make_inputs(sim::Example::numerical, {}));
+  std::string reason;
+  for (const auto& e : errata_json()) {
+    if (e.at("id") == "lemma34_factors") reason = e.at("reason");
+  }
+  const auto& f = table.at("first_unsound");
+  for (const std::string& s : {"from n = " + std::to_string(f[0].at("eq66").get<int>()) + " at r = 1",
+                               "(n = " + std::to_string(f[1].at("eq66").get<int>()) + " at r = 2)",
+                               "only from n = " + std::to_string(f[0].at("eq68").get<int>()) + " (r = 1)",
+                               "and n = " + std::to_string(f[1].at("eq68").get<int>()) + " (r = 2)"}) {
+    EXPECT_NE(reason.find(s), std::string::npos) << s << " not in: " << reason;
   }
 }
 
