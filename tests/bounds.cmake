@@ -56,6 +56,11 @@ foreach(bad 0 1 17 3.5 abc)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/bounds/cli_check.cmake)
   set_tests_properties(bounds_cli_rejects_order_${bad}_with_exit_code_2 PROPERTIES TIMEOUT 60)
 endforeach()
+add_test(NAME bounds_cli_rejects_n_table_with_simulate_with_exit_code_2
+  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ftaudit> -DEXPECT_RC=2
+          "-DARGS=bounds;--n-table;--simulate" "-DEXPECT_ERR=--n-table"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/bounds/cli_check.cmake)
+set_tests_properties(bounds_cli_rejects_n_table_with_simulate_with_exit_code_2 PROPERTIES TIMEOUT 60)
 # The n-table of docs/bounds.md is the build's (scripts/docs_tables.py, block bounds-n-table); the
 # twin moves k22 by 1e-7 and must differ.
 add_test(NAME docs_bounds_n_table_holds_the_numbers_the_build_gives

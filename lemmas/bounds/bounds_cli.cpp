@@ -57,6 +57,10 @@ void run(const BoundsCliOptions& o) {
   const int n = o.n.empty() ? 2 : bounds::parse_bounds_order("--n", o.n);
   if (o.n_table && !o.n.empty())
     throw InvalidParameter("--n", o.n, "no --n with --n-table (the table spans n = 2..16)");
+  if (o.n_table && (o.table || o.simulate)) {
+    throw InvalidParameter("--n-table", o.table ? "--table" : "--simulate",
+                           "--n-table alone (with --json, --set, --example)");
+  }
   if (o.simulate && n != 2)
     throw InvalidParameter("--n", o.n, "2 with --simulate (the reference closed loop is of order 2)");
   for (auto ex : examples) {

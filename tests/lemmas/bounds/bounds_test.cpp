@@ -355,6 +355,26 @@ TEST(BoundsNTable, EveryEnclosureContainsThe256BitValueAndEveryVerdictIsThe256Bi
   }
 }
 
+TEST(BoundsNTable, WithWEqualThreeThePrintedTIsUnsoundInsideTheTableAtN16) {
+  // n^((1-w)/2) = 1/n at w = 3: corrected T = 2/(g1 th (1-v)) + n/8 passes the printed 23/6 at n = 16.
+  const json table = n_table(make_inputs(sim::Example::numerical, {{"control.w", "3"}}));
+  const Mp th = Mp::dec("0.5");
+  for (const auto& row : table.at("rows")) {
+    const int n = row.at("n").get<int>(), r = row.at("r").get<int>();
+    ControllerParams<Mp> cp = paper_controller_n(n, r);
+    cp.w = Mp(3);
+    const Mp Tp = theorem2_T(cp, th, Form::printed), Tc = theorem2_T(cp, th, Form::corrected);
+    EXPECT_TRUE(testing::contains(jiv(row.at("T_printed")), Tp)) << n << " " << r;
+    EXPECT_TRUE(testing::contains(jiv(row.at("T_corrected")), Tc)) << n << " " << r;
+    EXPECT_EQ(row.at("eq68").get<std::string>(), r == 1 && n == 16 ? "unsound" : "conservative") << n << " " << r;
+    if (r == 1 && n == 16) {
+      EXPECT_TRUE(Tp < Tc);
+    }
+  }
+  EXPECT_EQ(table.at("first_unsound")[0].at("eq68").get<int>(), 16);
+  EXPECT_EQ(table.at("first_unsound")[0].at("eq66").get<int>(), 5);
+}
+
 TEST(BoundsNTable, TheErratumOfEq66StatesTheFirstUnsoundOrdersTheTableFinds) {
   const json table = n_table(make_inputs(sim::Example::numerical, {}));
   std::string reason;
