@@ -44,7 +44,7 @@ add_test(NAME bounds_cli_n_table_shows_where_the_printed_bounds_are_unsound
 add_test(NAME bounds_cli_n_table_json
   COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ftaudit> -DEXPECT_RC=0
           "-DARGS=bounds;--example;numerical;--n-table;--json"
-          "-DEXPECT_OUT=first_unsound;T_printed;T_corrected;gamma2_corrected;eq68"
+          "-DEXPECT_OUT=first_unsound;T_printed;T_corrected;gamma2_corrected;eq68;theorem2_n_table;theorem2_n_first_unsound"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/bounds/cli_check.cmake)
 set_tests_properties(bounds_cli_order_3_json_entries_carry_n bounds_cli_n_table_shows_where_the_printed_bounds_are_unsound
   bounds_cli_n_table_json PROPERTIES TIMEOUT 60)

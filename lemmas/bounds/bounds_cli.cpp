@@ -81,6 +81,19 @@ void run(const BoundsCliOptions& o) {
       for (const auto& [k, v] : sets) settings[k] = v;
       j["settings"] = settings;
       j["tables"] = tables;
+      // The same rows flat, with ids, for the report's entry(run, id, r=.., n=..) look-ups.
+      j["entries"] = nlohmann::json::array();
+      for (const auto& t : tables) {
+        for (auto row : t.at("rows")) {
+          row["id"] = "theorem2_n_table";
+          j["entries"].push_back(row);
+        }
+        for (auto f : t.at("first_unsound")) {
+          f["id"] = "theorem2_n_first_unsound";
+          f["example"] = t.at("example");
+          j["entries"].push_back(f);
+        }
+      }
       std::cout << j.dump(2) << '\n';
       return;
     }
