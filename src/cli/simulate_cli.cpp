@@ -41,16 +41,20 @@ Scenario apply_replay(const std::string& spec, Scenario base) {
   const auto header = split_csv_line(line);
   if (header.empty() || header[0] != "index")
     throw InvalidParameter("--replay", spec, allowed + " (first column of samples.csv must be 'index')");
+  std::vector<std::string> row;
   while (std::getline(in, line)) {
-    const auto cells = split_csv_line(line);
+    auto cells = split_csv_line(line);
     if (cells.empty() || cells[0] != index) continue;
+    if (!row.empty())  // a sweep writes each index once: two rows are not one sample
+      throw InvalidParameter("--replay", spec, allowed + " (samples.csv has two rows with index " + index + ")");
     if (cells.size() != header.size())
       throw InvalidParameter("--replay", spec, allowed + " (row " + index + " has the wrong number of columns)");
-    for (std::size_t i = 1; i < header.size(); ++i)
-      if (header[i].rfind("set:", 0) == 0) set_value(s, header[i].substr(4), cells[i]);
-    return s;
+    row = std::move(cells);
   }
-  throw InvalidParameter("--replay", spec, allowed + " (no row with index " + index + ")");
+  if (row.empty()) throw InvalidParameter("--replay", spec, allowed + " (no row with index " + index + ")");
+  for (std::size_t i = 1; i < header.size(); ++i)
+    if (header[i].rfind("set:", 0) == 0) set_value(s, header[i].substr(4), row[i]);
+  return s;
 }
 
 Scenario build_scenario(const SimulateRequest& req) {

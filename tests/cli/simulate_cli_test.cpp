@@ -139,6 +139,26 @@ TEST(SimulateCli, ReplayAppliesTheSetColumnsOfTheRequestedRow) {
   fs::remove_all(d);
 }
 
+TEST(SimulateCli, ReplayRefusesASamplesFileWithTwoRowsOfTheRequestedIndex) {
+  const fs::path d = temp_dir("replay_dup");
+  std::ofstream(d / "scenario.toml") << to_toml(default_scenario(Example::numerical));
+  std::ofstream(d / "samples.csv") << "index,set:init.x1\n"
+                                   << "3,0.1\n"
+                                   << "3,0.2\n"
+                                   << "4,0.3\n";
+  SimulateRequest rq;
+  rq.replay = d.string() + ":3";
+  try {
+    build_scenario(rq);
+    ADD_FAILURE() << "two rows of index 3 were accepted";
+  } catch (const ftaudit::InvalidParameter& e) {
+    EXPECT_NE(e.allowed().find("two rows with index 3"), std::string::npos) << e.allowed();
+  }
+  rq.replay = d.string() + ":4";  // the twin: a unique index replays
+  EXPECT_EQ(build_scenario(rq).init.x1, 0.3);
+  fs::remove_all(d);
+}
+
 TEST(SimulateCli, ShippedConfigsLoadAndValidate) {
   int n = 0;
   for (const auto& e : fs::directory_iterator(configs_dir())) {
