@@ -2,6 +2,7 @@
 // the metric columns of samples.csv and the metrics a sample carries; the docs, the report
 // schema and the claim registry name only metrics (and Summary fields) that exist.
 #include "montecarlo/sim_metrics.hpp"
+#include "src/sim/simulate_n.hpp"
 
 #include <gtest/gtest.h>
 
@@ -79,7 +80,7 @@ std::set<std::string> unknown_metric_words(const std::string& text) {
 /// `run.key` in claims.toml where `run` is a `simulate` run and `key` is not a Summary
 /// field (nor "parameters", which the CLI adds).
 std::set<std::string> unknown_simulate_keys(const std::string& toml) {
-  std::set<std::string> runs;
+  std::set<std::string> runs, order_n_runs;  // order n: simulate --example chain | motor-arm
   static const std::regex run_head(R"(^\[runs\.(\w+)\])"), argv(R"(^argv\s*=\s*\["simulate")");
   std::istringstream in(toml);
   std::string line, current;
@@ -90,14 +91,24 @@ std::set<std::string> unknown_simulate_keys(const std::string& toml) {
     else if (line.rfind('[', 0) == 0)
       current.clear();
     else if (!current.empty() && std::regex_search(line, argv))
-      runs.insert(current);
+      (line.find("\"chain\"") != std::string::npos || line.find("\"motor-arm\"") != std::string::npos ? order_n_runs
+                                                                                                      : runs)
+          .insert(current);
   }
   std::set<std::string> fields = {"parameters"};
   for (const auto& f : sim::summary_fields()) fields.insert(f.info.name);
+  std::set<std::string> fields_n = {"parameters"};  // the order-n summary of a failed run has every key
+  sim::SummaryN failed;
+  failed.status = sim::RunStatus::non_finite;
+  const nlohmann::json jn = sim::to_json(failed);
+  for (auto it = jn.begin(); it != jn.end(); ++it) fields_n.insert(it.key());
   std::set<std::string> bad;
   static const std::regex ref(R"(\b(\w+)\.([A-Za-z_]\w*))");
-  for (auto it = std::sregex_iterator(toml.begin(), toml.end(), ref); it != std::sregex_iterator(); ++it)
-    if (runs.count((*it)[1]) && !fields.count((*it)[2])) bad.insert((*it)[1].str() + "." + (*it)[2].str());
+  for (auto it = std::sregex_iterator(toml.begin(), toml.end(), ref); it != std::sregex_iterator(); ++it) {
+    const std::string run = (*it)[1], key = (*it)[2];
+    if ((runs.count(run) && !fields.count(key)) || (order_n_runs.count(run) && !fields_n.count(key)))
+      bad.insert(run + "." + key);
+  }
   return bad;
 }
 
@@ -182,4 +193,7 @@ TEST(SimMetrics, MutatedTwinClaimsWithATypodKeyIsCaught) {
             std::set<std::string>{"max_abs_varpidot"});
   EXPECT_EQ(unknown_simulate_keys(replaced(claims, "num_sampled.events", "num_sampled.event")),
             std::set<std::string>{"num_sampled.event"});
+  EXPECT_EQ(unknown_simulate_keys(
+                replaced(claims, "motor_arm_sampled.min_abs_e1_at_sample", "motor_arm_sampled.min_abs_e1_at_samples")),
+            std::set<std::string>{"motor_arm_sampled.min_abs_e1_at_samples"});
 }
