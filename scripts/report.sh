@@ -7,6 +7,7 @@
 # report/figures/ and raw runs under report/runs/.  Progress per stage on stderr.
 #
 #   bash scripts/report.sh [--quick] [--no-figures] [--out DIR] [--no-pdf] [--check-lock|--write-lock]
+#   bash scripts/report.sh --compare OLD NEW   what changed between two reports (Markdown; exit 1 if any)
 #   --check-lock: exit 3 with a readable diff when a verdict or grade differs from
 #                 scripts/report/verdicts.lock (the profile's section); --write-lock
 #                 rewrites that section (after reviewing the change).
@@ -20,6 +21,10 @@ FTAUDIT="${FTAUDIT:-build/ftaudit}"
 OUT="report"
 args=()
 pdf=(--pdf)
+if [[ "${1:-}" == "--compare" ]]; then   # what changed between two reports, as Markdown
+  [[ $# -eq 3 ]] || { echo "report.sh: error: --compare OLD NEW (two report directories)" >&2; exit 2; }
+  exec python3 scripts/report/compare.py "$2" "$3"
+fi
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --quick) args+=(--quick) ;;
@@ -28,7 +33,7 @@ while [[ $# -gt 0 ]]; do
     --check-lock) args+=(--check-lock scripts/report/verdicts.lock) ;;
     --write-lock) args+=(--write-lock scripts/report/verdicts.lock) ;;
     --out) OUT="$2"; shift ;;
-    -h|--help) sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "report.sh: error: unknown argument '$1' (allowed: --quick, --no-figures, --no-pdf, --out DIR, --check-lock, --write-lock)" >&2; exit 2 ;;
   esac
   shift

@@ -5,6 +5,8 @@
 set(_rep ${CMAKE_CURRENT_SOURCE_DIR}/report)
 set(_repdir ${CMAKE_BINARY_DIR}/report-test)
 
+add_test(NAME report_compare_lists_a_flipped_verdict_and_a_moved_number_and_nothing_else
+         COMMAND python3 ${_rep}/test_compare.py)
 add_test(NAME report_schema_validator_rejects_every_mutated_report
          COMMAND python3 ${_rep}/test_schema.py)
 add_test(NAME report_errata_of_reconstruction_and_bounds_docs_are_all_parsed
@@ -59,6 +61,7 @@ set_tests_properties(
   report_old_zeno_rule_contradicts_theorem2_on_real_runs
   report_errata_of_reconstruction_and_bounds_docs_are_all_parsed
   report_schema_validator_rejects_every_mutated_report
+  report_compare_lists_a_flipped_verdict_and_a_moved_number_and_nothing_else
   report_rules_judge_mutated_claims_false_and_missing_data_untested
   report_generator_judges_every_claim_on_synthetic_outputs
   report_a_key_missing_from_a_run_output_fails_naming_the_run_and_the_key
