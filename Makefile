@@ -4,7 +4,7 @@ BUILD  ?= build
 JOBS   ?= 2
 QUICK  ?=
 
-.PHONY: all deps configure build test asan tsan report bench clean
+.PHONY: all deps configure build test asan tsan fuzz report bench clean
 all: build
 
 deps:
@@ -31,6 +31,13 @@ tsan: deps
 	@cmake --build --preset tsan
 	@ctest --preset tsan
 
+# libFuzzer targets of tests/fuzz (clang-14, ASan + UBSan; build-fuzz/), FUZZ_SECONDS each
+# (docs/reliability.md "Fuzzing"); non-zero exit on any finding. Not part of CI.
+FUZZ_SECONDS ?= 30
+fuzz:
+	@bash scripts/deps.sh --fuzz
+	@bash scripts/fuzz.sh $(FUZZ_SECONDS)
+
 # The full audit on the paper's defaults; outputs under report/.
 report: build
 	@bash scripts/report.sh $(QUICK)
@@ -39,4 +46,4 @@ bench: build
 	@bash scripts/bench.sh
 
 clean:
-	rm -rf build build-debug build-asan build-tsan report
+	rm -rf build build-debug build-asan build-tsan build-fuzz report

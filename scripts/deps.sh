@@ -7,6 +7,7 @@
 #                              (headless --print-to-pdf, checked with pdftotext) need them
 #   scripts/deps.sh --chromium accepted for compatibility (chromium is always installed)
 #   scripts/deps.sh --cluster  also slurm-wlm and munge (the single-node Slurm test, label cluster)
+#   scripts/deps.sh --fuzz     also clang-14 and libclang-rt-14-dev (libFuzzer; make fuzz, scripts/fuzz.sh)
 set -euo pipefail
 pkgs=(
   g++ make cmake pkg-config git python3
@@ -19,7 +20,8 @@ for arg in "$@"; do
   case "$arg" in
     --chromium) ;;
     --cluster) pkgs+=(slurm-wlm munge) ;;
-    *) echo "deps: error: unknown argument '$arg' (allowed: --chromium, --cluster)" >&2; exit 2 ;;
+    --fuzz) pkgs+=(clang-14 libclang-rt-14-dev) ;;
+    *) echo "deps: error: unknown argument '$arg' (allowed: --chromium, --cluster, --fuzz)" >&2; exit 2 ;;
   esac
 done
 missing=()

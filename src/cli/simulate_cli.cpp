@@ -36,6 +36,11 @@ Scenario apply_replay(const std::string& spec, Scenario base) {
   Scenario s = load_scenario_toml(dir / "scenario.toml", std::move(base));
   std::ifstream in(dir / "samples.csv");
   if (!in) throw InvalidParameter("--replay", spec, allowed + " (cannot read " + (dir / "samples.csv").string() + ")");
+  return apply_replay_row(in, index, std::move(s), spec);
+}
+
+Scenario apply_replay_row(std::istream& in, const std::string& index, Scenario s, const std::string& spec) {
+  const std::string allowed = "DIR:INDEX with DIR/scenario.toml and a row INDEX of DIR/samples.csv";
   std::string line;
   if (!std::getline(in, line)) throw InvalidParameter("--replay", spec, allowed + " (samples.csv is empty)");
   const auto header = split_csv_line(line);

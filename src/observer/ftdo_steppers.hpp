@@ -15,6 +15,7 @@
 //    d~' is not Lipschitz in d~ at 0. Each step stores the collocation cubic of s.
 // Failures are codes numbered as CVODE's (CV_* for cvode, RADAU5_* for radau5).
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include <cvode/cvode.h>
@@ -92,7 +93,8 @@ struct FtdoInS {
     memo_v[memo_next] = P.ddot(t);
     return memo_v[memo_next];
   }
-  mutable double memo_t[3] = {NAN, NAN, NAN}, memo_v[3] = {0.0, 0.0, 0.0};
+  static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();  // (NAN is a float: -Wdouble-promotion in clang)
+  mutable double memo_t[3] = {kNaN, kNaN, kNaN}, memo_v[3] = {0.0, 0.0, 0.0};
   mutable int memo_next = 0;
   double dF_ds(double, double s) const { return -O.p.kd * (O.p.c1 + O.p.c2 * q * upow(std::fabs(s), q - 1.0)); }
   double dfdy(double, double y) const { return -O.p.kd * O.dphi2(y); }  // capped at 1e12 (Observer)

@@ -1,0 +1,15 @@
+# libFuzzer targets of the front door (issue 19): every parser of user input. Each
+# NAME_fuzz.cpp defines LLVMFuzzerTestOneInput; its seed corpus is corpus/NAME/.
+# Built only with FTAUDIT_FUZZ (the fuzz preset); run by scripts/fuzz.sh.
+function(ftaudit_fuzzer name)
+  add_executable(${name}_fuzz ${name}_fuzz.cpp)
+  target_link_libraries(${name}_fuzz PRIVATE ${ARGN} ftaudit_warnings)
+  target_link_options(${name}_fuzz PRIVATE -fsanitize=fuzzer)
+  set_target_properties(${name}_fuzz PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/fuzz)
+endfunction()
+
+ftaudit_fuzzer(scenario_toml ftaudit_core)
+ftaudit_fuzzer(set_value ftaudit_core)
+ftaudit_fuzzer(range ftaudit_montecarlo ftaudit_core)
+ftaudit_fuzzer(bounds_inputs ftaudit_lemmas ftaudit_core)
+ftaudit_fuzzer(samples_csv ftaudit_montecarlo ftaudit_core)
