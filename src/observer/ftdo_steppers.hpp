@@ -93,7 +93,8 @@ struct FtdoInS {
     memo_v[memo_next] = P.ddot(t);
     return memo_v[memo_next];
   }
-  static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();  // (NAN is a float: -Wdouble-promotion in clang)
+  // std::numeric_limits, not NAN: NAN is a float (clang's -Wdouble-promotion).
+  static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   mutable double memo_t[3] = {kNaN, kNaN, kNaN}, memo_v[3] = {0.0, 0.0, 0.0};
   mutable int memo_next = 0;
   double dF_ds(double, double s) const { return -O.p.kd * (O.p.c1 + O.p.c2 * q * upow(std::fabs(s), q - 1.0)); }

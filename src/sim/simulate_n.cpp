@@ -86,7 +86,7 @@ class LoopN {
     std::vector<double> t, abs_e1, abs_dtilde;
     double prev_e1 = 0.0;
   } pts_;
-  double max_xd_ = 0.0, max_d_ = 0.0, max_dt_ = 0.0;
+  double max_xd_ = 0.0, max_d_ = 0.0;
   long steps_ = 0;
   bool failed_ = false;
 };
