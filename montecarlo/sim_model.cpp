@@ -38,7 +38,9 @@ void apply_ranges(SampleSpace& space, const std::vector<std::string>& specs, con
   for (const auto& spec : specs) {
     const auto name_rest = split_key_value(spec);
     FTAUDIT_THROW_UNLESS(name_rest.has_value(), "range", spec, "NAME=LO:HI or NAME=off");
-    const auto& [name, rest] = *name_rest;
+    // (not a structured binding: clang-14 cannot capture one in the lambda below)
+    const std::string& name = name_rest->first;
+    const std::string& rest = name_rest->second;
     auto it =
         std::find_if(space.coords.begin(), space.coords.end(), [&](const Coordinate& c) { return c.name == name; });
     if (rest == "off") {

@@ -119,8 +119,9 @@ BoundInputs make_inputs(sim::Example ex, const std::vector<std::pair<std::string
   in.scenario = sim::default_scenario(ex);
   for (const auto& b : kBoundsOnly) in.intervals[b.key] = ia::enclose_decimal(b.def);
   std::map<std::string, std::pair<std::string, std::string>> endpoints;
-  for (const auto& [key, raw] : sets) {
-    const std::string value = trim(raw);
+  for (const auto& set : sets) {
+    const std::string& key = set.first;  // (not a structured binding: clang-14 cannot capture one)
+    const std::string value = trim(set.second);
     in.given[key] = value;
     std::string lo, hi;
     const bool is_interval = parse_bracket(value, lo, hi);
