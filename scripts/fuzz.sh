@@ -24,6 +24,9 @@ cmake --build --preset fuzz -j 2
 
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+# The dictionary of scenario keys, choices and separators (tests/fuzz/fuzz_dict.cpp).
+dict=$BUILD/fuzz/ftaudit.dict
+"$BUILD"/fuzz/fuzz_dict >"$dict"
 rc=0
 stats=$BUILD/fuzz-stats.md
 {
@@ -42,7 +45,7 @@ for t in "${TARGETS[@]}"; do
   echo "== $t: ${SECONDS_PER_TARGET} s over $seeds seeds"
   set +e
   "$bin" -max_total_time="$SECONDS_PER_TARGET" -timeout=10 -rss_limit_mb=2048 -max_len=4096 \
-    -print_final_stats=1 -artifact_prefix="$art" "$corpus" >"$log" 2>&1
+    -dict="$dict" -print_final_stats=1 -artifact_prefix="$art" "$corpus" >"$log" 2>&1
   status=$?
   set -e
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)

@@ -13,3 +13,8 @@ ftaudit_fuzzer(set_value ftaudit_core)
 ftaudit_fuzzer(range ftaudit_montecarlo ftaudit_core)
 ftaudit_fuzzer(bounds_inputs ftaudit_lemmas ftaudit_core)
 ftaudit_fuzzer(samples_csv ftaudit_montecarlo ftaudit_core)
+
+# The dictionary generator (scripts/fuzz.sh: build-fuzz/fuzz/ftaudit.dict, -dict= of every target).
+add_executable(fuzz_dict fuzz_dict.cpp)
+target_link_libraries(fuzz_dict PRIVATE ftaudit_core ftaudit_warnings)
+set_target_properties(fuzz_dict PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/fuzz)
