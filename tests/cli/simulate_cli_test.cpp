@@ -139,6 +139,23 @@ TEST(SimulateCli, ReplayAppliesTheSetColumnsOfTheRequestedRow) {
   fs::remove_all(d);
 }
 
+// The row part of --replay without files (the samples_csv fuzz target of tests/fuzz drives it).
+TEST(SimulateCli, ReplayRowFromAStreamAppliesTheRowAndRefusesMalformedTables) {
+  const Scenario base = default_scenario(Example::numerical);
+  std::istringstream ok("index,set:init.x1,status\r\n0,0.5,ok\r\n4,-0.125,ok\r\n");
+  EXPECT_EQ(apply_replay_row(ok, "4", base, "mem:4").init.x1, -0.125);
+  auto refused = [&](const std::string& csv, const std::string& index) {
+    std::istringstream in(csv);
+    EXPECT_THROW(apply_replay_row(in, index, base, "mem:" + index), ftaudit::InvalidParameter) << csv;
+  };
+  refused("", "0");                                      // empty file
+  refused("idx,status\n0,ok\n", "0");                    // first column not index
+  refused("index,set:init.x1,status\n3,0.5\n", "3");     // wrong number of columns
+  refused("index,set:init.x1,status\n3,0.5,ok\n", "2");  // no such row
+  refused("index,set:nokey,status\n0,1,ok\n", "0");      // unknown key
+  refused("index,set:init.x1,status\n0,nan,ok\n", "0");  // not a finite number
+}
+
 TEST(SimulateCli, ShippedConfigsLoadAndValidate) {
   int n = 0;
   for (const auto& e : fs::directory_iterator(configs_dir())) {
