@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "src/scenario/components.hpp"
 #include "tests/sim/mutants.hpp"
@@ -31,10 +32,10 @@ TEST(PointCheck, RejectsABarrierANonFiniteStateAndANonFiniteControl) {
   ASSERT_TRUE(b);
   EXPECT_TRUE(b->barrier);
   EXPECT_TRUE(c.unusable(y, 3, at(0.0, -6.0), false)->barrier);
-  const double bad[3] = {0.1, NAN, 0.0};
+  const double bad[3] = {0.1, std::numeric_limits<double>::quiet_NaN(), 0.0};
   EXPECT_FALSE(c.unusable(bad, 3, at(0.0, 0.0), false)->barrier);
   Point p = at(0.0, 0.0);
-  p.varpi = INFINITY;
+  p.varpi = std::numeric_limits<double>::infinity();
   const auto u = c.unusable(y, 3, p, false);
   ASSERT_TRUE(u);
   EXPECT_NE(u->message.find("non-finite control"), std::string::npos);
