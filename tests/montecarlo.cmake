@@ -40,3 +40,7 @@ add_test(NAME cluster_slurm_array_merge_equals_single_run
                  ${CMAKE_CURRENT_BINARY_DIR}/cluster_test)
 set_tests_properties(cluster_slurm_array_merge_equals_single_run PROPERTIES
                      LABELS cluster TIMEOUT 180 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+# GCC 12 at -O1 (the asan preset) reports -Wmaybe-uninitialized inside libstdc++'s std::regex
+# (std::function in the NFA's states): a false positive in the library, not in this test.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/sim_metrics_test.cpp
+  PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
