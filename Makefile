@@ -25,7 +25,7 @@ asan:
 	@$(MAKE) --no-print-directory test PRESET=asan BUILD=build-asan
 
 # ThreadSanitizer on the tests that run two threads (RunOptions::threads, SpscRing,
-# WorkerThread); not part of CI.
+# WorkerThread); the last stage of CI (.ci/run).
 tsan: deps
 	@cmake --preset tsan >/dev/null
 	@cmake --build --preset tsan
