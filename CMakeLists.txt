@@ -58,7 +58,7 @@ if(FTAUDIT_FUZZ)  # the fuzz preset (scripts/fuzz.sh, docs/reliability.md): cove
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
-if(FTAUDIT_TSAN)  # the tsan preset (`make tsan`; not in CI: its build alone takes minutes)
+if(FTAUDIT_TSAN)  # the tsan preset (`make tsan`, the last stage of .ci/run)
   add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
   add_link_options(-fsanitize=thread)
 endif()
