@@ -19,28 +19,32 @@ id munge >/dev/null 2>&1 || skip "no munge user"
 
 rm -rf "$work"; mkdir -p "$work"
 T=$(realpath "$work")
-mkdir -p "$T/munge" "$T/state" "$T/spool" "$T/log" "$T/run"
+mkdir -p "$T/state" "$T/spool" "$T/log" "$T/run"
+# munged runs as the munge user, which may not traverse the build tree (a clone under a
+# 0700 directory such as mktemp -d's): its files live in a directory of their own in /tmp.
+M=$(mktemp -d /tmp/ftaudit-munge.XXXXXX)
 pids=()
 cleanup() {
   set +e
   [[ -n "${SLURM_CONF:-}" ]] && scancel --quiet -u root 2>/dev/null
-  for f in "$T/run/slurmd.pid" "$T/run/slurmctld.pid" "$T/munge/munged.pid"; do
+  for f in "$T/run/slurmd.pid" "$T/run/slurmctld.pid" "$M/munged.pid"; do
     [[ -f "$f" ]] && kill "$(cat "$f")" 2>/dev/null
   done
   for p in "${pids[@]}"; do kill "$p" 2>/dev/null; done
   sleep 0.5
-  for f in "$T/run/slurmd.pid" "$T/run/slurmctld.pid" "$T/munge/munged.pid"; do
+  for f in "$T/run/slurmd.pid" "$T/run/slurmctld.pid" "$M/munged.pid"; do
     [[ -f "$f" ]] && kill -9 "$(cat "$f")" 2>/dev/null
   done
+  rm -rf "$M"
 }
 trap cleanup EXIT
 fail() { echo "slurm_test: FAIL: $*" >&2; for l in "$T"/log/*.log; do echo "--- $l"; tail -20 "$l"; done >&2; exit 1; }
 
-# munge: a 1 KiB key, run as the munge user with everything under $T/munge.
-dd if=/dev/urandom of="$T/munge/munge.key" bs=1024 count=1 status=none
-chown -R munge:munge "$T/munge"; chmod 700 "$T/munge"; chmod 400 "$T/munge/munge.key"
-runuser -u munge -- munged --force --key-file="$T/munge/munge.key" --socket="$T/munge/munge.socket" \
-  --pid-file="$T/munge/munged.pid" --log-file="$T/munge/munged.log" --seed-file="$T/munge/munged.seed" \
+# munge: a 1 KiB key, run as the munge user with everything under $M.
+dd if=/dev/urandom of="$M/munge.key" bs=1024 count=1 status=none
+chown -R munge:munge "$M"; chmod 700 "$M"; chmod 400 "$M/munge.key"
+runuser -u munge -- munged --force --key-file="$M/munge.key" --socket="$M/munge.socket" \
+  --pid-file="$M/munged.pid" --log-file="$M/munged.log" --seed-file="$M/munged.seed" \
   || fail "munged did not start"
 
 free_port() { python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1",0)); print(s.getsockname()[1])'; }
@@ -55,7 +59,7 @@ SlurmctldPort=$(free_port)
 SlurmdPort=$(free_port)
 AuthType=auth/munge
 CredType=cred/munge
-AuthInfo=socket=$T/munge/munge.socket
+AuthInfo=socket=$M/munge.socket
 StateSaveLocation=$T/state
 SlurmdSpoolDir=$T/spool
 SlurmctldPidFile=$T/run/slurmctld.pid
