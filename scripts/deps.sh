@@ -7,20 +7,21 @@
 #                              (headless --print-to-pdf, checked with pdftotext) need them
 #   scripts/deps.sh --chromium accepted for compatibility (chromium is always installed)
 #   scripts/deps.sh --cluster  also slurm-wlm and munge (the single-node Slurm test, label cluster)
-#   scripts/deps.sh --fuzz     also clang-14 and libclang-rt-14-dev (libFuzzer; make fuzz, scripts/fuzz.sh)
+#                              and clang-14 (its AST counts class members: scripts/class_size.py)
+#   scripts/deps.sh --fuzz     also libclang-rt-14-dev (libFuzzer; make fuzz, scripts/fuzz.sh)
 set -euo pipefail
 pkgs=(
   g++ make cmake pkg-config git python3
   libeigen3-dev libboost-dev libsundials-dev libmpfr-dev libgmp-dev
   libgtest-dev libgmock-dev librapidcheck-dev libbenchmark-dev
   nlohmann-json3-dev libcli11-dev libtomlplusplus-dev libnlopt-dev libnlopt-cxx-dev
-  gnuplot-nox chromium poppler-utils clang-format
+  gnuplot-nox chromium poppler-utils clang-format clang-14
 )
 for arg in "$@"; do
   case "$arg" in
     --chromium) ;;
     --cluster) pkgs+=(slurm-wlm munge) ;;
-    --fuzz) pkgs+=(clang-14 libclang-rt-14-dev) ;;
+    --fuzz) pkgs+=(libclang-rt-14-dev) ;;
     *) echo "deps: error: unknown argument '$arg' (allowed: --chromium, --cluster, --fuzz)" >&2; exit 2 ;;
   esac
 done

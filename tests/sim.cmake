@@ -18,9 +18,11 @@ ftaudit_gtest(sim_test
     ${CMAKE_CURRENT_SOURCE_DIR}/sim/run_failure_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/sim/point_check_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/sim/summary_io_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/sim/summary_n_io_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/solvers/plant_solver_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/solvers/radau5_scalar_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/solvers/sundials_codes_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/solvers/sundials_context_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/observer/piecewise_poly_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/observer/observer_track_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/observer/reference_cache_test.cpp
@@ -42,6 +44,13 @@ add_test(NAME architecture_includes_point_down_the_layers_without_cycles
          COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/architecture.py --check)
 add_test(NAME architecture_check_rejects_an_upward_include_a_cycle_and_a_long_file
          COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/architecture.py --self-test)
+# No class with more than 15 data members (scripts/class_size.py, from clang's AST; plain
+# records such as Summary are listed, not bound); the twin: a class of 16 must be rejected.
+add_test(NAME classes_have_at_most_15_data_members
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/class_size.py --check)
+add_test(NAME class_size_check_rejects_a_class_of_16_members
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/class_size.py --self-test)
+set_tests_properties(class_size_check_rejects_a_class_of_16_members PROPERTIES WILL_FAIL TRUE)
 # Numbers in docs come from runs (scripts/docs_tables.py): the doc's generated blocks equal what
 # the build gives; the twin moves one run and must be caught.
 add_test(NAME docs_tables_hold_the_numbers_the_build_gives

@@ -49,6 +49,21 @@ struct Trigger {
   static double condition(double varpi, double u, Thresholds th) {
     return std::fabs(varpi - u) - (th.rho * std::fabs(u) + th.h);
   }
+
+  /// What the trigger sees at one instant: the thresholds, varpi and the condition.
+  struct Decision {
+    Thresholds th;
+    double varpi, cond;
+  };
+  /// The trigger at the last error e (e2 for n = 2, e_n for order n), its derivative e_dot
+  /// under the held u, the virtual control u_bar and u: Delta(e) = d|e|/dt, the thresholds of
+  /// eqs. 48-49, varpi (eq. 47) and the event condition (>= 0 fires).
+  Decision decide(double e, double e_dot, double ubar, double u) const {
+    const double delta = e > 0.0 ? e_dot : (e < 0.0 ? -e_dot : 0.0);
+    const Thresholds th = thresholds(e, delta);
+    const double vp = varpi(e, ubar, th.rho);
+    return {th, vp, condition(vp, u, th)};
+  }
 };
 
 }  // namespace ftaudit::sim

@@ -10,6 +10,8 @@
 // alpha_1' = d/dt alpha_1(x1(t), t) along x1' = f1 + g1 x2 (controller's model) is
 // computed exactly by forward-mode AD (src/core/dual.hpp).
 // The finite-time design (Design::finite_time) drops the w-terms (k12 = k22 = 0).
+#include <cstddef>
+
 #include "src/control/barrier.hpp"
 #include "src/control/sigpow.hpp"
 #include "src/core/dual.hpp"
@@ -19,6 +21,7 @@
 namespace ftaudit::sim {
 
 struct VirtualLaw {
+  static constexpr std::size_t kN = 2;  // the order of the plant these laws serve
   Plant model;
   Reference ref;
   Barrier b1, b2;
@@ -28,6 +31,9 @@ struct VirtualLaw {
   double cross_sign = -1.0;  // -1: the reconstruction; +1: mutated twin
   // (2r-1)/(2r) and 1/(2r), computed once by from() (the same divisions as in the formulas)
   double young_c = 0.5, inv_2r = 0.5;
+
+  /// The barrier of step k + 1 (k = 0: e1, k = 1: e2).
+  const Barrier& barrier(std::size_t k) const { return k == 0 ? b1 : b2; }
 
   /// The laws of the controller's model plant with reference, barriers and gains.
   static VirtualLaw from(const Plant& model, const ReferenceParams& ref, const BarrierParams& b,

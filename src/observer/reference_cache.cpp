@@ -3,7 +3,7 @@
 
 #include <utility>
 
-#include <sundials/sundials_context.h>
+#include "src/solvers/sundials_context.hpp"
 
 namespace ftaudit::sim {
 
@@ -31,12 +31,8 @@ ObserverReferenceKey ObserverReferenceKey::of(const Observer& obs, const Plant& 
 namespace {
 // The reference's own SUNContext lives as long as the track.
 struct OwnedReference {
-  SUNContext ctx = nullptr;
+  SundialsContext ctx;  // outlives track (declared first)
   std::unique_ptr<ObserverTrack> track;
-  ~OwnedReference() {
-    track.reset();
-    if (ctx) SUNContext_Free(&ctx);
-  }
 };
 }  // namespace
 
@@ -44,7 +40,7 @@ std::shared_ptr<const ObserverTrack> ObserverReferenceCache::build(const Observe
                                                                    double atol, double t_end, long max_steps,
                                                                    ObserverSolver solver) {
   auto owner = std::make_shared<OwnedReference>();
-  if (SUNContext_Create(nullptr, &owner->ctx) != 0) return nullptr;
+  if (!owner->ctx.ok()) return nullptr;
   // d~(0) = 0: d_hat(0) = d(0)
   ObserverTrack::Settings s{.dhat0 = truth.d(0.0),
                             .rtol = rtol,
@@ -52,7 +48,7 @@ std::shared_ptr<const ObserverTrack> ObserverReferenceCache::build(const Observe
                             .t_end = t_end,
                             .max_steps = max_steps,
                             .tuning = {.solver = solver}};
-  owner->track = std::make_unique<ObserverTrack>(owner->ctx, obs, truth, s);
+  owner->track = std::make_unique<ObserverTrack>(owner->ctx.get(), obs, truth, s);
   if (!owner->track->ensure(t_end)) return nullptr;
   owner->track->release_solver();
   const ObserverTrack* p = owner->track.get();

@@ -141,8 +141,7 @@ bool AdaptiveDriver::act_on_root(double tr, double* ys, DriverStats& stats) {
     loop_.observe(p_, yf.data(), false);
     loop_.failure().barrier_hit();
     char buf[200];
-    std::snprintf(buf, sizeof buf, "%s reached the barrier (e1 = %.17g, e2 = %.17g)", found[0] ? "e1" : "e2", p_.e1,
-                  p_.e2);
+    std::snprintf(buf, sizeof buf, "%s reached the barrier (%s)", found[0] ? "e1" : "e2", errors_text(p_).c_str());
     loop_.failure().fail(RunStatus::non_finite, buf, tr, yf.data(), sys_.full_n());
     return false;
   }

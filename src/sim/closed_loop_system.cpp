@@ -106,14 +106,13 @@ bool ClosedLoopSystem::roots(double t, const double* yi, double* g) {
     return true;
   }
   const Point& p = point(t, y);
-  g[0] = law.b1.margin(p.e1);
-  g[1] = law.b2.margin(p.e2);
+  for (std::size_t k = 0; k < Point::kN; ++k) g[k] = law.barrier(k).margin(p.e[k]);
   if (nroots_ == 3) g[2] = p.cond;
   if (!std::isfinite(g[0])) g[0] = -1.0;
   if (!std::isfinite(g[1])) g[1] = -1.0;
   if (nroots_ == 3 && std::isnan(g[2])) g[2] = 1.0;
   if (switches_) {  // where the thresholds, hence g[2], may jump (PlantSolverSettings::switches)
-    const auto w = m_.trig.switches(p.e2, p.e2dot);
+    const auto w = m_.trig.switches(p.e[Point::kN - 1], p.en_dot);
     std::copy(w.begin(), w.end(), g + 3);
   }
   return true;

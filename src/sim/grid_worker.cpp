@@ -2,16 +2,14 @@
 
 #include <cmath>
 
+#include "src/solvers/sundials_context.hpp"
+
 namespace ftaudit::sim {
 
 struct GridWorker::Feed final : ObserverTrack::Feed {
-  SUNContext ctx = nullptr;
+  SundialsContext ctx;                 // outlives src (declared first)
   std::unique_ptr<ObserverTrack> src;  // the integrating track (the worker's)
   SpscRing<ObserverTrack::StepRecord> ring{256};
-  ~Feed() override {
-    src.reset();
-    if (ctx) SUNContext_Free(&ctx);
-  }
   ObserverTrack::StepRecord next() override {
     const ObserverTrack::StepRecord rec = ring.front();
     ring.pop();
@@ -53,12 +51,10 @@ void GridWorker::start(ObserverTrack* track) {
     // The FTDO on the worker too: an identical track integrates there and hands its steps
     // over; the loop's track takes them as it needs them (ObserverTrack::feed_from).
     auto f = std::make_unique<Feed>();
-    if (SUNContext_Create(nullptr, &f->ctx) == 0) {
-      f->src = make_track_(f->ctx);  // constructed as the loop's track was
+    if (f->ctx.ok()) {
+      f->src = make_track_(f->ctx.get());  // constructed as the loop's track was
       track->feed_from(f.get());
       feed_ = std::move(f);
-    } else {
-      f->ctx = nullptr;
     }
   }
   lease_.emplace();

@@ -2,7 +2,11 @@
 // The controller at one instant (t, state, held u): the virtual laws (eqs. 32, 55), the
 // adaptive thresholds (eqs. 48-49), varpi (eq. 47) and the event condition
 // |varpi - u| - (rho |u| + h) (>= 0 fires), with the true disturbance d(t).
+#include <array>
+#include <cstddef>
+#include <cstdio>
 #include <limits>
+#include <string>
 
 #include "src/control/trigger.hpp"
 #include "src/control/virtual_law.hpp"
@@ -11,11 +15,30 @@
 
 namespace ftaudit::sim {
 
-/// Everything the controller and the metrics see at one instant.
+/// Everything the controller and the metrics see at one instant, per step i = 1..n at index
+/// i - 1 (n = kN).
 struct Point {
-  double t, x1, x2, dhat, d, xd, e1, e2, e2dot, Omega1, Omega2, alpha1, alpha1_dot, ubar, rho, h, varpi, cond;
+  static constexpr std::size_t kN = VirtualLaw::kN;
+  double t;
+  std::array<double, kN> x;                     // x_1..x_n
+  double dhat, d, xd;                           // d_hat, the true d(t), x_d(t)
+  std::array<double, kN> e, Omega;              // e_i (eq. 26), Omega_i (eq. 31)
+  std::array<double, kN - 1> alpha, alpha_dot;  // alpha_i, alpha_i' (i = 1..n-1)
+  double en_dot;                                // e_n' under the held u (the trigger's Delta)
+  double ubar, rho, h, varpi, cond;             // eq. 55, eqs. 48-49, eq. 47, the event condition
   VirtualLaw::Eval E;
 };
+
+/// "e1 = ..., e2 = ..." (every error, lossless), for failure messages.
+inline std::string errors_text(const Point& p) {
+  std::string s;
+  char buf[48];
+  for (std::size_t k = 0; k < Point::kN; ++k) {
+    std::snprintf(buf, sizeof buf, "%se%zu = %.17g", k ? ", " : "", k + 1, p.e[k]);
+    s += buf;
+  }
+  return s;
+}
 
 /// The Point at (t, y) under u, with the last Point and the last sines and cosines
 /// remembered. One per thread that evaluates points; the memo only saves work, it never
@@ -43,7 +66,7 @@ class PointEval {
   /// y: the full state (x1, x2, d_hat[, z]). The Point is the remembered one, valid until the
   /// next call (callers that keep it copy it). Identical arguments give the remembered Point.
   const Point& at(double t, const double* y, double u) const {
-    const bool same_state = memo_ok_ && t == memo_.t && y[0] == memo_.x1 && y[1] == memo_.x2 && y[2] == memo_.dhat;
+    const bool same_state = memo_ok_ && t == memo_.t && y[0] == memo_.x[0] && y[1] == memo_.x[1] && y[2] == memo_.dhat;
     if (same_state && u == memo_u_) return memo_;
     compute(memo_, same_state, t, y, u);
     memo_u_ = u;
@@ -56,30 +79,26 @@ class PointEval {
   /// changed) p.E is kept and only the thresholds and the condition are computed again.
   void compute(Point& p, bool keep_law, double t, const double* y, double u) const {
     p.t = t;
-    p.x1 = y[0];
-    p.x2 = y[1];
+    p.x = {y[0], y[1]};
     p.dhat = y[2];
     const TrigPoint& q = trig_at(t, y[0], y[1]);
     if (!keep_law) p.E = law_.eval(y[0], y[1], y[2], q.wt, q.x1, q.x2);
     const auto& E = p.E;
     p.d = d_at(t, y[0], y[1]);
     p.xd = E.xd;
-    p.e1 = E.e1;
-    p.e2 = E.e2;
-    p.Omega1 = E.Omega1;
-    p.Omega2 = E.Omega2;
-    p.alpha1 = E.alpha1;
-    p.alpha1_dot = E.alpha1_dot;
+    p.e = {E.e1, E.e2};
+    p.Omega = {E.Omega1, E.Omega2};
+    p.alpha = {E.alpha1};
+    p.alpha_dot = {E.alpha1_dot};
     p.ubar = E.ubar;
     // Delta(e2) = d|e2|/dt from measured signals (d_hat for d).
     const double e2dot = E.f2 + E.g2 * u + p.dhat - E.alpha1_dot;
-    p.e2dot = e2dot;
-    const double delta = (E.e2 > 0.0 ? e2dot : (E.e2 < 0.0 ? -e2dot : 0.0));
-    const Thresholds th = trig_.thresholds(E.e2, delta);
-    p.rho = th.rho;
-    p.h = th.h;
-    p.varpi = trig_.varpi(E.e2, E.ubar, th.rho);
-    p.cond = Trigger::condition(p.varpi, u, th);
+    p.en_dot = e2dot;
+    const Trigger::Decision D = trig_.decide(E.e2, e2dot, E.ubar, u);
+    p.rho = D.th.rho;
+    p.h = D.th.h;
+    p.varpi = D.varpi;
+    p.cond = D.cond;
   }
 
   const VirtualLaw& law_;

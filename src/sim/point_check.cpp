@@ -10,14 +10,13 @@ std::optional<Unusable> PointCheck::unusable(const double* y, int n, const Point
   for (int i = 0; i < n; ++i)
     if (!std::isfinite(y[i])) return Unusable{"non-finite state", false};
   char buf[200];
-  if (!b1_.inside(p.e1) || !b2_.inside(p.e2)) {
-    std::snprintf(buf, sizeof buf, "state reached the barrier (e1 = %.17g, e2 = %.17g): Omega, V undefined", p.e1,
-                  p.e2);
-    return Unusable{buf, true};
-  }
-  if (!std::isfinite(p.varpi) || !std::isfinite(p.ubar) || !std::isfinite(p.alpha1_dot)) {
-    std::snprintf(buf, sizeof buf, "non-finite control (alpha1' = %g, u_bar = %g, varpi = %g, e1 = %g)", p.alpha1_dot,
-                  p.ubar, p.varpi, p.e1);
+  for (std::size_t k = 0; k < Point::kN; ++k)
+    if (!barriers_[k].inside(p.e[k]))
+      return Unusable{"state reached the barrier (" + errors_text(p) + "): Omega, V undefined", true};
+  const double a_dot = p.alpha_dot[Point::kN - 2];  // alpha_{n-1}', inside u_bar
+  if (!std::isfinite(p.varpi) || !std::isfinite(p.ubar) || !std::isfinite(a_dot)) {
+    std::snprintf(buf, sizeof buf, "non-finite control (alpha%zu' = %g, u_bar = %g, varpi = %g, e1 = %g)",
+                  Point::kN - 1, a_dot, p.ubar, p.varpi, p.e[0]);
     return Unusable{buf, false};
   }
   return std::nullopt;

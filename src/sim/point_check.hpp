@@ -2,6 +2,8 @@
 // When a Point cannot be used and the run must stop there: a non-finite state, a state on or
 // beyond a barrier (-ka_i < e_i < kb_i fails: Omega_i and V_i of eqs. 28-31 are undefined) or
 // a non-finite control (alpha_1', u_bar, varpi). A mutated twin derives from PointCheck.
+#include <array>
+#include <cstddef>
 #include <optional>
 #include <string>
 
@@ -17,13 +19,15 @@ struct Unusable {
 
 class PointCheck {
  public:
-  explicit PointCheck(const VirtualLaw& law) : b1_(law.b1), b2_(law.b2) {}
+  explicit PointCheck(const VirtualLaw& law) {
+    for (std::size_t k = 0; k < Point::kN; ++k) barriers_[k] = law.barrier(k);
+  }
   virtual ~PointCheck() = default;
   /// Why p (at the full state y of n values; grid: an output-grid point) cannot be used.
   virtual std::optional<Unusable> unusable(const double* y, int n, const Point& p, bool grid) const;
 
  private:
-  Barrier b1_, b2_;
+  std::array<Barrier, Point::kN> barriers_{};  // of steps 1..n
 };
 
 }  // namespace ftaudit::sim

@@ -50,10 +50,10 @@ double RunMetrics::true_x2dot(const Point& p, const double* y, double u) const {
 }
 
 void RunMetrics::record(const Point& p, const double* y, double u, long ne, bool record) {
-  const double ae1 = std::fabs(p.e1), ae2 = std::fabs(p.e2);
+  const double ae1 = std::fabs(p.e[0]), ae2 = std::fabs(p.e[1]);
   sum_.max_abs_e1 = std::max(sum_.max_abs_e1, ae1);
   sum_.max_abs_e2 = std::max(sum_.max_abs_e2, ae2);
-  const double m1 = law_.b1.margin(p.e1), m2 = law_.b2.margin(p.e2);
+  const double m1 = law_.barrier(0).margin(p.e[0]), m2 = law_.barrier(1).margin(p.e[1]);
   if (pts_.t.empty() || m1 < sum_.margin_e1) {
     sum_.margin_e1 = m1;
     sum_.t_margin_e1 = p.t;
@@ -70,10 +70,10 @@ void RunMetrics::record(const Point& p, const double* y, double u, long ne, bool
   {
     const double e1dot = x1dot - p.E.xd_dot;
     const E1Sign& q = prev_e1_;
-    if (!pts_.t.empty() && p.t > q.t && ((p.e1 > 0.0 && q.e1 < 0.0) || (p.e1 < 0.0 && q.e1 > 0.0)) &&
+    if (!pts_.t.empty() && p.t > q.t && ((p.e[0] > 0.0 && q.e1 < 0.0) || (p.e[0] < 0.0 && q.e1 > 0.0)) &&
         std::fabs(e1dot) >= 1e-6 && std::fabs(q.e1dot) >= 1e-6 && (e1dot > 0.0) == (q.e1dot > 0.0))
       ++sum_.e1_transversal_crossings;
-    prev_e1_ = {p.e1, e1dot, p.t};
+    prev_e1_ = {p.e[0], e1dot, p.t};
   }
   pts_.t.push_back(p.t);
   pts_.abs_e1.push_back(ae1);
@@ -91,16 +91,16 @@ void RunMetrics::record(const Point& p, const double* y, double u, long ne, bool
   if (record) {
     auto& tr = traj_;
     tr.t.push_back(p.t);
-    tr.x1.push_back(p.x1);
-    tr.x2.push_back(p.x2);
+    tr.x1.push_back(p.x[0]);
+    tr.x2.push_back(p.x[1]);
     tr.xd.push_back(p.xd);
-    tr.e1.push_back(p.e1);
-    tr.e2.push_back(p.e2);
+    tr.e1.push_back(p.e[0]);
+    tr.e2.push_back(p.e[1]);
     tr.d.push_back(p.d);
     tr.dhat.push_back(p.dhat);
     tr.u.push_back(u);
     tr.varpi.push_back(p.varpi);
-    tr.V.push_back(law_.b1.V(p.e1) + law_.b2.V(p.e2));
+    tr.V.push_back(law_.barrier(0).V(p.e[0]) + law_.barrier(1).V(p.e[1]));
   }
 }
 

@@ -4,14 +4,13 @@
 #include <memory>
 #include <optional>
 
-#include <sundials/sundials_context.h>
-
 #include "src/core/error.hpp"
 #include "src/observer/observer_track.hpp"
 #include "src/observer/reference_cache.hpp"
 #include "src/scenario/components.hpp"
 #include "src/sim/control_loop.hpp"
 #include "src/sim/grid_worker.hpp"
+#include "src/solvers/sundials_context.hpp"
 
 namespace ftaudit::sim {
 namespace {
@@ -47,19 +46,6 @@ void attach_reference(ObserverTrack& track, const Scenario& s, const RunOptions&
   if (ref) track.set_reference(std::move(ref));
 }
 
-/// The SUNDIALS context of one run.
-struct SundialsContext {
-  SUNContext ctx = nullptr;
-  SundialsContext() {
-    if (SUNContext_Create(nullptr, &ctx) != 0) ctx = nullptr;
-  }
-  ~SundialsContext() {
-    if (ctx) SUNContext_Free(&ctx);
-  }
-  SundialsContext(const SundialsContext&) = delete;
-  SundialsContext& operator=(const SundialsContext&) = delete;
-};
-
 }  // namespace
 
 RunParts standard_parts(const Scenario& s) {
@@ -91,46 +77,47 @@ RunResult simulate_attempt(const Scenario& s, const RunOptions& opt, const RunPa
   DriverStats stats;
   long track_rhs = 0, track_steps = 0;
   std::optional<double> splice_s;
-  std::unique_ptr<PointSink> sink;
-  if (fixed) {
-    sink = std::make_unique<DirectSink>(sys, check, failure, std::move(metrics));
-    ControlLoop loop(s, sys, updates, failure, check, *sink);
-    stats.plant_solver = "fixed-step";
-    run_fixed_step(loop, opt.record_trajectory, stats);
-  } else {
-    SundialsContext ctx;
-    if (!ctx.ctx) {
+  // The SUNDIALS context (adaptive monitors only) and the split observer's track.
+  std::optional<SundialsContext> ctx;
+  std::unique_ptr<ObserverTrack> track;
+  if (!fixed) {
+    ctx.emplace();
+    if (!ctx->ok()) {
       const double y0[4] = {s.init.x1, s.init.x2, s.init.dhat, 0.0};
       failure.fail(RunStatus::solver_failure, "SUNContext_Create failed", 0.0, y0, n);
-      sink = std::make_unique<DirectSink>(sys, check, failure, std::move(metrics));
-    } else {
-      std::unique_ptr<ObserverTrack> track;
-      if (split) {
-        track = make_track(s, obs, truth, ctx.ctx);
-        if (s.sim.observer_splice) attach_reference(*track, s, opt, obs, truth);
-        sys.set_track(track.get());
-      }
-      if (opt.threads == 2) {
-        GridWorker::TrackFactory factory;
-        if (split && !s.sim.observer_splice) factory = [&](SUNContext c) { return make_track(s, obs, truth, c); };
-        sink = std::make_unique<GridWorker>(model, sys, check, std::move(metrics), s.sim.t_end, std::move(factory));
-      } else {
-        sink = std::make_unique<DirectSink>(sys, check, failure, std::move(metrics));
-      }
-      sink->start(track.get());
-      ControlLoop loop(s, sys, updates, failure, check, *sink);
-      PlantSolverSettings ps;
-      ps.kind = solver_kind(s, opt, split);
-      ps.rtol = s.sim.rtol;
-      ps.atol = s.sim.atol;
-      ps.max_steps = s.sim.max_steps;
-      run_adaptive(loop, ps, ctx.ctx, opt.record_trajectory, stats);
-      sink->stop();
-      if (track) {
-        track_rhs = track->rhs_evals();
-        track_steps = track->steps();
-        if (track->spliced()) splice_s = track->splice_time();
-      }
+    } else if (split) {
+      track = make_track(s, obs, truth, ctx->get());
+      if (s.sim.observer_splice) attach_reference(*track, s, opt, obs, truth);
+      sys.set_track(track.get());
+    }
+  }
+  const bool adaptive = ctx && ctx->ok();
+  // Where the points go: the grid worker (second thread) or this thread.
+  std::unique_ptr<PointSink> sink;
+  if (adaptive && opt.threads == 2) {
+    GridWorker::TrackFactory factory;
+    if (split && !s.sim.observer_splice) factory = [&](SUNContext c) { return make_track(s, obs, truth, c); };
+    sink = std::make_unique<GridWorker>(model, sys, check, std::move(metrics), s.sim.t_end, std::move(factory));
+  } else {
+    sink = std::make_unique<DirectSink>(sys, check, failure, std::move(metrics));
+  }
+  ControlLoop loop(s, sys, updates, failure, check, *sink);
+  if (fixed) {
+    stats.plant_solver = "fixed-step";
+    run_fixed_step(loop, opt.record_trajectory, stats);
+  } else if (adaptive) {
+    sink->start(track.get());
+    PlantSolverSettings ps;
+    ps.kind = solver_kind(s, opt, split);
+    ps.rtol = s.sim.rtol;
+    ps.atol = s.sim.atol;
+    ps.max_steps = s.sim.max_steps;
+    run_adaptive(loop, ps, ctx->get(), opt.record_trajectory, stats);
+    sink->stop();
+    if (track) {
+      track_rhs = track->rhs_evals();
+      track_steps = track->steps();
+      if (track->spliced()) splice_s = track->splice_time();
     }
   }
   worker_failed = sink->failed();

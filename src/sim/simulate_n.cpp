@@ -8,7 +8,6 @@
 #include <limits>
 #include <memory>
 
-#include <sundials/sundials_context.h>
 #include <boost/numeric/odeint.hpp>
 
 #include "src/control/observer.hpp"
@@ -18,6 +17,7 @@
 #include "src/observer/observer_track.hpp"
 #include "src/scenario/components.hpp"
 #include "src/sim/control_updates.hpp"
+#include "src/solvers/sundials_context.hpp"
 
 namespace ftaudit::sim {
 namespace {
@@ -131,9 +131,8 @@ bool LoopN::sample(double t, bool last) {
   const auto kn = static_cast<std::size_t>(n_ - 1);
   const double en = E.e[kn];
   const double endot = E.f[kn] + E.g[kn] * u_ + dhat - E.alpha_dot[kn - 1];
-  const double delta = en > 0.0 ? endot : (en < 0.0 ? -endot : 0.0);
-  const Thresholds th = trig_.thresholds(en, delta);
-  const double varpi = trig_.varpi(en, E.ubar, th.rho);
+  const Trigger::Decision D = trig_.decide(en, endot, E.ubar, u_);
+  const double varpi = D.varpi, cond = D.cond;
   if (!std::isfinite(varpi) || !std::isfinite(E.ubar)) {
     char buf[200];
     std::snprintf(buf, sizeof buf, "non-finite control (u_bar = %g, alpha_%d' = %g, e1 = %g)", E.ubar, n_ - 1,
@@ -151,11 +150,10 @@ bool LoopN::sample(double t, bool last) {
     const auto k = static_cast<std::size_t>(i - 1);
     S.worst_step_residual[k] = std::max(S.worst_step_residual[k], res[k]);
   }
-  const double cond = Trigger::condition(varpi, u_, th);
   const bool first = pts_.t.empty();
   if (!first && cond <= 0.0)
     S.worst_eq57_residual =
-        std::max(S.worst_eq57_residual, law_.last_step_residual(E, u_, d, dhat, s_.trigger.kappa, th.h));
+        std::max(S.worst_eq57_residual, law_.last_step_residual(E, u_, d, dhat, s_.trigger.kappa, D.th.h));
   if (!first) {
     S.min_abs_e1_at_sample = std::min(S.min_abs_e1_at_sample.value_or(HUGE_VAL), std::fabs(E.e[0]));
     if ((E.e[0] > 0.0 && pts_.prev_e1 < 0.0) || (E.e[0] < 0.0 && pts_.prev_e1 > 0.0)) ++S.e1_sign_changes;
@@ -237,8 +235,8 @@ void LoopN::run() {
   }
   const auto x0 = initial_state_n(s_);
   std::copy(x0.begin(), x0.end(), x_.begin());
-  SUNContext ctx = nullptr;
-  if (SUNContext_Create(nullptr, &ctx) != 0) {
+  const SundialsContext ctx;
+  if (!ctx.ok()) {
     fail(RunStatus::solver_failure, "SUNContext_Create failed", 0.0, x_, s_.init.dhat);
     finish();
     return;
@@ -246,7 +244,7 @@ void LoopN::run() {
   const Plant dsrc = disturbance_source(truth_);
   ObserverTrack::Tuning tuning;
   tuning.solver = s_.sim.observer_solver;
-  track_ = std::make_unique<ObserverTrack>(ctx, Observer{s_.observer}, dsrc,
+  track_ = std::make_unique<ObserverTrack>(ctx.get(), Observer{s_.observer}, dsrc,
                                            ObserverTrack::Settings{.dhat0 = s_.init.dhat,
                                                                    .rtol = s_.sim.rtol,
                                                                    .atol = s_.sim.atol,
@@ -262,8 +260,7 @@ void LoopN::run() {
     if (!advance(t, static_cast<double>(k + 1) * Ts)) break;
   }
   S.steps = steps_ + track_->steps();
-  track_.reset();
-  SUNContext_Free(&ctx);
+  track_.reset();  // before ctx
   finish();
 }
 
@@ -288,10 +285,6 @@ void LoopN::finish() {
     if (w == -HUGE_VAL) w = 0.0;
 }
 
-nlohmann::json opt(const std::optional<double>& x) {
-  return x ? nlohmann::json(*x) : nlohmann::json(nullptr);
-}
-
 }  // namespace
 
 RunResultN simulate_n(const Scenario& s, bool record) {
@@ -303,58 +296,6 @@ RunResultN simulate_n(const Scenario& s, bool record) {
   LoopN(s, r, record).run();
   r.summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
-}
-
-nlohmann::json to_json(const SummaryN& S) {
-  nlohmann::json j;
-  j["status"] = to_string(S.status);
-  j["message"] = S.message;
-  if (S.status != RunStatus::ok) {
-    j["fail_t"] = S.fail_t;
-    j["fail_state"] = S.fail_state;
-  }
-  j["n"] = S.n;
-  j["t_final"] = S.t_final;
-  j["events"] = S.events;
-  j["ttm_updates"] = S.ttm_updates;
-  j["saving_percent"] = S.saving_percent;
-  j["min_inter_event_s"] = opt(S.min_inter_event_s);
-  j["max_abs_e"] = S.max_abs_e;
-  j["margin_e"] = S.margin_e;
-  j["max_abs_alpha"] = S.max_abs_alpha;
-  j["constraints_ok"] = S.constraints_ok;
-  j["max_abs_u"] = S.max_abs_u;
-  j["max_abs_ubar"] = S.max_abs_ubar;
-  j["min_abs_e1_at_sample"] = opt(S.min_abs_e1_at_sample);
-  j["e1_sign_changes"] = S.e1_sign_changes;
-  j["band_5pct_s"] = opt(S.band_5pct_s);
-  j["band_1pct_s"] = opt(S.band_1pct_s);
-  j["band_05pct_s"] = opt(S.band_05pct_s);
-  j["observer_settling_s"] = opt(S.observer_settling_s);
-  j["worst_step_residual"] = S.worst_step_residual;
-  j["worst_eq57_residual"] = S.worst_eq57_residual;
-  j["steps"] = S.steps;
-  j["wall_s"] = S.wall_s;
-  return j;
-}
-
-void write_trajectory_csv(const TrajectoryN& tr, const std::string& path) {
-  std::FILE* f = std::fopen(path.c_str(), "w");
-  if (!f) throw CommandFailed("cannot write " + path);
-  const std::size_t n = tr.x.size();
-  std::fprintf(f, "t");
-  for (std::size_t i = 1; i <= n; ++i) std::fprintf(f, ",x%zu", i);
-  std::fprintf(f, ",x_d");
-  for (std::size_t i = 1; i <= n; ++i) std::fprintf(f, ",e%zu", i);
-  std::fprintf(f, ",d,d_hat,u\n");
-  for (std::size_t k = 0; k < tr.t.size(); ++k) {
-    std::fprintf(f, "%.17g", tr.t[k]);
-    for (std::size_t i = 0; i < n; ++i) std::fprintf(f, ",%.17g", tr.x[i][k]);
-    std::fprintf(f, ",%.17g", tr.xd[k]);
-    for (std::size_t i = 0; i < n; ++i) std::fprintf(f, ",%.17g", tr.e[i][k]);
-    std::fprintf(f, ",%.17g,%.17g,%.17g\n", tr.d[k], tr.dhat[k], k < tr.u.size() ? tr.u[k] : std::nan(""));
-  }
-  if (std::fclose(f) != 0) throw CommandFailed("cannot write " + path);
 }
 
 }  // namespace ftaudit::sim

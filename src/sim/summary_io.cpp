@@ -3,6 +3,7 @@
 
 #include "src/core/enum_names.hpp"
 #include "src/core/error.hpp"
+#include "src/sim/record_json.hpp"
 #include "src/sim/summary.hpp"
 
 namespace ftaudit::sim {
@@ -18,32 +19,8 @@ std::string to_string(RunStatus s) {
   return name_of(kRunStatusNames, s);
 }
 
-namespace {
-nlohmann::json field_json(const RunStatus& x) {
-  return to_string(x);
-}
-nlohmann::json field_json(const std::optional<double>& x) {
-  return x ? nlohmann::json(*x) : nlohmann::json(nullptr);
-}
-template <class T>
-nlohmann::json field_json(const T& x) {
-  return x;
-}
-}  // namespace
-
 nlohmann::json to_json(const Summary& S) {
-  nlohmann::json j;
-  for (const auto& f : kSummaryFields) {
-    if (f.failure_only && S.status == RunStatus::ok) continue;
-    std::visit([&](auto member) { j[f.info.name] = field_json(S.*member); }, f.member);
-  }
-  if (S.status != RunStatus::ok) {
-    // A run that stopped early has no saving over the TTM, and "constraints held" only up to
-    // the stop is no verdict: null (a violation seen before the stop stays false).
-    j["saving_percent"] = nullptr;
-    if (S.constraints_ok) j["constraints_ok"] = nullptr;
-  }
-  return j;
+  return detail::record_json(S, kSummaryFields);
 }
 
 void write_trajectory_csv(const Trajectory& tr, const std::string& path) {

@@ -112,3 +112,24 @@ TEST(Observer, LiteralFormDrivesTheErrorTowardsZeroFromBothSides) {
   EXPECT_LT(o.dhat_dot_literal(-0.3), 0.0);
   EXPECT_DOUBLE_EQ(o.dhat_dot_literal(0.25), 15.0 * (2.0 * 0.5 + 2.0 * std::pow(0.25, 1.5)));
 }
+
+// decide() is the one trigger decision of both loops (n = 2 and order n): the thresholds at
+// Delta = sign(e) e', varpi and the condition, exactly as composed from the parts.
+TEST(Trigger, DecideComposesThresholdsVarpiAndTheConditionAtTheErrorsGrowth) {
+  const Trigger tr{TriggerParams{}, 1};  // aetm
+  for (const double e : {-0.5, -0.004, 0.0, 0.004, 0.5})
+    for (const double e_dot : {-2.0, 0.0, 3.0}) {
+      const double ubar = 1.7, u = -0.4;
+      const double delta = e > 0.0 ? e_dot : (e < 0.0 ? -e_dot : 0.0);
+      const Thresholds th = tr.thresholds(e, delta);
+      const double vp = tr.varpi(e, ubar, th.rho);
+      const Trigger::Decision D = tr.decide(e, e_dot, ubar, u);
+      EXPECT_EQ(D.th.rho, th.rho);
+      EXPECT_EQ(D.th.h, th.h);
+      EXPECT_EQ(D.varpi, vp);
+      EXPECT_EQ(D.cond, Trigger::condition(vp, u, th));
+    }
+  // A shrinking error relaxes the thresholds, a growing one tightens them.
+  EXPECT_GT(tr.decide(0.5, -1.0, 1.0, 0.0).th.rho, tr.decide(0.5, 1.0, 1.0, 0.0).th.rho);
+  EXPECT_GT(tr.decide(-0.5, 1.0, 1.0, 0.0).th.rho, tr.decide(-0.5, -1.0, 1.0, 0.0).th.rho);
+}

@@ -14,8 +14,7 @@ namespace {
 Point at(double e1, double e2) {
   Point p{};
   p.t = 2.0;
-  p.e1 = e1;
-  p.e2 = e2;
+  p.e = {e1, e2};
   return p;
 }
 
