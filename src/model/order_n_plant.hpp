@@ -2,20 +2,19 @@
 // Strict-feedback plants of order n (eq. 1):
 //   x_i' = f_i(x_1..x_i) + g_i(x_1..x_i) x_{i+1}   (i < n),
 //   x_n' = f_n(x_1..x_n) + g_n(x_1..x_n) u + d(t),
-// written once, generic over the number type (double, Jet, ...). Examples:
-//  - chain (order n = 2..6, in the style of Sec. 4.1):
-//      f_1 = sin x1 + 0.1 cos x1,          g_1 = 1 + 0.3 sin x1 + 0.5 cos x1   (>= 0.417)
-//      f_i = 0.3 sin x_i + 0.2 cos x_i,    g_i = 1 + 0.2 sin x_i + 0.4 cos x_i (>= 0.552), i >= 2
-//    so that the chain of order 2 is the numerical example of Sec. 4.1;
-//  - motor_arm (n = 3): M q'' + B q' + N sin q = I, L I' + R I + K_B q' = V (MotorArmParams):
-//      x1 = q, x2 = q', x3 = I, u = V;  f1 = 0, g1 = 1;  f2 = -(N sin x1 + B x2)/M, g2 = 1/M;
-//      f3 = -(R x3 + K_B x2)/L, g3 = 1/L;
+// generic over the number type (double, Jet, ...), the f_i, g_i from src/model/example_formulas.hpp
+// (the same code as the plant of order 2). Examples:
+//  - chain (order n = 2..6, in the style of Sec. 4.1): the numerical example's f_1, g_1, and its
+//    f_2, g_2 for every step i >= 2 on x_i (g_1 >= 0.417, g_i >= 0.552), so that the chain of
+//    order 2 is the numerical example of Sec. 4.1;
+//  - motor_arm (n = 3, MotorArmParams): x1 = q, x2 = q', x3 = I, u = V;  f1 = 0, g1 = 1;
 //  - numerical and robot_arm (n = 2) as in src/model/plant.hpp (for cross-checks).
 // d(t) = a1 sin(w1 t) + a2 cos(w2 t) enters the last state (the arm of Sec. 4.2: d/J; the motor:
 // d/L, a voltage disturbance). `truth` scales f_1, g_1 by plant.f1_scale, g1_scale and f_i, g_i
 // (i >= 2) by plant.f2_scale, g2_scale (multiplicative model mismatch, 1 = none).
 #include <cmath>
 
+#include "src/model/example_formulas.hpp"
 #include "src/model/params.hpp"
 
 namespace ftaudit::sim {
@@ -60,15 +59,15 @@ struct OrderNPlant {
     switch (example) {
       case Example::robot_arm:
         if (i == 1) return T(0.0);
-        return T(-s) * (T(p.mgl) * sin(x[0]) + T(p.B) * x[1]) / T(p.J);
+        return formulas::f2_arm<T>(s, p.mgl, p.B, p.J, sin(x[0]), x[1]);
       case Example::motor_arm:
         if (i == 1) return T(0.0);
-        if (i == 2) return T(-s) * (T(p.motor.N) * sin(x[0]) + T(p.motor.B) * x[1]) / T(p.motor.M);
+        if (i == 2) return formulas::f2_arm<T>(s, p.motor.N, p.motor.B, p.motor.M, sin(x[0]), x[1]);
         return T(-s) * (T(p.motor.R) * x[2] + T(p.motor.KB) * x[1]) / T(p.motor.L);
       case Example::numerical:
       case Example::chain:
-        if (i == 1) return T(s) * (sin(x[0]) + T(0.1) * cos(x[0]));
-        return T(s) * (T(0.3) * sin(x[i - 1]) + T(0.2) * cos(x[i - 1]));
+        if (i == 1) return T(s) * formulas::f1_numerical<T>(sin(x[0]), cos(x[0]));
+        return T(s) * formulas::fi_numerical<T>(sin(x[i - 1]), cos(x[i - 1]));
     }
     return T(0.0);
   }
@@ -86,8 +85,8 @@ struct OrderNPlant {
         return T(s / (i == 2 ? p.motor.M : p.motor.L));
       case Example::numerical:
       case Example::chain:
-        if (i == 1) return T(s) * (T(1.0) + T(0.3) * sin(x[0]) + T(0.5) * cos(x[0]));
-        return T(s) * (T(1.0) + T(0.2) * sin(x[i - 1]) + T(0.4) * cos(x[i - 1]));
+        if (i == 1) return T(s) * formulas::g1_numerical<T>(sin(x[0]), cos(x[0]));
+        return T(s) * formulas::gi_numerical<T>(sin(x[i - 1]), cos(x[i - 1]));
     }
     return T(1.0);
   }

@@ -1,11 +1,8 @@
 #pragma once
 // Strict-feedback plant, n = 2 (eq. 1):
 //   x1' = f1(x1) + g1(x1) x2,   x2' = f2(x1, x2) + g2(x1, x2) u + d(t)
-// Built in:
-//  - numerical example (Sec. 4.1): f1 = sin x1 + 0.1 cos x1, g1 = 1 + 0.3 sin x1 + 0.5 cos x1,
-//    f2 = 0.3 sin x2 + 0.2 cos x2, g2 = 1 + 0.2 sin x2 + 0.4 cos x2, d = a1 sin(w1 t) + a2 cos(w2 t).
-//  - single-link arm (Sec. 4.2): J q'' + B q' + mgl sin q = u + d, i.e. f1 = 0, g1 = 1,
-//    f2 = -(mgl sin x1 + B x2)/J, g2 = 1/J and the lumped disturbance d/J.
+// Built in: the numerical example (Sec. 4.1) and the single-link arm (Sec. 4.2), their f_i, g_i
+// from src/model/example_formulas.hpp; d = a1 sin(w1 t) + a2 cos(w2 t) (the arm: d/J).
 // f1, g1 are templates so that alpha_1 can be differentiated in forward mode;
 // df1, dg1 (their x1-derivatives) and d'(t) are given in closed form.
 // `model` = what the controller believes; `truth` scales f_i, g_i by
@@ -17,6 +14,7 @@
 
 #include "src/core/dual.hpp"
 #include "src/core/vector_trig.hpp"
+#include "src/model/example_formulas.hpp"
 #include "src/model/params.hpp"
 
 namespace ftaudit::sim {
@@ -56,14 +54,14 @@ struct Plant {
     using std::cos;
     using std::sin;
     if (example == Example::robot_arm) return T(0.0);
-    return T(sf1) * (sin(x1) + T(0.1) * cos(x1));
+    return T(sf1) * formulas::f1_numerical<T>(sin(x1), cos(x1));
   }
   template <class T>
   T g1(const T& x1) const {
     using std::cos;
     using std::sin;
     if (example == Example::robot_arm) return T(sg1);
-    return T(sg1) * (T(1.0) + T(0.3) * sin(x1) + T(0.5) * cos(x1));
+    return T(sg1) * formulas::g1_numerical<T>(sin(x1), cos(x1));
   }
   double df1(double x1) const { return at_x1(x1).df1; }
   double dg1(double x1) const { return at_x1(x1).dg1; }
@@ -78,7 +76,7 @@ struct Plant {
   /// The same from q = (sin x1, cos x1).
   AtX1 at_x1(SinCos q) const {
     if (example == Example::robot_arm) return {0.0, sg1, 0.0, 0.0};
-    return {sf1 * (q.s + 0.1 * q.c), sg1 * (1.0 + 0.3 * q.s + 0.5 * q.c), sf1 * (q.c - 0.1 * q.s),
+    return {sf1 * formulas::f1_numerical(q.s, q.c), sg1 * formulas::g1_numerical(q.s, q.c), sf1 * (q.c - 0.1 * q.s),
             sg1 * (0.3 * q.c - 0.5 * q.s)};
   }
   /// f2, g2 at (x1, x2).
@@ -91,8 +89,8 @@ struct Plant {
   }
   /// The same from q1 = (sin x1, cos x1) and q2 = (sin x2, cos x2).
   AtX2 at_x2(double x2, SinCos q1, SinCos q2) const {
-    if (example == Example::robot_arm) return {-sf2 * (p.mgl * q1.s + p.B * x2) / p.J, sg2 / p.J};
-    return {sf2 * (0.3 * q2.s + 0.2 * q2.c), sg2 * (1.0 + 0.2 * q2.s + 0.4 * q2.c)};
+    if (example == Example::robot_arm) return {formulas::f2_arm(sf2, p.mgl, p.B, p.J, q1.s, x2), sg2 / p.J};
+    return {sf2 * formulas::fi_numerical(q2.s, q2.c), sg2 * formulas::gi_numerical(q2.s, q2.c)};
   }
   /// Partial derivatives of f2, g2 (for the CVODE Jacobian).
   double df2_dx1(double x1, double x2) const {

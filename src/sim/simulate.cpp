@@ -10,6 +10,7 @@
 #include "src/scenario/components.hpp"
 #include "src/sim/control_loop.hpp"
 #include "src/sim/grid_worker.hpp"
+#include "src/sim/track_setup.hpp"
 #include "src/solvers/sundials_context.hpp"
 
 namespace ftaudit::sim {
@@ -21,19 +22,6 @@ PlantSolverKind solver_kind(const Scenario& s, const RunOptions& opt, bool split
   if (s.sim.solver == Solver::dopri5) return PlantSolverKind::dopri5;
   const bool bdf = s.sim.lmm == Lmm::bdf || (s.sim.lmm == Lmm::automatic && !split);
   return bdf ? PlantSolverKind::cvode_bdf : PlantSolverKind::cvode_adams;
-}
-
-/// The split FTDO's track of s (the loop's, and the grid worker's identical one).
-std::unique_ptr<ObserverTrack> make_track(const Scenario& s, const Observer& obs, const Plant& truth, SUNContext ctx) {
-  ObserverTrack::Tuning tuning;
-  tuning.solver = s.sim.observer_solver;
-  return std::make_unique<ObserverTrack>(ctx, obs, truth,
-                                         ObserverTrack::Settings{.dhat0 = s.init.dhat,
-                                                                 .rtol = s.sim.rtol,
-                                                                 .atol = s.sim.atol,
-                                                                 .t_end = s.sim.t_end,
-                                                                 .max_steps = s.sim.max_steps,
-                                                                 .tuning = tuning});
 }
 
 /// sim.observer_splice: the shared (or a fresh) reference solution for the track.

@@ -17,6 +17,7 @@
 #include "src/observer/observer_track.hpp"
 #include "src/scenario/components.hpp"
 #include "src/sim/control_updates.hpp"
+#include "src/sim/track_setup.hpp"
 #include "src/solvers/sundials_context.hpp"
 
 namespace ftaudit::sim {
@@ -242,15 +243,7 @@ void LoopN::run() {
     return;
   }
   const Plant dsrc = disturbance_source(truth_);
-  ObserverTrack::Tuning tuning;
-  tuning.solver = s_.sim.observer_solver;
-  track_ = std::make_unique<ObserverTrack>(ctx.get(), Observer{s_.observer}, dsrc,
-                                           ObserverTrack::Settings{.dhat0 = s_.init.dhat,
-                                                                   .rtol = s_.sim.rtol,
-                                                                   .atol = s_.sim.atol,
-                                                                   .t_end = s_.sim.t_end,
-                                                                   .max_steps = s_.sim.max_steps,
-                                                                   .tuning = tuning});
+  track_ = make_track(s_, Observer{s_.observer}, dsrc, ctx.get());
   const double Ts = s_.sim.Ts, t_end = s_.sim.t_end;
   const long N = static_cast<long>(std::floor(t_end / Ts * (1 + 1e-12) + 1e-9));
   for (long k = 0; k <= N; ++k) {

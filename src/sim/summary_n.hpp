@@ -39,8 +39,8 @@ struct SummaryN {
 };
 
 using SummaryNMember =
-    std::variant<RunStatus SummaryN::*, std::string SummaryN::*, double SummaryN::*, long SummaryN::*,
-                 int SummaryN::*, bool SummaryN::*, std::optional<double> SummaryN::*, std::vector<double> SummaryN::*>;
+    std::variant<RunStatus SummaryN::*, std::string SummaryN::*, double SummaryN::*, long SummaryN::*, int SummaryN::*,
+                 bool SummaryN::*, std::optional<double> SummaryN::*, std::vector<double> SummaryN::*>;
 
 struct SummaryNField {
   FieldInfo info;

@@ -3,8 +3,11 @@
 #include "src/observer/observer_track.hpp"
 #include "src/observer/reference_cache.hpp"
 #include "src/scenario/components.hpp"
+#include "tests/observer/track_gap.hpp"
 
 #include <gtest/gtest.h>
+
+#include "src/solvers/sundials_context.hpp"
 
 #include <cmath>
 #include <memory>
@@ -21,11 +24,7 @@
 namespace {
 using namespace ftaudit::sim;
 
-struct Ctx {
-  SUNContext ctx = nullptr;
-  Ctx() { SUNContext_Create(nullptr, &ctx); }
-  ~Ctx() { SUNContext_Free(&ctx); }
-};
+using Ctx = SundialsContext;
 
 // An independent solution of d_hat' = kd phi2(d - d_hat) in the paper's variable d_hat,
 // by CVODE BDF at a much tighter tolerance (1e-12 / 1e-14).
@@ -35,9 +34,9 @@ double reference_dhat(const Scenario& s, double dhat0, double t_out) {
     Observer O;
   } u{true_plant(s), Observer{s.observer}};
   Ctx c;
-  N_Vector y = N_VNew_Serial(1, c.ctx);
+  N_Vector y = N_VNew_Serial(1, c.get());
   NV_Ith_S(y, 0) = dhat0;
-  void* mem = CVodeCreate(CV_BDF, c.ctx);
+  void* mem = CVodeCreate(CV_BDF, c.get());
   auto f = [](sunrealtype t, N_Vector yy, N_Vector yd, void* ud) {
     auto* q = static_cast<U*>(ud);
     NV_Ith_S(yd, 0) = q->O.dhat_dot_literal(q->P.d(t) - NV_Ith_S(yy, 0));
@@ -47,8 +46,8 @@ double reference_dhat(const Scenario& s, double dhat0, double t_out) {
   CVodeSetUserData(mem, &u);
   CVodeSStolerances(mem, 1e-12, 1e-14);
   CVodeSetMaxNumSteps(mem, 10000000);
-  SUNMatrix A = SUNDenseMatrix(1, 1, c.ctx);
-  SUNLinearSolver LS = SUNLinSol_Dense(y, A, c.ctx);
+  SUNMatrix A = SUNDenseMatrix(1, 1, c.get());
+  SUNLinearSolver LS = SUNLinSol_Dense(y, A, c.get());
   CVodeSetLinearSolver(mem, LS, A);
   double t = 0.0;
   CVode(mem, t_out, y, &t, CV_NORMAL);
@@ -72,7 +71,7 @@ class ObserverTrackContract : public ::testing::TestWithParam<ObserverSolver> {
 TEST_P(ObserverTrackContract, DenseOutputAgreesWithAnIndependentTightSolutionOfTheDhatEquation) {
   const Scenario s = default_scenario(Example::numerical);
   Ctx c;
-  ObserverTrack T(c.ctx, Observer{s.observer}, true_plant(s),
+  ObserverTrack T(c.get(), Observer{s.observer}, true_plant(s),
                   {.dhat0 = 0.0, .rtol = 1e-8, .atol = 1e-10, .t_end = 5.0, .max_steps = 1000000, .tuning = tuning()});
   ASSERT_TRUE(T.ensure(5.0)) << T.message();
   EXPECT_EQ(T.reached(), 5.0);
@@ -88,7 +87,7 @@ TEST_P(ObserverTrackContract, AWrongInitialValueIsDetectedByTheSameComparison) {
   // mutated twin of the test above: the track starts from d_hat(0) = 0.5, the reference from 0.
   const Scenario s = default_scenario(Example::numerical);
   Ctx c;
-  ObserverTrack T(c.ctx, Observer{s.observer}, true_plant(s),
+  ObserverTrack T(c.get(), Observer{s.observer}, true_plant(s),
                   {.dhat0 = 0.5, .rtol = 1e-8, .atol = 1e-10, .t_end = 1.0, .max_steps = 1000000, .tuning = tuning()});
   ASSERT_TRUE(T.ensure(0.01));
   EXPECT_GT(std::fabs(T.dhat(0.005) - reference_dhat(s, 0.0, 0.005)), 1e-3);
@@ -98,7 +97,7 @@ TEST_P(ObserverTrackContract, IntegratesOnDemandAndAnswersEarlierTimesFromTheSto
   const Scenario s = default_scenario(Example::numerical);
   Ctx c;
   ObserverTrack T(
-      c.ctx, Observer{s.observer}, true_plant(s),
+      c.get(), Observer{s.observer}, true_plant(s),
       {.dhat0 = -0.3, .rtol = 1e-8, .atol = 1e-10, .t_end = 20.0, .max_steps = 1000000, .tuning = tuning()});
   ASSERT_TRUE(T.ensure(1.0));
   EXPECT_GE(T.reached(), 1.0);
@@ -134,7 +133,7 @@ TEST_P(ObserverTrackContract, AFedTrackHasTheIntegratingTracksStepsCountsAndBits
   Ctx c;
   auto make = [&] {
     return std::make_unique<ObserverTrack>(
-        c.ctx, Observer{s.observer}, true_plant(s),
+        c.get(), Observer{s.observer}, true_plant(s),
         ObserverTrack::Settings{
             .dhat0 = 0.1, .rtol = 1e-8, .atol = 1e-10, .t_end = 20.0, .max_steps = 1000000, .tuning = tuning()});
   };
@@ -175,13 +174,13 @@ TEST_P(ObserverTrackContract, AFedTrackReportsTheFeedsFailureAndRefusesAReferenc
     }
     std::string failure_message() override { return "observer integration failed at t = 0.25"; }
   } failing;
-  ObserverTrack T(c.ctx, Observer{s.observer}, true_plant(s),
+  ObserverTrack T(c.get(), Observer{s.observer}, true_plant(s),
                   {.dhat0 = 0.0, .rtol = 1e-8, .atol = 1e-10, .t_end = 1.0, .max_steps = 1000, .tuning = tuning()});
   T.feed_from(&failing);
   EXPECT_FALSE(T.ensure(0.5));
   EXPECT_EQ(T.code(), -4);
   EXPECT_EQ(T.message(), "observer integration failed at t = 0.25");
-  ObserverTrack R(c.ctx, Observer{s.observer}, true_plant(s),
+  ObserverTrack R(c.get(), Observer{s.observer}, true_plant(s),
                   {.dhat0 = 0.0, .rtol = 1e-8, .atol = 1e-10, .t_end = 1.0, .max_steps = 1000, .tuning = tuning()});
   R.set_reference(
       ObserverReferenceCache::build(Observer{s.observer}, true_plant(s), 1e-8, 1e-10, 1.0, 1000, GetParam()));
@@ -191,7 +190,7 @@ TEST_P(ObserverTrackContract, AFedTrackReportsTheFeedsFailureAndRefusesAReferenc
 TEST_P(ObserverTrackContract, ReportsTooMuchWorkWithItsName) {
   const Scenario s = default_scenario(Example::numerical);
   Ctx c;
-  ObserverTrack T(c.ctx, Observer{s.observer}, true_plant(s),
+  ObserverTrack T(c.get(), Observer{s.observer}, true_plant(s),
                   {.dhat0 = 0.0, .rtol = 1e-8, .atol = 1e-10, .t_end = 20.0, .max_steps = 5, .tuning = tuning()});
   EXPECT_FALSE(T.ensure(20.0));
   const std::string name = GetParam() == ObserverSolver::cvode ? "CV_TOO_MUCH_WORK" : "RADAU5_TOO_MUCH_WORK";
@@ -206,7 +205,7 @@ TEST_P(ObserverTrackContract, ADisturbanceWithoutAnyZeroOfItsDerivativeIsFollowe
   Scenario s = default_scenario(Example::robot_arm);
   s.observer.kd = 40.0;
   Ctx c;
-  ObserverTrack T(c.ctx, Observer{s.observer}, true_plant(s),
+  ObserverTrack T(c.get(), Observer{s.observer}, true_plant(s),
                   {.dhat0 = 3.0, .rtol = 1e-8, .atol = 1e-10, .t_end = 3.0, .max_steps = 1000000, .tuning = tuning()});
   ASSERT_TRUE(T.ensure(3.0)) << T.message();
   for (double t : {0.001, 0.05, 0.3, 1.7, 3.0}) EXPECT_NEAR(T.dhat(t), reference_dhat(s, 3.0, t), 2e-7) << "t = " << t;
@@ -225,11 +224,11 @@ TEST(ObserverTrack, Radau5IsMoreAccurateThanCvodeAtTheSameToleranceWithFewerStep
   Ctx c;
   ObserverTrack::Tuning tr;
   tr.solver = ObserverSolver::radau5;
-  ObserverTrack C(c.ctx, Observer{s.observer}, true_plant(s),
+  ObserverTrack C(c.get(), Observer{s.observer}, true_plant(s),
                   {.dhat0 = 0.0, .rtol = 1e-8, .atol = 1e-10, .t_end = 5.0, .max_steps = 1000000});
-  ObserverTrack R(c.ctx, Observer{s.observer}, true_plant(s),
+  ObserverTrack R(c.get(), Observer{s.observer}, true_plant(s),
                   {.dhat0 = 0.0, .rtol = 1e-8, .atol = 1e-10, .t_end = 5.0, .max_steps = 1000000, .tuning = tr});
-  ObserverTrack ref(c.ctx, Observer{s.observer}, true_plant(s),
+  ObserverTrack ref(c.get(), Observer{s.observer}, true_plant(s),
                     {.dhat0 = 0.0, .rtol = 1e-12, .atol = 1e-14, .t_end = 5.0, .max_steps = 100000000});
   ASSERT_TRUE(C.ensure(5.0) && R.ensure(5.0) && ref.ensure(5.0));
   double ec = 0.0, er = 0.0;
@@ -249,14 +248,7 @@ using namespace ftaudit::sim;
 
 // The splice: a track handed over to the shared reference agrees with the same track
 // integrated alone, and a reference for another disturbance is never used.
-double worst_gap(const ObserverTrack& a, const ObserverTrack& b, double t_end) {
-  double worst = 0.0;
-  for (int k = 0; k <= 2000; ++k) {
-    const double t = t_end * k / 2000.0;
-    worst = std::max(worst, std::fabs(a.dhat(t) - b.dhat(t)));
-  }
-  return worst;
-}
+using ftaudit::sim::testing::worst_gap;
 
 class ObserverSpliceContract : public ::testing::TestWithParam<ObserverSolver> {};
 
@@ -271,10 +263,10 @@ TEST_P(ObserverSpliceContract, AHandedOverTrackAgreesWithTheTrackIntegratedAlone
   for (double dhat0 : {-1.0, -0.2, 0.0, 0.35, 1.0, 50.0}) {
     Ctx c;
     ObserverTrack alone(
-        c.ctx, O, P,
+        c.get(), O, P,
         {.dhat0 = dhat0, .rtol = 1e-8, .atol = 1e-10, .t_end = 20.0, .max_steps = 1000000, .tuning = tuning});
     ObserverTrack spliced(
-        c.ctx, O, P,
+        c.get(), O, P,
         {.dhat0 = dhat0, .rtol = 1e-8, .atol = 1e-10, .t_end = 20.0, .max_steps = 1000000, .tuning = tuning});
     spliced.set_reference(ref);
     ASSERT_TRUE(alone.ensure(20.0));
@@ -306,8 +298,9 @@ TEST(ObserverSplice, AReferenceForAnotherDisturbanceIsNeverUsed) {
   auto ref = ObserverReferenceCache::build(O, true_plant(wrong), 1e-8, 1e-10, 20.0, 1000000);
   ASSERT_TRUE(ref);
   Ctx c;
-  ObserverTrack alone(c.ctx, O, P, {.dhat0 = 0.3, .rtol = 1e-8, .atol = 1e-10, .t_end = 20.0, .max_steps = 1000000});
-  ObserverTrack guarded(c.ctx, O, P, {.dhat0 = 0.3, .rtol = 1e-8, .atol = 1e-10, .t_end = 20.0, .max_steps = 1000000});
+  ObserverTrack alone(c.get(), O, P, {.dhat0 = 0.3, .rtol = 1e-8, .atol = 1e-10, .t_end = 20.0, .max_steps = 1000000});
+  ObserverTrack guarded(c.get(), O, P,
+                        {.dhat0 = 0.3, .rtol = 1e-8, .atol = 1e-10, .t_end = 20.0, .max_steps = 1000000});
   guarded.set_reference(ref);
   ASSERT_TRUE(alone.ensure(20.0));
   ASSERT_TRUE(guarded.ensure(20.0));

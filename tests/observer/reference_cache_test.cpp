@@ -11,18 +11,12 @@
 
 #include "src/scenario/components.hpp"
 #include "src/scenario/scenario.hpp"
+#include "tests/observer/track_gap.hpp"
 
 namespace {
 using namespace ftaudit::sim;
 
-double worst_gap(const ObserverTrack& a, const ObserverTrack& b, double t_end) {
-  double worst = 0.0;
-  for (int k = 0; k <= 2000; ++k) {
-    const double t = t_end * k / 2000.0;
-    worst = std::max(worst, std::fabs(a.dhat(t) - b.dhat(t)));
-  }
-  return worst;
-}
+using ftaudit::sim::testing::worst_gap;
 
 TEST(ObserverReferenceCache, TheCacheGivesTheBitsAFreshBuildGives) {
   const Scenario s = default_scenario(Example::robot_arm);

@@ -5,22 +5,17 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/sim/field_table_keys.hpp"
+
 #include <set>
 #include <string>
 
 namespace sim = ftaudit::sim;
 
 namespace {
-std::set<std::string> keys_of(const nlohmann::json& j) {
-  std::set<std::string> k;
-  for (const auto& [key, value] : j.items()) k.insert(key);
-  return k;
-}
+using ftaudit::sim::testing::keys_of;
 std::set<std::string> table_names(bool with_failure_fields) {
-  std::set<std::string> k;
-  for (const auto& f : sim::summary_n_fields())
-    if (with_failure_fields || !f.failure_only) k.insert(f.info.name);
-  return k;
+  return ftaudit::sim::testing::table_names(sim::summary_n_fields(), with_failure_fields);
 }
 }  // namespace
 

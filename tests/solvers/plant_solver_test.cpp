@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "src/solvers/sundials_context.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -35,11 +37,7 @@ struct Oscillator final : OdeSystem {
   }
 };
 
-struct Ctx {
-  SUNContext ctx = nullptr;
-  Ctx() { SUNContext_Create(nullptr, &ctx); }
-  ~Ctx() { SUNContext_Free(&ctx); }
-};
+using Ctx = SundialsContext;
 
 // What the closed loop does: steps until tout lies in the last step (or a root comes
 // first), then reads the state at tout from the interpolant. Returns the last step's code;
@@ -72,7 +70,7 @@ class PlantSolverContract : public ::testing::TestWithParam<PlantSolverKind> {
     s.rtol = rtol;
     s.atol = atol;
     s.max_steps = max_steps;
-    return make_plant_solver(s, sys, c.ctx);
+    return make_plant_solver(s, sys, c.get());
   }
   Ctx c;
 };
@@ -297,7 +295,7 @@ TEST_P(PlantSolverContract, LocatesARootAtBeforeAndAfterTheJumpOfASwitchingFunct
     st.switches = 1;
     st.rtol = 1e-10;
     st.atol = 1e-12;
-    auto S = make_plant_solver(st, sys, c.ctx);
+    auto S = make_plant_solver(st, sys, c.get());
     double t = 0.0;
     const double want = kase == JumpAtASwitch::Case::jump ? 0.3 : (kase == JumpAtASwitch::Case::before ? 0.2 : 0.5);
     EXPECT_NEAR(first_root(*S, t), want, 1e-12) << "case " << static_cast<int>(kase);
@@ -322,7 +320,7 @@ TEST(Dopri5Switches, AJumpAtASwitchIsLocatedInAFewEvaluationsAndBisectedWithoutT
     st.switches = with == 1 ? 1 : 0;
     st.rtol = 1e-10;
     st.atol = 1e-12;
-    auto S = make_plant_solver(st, sys, c.ctx);
+    auto S = make_plant_solver(st, sys, c.get());
     double t = 0.0;
     troot[with] = first_root(*S, t);
     // calls while locating: those of the step that holds the root, past the step ends
