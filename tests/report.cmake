@@ -40,7 +40,7 @@ add_test(NAME report_old_zeno_rule_contradicts_theorem2_on_real_runs
          COMMAND python3 ${_rep}/test_report_real.py consistency --ftaudit $<TARGET_FILE:ftaudit> --dir ${_repdir})
 add_test(NAME report_html_renders_in_headless_chromium_with_every_figure
          COMMAND python3 ${_rep}/test_html_chromium.py --dir ${_repdir}
-                 --screenshots ${CMAKE_BINARY_DIR}/report-screenshots)
+                 --screenshots ${CMAKE_SOURCE_DIR}/docs/report-screenshots)
 
 set_tests_properties(report_quick_profile_is_generated_from_the_real_ftaudit PROPERTIES
   FIXTURES_SETUP report_quick TIMEOUT 180)
