@@ -154,6 +154,9 @@ def main():
     ap.add_argument("--in-place", action="store_true",
                     help="mutate this tree and build/ (refused with uncommitted changes to a mutated file)")
     ap.add_argument("--scratch", default=os.path.join(ROOT, "build-mutate"))
+    ap.add_argument("--no-baseline", action="store_true",
+                    help="skip step 1 (only where the whole suite, the quick report's lock test included, "
+                    "has just passed on this build: CI after make test)")
     ap.add_argument("--json", default=None)
     ap.add_argument("--write-doc", metavar="RUN_JSON", default=None)
     a = ap.parse_args()
@@ -201,10 +204,10 @@ def main():
     regex = "|".join(f"({m['tests']})" for m in chosen)
     t0 = time.time()
     print(f"mutate: {len(chosen)} of {len(mutants)} mutants; baseline build and tests in {bdir}", flush=True)
-    if build(tree, bdir, targets, log) != 0 or not tests_pass(bdir, regex, log):
+    if build(tree, bdir, targets, log) != 0 or (not a.no_baseline and not tests_pass(bdir, regex, log)):
         print(f"mutate: error: the unmutated tree fails its build or tests (see {log})", file=sys.stderr)
         return 1
-    if any(m["report"] for m in chosen):
+    if any(m["report"] for m in chosen) and not a.no_baseline:
         ok, rc = lock_holds(tree, bdir, log)
         if not ok:
             print(f"mutate: error: the unmutated tree's quick report fails --check-lock (exit {rc}; {log})",

@@ -44,6 +44,14 @@ add_test(NAME architecture_includes_point_down_the_layers_without_cycles
          COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/architecture.py --check)
 add_test(NAME architecture_check_rejects_an_upward_include_a_cycle_and_a_long_file
          COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/architecture.py --self-test)
+# The mutation run's list (tests/mutation/mutants.toml, docs/mutation.md): every mutant's snippet
+# occurs exactly once in the tree; the twin: a stale mutant must be rejected.
+add_test(NAME mutants_list_matches_the_tree
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/mutate.py --validate)
+add_test(NAME mutants_list_check_rejects_a_stale_mutant
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/mutate.py --validate
+                 --list-file ${PROJECT_SOURCE_DIR}/tests/mutation/fixtures/stale_mutant.toml)
+set_tests_properties(mutants_list_check_rejects_a_stale_mutant PROPERTIES WILL_FAIL TRUE)
 # No class with more than 15 data members (scripts/class_size.py, from clang's AST; plain
 # records such as Summary are listed, not bound); the twin: a class of 16 must be rejected.
 add_test(NAME classes_have_at_most_15_data_members
