@@ -59,6 +59,9 @@ add_test(NAME classes_have_at_most_15_data_members
 add_test(NAME class_size_check_rejects_a_class_of_16_members
          COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/class_size.py --self-test)
 set_tests_properties(class_size_check_rejects_a_class_of_16_members PROPERTIES WILL_FAIL TRUE)
+# clang parses the whole tree (~1 min): once, in the release suite (not again under ASan).
+set_tests_properties(classes_have_at_most_15_data_members class_size_check_rejects_a_class_of_16_members
+                     PROPERTIES LABELS slow)
 # Numbers in docs come from runs (scripts/docs_tables.py): the doc's generated blocks equal what
 # the build gives; the twin moves one run and must be caught.
 add_test(NAME docs_tables_hold_the_numbers_the_build_gives

@@ -49,7 +49,7 @@ class Plotter:
                           "status": "missing", "reason": reason, "runs": runs, "path": None})
 
     def plot(self, fid, title, paper_fig, runs, series, xlabel="t [s]", ylabel="",
-             logy=False, logx=False, kind="lines", xtics=None):
+             logy=False, logx=False, kind="lines", xtics=None, extra=()):
         """series: list of (label, xs, ys, style) with style one of lines, dashed,
         points, steps, boxes."""
         if not self.gnuplot:
@@ -78,6 +78,7 @@ class Plotter:
                   "points": "with points pt 7 ps 0.7", "steps": "with steps lw 1.2",
                   "boxes": "with boxes fs solid 0.6", "impulses": "with impulses lw 1"}
         lines = [
+            "reset",  # the scripts run in one gnuplot process (flush): no state from the last one
             "set encoding utf8",
             "set terminal pngcairo size 860,400 font 'DejaVu Sans,10' noenhanced",
             "set output %s" % _q(png),
@@ -93,6 +94,7 @@ class Plotter:
         if xtics:
             lines.append("set xtics (%s) rotate by -20" % ", ".join(
                 "%s %d" % (_q(lbl), i) for i, lbl in enumerate(xtics)))
+        lines.extend(extra)
         if any(st == "boxes" for _, st in blocks):
             lines.append("set boxwidth 0.9 relative")
         plots = ["%s index %d using 1:2 %s title %s" % (_q(os.path.basename(dat)), i, styles[st], _q(lbl))
@@ -436,6 +438,99 @@ def sensitivity_figures(P, sens_rows):
                [r["run"] for r in rows], s2, xlabel=label, ylabel="time [s]", xtics=xt)
 
 
+def reader_figures(P, files, summaries, paper_events):
+    """The figures a reader needs beyond the paper's: |e1| on a log scale (where convergence and
+    the differences between runs live), the first second zoomed, and an event raster."""
+    runs = [r for r in ("num_sampled", "num_cont") if r in summaries]
+    labels = {"num_sampled": "sampled (Ts = 0.01 s)", "num_cont": "continuous monitoring",
+              "arm_sampled": "robot arm, sampled", "arm_cont": "robot arm, continuous"}
+    if not runs:
+        P.missing("num_log_abs_e1", "numerical example: |e1| on a log scale", None, "no numerical run", [])
+    else:
+        try:
+            series = []
+            for r in runs:
+                t, e1 = files.table(r, "traj").column("t"), files.table(r, "traj").column("e1")
+                series.append(("|e1|, " + labels[r], t, [abs(v) for v in e1], "lines"))
+            xd = files.table(runs[0], "traj").column("x_d")
+            band = 0.005 * max(abs(v) for v in xd if math.isfinite(v))
+            t0 = files.table(runs[0], "traj").column("t")
+            series.append(("0.5 % of max|x_d|", t0, [band] * len(t0), "dashed"))
+            P.plot("num_log_abs_e1", "numerical example: |e1| on a log scale with the 0.5 % band", None, runs,
+                   series, ylabel="|e1| (log scale)", logy=True)
+        except Missing as exc:
+            P.missing("num_log_abs_e1", "numerical example: |e1| on a log scale", None, str(exc), runs)
+        try:
+            r = runs[0]
+            t = files.table(r, "traj").column("t")
+            keep = [i for i, v in enumerate(t) if v <= 1.0]
+            e1, e2 = files.table(r, "traj").column("e1"), files.table(r, "traj").column("e2")
+            P.plot("num_first_second", "numerical example, the first second: e1 and e2 (%s)" % labels[r], None, [r],
+                   [("e1", [t[i] for i in keep], [e1[i] for i in keep], "lines"),
+                    ("e2", [t[i] for i in keep], [e2[i] for i in keep], "lines")], ylabel="error")
+        except Missing as exc:
+            P.missing("num_first_second", "numerical example, the first second", None, str(exc), runs)
+    raster_runs = [r for r in ("num_sampled", "num_cont", "arm_sampled", "arm_cont") if r in summaries]
+    series = []
+    for i, r in enumerate(raster_runs):
+        try:
+            tk = files.table(r, "event").column("t_k")
+        except Missing:
+            continue
+        series.append(("%s: %d events" % (labels[r], len(tk)), tk, [i + 1] * len(tk), "points"))
+    if series:
+        note = "" if paper_events is None else "; the paper prints %s for the numerical example" % paper_events
+        P.plot("event_raster", "control updates t_k of each run (one row per run%s)" % note, None, raster_runs,
+               series, xlabel="t_k [s]", ylabel="run", extra=("set yrange [0.5:%g]" % (len(series) + 1.5),
+                                                              "set ytics 1"))
+    else:
+        P.missing("event_raster", "event raster", None, "no event tables", raster_runs)
+
+
+def tornado_figure(P, sens_rows, summaries, metric="events", example="numerical", paper_value=None):
+    """Each unstated parameter's one-at-a-time range of the trigger count (others at their
+    defaults), as horizontal bars against the default run's count and the paper's."""
+    by = {}
+    for r in sens_rows:
+        if r["example"] != example or r["status"] != "ok":
+            continue
+        v = r["metrics"].get(metric)
+        if isinstance(v, (int, float)) and math.isfinite(v):
+            by.setdefault(r["label"], []).append(v)
+    fid = "tornado_%s_%s" % (example.replace("-", "_"), metric)
+    title = "%s: %s over each unstated parameter's range (one at a time)" % (example, metric)
+    if not by or not P.gnuplot:
+        return P.missing(fid, title, None, "no sensitivity rows" if by == {} else "gnuplot is not installed", [])
+    bars = sorted(((min(v), max(v), k) for k, v in by.items()), key=lambda b: b[1] - b[0])
+    base = summaries.get("num_sampled", {}).get(metric) if example == "numerical" else None
+    dat = os.path.join(P.dir, fid + ".dat")
+    png = os.path.join(P.dir, fid + ".png")
+    gp = os.path.join(P.dir, fid + ".gp")
+    with open(dat, "w") as f:
+        for i, (lo, hi, _) in enumerate(bars):
+            f.write("%d %.10g %.10g\n" % (i, lo, hi))
+    lines = ["reset", "set encoding utf8", "set terminal pngcairo size 860,%d font 'DejaVu Sans,10' noenhanced" %
+             (160 + 28 * len(bars)), "set output %s" % _q(png), "set title %s" % _q(title),
+             "set xlabel %s" % _q(metric), "set grid x", "set key bottom right box opaque",
+             "set ytics (%s)" % ", ".join("%s %d" % (_q(k), i) for i, (_, _, k) in enumerate(bars)),
+             "set yrange [-0.7:%g]" % (len(bars) - 0.3), "set style fill solid 0.6"]
+    marks = [v for v in (base, paper_value) if isinstance(v, (int, float))]
+    lo_x, hi_x = min([b[0] for b in bars] + marks), max([b[1] for b in bars] + marks)
+    pad = 0.05 * (hi_x - lo_x or 1.0)
+    lines.append("set xrange [%g:%g]" % (lo_x - pad, hi_x + pad))  # the paper's value is always in view
+    plots = ["%s using (($2+$3)/2):1:2:3:($1-0.35):($1+0.35) with boxxyerror title 'one-at-a-time range'"
+             % _q(os.path.basename(dat))]
+    for val, lab, dt in ((base, "default run", 2), (paper_value, "paper", 3)):
+        if isinstance(val, (int, float)):
+            lines.append("set arrow from %g, graph 0 to %g, graph 1 nohead dt %d lw 1.5" % (val, val, dt))
+            plots.append("NaN title %s" % _q("%s: %g (dashed line)" % (lab, val)))
+    lines.append("plot " + ", \\\n     ".join(plots))
+    with open(gp, "w") as f:
+        f.write("\n".join(lines) + "\nunset output\n")
+    P.figs.append({"id": fid, "title": title, "paper_figure": None, "file": os.path.join("figures", fid + ".png"),
+                   "status": "pending", "reason": None, "runs": [r["run"] for r in sens_rows], "path": png, "gp": gp})
+
+
 def make_all(fig_dir, files, summaries, run_results, sens_rows, reg, note):
     P = Plotter(fig_dir, note)
     pp = reg.get("paper_params", {"ka1": 0.9, "kb1": 0.9, "ka2": 6.0, "kb2": 6.0})
@@ -445,6 +540,9 @@ def make_all(fig_dir, files, summaries, run_results, sens_rows, reg, note):
     observer_figure(P, summaries)
     tradeoff_figures(P, summaries)
     sensitivity_figures(P, sens_rows)
+    paper_events = reg.get("paper_numbers", {}).get("events")
+    reader_figures(P, files, summaries, paper_events)
+    tornado_figure(P, sens_rows, summaries, paper_value=paper_events)
     P.flush()
     for f in P.figs:
         f.pop("gp", None)
