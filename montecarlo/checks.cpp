@@ -116,157 +116,179 @@ nlohmann::json judge_independence(const std::vector<double>& size, const std::ve
   return j;
 }
 
-nlohmann::json summarize(const SweepTable& t, const SummaryOptions& opt) {
-  nlohmann::json s;
-  const std::size_t n = t.rows.size();
-  s["samples"] = n;
-  const auto replay = [&](std::uint64_t idx) {
-    return "ftaudit simulate --replay " + (opt.replay_dir.empty() ? std::string("DIR") : opt.replay_dir) + ":" +
-           std::to_string(idx);
-  };
-  // Status counts.
-  std::map<std::string, std::size_t> status;
-  for (const auto& r : t.rows) ++status[r.status];
-  s["status"] = status;
-  const std::size_t failed = n - (status.count("ok") ? status["ok"] : 0);
+namespace {
+int coord_column(const std::vector<std::string>& names, const char* name) {
+  for (std::size_t k = 0; k < names.size(); ++k)
+    if (names[k] == name) return static_cast<int>(k);
+  return -1;
+}
+}  // namespace
 
+SummaryAccumulator::SummaryAccumulator(const SweepTable& header, SummaryOptions opt) : opt_(std::move(opt)) {
+  head_.set_keys = header.set_keys;
+  head_.coord_names = header.coord_names;
+  head_.metric_names = header.metric_names;
+  c1_ = coord_column(head_.coord_names, "e1");
+  c2_ = coord_column(head_.coord_names, "e2");
+}
+
+void SummaryAccumulator::add(const SampleRecord& r) {
+  const SweepTable& t = head_;
+  ++n_;
+  ++status_[r.status];
   // 1. Constraints.
-  std::size_t violations = 0;
-  struct Worst {
-    double v = HUGE_VAL;
-    std::uint64_t idx = 0;
-    double t = std::nan("");
-    bool any = false;
-  };
-  Worst w1, w2;
-  std::vector<std::uint64_t> first_violators;
-  for (const auto& r : t.rows) {
-    const double m1 = t.metric(r, "margin_e1"), m2 = t.metric(r, "margin_e2");
-    if (!std::isnan(m1) && m1 < w1.v) w1 = {m1, r.index, t.metric(r, "t_margin_e1"), true};
-    if (!std::isnan(m2) && m2 < w2.v) w2 = {m2, r.index, t.metric(r, "t_margin_e2"), true};
-    if ((!std::isnan(m1) && m1 <= 0) || (!std::isnan(m2) && m2 <= 0)) {
-      ++violations;
-      if (first_violators.size() < 5) first_violators.push_back(r.index);
+  const double m1 = t.metric(r, "margin_e1"), m2 = t.metric(r, "margin_e2");
+  if (!std::isnan(m1) && m1 < w1_.v) w1_ = {m1, r.index, t.metric(r, "t_margin_e1"), true};
+  if (!std::isnan(m2) && m2 < w2_.v) w2_ = {m2, r.index, t.metric(r, "t_margin_e2"), true};
+  if ((!std::isnan(m1) && m1 <= 0) || (!std::isnan(m2) && m2 <= 0)) {
+    ++violations_;
+    if (first_violators_.size() < 5) first_violators_.push_back(r.index);
+  }
+  // Settling time.
+  const double v = t.metric(r, opt_.settle_metric);
+  if (std::isnan(v)) {
+    if (r.status == "ok") ++settle_undefined_;
+  } else if (!std::isfinite(v)) {
+    ++unsettled_;
+  } else {
+    st_.push_back(v);
+    if (v > smax_) smax_ = v, smax_idx_ = r.index;
+  }
+  // 2. Controller independence: (size, settling time) of the runs that ended ok.
+  if ((c1_ >= 0 || c2_ >= 0) && r.status == "ok") {
+    const double a = c1_ >= 0 ? std::abs(r.coords[static_cast<std::size_t>(c1_)]) : 0.0;
+    const double b = c2_ >= 0 ? std::abs(r.coords[static_cast<std::size_t>(c2_)]) : 0.0;
+    size_.push_back(std::hypot(a, b));
+    settle_.push_back(v);
+  }
+  // 3. Inter-event times.
+  const double m = t.metric(r, "min_inter_event_s");
+  if (!std::isnan(m)) {
+    miet_.push_back(m);
+    if (m < best_) best_ = m, best_idx_ = r.index, best_coords_ = r.coords;
+    const double bnd = t.metric(r, "iet_bound_s");
+    if (!std::isnan(bnd) && bnd > 0) {
+      ratio_.push_back(m / bnd);
+      if (m < bnd * (1 - 1e-9)) {
+        ++below_;
+        if (below_idx_.size() < 5) below_idx_.push_back(r.index);
+      }
     }
   }
-  s["violations"] = violations;
-  s["worst_margin_e1"] = w1.any ? json_number(w1.v) : nlohmann::json(nullptr);
-  s["worst_margin_e2"] = w2.any ? json_number(w2.v) : nlohmann::json(nullptr);
+  // 4. Zeno.
+  const double z = t.metric(r, "zeno");
+  if ((!std::isnan(z) && z > 0) || r.status == "zeno_guard") {
+    if (flagged_ == 0)
+      first_zeno_ = {{"index", r.index},
+                     {"t", json_number(t.metric(r, "zeno_t"))},
+                     {"x1", json_number(t.metric(r, "zeno_x1"))},
+                     {"x2", json_number(t.metric(r, "zeno_x2"))},
+                     {"status", r.status},
+                     {"replay", replay(r.index)}};
+    ++flagged_;
+  }
+}
+
+std::string SummaryAccumulator::replay(std::uint64_t idx) const {
+  return "ftaudit simulate --replay " + (opt_.replay_dir.empty() ? std::string("DIR") : opt_.replay_dir) + ":" +
+         std::to_string(idx);
+}
+
+nlohmann::json SummaryAccumulator::finish() const {
+  const SweepTable& t = head_;
+  const auto& opt = opt_;
+  nlohmann::json s;
+  const std::size_t n = n_;
+  s["samples"] = n;
+  s["status"] = status_;
+  const auto ok_it = status_.find("ok");
+  const std::size_t failed = n - (ok_it != status_.end() ? ok_it->second : 0);
+  const char* no_samples_reason = "the slice holds 0 samples: no evidence either way (not a success)";
+
+  // 1. Constraints.
+  s["violations"] = violations_;
+  s["worst_margin_e1"] = w1_.any ? json_number(w1_.v) : nlohmann::json(nullptr);
+  s["worst_margin_e2"] = w2_.any ? json_number(w2_.v) : nlohmann::json(nullptr);
   {
     nlohmann::json c;
     c["claim"] = "Theorem 2 (1): -k_a1 < e1 < k_b1 and -k_a2 < e2 < k_b2 for all t, for every admissible initial state";
-    c["verdict"] = violations > 0 ? "violated" : (failed > 0 ? "inconclusive" : "satisfied");
-    c["violations"] = violations;
+    c["verdict"] = n == 0 ? "no_samples" : violations_ > 0 ? "violated" : (failed > 0 ? "inconclusive" : "satisfied");
+    if (n == 0) c["reason"] = no_samples_reason;
+    c["violations"] = violations_;
     c["failed_runs"] = failed;
-    c["first_violating_samples"] = first_violators;
-    if (w1.any)
+    c["first_violating_samples"] = first_violators_;
+    if (w1_.any)
       c["worst_e1"] = {
-          {"margin", json_number(w1.v)}, {"index", w1.idx}, {"t", json_number(w1.t)}, {"replay", replay(w1.idx)}};
-    if (w2.any)
+          {"margin", json_number(w1_.v)}, {"index", w1_.idx}, {"t", json_number(w1_.t)}, {"replay", replay(w1_.idx)}};
+    if (w2_.any)
       c["worst_e2"] = {
-          {"margin", json_number(w2.v)}, {"index", w2.idx}, {"t", json_number(w2.t)}, {"replay", replay(w2.idx)}};
+          {"margin", json_number(w2_.v)}, {"index", w2_.idx}, {"t", json_number(w2_.t)}, {"replay", replay(w2_.idx)}};
     s["checks"]["constraints"] = c;
   }
 
   // Settling time statistics.
   {
-    std::vector<double> st;
-    std::size_t unsettled = 0;
-    double smax = -1;
-    std::uint64_t smax_idx = 0;
-    for (const auto& r : t.rows) {
-      const double v = t.metric(r, opt.settle_metric);
-      if (std::isnan(v)) continue;
-      if (!std::isfinite(v)) {
-        ++unsettled;
-        continue;
-      }
-      st.push_back(v);
-      if (v > smax) smax = v, smax_idx = r.index;
-    }
+    const auto& st = st_;
     nlohmann::json j;
     j["metric"] = opt.settle_metric;
     j["min"] = st.empty() ? nlohmann::json(nullptr) : json_number(*std::min_element(st.begin(), st.end()));
     j["median"] = json_number(median(st));
-    j["max"] = st.empty() ? nlohmann::json(nullptr) : json_number(smax);
-    j["max_index"] = st.empty() ? nlohmann::json(nullptr) : nlohmann::json(smax_idx);
-    j["unsettled"] = unsettled;
+    j["max"] = st.empty() ? nlohmann::json(nullptr) : json_number(smax_);
+    j["max_index"] = st.empty() ? nlohmann::json(nullptr) : nlohmann::json(smax_idx_);
+    j["unsettled"] = unsettled_;
+    if (settle_undefined_ > 0) {
+      j["undefined"] = settle_undefined_;
+      j["undefined_reason"] = opt.settle_undefined_reason;
+    }
     s["settling_time_s"] = j;
 
     // 2. Controller independence over the (bounded) admissible set.
-    const int c1 = [&] {
-      for (std::size_t k = 0; k < t.coord_names.size(); ++k)
-        if (t.coord_names[k] == "e1") return static_cast<int>(k);
-      return -1;
-    }();
-    const int c2 = [&] {
-      for (std::size_t k = 0; k < t.coord_names.size(); ++k)
-        if (t.coord_names[k] == "e2") return static_cast<int>(k);
-      return -1;
-    }();
-    if (c1 >= 0 || c2 >= 0) {
-      std::vector<double> size, settle;
-      for (const auto& r : t.rows) {
-        if (r.status != "ok") continue;
-        const double a = c1 >= 0 ? std::abs(r.coords[static_cast<std::size_t>(c1)]) : 0.0;
-        const double b = c2 >= 0 ? std::abs(r.coords[static_cast<std::size_t>(c2)]) : 0.0;
-        size.push_back(std::hypot(a, b));
-        settle.push_back(t.metric(r, opt.settle_metric));
-      }
+    if (c1_ >= 0 || c2_ >= 0) {
       IndependenceOptions io;
       io.bound_s = opt.t_bound_s;
       io.top_decades = 1.0;
-      auto ind = judge_independence(size, settle, io);
+      auto ind = judge_independence(size_, settle_, io);
       ind["claim"] = "Theorem 2 (1): the tracking error converges within T (eq. 68) independent of the initial state";
       ind["size"] = "s = |(e1(0), e2(0))|_2 over the sampled admissible set";
       ind["note"] =
           "the admissible set is bounded, so the supremum is finite for any convergent law; compare the "
           "trend with the finite-time baseline (--baseline) and the supremum with the corrected T (--t-bound)";
+      if (n == 0) {
+        ind["verdict"] = "no_samples";
+        ind["reason"] = no_samples_reason;
+      } else if (settle_undefined_ > 0 && st_.empty() && unsettled_ == 0) {
+        ind["verdict"] = "inconclusive";
+        ind["reason"] = "no run has a settling time: " + j["undefined_reason"].get<std::string>();
+      }
       s["checks"]["controller_independence"] = ind;
     }
   }
 
   // 3. Inter-event times.
   {
-    std::vector<double> miet, ratio;
-    double best = HUGE_VAL;
-    std::uint64_t best_idx = 0;
-    std::size_t below = 0;
-    std::vector<std::uint64_t> below_idx;
-    for (const auto& r : t.rows) {
-      const double m = t.metric(r, "min_inter_event_s");
-      if (std::isnan(m)) continue;
-      miet.push_back(m);
-      if (m < best) best = m, best_idx = r.index;
-      const double b = t.metric(r, "iet_bound_s");
-      if (!std::isnan(b) && b > 0) {
-        ratio.push_back(m / b);
-        if (m < b * (1 - 1e-9)) {
-          ++below;
-          if (below_idx.size() < 5) below_idx.push_back(r.index);
-        }
-      }
-    }
-    s["min_inter_event_s"] = miet.empty() ? nlohmann::json(nullptr) : json_number(best);
+    const auto& miet = miet_;
+    const auto& ratio = ratio_;
+    s["min_inter_event_s"] = miet.empty() ? nlohmann::json(nullptr) : json_number(best_);
     nlohmann::json c;
     c["claim"] = "eq. 70: t_{k+1} - t_k >= (rho|u| + h) / varpi_bar >= h / varpi_bar > 0";
     c["monitoring"] = opt.continuous_monitoring ? "continuous" : "sampled";
-    c["distribution"] = {{"min", miet.empty() ? nlohmann::json(nullptr) : json_number(best)},
+    c["distribution"] = {{"min", miet.empty() ? nlohmann::json(nullptr) : json_number(best_)},
                          {"p05", json_number(percentile(miet, 0.05))},
                          {"median", json_number(median(miet))},
                          {"runs", miet.size()}};
     if (!miet.empty()) {
-      c["worst"] = {{"index", best_idx}, {"replay", replay(best_idx)}};
-      for (const auto& r : t.rows)
-        if (r.index == best_idx)
-          for (std::size_t k = 0; k < t.coord_names.size(); ++k)
-            c["worst"]["coords"][t.coord_names[k]] = json_number(r.coords[k]);
+      c["worst"] = {{"index", best_idx_}, {"replay", replay(best_idx_)}};
+      for (std::size_t k = 0; k < t.coord_names.size() && k < best_coords_.size(); ++k)
+        c["worst"]["coords"][t.coord_names[k]] = json_number(best_coords_[k]);
     }
     c["ratio_to_bound"] = {
         {"min", json_number(percentile(ratio, 0.0))}, {"median", json_number(median(ratio))}, {"runs", ratio.size()}};
-    c["below_bound"] = below;
-    c["below_bound_samples"] = below_idx;
-    if (!opt.continuous_monitoring) {
+    c["below_bound"] = below_;
+    c["below_bound_samples"] = below_idx_;
+    if (n == 0) {
+      c["verdict"] = "no_samples";
+      c["reason"] = no_samples_reason;
+    } else if (!opt.continuous_monitoring) {
       c["verdict"] = "trivial";
       c["reason"] =
           "under sampled monitoring every inter-event time is a multiple of the sampling period T_s = " +
@@ -276,8 +298,8 @@ nlohmann::json summarize(const SweepTable& t, const SummaryOptions& opt) {
       c["verdict"] = "inconclusive";
       c["reason"] = "no run with two events and a finite varpi_bar estimate";
     } else {
-      c["verdict"] = below > 0 ? "bound_violated" : "bound_holds";
-      c["reason"] = below > 0
+      c["verdict"] = below_ > 0 ? "bound_violated" : "bound_holds";
+      c["reason"] = below_ > 0
                         ? "some runs have an inter-event time shorter than h_min / varpi_bar of the same run, with "
                           "varpi_bar >= max_k |u_{k+1} - u_k| / tau_k (mean value theorem), i.e. an event fired "
                           "with |e_m| < h_min: varpi jumps between events (eq. 47 with a switching rho) or the "
@@ -285,7 +307,7 @@ nlohmann::json summarize(const SweepTable& t, const SummaryOptions& opt) {
                         : "every run's minimum inter-event time is at least h_min / varpi_bar of that run (eq. 70 "
                           "holds per run; it is a positive bound only as long as varpi_bar is finite)";
     }
-    c["uniform_lower_bound_s"] = miet.empty() ? nlohmann::json(nullptr) : json_number(best);
+    c["uniform_lower_bound_s"] = miet.empty() ? nlohmann::json(nullptr) : json_number(best_);
     c["note"] =
         "eq. 70 bounds each run by h / varpi_bar, which depends on the run; the infimum over the sampled "
         "set (uniform_lower_bound_s) is what Theorem 2 (2) needs to exclude Zeno behaviour uniformly";
@@ -294,33 +316,24 @@ nlohmann::json summarize(const SweepTable& t, const SummaryOptions& opt) {
 
   // 4. Zeno.
   {
-    std::size_t flagged = 0;
-    nlohmann::json first = nullptr;
-    for (const auto& r : t.rows) {
-      const double z = t.metric(r, "zeno");
-      const bool guard = r.status == "zeno_guard";
-      if ((!std::isnan(z) && z > 0) || guard) {
-        if (flagged == 0)
-          first = {{"index", r.index},
-                   {"t", json_number(t.metric(r, "zeno_t"))},
-                   {"x1", json_number(t.metric(r, "zeno_x1"))},
-                   {"x2", json_number(t.metric(r, "zeno_x2"))},
-                   {"status", r.status},
-                   {"replay", replay(r.index)}};
-        ++flagged;
-      }
-    }
     nlohmann::json c;
     c["claim"] = "Theorem 2 (2): no Zeno phenomenon";
-    c["flagged"] = flagged;
-    c["first"] = first;
-    c["verdict"] = flagged > 0 ? "zeno_like_accumulation" : "none_detected";
+    c["flagged"] = flagged_;
+    c["first"] = first_zeno_;
+    c["verdict"] = n == 0 ? "no_samples" : flagged_ > 0 ? "zeno_like_accumulation" : "none_detected";
+    if (n == 0) c["reason"] = no_samples_reason;
     if (!opt.continuous_monitoring)
       c["note"] =
           "sampled monitoring cannot accumulate events faster than 1/T_s; Zeno detection needs --monitor continuous";
     s["checks"]["zeno"] = c;
   }
   return s;
+}
+
+nlohmann::json summarize(const SweepTable& t, const SummaryOptions& opt) {
+  SummaryAccumulator acc(t, opt);
+  for (const auto& r : t.rows) acc.add(r);
+  return acc.finish();
 }
 
 }  // namespace ftaudit::montecarlo

@@ -22,7 +22,9 @@
 //    fall in a window of length `window_s`, or the inter-event times shrink
 //    geometrically (k consecutive ratios below `ratio`), or the simulator stops
 //    on its Zeno guard. The first flagged sample's time and state are reported.
+#include <cmath>
 #include <cstdint>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -58,6 +60,56 @@ struct SummaryOptions {
   double sampling_period_s = 0.0;   ///< for the sampled-monitoring note
   std::optional<double> t_bound_s;  ///< corrected T of Theorem 2 (bounds issue), if given
   std::string replay_dir;           ///< for replay commands in the evidence
+  /// Why a run that ended ok has no settling time (NaN), reported with the count of such runs.
+  /// The simulator's model gives NaN only when max|x_d| = 0 (sim_model.hpp).
+  std::string settle_undefined_reason =
+      "the settling bands are fractions of max|x_d|, and max|x_d| = 0 (a constant zero reference: "
+      "reference.amplitude = 0), so each band is {0} and a settling time is undefined; judge convergence "
+      "by max_abs_e1 or give the reference an amplitude > 0";
+};
+
+/// The summary computed as rows arrive (in index order): counts, minima and the first
+/// offenders as they stream by; the values a percentile or the trend fit needs (settling
+/// times, (size, settling time) of the ok runs, minimum inter-event times and their ratio to
+/// the bound) in vectors of doubles, 6 per row at most; rows themselves are not kept.
+/// summarize(t) is add() of every row, then finish(): the same numbers, bit for bit.
+/// A slice with 0 samples gives the verdict no_samples (no evidence, never a success).
+class SummaryAccumulator {
+ public:
+  SummaryAccumulator(const SweepTable& header, SummaryOptions opt);
+  void add(const SampleRecord& r);
+  nlohmann::json finish() const;
+  std::uint64_t rows() const { return n_; }
+
+ private:
+  std::string replay(std::uint64_t idx) const;
+  struct Worst {
+    double v = HUGE_VAL;
+    std::uint64_t idx = 0;
+    double t = std::nan("");
+    bool any = false;
+  };
+  SweepTable head_;  ///< columns only
+  SummaryOptions opt_;
+  int c1_ = -1, c2_ = -1;
+  std::size_t n_ = 0;
+  std::map<std::string, std::size_t> status_;
+  std::size_t violations_ = 0;
+  Worst w1_, w2_;
+  std::vector<std::uint64_t> first_violators_;
+  std::vector<double> st_;
+  std::size_t unsettled_ = 0, settle_undefined_ = 0;
+  double smax_ = -1;
+  std::uint64_t smax_idx_ = 0;
+  std::vector<double> size_, settle_;
+  std::vector<double> miet_, ratio_;
+  double best_ = HUGE_VAL;
+  std::uint64_t best_idx_ = 0;
+  std::vector<double> best_coords_;
+  std::size_t below_ = 0;
+  std::vector<std::uint64_t> below_idx_;
+  std::size_t flagged_ = 0;
+  nlohmann::json first_zeno_ = nullptr;
 };
 
 /// The deterministic summary of a sweep table: statistics, checks and verdicts.

@@ -22,6 +22,7 @@
 #include "montecarlo/falsify.hpp"
 #include "montecarlo/falsify_verdict.hpp"
 #include "montecarlo/observer_sweep.hpp"
+#include "montecarlo/row_stream.hpp"
 #include "montecarlo/sim_model.hpp"
 #include "montecarlo/sweep.hpp"
 #include "src/core/cli.hpp"
@@ -171,8 +172,8 @@ ZenoOptions zeno_options(const Common& c) {
   return z;
 }
 
-nlohmann::json full_summary(const SweepTable& t, const nlohmann::json& sweep, const SummaryOptions& o) {
-  auto s = summarize(t, o);
+/// A summary with the sweep's identifying fields (seed, sampler, n, shard, model, provenance).
+nlohmann::json with_run_fields(nlohmann::json s, const nlohmann::json& sweep) {
   s["seed"] = sweep.at("seed");
   s["sampler"] = sweep.at("sampler");
   s["n"] = sweep.at("n");
@@ -260,7 +261,7 @@ void run_observer(SweepArgs& a) {
 }
 
 /// What a sweep needs to run (or to continue): built from the options, or from the
-/// directory of an interrupted sweep (--resume).
+/// directory of an interrupted or killed sweep (--resume).
 struct SweepJob {
   SweepConfig cfg;
   sim::Scenario base;
@@ -268,88 +269,120 @@ struct SweepJob {
   nlohmann::json sweep;
   std::string toml;
   bool baseline = false;
-  std::vector<SampleRecord> done;  ///< rows of an interrupted run, a prefix of the slice
 };
 
 constexpr const char* kPartial = "samples.partial.csv";
+constexpr const char* kBaselinePartial = "baseline/samples.partial.csv";
 
-[[noreturn]] void stop_interrupted(OutDir& out, const SweepJob& job, const SweepTable& rows, const std::string& dir) {
-  std::ostringstream csv;
-  write_csv(csv, rows);
-  out.write("sweep.json", job.sweep.dump(2) + "\n");
-  out.write("scenario.toml", job.toml);
-  out.write(kPartial, csv.str());
+SweepTable header_of(const Model& m, const SampleSpace& space) {
+  SweepTable t;
+  t.set_keys = m.set_keys;
+  t.metric_names = m.metric_names;
+  for (const auto& c : space.coords) t.coord_names.push_back(c.name);
+  return t;
+}
+
+[[noreturn]] void stop_interrupted(OutDir& out, const SweepJob& job, std::uint64_t rows, const std::string& dir) {
+  out.record(kPartial);
   const std::uint64_t b = job.cfg.shard.begin(job.cfg.n), e = job.cfg.shard.end(job.cfg.n);
   out.finish("interrupted", {{"baseline", job.baseline},
                              {"resume",
-                              {{"rows_done", rows.rows.size()},
+                              {{"rows_done", rows},
                                {"rows_total", e - b},
-                               {"next_index", b + rows.rows.size()},
+                               {"next_index", b + rows},
                                {"command", "ftaudit sweep --resume " + dir}}}});
   const int sig = interrupt_requested();
-  throw CommandFailed("sweep interrupted by signal " + std::to_string(sig) + " after " +
-                          std::to_string(rows.rows.size()) + " of " + std::to_string(e - b) +
-                          " samples; the rows are in " + dir + "/" + kPartial +
+  throw CommandFailed("sweep interrupted by signal " + std::to_string(sig) + " after " + std::to_string(rows) + " of " +
+                          std::to_string(e - b) + " samples; the rows are in " + dir + "/" + kPartial +
                           "; continue with: ftaudit sweep --resume " + dir,
                       static_cast<ExitCode>(128 + sig));
 }
 
-void execute_sweep(SweepJob& job, OutDir& out, const std::string& dir, int threads, bool json) {
+/// Streams the rows of cfg's slice from `from` on into DIR/rel (fresh, or appended after
+/// keep_bytes) and into acc; returns the number of rows this call evaluated.
+SweepRun stream_rows(OutDir& out, const std::string& rel, const SweepConfig& cfg, const Model& model,
+                     SummaryAccumulator& acc, bool fresh, std::uint64_t keep_bytes, const std::string& label) {
+  RowFile file(out.path() + "/" + rel, header_of(model, cfg.space), fresh, keep_bytes);
+  auto run = run_sweep(cfg, model, terminal_progress(label), [&](SampleRecord&& r) {
+    acc.add(r);
+    file.append(r);
+  });
+  file.close();
+  return run;
+}
+
+void execute_sweep(SweepJob& job, OutDir& out, const std::string& dir, int threads, bool json, bool resume) {
   job.cfg.threads = threads;
   job.cfg.stop = [] { return interrupt_requested() != 0; };
-  job.cfg.resume_from = job.cfg.shard.begin(job.cfg.n) + job.done.size();
   const Model model = make_sim_model(job.base, job.cfg.space, job.zeno);
-  auto run = run_sweep(job.cfg, model, terminal_progress("sweep"));
-  std::vector<SampleRecord> rows = std::move(job.done);
-  for (auto& r : run.table.rows) rows.push_back(std::move(r));
-  run.table.rows = std::move(rows);
-  if (run.interrupted) stop_interrupted(out, job, run.table, dir);
-  nlohmann::json s = full_summary(run.table, job.sweep, summary_options_from(job.sweep.at("model"), ""));
+  const SweepTable head = header_of(model, job.cfg.space);
+  SummaryAccumulator acc(head, summary_options_from(job.sweep.at("model"), ""));
+  const std::uint64_t b = job.cfg.shard.begin(job.cfg.n), e = job.cfg.shard.end(job.cfg.n);
+  // The configuration first, so a run killed at any later point can be resumed.
+  out.write("sweep.json", job.sweep.dump(2) + "\n");
+  out.write("scenario.toml", job.toml);
+  out.forget(kPartial);  // changes from here on; its digest is recorded when the run stops
+  out.checkpoint({{"baseline", job.baseline}});
+  TrustedRows trusted;
+  const std::string part = dir + "/" + kPartial;
+  if (resume && std::filesystem::exists(part))
+    trusted = read_trusted_rows(part, head, b, e - b, check_sim_row, [&](SampleRecord&& r) { acc.add(r); });
+  job.cfg.resume_from = b + trusted.rows;
+  auto run = stream_rows(out, kPartial, job.cfg, model, acc, trusted.bytes == 0, trusted.bytes, "sweep");
+  const std::uint64_t rows = trusted.rows + run.rows;
+  if (run.interrupted) stop_interrupted(out, job, rows, dir);
+  nlohmann::json s = with_run_fields(acc.finish(), job.sweep);
   nlohmann::json bs;
-  SweepTable btable;
   nlohmann::json bsweep = job.sweep;
   sim::Scenario ft = job.base;
-  if (job.baseline) {
+  if (job.baseline) {  // the baseline restarts on resume
     sim::set_value(ft, "control.design", "finite-time");
     bsweep["model"]["design"] = "finite-time";
     SweepConfig bcfg = job.cfg;
     bcfg.resume_from = 0;
-    auto brun = run_sweep(bcfg, make_sim_model(ft, bcfg.space, job.zeno), terminal_progress("baseline"));
-    if (brun.interrupted) stop_interrupted(out, job, run.table, dir);  // the baseline restarts on resume
-    btable = std::move(brun.table);
-    bs = full_summary(btable, bsweep, summary_options_from(bsweep.at("model"), ""));
+    const Model bmodel = make_sim_model(ft, bcfg.space, job.zeno);
+    SummaryAccumulator bacc(header_of(bmodel, bcfg.space), summary_options_from(bsweep.at("model"), ""));
+    const auto brun = stream_rows(out, kBaselinePartial, bcfg, bmodel, bacc, true, 0, "baseline");
+    if (brun.interrupted) stop_interrupted(out, job, rows, dir);
+    bs = with_run_fields(bacc.finish(), bsweep);
     s["baseline"] = {{"design", "finite-time"},
                      {"dir", "DIR/baseline"},
                      {"settling_time_s", bs["settling_time_s"]},
                      {"controller_independence", bs["checks"].value("controller_independence", nlohmann::json())}};
-  }
-  write_sweep_dir(out, "", run.table, job.sweep, job.toml);
-  if (job.baseline) {
-    write_sweep_dir(out, "baseline", btable, bsweep, sim::to_toml(ft));
+    out.write("baseline/sweep.json", bsweep.dump(2) + "\n");
+    out.write("baseline/scenario.toml", sim::to_toml(ft));
     out.write("baseline/summary.json", bs.dump(2) + "\n");
+    out.rename_into(kBaselinePartial, "baseline/samples.csv");
   }
   out.write("summary.json", s.dump(2) + "\n");
-  const nlohmann::json runinfo = {
-      {"samples", run.table.rows.size()}, {"wall_s", run.wall_s}, {"samples_per_s", run.samples_per_s()},
-      {"threads", run.threads},           {"cpu_s", run.cpu_s},   {"samples_per_cpu_s", run.samples_per_cpu_s()},
-      {"provenance", provenance_json()}};
+  const double wall_s = run.wall_s, cpu_s = run.cpu_s;
+  const nlohmann::json runinfo = {{"samples", rows},
+                                  {"wall_s", wall_s},
+                                  {"samples_per_s", run.samples_per_s()},
+                                  {"threads", run.threads},
+                                  {"cpu_s", cpu_s},
+                                  {"samples_per_cpu_s", run.samples_per_cpu_s()},
+                                  {"provenance", provenance_json()}};
   out.write("run.json", runinfo.dump(2) + "\n");
-  std::error_code ec;
-  std::filesystem::remove(std::filesystem::path(dir) / kPartial, ec);
-  out.finish("complete", {{"samples", run.table.rows.size()}, {"baseline", job.baseline}});
+  out.rename_into(kPartial, "samples.csv");
+  out.finish("complete", {{"samples", rows}, {"baseline", job.baseline}});
   s = with_dir(s, dir);
   s["samples_per_s"] = run.samples_per_s();
-  s["wall_s"] = run.wall_s;
+  s["wall_s"] = wall_s;
   s["threads"] = run.threads;
-  s["cpu_s"] = run.cpu_s;
+  s["cpu_s"] = cpu_s;
   s["samples_per_cpu_s"] = run.samples_per_cpu_s();
   emit(s, json);
 }
 
-/// The job of an interrupted sweep, rebuilt from its directory (sweep.json, scenario.toml,
-/// samples.partial.csv, all checked against manifest.json).
+/// The job of an interrupted (SIGINT/SIGTERM), killed (status still running, lock free) or
+/// failed sweep, rebuilt from its directory (sweep.json, scenario.toml, checked against
+/// manifest.json; an interrupted run's samples.partial.csv too). Its rows are read later,
+/// under the directory's lock (execute_sweep).
 SweepJob job_from_dir(const std::string& dir) {
-  const std::string want = "the directory of an interrupted sweep (manifest.json with status interrupted)";
+  const std::string want =
+      "the directory of an interrupted, killed or failed sweep (manifest.json with status interrupted, running or "
+      "failed)";
   nlohmann::json m;
   try {
     m = nlohmann::json::parse(read_text_file(dir + "/manifest.json"));
@@ -359,10 +392,17 @@ SweepJob job_from_dir(const std::string& dir) {
   const std::string status = m.value("status", std::string("?"));
   FTAUDIT_THROW_UNLESS(m.value("kind", std::string()) == "sweep", "resume", dir,
                        want + "; it holds " + m.value("describe", std::string("another run")));
-  FTAUDIT_THROW_UNLESS(status == "interrupted", "resume", dir,
-                       want + "; its status is " + status +
-                           (status == "running" ? " (killed without a chance to save: rerun it with --force)" : ""));
-  verify_manifest(dir, {"sweep.json", "scenario.toml", kPartial});
+  FTAUDIT_THROW_UNLESS(status == "interrupted" || status == "running" || status == "failed", "resume", dir,
+                       want + "; its status is " + status);
+  const auto& files = m.contains("files") && m["files"].is_object() ? m["files"] : nlohmann::json::object();
+  FTAUDIT_THROW_UNLESS(files.contains("sweep.json") && files.contains("scenario.toml"), "resume", dir,
+                       want +
+                           "; it was stopped before it saved its configuration (rerun the sweep with the same "
+                           "options, or --force)");
+  if (status == "interrupted")
+    verify_manifest(dir, {"sweep.json", "scenario.toml", kPartial});
+  else
+    verify_manifest(dir, {"sweep.json", "scenario.toml"});
   SweepJob job;
   job.sweep = nlohmann::json::parse(read_text_file(dir + "/sweep.json"));
   job.toml = read_text_file(dir + "/scenario.toml");
@@ -386,14 +426,6 @@ SweepJob job_from_dir(const std::string& dir) {
   job.zeno.max_events = model.at("zeno").at("max_events").get<std::size_t>();
   FTAUDIT_THROW_UNLESS(sweep_json(job.cfg, model) == job.sweep, dir + "/sweep.json",
                        "not reproduced by its own reading", "a sweep.json written by ftaudit sweep");
-  std::istringstream csv(read_text_file(dir + "/" + kPartial));
-  SweepTable t = read_csv(csv, dir + "/" + kPartial);
-  const std::uint64_t b = job.cfg.shard.begin(job.cfg.n), e = job.cfg.shard.end(job.cfg.n);
-  for (std::size_t k = 0; k < t.rows.size(); ++k)
-    FTAUDIT_THROW_UNLESS(t.rows[k].index == b + k && t.rows[k].index < e, dir + "/" + kPartial,
-                         "row " + std::to_string(k) + " has index " + std::to_string(t.rows[k].index),
-                         "the indices " + std::to_string(b) + ", " + std::to_string(b + 1) + ", ... in order");
-  job.done = std::move(t.rows);
   return job;
 }
 
@@ -413,7 +445,7 @@ void run_sweep_cmd(SweepArgs& a, const CLI::App& sub) {
         out_spec("sweep", job.sweep.dump(), job.toml, job.cfg.seed, describe_sweep(job.sweep, "a sweep"), false);
     spec.resume = true;
     OutDir out(a.resume, spec);
-    return execute_sweep(job, out, a.resume, a.threads, a.c.json);
+    return execute_sweep(job, out, a.resume, a.threads, a.c.json, true);
   }
   FTAUDIT_THROW_UNLESS(!a.c.out.empty(), "out", "(missing)", "an output directory: --out DIR (or --resume DIR)");
   a.t1_bound = parse_bound("t1-bound", a.t1_bound_text);
@@ -441,7 +473,7 @@ void run_sweep_cmd(SweepArgs& a, const CLI::App& sub) {
   job.baseline = a.baseline;
   OutDir out(a.c.out,
              out_spec("sweep", job.sweep.dump(), job.toml, cfg.seed, describe_sweep(job.sweep, "a sweep"), a.c.force));
-  execute_sweep(job, out, a.c.out, a.threads, a.c.json);
+  execute_sweep(job, out, a.c.out, a.threads, a.c.json, false);
 }
 
 struct MergeArgs {
@@ -452,7 +484,7 @@ struct MergeArgs {
 };
 
 void run_merge_cmd(const MergeArgs& a) {
-  auto m = merge_sweeps(a.inputs);
+  auto m = merge_sweeps(a.inputs, check_sim_row);
   for (const auto& in : a.inputs) {
     std::error_code ec;
     FTAUDIT_THROW_UNLESS(!std::filesystem::equivalent(in, a.out, ec), "out", a.out,
@@ -461,7 +493,7 @@ void run_merge_cmd(const MergeArgs& a) {
   OutDir out(a.out, out_spec("merge", m.sweep.dump(), m.scenario_toml, m.sweep.at("seed").get<std::uint64_t>(),
                              describe_sweep(m.sweep, "a merge of a sweep"), a.force));
   write_sweep_dir(out, "", m.table, m.sweep, m.scenario_toml);
-  auto s = full_summary(m.table, m.sweep, summary_options_from(m.sweep.at("model"), ""));
+  auto s = with_run_fields(summarize(m.table, summary_options_from(m.sweep.at("model"), "")), m.sweep);
   out.write("summary.json", s.dump(2) + "\n");
   out.finish("complete", {{"samples", m.table.rows.size()}, {"merged_from", a.inputs}});
   s = with_dir(s, a.out);

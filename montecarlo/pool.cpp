@@ -19,14 +19,32 @@ unsigned resolve_threads(int requested) {
   return hc == 0 ? 1U : hc;
 }
 
+namespace {
+unsigned effective_threads(std::uint64_t total, unsigned threads) {
+  return std::max(1U, std::min<unsigned>(threads, static_cast<unsigned>(std::min<std::uint64_t>(total, 4096))));
+}
+}  // namespace
+
+std::uint64_t pool_chunk(std::uint64_t begin, std::uint64_t end, unsigned threads) {
+  const std::uint64_t total = end > begin ? end - begin : 0;
+  return std::clamp<std::uint64_t>(total / (static_cast<std::uint64_t>(effective_threads(total, threads)) * 64), 1,
+                                   256);
+}
+
+std::uint64_t stream_window(std::uint64_t begin, std::uint64_t end, unsigned threads) {
+  const std::uint64_t total = end > begin ? end - begin : 0;
+  return 2 * static_cast<std::uint64_t>(effective_threads(total, threads)) * pool_chunk(begin, end, threads);
+}
+
 std::exception_ptr parallel_for_index(std::uint64_t begin, std::uint64_t end, unsigned threads,
                                       const std::function<void(std::uint64_t)>& task, const ProgressFn& progress,
-                                      const std::function<bool()>& stop, std::uint64_t* finished_end) {
+                                      const std::function<bool()>& stop, std::uint64_t* finished_end,
+                                      const std::function<bool(std::uint64_t, std::uint64_t)>& admit) {
   if (finished_end) *finished_end = end;
   if (end <= begin) return nullptr;
   const std::uint64_t total = end - begin;
-  threads = std::max(1U, std::min<unsigned>(threads, static_cast<unsigned>(std::min<std::uint64_t>(total, 4096))));
-  const std::uint64_t chunk = std::clamp<std::uint64_t>(total / (static_cast<std::uint64_t>(threads) * 64), 1, 256);
+  const std::uint64_t chunk = pool_chunk(begin, end, threads);
+  threads = effective_threads(total, threads);
   std::atomic<std::uint64_t> next{begin};
   std::atomic<std::uint64_t> done{0};
   std::mutex mu;
@@ -41,6 +59,7 @@ std::exception_ptr parallel_for_index(std::uint64_t begin, std::uint64_t end, un
       const std::uint64_t lo = next.fetch_add(chunk);
       if (lo >= end) break;
       const std::uint64_t hi = std::min(end, lo + chunk);
+      if (admit && !admit(lo, hi)) break;
       for (std::uint64_t i = lo; i < hi; ++i) {
         try {
           task(i);

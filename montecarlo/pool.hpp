@@ -9,11 +9,20 @@
 // throws, the exception of the smallest such i is rethrown after all workers
 // have stopped (also independent of the thread count).
 //
+// parallel_stream(begin, end, threads, f, sink) evaluates the same way but hands each result
+// to sink in index order as soon as it and all before it are done, through a reorder buffer
+// of stream_window() = O(threads) slots: a worker whose chunk would run more than the window
+// ahead of the next row to write waits. Memory is independent of end - begin.
+//
 // Progress: an optional callback is called from the calling thread about five
 // times per second with the number of finished samples.
+#include <algorithm>
+#include <condition_variable>
 #include <cstdint>
 #include <exception>
 #include <functional>
+#include <limits>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -32,9 +41,77 @@ std::vector<R> parallel_map(std::uint64_t begin, std::uint64_t end, unsigned thr
 /// exception of the smallest failing index (or null). With stop, no chunk is handed out
 /// once stop() is true; the chunks in flight finish, so the finished indices are exactly
 /// [begin, *finished_end) (chunks are handed out in index order).
+/// With admit, a worker calls admit(lo, hi) after taking the chunk [lo, hi) and before running it;
+/// admit may block, and a false return abandons the chunk and ends the worker.
 std::exception_ptr parallel_for_index(std::uint64_t begin, std::uint64_t end, unsigned threads,
                                       const std::function<void(std::uint64_t)>& task, const ProgressFn& progress,
-                                      const std::function<bool()>& stop = {}, std::uint64_t* finished_end = nullptr);
+                                      const std::function<bool()>& stop = {}, std::uint64_t* finished_end = nullptr,
+                                      const std::function<bool(std::uint64_t, std::uint64_t)>& admit = {});
+
+/// The chunk parallel_for_index hands out for this range and thread count, and the reorder
+/// window of parallel_stream (2 chunks per worker, at least one chunk).
+std::uint64_t pool_chunk(std::uint64_t begin, std::uint64_t end, unsigned threads);
+std::uint64_t stream_window(std::uint64_t begin, std::uint64_t end, unsigned threads);
+
+/// f(i) for i in [begin, end) on `threads` workers; sink(result) in index order (called under
+/// a lock, from the worker that completes the next row). Stops like parallel_map_until; returns
+/// the end of the finished (and sunk) prefix. If f or sink throws, the exception of the
+/// smallest failing index is rethrown once the workers stopped; the rows before it were sunk.
+template <class R>
+std::uint64_t parallel_stream(std::uint64_t begin, std::uint64_t end, unsigned threads,
+                              const std::function<R(std::uint64_t)>& f, const std::function<void(R&&)>& sink,
+                              const ProgressFn& progress = {}, const std::function<bool()>& stop = {}) {
+  if (end <= begin) return begin;
+  const std::uint64_t window = stream_window(begin, end, threads);
+  std::vector<R> slot(static_cast<std::size_t>(window));
+  std::vector<char> state(static_cast<std::size_t>(window), 0);  // 0 empty, 1 ready, 2 failed
+  std::mutex mu;
+  std::condition_variable cv;
+  std::uint64_t written = begin;
+  std::uint64_t failed_at = std::numeric_limits<std::uint64_t>::max();
+  auto at = [&](std::uint64_t i) { return static_cast<std::size_t>(i % window); };
+  auto admit = [&](std::uint64_t lo, std::uint64_t hi) {
+    std::unique_lock<std::mutex> lock(mu);
+    cv.wait(lock, [&] { return hi <= written + window || lo >= failed_at; });
+    return lo < failed_at;
+  };
+  auto fail = [&](std::uint64_t i) {
+    std::lock_guard<std::mutex> lock(mu);
+    failed_at = std::min(failed_at, i);
+    state[at(i)] = 2;
+    cv.notify_all();
+  };
+  auto task = [&](std::uint64_t i) {
+    R r;
+    try {
+      r = f(i);
+    } catch (...) {
+      fail(i);
+      throw;
+    }
+    std::lock_guard<std::mutex> lock(mu);
+    slot[at(i)] = std::move(r);
+    state[at(i)] = 1;
+    while (written < end && state[at(written)] == 1) {
+      try {
+        sink(std::move(slot[at(written)]));
+      } catch (...) {
+        failed_at = std::min(failed_at, written);
+        state[at(written)] = 2;
+        cv.notify_all();
+        throw;
+      }
+      slot[at(written)] = R{};
+      state[at(written)] = 0;
+      ++written;
+    }
+    cv.notify_all();
+  };
+  std::uint64_t k = end;
+  auto err = parallel_for_index(begin, end, threads, task, progress, stop, &k, admit);
+  if (err) std::rethrow_exception(err);
+  return written;
+}
 
 /// parallel_map that stops early when stop() becomes true: the results of [begin, k), in
 /// index order, for the finished prefix k <= end.

@@ -179,9 +179,12 @@ SampleResult metrics_of(const sim::Scenario& s, const sim::RunResult& r, const Z
   set(SimMetric::t_margin_e2, tm2);
   set(SimMetric::max_abs_e1, m.max_abs_e1);
   set(SimMetric::max_abs_e2, m.max_abs_e2);
-  set(SimMetric::band_5pct_s, opt_or(m.band_5pct_s, never));
-  set(SimMetric::band_1pct_s, opt_or(m.band_1pct_s, never));
-  set(SimMetric::band_05pct_s, opt_or(m.band_05pct_s, never));
+  // The bands are fractions of max|x_d|: with max|x_d| = 0 (reference.amplitude = 0) each
+  // band is {0} and "entered and stayed" has no meaning: undefined (NaN), not "never".
+  const bool bands_defined = m.max_abs_xd > 0;
+  set(SimMetric::band_5pct_s, bands_defined ? opt_or(m.band_5pct_s, never) : nan);
+  set(SimMetric::band_1pct_s, bands_defined ? opt_or(m.band_1pct_s, never) : nan);
+  set(SimMetric::band_05pct_s, bands_defined ? opt_or(m.band_05pct_s, never) : nan);
   set(SimMetric::observer_settling_s, opt_or(m.observer_settling_s, never));
   set(SimMetric::events, static_cast<double>(m.events));
   set(SimMetric::min_inter_event_s, opt_or(m.min_inter_event_s, nan));
@@ -288,6 +291,34 @@ Model make_sim_model(const sim::Scenario& base, const SampleSpace& space, const 
     return metrics_of(s, sim::simulate(s, o), zeno);
   };
   return m;
+}
+
+void check_sim_row(const SweepTable& header, const SampleRecord& r, const std::string& where) {
+  const std::string& st = r.status;
+  const bool known = st == "ok" || st == "solver_failure" || st == "non_finite" || st == "zeno_guard" ||
+                     (st.rfind("invalid_scenario:", 0) == 0 && st.size() > 17);
+  if (!known)
+    throw InvalidParameter(where + " status", st.substr(0, 200),
+                           "ok | solver_failure | non_finite | zeno_guard | invalid_scenario:<key>");
+  for (std::size_t k = 0; k < header.metric_names.size() && k < r.metrics.size(); ++k) {
+    const std::string& name = header.metric_names[k];
+    const double v = r.metrics[k];
+    if (std::isnan(v)) continue;  // undefined is always admissible
+    std::string allowed;
+    if (name == "events") {
+      if (!(v >= 0 && std::isfinite(v) && v == std::floor(v))) allowed = "a whole number >= 0";
+    } else if (name == "zeno") {
+      if (!(v == 0 || v == 1)) allowed = "0 or 1";
+    } else if (name == "margin_e1" || name == "margin_e2" || name == "zeno_x1" || name == "zeno_x2" ||
+               name == "worst_eq57_residual") {
+      if (!std::isfinite(v)) allowed = "a finite number or empty";
+    } else if (name.rfind("max_abs_", 0) == 0 || name.rfind("t_", 0) == 0 ||
+               (name.size() > 2 && name.compare(name.size() - 2, 2, "_s") == 0) || name == "varpi_dot_implied" ||
+               name == "min_event_jump" || name == "zeno_t") {
+      if (!(v >= 0)) allowed = "a number >= 0, inf or empty";
+    }
+    if (!allowed.empty()) throw InvalidParameter(where + " " + name, format_number(v), allowed);
+  }
 }
 
 }  // namespace ftaudit::montecarlo

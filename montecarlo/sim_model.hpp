@@ -49,6 +49,13 @@ const std::vector<std::string>& sim_metric_names();
 /// Metrics of one simulated run (see the header comment).
 SampleResult metrics_of(const sim::Scenario& s, const sim::RunResult& r, const ZenoOptions& zeno);
 
+/// The row check of a samples.csv this model wrote (merge, resume): the status is one the
+/// model gives (ok | solver_failure | non_finite | zeno_guard | invalid_scenario:<key>), and
+/// each metric lies in its domain (events a whole number >= 0, zeno 0 or 1, times and
+/// magnitudes >= 0, margins finite; empty = undefined is always admissible).
+/// A value edited within its domain is caught only by the manifest's digests.
+void check_sim_row(const SweepTable& header, const SampleRecord& r, const std::string& where);
+
 /// The Model that sweeps `space` around `base`.
 /// The sweep's defaults over an example's scenario: sampled monitoring, the restart-free
 /// dopri5 plant solver (Boost.Odeint) and the observer splice (docs/performance.md). Scenario keys, so a

@@ -37,10 +37,10 @@ std::uint64_t Shard::end(std::uint64_t n) const {
 }
 
 double SweepRun::samples_per_s() const {
-  return wall_s > 0 ? static_cast<double>(table.rows.size()) / wall_s : 0.0;
+  return wall_s > 0 ? static_cast<double>(rows) / wall_s : 0.0;
 }
 double SweepRun::samples_per_cpu_s() const {
-  return cpu_s > 0 ? static_cast<double>(table.rows.size()) / cpu_s : 0.0;
+  return cpu_s > 0 ? static_cast<double>(rows) / cpu_s : 0.0;
 }
 
 void check_sweep_config(const SweepConfig& cfg, const Model& model) {
@@ -60,7 +60,7 @@ SampleRecord make_sample(const SweepConfig& cfg, const Model& model, std::uint64
   return r;
 }
 
-SweepRun run_sweep(const SweepConfig& cfg, const Model& model, const ProgressFn& progress) {
+SweepRun run_sweep(const SweepConfig& cfg, const Model& model, const ProgressFn& progress, const RowSink& sink) {
   check_sweep_config(cfg, model);
   const Sampler sampler(cfg.sampler, cfg.space.dimension(), cfg.n, cfg.seed);
   SweepRun run;
@@ -85,12 +85,15 @@ SweepRun run_sweep(const SweepConfig& cfg, const Model& model, const ProgressFn&
     r.status = std::move(res.status);
     return r;
   };
-  if (cfg.stop) {
-    run.table.rows = parallel_map_until<SampleRecord>(b, e, run.threads, f, progress, cfg.stop);
-    run.interrupted = b + run.table.rows.size() < e;
-  } else {
-    run.table.rows = parallel_map<SampleRecord>(b, e, run.threads, f, progress);
-  }
+  const std::function<void(SampleRecord &&)> to = [&](SampleRecord&& r) {
+    ++run.rows;
+    if (sink)
+      sink(std::move(r));
+    else
+      run.table.rows.push_back(std::move(r));
+  };
+  const std::uint64_t k = parallel_stream<SampleRecord>(b, e, run.threads, f, to, progress, cfg.stop);
+  run.interrupted = k < e;
   run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   run.cpu_s = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
   return run;
@@ -133,7 +136,7 @@ void write_sweep_dir(OutDir& out, const std::string& sub, const SweepTable& tabl
   out.write(p + "sweep.json", sweep.dump(2) + "\n");
 }
 
-LoadedSweep load_sweep_dir(const std::string& dir) {
+LoadedSweep load_sweep_dir(const std::string& dir, const RowCheck& check) {
   verify_manifest(dir, {"sweep.json", "samples.csv", "scenario.toml"});
   LoadedSweep s;
   try {
@@ -142,15 +145,15 @@ LoadedSweep load_sweep_dir(const std::string& dir) {
     throw InvalidParameter(dir + "/sweep.json", e.what(), "a sweep.json written by ftaudit sweep");
   }
   std::istringstream csv(read_text_file(dir + "/samples.csv"));
-  s.table = read_csv(csv, dir + "/samples.csv");
+  s.table = read_csv(csv, dir + "/samples.csv", check);
   s.scenario_toml = read_text_file(dir + "/scenario.toml");
   return s;
 }
 
-LoadedSweep merge_sweeps(const std::vector<std::string>& dirs) {
+LoadedSweep merge_sweeps(const std::vector<std::string>& dirs, const RowCheck& check) {
   FTAUDIT_THROW_UNLESS(!dirs.empty(), "merge.inputs", 0, ">= 1 shard directory");
   std::vector<LoadedSweep> parts;
-  for (const auto& d : dirs) parts.push_back(load_sweep_dir(d));
+  for (const auto& d : dirs) parts.push_back(load_sweep_dir(d, check));
   auto strip = [](nlohmann::json j) {
     j.erase("shard");
     return j;

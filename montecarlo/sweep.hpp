@@ -3,7 +3,8 @@
 // overrides and evaluated by a thread-safe Model, in parallel, sharded, merged.
 //
 // Determinism contract: row i depends only on (sampler, seed, n, space, model,
-// i). parallel_map writes rows in index order, so samples.csv is byte-identical
+// i). parallel_stream hands rows over in index order as they complete (a reorder
+// window of O(threads) rows; memory does not grow with n), so samples.csv is byte-identical
 // for any thread count; shard k of N covers indices [floor(k n / N),
 // floor((k+1) n / N)), and merging the N shard directories (concatenating their
 // rows in index order, then recomputing the summary from the rows, which
@@ -70,7 +71,8 @@ struct SweepConfig {
 };
 
 struct SweepRun {
-  SweepTable table;
+  SweepTable table;        ///< the header; the rows too unless run_sweep streamed them to a sink
+  std::uint64_t rows = 0;  ///< rows evaluated by this run
   double wall_s = 0.0;
   double cpu_s = 0.0;  ///< process CPU time (all threads) during the sweep
   unsigned threads = 1;
@@ -84,8 +86,11 @@ struct SweepRun {
 /// it too, the CLI before it takes the output directory.
 void check_sweep_config(const SweepConfig& cfg, const Model& model);
 
-/// Runs the shard's slice of the sweep. Throws InvalidParameter on bad config.
-SweepRun run_sweep(const SweepConfig& cfg, const Model& model, const ProgressFn& progress = {});
+/// Runs the shard's slice of the sweep. Throws InvalidParameter on bad config. With a sink the
+/// rows go to it as they complete, in index order, and SweepRun::table holds only the header
+/// (memory O(threads) rows); without one they are collected in SweepRun::table.rows.
+SweepRun run_sweep(const SweepConfig& cfg, const Model& model, const ProgressFn& progress = {},
+                   const RowSink& sink = {});
 
 /// The sample at a given index (coords and overrides), without evaluating it.
 SampleRecord make_sample(const SweepConfig& cfg, const Model& model, std::uint64_t index);
@@ -107,13 +112,13 @@ struct LoadedSweep {
   std::string scenario_toml;
 };
 /// Reads a sweep directory; with a manifest.json, its files must match their digests
-/// (InvalidParameter naming the file otherwise).
-LoadedSweep load_sweep_dir(const std::string& dir);
+/// (InvalidParameter naming the file otherwise); each row passes check (file:line, field).
+LoadedSweep load_sweep_dir(const std::string& dir, const RowCheck& check = {});
 
 /// Merges shard directories (any order) into one table covering [0, n).
 /// Throws InvalidParameter unless they come from the same sweep (same
 /// sweep.json apart from the shard, same scenario.toml) and their slices tile
 /// [0, n) exactly.
-LoadedSweep merge_sweeps(const std::vector<std::string>& dirs);
+LoadedSweep merge_sweeps(const std::vector<std::string>& dirs, const RowCheck& check = {});
 
 }  // namespace ftaudit::montecarlo

@@ -42,25 +42,46 @@ double parse_number(const std::string& text, const std::string& field) {
   return v;
 }
 
-void write_csv(std::ostream& os, const SweepTable& t) {
+void write_csv_header(std::ostream& os, const SweepTable& t) {
   os << "index";
   for (const auto& k : t.set_keys) os << ",set:" << k;
   for (const auto& k : t.coord_names) os << ",coord:" << k;
   for (const auto& k : t.metric_names) os << ',' << k;
   os << ",status\n";
-  for (const auto& r : t.rows) {
-    os << r.index;
-    for (double v : r.set) os << ',' << format_number(v);
-    for (double v : r.coords) os << ',' << format_number(v);
-    for (double v : r.metrics) os << ',' << format_number(v);
-    os << ',' << r.status << '\n';
-  }
 }
 
-SweepTable read_csv(std::istream& is, const std::string& source) {
+void write_csv_row(std::ostream& os, const SampleRecord& r) {
+  os << r.index;
+  for (double v : r.set) os << ',' << format_number(v);
+  for (double v : r.coords) os << ',' << format_number(v);
+  for (double v : r.metrics) os << ',' << format_number(v);
+  os << ',' << r.status << '\n';
+}
+
+void write_csv(std::ostream& os, const SweepTable& t) {
+  write_csv_header(os, t);
+  for (const auto& r : t.rows) write_csv_row(os, r);
+}
+
+SampleRecord parse_csv_row(const std::string& line, const SweepTable& header, const std::string& where) {
+  const auto f = split_csv_line(line);
+  const std::size_t want = 2 + header.set_keys.size() + header.coord_names.size() + header.metric_names.size();
+  if (f.size() != want) throw InvalidParameter(where, std::to_string(f.size()) + " fields", std::to_string(want));
+  SampleRecord r;
+  char* end = nullptr;
+  r.index = std::strtoull(f[0].c_str(), &end, 10);
+  if (f[0].empty() || *end != '\0' || f[0][0] == '-' || f[0][0] == '+' || f[0][0] == ' ')
+    throw InvalidParameter(where + " index", f[0], "a non-negative integer");
+  std::size_t k = 1;
+  for (std::size_t j = 0; j < header.set_keys.size(); ++j) r.set.push_back(parse_number(f[k++], where));
+  for (std::size_t j = 0; j < header.coord_names.size(); ++j) r.coords.push_back(parse_number(f[k++], where));
+  for (std::size_t j = 0; j < header.metric_names.size(); ++j) r.metrics.push_back(parse_number(f[k++], where));
+  r.status = f[k];
+  return r;
+}
+
+SweepTable read_csv_header(const std::string& line, const std::string& source) {
   SweepTable t;
-  std::string line;
-  if (!std::getline(is, line)) throw InvalidParameter(source, "(empty)", "a samples.csv with a header");
   const auto head = split_csv_line(line);
   if (head.size() < 2 || head.front() != "index" || head.back() != "status")
     throw InvalidParameter(source + ":1", line, "header index,...,status");
@@ -77,25 +98,22 @@ SweepTable read_csv(std::istream& is, const std::string& source) {
       t.metric_names.push_back(h);
     }
   }
+  return t;
+}
+
+SweepTable read_csv(std::istream& is, const std::string& source, const RowCheck& check) {
+  std::string line;
+  if (!std::getline(is, line)) throw InvalidParameter(source, "(empty)", "a samples.csv with a header");
+  SweepTable t = read_csv_header(line, source);
   std::size_t lineno = 1;
   while (std::getline(is, line)) {
     ++lineno;
     if (line.empty()) continue;
-    const auto f = split_csv_line(line);
     const std::string where = source + ":" + std::to_string(lineno);
-    if (f.size() != head.size())
-      throw InvalidParameter(where, std::to_string(f.size()) + " fields", std::to_string(head.size()));
-    SampleRecord r;
-    char* end = nullptr;
-    r.index = std::strtoull(f[0].c_str(), &end, 10);
-    if (f[0].empty() || *end != '\0') throw InvalidParameter(where + " index", f[0], "a non-negative integer");
-    std::size_t k = 1;
-    for (std::size_t j = 0; j < t.set_keys.size(); ++j) r.set.push_back(parse_number(f[k++], where));
-    for (std::size_t j = 0; j < t.coord_names.size(); ++j) r.coords.push_back(parse_number(f[k++], where));
-    for (std::size_t j = 0; j < t.metric_names.size(); ++j) r.metrics.push_back(parse_number(f[k++], where));
-    r.status = f[k];
+    SampleRecord r = parse_csv_row(line, t, where);
     if (!t.rows.empty() && r.index <= t.rows.back().index)
-      throw InvalidParameter(where + " index", f[0], "strictly increasing indices");
+      throw InvalidParameter(where + " index", std::to_string(r.index), "strictly increasing indices");
+    if (check) check(t, r, where);
     t.rows.push_back(std::move(r));
   }
   return t;

@@ -11,6 +11,7 @@
 // example the minimum inter-event time of a run with fewer than two events) is
 // NaN in memory and an empty field in the CSV; it is never a silent number.
 #include <cstdint>
+#include <functional>
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -43,8 +44,24 @@ std::string format_number(double v);
 double parse_number(const std::string& text, const std::string& field);
 
 void write_csv(std::ostream& os, const SweepTable& t);
-/// Reads a table written by write_csv; throws InvalidParameter on malformed input.
-SweepTable read_csv(std::istream& is, const std::string& source);
+/// The header line and one row line of write_csv (each ends with '\n').
+void write_csv_header(std::ostream& os, const SweepTable& t);
+void write_csv_row(std::ostream& os, const SampleRecord& r);
+
+/// Receives the rows of a sweep in index order, one at a time.
+using RowSink = std::function<void(SampleRecord&&)>;
+
+/// Checks one row's values (status, metric domains); throws InvalidParameter naming `where`
+/// (file:line) and the field.
+using RowCheck = std::function<void(const SweepTable& header, const SampleRecord& r, const std::string& where)>;
+
+/// Reads a table written by write_csv; throws InvalidParameter on malformed input, and on a
+/// row check refuses (with check).
+SweepTable read_csv(std::istream& is, const std::string& source, const RowCheck& check = {});
+/// The columns of a header line (rows empty); InvalidParameter naming source:1 otherwise.
+SweepTable read_csv_header(const std::string& line, const std::string& source);
+/// One row line (without '\n') under header; InvalidParameter naming where otherwise.
+SampleRecord parse_csv_row(const std::string& line, const SweepTable& header, const std::string& where);
 
 std::string read_text_file(const std::string& path);
 /// Writes through a unique temporary and an atomic rename (src/core/out_dir.hpp).

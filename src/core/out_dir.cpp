@@ -119,6 +119,20 @@ void clear_dir(const fs::path& dir) {
   }
 }
 
+/// sha256 of a file, read in blocks (constant memory); false when it cannot be read.
+bool file_digest(const fs::path& p, std::string& hex) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) return false;
+  Sha256 h;
+  std::string buf(1 << 16, '\0');
+  while (in) {
+    in.read(buf.data(), static_cast<std::streamsize>(buf.size()));
+    h.update(std::string_view(buf.data(), static_cast<std::size_t>(in.gcount())));
+  }
+  hex = h.hex();
+  return true;
+}
+
 std::string describe_manifest(const nlohmann::json& m) {
   std::string d = m.value("describe", std::string());
   if (d.empty()) d = "a " + m.value("kind", std::string("?")) + " run";
@@ -165,7 +179,10 @@ OutDir::OutDir(std::string dir, OutDirSpec spec) : dir_(std::move(dir)), spec_(s
       const bool same_run =
           same_kind && (spec_.identity.empty() || old.value("identity", std::string()) == spec_.identity);
       if (same_run && spec_.resume) {
-        // An interrupted run continues: its files stay until they are rewritten.
+        // An interrupted run continues: its files (and their digests) stay until rewritten.
+        if (old.contains("files") && old["files"].is_object())
+          for (const auto& [rel, sha] : old["files"].items())
+            if (sha.is_string()) files_[rel] = sha.get<std::string>();
       } else if (same_run) {
         // A rerun of the same run: drop what the old run wrote, so nothing stale stays.
         if (old.contains("files") && old["files"].is_object())
@@ -230,13 +247,38 @@ std::string OutDir::temp_for(const std::string& rel) {
 
 void OutDir::commit(const std::string& rel, const std::string& tmp) {
   const fs::path target = fs::path(dir_) / rel;
-  bool ok = false;
-  const std::string text = slurp(tmp, ok);
-  if (!ok) throw CommandFailed("cannot read back " + tmp);
+  std::string sha;
+  if (!file_digest(tmp, sha)) throw CommandFailed("cannot read back " + tmp);
   std::error_code ec;
   fs::rename(tmp, target, ec);
   if (ec) throw CommandFailed("cannot rename " + tmp + " to " + target.string() + ": " + ec.message());
-  files_[rel] = sha256_hex(text);
+  files_[rel] = sha;
+}
+
+void OutDir::record(const std::string& rel) {
+  std::string sha;
+  if (!file_digest(fs::path(dir_) / rel, sha)) throw CommandFailed("cannot read back " + dir_ + "/" + rel);
+  files_[rel] = sha;
+}
+
+void OutDir::forget(const std::string& rel) {
+  files_.erase(rel);
+}
+
+void OutDir::rename_into(const std::string& from, const std::string& to) {
+  const fs::path a = fs::path(dir_) / from, b = fs::path(dir_) / to;
+  std::string sha;
+  if (!file_digest(a, sha)) throw CommandFailed("cannot read back " + a.string());
+  std::error_code ec;
+  fs::create_directories(b.parent_path(), ec);
+  fs::rename(a, b, ec);
+  if (ec) throw CommandFailed("cannot rename " + a.string() + " to " + b.string() + ": " + ec.message());
+  files_.erase(from);
+  files_[to] = sha;
+}
+
+void OutDir::checkpoint(const nlohmann::json& extra) {
+  write_manifest("running", extra);
 }
 
 void OutDir::finish(const std::string& status, const nlohmann::json& extra) {
@@ -287,10 +329,9 @@ void verify_manifest(const std::string& dir, const std::vector<std::string>& fil
       throw InvalidParameter(where, "not in " + mpath.string() + " (run status " + status + ")",
                              "a file of a complete run, listed in its manifest");
     }
-    bool readable = false;
-    const std::string text = slurp(fs::path(dir) / f, readable);
-    if (!readable) throw InvalidParameter(where, "missing", "the file " + mpath.string() + " lists");
-    const std::string got = sha256_hex(text);
+    std::string got;
+    if (!file_digest(fs::path(dir) / f, got))
+      throw InvalidParameter(where, "missing", "the file " + mpath.string() + " lists");
     const std::string want = m["files"][rel].get<std::string>();
     if (got != want)
       throw InvalidParameter(where, "sha256 " + got,

@@ -53,6 +53,15 @@ class OutDir {
   /// A unique temporary for DIR/rel, for writers that take a path; then commit(rel, tmp).
   std::string temp_for(const std::string& rel);
   void commit(const std::string& rel, const std::string& tmp);
+  /// Records the digest of DIR/rel as it is now (a file the run streamed itself; read in
+  /// blocks, constant memory), or drops it from the manifest (forget).
+  void record(const std::string& rel);
+  void forget(const std::string& rel);
+  /// Renames DIR/from to DIR/to (atomic, same file system) and records the digest under to.
+  void rename_into(const std::string& from, const std::string& to);
+  /// Rewrites manifest.json while the run goes on (status "running" and the files so far),
+  /// so a run killed later leaves a manifest that lists what it had written.
+  void checkpoint(const nlohmann::json& extra = nlohmann::json::object());
   /// Writes manifest.json with the status (complete | interrupted | failed) and extra fields.
   void finish(const std::string& status, const nlohmann::json& extra = nlohmann::json::object());
 

@@ -1,6 +1,8 @@
 #pragma once
 // SHA-256 (FIPS 180-4) of a byte string, as 64 lower-case hex digits: the digests of the
-// files an output directory's manifest.json lists (src/core/out_dir.hpp).
+// files an output directory's manifest.json lists (src/core/out_dir.hpp). Sha256 hashes
+// incrementally (update() any number of times, then hex()), so a streamed file of any size
+// is hashed in constant memory.
 #include <array>
 #include <cstdint>
 #include <string>
@@ -8,20 +10,52 @@
 
 namespace ftaudit {
 
-inline std::string sha256_hex(std::string_view data) {
-  static constexpr std::uint32_t k[64] = {
-      0x428a2f98, 0x71374491, 0xb5c0fbcf, 0xe9b5dba5, 0x3956c25b, 0x59f111f1, 0x923f82a4, 0xab1c5ed5,
-      0xd807aa98, 0x12835b01, 0x243185be, 0x550c7dc3, 0x72be5d74, 0x80deb1fe, 0x9bdc06a7, 0xc19bf174,
-      0xe49b69c1, 0xefbe4786, 0x0fc19dc6, 0x240ca1cc, 0x2de92c6f, 0x4a7484aa, 0x5cb0a9dc, 0x76f988da,
-      0x983e5152, 0xa831c66d, 0xb00327c8, 0xbf597fc7, 0xc6e00bf3, 0xd5a79147, 0x06ca6351, 0x14292967,
-      0x27b70a85, 0x2e1b2138, 0x4d2c6dfc, 0x53380d13, 0x650a7354, 0x766a0abb, 0x81c2c92e, 0x92722c85,
-      0xa2bfe8a1, 0xa81a664b, 0xc24b8b70, 0xc76c51a3, 0xd192e819, 0xd6990624, 0xf40e3585, 0x106aa070,
-      0x19a4c116, 0x1e376c08, 0x2748774c, 0x34b0bcb5, 0x391c0cb3, 0x4ed8aa4a, 0x5b9cca4f, 0x682e6ff3,
-      0x748f82ee, 0x78a5636f, 0x84c87814, 0x8cc70208, 0x90befffa, 0xa4506ceb, 0xbef9a3f7, 0xc67178f2};
-  std::array<std::uint32_t, 8> h = {0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a,
-                                    0x510e527f, 0x9b05688c, 0x1f83d9ab, 0x5be0cd19};
-  auto rotr = [](std::uint32_t x, int n) { return (x >> n) | (x << (32 - n)); };
-  auto block = [&](const unsigned char* p) {
+class Sha256 {
+ public:
+  void update(std::string_view data) {
+    const auto* p = reinterpret_cast<const unsigned char*>(data.data());
+    std::size_t n = data.size();
+    bytes_ += n;
+    if (fill_ > 0) {
+      const std::size_t take = n < 64 - fill_ ? n : 64 - fill_;
+      for (std::size_t i = 0; i < take; ++i) buf_[fill_ + i] = p[i];
+      fill_ += take, p += take, n -= take;
+      if (fill_ < 64) return;
+      block(buf_.data());
+      fill_ = 0;
+    }
+    for (; n >= 64; p += 64, n -= 64) block(p);
+    for (std::size_t i = 0; i < n; ++i) buf_[i] = p[i];
+    fill_ = n;
+  }
+  /// The digest of everything passed to update() (the hasher is left unchanged).
+  std::string hex() const {
+    Sha256 c = *this;
+    const std::uint64_t bits = c.bytes_ * 8U;
+    std::string tail(1, static_cast<char>(0x80));
+    while ((c.fill_ + tail.size()) % 64 != 56) tail.push_back('\0');
+    for (int i = 7; i >= 0; --i) tail.push_back(static_cast<char>((bits >> (8 * i)) & 0xffU));
+    c.update(tail);
+    static constexpr char digits[] = "0123456789abcdef";
+    std::string out;
+    for (std::uint32_t v : c.h_)
+      for (int i = 28; i >= 0; i -= 4) out.push_back(digits[(v >> i) & 0xfU]);
+    return out;
+  }
+
+ private:
+  void block(const unsigned char* p) {
+    static constexpr std::uint32_t k[64] = {
+        0x428a2f98, 0x71374491, 0xb5c0fbcf, 0xe9b5dba5, 0x3956c25b, 0x59f111f1, 0x923f82a4, 0xab1c5ed5,
+        0xd807aa98, 0x12835b01, 0x243185be, 0x550c7dc3, 0x72be5d74, 0x80deb1fe, 0x9bdc06a7, 0xc19bf174,
+        0xe49b69c1, 0xefbe4786, 0x0fc19dc6, 0x240ca1cc, 0x2de92c6f, 0x4a7484aa, 0x5cb0a9dc, 0x76f988da,
+        0x983e5152, 0xa831c66d, 0xb00327c8, 0xbf597fc7, 0xc6e00bf3, 0xd5a79147, 0x06ca6351, 0x14292967,
+        0x27b70a85, 0x2e1b2138, 0x4d2c6dfc, 0x53380d13, 0x650a7354, 0x766a0abb, 0x81c2c92e, 0x92722c85,
+        0xa2bfe8a1, 0xa81a664b, 0xc24b8b70, 0xc76c51a3, 0xd192e819, 0xd6990624, 0xf40e3585, 0x106aa070,
+        0x19a4c116, 0x1e376c08, 0x2748774c, 0x34b0bcb5, 0x391c0cb3, 0x4ed8aa4a, 0x5b9cca4f, 0x682e6ff3,
+        0x748f82ee, 0x78a5636f, 0x84c87814, 0x8cc70208, 0x90befffa, 0xa4506ceb, 0xbef9a3f7, 0xc67178f2};
+    auto rotr = [](std::uint32_t x, int n) { return (x >> n) | (x << (32 - n)); };
+    auto& h = h_;
     std::uint32_t w[64];
     for (int i = 0; i < 16; ++i) {
       const unsigned char* q = p + 4 * i;
@@ -58,22 +92,18 @@ inline std::string sha256_hex(std::string_view data) {
     h[5] += f;
     h[6] += g;
     h[7] += hh;
-  };
-  const auto* bytes = reinterpret_cast<const unsigned char*>(data.data());
-  const std::size_t full = data.size() / 64 * 64;
-  for (std::size_t off = 0; off < full; off += 64) block(bytes + off);
-  std::string tail(data.substr(full));
-  const std::uint64_t bits = static_cast<std::uint64_t>(data.size()) * 8U;
-  tail.push_back(static_cast<char>(0x80));
-  while (tail.size() % 64 != 56) tail.push_back('\0');
-  for (int i = 7; i >= 0; --i) tail.push_back(static_cast<char>((bits >> (8 * i)) & 0xffU));
-  for (std::size_t off = 0; off < tail.size(); off += 64)
-    block(reinterpret_cast<const unsigned char*>(tail.data()) + off);
-  static constexpr char hex[] = "0123456789abcdef";
-  std::string out;
-  for (std::uint32_t v : h)
-    for (int i = 28; i >= 0; i -= 4) out.push_back(hex[(v >> i) & 0xfU]);
-  return out;
+  }
+  std::array<std::uint32_t, 8> h_ = {0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a,
+                                     0x510e527f, 0x9b05688c, 0x1f83d9ab, 0x5be0cd19};
+  std::array<unsigned char, 64> buf_{};
+  std::size_t fill_ = 0;
+  std::uint64_t bytes_ = 0;
+};
+
+inline std::string sha256_hex(std::string_view data) {
+  Sha256 s;
+  s.update(data);
+  return s.hex();
 }
 
 }  // namespace ftaudit

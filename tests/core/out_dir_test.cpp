@@ -41,6 +41,16 @@ TEST(Sha256, KnownVectors) {  // FIPS 180-4 examples
   EXPECT_EQ(ftaudit::sha256_hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
   EXPECT_EQ(ftaudit::sha256_hex("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq"),
             "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
+  {
+    // Incremental: any split of the input gives the digest of the whole.
+    const std::string text(1000, 'q');
+    for (std::size_t cut : {0UL, 1UL, 55UL, 56UL, 63UL, 64UL, 65UL, 500UL, 999UL, 1000UL}) {
+      ftaudit::Sha256 h;
+      h.update(std::string_view(text).substr(0, cut));
+      h.update(std::string_view(text).substr(cut));
+      EXPECT_EQ(h.hex(), ftaudit::sha256_hex(text)) << cut;
+    }
+  }
   EXPECT_EQ(ftaudit::sha256_hex(std::string(1000000, 'a')),
             "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
 }

@@ -76,3 +76,66 @@ TEST(Percentile, IgnoresUndefinedValuesAndInterpolates) {
   EXPECT_TRUE(std::isnan(mc::median({})));
   EXPECT_DOUBLE_EQ(mc::percentile({4, 1, 2, 3}, 0.0), 1.0);
 }
+
+namespace {
+mc::SweepTable sim_like_header() {
+  mc::SweepTable t;
+  t.coord_names = {"e1", "e2"};
+  t.metric_names = {"margin_e1", "margin_e2", "band_1pct_s", "min_inter_event_s"};
+  return t;
+}
+}  // namespace
+
+TEST(Summary, AnEmptySliceIsNoEvidenceNotASuccess) {
+  mc::SummaryOptions o;
+  o.settle_metric = "band_1pct_s";
+  const auto s = mc::summarize(sim_like_header(), o);
+  EXPECT_EQ(s["samples"], 0);
+  for (const char* c : {"constraints", "controller_independence", "inter_event", "zeno"}) {
+    EXPECT_EQ(s["checks"][c]["verdict"], "no_samples") << c;
+    EXPECT_NE(s["checks"][c]["reason"].get<std::string>().find("0 samples"), std::string::npos) << c;
+  }
+  // Mutated twin: one sample makes it evidence again.
+  auto t = sim_like_header();
+  t.rows.push_back({0, {}, {0.1, 0.2}, {0.5, 3.0, 0.3, 0.01}, "ok"});
+  EXPECT_EQ(mc::summarize(t, o)["checks"]["constraints"]["verdict"], "satisfied");
+}
+
+TEST(Summary, UndefinedSettlingTimesAreCountedAndExplained) {
+  mc::SummaryOptions o;
+  o.settle_metric = "band_1pct_s";
+  auto t = sim_like_header();
+  for (std::uint64_t i = 0; i < 4; ++i)
+    t.rows.push_back({i, {}, {0.1 * double(i + 1), 0.2}, {0.5, 3.0, std::nan(""), 0.01}, "ok"});
+  const auto s = mc::summarize(t, o);
+  EXPECT_EQ(s["settling_time_s"]["undefined"], 4);
+  EXPECT_EQ(s["settling_time_s"]["unsettled"], 0);
+  EXPECT_NE(s["settling_time_s"]["undefined_reason"].get<std::string>().find("reference.amplitude = 0"),
+            std::string::npos);
+  EXPECT_EQ(s["checks"]["controller_independence"]["verdict"], "inconclusive");
+  EXPECT_NE(s["checks"]["controller_independence"]["reason"].get<std::string>().find("max|x_d| = 0"),
+            std::string::npos);
+  // Mutated twin: defined settling times leave no undefined count.
+  for (auto& r : t.rows) r.metrics[2] = 0.3 + 0.01 * double(r.index);
+  EXPECT_FALSE(mc::summarize(t, o)["settling_time_s"].contains("undefined"));
+}
+
+TEST(Summary, TheAccumulatorGivesTheSameSummaryRowByRow) {
+  mc::SummaryOptions o;
+  o.settle_metric = "band_1pct_s";
+  o.continuous_monitoring = true;
+  auto t = sim_like_header();
+  t.metric_names.push_back("iet_bound_s");
+  for (std::uint64_t i = 0; i < 500; ++i) {
+    const double x = std::sin(double(i));
+    t.rows.push_back({i,
+                      {},
+                      {x, 2 * x},
+                      {0.9 - std::abs(x), 5 - x, 0.2 + 0.1 * x * x, 0.01 + 0.001 * x, 0.005},
+                      i % 50 == 7 ? "solver_failure" : "ok"});
+  }
+  mc::SummaryAccumulator acc(t, o);
+  for (const auto& r : t.rows) acc.add(r);
+  EXPECT_EQ(acc.rows(), 500U);
+  EXPECT_EQ(acc.finish().dump(), mc::summarize(t, o).dump());
+}
