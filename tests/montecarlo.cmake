@@ -22,11 +22,20 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME montecarlo_cli_outdir_lock_manifest_and_bad_input_refused
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/outdir_test.py $<TARGET_FILE:ftaudit>)
   set_tests_properties(montecarlo_cli_outdir_lock_manifest_and_bad_input_refused PROPERTIES TIMEOUT 120)
-  # Issue 19: a sweep stopped by SIGINT/SIGTERM >= 20 times and resumed gives the same bytes.
+  # A sweep stopped by SIGINT/SIGTERM >= 20 times and by SIGKILL >= 20 times, resumed each
+  # time, gives the same bytes.
   add_test(NAME montecarlo_cli_sweep_killed_20_times_and_resumed_gives_the_same_bytes
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/resume_test.py $<TARGET_FILE:ftaudit> 20)
   set_tests_properties(montecarlo_cli_sweep_killed_20_times_and_resumed_gives_the_same_bytes PROPERTIES
                        TIMEOUT 180 RUN_SERIAL TRUE)
+  # 10^8 samples under a 2 GiB address-space limit: rows stream to disk, RSS stays bounded.
+  add_test(NAME montecarlo_cli_sweep_of_1e8_samples_streams_in_bounded_memory
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/stream_memory_test.py $<TARGET_FILE:ftaudit>)
+  add_test(NAME montecarlo_cli_bounded_memory_check_rejects_a_growing_process
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/stream_memory_test.py $<TARGET_FILE:ftaudit> --twin)
+  set_tests_properties(montecarlo_cli_sweep_of_1e8_samples_streams_in_bounded_memory
+                       montecarlo_cli_bounded_memory_check_rejects_a_growing_process PROPERTIES TIMEOUT 90 RUN_SERIAL TRUE)
+  set_tests_properties(montecarlo_cli_bounded_memory_check_rejects_a_growing_process PROPERTIES WILL_FAIL TRUE)
 endif()
 # Issue 19: docs/reliability.md's table (input class -> exit code -> message) comes from runs.
 add_test(NAME docs_reliability_table_is_generated

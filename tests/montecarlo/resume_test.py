@@ -1,16 +1,22 @@
 #!/usr/bin/env python3
-"""Issue 19: interrupted sweeps resume to the same bytes.
+"""Interrupted and killed sweeps resume to the same bytes.
 
-A 20 000-sample sweep is started and stopped with SIGINT or SIGTERM at random points
-(>= 20 times; random delays, seeded), then continued with `ftaudit sweep --resume DIR`
-(which may be stopped again) until it completes. Asserts:
-  - every stopped run exits 128 + signal and leaves manifest.json with status interrupted,
-    its rows in samples.partial.csv (a prefix of the slice, matching the manifest digest);
+A 20 000-sample sweep is started and stopped at random points (random delays, seeded):
+>= KILLS times with SIGINT or SIGTERM and >= KILLS times with SIGKILL, in turn, then
+continued with `ftaudit sweep --resume DIR` (which may be stopped again) until it completes.
+Asserts:
+  - every run stopped by SIGINT/SIGTERM exits 128 + signal and leaves manifest.json with
+    status interrupted, its rows in samples.partial.csv (a prefix of the slice, matching the
+    manifest digest);
+  - every run killed by SIGKILL leaves manifest.json with status running (interrupted if it
+    was killed before it took the directory) and a
+    samples.partial.csv whose complete lines are a prefix of the slice's indices (a torn
+    last line at most), from which --resume continues;
   - the completed directory's samples.csv, summary.json, sweep.json, scenario.toml are
     byte-identical to an uninterrupted run, and samples.partial.csv is gone;
   - mutated twin: a partial file edited after the stop is refused (exit 2, naming it);
   - --resume of a complete run, and --resume with other sweep options, are refused (exit 2).
-Usage: resume_test.py path/to/ftaudit [kills]
+Usage: resume_test.py path/to/ftaudit [KILLS]
 """
 import hashlib
 import json
@@ -46,30 +52,50 @@ ref = os.path.join(tmp, "ref")
 subprocess.run([exe] + SWEEP + ["--out", ref], check=True, capture_output=True)
 
 d = os.path.join(tmp, "killed")
-kills = attempts = 0
+kills = sigkills = attempts = 0
 done = False
-while not done and attempts < 200:
+SIGNALS = [signal.SIGINT, signal.SIGKILL, signal.SIGTERM, signal.SIGKILL]
+part = os.path.join(d, "samples.partial.csv")
+
+
+def prefix_rows(text):
+    """Indices of the complete lines of a partial file (None if they are not 0, 1, ...)."""
+    lines = text.split("\n")[1:-1]  # the header, then complete lines; the last piece is torn
+    idx = [int(r.split(",", 1)[0]) for r in lines]
+    return len(idx) if idx == list(range(len(idx))) else None
+
+
+while not done and attempts < 300:
     attempts += 1
     m = manifest(d)
-    if m is None:
-        cmd = [exe] + SWEEP + ["--out", d]
-    elif m.get("status") == "interrupted":
-        cmd = [exe, "sweep", "--resume", d, "--threads", "2"]
-    else:
+    resumable = m is not None and m.get("status") in ("interrupted", "running") and "sweep.json" in m.get("files", {})
+    if m is not None and m.get("status") not in ("interrupted", "running"):
         fail.append(f"attempt {attempts}: manifest status {m.get('status')!r} before a restart")
         break
+    cmd = [exe, "sweep", "--resume", d, "--threads", "2"] if resumable else [exe] + SWEEP + ["--out", d]
     p = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
-    sig = signal.SIGINT if attempts % 2 else signal.SIGTERM
-    time.sleep(rng.uniform(0.02, 0.25) if kills < kills_wanted else 0)
-    if kills < kills_wanted and p.poll() is None:
+    sig = SIGNALS[attempts % len(SIGNALS)]
+    want_more = (sigkills if sig == signal.SIGKILL else kills) < kills_wanted
+    time.sleep(rng.uniform(0.02, 0.25) if want_more else 0)
+    if want_more and p.poll() is None:
         p.send_signal(sig)
-        kills += 1
+        if sig == signal.SIGKILL:
+            sigkills += 1
+        else:
+            kills += 1
     err = p.communicate()[1]
     rc = p.returncode
     if rc == 0:
         done = True
         break
     m = manifest(d)
+    if rc == -signal.SIGKILL:
+        if m is not None and m.get("status") not in ("running", "interrupted"):  # interrupted: killed early
+            fail.append(f"attempt {attempts}: a killed run left manifest status {m.get('status')!r}")
+            break
+        if os.path.exists(part) and prefix_rows(read(part).decode()) is None:
+            fail.append(f"attempt {attempts}: the killed run's samples.partial.csv is not a prefix of the indices")
+        continue
     if rc == -sig:  # killed before main() installed the handlers: nothing may have changed
         continue
     if rc != 128 + sig:
@@ -78,22 +104,22 @@ while not done and attempts < 200:
     if m is None or m.get("status") != "interrupted":
         fail.append(f"attempt {attempts}: stopped run left manifest {m and m.get('status')!r}")
         break
-    part = os.path.join(d, "samples.partial.csv")
     if hashlib.sha256(read(part)).hexdigest() != m["files"].get("samples.partial.csv"):
         fail.append(f"attempt {attempts}: samples.partial.csv does not match its digest")
-    rows = read(part).decode().splitlines()[1:]
-    if [int(r.split(",", 1)[0]) for r in rows] != list(range(len(rows))):
+    text = read(part).decode()
+    rows = prefix_rows(text)
+    if rows is None or not text.endswith("\n"):
         fail.append(f"attempt {attempts}: samples.partial.csv is not a prefix of the indices")
-    if m["resume"]["rows_done"] != len(rows):
-        fail.append(f"attempt {attempts}: manifest says {m['resume']['rows_done']} rows, file has {len(rows)}")
-if kills < kills_wanted:
-    fail.append(f"only {kills} kills landed (wanted {kills_wanted})")
+    elif m["resume"]["rows_done"] != rows:
+        fail.append(f"attempt {attempts}: manifest says {m['resume']['rows_done']} rows, file has {rows}")
+if kills < kills_wanted or sigkills < kills_wanted:
+    fail.append(f"only {kills} SIGINT/SIGTERM and {sigkills} SIGKILL landed (wanted {kills_wanted} each)")
 if not done:
     fail.append(f"not complete after {attempts} attempts")
 else:
     for f in FILES:
         if read(os.path.join(d, f)) != read(os.path.join(ref, f)):
-            fail.append(f"{f} after {kills} kills and resumes differs from the uninterrupted run")
+            fail.append(f"{f} after {kills} + {sigkills} stops and resumes differs from the uninterrupted run")
     if os.path.exists(os.path.join(d, "samples.partial.csv")):
         fail.append("samples.partial.csv left after completion")
     if (manifest(d) or {}).get("status") != "complete":
@@ -124,5 +150,5 @@ else:
 shutil.rmtree(tmp)
 for f in fail:
     print("FAIL:", f)
-print(f"resume_test: {kills} kills, {attempts} runs:", "FAILED" if fail else "passed")
+print(f"resume_test: {kills} SIGINT/SIGTERM, {sigkills} SIGKILL, {attempts} runs:", "FAILED" if fail else "passed")
 sys.exit(1 if fail else 0)
