@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -593,10 +594,38 @@ void run_falsify_cmd(FalsifyArgs& a) {
     }
   j["failed_runs"] = failed_runs;
   j["first_failed_run"] = first_failure;
+  // How many evaluations failed, and how: a failed run is neither a counterexample nor
+  // evidence, so the verdict rests on the runs that ended ok.
+  auto failures = [](const SweepTable& t) {
+    std::map<std::string, std::size_t> by;
+    std::size_t failed = 0;
+    for (const auto& r : t.rows)
+      if (r.status != "ok") ++failed, ++by[r.status];
+    return nlohmann::json{{"runs", t.rows.size()}, {"failed", failed}, {"by_status", by}};
+  };
+  j["failed_evaluations"] = {{"optimizer", failures(fr.evaluations)}, {"montecarlo", failures(mrun.table)}};
   j["zeno_flagged_runs"] = zeno_runs;
   const FalsifyEvidence evidence{fc.objective, std::fmin(fr.best_f, mb.second), zeno_runs, a.c.t_bound};
-  const std::string verdict = to_string(falsify_verdict(evidence));
+  const std::size_t all_runs = fr.evaluations.rows.size() + mrun.table.rows.size();
+  // Not one run ended ok: nothing was tested, so no verdict can say "not refuted".
+  const std::string verdict = failed_runs == all_runs && !falsify_verdict(evidence).refuted()
+                                  ? "inconclusive: all " + std::to_string(all_runs) + " runs failed"
+                                  : to_string(falsify_verdict(evidence));
   j["verdict"] = verdict;
+  {
+    const auto& fo = j["failed_evaluations"]["optimizer"];
+    const auto& fm = j["failed_evaluations"]["montecarlo"];
+    const std::size_t runs = fo["runs"].get<std::size_t>() + fm["runs"].get<std::size_t>();
+    j["verdict_basis"] =
+        std::to_string(runs - failed_runs) + " of " + std::to_string(runs) + " runs ended ok (optimiser " +
+        std::to_string(fo["failed"].get<std::size_t>()) + " of " + std::to_string(fo["runs"].get<std::size_t>()) +
+        " failed, Monte Carlo " + std::to_string(fm["failed"].get<std::size_t>()) + " of " +
+        std::to_string(fm["runs"].get<std::size_t>()) + " failed" +
+        (failed_runs > 0 ? "; by status: " + fo["by_status"].dump() + " and " + fm["by_status"].dump() +
+                               "; a failed run is no counterexample and no evidence"
+                         : "") +
+        ")";
+  }
   j["summary_of_evaluations"] = summarize(fr.evaluations, summary_options(base, a.c, a.c.out));
   j["model"] = model_json(base, a.c);
   j["provenance"] = provenance_json();
@@ -609,7 +638,7 @@ void run_falsify_cmd(FalsifyArgs& a) {
     std::cout << "objective " << j["objective"].get<std::string>() << " (" << fc.algorithm << ", " << j["simulations"]
               << " simulations): optimiser f = " << j["optimizer_worst"]["objective_f"]
               << ", Monte Carlo f = " << j["montecarlo_worst"]["objective_f"] << "\n"
-              << "verdict: " << verdict << "\n"
+              << "verdict: " << verdict << " (" << j["verdict_basis"].get<std::string>() << ")\n"
               << "replay worst: " << j["optimizer_worst"]["replay"].get<std::string>() << "\n";
   }
 }

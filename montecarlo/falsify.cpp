@@ -87,7 +87,7 @@ double objective_cb(unsigned n, const double* u, double* grad, void* data) {
     r.coords.resize(n);
     for (unsigned j = 0; j < n; ++j) {
       const auto& co = c->cfg->space.coords[j];
-      const double uj = std::fmin(1.0, std::fmax(0.0, u[j]));
+      const double uj = shifted_centre(std::fmin(1.0, std::fmax(0.0, u[j])));
       r.coords[j] = std::fmin(co.hi, std::fmax(co.lo, co.lo + uj * (co.hi - co.lo)));
     }
     r.set = c->model->map(r.coords);
@@ -105,6 +105,10 @@ double objective_cb(unsigned n, const double* u, double* grad, void* data) {
   }
 }
 }  // namespace
+
+double shifted_centre(double u) {
+  return u <= 0.5 ? u * (2.0 * kCentre) : kCentre + (u - 0.5) * (2.0 * (1.0 - kCentre));
+}
 
 double objective_value(Objective o, const SweepTable& t, const SampleRecord& r, const std::string& settle_metric) {
   switch (o) {

@@ -8,6 +8,12 @@
 //   inter_event  f = min_inter_event_s                  -> 0 would refute eq. 70 (continuous monitoring)
 //   settling     f = -T_s (T_s = the settling metric)   maximises the settling time; T_s > T refutes
 //                                                      fixed-time convergence within T (eq. 68)
+// The unit cube maps to the box through shifted_centre (piecewise linear, onto [0, 1]): u = 1/2
+// goes to kCentre = 9/16 of each range, not to its middle. DIRECT's first points are the
+// centre and the centre +- 1/3 along each axis; with the middle of each range, all but the
+// two e1 points would start at e1 = 0 (the default e1 range is symmetric), where alpha_1 of
+// eq. 32 is singular and the run fails (non_finite). 1/2 is no image of a DIRECT point
+// ((2k+1) / (2 3^j) maps to 1/2 only for 4/9), so no evaluation is spent on it.
 // An undefined value (failed run, fewer than two events) is penalised with a
 // large finite f (NLopt needs numbers); a never-settled run gets f = -1e9 (the
 // worst possible) and is reported as such. Every evaluation is recorded in
@@ -35,6 +41,11 @@ struct FalsifyConfig {
   std::string settle_metric = "band_1pct_s";
   SampleSpace space;
 };
+
+/// Where the optimiser's u = 1/2 lands in each range (see the header comment).
+inline constexpr double kCentre = 9.0 / 16.0;
+/// The map [0, 1] -> [0, 1] of the header comment: 2 kCentre u below 1/2, linear to 1 above.
+double shifted_centre(double u);
 
 /// f of a sample's metrics (see the header comment).
 double objective_value(Objective o, const SweepTable& t, const SampleRecord& r, const std::string& settle_metric);

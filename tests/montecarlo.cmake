@@ -28,6 +28,12 @@ if(Python3_Interpreter_FOUND)
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/resume_test.py $<TARGET_FILE:ftaudit> 20)
   set_tests_properties(montecarlo_cli_sweep_killed_20_times_and_resumed_gives_the_same_bytes PROPERTIES
                        TIMEOUT 180 RUN_SERIAL TRUE)
+  # Results that must not look better than they are: merge row checks, empty shards,
+  # undefined settling times, falsify's failed evaluations and singular centre.
+  add_test(NAME montecarlo_cli_bogus_rows_empty_shards_undefined_settling_and_failed_evaluations_are_reported
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/defects_test.py $<TARGET_FILE:ftaudit>)
+  set_tests_properties(montecarlo_cli_bogus_rows_empty_shards_undefined_settling_and_failed_evaluations_are_reported
+                       PROPERTIES TIMEOUT 120)
   # 10^8 samples under a 2 GiB address-space limit: rows stream to disk, RSS stays bounded.
   add_test(NAME montecarlo_cli_sweep_of_1e8_samples_streams_in_bounded_memory
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/stream_memory_test.py $<TARGET_FILE:ftaudit>)
