@@ -71,7 +71,7 @@ struct SummaryOptions {
 /// The summary computed as rows arrive (in index order): counts, minima and the first
 /// offenders as they stream by; the values a percentile or the trend fit needs (settling
 /// times, (size, settling time) of the ok runs, minimum inter-event times and their ratio to
-/// the bound) in vectors of doubles, 6 per row at most; rows themselves are not kept.
+/// the bound) in vectors of doubles, 5 per row at most; rows themselves are not kept.
 /// summarize(t) is add() of every row, then finish(): the same numbers, bit for bit.
 /// A slice with 0 samples gives the verdict no_samples (no evidence, never a success).
 class SummaryAccumulator {

@@ -84,12 +84,7 @@ double objective_cb(unsigned n, const double* u, double* grad, void* data) {
   try {
     SampleRecord r;
     r.index = c->table->rows.size();
-    r.coords.resize(n);
-    for (unsigned j = 0; j < n; ++j) {
-      const auto& co = c->cfg->space.coords[j];
-      const double uj = shifted_centre(std::fmin(1.0, std::fmax(0.0, u[j])));
-      r.coords[j] = std::fmin(co.hi, std::fmax(co.lo, co.lo + uj * (co.hi - co.lo)));
-    }
+    r.coords = box_point(c->cfg->space, std::vector<double>(u, u + n));
     r.set = c->model->map(r.coords);
     auto res = c->model->evaluate(r.set);
     r.metrics = std::move(res.metrics);
@@ -108,6 +103,16 @@ double objective_cb(unsigned n, const double* u, double* grad, void* data) {
 
 double shifted_centre(double u) {
   return u <= 0.5 ? u * (2.0 * kCentre) : kCentre + (u - 0.5) * (2.0 * (1.0 - kCentre));
+}
+
+std::vector<double> box_point(const SampleSpace& space, const std::vector<double>& u) {
+  std::vector<double> x(space.coords.size());
+  for (std::size_t j = 0; j < x.size() && j < u.size(); ++j) {
+    const auto& co = space.coords[j];
+    const double uj = shifted_centre(std::fmin(1.0, std::fmax(0.0, u[j])));
+    x[j] = std::fmin(co.hi, std::fmax(co.lo, co.lo + uj * (co.hi - co.lo)));
+  }
+  return x;
 }
 
 double objective_value(Objective o, const SweepTable& t, const SampleRecord& r, const std::string& settle_metric) {

@@ -47,6 +47,10 @@ inline constexpr double kCentre = 9.0 / 16.0;
 /// The map [0, 1] -> [0, 1] of the header comment: 2 kCentre u below 1/2, linear to 1 above.
 double shifted_centre(double u);
 
+/// The sample of the optimiser's point u (one entry per coordinate, clamped to [0, 1]):
+/// lo + shifted_centre(u) (hi - lo), clamped to [lo, hi] (a NaN entry of u counts as 0).
+std::vector<double> box_point(const SampleSpace& space, const std::vector<double>& u);
+
 /// f of a sample's metrics (see the header comment).
 double objective_value(Objective o, const SweepTable& t, const SampleRecord& r, const std::string& settle_metric);
 
