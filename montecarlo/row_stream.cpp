@@ -62,6 +62,8 @@ TrustedRows read_trusted_rows(const std::string& path, const SweepTable& header,
 RowFile::RowFile(std::string path, const SweepTable& header, bool fresh, std::uint64_t keep_bytes)
     : path_(std::move(path)) {
   if (fresh) {
+    std::error_code ec;
+    std::filesystem::create_directories(std::filesystem::path(path_).parent_path(), ec);
     out_.open(path_, std::ios::binary | std::ios::trunc);
     if (!out_) throw CommandFailed("cannot write " + path_ + ": " + std::strerror(errno));
     out_ << header_line(header);
