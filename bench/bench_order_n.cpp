@@ -103,10 +103,12 @@ int main(int argc, char** argv) {
   std::vector<double> r;
   for (std::size_t i = 0; i < cases.size(); ++i) {
     std::vector<double> q;
-    for (int k = 0; k < kRounds; ++k) q.push_back(laws[i][static_cast<std::size_t>(k)] / laws[0][static_cast<std::size_t>(k)]);
+    for (int k = 0; k < kRounds; ++k)
+      q.push_back(laws[i][static_cast<std::size_t>(k)] / laws[0][static_cast<std::size_t>(k)]);
     std::printf(" n=%zu %.2f (x%.1f)", i + 2, median(laws[i]), median(q));
   }
-  std::printf("\nsampled 20 s, numerical system: order-n loop (chain, n = 2) %.2f ms | n = 2 loop %.2f ms | ratio %.2f\n",
-              median(loop_n), median(loop_2), median(ratio_loop));
+  std::printf(
+      "\nsampled 20 s, numerical system: order-n loop (chain, n = 2) %.2f ms | n = 2 loop %.2f ms | ratio %.2f\n",
+      median(loop_n), median(loop_2), median(ratio_loop));
   return 0;
 }

@@ -138,54 +138,54 @@ void SummaryAccumulator::add(const SampleRecord& r) {
   ++status_[r.status];
   // 1. Constraints.
   const double m1 = t.metric(r, "margin_e1"), m2 = t.metric(r, "margin_e2");
-  if (!std::isnan(m1) && m1 < w1_.v) w1_ = {m1, r.index, t.metric(r, "t_margin_e1"), true};
-  if (!std::isnan(m2) && m2 < w2_.v) w2_ = {m2, r.index, t.metric(r, "t_margin_e2"), true};
+  if (!std::isnan(m1) && m1 < con_.w1.v) con_.w1 = {m1, r.index, t.metric(r, "t_margin_e1"), true};
+  if (!std::isnan(m2) && m2 < con_.w2.v) con_.w2 = {m2, r.index, t.metric(r, "t_margin_e2"), true};
   if ((!std::isnan(m1) && m1 <= 0) || (!std::isnan(m2) && m2 <= 0)) {
-    ++violations_;
-    if (first_violators_.size() < 5) first_violators_.push_back(r.index);
+    ++con_.violations;
+    if (con_.first_violators.size() < 5) con_.first_violators.push_back(r.index);
   }
   // Settling time.
   const double v = t.metric(r, opt_.settle_metric);
   if (std::isnan(v)) {
-    if (r.status == "ok") ++settle_undefined_;
+    if (r.status == "ok") ++set_.undefined;
   } else if (!std::isfinite(v)) {
-    ++unsettled_;
+    ++set_.unsettled;
   } else {
-    st_.push_back(v);
-    if (v > smax_) smax_ = v, smax_idx_ = r.index;
+    set_.st.push_back(v);
+    if (v > set_.max) set_.max = v, set_.max_idx = r.index;
   }
   // 2. Controller independence: (size, settling time) of the runs that ended ok.
   if ((c1_ >= 0 || c2_ >= 0) && r.status == "ok") {
     const double a = c1_ >= 0 ? std::abs(r.coords[static_cast<std::size_t>(c1_)]) : 0.0;
     const double b = c2_ >= 0 ? std::abs(r.coords[static_cast<std::size_t>(c2_)]) : 0.0;
-    size_.push_back(std::hypot(a, b));
-    settle_.push_back(v);
+    set_.size.push_back(std::hypot(a, b));
+    set_.settle.push_back(v);
   }
   // 3. Inter-event times.
   const double m = t.metric(r, "min_inter_event_s");
   if (!std::isnan(m)) {
-    miet_.push_back(m);
-    if (m < best_) best_ = m, best_idx_ = r.index, best_coords_ = r.coords;
+    iet_.miet.push_back(m);
+    if (m < iet_.best) iet_.best = m, iet_.best_idx = r.index, iet_.best_coords = r.coords;
     const double bnd = t.metric(r, "iet_bound_s");
     if (!std::isnan(bnd) && bnd > 0) {
-      ratio_.push_back(m / bnd);
+      iet_.ratio.push_back(m / bnd);
       if (m < bnd * (1 - 1e-9)) {
-        ++below_;
-        if (below_idx_.size() < 5) below_idx_.push_back(r.index);
+        ++iet_.below;
+        if (iet_.below_idx.size() < 5) iet_.below_idx.push_back(r.index);
       }
     }
   }
   // 4. Zeno.
   const double z = t.metric(r, "zeno");
   if ((!std::isnan(z) && z > 0) || r.status == "zeno_guard") {
-    if (flagged_ == 0)
-      first_zeno_ = {{"index", r.index},
+    if (zeno_.flagged == 0)
+      zeno_.first = {{"index", r.index},
                      {"t", json_number(t.metric(r, "zeno_t"))},
                      {"x1", json_number(t.metric(r, "zeno_x1"))},
                      {"x2", json_number(t.metric(r, "zeno_x2"))},
                      {"status", r.status},
                      {"replay", replay(r.index)}};
-    ++flagged_;
+    ++zeno_.flagged;
   }
 }
 
@@ -206,38 +206,44 @@ nlohmann::json SummaryAccumulator::finish() const {
   const char* no_samples_reason = "the slice holds 0 samples: no evidence either way (not a success)";
 
   // 1. Constraints.
-  s["violations"] = violations_;
-  s["worst_margin_e1"] = w1_.any ? json_number(w1_.v) : nlohmann::json(nullptr);
-  s["worst_margin_e2"] = w2_.any ? json_number(w2_.v) : nlohmann::json(nullptr);
+  s["violations"] = con_.violations;
+  s["worst_margin_e1"] = con_.w1.any ? json_number(con_.w1.v) : nlohmann::json(nullptr);
+  s["worst_margin_e2"] = con_.w2.any ? json_number(con_.w2.v) : nlohmann::json(nullptr);
   {
     nlohmann::json c;
     c["claim"] = "Theorem 2 (1): -k_a1 < e1 < k_b1 and -k_a2 < e2 < k_b2 for all t, for every admissible initial state";
-    c["verdict"] = n == 0 ? "no_samples" : violations_ > 0 ? "violated" : (failed > 0 ? "inconclusive" : "satisfied");
+    c["verdict"] = n == 0                ? "no_samples"
+                   : con_.violations > 0 ? "violated"
+                                         : (failed > 0 ? "inconclusive" : "satisfied");
     if (n == 0) c["reason"] = no_samples_reason;
-    c["violations"] = violations_;
+    c["violations"] = con_.violations;
     c["failed_runs"] = failed;
-    c["first_violating_samples"] = first_violators_;
-    if (w1_.any)
-      c["worst_e1"] = {
-          {"margin", json_number(w1_.v)}, {"index", w1_.idx}, {"t", json_number(w1_.t)}, {"replay", replay(w1_.idx)}};
-    if (w2_.any)
-      c["worst_e2"] = {
-          {"margin", json_number(w2_.v)}, {"index", w2_.idx}, {"t", json_number(w2_.t)}, {"replay", replay(w2_.idx)}};
+    c["first_violating_samples"] = con_.first_violators;
+    if (con_.w1.any)
+      c["worst_e1"] = {{"margin", json_number(con_.w1.v)},
+                       {"index", con_.w1.idx},
+                       {"t", json_number(con_.w1.t)},
+                       {"replay", replay(con_.w1.idx)}};
+    if (con_.w2.any)
+      c["worst_e2"] = {{"margin", json_number(con_.w2.v)},
+                       {"index", con_.w2.idx},
+                       {"t", json_number(con_.w2.t)},
+                       {"replay", replay(con_.w2.idx)}};
     s["checks"]["constraints"] = c;
   }
 
   // Settling time statistics.
   {
-    const auto& st = st_;
+    const auto& st = set_.st;
     nlohmann::json j;
     j["metric"] = opt.settle_metric;
     j["min"] = st.empty() ? nlohmann::json(nullptr) : json_number(*std::min_element(st.begin(), st.end()));
     j["median"] = json_number(median(st));
-    j["max"] = st.empty() ? nlohmann::json(nullptr) : json_number(smax_);
-    j["max_index"] = st.empty() ? nlohmann::json(nullptr) : nlohmann::json(smax_idx_);
-    j["unsettled"] = unsettled_;
-    if (settle_undefined_ > 0) {
-      j["undefined"] = settle_undefined_;
+    j["max"] = st.empty() ? nlohmann::json(nullptr) : json_number(set_.max);
+    j["max_index"] = st.empty() ? nlohmann::json(nullptr) : nlohmann::json(set_.max_idx);
+    j["unsettled"] = set_.unsettled;
+    if (set_.undefined > 0) {
+      j["undefined"] = set_.undefined;
       j["undefined_reason"] = opt.settle_undefined_reason;
     }
     s["settling_time_s"] = j;
@@ -247,7 +253,7 @@ nlohmann::json SummaryAccumulator::finish() const {
       IndependenceOptions io;
       io.bound_s = opt.t_bound_s;
       io.top_decades = 1.0;
-      auto ind = judge_independence(size_, settle_, io);
+      auto ind = judge_independence(set_.size, set_.settle, io);
       ind["claim"] = "Theorem 2 (1): the tracking error converges within T (eq. 68) independent of the initial state";
       ind["size"] = "s = |(e1(0), e2(0))|_2 over the sampled admissible set";
       ind["note"] =
@@ -256,7 +262,7 @@ nlohmann::json SummaryAccumulator::finish() const {
       if (n == 0) {
         ind["verdict"] = "no_samples";
         ind["reason"] = no_samples_reason;
-      } else if (settle_undefined_ > 0 && st_.empty() && unsettled_ == 0) {
+      } else if (set_.undefined > 0 && set_.st.empty() && set_.unsettled == 0) {
         ind["verdict"] = "inconclusive";
         ind["reason"] = "no run has a settling time: " + j["undefined_reason"].get<std::string>();
       }
@@ -266,25 +272,25 @@ nlohmann::json SummaryAccumulator::finish() const {
 
   // 3. Inter-event times.
   {
-    const auto& miet = miet_;
-    const auto& ratio = ratio_;
-    s["min_inter_event_s"] = miet.empty() ? nlohmann::json(nullptr) : json_number(best_);
+    const auto& miet = iet_.miet;
+    const auto& ratio = iet_.ratio;
+    s["min_inter_event_s"] = miet.empty() ? nlohmann::json(nullptr) : json_number(iet_.best);
     nlohmann::json c;
     c["claim"] = "eq. 70: t_{k+1} - t_k >= (rho|u| + h) / varpi_bar >= h / varpi_bar > 0";
     c["monitoring"] = opt.continuous_monitoring ? "continuous" : "sampled";
-    c["distribution"] = {{"min", miet.empty() ? nlohmann::json(nullptr) : json_number(best_)},
+    c["distribution"] = {{"min", miet.empty() ? nlohmann::json(nullptr) : json_number(iet_.best)},
                          {"p05", json_number(percentile(miet, 0.05))},
                          {"median", json_number(median(miet))},
                          {"runs", miet.size()}};
     if (!miet.empty()) {
-      c["worst"] = {{"index", best_idx_}, {"replay", replay(best_idx_)}};
-      for (std::size_t k = 0; k < t.coord_names.size() && k < best_coords_.size(); ++k)
-        c["worst"]["coords"][t.coord_names[k]] = json_number(best_coords_[k]);
+      c["worst"] = {{"index", iet_.best_idx}, {"replay", replay(iet_.best_idx)}};
+      for (std::size_t k = 0; k < t.coord_names.size() && k < iet_.best_coords.size(); ++k)
+        c["worst"]["coords"][t.coord_names[k]] = json_number(iet_.best_coords[k]);
     }
     c["ratio_to_bound"] = {
         {"min", json_number(percentile(ratio, 0.0))}, {"median", json_number(median(ratio))}, {"runs", ratio.size()}};
-    c["below_bound"] = below_;
-    c["below_bound_samples"] = below_idx_;
+    c["below_bound"] = iet_.below;
+    c["below_bound_samples"] = iet_.below_idx;
     if (n == 0) {
       c["verdict"] = "no_samples";
       c["reason"] = no_samples_reason;
@@ -298,8 +304,8 @@ nlohmann::json SummaryAccumulator::finish() const {
       c["verdict"] = "inconclusive";
       c["reason"] = "no run with two events and a finite varpi_bar estimate";
     } else {
-      c["verdict"] = below_ > 0 ? "bound_violated" : "bound_holds";
-      c["reason"] = below_ > 0
+      c["verdict"] = iet_.below > 0 ? "bound_violated" : "bound_holds";
+      c["reason"] = iet_.below > 0
                         ? "some runs have an inter-event time shorter than h_min / varpi_bar of the same run, with "
                           "varpi_bar >= max_k |u_{k+1} - u_k| / tau_k (mean value theorem), i.e. an event fired "
                           "with |e_m| < h_min: varpi jumps between events (eq. 47 with a switching rho) or the "
@@ -307,7 +313,7 @@ nlohmann::json SummaryAccumulator::finish() const {
                         : "every run's minimum inter-event time is at least h_min / varpi_bar of that run (eq. 70 "
                           "holds per run; it is a positive bound only as long as varpi_bar is finite)";
     }
-    c["uniform_lower_bound_s"] = miet.empty() ? nlohmann::json(nullptr) : json_number(best_);
+    c["uniform_lower_bound_s"] = miet.empty() ? nlohmann::json(nullptr) : json_number(iet_.best);
     c["note"] =
         "eq. 70 bounds each run by h / varpi_bar, which depends on the run; the infimum over the sampled "
         "set (uniform_lower_bound_s) is what Theorem 2 (2) needs to exclude Zeno behaviour uniformly";
@@ -318,9 +324,9 @@ nlohmann::json SummaryAccumulator::finish() const {
   {
     nlohmann::json c;
     c["claim"] = "Theorem 2 (2): no Zeno phenomenon";
-    c["flagged"] = flagged_;
-    c["first"] = first_zeno_;
-    c["verdict"] = n == 0 ? "no_samples" : flagged_ > 0 ? "zeno_like_accumulation" : "none_detected";
+    c["flagged"] = zeno_.flagged;
+    c["first"] = zeno_.first;
+    c["verdict"] = n == 0 ? "no_samples" : zeno_.flagged > 0 ? "zeno_like_accumulation" : "none_detected";
     if (n == 0) c["reason"] = no_samples_reason;
     if (!opt.continuous_monitoring)
       c["note"] =

@@ -89,27 +89,44 @@ class SummaryAccumulator {
     double t = std::nan("");
     bool any = false;
   };
+  /// The constraint check: violations, the worst margins and the first offenders.
+  struct Constraints {
+    std::size_t violations = 0;
+    Worst w1, w2;
+    std::vector<std::uint64_t> first_violators;
+  };
+  /// The settling times of e1: the values, the unsettled and undefined runs, the largest, and
+  /// (size, settling time) of the ok runs for the independence trend.
+  struct Settling {
+    std::vector<double> st;
+    std::size_t unsettled = 0, undefined = 0;
+    double max = -1;
+    std::uint64_t max_idx = 0;
+    std::vector<double> size, settle;
+  };
+  /// The minimum inter-event times, their ratio to the bound, the smallest and the runs below it.
+  struct InterEvent {
+    std::vector<double> miet, ratio;
+    double best = HUGE_VAL;
+    std::uint64_t best_idx = 0;
+    std::vector<double> best_coords;
+    std::size_t below = 0;
+    std::vector<std::uint64_t> below_idx;
+  };
+  /// The Zeno-like runs: how many, and the first.
+  struct Zeno {
+    std::size_t flagged = 0;
+    nlohmann::json first = nullptr;
+  };
   SweepTable head_;  ///< columns only
   SummaryOptions opt_;
   int c1_ = -1, c2_ = -1;
   std::size_t n_ = 0;
   std::map<std::string, std::size_t> status_;
-  std::size_t violations_ = 0;
-  Worst w1_, w2_;
-  std::vector<std::uint64_t> first_violators_;
-  std::vector<double> st_;
-  std::size_t unsettled_ = 0, settle_undefined_ = 0;
-  double smax_ = -1;
-  std::uint64_t smax_idx_ = 0;
-  std::vector<double> size_, settle_;
-  std::vector<double> miet_, ratio_;
-  double best_ = HUGE_VAL;
-  std::uint64_t best_idx_ = 0;
-  std::vector<double> best_coords_;
-  std::size_t below_ = 0;
-  std::vector<std::uint64_t> below_idx_;
-  std::size_t flagged_ = 0;
-  nlohmann::json first_zeno_ = nullptr;
+  Constraints con_;
+  Settling set_;
+  InterEvent iet_;
+  Zeno zeno_;
 };
 
 /// The deterministic summary of a sweep table: statistics, checks and verdicts.

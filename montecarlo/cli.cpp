@@ -1,4 +1,4 @@
-// `ftaudit sweep`, `ftaudit falsify`, `ftaudit merge` (issue 5).
+// `ftaudit sweep`, `ftaudit falsify`, `ftaudit merge`.
 //
 //   sweep   Monte Carlo over Theorem 2's admissible initial set (samplers
 //           uniform | lhs | sobol), deterministic in the thread count,

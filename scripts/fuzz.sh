@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The fuzzed front door (issue 19, docs/reliability.md "Fuzzing"): builds the fuzz preset
+# The fuzzed front door (docs/reliability.md "Fuzzing"): builds the fuzz preset
 # (clang-14, libFuzzer + ASan + UBSan; build-fuzz/) and runs each target of tests/fuzz for
 # SECONDS (default 30) over a working copy of its seed corpus tests/fuzz/corpus/TARGET
 # (build-fuzz/fuzz-corpus/TARGET; the seeds in the tree are never modified).

@@ -19,6 +19,7 @@ after each mutant) the run
 import argparse
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -110,12 +111,12 @@ def tests_pass(bdir, regex, log):
 
 
 def failed_tests(log_text):
+    """The names in CTest's closing list ("  331 - name (Failed)")."""
     names = []
     for line in log_text.splitlines():
-        s = line.strip()
-        if "***Failed" in s or "(Failed)" in s or "***Exception" in s or "***Timeout" in s:
-            part = s.split(":", 1)[-1].strip()
-            names.append(part.split(" ")[0])
+        m = re.match(r"^\s*\d+ - (\S+) \((Failed|Timeout|SEGFAULT|Subprocess aborted|Exception|Not Run)[^)]*\)", line)
+        if m:
+            names.append(m.group(1))
     return sorted(set(names))
 
 
@@ -271,7 +272,8 @@ def write_doc(run_json):
              f"{s['mutants']} mutants, {s['seconds'] / 60:.0f} min on this machine's 2 cores, commit {s['commit']}.",
              "", "| mutant | file | outcome | killed by | what it would let through |", "|---|---|---|---|---|"]
     for r in s["results"]:
-        by = ", ".join(f"`{k}`" for k in r["killed_by"][:3]) + (" …" if len(r["killed_by"]) > 3 else "")
+        names = [k for k in r["killed_by"] if not k.isdigit()]  # a test's name, not CTest's number
+        by = ", ".join(f"`{k}`" for k in names[:3]) + (" …" if len(names) > 3 else "")
         lines.append(f"| `{r['id']}` | `{r['file']}` | {r['status']} | {by or '—'} | {r['breaks']} |")
     lines.append(END)
     with open(DOC) as f:

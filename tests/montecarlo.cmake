@@ -1,6 +1,9 @@
 # Monte Carlo sweeps, falsification: one executable, small sweeps.
 ftaudit_gtest(montecarlo_test
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/sweep_test.cpp
+          ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/sampler_test.cpp
+          ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/pool_test.cpp
+          ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/table_test.cpp
           ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/checks_test.cpp
           ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/observer_sweep_test.cpp
           ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/sim_model_test.cpp
@@ -18,7 +21,7 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME montecarlo_cli_sweep_merge_and_replay_reproduce_the_single_run
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/cli_test.py $<TARGET_FILE:ftaudit>)
   set_tests_properties(montecarlo_cli_sweep_merge_and_replay_reproduce_the_single_run PROPERTIES TIMEOUT 120)
-  # Issue 19: output directories that cannot mix runs; bad input refused before any work.
+  # Output directories that cannot mix runs; bad input refused before any work.
   add_test(NAME montecarlo_cli_outdir_lock_manifest_and_bad_input_refused
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/outdir_test.py $<TARGET_FILE:ftaudit>)
   set_tests_properties(montecarlo_cli_outdir_lock_manifest_and_bad_input_refused PROPERTIES TIMEOUT 120)
@@ -43,13 +46,13 @@ if(Python3_Interpreter_FOUND)
                        montecarlo_cli_bounded_memory_check_rejects_a_growing_process PROPERTIES TIMEOUT 90 RUN_SERIAL TRUE)
   set_tests_properties(montecarlo_cli_bounded_memory_check_rejects_a_growing_process PROPERTIES WILL_FAIL TRUE)
 endif()
-# Issue 19: docs/reliability.md's table (input class -> exit code -> message) comes from runs.
+# docs/reliability.md's table (input class -> exit code -> message) comes from runs.
 add_test(NAME docs_reliability_table_is_generated
          COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/reliability_table.py --ftaudit $<TARGET_FILE:ftaudit> --check)
 add_test(NAME docs_reliability_table_check_rejects_an_input_made_valid
          COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/reliability_table.py --ftaudit $<TARGET_FILE:ftaudit> --check --perturb)
 set_tests_properties(docs_reliability_table_check_rejects_an_input_made_valid PROPERTIES WILL_FAIL TRUE)
-# Issue 19: a 4-shard sweep array + dependent merge on a real single-node Slurm cluster
+# A 4-shard sweep array + dependent merge on a real single-node Slurm cluster
 # (slurm-wlm, munge: `bash scripts/deps.sh --cluster`); skips outside CI when they are absent.
 add_test(NAME cluster_slurm_array_merge_equals_single_run
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/slurm_test.sh $<TARGET_FILE:ftaudit> ${PROJECT_SOURCE_DIR}

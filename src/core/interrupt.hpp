@@ -1,5 +1,5 @@
 #pragma once
-// SIGINT / SIGTERM as a request to stop (issue 19): a sweep finishes the samples in flight,
+// SIGINT / SIGTERM as a request to stop: a sweep finishes the samples in flight,
 // writes what it has and its manifest with status "interrupted", and can be resumed.
 // install_interrupt_handlers() makes the first signal set the flag and restores the default
 // action, so a second signal ends the process at once.

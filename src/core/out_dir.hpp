@@ -1,5 +1,5 @@
 #pragma once
-// An output directory that one run owns (issue 19): results of two runs never mix.
+// An output directory that one run owns: results of two runs never mix.
 //
 // - Lock: DIR/.ftaudit.lock, flock(LOCK_EX | LOCK_NB) held for the life of the OutDir;
 //   the holder writes its pid there. A second run on the same DIR is refused

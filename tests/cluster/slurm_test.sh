@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# A sweep on a real single-node Slurm cluster (issue 19): munged + slurmctld + slurmd on
+# A sweep on a real single-node Slurm cluster: munged + slurmctld + slurmd on
 # localhost, configured under a temporary directory; scripts/slurm/sweep-array.sh submits a
 # 4-shard array of a 2 000-sample sweep and a merge job with --dependency=afterok; the merged
 # samples.csv and summary.json must be byte-identical to a single-machine run; a shard

@@ -16,7 +16,7 @@ TEST(Error, ThrowUnlessNamesFieldValueAndRange) {
   }
 }
 
-// Issue 19: a huge value is cut to 200 characters with its length; a short one is kept whole.
+// A huge value is cut to 200 characters with its length; a short one is kept whole.
 TEST(Error, AHugeValueIsCutTo200CharactersWithItsLength) {
   const ftaudit::InvalidParameter big("sim.monitor", std::string(10 * 1024 * 1024, 'x'), "continuous | sampled");
   EXPECT_EQ(big.value(), std::string(200, 'x') + "... (10485760 characters)");

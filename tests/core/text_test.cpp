@@ -59,7 +59,7 @@ TEST(Text, ParseDoubleAcceptsOnlyAWholeNumber) {
   EXPECT_FALSE(parse_double("abc", x));
 }
 
-// Issue 19: hex floats, leading blanks and underflow (1e-400 -> 0) are refused; the twin
+// Hex floats, leading blanks and underflow (1e-400 -> 0) are refused; the twin
 // (the same digits in decimal, a tiny but normal number) is accepted.
 TEST(Text, ParseDoubleRefusesHexBlanksAndUnderflow) {
   double x = 0.0;

@@ -1,4 +1,4 @@
-# libFuzzer targets of the front door (issue 19): every parser of user input. Each
+# libFuzzer targets of the front door: every parser of user input. Each
 # NAME_fuzz.cpp defines LLVMFuzzerTestOneInput; its seed corpus is corpus/NAME/.
 # Built only with FTAUDIT_FUZZ (the fuzz preset); run by scripts/fuzz.sh.
 function(ftaudit_fuzzer name)

@@ -1,5 +1,5 @@
 #pragma once
-// Shared by the libFuzzer targets of tests/fuzz (issue 19, docs/reliability.md).
+// Shared by the libFuzzer targets of tests/fuzz (docs/reliability.md).
 //
 // Contract of every target: InvalidParameter is the accepted way to refuse an input;
 // any other exception, a crash, a hang or a sanitizer report is a finding. A scenario

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Issue 19: output directories that cannot mix runs, and bad input refused before any work.
+"""Output directories that cannot mix runs, and bad input refused before any work.
 
 Each case reproduces a defect of the issue (numbers in brackets) and asserts the fix:
   - two sweeps with different seeds on one --out at once: one is refused (exit 2, naming the

@@ -43,7 +43,7 @@ TEST(SummaryFields, JsonOfAFailedRunAlsoHasTheFailureDetails) {
   EXPECT_EQ(j.at("fail_state"), nlohmann::json::array({1.0, 2.0}));
 }
 
-// Issue 19 (11): a run stopped early (e.g. by the Zeno guard at t = 0) reports no saving and
+// A run stopped early (e.g. by the Zeno guard at t = 0) reports no saving and
 // no "constraints hold"; a violation seen before the stop is still reported.
 TEST(SummaryFields, AFailedRunReportsNoSavingAndNoConstraintVerdict) {
   sim::Summary s;
