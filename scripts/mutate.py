@@ -188,6 +188,12 @@ def main():
             print(f"mutate: error: --rotate = {a.rotate!r}: allowed a whole number or 'commit'", file=sys.stderr)
             return 2
     chosen = select(mutants, a.only, a.subset, rotate)
+    # The commit the run is about: taken before the copy (a run takes half an hour; HEAD may move).
+    commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True,
+                            text=True).stdout.strip()
+    if subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=ROOT, capture_output=True,
+                      text=True).stdout.strip():
+        commit += "+uncommitted"
     if a.in_place:
         tree, bdir = ROOT, os.path.join(ROOT, "build")
         dirty = subprocess.run(["git", "status", "--porcelain", "--"] + sorted({m["file"] for m in chosen}), cwd=ROOT,
@@ -252,8 +258,6 @@ def main():
     stillborn = sum(r["status"] == "stillborn" for r in results)
     scored = killed + len(survived)
     score = killed / scored if scored else float("nan")
-    commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True,
-                            text=True).stdout.strip()
     summary = {"commit": commit, "mutants": len(results), "killed": killed, "survived": len(survived),
                "stillborn": stillborn, "score": score, "seconds": round(time.time() - t0, 1), "results": results}
     print(f"mutate: score {killed}/{scored} = {score:.3f} ({stillborn} stillborn) in {summary['seconds']:.0f} s; "
