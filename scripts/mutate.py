@@ -227,7 +227,6 @@ def main():
         path = os.path.join(tree, m["file"])
         with open(path) as f:
             original = f.read()
-        st = os.stat(path)
         mlog = os.path.join(bdir, f"mutant-{m['id']}.log")
         open(mlog, "w").close()
         t1 = time.time()
@@ -246,9 +245,10 @@ def main():
                 if not ok:
                     status, killer = "killed", [f"report --check-lock (exit {rc})"]
         finally:
+            # Restored with the current time: newer than the mutant's objects, so the next build
+            # recompiles them (an older time would leave the mutant compiled into later runs).
             with open(path, "w") as f:
                 f.write(original)
-            os.utime(path, ns=(st.st_atime_ns, st.st_mtime_ns + 1))  # newer: the next build restores it
         r = {"id": m["id"], "file": m["file"], "status": status, "killed_by": killer, "breaks": m["breaks"],
              "seconds": round(time.time() - t1, 1)}
         results.append(r)
