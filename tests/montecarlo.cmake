@@ -43,7 +43,8 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME montecarlo_cli_bounded_memory_check_rejects_a_growing_process
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/stream_memory_test.py $<TARGET_FILE:ftaudit> --twin)
   set_tests_properties(montecarlo_cli_sweep_of_1e8_samples_streams_in_bounded_memory
-                       montecarlo_cli_bounded_memory_check_rejects_a_growing_process PROPERTIES TIMEOUT 90 RUN_SERIAL TRUE)
+                       montecarlo_cli_bounded_memory_check_rejects_a_growing_process PROPERTIES TIMEOUT 90 RUN_SERIAL TRUE
+                       LABELS rlimit)  # an address-space limit: not under ASan, which reserves terabytes
   set_tests_properties(montecarlo_cli_bounded_memory_check_rejects_a_growing_process PROPERTIES WILL_FAIL TRUE)
 endif()
 # docs/reliability.md's table (input class -> exit code -> message) comes from runs.
