@@ -43,4 +43,11 @@ TEST(Barrier, VBlowsUpAtTheBarrierAndMarginIsSigned) {
   EXPECT_FALSE(b.inside(-0.95));
   EXPECT_NEAR(b.margin(0.5), 0.4, 1e-15);
   EXPECT_LT(b.margin(1.0), 0.0);
+  // Both sides: the lower barrier -ka is the nearer one for e < 0 (a one-sided margin misses
+  // every violation below).
+  EXPECT_NEAR(b.margin(-0.5), 0.4, 1e-15);
+  EXPECT_LT(b.margin(-1.0), 0.0);
+  const Barrier a{0.3, 2.0, 1};
+  EXPECT_NEAR(a.margin(-0.1), 0.2, 1e-15);
+  EXPECT_NEAR(a.margin(1.5), 0.5, 1e-15);
 }

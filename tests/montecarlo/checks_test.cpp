@@ -101,6 +101,26 @@ TEST(Summary, AnEmptySliceIsNoEvidenceNotASuccess) {
   EXPECT_EQ(mc::summarize(t, o)["checks"]["constraints"]["verdict"], "satisfied");
 }
 
+// A run that stopped at its barrier ends with a margin of order -1e-13 (or exactly 0): that is
+// a violation of Theorem 2 (1), whatever its size. A check that counts only margins below some
+// tolerance erases the sweep's findings; this must catch it.
+TEST(Summary, RunsStoppedAtTheBarrierWithMarginsNearZeroAreViolations) {
+  mc::SummaryOptions o;
+  o.settle_metric = "band_1pct_s";
+  auto t = sim_like_header();
+  t.rows.push_back({0, {}, {0.1, 0.2}, {-2e-13, 3.0, 0.3, 0.01}, "non_finite"});
+  t.rows.push_back({1, {}, {0.1, 0.2}, {0.5, 0.0, 0.3, 0.01}, "non_finite"});
+  t.rows.push_back({2, {}, {0.1, 0.2}, {0.5, 3.0, 0.3, 0.01}, "ok"});
+  const auto s = mc::summarize(t, o);
+  EXPECT_EQ(s["violations"], 2);
+  EXPECT_EQ(s["checks"]["constraints"]["verdict"], "violated");
+  EXPECT_EQ(s["checks"]["constraints"]["first_violating_samples"], nlohmann::json::array({0, 1}));
+  // Mutated twin: margins of +2e-13 are inside, and no violation is counted.
+  t.rows[0].metrics[0] = 2e-13;
+  t.rows[1].metrics[1] = 1e-300;
+  EXPECT_EQ(mc::summarize(t, o)["violations"], 0);
+}
+
 TEST(Summary, UndefinedSettlingTimesAreCountedAndExplained) {
   mc::SummaryOptions o;
   o.settle_metric = "band_1pct_s";
