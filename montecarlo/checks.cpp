@@ -14,23 +14,24 @@ nlohmann::json json_number(double v) {
   return v;
 }
 
-LineFit fit_line(const std::vector<double>& x, const std::vector<double>& y) {
+LineFit fit_line(const PairSource& pairs) {
   LineFit f;
-  f.points = std::min(x.size(), y.size());
+  double mx = 0, my = 0;
+  std::size_t n_pairs = 0;
+  pairs([&](double x, double y) { mx += x, my += y, ++n_pairs; });
+  f.points = n_pairs;
   if (f.points < 2) {
     f.intercept = f.slope = f.r = std::nan("");
     return f;
   }
   const double n = static_cast<double>(f.points);
-  double mx = 0, my = 0;
-  for (std::size_t k = 0; k < f.points; ++k) mx += x[k], my += y[k];
   mx /= n, my /= n;
   double sxx = 0, sxy = 0, syy = 0;
-  for (std::size_t k = 0; k < f.points; ++k) {
-    sxx += (x[k] - mx) * (x[k] - mx);
-    sxy += (x[k] - mx) * (y[k] - my);
-    syy += (y[k] - my) * (y[k] - my);
-  }
+  pairs([&](double x, double y) {
+    sxx += (x - mx) * (x - mx);
+    sxy += (x - mx) * (y - my);
+    syy += (y - my) * (y - my);
+  });
   if (sxx <= 0) {
     f.slope = f.r = std::nan("");
     f.intercept = my;
@@ -40,6 +41,19 @@ LineFit fit_line(const std::vector<double>& x, const std::vector<double>& y) {
   f.intercept = my - f.slope * mx;
   f.r = syy > 0 ? sxy / std::sqrt(sxx * syy) : 0.0;
   return f;
+}
+
+namespace {
+PairSource pairs_of(const std::vector<double>& x, const std::vector<double>& y) {
+  return [&x, &y](const std::function<void(double, double)>& f) {
+    const std::size_t n = std::min(x.size(), y.size());
+    for (std::size_t k = 0; k < n; ++k) f(x[k], y[k]);
+  };
+}
+}  // namespace
+
+LineFit fit_line(const std::vector<double>& x, const std::vector<double>& y) {
+  return fit_line(pairs_of(x, y));
 }
 
 double median(std::vector<double> v) {
@@ -59,30 +73,36 @@ static nlohmann::json fit_json(const LineFit& f) {
 
 nlohmann::json judge_independence(const std::vector<double>& size, const std::vector<double>& settle,
                                   const IndependenceOptions& opt) {
+  return judge_independence(pairs_of(size, settle), opt);
+}
+
+nlohmann::json judge_independence(const PairSource& size_settle, const IndependenceOptions& opt) {
   nlohmann::json j;
-  std::vector<double> lx, ly;
   std::size_t unsettled = 0;
   double smax = 0, tsup = 0;
   double s_at_sup = std::nan("");
-  for (std::size_t k = 0; k < size.size(); ++k) {
-    if (!(size[k] > 0) || std::isnan(settle[k])) continue;
-    if (!std::isfinite(settle[k])) {
+  size_settle([&](double size, double settle) {
+    if (!(size > 0) || std::isnan(settle)) return;
+    if (!std::isfinite(settle)) {
       ++unsettled;
-      continue;
+      return;
     }
-    smax = std::max(smax, size[k]);  // the tail is the top decades of the settled runs
-    if (settle[k] > tsup) tsup = settle[k], s_at_sup = size[k];
-    if (settle[k] > 0) {
-      lx.push_back(std::log10(size[k]));
-      ly.push_back(std::log10(settle[k]));
-    }
-  }
-  const LineFit all = fit_line(lx, ly);
-  std::vector<double> tx, ty;
-  const double cut = std::log10(smax) - opt.top_decades;
-  for (std::size_t k = 0; k < lx.size(); ++k)
-    if (lx[k] >= cut) tx.push_back(lx[k]), ty.push_back(ly[k]);
-  const LineFit tail = fit_line(tx, ty);
+    smax = std::max(smax, size);  // the tail is the top decades of the settled runs
+    if (settle > tsup) tsup = settle, s_at_sup = size;
+  });
+  // (log10 s, log10 T_s) of the settled runs with T_s > 0, all of them or those on the top decades.
+  const double cut_all = -HUGE_VAL, cut_tail = std::log10(smax) - opt.top_decades;
+  auto logs = [&size_settle](double cut) -> PairSource {
+    return [&size_settle, cut](const std::function<void(double, double)>& f) {
+      size_settle([&](double size, double settle) {
+        if (!(size > 0) || std::isnan(settle) || !std::isfinite(settle) || !(settle > 0)) return;
+        const double lx = std::log10(size);
+        if (lx >= cut) f(lx, std::log10(settle));
+      });
+    };
+  };
+  const LineFit all = fit_line(logs(cut_all));
+  const LineFit tail = fit_line(logs(cut_tail));
   j["trend"] = {{"model", "log10(T_s) = intercept + slope * log10(s)"},
                 {"all", fit_json(all)},
                 {"top_decades", opt.top_decades},
@@ -130,45 +150,54 @@ SummaryAccumulator::SummaryAccumulator(const SweepTable& header, SummaryOptions 
   head_.metric_names = header.metric_names;
   c1_ = coord_column(head_.coord_names, "e1");
   c2_ = coord_column(head_.coord_names, "e2");
+  const SweepTable& t = head_;
+  col_ = {t.metric_column("margin_e1"),         t.metric_column("margin_e2"),   t.metric_column("t_margin_e1"),
+          t.metric_column("t_margin_e2"),       t.metric_column(opt_.settle_metric),
+          t.metric_column("min_inter_event_s"), t.metric_column("iet_bound_s"), t.metric_column("zeno"),
+          t.metric_column("zeno_t"),            t.metric_column("zeno_x1"),     t.metric_column("zeno_x2")};
+  set_.st = Spill<1>(opt_.spill_dir, opt_.spill_buffer);
+  set_.size_settle = Spill<2>(opt_.spill_dir, opt_.spill_buffer);
+  iet_.miet = Spill<1>(opt_.spill_dir, opt_.spill_buffer);
+  iet_.ratio = Spill<1>(opt_.spill_dir, opt_.spill_buffer);
 }
 
 void SummaryAccumulator::add(const SampleRecord& r) {
-  const SweepTable& t = head_;
+  const auto at = [&r](int c) { return c < 0 ? std::nan("") : r.metrics[static_cast<std::size_t>(c)]; };
   ++n_;
   ++status_[r.status];
   // 1. Constraints.
-  const double m1 = t.metric(r, "margin_e1"), m2 = t.metric(r, "margin_e2");
-  if (!std::isnan(m1) && m1 < con_.w1.v) con_.w1 = {m1, r.index, t.metric(r, "t_margin_e1"), true};
-  if (!std::isnan(m2) && m2 < con_.w2.v) con_.w2 = {m2, r.index, t.metric(r, "t_margin_e2"), true};
+  const double m1 = at(col_.margin_e1), m2 = at(col_.margin_e2);
+  if (!std::isnan(m1) && m1 < con_.w1.v) con_.w1 = {m1, r.index, at(col_.t_margin_e1), true};
+  if (!std::isnan(m2) && m2 < con_.w2.v) con_.w2 = {m2, r.index, at(col_.t_margin_e2), true};
   if ((!std::isnan(m1) && m1 <= 0) || (!std::isnan(m2) && m2 <= 0)) {
     ++con_.violations;
     if (con_.first_violators.size() < 5) con_.first_violators.push_back(r.index);
   }
   // Settling time.
-  const double v = t.metric(r, opt_.settle_metric);
+  const double v = at(col_.settle);
   if (std::isnan(v)) {
     if (r.status == "ok") ++set_.undefined;
   } else if (!std::isfinite(v)) {
     ++set_.unsettled;
   } else {
-    set_.st.push_back(v);
+    set_.st.push({v});
+    set_.min = std::min(set_.min, v);
     if (v > set_.max) set_.max = v, set_.max_idx = r.index;
   }
   // 2. Controller independence: (size, settling time) of the runs that ended ok.
   if ((c1_ >= 0 || c2_ >= 0) && r.status == "ok") {
     const double a = c1_ >= 0 ? std::abs(r.coords[static_cast<std::size_t>(c1_)]) : 0.0;
     const double b = c2_ >= 0 ? std::abs(r.coords[static_cast<std::size_t>(c2_)]) : 0.0;
-    set_.size.push_back(std::hypot(a, b));
-    set_.settle.push_back(v);
+    set_.size_settle.push({std::hypot(a, b), v});
   }
   // 3. Inter-event times.
-  const double m = t.metric(r, "min_inter_event_s");
+  const double m = at(col_.min_iet);
   if (!std::isnan(m)) {
-    iet_.miet.push_back(m);
+    iet_.miet.push({m});
     if (m < iet_.best) iet_.best = m, iet_.best_idx = r.index, iet_.best_coords = r.coords;
-    const double bnd = t.metric(r, "iet_bound_s");
+    const double bnd = at(col_.iet_bound);
     if (!std::isnan(bnd) && bnd > 0) {
-      iet_.ratio.push_back(m / bnd);
+      iet_.ratio.push({m / bnd});
       if (m < bnd * (1 - 1e-9)) {
         ++iet_.below;
         if (iet_.below_idx.size() < 5) iet_.below_idx.push_back(r.index);
@@ -176,13 +205,13 @@ void SummaryAccumulator::add(const SampleRecord& r) {
     }
   }
   // 4. Zeno.
-  const double z = t.metric(r, "zeno");
+  const double z = at(col_.zeno);
   if ((!std::isnan(z) && z > 0) || r.status == "zeno_guard") {
     if (zeno_.flagged == 0)
       zeno_.first = {{"index", r.index},
-                     {"t", json_number(t.metric(r, "zeno_t"))},
-                     {"x1", json_number(t.metric(r, "zeno_x1"))},
-                     {"x2", json_number(t.metric(r, "zeno_x2"))},
+                     {"t", json_number(at(col_.zeno_t))},
+                     {"x1", json_number(at(col_.zeno_x1))},
+                     {"x2", json_number(at(col_.zeno_x2))},
                      {"status", r.status},
                      {"replay", replay(r.index)}};
     ++zeno_.flagged;
@@ -234,13 +263,13 @@ nlohmann::json SummaryAccumulator::finish() const {
 
   // Settling time statistics.
   {
-    const auto& st = set_.st;
+    const bool none = set_.st.size() == 0;
     nlohmann::json j;
     j["metric"] = opt.settle_metric;
-    j["min"] = st.empty() ? nlohmann::json(nullptr) : json_number(*std::min_element(st.begin(), st.end()));
-    j["median"] = json_number(median(st));
-    j["max"] = st.empty() ? nlohmann::json(nullptr) : json_number(set_.max);
-    j["max_index"] = st.empty() ? nlohmann::json(nullptr) : nlohmann::json(set_.max_idx);
+    j["min"] = none ? nlohmann::json(nullptr) : json_number(set_.min);
+    j["median"] = json_number(set_.st.percentile(0.5));
+    j["max"] = none ? nlohmann::json(nullptr) : json_number(set_.max);
+    j["max_index"] = none ? nlohmann::json(nullptr) : nlohmann::json(set_.max_idx);
     j["unsettled"] = set_.unsettled;
     if (set_.undefined > 0) {
       j["undefined"] = set_.undefined;
@@ -253,7 +282,12 @@ nlohmann::json SummaryAccumulator::finish() const {
       IndependenceOptions io;
       io.bound_s = opt.t_bound_s;
       io.top_decades = 1.0;
-      auto ind = judge_independence(set_.size, set_.settle, io);
+      const Spill<2>& pairs = set_.size_settle;
+      auto ind = judge_independence(
+          [&pairs](const std::function<void(double, double)>& f) {
+            pairs.for_each([&f](const double* p) { f(p[0], p[1]); });
+          },
+          io);
       ind["claim"] = "Theorem 2 (1): the tracking error converges within T (eq. 68) independent of the initial state";
       ind["size"] = "s = |(e1(0), e2(0))|_2 over the sampled admissible set";
       ind["note"] =
@@ -262,7 +296,7 @@ nlohmann::json SummaryAccumulator::finish() const {
       if (n == 0) {
         ind["verdict"] = "no_samples";
         ind["reason"] = no_samples_reason;
-      } else if (set_.undefined > 0 && set_.st.empty() && set_.unsettled == 0) {
+      } else if (set_.undefined > 0 && none && set_.unsettled == 0) {
         ind["verdict"] = "inconclusive";
         ind["reason"] = "no run has a settling time: " + j["undefined_reason"].get<std::string>();
       }
@@ -274,21 +308,22 @@ nlohmann::json SummaryAccumulator::finish() const {
   {
     const auto& miet = iet_.miet;
     const auto& ratio = iet_.ratio;
-    s["min_inter_event_s"] = miet.empty() ? nlohmann::json(nullptr) : json_number(iet_.best);
+    const bool no_miet = miet.size() == 0;
+    s["min_inter_event_s"] = no_miet ? nlohmann::json(nullptr) : json_number(iet_.best);
     nlohmann::json c;
     c["claim"] = "eq. 70: t_{k+1} - t_k >= (rho|u| + h) / varpi_bar >= h / varpi_bar > 0";
     c["monitoring"] = opt.continuous_monitoring ? "continuous" : "sampled";
-    c["distribution"] = {{"min", miet.empty() ? nlohmann::json(nullptr) : json_number(iet_.best)},
-                         {"p05", json_number(percentile(miet, 0.05))},
-                         {"median", json_number(median(miet))},
+    c["distribution"] = {{"min", no_miet ? nlohmann::json(nullptr) : json_number(iet_.best)},
+                         {"p05", json_number(miet.percentile(0.05))},
+                         {"median", json_number(miet.percentile(0.5))},
                          {"runs", miet.size()}};
-    if (!miet.empty()) {
+    if (!no_miet) {
       c["worst"] = {{"index", iet_.best_idx}, {"replay", replay(iet_.best_idx)}};
       for (std::size_t k = 0; k < t.coord_names.size() && k < iet_.best_coords.size(); ++k)
         c["worst"]["coords"][t.coord_names[k]] = json_number(iet_.best_coords[k]);
     }
     c["ratio_to_bound"] = {
-        {"min", json_number(percentile(ratio, 0.0))}, {"median", json_number(median(ratio))}, {"runs", ratio.size()}};
+        {"min", json_number(ratio.percentile(0.0))}, {"median", json_number(ratio.percentile(0.5))}, {"runs", ratio.size()}};
     c["below_bound"] = iet_.below;
     c["below_bound_samples"] = iet_.below_idx;
     if (n == 0) {
@@ -300,7 +335,7 @@ nlohmann::json SummaryAccumulator::finish() const {
           "under sampled monitoring every inter-event time is a multiple of the sampling period T_s = " +
           format_number(opt.sampling_period_s) +
           " s, so t* >= T_s holds by construction and is no evidence for eq. 70; rerun with --monitor continuous";
-    } else if (miet.empty() || ratio.empty()) {
+    } else if (no_miet || ratio.size() == 0) {
       c["verdict"] = "inconclusive";
       c["reason"] = "no run with two events and a finite varpi_bar estimate";
     } else {
@@ -313,7 +348,7 @@ nlohmann::json SummaryAccumulator::finish() const {
                         : "every run's minimum inter-event time is at least h_min / varpi_bar of that run (eq. 70 "
                           "holds per run; it is a positive bound only as long as varpi_bar is finite)";
     }
-    c["uniform_lower_bound_s"] = miet.empty() ? nlohmann::json(nullptr) : json_number(iet_.best);
+    c["uniform_lower_bound_s"] = no_miet ? nlohmann::json(nullptr) : json_number(iet_.best);
     c["note"] =
         "eq. 70 bounds each run by h / varpi_bar, which depends on the run; the infimum over the sampled "
         "set (uniform_lower_bound_s) is what Theorem 2 (2) needs to exclude Zeno behaviour uniformly";

@@ -24,12 +24,14 @@
 //    on its Zeno guard. The first flagged sample's time and state are reported.
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "montecarlo/spill.hpp"
 #include "montecarlo/table.hpp"
 
 namespace ftaudit::montecarlo {
@@ -43,6 +45,13 @@ struct LineFit {
 };
 LineFit fit_line(const std::vector<double>& x, const std::vector<double>& y);
 
+/// A sequence of (x, y) pairs: source(f) calls f(x, y) for each pair, in the same order on
+/// every call (a vector, or a Spill read back from disk).
+using PairSource = std::function<void(const std::function<void(double, double)>&)>;
+/// fit_line over a source, in two passes (mean, then centred sums): the same summation order,
+/// and so the same bits, as fit_line over vectors holding the same pairs.
+LineFit fit_line(const PairSource& pairs);
+
 struct IndependenceOptions {
   double max_elasticity = 0.05;   ///< p on the top decades below this => saturated
   double top_decades = 3.0;       ///< decades of s (from the top) used for the tail fit
@@ -53,6 +62,8 @@ struct IndependenceOptions {
 /// (T_s = +inf) count against independence.
 nlohmann::json judge_independence(const std::vector<double>& size, const std::vector<double>& settle,
                                   const IndependenceOptions& opt);
+/// The same over (size, settling time) pairs read from a source (a few passes, no copy).
+nlohmann::json judge_independence(const PairSource& size_settle, const IndependenceOptions& opt);
 
 struct SummaryOptions {
   std::string settle_metric = "settle_1pct_s";  ///< which band time is "settling_time_s"
@@ -66,13 +77,19 @@ struct SummaryOptions {
       "the settling bands are fractions of max|x_d|, and max|x_d| = 0 (a constant zero reference: "
       "reference.amplitude = 0), so each band is {0} and a settling time is undefined; judge convergence "
       "by max_abs_e1 or give the reference an amplitude > 0";
+  /// Where the values kept for percentiles and the trend spill to disk ("" = the system's
+  /// temporary directory; a sweep uses its output directory), and how many stay in memory.
+  std::string spill_dir;
+  std::size_t spill_buffer = std::size_t{1} << 16;
 };
 
 /// The summary computed as rows arrive (in index order): counts, minima and the first
 /// offenders as they stream by; the values a percentile or the trend fit needs (settling
 /// times, (size, settling time) of the ok runs, minimum inter-event times and their ratio to
-/// the bound) in vectors of doubles, 5 per row at most; rows themselves are not kept.
-/// summarize(t) is add() of every row, then finish(): the same numbers, bit for bit.
+/// the bound), 5 doubles per row at most, in Spills (montecarlo/spill.hpp): memory stays
+/// bounded by SummaryOptions::spill_buffer whatever the number of rows, the rest goes to an
+/// anonymous file. Rows themselves are not kept. summarize(t) is add() of every row, then
+/// finish(): the same numbers, bit for bit, whatever the buffer size.
 /// A slice with 0 samples gives the verdict no_samples (no evidence, never a success).
 class SummaryAccumulator {
  public:
@@ -83,6 +100,11 @@ class SummaryAccumulator {
 
  private:
   std::string replay(std::uint64_t idx) const;
+  /// The columns add() reads, looked up once (-1: absent, read as NaN).
+  struct Columns {
+    int margin_e1 = -1, margin_e2 = -1, t_margin_e1 = -1, t_margin_e2 = -1, settle = -1;
+    int min_iet = -1, iet_bound = -1, zeno = -1, zeno_t = -1, zeno_x1 = -1, zeno_x2 = -1;
+  };
   struct Worst {
     double v = HUGE_VAL;
     std::uint64_t idx = 0;
@@ -98,15 +120,15 @@ class SummaryAccumulator {
   /// The settling times of e1: the values, the unsettled and undefined runs, the largest, and
   /// (size, settling time) of the ok runs for the independence trend.
   struct Settling {
-    std::vector<double> st;
+    Spill<1> st;
     std::size_t unsettled = 0, undefined = 0;
-    double max = -1;
+    double min = HUGE_VAL, max = -1;
     std::uint64_t max_idx = 0;
-    std::vector<double> size, settle;
+    Spill<2> size_settle;
   };
   /// The minimum inter-event times, their ratio to the bound, the smallest and the runs below it.
   struct InterEvent {
-    std::vector<double> miet, ratio;
+    Spill<1> miet, ratio;
     double best = HUGE_VAL;
     std::uint64_t best_idx = 0;
     std::vector<double> best_coords;
@@ -120,6 +142,7 @@ class SummaryAccumulator {
   };
   SweepTable head_;  ///< columns only
   SummaryOptions opt_;
+  Columns col_;
   int c1_ = -1, c2_ = -1;
   std::size_t n_ = 0;
   std::map<std::string, std::size_t> status_;

@@ -22,6 +22,7 @@
 #include "montecarlo/checks.hpp"
 #include "montecarlo/falsify.hpp"
 #include "montecarlo/falsify_verdict.hpp"
+#include "montecarlo/merge.hpp"
 #include "montecarlo/observer_sweep.hpp"
 #include "montecarlo/row_stream.hpp"
 #include "montecarlo/sim_model.hpp"
@@ -161,6 +162,12 @@ SummaryOptions summary_options_from(const nlohmann::json& model, const std::stri
   o.sampling_period_s = parse_number(model.at("sampling_period_s").get<std::string>(), "sweep.json");
   if (!model.at("t_bound").is_null()) o.t_bound_s = parse_number(model.at("t_bound").get<std::string>(), "sweep.json");
   o.replay_dir = dir;
+  return o;
+}
+
+/// o with its spill files (the values kept for percentiles and the trend) in dir.
+SummaryOptions spilling_into(SummaryOptions o, const std::string& dir) {
+  o.spill_dir = dir;
   return o;
 }
 
@@ -317,7 +324,7 @@ void execute_sweep(SweepJob& job, OutDir& out, const std::string& dir, int threa
   job.cfg.stop = [] { return interrupt_requested() != 0; };
   const Model model = make_sim_model(job.base, job.cfg.space, job.zeno);
   const SweepTable head = header_of(model, job.cfg.space);
-  SummaryAccumulator acc(head, summary_options_from(job.sweep.at("model"), ""));
+  SummaryAccumulator acc(head, spilling_into(summary_options_from(job.sweep.at("model"), ""), out.path()));
   const std::uint64_t b = job.cfg.shard.begin(job.cfg.n), e = job.cfg.shard.end(job.cfg.n);
   // The configuration first, so a run killed at any later point can be resumed.
   out.write("sweep.json", job.sweep.dump(2) + "\n");
@@ -342,7 +349,8 @@ void execute_sweep(SweepJob& job, OutDir& out, const std::string& dir, int threa
     SweepConfig bcfg = job.cfg;
     bcfg.resume_from = 0;
     const Model bmodel = make_sim_model(ft, bcfg.space, job.zeno);
-    SummaryAccumulator bacc(header_of(bmodel, bcfg.space), summary_options_from(bsweep.at("model"), ""));
+    SummaryAccumulator bacc(header_of(bmodel, bcfg.space),
+                            spilling_into(summary_options_from(bsweep.at("model"), ""), out.path()));
     const auto brun = stream_rows(out, kBaselinePartial, bcfg, bmodel, bacc, true, 0, "baseline");
     if (brun.interrupted) stop_interrupted(out, job, rows, dir);
     bs = with_run_fields(bacc.finish(), bsweep);
@@ -484,8 +492,10 @@ struct MergeArgs {
   bool json = false;
 };
 
+/// Checks every shard (plan_merge), then streams their rows in index order into the merged
+/// samples.csv and the summary: memory does not grow with the number of rows.
 void run_merge_cmd(const MergeArgs& a) {
-  auto m = merge_sweeps(a.inputs, check_sim_row);
+  const MergePlan m = plan_merge(a.inputs, check_sim_row);
   for (const auto& in : a.inputs) {
     std::error_code ec;
     FTAUDIT_THROW_UNLESS(!std::filesystem::equivalent(in, a.out, ec), "out", a.out,
@@ -493,10 +503,20 @@ void run_merge_cmd(const MergeArgs& a) {
   }
   OutDir out(a.out, out_spec("merge", m.sweep.dump(), m.scenario_toml, m.sweep.at("seed").get<std::uint64_t>(),
                              describe_sweep(m.sweep, "a merge of a sweep"), a.force));
-  write_sweep_dir(out, "", m.table, m.sweep, m.scenario_toml);
-  auto s = with_run_fields(summarize(m.table, summary_options_from(m.sweep.at("model"), "")), m.sweep);
+  SummaryAccumulator acc(m.header, spilling_into(summary_options_from(m.sweep.at("model"), ""), out.path()));
+  const std::string tmp = out.temp_for("samples.csv");
+  RowFile rows(tmp, m.header, true);
+  stream_merge(m, check_sim_row, [&](SampleRecord&& r) {
+    acc.add(r);
+    rows.append(r);
+  });
+  rows.close();
+  out.commit("samples.csv", tmp);
+  out.write("scenario.toml", m.scenario_toml);
+  out.write("sweep.json", m.sweep.dump(2) + "\n");
+  auto s = with_run_fields(acc.finish(), m.sweep);
   out.write("summary.json", s.dump(2) + "\n");
-  out.finish("complete", {{"samples", m.table.rows.size()}, {"merged_from", a.inputs}});
+  out.finish("complete", {{"samples", m.rows}, {"merged_from", a.inputs}});
   s = with_dir(s, a.out);
   s["merged_from"] = a.inputs;
   emit(s, a.json);

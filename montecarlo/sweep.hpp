@@ -111,14 +111,5 @@ struct LoadedSweep {
   SweepTable table;
   std::string scenario_toml;
 };
-/// Reads a sweep directory; with a manifest.json, its files must match their digests
-/// (InvalidParameter naming the file otherwise); each row passes check (file:line, field).
-LoadedSweep load_sweep_dir(const std::string& dir, const RowCheck& check = {});
-
-/// Merges shard directories (any order) into one table covering [0, n).
-/// Throws InvalidParameter unless they come from the same sweep (same
-/// sweep.json apart from the shard, same scenario.toml) and their slices tile
-/// [0, n) exactly.
-LoadedSweep merge_sweeps(const std::vector<std::string>& dirs, const RowCheck& check = {});
 
 }  // namespace ftaudit::montecarlo

@@ -101,21 +101,32 @@ SweepTable read_csv_header(const std::string& line, const std::string& source) {
   return t;
 }
 
-SweepTable read_csv(std::istream& is, const std::string& source, const RowCheck& check) {
+SweepTable stream_csv(std::istream& is, const std::string& source, const RowCheck& check, const RowSink& sink) {
   std::string line;
   if (!std::getline(is, line)) throw InvalidParameter(source, "(empty)", "a samples.csv with a header");
-  SweepTable t = read_csv_header(line, source);
+  const SweepTable t = read_csv_header(line, source);
   std::size_t lineno = 1;
+  bool any = false;
+  std::uint64_t last = 0;
   while (std::getline(is, line)) {
     ++lineno;
     if (line.empty()) continue;
     const std::string where = source + ":" + std::to_string(lineno);
     SampleRecord r = parse_csv_row(line, t, where);
-    if (!t.rows.empty() && r.index <= t.rows.back().index)
+    if (any && r.index <= last)
       throw InvalidParameter(where + " index", std::to_string(r.index), "strictly increasing indices");
     if (check) check(t, r, where);
-    t.rows.push_back(std::move(r));
+    any = true;
+    last = r.index;
+    if (sink) sink(std::move(r));
   }
+  return t;
+}
+
+SweepTable read_csv(std::istream& is, const std::string& source, const RowCheck& check) {
+  std::vector<SampleRecord> rows;
+  SweepTable t = stream_csv(is, source, check, [&rows](SampleRecord&& r) { rows.push_back(std::move(r)); });
+  t.rows = std::move(rows);
   return t;
 }
 

@@ -58,6 +58,9 @@ using RowCheck = std::function<void(const SweepTable& header, const SampleRecord
 /// Reads a table written by write_csv; throws InvalidParameter on malformed input, and on a
 /// row check refuses (with check).
 SweepTable read_csv(std::istream& is, const std::string& source, const RowCheck& check = {});
+/// The same one row at a time: each row (indices strictly increasing, checked) goes to sink;
+/// returns the header's columns (rows empty). Memory does not grow with the table.
+SweepTable stream_csv(std::istream& is, const std::string& source, const RowCheck& check, const RowSink& sink);
 /// The columns of a header line (rows empty); InvalidParameter naming source:1 otherwise.
 SweepTable read_csv_header(const std::string& line, const std::string& source);
 /// One row line (without '\n') under header; InvalidParameter naming where otherwise.

@@ -10,6 +10,7 @@ ftaudit_gtest(montecarlo_test
           ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/falsify_verdict_test.cpp
           ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/sim_metrics_test.cpp
           ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/row_stream_test.cpp
+          ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/spill_test.cpp
           ${CMAKE_CURRENT_SOURCE_DIR}/core/out_dir_test.cpp
   LIBS ftaudit_montecarlo ftaudit_core
   ENV FTAUDIT_SOURCE_DIR=${PROJECT_SOURCE_DIR}
@@ -46,6 +47,15 @@ if(Python3_Interpreter_FOUND)
                        montecarlo_cli_bounded_memory_check_rejects_a_growing_process PROPERTIES TIMEOUT 90 RUN_SERIAL TRUE
                        LABELS rlimit)  # an address-space limit: not under ASan, which reserves terabytes
   set_tests_properties(montecarlo_cli_bounded_memory_check_rejects_a_growing_process PROPERTIES WILL_FAIL TRUE)
+  # merge streams: its peak RSS stays far below the shards' size; the twin reads them whole.
+  add_test(NAME montecarlo_cli_merge_streams_in_bounded_memory
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/merge_memory_test.py $<TARGET_FILE:ftaudit>)
+  add_test(NAME montecarlo_cli_merge_memory_check_rejects_a_reader_that_holds_the_rows
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/merge_memory_test.py $<TARGET_FILE:ftaudit> --twin)
+  set_tests_properties(montecarlo_cli_merge_streams_in_bounded_memory
+                       montecarlo_cli_merge_memory_check_rejects_a_reader_that_holds_the_rows PROPERTIES TIMEOUT 120
+                       LABELS slow)  # RSS under ASan includes its shadow memory
+  set_tests_properties(montecarlo_cli_merge_memory_check_rejects_a_reader_that_holds_the_rows PROPERTIES WILL_FAIL TRUE)
 endif()
 # docs/reliability.md's table (input class -> exit code -> message) comes from runs.
 add_test(NAME docs_reliability_table_is_generated
@@ -64,3 +74,16 @@ set_tests_properties(cluster_slurm_array_merge_equals_single_run PROPERTIES
 # (std::function in the NFA's states): a false positive in the library, not in this test.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/sim_metrics_test.cpp
   PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+# The summary of 10^7 rows in bounded memory (values spill to disk), and its twin that keeps
+# them in memory and must run out under the same address-space limit.
+add_executable(summary_memory_check ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/summary_memory_check.cpp)
+target_link_libraries(summary_memory_check PRIVATE ftaudit_montecarlo ftaudit_core ftaudit_warnings)
+add_test(NAME montecarlo_summary_of_1e7_rows_fits_in_bounded_memory COMMAND summary_memory_check
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+add_test(NAME montecarlo_summary_memory_check_rejects_values_kept_in_memory COMMAND summary_memory_check --twin
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(montecarlo_summary_of_1e7_rows_fits_in_bounded_memory
+                     montecarlo_summary_memory_check_rejects_values_kept_in_memory PROPERTIES TIMEOUT 120
+                     LABELS rlimit)
+set_tests_properties(montecarlo_summary_memory_check_rejects_values_kept_in_memory PROPERTIES
+                     PASS_REGULAR_EXPRESSION "out of memory under RLIMIT_AS")

@@ -159,3 +159,25 @@ TEST(Summary, TheAccumulatorGivesTheSameSummaryRowByRow) {
   EXPECT_EQ(acc.rows(), 500U);
   EXPECT_EQ(acc.finish().dump(), mc::summarize(t, o).dump());
 }
+
+TEST(Summary, TheAccumulatorGivesTheSameBytesWhenItsValuesSpillToDisk) {
+  mc::SummaryOptions o;
+  o.settle_metric = "band_1pct_s";
+  o.continuous_monitoring = true;
+  auto t = sim_like_header();
+  t.metric_names.push_back("iet_bound_s");
+  for (std::uint64_t i = 0; i < 3000; ++i) {
+    const double x = std::sin(double(i) * 0.37);
+    t.rows.push_back({i,
+                      {},
+                      {x * std::pow(10.0, double(i % 7) - 3), 2 * x},
+                      {0.9 - std::abs(x), 5 - x, i % 97 == 3 ? HUGE_VAL : 0.2 + 0.1 * x * x,
+                       i % 13 == 5 ? std::nan("") : 0.01 + 0.001 * x, 0.005 + 0.001 * std::cos(double(i))},
+                      i % 50 == 7 ? "solver_failure" : "ok"});
+  }
+  const std::string in_memory = mc::summarize(t, o).dump();
+  for (std::size_t buffer : {1U, 2U, 999U}) {
+    o.spill_buffer = buffer;
+    EXPECT_EQ(mc::summarize(t, o).dump(), in_memory) << "spill buffer " << buffer;
+  }
+}

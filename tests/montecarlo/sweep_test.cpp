@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "montecarlo/checks.hpp"
+#include "montecarlo/merge.hpp"
 #include "src/core/error.hpp"
 
 namespace mc = ftaudit::montecarlo;
