@@ -8,6 +8,7 @@
 //   falsify NLopt search for the worst case of one objective, against Monte
 //           Carlo at the same number of simulations.
 // Every JSON output carries provenance; timing lives only in run.json/stdout.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -22,6 +23,7 @@
 #include "montecarlo/checks.hpp"
 #include "montecarlo/falsify.hpp"
 #include "montecarlo/falsify_verdict.hpp"
+#include "montecarlo/inverse.hpp"
 #include "montecarlo/merge.hpp"
 #include "montecarlo/observer_sweep.hpp"
 #include "montecarlo/row_stream.hpp"
@@ -365,7 +367,10 @@ void execute_sweep(SweepJob& job, OutDir& out, const std::string& dir, int threa
   }
   out.write("summary.json", s.dump(2) + "\n");
   const double wall_s = run.wall_s, cpu_s = run.cpu_s;
+  // A resumed run evaluated only the rows after the trusted prefix: the rates are of those.
   const nlohmann::json runinfo = {{"samples", rows},
+                                  {"evaluated", run.rows},
+                                  {"resumed_rows", trusted.rows},
                                   {"wall_s", wall_s},
                                   {"samples_per_s", run.samples_per_s()},
                                   {"threads", run.threads},
@@ -522,6 +527,24 @@ void run_merge_cmd(const MergeArgs& a) {
   emit(s, a.json);
 }
 
+/// One evaluation of a search: its f, the setting, the status, a few metrics and the replay.
+nlohmann::json describe_evaluation(const SweepTable& t, std::uint64_t idx, double f, const std::string& dir) {
+  nlohmann::json j;
+  j["index"] = idx;
+  j["objective_f"] = json_number(f);
+  j["replay"] = "ftaudit simulate --replay " + dir + ":" + std::to_string(idx);
+  if (!t.rows.empty()) {
+    const auto& r = t.rows[idx];
+    for (std::size_t k = 0; k < t.set_keys.size(); ++k) j["set"][t.set_keys[k]] = format_number(r.set[k]);
+    for (std::size_t k = 0; k < t.coord_names.size(); ++k) j["coords"][t.coord_names[k]] = json_number(r.coords[k]);
+    j["status"] = r.status;
+    for (const char* m :
+         {"margin_e1", "margin_e2", "min_inter_event_s", "band_5pct_s", "band_1pct_s", "band_05pct_s", "events"})
+      j["metrics"][m] = json_number(t.metric(r, m));
+  }
+  return j;
+}
+
 struct FalsifyArgs {
   Common c;
   std::string objective = "margin";
@@ -542,6 +565,8 @@ void run_falsify_cmd(FalsifyArgs& a) {
   const sim::Scenario base = base_scenario(a.c);
   FalsifyConfig fc;
   fc.objective = parse_objective(a.objective);
+  FTAUDIT_THROW_UNLESS(fc.objective != Objective::target, "objective", a.objective,
+                       "margin | inter-event | settling (a printed number to reproduce: ftaudit inverse)");
   fc.algorithm = a.algorithm;
   fc.budget = a.budget;
   fc.seed = a.seed;
@@ -572,23 +597,8 @@ void run_falsify_cmd(FalsifyArgs& a) {
   write_sweep_dir(out, "montecarlo", mrun.table, msweep, toml);
   // The optimiser's evaluations: replayable like a sweep.
   write_sweep_dir(out, "", fr.evaluations, fsweep, toml);
-  const auto mb = best_of(fc.objective, mrun.table, fc.settle_metric);
-  auto describe = [&](const SweepTable& t, std::uint64_t idx, double f, const std::string& dir) {
-    nlohmann::json j;
-    j["index"] = idx;
-    j["objective_f"] = json_number(f);
-    j["replay"] = "ftaudit simulate --replay " + dir + ":" + std::to_string(idx);
-    if (!t.rows.empty()) {
-      const auto& r = t.rows[idx];
-      for (std::size_t k = 0; k < t.set_keys.size(); ++k) j["set"][t.set_keys[k]] = format_number(r.set[k]);
-      for (std::size_t k = 0; k < t.coord_names.size(); ++k) j["coords"][t.coord_names[k]] = json_number(r.coords[k]);
-      j["status"] = r.status;
-      for (const char* m :
-           {"margin_e1", "margin_e2", "min_inter_event_s", "band_5pct_s", "band_1pct_s", "band_05pct_s"})
-        j["metrics"][m] = json_number(t.metric(r, m));
-    }
-    return j;
-  };
+  const auto mb = best_of(fc, mrun.table);
+  const auto describe = describe_evaluation;
   nlohmann::json j;
   j["objective"] = to_string(fc.objective);
   j["algorithm"] = fc.algorithm;
@@ -663,6 +673,135 @@ void run_falsify_cmd(FalsifyArgs& a) {
   }
 }
 
+struct InverseArgs {
+  Common c;
+  std::string metric = "events";
+  std::string target_text, tolerance_text = "0";
+  std::string algorithm = "GN_DIRECT_L";
+  std::string budget_text = "200", seed_text = "1";
+  int threads = 0;
+};
+
+/// A number as typed: finite, and >= lo when given.
+double parse_finite(const std::string& field, const std::string& text, double lo, const std::string& allowed) {
+  double v = 0;
+  if (!parse_double(text, v) || !std::isfinite(v) || v < lo) throw InvalidParameter(field, text, allowed);
+  return v;
+}
+
+/// `ftaudit inverse`: NLopt and Monte Carlo over the --range box (no initial-state
+/// coordinates: the scenario's initial state is kept), closest |metric - target| of the runs
+/// that ended ok, verdict of montecarlo/inverse.hpp.
+void run_inverse_cmd(InverseArgs& a) {
+  FTAUDIT_THROW_UNLESS(!a.c.out.empty(), "out", "(missing)", "an output directory: --out DIR");
+  FTAUDIT_THROW_UNLESS(!a.target_text.empty(), "target", "(missing)", "the printed number: --target VALUE");
+  const double target = parse_finite("target", a.target_text, -HUGE_VAL, "a finite number (the printed value)");
+  const double tol = parse_finite("tolerance", a.tolerance_text, 0.0, "a finite number >= 0 (the printed precision)");
+  const std::uint64_t budget = parse_count("budget", a.budget_text, 2, 10000000ULL, "an integer 2..10000000");
+  const std::uint64_t seed = parse_count("seed", a.seed_text, 0, UINT64_MAX, "an integer 0..18446744073709551615");
+  FTAUDIT_THROW_UNLESS(a.threads >= 0 && a.threads <= 1024, "threads", a.threads, "0 (all cores)..1024");
+  FTAUDIT_THROW_UNLESS(!a.c.ranges.empty(), "range", "(none)",
+                       ">= 1 NAME=LO:HI over the parameters the paper leaves out, e.g. trigger.lambda3=0.05:2");
+  const sim::Scenario base = base_scenario(a.c);
+  FalsifyConfig fc;
+  fc.objective = Objective::target;
+  fc.target = target;
+  fc.algorithm = a.algorithm;
+  fc.budget = budget;
+  fc.seed = seed;
+  apply_ranges(fc.space, a.c.ranges, base);
+  const Model model = make_sim_model(base, fc.space, zeno_options(a.c));
+  const auto& names = model.metric_names;
+  if (std::find(names.begin(), names.end(), a.metric) == names.end()) {
+    std::string all;
+    for (const auto& n : names) all += (all.empty() ? "" : " | ") + n;
+    throw InvalidParameter("metric", a.metric, all);
+  }
+  fc.target_metric = a.metric;
+  check_falsify_config(fc);
+  const std::string toml = sim::to_toml(base);
+  SweepConfig box;
+  box.space = fc.space;
+  nlohmann::json isweep = {{"inverse",
+                            {{"metric", a.metric},
+                             {"target", format_number(target)},
+                             {"tolerance", format_number(tol)},
+                             {"algorithm", fc.algorithm},
+                             {"budget", budget},
+                             {"seed", seed}}},
+                           {"space", sweep_json(box, nullptr).at("space")},
+                           {"model", model_json(base, a.c)}};
+  OutDir out(a.c.out, out_spec("inverse", isweep.dump(), toml, seed, "an inverse search " + isweep["inverse"].dump(),
+                               a.c.force));
+  const auto fr = falsify(fc, model);
+  SweepConfig mc;
+  mc.n = std::max<std::uint64_t>(1, fr.evaluations.rows.size());
+  mc.sampler = SamplerKind::sobol;
+  mc.seed = seed;
+  mc.threads = a.threads;
+  mc.space = fc.space;
+  const auto mrun = run_sweep(mc, model, terminal_progress("monte-carlo"));
+  const std::string mdir = a.c.out + "/montecarlo";
+  write_sweep_dir(out, "montecarlo", mrun.table, sweep_json(mc, model_json(base, a.c)), toml);
+  write_sweep_dir(out, "", fr.evaluations, isweep, toml);
+  // The closest run that ended ok, over both searches.
+  struct Closest {
+    const SweepTable* t = nullptr;
+    std::uint64_t idx = 0;
+    double d = std::nan("");
+  } best;
+  std::size_t ok = 0, runs = 0;
+  std::map<std::string, std::size_t> by_status;
+  for (const auto* t : {&fr.evaluations, &mrun.table})
+    for (const auto& r : t->rows) {
+      ++runs;
+      ++by_status[r.status];
+      if (r.status != "ok") continue;
+      ++ok;
+      const double d = objective_value(fc, *t, r);
+      if (std::isnan(best.d) || d < best.d) best = {t, r.index, d};
+    }
+  const InverseVerdict v = inverse_verdict(best.d, tol, ok);
+  nlohmann::json j;
+  j["metric"] = a.metric;
+  j["target"] = target;
+  j["tolerance"] = tol;
+  j["verdict"] = to_string(v);
+  j["simulations"] = runs;
+  j["ok_runs"] = ok;
+  j["by_status"] = by_status;
+  j["algorithm"] = fc.algorithm;
+  j["nlopt_result"] = fr.nlopt_result;
+  j["seed"] = seed;
+  j["space"] = isweep["space"];
+  if (best.t) {
+    const bool from_mc = best.t == &mrun.table;
+    j["closest"] = describe_evaluation(*best.t, best.idx, best.d, from_mc ? mdir : a.c.out);
+    j["closest"]["value"] = json_number(best.t->metric(best.t->rows[best.idx], a.metric));
+    j["closest"]["distance"] = json_number(best.d);
+    j["closest"]["found_by"] = from_mc ? "montecarlo (sobol)" : fc.algorithm;
+  } else {
+    j["closest"] = nullptr;
+  }
+  j["basis"] = std::to_string(ok) + " of " + std::to_string(runs) + " runs ended ok (" + fc.algorithm + " " +
+               std::to_string(fr.evaluations.rows.size()) + ", Sobol " + std::to_string(mrun.table.rows.size()) +
+               "); a run that did not end ok is no evidence either way";
+  j["model"] = model_json(base, a.c);
+  j["provenance"] = provenance_json();
+  out.write("inverse.json", j.dump(2) + "\n");
+  out.finish("complete");
+  if (a.c.json) {
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << "inverse search for " << a.metric << " = " << format_number(target) << " (tolerance "
+              << format_number(tol) << "): " << j["verdict"].get<std::string>() << " (" << j["basis"].get<std::string>()
+              << ")\n";
+    if (best.t)
+      std::cout << "closest: " << j["closest"]["value"] << " at " << j["closest"]["set"].dump()
+                << "; replay: " << j["closest"]["replay"].get<std::string>() << "\n";
+  }
+}
+
 }  // namespace
 
 void register_cli(CLI::App& app) {
@@ -708,6 +847,22 @@ void register_cli(CLI::App& app) {
     sub->add_option("--mc-sampler", a->mc_sampler, "sampler of the Monte Carlo comparison")->capture_default_str();
     sub->add_option("--threads", a->threads, "threads of the Monte Carlo comparison")->capture_default_str();
     sub->callback([a] { run_falsify_cmd(*a); });
+  }
+  {
+    auto a = std::make_shared<InverseArgs>();
+    auto* sub = app.add_subcommand(
+        "inverse", "NLopt + Monte Carlo search over unstated parameters for a setting that reproduces a printed number");
+    add_common(sub, a->c);
+    sub->add_option("--metric", a->metric, "the run metric to match (e.g. events)")->capture_default_str();
+    sub->add_option("--target", a->target_text, "the printed value (required)");
+    sub->add_option("--tolerance", a->tolerance_text, "|metric - target| that counts as reproduced (printed precision)")
+        ->capture_default_str();
+    sub->add_option("--algorithm", a->algorithm, "GN_DIRECT_L | GN_CRS2_LM | GN_ISRES")->capture_default_str();
+    sub->add_option("--budget", a->budget_text, "simulations of the optimiser (the Monte Carlo runs as many), 2..1e7")
+        ->capture_default_str();
+    sub->add_option("--seed", a->seed_text, "nlopt_srand seed and Sobol seed")->capture_default_str();
+    sub->add_option("--threads", a->threads, "threads of the Monte Carlo part")->capture_default_str();
+    sub->callback([a] { run_inverse_cmd(*a); });
   }
 }
 

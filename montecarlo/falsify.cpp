@@ -15,7 +15,8 @@ namespace ftaudit::montecarlo {
 namespace {
 constexpr EnumName<Objective> kObjectiveNames[] = {{"margin", Objective::margin},
                                                    {"inter-event", Objective::inter_event, "inter_event"},
-                                                   {"settling", Objective::settling}};
+                                                   {"settling", Objective::settling},
+                                                   {"target", Objective::target}};
 }  // namespace
 
 Objective parse_objective(const std::string& n) {
@@ -90,7 +91,7 @@ double objective_cb(unsigned n, const double* u, double* grad, void* data) {
     r.metrics = std::move(res.metrics);
     r.status = std::move(res.status);
     c->table->rows.push_back(std::move(r));
-    const double f = objective_value(c->cfg->objective, *c->table, c->table->rows.back(), c->cfg->settle_metric);
+    const double f = objective_value(*c->cfg, *c->table, c->table->rows.back());
     if (c->table->rows.size() >= c->cfg->budget) nlopt_force_stop(c->opt);
     return f;
   } catch (...) {
@@ -115,8 +116,8 @@ std::vector<double> box_point(const SampleSpace& space, const std::vector<double
   return x;
 }
 
-double objective_value(Objective o, const SweepTable& t, const SampleRecord& r, const std::string& settle_metric) {
-  switch (o) {
+double objective_value(const FalsifyConfig& cfg, const SweepTable& t, const SampleRecord& r) {
+  switch (cfg.objective) {
     case Objective::margin: {
       const double a = t.metric(r, "margin_e1"), b = t.metric(r, "margin_e2");
       if (std::isnan(a) && std::isnan(b)) return kPenalty;
@@ -127,18 +128,22 @@ double objective_value(Objective o, const SweepTable& t, const SampleRecord& r, 
       return std::isnan(v) ? kPenalty : v;
     }
     case Objective::settling: {
-      const double v = t.metric(r, settle_metric);
+      const double v = t.metric(r, cfg.settle_metric);
       if (std::isnan(v)) return kPenalty;
       return std::isinf(v) ? kNeverSettledF : -v;
+    }
+    case Objective::target: {
+      const double v = t.metric(r, cfg.target_metric);
+      return std::isfinite(v) ? std::fabs(v - cfg.target) : kPenalty;
     }
   }
   return kPenalty;
 }
 
-std::pair<std::uint64_t, double> best_of(Objective o, const SweepTable& t, const std::string& settle_metric) {
+std::pair<std::uint64_t, double> best_of(const FalsifyConfig& cfg, const SweepTable& t) {
   std::pair<std::uint64_t, double> best{0, std::nan("")};
   for (const auto& r : t.rows) {
-    const double f = objective_value(o, t, r, settle_metric);
+    const double f = objective_value(cfg, t, r);
     if (std::isnan(best.second) || f < best.second) best = {r.index, f};
   }
   return best;
@@ -149,6 +154,8 @@ void check_falsify_config(const FalsifyConfig& cfg) {
   FTAUDIT_THROW_UNLESS(cfg.space.dimension() >= 1, "space", 0, ">= 1 coordinate");
   FTAUDIT_THROW_UNLESS(cfg.budget >= 2 && cfg.budget <= 10000000, "budget", cfg.budget, "2..1e7");
   (void)parse_algorithm(cfg.algorithm);
+  if (cfg.objective == Objective::target)
+    FTAUDIT_THROW_UNLESS(std::isfinite(cfg.target), "target", cfg.target, "a finite number (the printed value)");
 }
 
 FalsifyResult falsify(const FalsifyConfig& cfg, const Model& model) {
@@ -177,7 +184,7 @@ FalsifyResult falsify(const FalsifyConfig& cfg, const Model& model) {
   // Our budget cap stops NLopt through nlopt_force_stop: report it as maxeval.
   out.nlopt_result =
       (res == NLOPT_FORCED_STOP && out.evaluations.rows.size() >= cfg.budget) ? "maxeval_reached" : result_name(res);
-  const auto b = best_of(cfg.objective, out.evaluations, cfg.settle_metric);
+  const auto b = best_of(cfg, out.evaluations);
   out.best = b.first;
   out.best_f = b.second;
   return out;

@@ -8,6 +8,8 @@
 //   inter_event  f = min_inter_event_s                  -> 0 would refute eq. 70 (continuous monitoring)
 //   settling     f = -T_s (T_s = the settling metric)   maximises the settling time; T_s > T refutes
 //                                                      fixed-time convergence within T (eq. 68)
+//   target       f = |m - target| (m = target_metric)   the inverse search (`ftaudit inverse`): a
+//                                                      setting that reproduces a printed number
 // The unit cube maps to the box through shifted_centre (piecewise linear, onto [0, 1]): u = 1/2
 // goes to kCentre = 9/16 of each range, not to its middle. DIRECT's first points are the
 // centre and the centre +- 1/3 along each axis; with the middle of each range, all but the
@@ -19,6 +21,7 @@
 // worst possible) and is reported as such. Every evaluation is recorded in
 // index order, so DIR/samples.csv + DIR/scenario.toml replay each one, and the
 // Monte Carlo baseline runs the same number of simulations with a sampler.
+#include <cmath>
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -27,7 +30,7 @@
 
 namespace ftaudit::montecarlo {
 
-enum class Objective { margin, inter_event, settling };
+enum class Objective { margin, inter_event, settling, target };
 /// f of a run that never settles within the horizon (settling objective): the worst possible.
 inline constexpr double kNeverSettledF = -1e9;
 Objective parse_objective(const std::string& name);
@@ -39,6 +42,8 @@ struct FalsifyConfig {
   std::uint64_t budget = 200;             ///< simulations
   std::uint64_t seed = 1;                 ///< nlopt_srand
   std::string settle_metric = "band_1pct_s";
+  std::string target_metric;      ///< Objective::target: the metric to bring to `target`
+  double target = std::nan("");   ///< Objective::target: the printed number
   SampleSpace space;
 };
 
@@ -52,7 +57,7 @@ double shifted_centre(double u);
 std::vector<double> box_point(const SampleSpace& space, const std::vector<double>& u);
 
 /// f of a sample's metrics (see the header comment).
-double objective_value(Objective o, const SweepTable& t, const SampleRecord& r, const std::string& settle_metric);
+double objective_value(const FalsifyConfig& cfg, const SweepTable& t, const SampleRecord& r);
 
 struct FalsifyResult {
   SweepTable evaluations;  ///< index = evaluation number
@@ -68,6 +73,6 @@ void check_falsify_config(const FalsifyConfig& cfg);
 FalsifyResult falsify(const FalsifyConfig& cfg, const Model& model);
 
 /// Lowest f over a table (index, f); NaN if empty.
-std::pair<std::uint64_t, double> best_of(Objective o, const SweepTable& t, const std::string& settle_metric);
+std::pair<std::uint64_t, double> best_of(const FalsifyConfig& cfg, const SweepTable& t);
 
 }  // namespace ftaudit::montecarlo

@@ -95,9 +95,12 @@ def reconstruction_results(ftaudit, perturb):
         "1e-10, and x1(0) moved by ±1e-15 and ±1e-13): event counts are not converged in the solver",
         "settings (docs/performance.md).",
         "",
-        f"The paper's 715 AETM triggers (64.25 % saving) are **not** reproduced by any mode or solver",
-        f"setting: the numerical example gives {min(num)}–{max(num)} events "
-        f"({saving(max(num)):.0f}–{saving(min(num)):.0f} % saving) and the arm {min(arm)}–{max(arm)}.",
+        f"At the defaults of the parameters the paper leaves out, the paper's 715 AETM triggers (64.25 %",
+        f"saving) are **not** reproduced by any mode or solver setting: the numerical example gives",
+        f"{min(num)}–{max(num)} events ({saving(max(num)):.0f}–{saving(min(num)):.0f} % saving) and the arm "
+        f"{min(arm)}–{max(arm)}. A joint search over those parameters",
+        "(`ftaudit inverse`, docs/montecarlo.md) does reach 715; the report's claims `s41_triggers_aetm` and",
+        "`s41_saving` cite the setting.",
         f"Constraints hold in every mode at the paper's initial state (smallest margin_e1 = {fmt(min(margins1), 3)},",
         f"smallest margin_e2 = {fmt(min(margins2), 3)}). The FTDO enters its 0.5 % band at "
         f"{fmt(cont['observer_settling_s'])} s under CVODE (paper: 0.2 s)"

@@ -55,6 +55,14 @@ def cases(tmp, perturb):
                                                          os.path.join(tmp, "x")], None
     yield "numbers", "--threads -1", ["sweep", "--threads", "-1", "--out", os.path.join(tmp, "x")], None
     yield "numbers", "falsify --budget 0", ["falsify", "--budget", "0", "--out", os.path.join(tmp, "x")], None
+    inv = ["inverse", "--range", "trigger.lambda3=0.1:1", "--out", os.path.join(tmp, "x")]
+    yield "inverse search", "inverse without --target", inv, None
+    yield "inverse search", "inverse --target nan", inv + ["--target", "nan"], None
+    yield "inverse search", "inverse --metric bogus", inv + ["--target", "715", "--metric", "bogus"], None
+    yield "inverse search", "inverse --tolerance -1", inv + ["--target", "715", "--tolerance", "-1"], None
+    yield "inverse search", "inverse without --range", ["inverse", "--target", "715", "--out", os.path.join(tmp, "x")], None
+    yield "inverse search", "falsify --objective target", ["falsify", "--objective", "target", "--out",
+                                                           os.path.join(tmp, "x")], None
     for v in ("-1", "0", "nan", "inf"):
         yield "bounds", f"--t-bound {v}", ["sweep", "--t-bound", v, "--out", os.path.join(tmp, "x")], None
     yield "bounds", "--t1-bound -1", ["sweep", "--observer", "--t1-bound", "-1", "--out", os.path.join(tmp, "x")], None
@@ -85,8 +93,8 @@ def clean(text, tmp):
     text = re.sub(r"pid \d+", "pid PID", text)
     text = re.sub(r"[0-9a-f]{64}", "SHA256", text)
     text = re.sub(r"signal 2 after \d+ of", "signal 2 after K of", text)
-    if len(text) > 240:
-        text = text[:240] + " ..."
+    if len(text) > 240:  # cut at a word boundary: no name is shown half
+        text = text[:text.rfind(" ", 0, 240)] + " ..."
     return text.replace("|", "\\|")
 
 

@@ -11,6 +11,7 @@ ftaudit_gtest(montecarlo_test
           ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/sim_metrics_test.cpp
           ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/row_stream_test.cpp
           ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/spill_test.cpp
+          ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/inverse_test.cpp
           ${CMAKE_CURRENT_SOURCE_DIR}/core/out_dir_test.cpp
   LIBS ftaudit_montecarlo ftaudit_core
   ENV FTAUDIT_SOURCE_DIR=${PROJECT_SOURCE_DIR}
@@ -47,6 +48,11 @@ if(Python3_Interpreter_FOUND)
                        montecarlo_cli_bounded_memory_check_rejects_a_growing_process PROPERTIES TIMEOUT 90 RUN_SERIAL TRUE
                        LABELS rlimit)  # an address-space limit: not under ASan, which reserves terabytes
   set_tests_properties(montecarlo_cli_bounded_memory_check_rejects_a_growing_process PROPERTIES WILL_FAIL TRUE)
+  # The inverse search: reproduced / not reproduced, and the closest setting replays.
+  add_test(NAME montecarlo_cli_inverse_search_reproduces_reachable_numbers_and_replays_its_setting
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/inverse_cli_test.py $<TARGET_FILE:ftaudit>)
+  set_tests_properties(montecarlo_cli_inverse_search_reproduces_reachable_numbers_and_replays_its_setting
+                       PROPERTIES TIMEOUT 120)
   # merge streams: its peak RSS stays far below the shards' size; the twin reads them whole.
   add_test(NAME montecarlo_cli_merge_streams_in_bounded_memory
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/merge_memory_test.py $<TARGET_FILE:ftaudit>)

@@ -38,6 +38,8 @@ add_test(NAME report_claims_on_one_statement_and_reading_must_agree_and_the_chec
          COMMAND python3 ${_rep}/test_consistency.py)
 add_test(NAME report_old_zeno_rule_contradicts_theorem2_on_real_runs
          COMMAND python3 ${_rep}/test_report_real.py consistency --ftaudit $<TARGET_FILE:ftaudit> --dir ${_repdir})
+add_test(NAME report_inverse_search_decides_unspecified_numbers
+         COMMAND python3 ${_rep}/test_inverse.py)
 add_test(NAME report_html_renders_in_headless_chromium_with_every_figure
          COMMAND python3 ${_rep}/test_html_chromium.py --dir ${_repdir}
                  --screenshots ${CMAKE_SOURCE_DIR}/docs/report-screenshots)
@@ -54,6 +56,7 @@ set_tests_properties(report_html_renders_in_headless_chromium_with_every_figure 
   SKIP_RETURN_CODE 77 TIMEOUT 240)
 set_tests_properties(
   report_check_lock_passes_unchanged_verdicts_and_fails_a_mutated_rule
+  report_inverse_search_decides_unspecified_numbers
   report_quick_profile_verdicts_equal_the_checked_in_lock
   report_check_lock_fails_when_a_claims_rule_is_mutated_on_real_runs
   report_every_rule_of_the_registry_is_false_on_a_fixture

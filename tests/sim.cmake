@@ -10,6 +10,7 @@ ftaudit_gtest(sim_test
     ${CMAKE_CURRENT_SOURCE_DIR}/control/barrier_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/control/virtual_law_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/control/trigger_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/control/observer_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/control/backstepping_n_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/scenario/scenario_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/sim/simulate_test.cpp

@@ -65,6 +65,31 @@ TEST(VirtualLaw, Alpha1SatisfiesEq33WithEquality) {
   }
 }
 
+// eq. 55 closes the e2 loop: with d = d_hat, e2' = f2 + g2 u_bar + d_hat - alpha_1' is exactly
+// the stabilising terms and the cross term, written here from the paper (r = 1), not from the law.
+TEST(VirtualLaw, UBarCancelsTheDisturbanceEstimateAndLeavesTheEq55ErrorDynamics) {
+  const Scenario s = default_scenario(Example::numerical);
+  const VirtualLaw L = make_law(s);
+  ASSERT_EQ(L.r, 1);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> Ut(0.0, 20.0), Ue(-0.85, 0.85), Ux2(-3.0, 3.0), Ud(-20.0, 20.0);
+  int checked = 0;
+  for (int i = 0; i < 300; ++i) {
+    const double t = Ut(rng), x1 = L.ref.xd(t) + Ue(rng), x2 = Ux2(rng), dhat = Ud(rng);
+    const auto E = L.eval(t, x1, x2, dhat);
+    if (!(E.e2 > -L.b2.ka && E.e2 < L.b2.kb)) continue;  // outside the barrier the law is undefined
+    const double e2dot = E.f2 + E.g2 * E.ubar + dhat - E.alpha1_dot;
+    const double paper = -L.k21 * std::pow(E.Omega2, (L.v - 1) / 2) * sigpow(E.e2, L.v) -
+                         L.k22 * std::pow(E.Omega2, (L.w - 1) / 2) * sigpow(E.e2, L.w) -
+                         0.5 * E.Omega1 * E.g1 * E.e2 / E.Omega2;
+    EXPECT_NEAR(e2dot, paper, 1e-9 * (1 + std::fabs(paper) + std::fabs(dhat))) << "t " << t << " dhat " << dhat;
+    const auto E0 = L.eval(t, x1, x2, 0.0);
+    EXPECT_NEAR(E.g2 * (E.ubar - E0.ubar), -dhat, 1e-9 * (1 + std::fabs(dhat)));
+    ++checked;
+  }
+  EXPECT_GT(checked, 100);
+}
+
 TEST(VirtualLaw, MutatedYoungSignBreaksEq33) {
   const Scenario s = default_scenario(Example::numerical);
   VirtualLaw L = make_law(s);

@@ -124,6 +124,10 @@ else:
         fail.append("samples.partial.csv left after completion")
     if (manifest(d) or {}).get("status") != "complete":
         fail.append("the resumed run's manifest is not complete")
+    run = json.loads(read(os.path.join(d, "run.json")))
+    if run.get("evaluated", -1) + run.get("resumed_rows", -1) != run.get("samples") or run.get("resumed_rows", 0) <= 0:
+        fail.append(f"run.json of the resumed run: samples {run.get('samples')} != evaluated {run.get('evaluated')} "
+                    f"+ resumed_rows {run.get('resumed_rows')} (or nothing was resumed)")
 
 # refusals
 p = subprocess.run([exe, "sweep", "--resume", d], capture_output=True, text=True)

@@ -182,7 +182,7 @@ TEST(Falsify, TheOptimiserFindsAViolationOnTheShrunkBarrierTwinAndIsDeterministi
   const auto fr = mc::falsify(fc, model);
   EXPECT_LE(fr.evaluations.rows.size(), 30U);
   EXPECT_LT(fr.best_f, 0.0);
-  EXPECT_EQ(mc::best_of(fc.objective, fr.evaluations, fc.settle_metric).first, fr.best);
+  EXPECT_EQ(mc::best_of(fc, fr.evaluations).first, fr.best);
   // Deterministic: same seed, same evaluations.
   EXPECT_EQ(csv_of(mc::falsify(fc, model).evaluations), csv_of(fr.evaluations));
 }

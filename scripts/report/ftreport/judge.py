@@ -179,6 +179,9 @@ def _judge_false(claim, entry, ev, rec, trace, comps):
                        "(%s over %d readings: [%s, %s])"
                        % (_num(claim["target"]), sens["metric"], sens["n"],
                           _num(sens["min"]), _num(sens["max"])))
+    if claim.get("inverse") and verdict in ("fails", "not-reproducible"):
+        verdict, reason = inverse_decision(claim, rec.results.get(claim["inverse"]),
+                                           rec.outputs.get(claim["inverse"]), verdict, reason, entry)
     if verdict == "fails" and claim.get("counterexample"):
         # the worst case a command reports (with its replay command), as evidence
         try:
@@ -212,6 +215,41 @@ def _slack(claim, entry, ev, comps, weak_slack):
     elif entry["weak_evidence"]:
         entry["weak_reason"] = ("the runs stayed far from the bound (relative slack %.3g > %g)"
                                 % (rel, weak_slack))
+
+
+def inverse_decision(claim, result, record, verdict, reason, entry):
+    """The verdict of an unspecified number after the joint inverse search (`ftaudit inverse`,
+    the claim's `inverse` run): reproduced within the printed precision -> not-reproducible
+    (a setting of the unstated parameters gives the number), not reproduced -> fails with the
+    closest value, whatever the one-at-a-time sensitivity said. The record must search for the
+    claim's number (`inverse_target`, default `target`); else nothing changes and the reason
+    says why."""
+    want = claim.get("inverse_target", claim.get("target"))
+    if result is None or not getattr(result, "ok", False) or not isinstance(record, dict):
+        return verdict, reason + "; the inverse search %s did not run" % claim["inverse"]
+    if record.get("target") != want:
+        return verdict, reason + ("; the inverse search %s looks for %s, not %s: not used"
+                                  % (claim["inverse"], _num(record.get("target")), _num(want)))
+    closest = record.get("closest") or {}
+    entry["inverse"] = {"run": claim["inverse"], "verdict": record.get("verdict"),
+                        "simulations": record.get("simulations"), "tolerance": record.get("tolerance"),
+                        "closest": closest.get("value"), "setting": closest.get("set"),
+                        "replay": closest.get("replay")}
+    where = ("a joint search over %s (%s simulations: %s and a Sobol sweep)"
+             % (", ".join(p["name"] for p in record.get("space", [])), record.get("simulations"),
+                record.get("algorithm")))
+    setting = ", ".join("%s = %s" % kv for kv in sorted((closest.get("set") or {}).items()))
+    if record.get("verdict") == "reproduced":
+        return "not-reproducible", (
+            "%s; the number depends on parameters the paper does not give: %s reproduces %s = %s "
+            "(within %s) at %s (replay: %s)"
+            % (reason.split("; ")[0], where, record.get("metric"), _num(closest.get("value")),
+               _num(record.get("tolerance")), setting, closest.get("replay")))
+    if record.get("verdict") == "not_reproduced":
+        return "fails", ("%s; %s finds no setting within %s of %s: the closest is %s at %s"
+                         % (reason.split("; ")[0], where, _num(record.get("tolerance")), _num(want),
+                            _num(closest.get("value")), setting))
+    return verdict, reason + "; the inverse search was inconclusive (%s)" % record.get("basis")
 
 
 def sensitivity_reach(claim, sens_rows):
