@@ -16,6 +16,8 @@ Blocks:
                            the 0.5 % band time, constraint margins and the FTDO settling time.
   order-n-results          docs/reconstruction.md: the order-n examples (chain n = 2..6,
                            motor-arm) under sampled monitoring at Ts = 0.01 and 0.001.
+  sign-patterns            docs/reconstruction.md: the AETM run for each of the 256 sign patterns of
+                           the numerical example's f1, g1, f2, g2 (plant.sign_flips).
   reconstruction-kick      docs/reconstruction.md: the sampled-monitoring kick at a zero crossing
                            of e1 (sample 78426 of the 1e5 sweep), replayed.
   bounds-n-table           docs/bounds.md: Theorem 2 for n = 2..16, r = 1, 2 (`ftaudit bounds
@@ -27,6 +29,7 @@ Blocks:
 import argparse
 import json
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -205,7 +208,75 @@ def bounds_n_table(ftaudit, perturb):
     return out + "\n\nReproduce: `ftaudit bounds --example numerical --n-table` (`--json` for the full enclosures)."
 
 
+SIGN_TERMS = ["sin x1 of f1", "0.1 cos x1 of f1", "0.3 sin x1 of g1", "0.5 cos x1 of g1",
+              "0.3 sin x2 of f2", "0.2 cos x2 of f2", "0.2 sin x2 of g2", "0.4 cos x2 of g2"]
+FAST = ["--set", "sim.solver=dopri5", "--set", "sim.observer_solver=radau5", "--set", "sim.observer_splice=true"]
+
+
+def sign_patterns(ftaudit, perturb):
+    """The AETM run (sampled, the paper's initial state) for each of the 256 sign patterns of
+    the numerical example's f1, g1, f2, g2 (plant.sign_flips): every one keeps Assumption 1."""
+    import concurrent.futures
+
+    tmp = tempfile.mkdtemp(prefix="ftaudit_signs_")
+
+    def one(flips):  # each run owns its output directory (two at once: one lock each)
+        cmd = [ftaudit, "simulate", "--example", "numerical", "--monitor", "sampled", "--trigger", "aetm", "--json",
+               "--out", os.path.join(tmp, str(flips)), "--set", f"plant.sign_flips={flips}", *FAST]
+        if perturb and flips == 0:
+            cmd += ["--set", "trigger.lambda3=0.41"]
+        p = subprocess.run(cmd, capture_output=True, text=True)
+        j = json.loads(p.stdout) if p.stdout.strip() else {}
+        if p.returncode == 2 and "invalid init.x" in p.stderr:  # refused before the run
+            j = {"status": "inadmissible: " + p.stderr.split("invalid ")[1].split(" =")[0]}
+        return flips, p.returncode, j
+
+    try:
+        with concurrent.futures.ThreadPoolExecutor(max_workers=2) as pool:
+            res = sorted(pool.map(one, range(256)), key=lambda r: r[0])
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+    ok = [(f, j) for f, rc, j in res if j.get("status") == "ok"]
+    failed = [(f, j.get("status") or f"exit {rc}") for f, rc, j in res if j.get("status") != "ok"]
+    viol = [f for f, j in ok if j.get("constraints_ok") is False]
+    ev = sorted(j["events"] for _, j in ok)
+    med = ev[len(ev) // 2] if ev else None
+    near = [(f, j["events"]) for f, j in ok if abs(j["events"] - 715) <= 0.01 * 715]
+    closest = min(ok, key=lambda fj: abs(fj[1]["events"] - 715)) if ok else None
+
+    def flipped(f):
+        return ", ".join(SIGN_TERMS[k] for k in range(8) if (f >> k) & 1) or "none (as printed)"
+
+    by = {f: j for f, _, j in res}
+    lines = ["| sign_flips | negated terms | status | events | saving | margin_e1 | band_05pct_s |",
+             "|---|---|---|---|---|---|---|"]
+    for f in (0, 1, 16, 17):  # the leading terms of f1 and f2 (g's leading term is the constant 1)
+        j = by[f]
+        sav = j.get("saving_percent")
+        lines.append(f"| {f} | {flipped(f)} | {j.get('status')} | {j.get('events')} | "
+                     f"{'—' if sav is None else fmt(sav, 3) + ' %'} | {fmt(j['margin_e1'], 3) if j.get('margin_e1') is not None else '—'} | "
+                     f"{'—' if j.get('band_05pct_s') is None else fmt(j['band_05pct_s'], 3)} |")
+    lines += [
+        "",
+        f"Over all 256 patterns: {len(ok)} runs end ok; "
+        f"{sum(st.startswith('inadmissible') for _, st in failed)} make the paper's initial state inadmissible "
+        "(x2(0) = 0 puts e2(0) = −α1(0) outside (−k_a2, k_b2), so Theorem 2 does not apply and the run is "
+        f"refused); {sum(not st.startswith('inadmissible') for _, st in failed)} stop early otherwise"
+        + (" (" + ", ".join(sorted(set(st for _, st in failed if not st.startswith("inadmissible")))) + ")"
+           if any(not st.startswith("inadmissible") for _, st in failed) else "")
+        + f"; {len(viol)} of the ok runs violate a barrier; the AETM count ranges over "
+        f"[{ev[0]}, {ev[-1]}] (median {med}). {len(near)} pattern(s) give 715 within 1 %"
+        + (f"; the closest is {closest[1]['events']} (sign_flips = {closest[0]}: {flipped(closest[0])})."
+           if closest else "."),
+        "",
+        "Replay: `ftaudit simulate --example numerical --monitor sampled --trigger aetm --set plant.sign_flips=K "
+        + " ".join(FAST) + " --json`.",
+    ]
+    return "\n".join(lines)
+
+
 BLOCKS = {"reconstruction-results": ("docs/reconstruction.md", reconstruction_results),
+          "sign-patterns": ("docs/reconstruction.md", sign_patterns),
           "reconstruction-kick": ("docs/reconstruction.md", reconstruction_kick),
           "order-n-results": ("docs/reconstruction.md", order_n_results),
           "bounds-n-table": ("docs/bounds.md", bounds_n_table)}

@@ -57,6 +57,10 @@ struct PlantParams {
   MotorArmParams motor;
   // True plant = scale * controller's model (1 = no model mismatch).
   double f1_scale = 1.0, g1_scale = 1.0, f2_scale = 1.0, g2_scale = 1.0;
+  // Numerical example only: bit k negates one term of f1, g1, f2, g2 (the signs the paper's
+  // extraction may have lost), for the plant and the controller's model alike; the order is
+  // f1 (sin, cos), g1 (sin, cos), f2 (sin, cos), g2 (sin, cos). 0 = the printed signs.
+  int sign_flips = 0;
 };
 struct BarrierParams {
   double ka1 = 0.9, kb1 = 0.9, ka2 = 6.0, kb2 = 6.0;                           // -ka_i < e_i < kb_i

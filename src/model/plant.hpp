@@ -10,6 +10,9 @@
 // at_x1() and at_x2() give the same numbers as the separate functions (bit for bit) from one
 // sine-cosine pair per coordinate: the closed loop evaluates them at every root-function
 // and right-hand-side call, where separate sin and cos calls were a fifth of the run.
+// PlantParams::sign_flips negates single terms of the numerical example's f_i, g_i: each
+// formula is linear in (sin, cos), so f(sigma_s sin x, sigma_c cos x) is f with those terms
+// negated; sigma = +1 multiplies exactly, so the printed signs give the same bits as before.
 #include <cmath>
 
 #include "src/core/dual.hpp"
@@ -37,6 +40,10 @@ struct Plant {
   DisturbanceParams dist;
   double sf1 = 1.0, sg1 = 1.0, sf2 = 1.0, sg2 = 1.0;  // 1 for the model
 
+  /// The sign of term k of the numerical example (PlantParams::sign_flips, bit k).
+  double sign(int k) const { return (p.sign_flips >> k) & 1 ? -1.0 : 1.0; }
+  enum Term { f1_sin, f1_cos, g1_sin, g1_cos, f2_sin, f2_cos, g2_sin, g2_cos };
+
   /// What the controller believes (no scaling).
   static Plant model(Example ex, const PlantParams& p, const DisturbanceParams& d) { return Plant{ex, p, d}; }
   /// The simulated plant: f_i, g_i scaled by PlantParams::*_scale.
@@ -54,14 +61,14 @@ struct Plant {
     using std::cos;
     using std::sin;
     if (example == Example::robot_arm) return T(0.0);
-    return T(sf1) * formulas::f1_numerical<T>(sin(x1), cos(x1));
+    return T(sf1) * formulas::f1_numerical<T>(T(sign(f1_sin)) * sin(x1), T(sign(f1_cos)) * cos(x1));
   }
   template <class T>
   T g1(const T& x1) const {
     using std::cos;
     using std::sin;
     if (example == Example::robot_arm) return T(sg1);
-    return T(sg1) * formulas::g1_numerical<T>(sin(x1), cos(x1));
+    return T(sg1) * formulas::g1_numerical<T>(T(sign(g1_sin)) * sin(x1), T(sign(g1_cos)) * cos(x1));
   }
   double df1(double x1) const { return at_x1(x1).df1; }
   double dg1(double x1) const { return at_x1(x1).dg1; }
@@ -76,8 +83,9 @@ struct Plant {
   /// The same from q = (sin x1, cos x1).
   AtX1 at_x1(SinCos q) const {
     if (example == Example::robot_arm) return {0.0, sg1, 0.0, 0.0};
-    return {sf1 * formulas::f1_numerical(q.s, q.c), sg1 * formulas::g1_numerical(q.s, q.c), sf1 * (q.c - 0.1 * q.s),
-            sg1 * (0.3 * q.c - 0.5 * q.s)};
+    const double fs = sign(f1_sin), fc = sign(f1_cos), gs = sign(g1_sin), gc = sign(g1_cos);
+    return {sf1 * formulas::f1_numerical(fs * q.s, fc * q.c), sg1 * formulas::g1_numerical(gs * q.s, gc * q.c),
+            sf1 * (fs * q.c - 0.1 * (fc * q.s)), sg1 * (0.3 * (gs * q.c) - 0.5 * (gc * q.s))};
   }
   /// f2, g2 at (x1, x2).
   struct AtX2 {
@@ -90,7 +98,8 @@ struct Plant {
   /// The same from q1 = (sin x1, cos x1) and q2 = (sin x2, cos x2).
   AtX2 at_x2(double x2, SinCos q1, SinCos q2) const {
     if (example == Example::robot_arm) return {formulas::f2_arm(sf2, p.mgl, p.B, p.J, q1.s, x2), sg2 / p.J};
-    return {sf2 * formulas::fi_numerical(q2.s, q2.c), sg2 * formulas::gi_numerical(q2.s, q2.c)};
+    return {sf2 * formulas::fi_numerical(sign(f2_sin) * q2.s, sign(f2_cos) * q2.c),
+            sg2 * formulas::gi_numerical(sign(g2_sin) * q2.s, sign(g2_cos) * q2.c)};
   }
   /// Partial derivatives of f2, g2 (for the CVODE Jacobian).
   double df2_dx1(double x1, double x2) const {
@@ -99,11 +108,15 @@ struct Plant {
   }
   double df2_dx2(double x1, double x2) const {
     (void)x1;
-    return example == Example::robot_arm ? -sf2 * p.B / p.J : sf2 * (0.3 * std::cos(x2) - 0.2 * std::sin(x2));
+    return example == Example::robot_arm
+               ? -sf2 * p.B / p.J
+               : sf2 * (0.3 * (sign(f2_sin) * std::cos(x2)) - 0.2 * (sign(f2_cos) * std::sin(x2)));
   }
   double dg2_dx2(double x1, double x2) const {
     (void)x1;
-    return example == Example::robot_arm ? 0.0 : sg2 * (0.2 * std::cos(x2) - 0.4 * std::sin(x2));
+    return example == Example::robot_arm
+               ? 0.0
+               : sg2 * (0.2 * (sign(g2_sin) * std::cos(x2)) - 0.4 * (sign(g2_cos) * std::sin(x2)));
   }
   /// Lumped disturbance entering x2' (d/J for the arm) and its time derivative.
   double d(double t) const { return d_of(std::sin(dist.w1 * t), std::cos(dist.w2 * t)); }

@@ -66,6 +66,13 @@ const std::vector<Key>& keys() {
     v.push_back(FT_REAL("plant.g1_scale", plant.g1_scale, "true g1 = scale * model g1, > 0 (default 1)"));
     v.push_back(FT_REAL("plant.f2_scale", plant.f2_scale, "true f2 = scale * model f2 (default 1)"));
     v.push_back(FT_REAL("plant.g2_scale", plant.g2_scale, "true g2 = scale * model g2, > 0 (default 1)"));
+    {
+      Key e{"plant.sign_flips", Kind::integer,
+            "numerical example: bit k negates term k of f1 (sin, cos), g1 (sin, cos), f2 (sin, cos), g2 (sin, cos), "
+            "0..255 (0 = the printed signs)"};
+      e.integer = [](Scenario& s) -> int& { return s.plant.sign_flips; };
+      v.push_back(e);
+    }
     v.push_back(FT_REAL("barrier.ka1", barrier.ka1, "lower bound of e1: e1 > -ka1, ka1 > 0 (0.9)"));
     v.push_back(FT_REAL("barrier.kb1", barrier.kb1, "upper bound of e1: e1 < kb1, kb1 > 0 (0.9)"));
     v.push_back(FT_REAL("barrier.ka2", barrier.ka2, "lower bound of e2, > 0 (6)"));

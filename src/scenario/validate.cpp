@@ -80,6 +80,10 @@ void validate(const Scenario& s) {
   R("plant.mgl", s.plant.mgl, std::isfinite(s.plant.mgl), "finite");
   pos("plant.g1_scale", s.plant.g1_scale);
   pos("plant.g2_scale", s.plant.g2_scale);
+  FTAUDIT_THROW_UNLESS(s.plant.sign_flips >= 0 && s.plant.sign_flips <= 255, "plant.sign_flips", s.plant.sign_flips,
+                       "integer in [0, 255]");
+  FTAUDIT_THROW_UNLESS(s.plant.sign_flips == 0 || s.example == Example::numerical, "plant.sign_flips",
+                       s.plant.sign_flips, "0 unless example = numerical (the terms it flips are that example's)");
   pos("barrier.ka1", s.barrier.ka1);
   pos("barrier.kb1", s.barrier.kb1);
   pos("barrier.ka2", s.barrier.ka2);

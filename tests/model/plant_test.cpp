@@ -95,3 +95,31 @@ TEST(Plant, OneSincosFormsGiveTheSeparateFunctionsBitForBit) {
     EXPECT_EQ(j.xd_dot.d, xdd.d);
   }
 }
+
+// plant.sign_flips (the signs the extraction may have lost): bit k negates term k, for every one
+// of the 256 patterns; the closed-form derivatives stay the Dual ones bit for bit, and
+// Assumption 1 (g_i >= g_min > 0) holds for each pattern (min of 1 + a sin + b cos is
+// 1 - sqrt(a^2 + b^2)).
+TEST(Plant, SignFlipsNegateSingleTermsAndKeepDerivativesAndAssumption1) {
+  Scenario s = default_scenario(Example::numerical);
+  for (int flips = 0; flips < 256; ++flips) {
+    s.plant.sign_flips = flips;
+    const Plant p = model_plant(s);
+    auto sg = [flips](int k) { return (flips >> k) & 1 ? -1.0 : 1.0; };
+    for (int i = -20; i <= 20; ++i) {
+      const double x1 = 0.157 * i, x2 = -0.29 * i + 0.1;
+      EXPECT_DOUBLE_EQ(p.f1(x1), sg(0) * std::sin(x1) + sg(1) * 0.1 * std::cos(x1)) << flips;
+      EXPECT_DOUBLE_EQ(p.g1(x1), 1 + sg(2) * 0.3 * std::sin(x1) + sg(3) * 0.5 * std::cos(x1)) << flips;
+      EXPECT_DOUBLE_EQ(p.f2(x1, x2), sg(4) * 0.3 * std::sin(x2) + sg(5) * 0.2 * std::cos(x2)) << flips;
+      EXPECT_DOUBLE_EQ(p.g2(x1, x2), 1 + sg(6) * 0.2 * std::sin(x2) + sg(7) * 0.4 * std::cos(x2)) << flips;
+      EXPECT_GE(p.g1(x1), 1 - std::sqrt(0.3 * 0.3 + 0.5 * 0.5) - 1e-15);
+      EXPECT_GE(p.g2(x1, x2), 1 - std::sqrt(0.2 * 0.2 + 0.4 * 0.4) - 1e-15);
+      const Plant::AtX1 a = p.at_x1(x1);
+      EXPECT_EQ(a.df1, p.f1(Dual(x1, 1.0)).d) << flips;
+      EXPECT_EQ(a.dg1, p.g1(Dual(x1, 1.0)).d) << flips;
+      const double h = 1e-6;
+      EXPECT_NEAR(p.df2_dx2(x1, x2), (p.f2(x1, x2 + h) - p.f2(x1, x2 - h)) / (2 * h), 1e-7) << flips;
+      EXPECT_NEAR(p.dg2_dx2(x1, x2), (p.g2(x1, x2 + h) - p.g2(x1, x2 - h)) / (2 * h), 1e-7) << flips;
+    }
+  }
+}
