@@ -29,7 +29,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.dont_write_bytecode = True   # no __pycache__ in the source tree
 sys.path.insert(0, HERE)
 
-from ftreport import errata, figures, judge, lock, output, registry, stages  # noqa: E402
+from ftreport import errata, figures, judge, lock, output, registry, rules, stages  # noqa: E402
 from ftreport.progress import Progress  # noqa: E402
 
 
@@ -85,6 +85,8 @@ def main(argv=None):
     err_list = errata.merge_command_errata(err_list, rec.outputs, rec.results)
     claims, registry_errors = judge.judge_all(reg.get("claim", []), judge.evaluator(rec, files), rec,
                                               err_list, float(reg["report"].get("weak_slack", 0.5)))
+    registry_errors += errata.attach_impacts(err_list, reg.get("errata_impact", {}), judge.evaluator(rec, files),
+                                             rules)
     counts = judge.counts(claims)
     rec.timing["stages"]["claims"] = round(prog.done(" ".join("%s=%d" % kv for kv in counts.items())), 3)
 

@@ -167,3 +167,28 @@ def from_commands(summaries: dict, run_results: dict) -> list:
                         "text": re.sub(r"\s+", " ", text).strip(),
                         "correction": e.get("corrected"), "equations": eqs})
     return out
+
+
+def attach_impacts(errata_list: list, impacts: dict, ev, rules_mod) -> list:
+    """Each erratum named in the registry's [errata_impact.<id>] gets `impact`: what changes
+    (`kind`: cosmetic | number | theorem | hypothesis), and for a number the quantity with its
+    value as printed (`before`) and corrected (`after`), evaluated from the runs (never typed).
+    Returns the registry errors: an expression that cannot be evaluated. An id without its
+    erratum is skipped (a root without that source); tests/report/test_errata_sources.py holds
+    every id to the real sources."""
+    errors = []
+    by_id = {e["id"]: e for e in errata_list}
+    for eid, spec in impacts.items():
+        if eid not in by_id:  # a root without that source (test trees); the real tree is checked
+            continue          # by tests/report/test_errata_sources.py
+
+        imp = {"kind": spec.get("kind", "cosmetic"), "quantity": spec.get("quantity"), "before": None, "after": None}
+        for side in ("before", "after"):
+            if spec.get(side):
+                try:
+                    v, _ = ev.evaluate(spec[side], rules_mod.Trace())
+                    imp[side] = v
+                except (rules_mod.StageFailed, rules_mod.Missing) as exc:
+                    errors.append("errata_impact.%s.%s: %s" % (eid, side, exc))
+        by_id[eid]["impact"] = imp
+    return errors

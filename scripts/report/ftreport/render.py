@@ -11,6 +11,17 @@ COLORS = {"holds": "#1a7f37", "holds-after-correction": "#9a6700", "fails": "#cf
           "not-reproducible": "#8250df", "untested": "#6e7781"}
 
 
+def _impact_text(x):
+    """ [KIND] or [number: QUANTITY as printed B, corrected A] (empty without an impact)."""
+    imp = x.get("impact")
+    if not imp:
+        return ""
+    if imp.get("quantity"):
+        return " [%s: %s as printed %s, corrected %s]" % (imp["kind"], imp["quantity"], _v(imp.get("before")),
+                                                          _v(imp.get("after")))
+    return " [%s]" % imp["kind"]
+
+
 def _v(x, digits=6):
     if isinstance(x, float):
         return "%.*g" % (digits, x)
@@ -120,8 +131,9 @@ def markdown(r) -> str:
     out.append("## Errata\n")
     if r["errata"]:
         for e in r["errata"]:
-            out.append("- **%s** (%s): %s%s" % (e["id"], _src(e), e["text"],
-                                                   (" Correction: " + e["correction"]) if e["correction"] else ""))
+            out.append("- **%s** (%s): %s%s%s" % (e["id"], _src(e), e["text"],
+                                                     (" Correction: " + e["correction"]) if e["correction"] else "",
+                                                     _impact_text(e)))
     else:
         out.append("No erratum marker found.")
     for n in r.get("errata_notes", []):
@@ -260,9 +272,10 @@ def html(r, figs) -> str:
     if r["errata"]:
         parts.append("<ul>")
         for x in r["errata"]:
-            parts.append("<li id='e-%s'><b>%s</b> (%s): %s%s</li>" % (
+            parts.append("<li id='e-%s'><b>%s</b> (%s): %s%s%s</li>" % (
                 e(x["id"]), e(x["id"]), e(_src(x)), e(x["text"]),
-                (" <b>Correction:</b> " + e(x["correction"])) if x["correction"] else ""))
+                (" <b>Correction:</b> " + e(x["correction"])) if x["correction"] else "",
+                (" <b>%s</b>" % e(_impact_text(x))) if x.get("impact") else ""))
         parts.append("</ul>")
     else:
         parts.append("<p>No erratum marker found.</p>")
