@@ -17,6 +17,7 @@
 #include <functional>
 #include <vector>
 
+#include "bench/same_run.hpp"
 #include "src/scenario/components.hpp"
 #include "src/sim/simulate.hpp"
 #include "src/sim/simulate_n.hpp"
@@ -61,14 +62,9 @@ void BM_Num2Sampled(benchmark::State& st) {
 }
 
 double us_of(const std::function<void()>& f, int reps) {
-  const auto a = std::chrono::steady_clock::now();
-  for (int k = 0; k < reps; ++k) f();
-  return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - a).count() / reps;
+  return ftaudit::bench::wall_time<std::micro>(f, reps);
 }
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
+using ftaudit::bench::median;
 }  // namespace
 
 BENCHMARK(BM_LawsN)->DenseRange(2, 6);

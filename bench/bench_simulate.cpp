@@ -26,6 +26,7 @@
 
 #include <sundials/sundials_context.h>
 
+#include "bench/same_run.hpp"
 #include "src/observer/observer_track.hpp"
 #include "src/observer/reference_cache.hpp"
 #include "src/scenario/components.hpp"
@@ -160,14 +161,9 @@ void register_all() {
 }
 
 double ms_of(const std::function<void()>& f) {
-  const auto a = std::chrono::steady_clock::now();
-  f();
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - a).count();
+  return ftaudit::bench::wall_time<std::milli>(f);
 }
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
+using ftaudit::bench::median;
 
 /// One row of the same-run summary: its run, and its times over the interleaved rounds.
 struct Row {
