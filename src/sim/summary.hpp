@@ -57,16 +57,20 @@ struct Summary {
   double wall_s = 0.0;
 };
 
-/// A Summary member of any of its field types.
-using SummaryMember =
-    std::variant<RunStatus Summary::*, std::string Summary::*, double Summary::*, long Summary::*, int Summary::*,
-                 bool Summary::*, std::optional<double> Summary::*, std::vector<double> Summary::*>;
+/// A member of a run record R (Summary, SummaryN) of any of the records' field types.
+template <class R>
+using RecordMember = std::variant<RunStatus R::*, std::string R::*, double R::*, long R::*, int R::*, bool R::*,
+                                  std::optional<double> R::*, std::vector<double> R::*>;
 
-struct SummaryField {
+/// One row of a run record's field table: name, unit, meaning (FieldInfo) and the member.
+template <class R>
+struct RecordField {
   FieldInfo info;
-  SummaryMember member;
+  RecordMember<R> member;
   bool failure_only = false;  ///< written only when status != ok
 };
+
+using SummaryField = RecordField<Summary>;
 
 /// The field table of Summary, in the order of the struct: the one description of its JSON
 /// (to_json writes exactly these keys; an empty optional is null).

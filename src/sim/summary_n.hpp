@@ -38,15 +38,7 @@ struct SummaryN {
   double wall_s = 0.0;
 };
 
-using SummaryNMember =
-    std::variant<RunStatus SummaryN::*, std::string SummaryN::*, double SummaryN::*, long SummaryN::*, int SummaryN::*,
-                 bool SummaryN::*, std::optional<double> SummaryN::*, std::vector<double> SummaryN::*>;
-
-struct SummaryNField {
-  FieldInfo info;
-  SummaryNMember member;
-  bool failure_only = false;  ///< written only when status != ok
-};
+using SummaryNField = RecordField<SummaryN>;  // src/sim/summary.hpp
 
 /// The field table of SummaryN, in the order of its JSON.
 inline constexpr SummaryNField kSummaryNFields[] = {
