@@ -3,6 +3,7 @@
 ftaudit_gtest(lemmas_test
   SOURCES
     ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/interval/interval_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/interval/interval_trig_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/prover/prover_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/proofs/proofs_test.cpp
   LIBS ftaudit_lemmas

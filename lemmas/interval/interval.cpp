@@ -127,7 +127,60 @@ std::int64_t ordered(double d) {
   return i < 0 ? std::numeric_limits<std::int64_t>::min() - i : i;
 }
 
+/// Lower (RNDD) or upper (RNDU) bound of fn at the double v.
+double point_bound(Fn1 fn, double v, mpfr_rnd_t rnd) {
+  Scratch& s = scratch();
+  return bound(
+      [&s, fn, v](mpfr_ptr out, mpfr_rnd_t r) {
+        mpfr_set_d(s.in1, v, MPFR_RNDN);  // exact: 53 bits
+        return fn(out, s.in1, r);
+      },
+      rnd);
+}
+
+/// May X contain a point 2 pi (k + c) for an integer k? Decided on an outward enclosure
+/// of X / (2 pi) - c, so "no" is certain and "yes" may be spurious (never the reverse).
+bool may_contain_phase(const Interval& x, const Interval& c) {
+  const Interval two_pi = Interval(2.0) * pi();
+  const Interval q = x / two_pi - c;
+  return std::floor(q.upper()) >= q.lower();
+}
+
+/// Range of sin (cos_shift = false) or cos (true) over a finite X of width < 2 pi.
+/// sin has its maxima at 2 pi (k + 1/4), its minima at 2 pi (k + 3/4); cos at 2 pi k and
+/// 2 pi (k + 1/2). Elsewhere the extrema over X are at its end points.
+Interval trig(const Interval& x, bool cosine) {
+  if (!std::isfinite(x.lower()) || !std::isfinite(x.upper())) return Interval(-1.0, 1.0);
+  const Interval span = Interval(x.upper()) - Interval(x.lower());
+  if (span.upper() >= (Interval(2.0) * pi()).lower()) return Interval(-1.0, 1.0);  // a full period, maybe
+  NearestMode nm;
+  const Fn1 fn = cosine ? &mpfr_cos : &mpfr_sin;
+  Scratch& s = scratch();
+  if (x.lower() == x.upper()) {
+    const double v = x.lower();
+    return enclose([&s, fn, v](mpfr_ptr out, mpfr_rnd_t r) {
+      mpfr_set_d(s.in1, v, MPFR_RNDN);
+      return fn(out, s.in1, r);
+    });
+  }
+  double lo = std::min(point_bound(fn, x.lower(), MPFR_RNDD), point_bound(fn, x.upper(), MPFR_RNDD));
+  double hi = std::max(point_bound(fn, x.lower(), MPFR_RNDU), point_bound(fn, x.upper(), MPFR_RNDU));
+  const Interval max_phase = cosine ? Interval(0.0) : enclose_ratio(1, 4);
+  const Interval min_phase = cosine ? Interval(0.5) : enclose_ratio(3, 4);
+  if (may_contain_phase(x, max_phase)) hi = 1.0;
+  if (may_contain_phase(x, min_phase)) lo = -1.0;
+  return Interval(std::max(lo, -1.0), std::min(hi, 1.0));
+}
+
 }  // namespace
+
+Interval sin(const Interval& x) {
+  return trig(x, false);
+}
+
+Interval cos(const Interval& x) {
+  return trig(x, true);
+}
 
 Interval exp(const Interval& x) {
   return increasing(&mpfr_exp, x);

@@ -13,12 +13,17 @@
 //     that the compiler neither constant-folds nor reorders across mode changes;
 //     outward_rounding_self_test() checks at run time that rounding really is
 //     directed on this platform.
-//   * exp, log, tanh, pow, sig_pow, pi and decimal/ratio constants: MPFR 4 with
+//   * exp, log, tanh, sin, cos, pow, sig_pow, pi and decimal/ratio constants: MPFR 4 with
 //     directed rounding (MPFR_RNDD for lower, MPFR_RNDU for upper bounds) at 53
 //     bits, followed by mpfr_get_d in the same direction. MPFR's functions are
 //     correctly rounded, so each bound is the nearest double on the safe side
 //     (at most 1 ulp from the exact value, 0 ulp if it is a double). exp, log,
 //     tanh are increasing, so an interval costs two MPFR calls (one for a point).
+//     sin, cos: the hull of the directed-rounded values at the two end points,
+//     widened to +1 / -1 where X may contain a maximiser / minimiser (decided
+//     with an outward enclosure of X / (2 pi): a possible critical point is
+//     always counted, so the test errs only towards a wider result); X of width
+//     >= 2 pi or with an infinite bound gives [-1, 1].
 //     Boost's transc.hpp / rounded_transc_std is NOT used: it trusts libm.
 //   * Checking: checking_catch_nan<checking_no_empty>: creating an interval from
 //     a NaN bound throws std::invalid_argument, creating an empty interval
@@ -80,6 +85,8 @@ using boost::numeric::zero_in;
 Interval exp(const Interval& x);
 Interval log(const Interval& x);  // domain x > 0; see policy above
 Interval tanh(const Interval& x);
+Interval sin(const Interval& x);
+Interval cos(const Interval& x);
 Interval pow(const Interval& x, const Interval& y);      // x >= 0
 Interval sig_pow(const Interval& x, const Interval& p);  // sign(x)|x|^p
 

@@ -26,6 +26,16 @@ Real tanh(double x) {
   mpfr_tanh(r.get(), r.get(), MPFR_RNDN);
   return r;
 }
+Real sin(double x) {
+  Real r(x);
+  mpfr_sin(r.get(), r.get(), MPFR_RNDN);
+  return r;
+}
+Real cos(double x) {
+  Real r(x);
+  mpfr_cos(r.get(), r.get(), MPFR_RNDN);
+  return r;
+}
 Real pow(double x, double y) {
   Real r(x);
   const Real e(y);

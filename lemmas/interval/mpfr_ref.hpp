@@ -3,7 +3,7 @@
 // (tests/lemmas/interval) and of the property tests (properties/lemmas).
 //
 // Mathematics: Real holds a 256-bit binary floating-point number; each function
-// returns the correctly rounded (to nearest, 256 bits) value of exp, log, tanh,
+// returns the correctly rounded (to nearest, 256 bits) value of exp, log, tanh, sin, cos,
 // x^y, sign(x)|x|^p at double arguments, i.e. within 2^-255 relative error of
 // the exact value, far below the 2^-53 resolution of the enclosures it checks.
 // contains(X, r) is the exact comparison lower(X) <= r <= upper(X). For a
@@ -54,6 +54,8 @@ class Real {
 Real exp(double x);
 Real log(double x);  // x > 0
 Real tanh(double x);
+Real sin(double x);
+Real cos(double x);
 Real pow(double x, double y);      // x >= 0
 Real sig_pow(double x, double p);  // sign(x)|x|^p
 Real decimal(const std::string& s);
