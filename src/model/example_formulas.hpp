@@ -12,23 +12,27 @@
 //  - arm driven by a DC motor (motor-arm): M q'' + B q' + N sin q = I, L I' + R I + K_B q' = V:
 //      f_2 = -(N sin x1 + B x2) / M, g_2 = 1 / M, f_3 = -(R x3 + K_B x2) / L, g_3 = 1 / L
 // A plant's mismatch scale s multiplies each formula (s f, s g); the arm's divide after it.
+// Decimal constants go through FTAUDIT_DECIMAL (src/core/literal.hpp): for double, Dual and Jet
+// it is T(0.1), the same bits; the interval types of lemmas/reach enclose the decimal instead.
+#include "src/core/literal.hpp"
+
 namespace ftaudit::sim::formulas {
 
 template <class T>
 T f1_numerical(const T& s, const T& c) {
-  return s + T(0.1) * c;
+  return s + FTAUDIT_DECIMAL(T, 0.1) * c;
 }
 template <class T>
 T g1_numerical(const T& s, const T& c) {
-  return T(1.0) + T(0.3) * s + T(0.5) * c;
+  return T(1.0) + FTAUDIT_DECIMAL(T, 0.3) * s + FTAUDIT_DECIMAL(T, 0.5) * c;
 }
 template <class T>
 T fi_numerical(const T& s, const T& c) {
-  return T(0.3) * s + T(0.2) * c;
+  return FTAUDIT_DECIMAL(T, 0.3) * s + FTAUDIT_DECIMAL(T, 0.2) * c;
 }
 template <class T>
 T gi_numerical(const T& s, const T& c) {
-  return T(1.0) + T(0.2) * s + T(0.4) * c;
+  return T(1.0) + FTAUDIT_DECIMAL(T, 0.2) * s + FTAUDIT_DECIMAL(T, 0.4) * c;
 }
 /// -scale (a sin x1 + b x2) / m: the arm's f_2 (a = mgl, b = B, m = J) and the motor-arm's
 /// (a = N, b = B, m = M).
