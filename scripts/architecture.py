@@ -42,6 +42,7 @@ LAYERS = {
     "src/cli": 7,
     "lemmas/interval": 7,
     "lemmas/prover": 8,
+    "lemmas/reach": 8,
     "lemmas/proofs": 9,
     "lemmas/bounds": 9,
     "lemmas": 10,

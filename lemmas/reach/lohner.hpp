@@ -225,7 +225,7 @@ class Lohner {
         B = img;
         return true;
       }
-      for (int i = 0; i < N; ++i) cand[i] = ia::hull(cand[i], img[i]);
+      cand = img;  // the Picard iterate, inflated afresh (a hull would compound the inflation)
     }
     return false;
   }
