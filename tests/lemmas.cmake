@@ -14,5 +14,23 @@ ftaudit_gtest(reach_test
   SOURCES
     ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/reach/taylor_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/reach/lohner_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/reach/certify_loop_test.cpp
   LIBS ftaudit_lemmas
   TIMEOUT 300)
+# certify's command line: bad input exits 2 naming the option, before any work.
+add_test(NAME certify_cli_rejects_a_horizon_out_of_range_with_exit_code_2
+  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ftaudit> -DEXPECT_RC=2
+          "-DARGS=certify;--t-end;99" "-DEXPECT_ERR=--t-end;99;[0.01, 20]"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/bounds/cli_check.cmake)
+add_test(NAME certify_cli_rejects_an_unknown_trigger_with_exit_code_2
+  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ftaudit> -DEXPECT_RC=2
+          "-DARGS=certify;--trigger;ttm" "-DEXPECT_ERR=--trigger;ttm;aetm | fixed"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/bounds/cli_check.cmake)
+add_test(NAME certify_cli_json_reports_horizon_events_and_margins
+  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ftaudit> -DEXPECT_RC=0
+          "-DARGS=certify;--example;numerical;--t-end;0.1;--substeps;8;--json"
+          "-DEXPECT_OUT=certified_horizon_s;reached_t_end;event_list;min_margin_lower;constraints_proved;provenance"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/bounds/cli_check.cmake)
+set_tests_properties(certify_cli_rejects_a_horizon_out_of_range_with_exit_code_2
+  certify_cli_rejects_an_unknown_trigger_with_exit_code_2
+  certify_cli_json_reports_horizon_events_and_margins PROPERTIES TIMEOUT 60)

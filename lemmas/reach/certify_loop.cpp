@@ -2,7 +2,9 @@
 #include "lemmas/reach/certify_loop.hpp"
 
 #include <cmath>
+#include <stdexcept>
 #include <string>
+#include <type_traits>
 
 #include "lemmas/reach/lohner.hpp"
 #include "src/core/error.hpp"
@@ -60,95 +62,100 @@ struct PlantRhs {
   }
 };
 
-// ---- interval helpers on Interval and Grad<1> ----
-const I& val(const I& x) { return x; }
-const I& val(const G1& x) { return x.v; }
-I ppow(const I& x, const I& p) { return ia::pow(x, p); }
-G1 ppow(const G1& x, const I& p) { return x.chain(ia::pow(x.v, p), p * ia::pow(x.v, p - I(1.0))); }
-I sigpow(const I& x, const I& p) { return ia::sig_pow(x, p); }
-G1 sigpow(const G1& x, const I& p) {  // 0 not in x (checked by the caller)
-  return x.chain(ia::sig_pow(x.v, p), p * ia::pow(ia::abs(x.v), p - I(1.0)));
+// ---- the control law on S = Interval (values over a box) or Grad<3> (and their gradients in
+// (x1, x2, u)); time derivatives along the flow by first-order Taylor series over S ----
+template <class S>
+using TS = Taylor<S>;
+using G3 = Grad<3>;
+
+bool same(const I& a, const I& b) {
+  return a.lower() == b.lower() && a.upper() == b.upper();
 }
-/// Omega of eq. 31 (r = 1): 1 / (k^2 - e^2) with k = kb for e > 0, ka for e <= 0; the hull of
-/// both where the sign of e is not decided.
-template <class T>
-T omega(const T& e, const I& ka, const I& kb) {
-  const T e2 = e * e;
-  if (val(e).lower() > 0.0) return T(1.0) / (T(kb * kb) - e2);
-  if (val(e).upper() <= 0.0) return T(1.0) / (T(ka * ka) - e2);
-  if constexpr (std::is_same_v<T, I>) return ia::hull(I(1.0) / (kb * kb - e2), I(1.0) / (ka * ka - e2));
-  throw std::logic_error("omega: undecided side for a derivative");
+/// Omega of eq. 31 (r = 1): 1 / (k^2 - e^2) with k = kb for e > 0, ka for e <= 0; where the sign of
+/// e is undecided, the common formula if ka = kb, else the hull of both (values only).
+template <class S>
+TS<S> omega(const TS<S>& e, const I& ka, const I& kb) {
+  const TS<S> e2 = e * e;
+  const I& ev = coef::val(e[0]);
+  auto with = [&](const I& k) { return TS<S>(1.0) / (TS<S>(S(k * k)) - e2); };
+  if (ev.lower() > 0.0) return with(kb);
+  if (ev.upper() <= 0.0 || same(ka, kb)) return with(ka);
+  if constexpr (std::is_same_v<S, I>) {
+    if (e.order() == 0) return TS<S>(ia::hull(with(ka)[0], with(kb)[0]));
+  }
+  throw std::domain_error("Omega: the side of e is undecided");
 }
-/// alpha_1 of eq. 32 (r = 1) at x1 with x_d, x_d' (T = Grad<1>: its derivative along the flow).
-template <class T>
-T alpha1(const Params& P, const T& x1, const T& xd, const T& xd_dot) {
-  const T s = coef::sin(x1), c = coef::cos(x1);
+/// alpha_1 of eq. 32 (r = 1) at x1 with x_d, x_d' (series in time: coefficient 1 is alpha_1').
+template <class S>
+TS<S> alpha1(const Params& P, const TS<S>& x1, const TS<S>& xd, const TS<S>& xd_dot) {
+  using T = TS<S>;
+  const T s = sin(x1), c = cos(x1);
   const T f1 = sim::formulas::f1_numerical<T>(s, c), g1 = sim::formulas::g1_numerical<T>(s, c);
   const T e1 = x1 - xd;
   const T Om = omega(e1, P.ka1, P.kb1);
   const I half = ia::enclose_ratio(1, 2);
-  const T N = -(T(P.k11) * ppow(Om, (P.v - I(1.0)) * half) * sigpow(e1, P.v) +
-                T(P.k12) * ppow(Om, (P.w - I(1.0)) * half) * sigpow(e1, P.w)) -
-              T(half) * g1 * e1 - f1 + xd_dot;
+  const T N = -(T(S(P.k11)) * pow(Om, (P.v - I(1.0)) * half) * sig_pow(e1, P.v) +
+                T(S(P.k12)) * pow(Om, (P.w - I(1.0)) * half) * sig_pow(e1, P.w)) -
+              T(S(half)) * g1 * e1 - f1 + xd_dot;
   return N / g1;
 }
 
-/// The controller at a sample: everything the trigger needs, enclosed.
-struct Decision {
-  bool e1_zero = false;
-  I e1{0.0}, e2{0.0}, ubar{0.0}, varpi{0.0}, cond{0.0};
+/// The controller at a sample over the state (x1, x2) in S, with d_hat and the held u.
+template <class S>
+struct Law {
+  S e1, e2, ubar, e2dot;
 };
-
-Decision decide(const Params& P, const I& t, const IVec<3>& X, const I& dhat) {
-  Decision D;
-  const I xd = ia::sin(t), xdd = ia::cos(t), xddd = -ia::sin(t);
-  D.e1 = X[0] - xd;
-  if (ia::zero_in(D.e1)) {
-    D.e1_zero = true;
-    return D;
-  }
-  const I s1 = ia::sin(X[0]), c1 = ia::cos(X[0]), s2 = ia::sin(X[1]), c2 = ia::cos(X[1]);
-  const I f1 = sim::formulas::f1_numerical<I>(s1, c1), g1 = sim::formulas::g1_numerical<I>(s1, c1);
-  const I f2 = sim::formulas::fi_numerical<I>(s2, c2), g2 = sim::formulas::gi_numerical<I>(s2, c2);
-  G1 x1(X[0]), xdg(xd), xddg(xdd);
-  x1.d[0] = f1 + g1 * X[1];  // x1' along the model's flow
-  xdg.d[0] = xdd;
-  xddg.d[0] = xddd;
-  const G1 a = alpha1(P, x1, xdg, xddg);
-  D.e2 = X[1] - a.v;
-  const I Om1 = omega(D.e1, P.ka1, P.kb1), Om2 = omega(D.e2, P.ka2, P.kb2);
+template <class S>
+Law<S> law_at(const Params& P, const I& t, const S& x1, const S& x2, const S& u, const I& dhat) {
+  using T = TS<S>;
+  const S sx1 = coef::sin(x1), cx1 = coef::cos(x1), sx2 = coef::sin(x2), cx2 = coef::cos(x2);
+  const S f1 = sim::formulas::f1_numerical<S>(sx1, cx1), g1 = sim::formulas::g1_numerical<S>(sx1, cx1);
+  const S f2 = sim::formulas::fi_numerical<S>(sx2, cx2), g2 = sim::formulas::gi_numerical<S>(sx2, cx2);
+  const T tt = T::variable(1, S(t));
+  T x1t = T::constant(1, x1);
+  x1t[1] = f1 + g1 * x2;  // x1' along the model's flow
+  const T a = alpha1<S>(P, x1t, sin(tt), cos(tt));  // x_d = sin t (A = omega = 1)
+  Law<S> L{x1 - S(ia::sin(t)), x2 - a[0], S(0.0), S(0.0)};
+  const T e2(L.e2), Om2 = omega(e2, P.ka2, P.kb2), Om1 = omega(T(L.e1), P.ka1, P.kb1);
   const I half = ia::enclose_ratio(1, 2);
-  const I N = -(P.k21 * ia::pow(Om2, (P.v - I(1.0)) * half) * ia::sig_pow(D.e2, P.v) +
-                P.k22 * ia::pow(Om2, (P.w - I(1.0)) * half) * ia::sig_pow(D.e2, P.w)) -
-              f2 + a.d[0] - half * Om1 * g1 * D.e2 / Om2 - dhat;
-  D.ubar = N / g2;
-  const I u = X[2];
-  I rho = P.rho, h = P.h;
-  if (P.mode == sim::TriggerMode::aetm) {
-    const I e2dot = f2 + g2 * u + dhat - a.d[0];
-    I delta = e2dot;  // Delta = d|e2|/dt = sign(e2) e2' (0 at e2 = 0)
-    if (D.e2.upper() < 0.0) delta = -e2dot;
-    else if (!(D.e2.lower() > 0.0)) delta = ia::hull(ia::hull(e2dot, -e2dot), I(0.0));
-    bool first = true;
-    I scale(1.0);
-    auto add = [&](const I& f) {
-      scale = first ? f : ia::hull(scale, f);
-      first = false;
-    };
-    if (delta.upper() > 0.0) add(P.eps);
-    if (delta.lower() < 0.0) add(I(1.0) / P.eps);
-    if (ia::zero_in(delta)) add(I(1.0));
-    const I mag = ia::abs(D.e2);
-    const bool far = mag.upper() > P.Phi.lower(), near = !(mag.lower() > P.Phi.upper());
-    const I l_rho = far && near ? ia::hull(P.lambda1, P.lambda2) : (far ? P.lambda1 : P.lambda2);
-    const I l_h = far && near ? ia::hull(P.lambda3, P.lambda4) : (far ? P.lambda3 : P.lambda4);
-    rho = l_rho * scale;
-    h = l_h * scale;
-  }
+  const T N = -(T(S(P.k21)) * pow(Om2, (P.v - I(1.0)) * half) * sig_pow(e2, P.v) +
+                T(S(P.k22)) * pow(Om2, (P.w - I(1.0)) * half) * sig_pow(e2, P.w)) -
+              T(f2) + T(a[1]) - T(S(half)) * Om1 * T(g1) * e2 / Om2 - T(S(dhat));
+  L.ubar = N[0] / g2;
+  L.e2dot = f2 + g2 * u + S(dhat) - a[1];
+  return L;
+}
+
+/// rho, h of eqs. 48-49 (aetm) over every case the enclosures leave possible; fixed: constants.
+struct Thresholds {
+  I rho, h;
+};
+Thresholds thresholds(const Params& P, const Law<I>& L) {
+  if (P.mode != sim::TriggerMode::aetm) return {P.rho, P.h};
+  I delta = L.e2dot;  // Delta = d|e2|/dt = sign(e2) e2' (0 at e2 = 0)
+  if (L.e2.upper() < 0.0) delta = -L.e2dot;
+  else if (!(L.e2.lower() > 0.0)) delta = ia::hull(ia::hull(L.e2dot, -L.e2dot), I(0.0));
+  bool first = true;
+  I scale(1.0);
+  auto add = [&](const I& f) {
+    scale = first ? f : ia::hull(scale, f);
+    first = false;
+  };
+  if (delta.upper() > 0.0) add(P.eps);
+  if (delta.lower() < 0.0) add(I(1.0) / P.eps);
+  if (ia::zero_in(delta)) add(I(1.0));
+  const I mag = ia::abs(L.e2);
+  const bool far = mag.upper() > P.Phi.lower(), near = !(mag.lower() > P.Phi.upper());
+  const I l_rho = far && near ? ia::hull(P.lambda1, P.lambda2) : (far ? P.lambda1 : P.lambda2);
+  const I l_h = far && near ? ia::hull(P.lambda3, P.lambda4) : (far ? P.lambda3 : P.lambda4);
+  return {l_rho * scale, l_h * scale};
+}
+/// varpi of eq. 47 (r = 1).
+template <class S>
+S varpi(const Params& P, const S& e2, const S& ubar, const I& rho) {
   const I one_minus = I(1.0) - rho;
-  D.varpi = -(I(1.0) + rho) * (D.ubar * ia::tanh(D.e2 * D.ubar / P.kappa) + D.e2 / (I(2.0) * one_minus * one_minus));
-  D.cond = ia::abs(D.varpi - u) - (rho * ia::abs(u) + h);
-  return D;
+  const S th = coef::tanh(e2 * ubar / S(P.kappa));
+  return -S(I(1.0) + rho) * (ubar * th + e2 / S(I(2.0) * one_minus * one_minus));
 }
 
 // ---- the literal FTDO's error, between a sub- and a super-solution ----
@@ -195,6 +202,73 @@ I observer_step(const Params& P, const I& y, const I& t, const I& h) {
   return I(lo, up);
 }
 
+/// Mean-value forms at a sample over the Lohner set x = c + A r (c its centre): with g = varpi or
+/// the trigger condition, g(x) in g(c) + ([Dg](X) A) [r] (rho, h: the hulls possible over X, the
+/// same at c and over X, so the form holds for each of their values). The condition
+/// |varpi - u| - (rho |u| + h) is differentiable where the signs of varpi - u and u are decided.
+/// ok = false where the gradient does not exist (the sign of e2 undecided: sig^{0.7} at 0).
+struct MeanValue {
+  bool ok = false, cond_ok = false;
+  I cond{0.0}, varpi_c{0.0};
+  std::array<I, 3> varpi_row{};  // [D varpi](X) A
+};
+MeanValue mean_value(const Params& P, const I& t, const LohnerSet<3>& set, const IVec<3>& X, const I& dhat,
+                     const Thresholds& th) {
+  MeanValue mv;
+  try {
+    const Law<G3> Lg = law_at<G3>(P, t, G3::seed(X[0], 0), G3::seed(X[1], 1), G3::seed(X[2], 2), dhat);
+    const G3 vg = varpi<G3>(P, Lg.e2, Lg.ubar, th.rho);
+    const I c0(set.u[0]), c1(set.u[1]), c2(set.u[2]);
+    const Law<I> Lc = law_at<I>(P, t, c0, c1, c2, dhat);
+    mv.varpi_c = varpi<I>(P, Lc.e2, Lc.ubar, th.rho);
+    for (int j = 0; j < 3; ++j) {
+      I acc(0.0);
+      for (int i = 0; i < 3; ++i) acc += vg.d[i] * I(set.A(i, j));
+      mv.varpi_row[j] = acc;
+    }
+    mv.ok = true;
+    const I diff = vg.v - X[2];
+    const bool s1_ok = diff.lower() > 0.0 || diff.upper() < 0.0, s2_ok = X[2].lower() > 0.0 || X[2].upper() < 0.0;
+    if (s1_ok && s2_ok) {
+      const I s1(diff.lower() > 0.0 ? 1.0 : -1.0), s2(X[2].lower() > 0.0 ? 1.0 : -1.0);
+      I cond = s1 * (mv.varpi_c - c2) - th.rho * s2 * c2 - th.h;
+      std::array<I, 3> grad{};
+      for (int i = 0; i < 3; ++i) grad[i] = s1 * vg.d[i];
+      grad[2] = grad[2] - s1 - th.rho * s2;
+      for (int j = 0; j < 3; ++j) {
+        I acc(0.0);
+        for (int i = 0; i < 3; ++i) acc += grad[i] * I(set.A(i, j));
+        cond += acc * set.r[j];
+      }
+      mv.cond = cond;
+      mv.cond_ok = true;
+    }
+  } catch (const std::domain_error&) {
+    mv.ok = false;
+  }
+  return mv;
+}
+
+/// The event's reset (x1, x2, u) -> (x1, x2, varpi(x1, x2, u)) on the Lohner set in mean-value form,
+/// re-wrapped by Lohner's QR step so that u keeps its correlation with the state. False (set
+/// unchanged) where the mean-value form is not available or no tighter than the plain box.
+bool reset(LohnerSet<3>& set, const MeanValue& mv, const I& vp) {
+  if (!mv.ok) return false;
+  IVec<3> z{I(set.u[0]), I(set.u[1]), mv.varpi_c};
+  typename Lohner<3>::IMat M{};
+  for (int j = 0; j < 3; ++j) {
+    M[0][j] = I(set.A(0, j));
+    M[1][j] = I(set.A(1, j));
+    M[2][j] = mv.varpi_row[j];
+  }
+  IVec<3> hull;
+  LohnerSet<3> next = set;
+  if (!Lohner<3>::rewrap(next, z, M, hull)) return false;
+  if (!(ia::width(hull[2]) < ia::width(vp))) return false;
+  set = next;
+  return true;
+}
+
 double max_width(const IVec<3>& x) {
   return std::max(ia::width(x[0]), ia::width(x[1]));
 }
@@ -231,20 +305,27 @@ CertifyResult certify_numerical(const CertifyOptions& o) {
       break;
     }
     const I dhat = P.a1 * ia::sin(P.w1 * t) + P.a2 * ia::cos(P.w2 * t) - dtilde;
-    const Decision D = decide(P, t, X, dhat);
-    if (D.e1_zero) {
-      stop(k, "e1_contains_zero", "e1 in " + ia::to_string(D.e1) + ": alpha_1' is unbounded at e1 = 0");
+    const I e1 = X[0] - ia::sin(t);
+    if (ia::zero_in(e1)) {
+      stop(k, "e1_contains_zero", "e1 in " + ia::to_string(e1) + ": alpha_1' is unbounded at e1 = 0");
       break;
     }
-    const bool fire = k == 0 || D.cond.lower() >= 0.0;
-    if (!fire && !(D.cond.upper() < 0.0)) {
-      R.stop_condition = D.cond;
-      stop(k, "undecided_trigger", "trigger condition in " + ia::to_string(D.cond));
+    const Law<I> L = law_at<I>(P, t, X[0], X[1], X[2], dhat);
+    const Thresholds th = thresholds(P, L);
+    const I vp = varpi<I>(P, L.e2, L.ubar, th.rho);
+    I cond = ia::abs(vp - X[2]) - (th.rho * ia::abs(X[2]) + th.h);
+    const MeanValue mv = mean_value(P, t, set, X, dhat, th);
+    if (mv.cond_ok && boost::numeric::overlap(cond, mv.cond)) cond = ia::intersect(cond, mv.cond);
+    const bool fire = k == 0 || cond.lower() >= 0.0;
+    if (!fire && !(cond.upper() < 0.0)) {
+      R.stop_condition = cond;
+      stop(k, "undecided_trigger", "trigger condition in " + ia::to_string(cond));
       break;
     }
+    R.tube.push_back({k, X[0], X[1], X[2], dtilde});
     if (fire) {
-      R.events.push_back({k, ia::median(t), D.varpi});
-      set = LohnerSet<3>::box({X[0], X[1], D.varpi});
+      if (!reset(set, mv, vp)) set = LohnerSet<3>::box({X[0], X[1], vp});
+      R.events.push_back({k, ia::median(t), set.hull()[2]});
     }
     bool ok = true;
     for (int i = 0; i < o.substeps && ok; ++i) {
@@ -256,11 +337,11 @@ CertifyResult certify_numerical(const CertifyOptions& o) {
         break;
       }
       const I T = ti + I(0.0, hs.upper());
-      const I e1 = st.whole[0] - ia::sin(T);
-      const I m1 = ia::min(P.kb1 - e1, e1 + P.ka1);
-      const I a = alpha1<I>(P, st.whole[0], ia::sin(T), ia::cos(T));
-      const I e2 = st.whole[1] - a;
-      const I m2 = ia::min(P.kb2 - e2, e2 + P.ka2);
+      const I e1w = st.whole[0] - ia::sin(T);
+      const I m1 = ia::min(P.kb1 - e1w, e1w + P.ka1);
+      const I a = alpha1<I>(P, TS<I>(st.whole[0]), TS<I>(ia::sin(T)), TS<I>(ia::cos(T)))[0];
+      const I e2w = st.whole[1] - a;
+      const I m2 = ia::min(P.kb2 - e2w, e2w + P.ka2);
       R.min_margin_e1 = std::min(R.min_margin_e1, m1.lower());
       R.min_margin_e2 = std::min(R.min_margin_e2, m2.lower());
       if (!(m1.lower() > 0.0) || !(m2.lower() > 0.0)) {

@@ -46,6 +46,12 @@ struct CertifiedEvent {
   ia::Interval u;
 };
 
+/// The enclosure of the state at one sample, before its decision (x1, x2, the held u, d~).
+struct SampleBox {
+  long sample;
+  ia::Interval x1, x2, u, dtilde;
+};
+
 struct CertifyResult {
   double horizon = 0.0;  // certified on [0, horizon]
   long samples = 0;      // sampling instants decided
@@ -56,6 +62,7 @@ struct CertifyResult {
   double stop_t = 0.0;  // the stop sample's instant k Ts (midpoint of its enclosure)
   ia::Interval stop_condition{0.0};  // the trigger condition's enclosure where undecided
   std::vector<CertifiedEvent> events;
+  std::vector<SampleBox> tube;  // every decided sample
   double min_margin_e1 = 0.0, min_margin_e2 = 0.0;  // lower bounds over [0, horizon]
   ia::Interval x1{0.0}, x2{0.0}, u{0.0}, dtilde{0.0};  // at the horizon
   double max_width_x = 0.0;                            // widest x enclosure met

@@ -83,6 +83,14 @@ inline Interval tanh(const Interval& x) {
 inline Interval sqrt(const Interval& x) {
   return ia::sqrt(x);
 }
+/// x^p for x > 0 (interval exponent).
+inline Interval pow(const Interval& x, const Interval& p) {
+  return ia::pow(x, p);
+}
+/// The enclosure a coefficient stands for (its value part).
+inline const Interval& val(const Interval& x) {
+  return x;
+}
 /// 1/k, enclosed.
 inline Interval inverse(int k) {
   return Interval(1.0) / Interval(static_cast<double>(k));
@@ -110,6 +118,15 @@ template <int N>
 Grad<N> sqrt(const Grad<N>& a) {
   const Interval s = ia::sqrt(a.v);
   return a.chain(s, Interval(1.0) / (Interval(2.0) * s));
+}
+
+template <int N>
+Grad<N> pow(const Grad<N>& a, const Interval& p) {  // a > 0
+  return a.chain(ia::pow(a.v, p), p * ia::pow(a.v, p - Interval(1.0)));
+}
+template <int N>
+const Interval& val(const Grad<N>& x) {
+  return x.v;
 }
 
 }  // namespace coef

@@ -177,27 +177,38 @@ class Lohner {
     IVec<N> direct = z;  // z + (J A) r: an enclosure of its own
     for (int i = 0; i < N; ++i)
       for (int j = 0; j < N; ++j) direct[i] += JA[i][j] * s.r[j];
+    IVec<N> via_q;
+    if (!rewrap(s, z, JA, via_q)) return out;
+    for (int i = 0; i < N; ++i) out.end[i] = meet(direct[i], via_q[i]);
+    out.ok = true;
+    return out;
+  }
+
+  /// Lohner's QR re-wrapping of the set {z + M r : r in [r]} (z, M intervals; [r] = s.r): the new
+  /// centre mid(z), the basis Q of mid(M) (columns sorted), [r'] = ([Q^-1] M) [r] + [Q^-1](z - mid z).
+  /// The same for a step (M = [J] A) and for a reset map x -> g(x) (M = [Dg] A). hull: the
+  /// new set's hull. False when Q^-1 cannot be enclosed (s unchanged).
+  static bool rewrap(Set& s, const IVec<N>& z, const IMat& M, IVec<N>& hull) {
     Set next;
     for (int i = 0; i < N; ++i) next.u[i] = ia::median(z[i]);
-    next.A = orthonormal_basis(JA, s.r);
+    next.A = orthonormal_basis(M, s.r);
     IMat Qi{};
-    if (!inverse_enclosure(next.A, Qi)) return out;
+    if (!inverse_enclosure(next.A, Qi)) return false;
     for (int i = 0; i < N; ++i) {
       Interval acc(0.0);
       for (int k = 0; k < N; ++k) acc += Qi[i][k] * (z[k] - Interval(next.u[k]));
       for (int j = 0; j < N; ++j) {
         Interval m(0.0);
-        for (int k = 0; k < N; ++k) m += Qi[i][k] * JA[k][j];
+        for (int k = 0; k < N; ++k) m += Qi[i][k] * M[k][j];
         acc += m * s.r[j];
       }
       next.r[i] = acc;
     }
-    const IVec<N> via_q = next.hull();
-    for (int i = 0; i < N; ++i) out.end[i] = meet(direct[i], via_q[i]);
+    hull = next.hull();
     s = next;
-    out.ok = true;
-    return out;
+    return true;
   }
+
 
  private:
   template <class F>

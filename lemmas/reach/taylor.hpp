@@ -11,6 +11,8 @@
 //   t = tanh a:  t' = (1 - t^2) a',  t_k = 1/k sum_{j=1..k} j a_j w_{k-j},  w = 1 - t^2
 //   r = sqrt a:  r_k = (a_k - sum_{j=1..k-1} r_j r_{k-j}) / (2 r_0)
 //   a^n:         repeated squaring (n >= 0), 1 / a^{-n} (n < 0)
+//   c = a^p:     c_0 = a_0^p, c_k = 1/(k a_0) sum_{j=1..k} (p j - (k - j)) a_j c_{k-j}   (a_0 > 0;
+//                sig^p(a) = sign(a_0) |a|^p where 0 is not in a_0, else std::domain_error)
 // Each recurrence is an identity between the exact coefficients of the composed analytic
 // function (it is the coefficient comparison of a linear ODE the function satisfies), so
 // evaluated in interval arithmetic over a set of inputs, every coefficient encloses the exact
@@ -19,6 +21,7 @@
 #include <array>
 #include <cstddef>
 #include <stdexcept>
+#include <type_traits>
 
 #include "lemmas/reach/coefficients.hpp"
 
@@ -132,6 +135,28 @@ class Taylor {
       r[k] = s / two_r0;
     }
     return r;
+  }
+  /// a^p, p an interval, every value of a_0 > 0 (else std::domain_error).
+  friend Taylor pow(const Taylor& a, const Interval& p) {
+    if (!(coef::val(a[0]).lower() > 0.0)) throw std::domain_error("Taylor pow: base not > 0");
+    Taylor c = constant(a.k_, coef::pow(a[0], p));
+    const C pc(p);
+    for (int k = 1; k <= a.k_; ++k) {
+      C s(0.0);
+      for (int j = 1; j <= k; ++j) s = s + (pc * C(static_cast<double>(j)) - C(static_cast<double>(k - j))) * a[j] * c[k - j];
+      c[k] = s / (C(static_cast<double>(k)) * a[0]);
+    }
+    return c;
+  }
+  /// sign(a) |a|^p where the sign of a_0 is decided (else std::domain_error: at a_0 = 0 the
+  /// derivative of sig^p, p < 1, is unbounded).
+  friend Taylor sig_pow(const Taylor& a, const Interval& p) {
+    if constexpr (std::is_same_v<C, Interval>) {
+      if (a.k_ == 0) return Taylor(ia::sig_pow(a[0], p));  // a value: no derivative needed
+    }
+    if (coef::val(a[0]).lower() > 0.0) return pow(a, p);
+    if (coef::val(a[0]).upper() < 0.0) return -pow(-a, p);
+    throw std::domain_error("Taylor sig_pow: sign of the argument undecided");
   }
   friend Taylor powi(const Taylor& a, int n) {
     if (n < 0) return Taylor(1.0) / powi(a, -n);

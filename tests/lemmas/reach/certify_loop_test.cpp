@@ -1,0 +1,89 @@
+// Tests of the certified sampled loop (lemmas/reach/certify_loop.hpp): over a short horizon the
+// enclosures contain a tight reference run of the simulator (sampled monitoring, CVODE at
+// rtol 1e-12) at every sample, the certified events are the simulator's, the barrier margins are
+// proved positive; on a longer horizon certification stops with a named cause and, for an
+// undecided trigger, a condition enclosure that contains 0.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "lemmas/reach/certify_loop.hpp"
+#include "src/scenario/scenario.hpp"
+#include "src/sim/simulate.hpp"
+
+namespace ia = ftaudit::lemmas::ia;
+namespace reach = ftaudit::lemmas::reach;
+namespace sim = ftaudit::sim;
+
+namespace {
+
+sim::RunResult reference(sim::TriggerMode mode, double t_end) {
+  sim::Scenario s = sim::default_scenario(sim::Example::numerical);
+  s.sim.monitor = sim::Monitor::sampled;
+  s.trigger.mode = mode;
+  s.sim.t_end = t_end;
+  s.sim.rtol = 1e-12;
+  s.sim.atol = 1e-14;
+  return sim::simulate(s);
+}
+
+/// x in X widened by tol on each side.
+bool near_in(double x, const ia::Interval& X, double tol) {
+  return x >= X.lower() - tol && x <= X.upper() + tol;
+}
+
+void contains_the_reference(sim::TriggerMode mode, double t_end) {
+  reach::CertifyOptions o;
+  o.t_end = t_end;
+  o.trigger = mode;
+  o.substeps = 8;
+  const reach::CertifyResult r = reach::certify_numerical(o);
+  ASSERT_TRUE(r.reached_t_end) << r.stop_cause << ": " << r.stop_detail;
+  EXPECT_GT(r.min_margin_e1, 0.0);
+  EXPECT_GT(r.min_margin_e2, 0.0);
+  const sim::RunResult ref = reference(mode, t_end);
+  // the reference's output grid is the sampling grid (output_dt = Ts): point k is sample k
+  ASSERT_GE(ref.trajectory.t.size(), r.tube.size());
+  const double tol = 1e-8;  // the reference's own error (rtol 1e-12, a few hundred steps)
+  for (const auto& b : r.tube) {
+    const auto k = static_cast<std::size_t>(b.sample);
+    EXPECT_NEAR(ref.trajectory.t[k], static_cast<double>(b.sample) / 100.0, 1e-12);
+    EXPECT_TRUE(near_in(ref.trajectory.x1[k], b.x1, tol)) << "sample " << k << " x1 " << ref.trajectory.x1[k];
+    EXPECT_TRUE(near_in(ref.trajectory.x2[k], b.x2, tol)) << "sample " << k << " x2 " << ref.trajectory.x2[k];
+    const double dtilde = ref.trajectory.d[k] - ref.trajectory.dhat[k];
+    EXPECT_TRUE(near_in(dtilde, b.dtilde, tol)) << "sample " << k << " d~ " << dtilde;
+  }
+  // the certified events are the reference's (instants and count, before t_end)
+  std::size_t n = 0;
+  for (const auto& e : ref.events)
+    if (e.t < t_end - 1e-9) ++n;
+  ASSERT_EQ(r.events.size(), n);
+  for (std::size_t i = 0; i < n; ++i) {
+    EXPECT_NEAR(ref.events[i].t, r.events[i].t, 1e-12) << "event " << i;
+    EXPECT_TRUE(near_in(ref.events[i].u, r.events[i].u, 1e-6)) << "event " << i << " u " << ref.events[i].u;
+  }
+}
+
+}  // namespace
+
+TEST(CertifiedLoop, AetmEnclosuresContainTheReferenceRunAndItsEvents) {
+  contains_the_reference(sim::TriggerMode::aetm, 0.2);
+}
+
+TEST(CertifiedLoop, FixedThresholdEnclosuresContainTheReferenceRunAndItsEvents) {
+  contains_the_reference(sim::TriggerMode::fixed, 0.2);
+}
+
+TEST(CertifiedLoop, StopsWithANamedCauseAndTheUndecidedConditionContainsZero) {
+  reach::CertifyOptions o;
+  o.t_end = 2.0;
+  o.substeps = 8;
+  const reach::CertifyResult r = reach::certify_numerical(o);
+  ASSERT_FALSE(r.reached_t_end);
+  EXPECT_FALSE(r.stop_cause.empty());
+  EXPECT_GT(r.samples, 10);
+  EXPECT_NEAR(r.horizon, static_cast<double>(r.samples) / 100.0, 1e-12);
+  if (r.stop_cause == "undecided_trigger") {
+    EXPECT_TRUE(ia::zero_in(r.stop_condition)) << ia::to_string(r.stop_condition);
+  }
+}
