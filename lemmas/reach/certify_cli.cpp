@@ -1,5 +1,5 @@
 // `ftaudit certify --example numerical [--trigger aetm|fixed] [--t-end T] [--order P]
-//                  [--substeps M] [--json]`
+//                  [--substeps M] [--observer-substeps M] [--json]`
 // A validated enclosure of the sampled closed loop from the paper's initial state
 // (lemmas/reach/certify_loop.hpp): the certified horizon, the decided trigger events, the
 // barrier margins' lower bounds, and where certification stops, the sample and its cause.
@@ -22,7 +22,7 @@ namespace ftaudit::lemmas {
 namespace {
 
 struct CertifyCliOptions {
-  std::string example = "numerical", trigger = "aetm", t_end = "1", order = "10", substeps = "2";
+  std::string example = "numerical", trigger = "aetm", t_end = "1", order = "10", substeps = "8", observer_substeps = "100";
   bool json = false;
 };
 
@@ -49,6 +49,11 @@ void run(const CertifyCliOptions& c) {
   const double sub = parse_range("--substeps", c.substeps, 1, 64, "an integer in [1, 64]");
   if (order != std::floor(order)) throw InvalidParameter("--order", c.order, "an integer in [4, 20]");
   if (sub != std::floor(sub)) throw InvalidParameter("--substeps", c.substeps, "an integer in [1, 64]");
+  const double osub = parse_range("--observer-substeps", c.observer_substeps, 1, 10000, "an integer in [1, 10000]");
+  if (osub != std::floor(osub)) {
+    throw InvalidParameter("--observer-substeps", c.observer_substeps, "an integer in [1, 10000]");
+  }
+  o.observer_substeps = static_cast<int>(osub);
   o.order = static_cast<int>(order);
   o.substeps = static_cast<int>(sub);
   if (!ia::outward_rounding_self_test()) {
@@ -60,7 +65,7 @@ void run(const CertifyCliOptions& c) {
   nlohmann::json j;
   j["command"] = "certify";
   j["reproduce"] = "ftaudit certify --example numerical --trigger " + c.trigger + " --t-end " + c.t_end +
-                   " --order " + c.order + " --substeps " + c.substeps + " --json";
+                   " --order " + c.order + " --substeps " + c.substeps + " --observer-substeps " + c.observer_substeps + " --json";
   j["settings"] = {{"example", c.example}, {"trigger", c.trigger}, {"t_end_s", o.t_end}, {"order", o.order},
                    {"substeps", o.substeps}, {"observer_substeps", o.observer_substeps}, {"max_width", o.max_width}};
   j["certified_horizon_s"] = r.horizon;
@@ -105,7 +110,9 @@ void register_certify_cli(CLI::App& app) {
   sub->add_option("--trigger", opts->trigger, "aetm | fixed (default aetm)");
   sub->add_option("--t-end", opts->t_end, "horizon in seconds, [0.01, 20] (default 1)");
   sub->add_option("--order", opts->order, "Taylor order of the plant integrator, 4..20 (default 10)");
-  sub->add_option("--substeps", opts->substeps, "plant steps per sampling period, 1..64 (default 2)");
+  sub->add_option("--substeps", opts->substeps, "plant steps per sampling period, 1..64 (default 8)");
+  sub->add_option("--observer-substeps", opts->observer_substeps,
+                  "FTDO comparison steps per sampling period, 1..10000 (default 100)");
   sub->add_flag("--json", opts->json, "JSON output");
   sub->callback([opts] { run(*opts); });
 }

@@ -187,18 +187,37 @@ double be_bound(const Params& P, double y0, double D, const I& h, bool upper) {
   }
   return upper ? y0 + 1.0 : y0 - 1.0;  // unreachable in practice; still a bound by monotonicity
 }
+/// phi'(y) = c1 iota |y|^{iota-1} + c2 varsigma |y|^{varsigma-1} over Y (0 not in Y).
+I dphi(const Params& P, const I& y) {
+  const I m = ia::abs(y);
+  return P.c1 * P.iota * ia::pow(m, P.iota - I(1.0)) + P.c2 * P.varsigma * ia::pow(m, P.varsigma - I(1.0));
+}
 /// d~ at t + h from d~(t) in y. Comparison: d~' <= Dhi - kd phi(d~) =: G(d~) (G non-increasing),
-/// so d~ stays below the solution of y' = G(y) from y_hi, which is <= y_hi + h max(0, G(y_hi)),
-/// and, when G(y_hi) <= 0 (it decreases), <= the backward-Euler value (q(y(h)) <= 0 there since
-/// G(y(s)) <= G(y(h)) on [0, h]). The lower bound is the mirror image with Dlo.
+/// so d~ stays below the solution z of z' = G(z), z(0) = b = y_hi (the standard argument: where
+/// d~ > z, (d~ - z)' <= G(d~) - G(z) <= 0). z is monotone (scalar, autonomous) and
+/// z(s) in Y = hull(b, b + h G(b)) on [0, h] (G(z(s)) lies between G(b) and G(z(h))). Bounds of z(h):
+///  * z(h) <= b + h max(0, G(b)); where G(b) <= 0, also z(h) <= the backward-Euler value (G(z(s)) <=
+///    G(z(h)) gives q(z(h)) <= 0 for the increasing q of q_at);
+///  * z(h) = b + h G(b) + h^2/2 z''(xi), z'' = G'(z) G(z) = -kd phi'(z) G(z) enclosed over Y, where 0
+///    is not in Y (phi' is unbounded at 0).
+/// The lower bound is the mirror image with Dlo (a sub-solution from y_lo).
 I observer_step(const Params& P, const I& y, const I& t, const I& h) {
   const I D = ddot(P, t + I(0.0, h.upper()));
-  const I Gb = I(D.upper()) - P.kd * phi(P, I(y.upper()));
-  double up = (I(y.upper()) + h * I(std::max(0.0, Gb.upper()))).upper();
-  if (Gb.upper() <= 0.0) up = std::min(up, be_bound(P, y.upper(), D.upper(), h, true));
-  const I Ga = I(D.lower()) - P.kd * phi(P, I(y.lower()));
-  double lo = (I(y.lower()) + h * I(std::min(0.0, Ga.lower()))).lower();
-  if (Ga.lower() >= 0.0) lo = std::max(lo, be_bound(P, y.lower(), D.lower(), h, false));
+  const I half_h2 = h * h * ia::enclose_ratio(1, 2);
+  auto G = [&](double Dv, const I& z) { return I(Dv) - P.kd * phi(P, z); };
+  auto second_order = [&](double y0, double Dv, const I& G0) {  // enclosure of z(h), or hull(R)
+    const I Y = ia::hull(I(y0), I(y0) + h * G0);
+    if (ia::zero_in(Y)) return I(-INFINITY, INFINITY);
+    return I(y0) + h * G0 + half_h2 * (-P.kd * dphi(P, Y) * G(Dv, Y));
+  };
+  const double b = y.upper(), a = y.lower();
+  const I Gb = G(D.upper(), I(b)), Ga = G(D.lower(), I(a));
+  double up = (I(b) + h * I(std::max(0.0, Gb.upper()))).upper();
+  if (Gb.upper() <= 0.0) up = std::min(up, be_bound(P, b, D.upper(), h, true));
+  up = std::min(up, second_order(b, D.upper(), Gb).upper());
+  double lo = (I(a) + h * I(std::min(0.0, Ga.lower()))).lower();
+  if (Ga.lower() >= 0.0) lo = std::max(lo, be_bound(P, a, D.lower(), h, false));
+  lo = std::max(lo, second_order(a, D.lower(), Ga).lower());
   return I(lo, up);
 }
 

@@ -35,8 +35,8 @@ struct CertifyOptions {
   double t_end = 1.0;
   sim::TriggerMode trigger = sim::TriggerMode::aetm;
   int order = 10;              // Taylor order of the plant integrator
-  int substeps = 2;            // plant steps per sampling period
-  int observer_substeps = 20;  // FTDO comparison steps per sampling period
+  int substeps = 8;             // plant steps per sampling period
+  int observer_substeps = 100;  // FTDO comparison steps per sampling period
   double max_width = 1e-2;     // stop when a state's enclosure is wider
 };
 

@@ -76,8 +76,8 @@ TEST(CertifiedLoop, FixedThresholdEnclosuresContainTheReferenceRunAndItsEvents) 
 
 TEST(CertifiedLoop, StopsWithANamedCauseAndTheUndecidedConditionContainsZero) {
   reach::CertifyOptions o;
-  o.t_end = 2.0;
-  o.substeps = 8;
+  o.t_end = 1.0;
+  o.observer_substeps = 20;  // cheaper, wider: stops earlier (0.72 s), still with a decision
   const reach::CertifyResult r = reach::certify_numerical(o);
   ASSERT_FALSE(r.reached_t_end);
   EXPECT_FALSE(r.stop_cause.empty());
