@@ -22,7 +22,7 @@ namespace ftaudit::lemmas {
 namespace {
 
 struct CertifyCliOptions {
-  std::string example = "numerical", trigger = "aetm", t_end = "1", order = "10", substeps = "8", observer_substeps = "100";
+  std::string example = "numerical", trigger = "aetm", t_end = "1", order = "12", substeps = "16", observer_substeps = "1000";
   bool json = false;
 };
 
@@ -109,10 +109,10 @@ void register_certify_cli(CLI::App& app) {
   sub->add_option("--example", opts->example, "numerical");
   sub->add_option("--trigger", opts->trigger, "aetm | fixed (default aetm)");
   sub->add_option("--t-end", opts->t_end, "horizon in seconds, [0.01, 20] (default 1)");
-  sub->add_option("--order", opts->order, "Taylor order of the plant integrator, 4..20 (default 10)");
-  sub->add_option("--substeps", opts->substeps, "plant steps per sampling period, 1..64 (default 8)");
+  sub->add_option("--order", opts->order, "Taylor order of the plant integrator, 4..20 (default 12)");
+  sub->add_option("--substeps", opts->substeps, "plant steps per sampling period, 1..64 (default 16)");
   sub->add_option("--observer-substeps", opts->observer_substeps,
-                  "FTDO comparison steps per sampling period, 1..10000 (default 100)");
+                  "FTDO comparison steps per sampling period, 1..10000 (default 1000)");
   sub->add_flag("--json", opts->json, "JSON output");
   sub->callback([opts] { run(*opts); });
 }

@@ -172,20 +172,54 @@ I q_at(const Params& P, double y, double y0, double D, const I& h) {
 /// Backward-Euler bound: the smallest double yy with q(yy) >= 0 (upper = true) or the largest with
 /// q(yy) <= 0 (upper = false) that the bisection and the interval check find.
 double be_bound(const Params& P, double y0, double D, const I& h, bool upper) {
+  // the root by bisection in plain doubles (only a candidate: it is checked in intervals below)
+  const double hm = ia::median(h), kd = ia::median(P.kd), c1 = ia::median(P.c1), c2 = ia::median(P.c2);
+  const double io = ia::median(P.iota), vs = ia::median(P.varsigma);
+  auto q = [&](double y) {
+    const double m = std::fabs(y), sg = y > 0.0 ? 1.0 : (y < 0.0 ? -1.0 : 0.0);
+    return y - y0 - hm * D + hm * kd * sg * (c1 * std::pow(m, io) + c2 * std::pow(m, vs));
+  };
   double lo = y0 - 1.0, hi = y0 + 1.0;
   for (int i = 0; i < 200; ++i) {
     const double m = lo + (hi - lo) / 2;
     if (m == lo || m == hi) break;
-    (ia::median(q_at(P, m, y0, D, h)) < 0.0 ? lo : hi) = m;
+    (q(m) < 0.0 ? lo : hi) = m;
   }
   double y = upper ? hi : lo, step = 1e-16 * (1.0 + std::abs(y));
   for (int i = 0; i < 100; ++i) {
-    const I q = q_at(P, y, y0, D, h);
-    if (upper ? q.lower() >= 0.0 : q.upper() <= 0.0) return y;
+    const I qi = q_at(P, y, y0, D, h);
+    if (upper ? qi.lower() >= 0.0 : qi.upper() <= 0.0) return y;
     y += upper ? step : -step;
     step *= 2;
   }
   return upper ? y0 + 1.0 : y0 - 1.0;  // unreachable in practice; still a bound by monotonicity
+}
+/// A bound of the equilibrium y* of z' = Dv - kd phi(z) (phi(y*) = Dv / kd, phi increasing): a double
+/// y with phi(y) <= Dv / kd (lower = true: y <= y*) or >= (lower = false: y >= y*) for every parameter
+/// value, found by bisection in doubles and checked in intervals.
+double equilibrium_bound(const Params& P, double Dv, bool lower) {
+  const I c = I(Dv) / P.kd;
+  const double cm = ia::median(c), c1 = ia::median(P.c1), c2 = ia::median(P.c2);
+  const double io = ia::median(P.iota), vs = ia::median(P.varsigma);
+  auto f = [&](double y) {
+    const double m = std::fabs(y), sg = y > 0.0 ? 1.0 : (y < 0.0 ? -1.0 : 0.0);
+    return sg * (c1 * std::pow(m, io) + c2 * std::pow(m, vs)) - cm;
+  };
+  double lo = -1.0, hi = 1.0;
+  for (int i = 0; i < 200; ++i) {
+    const double m = lo + (hi - lo) / 2;
+    if (m == lo || m == hi) break;
+    (f(m) < 0.0 ? lo : hi) = m;
+  }
+  double y = lower ? lo : hi, step = 1e-300;
+  for (int i = 0; i < 2000; ++i) {
+    const I v = phi(P, I(y));
+    if (lower ? v.upper() <= c.lower() : v.lower() >= c.upper()) return y;
+    const double d = std::max(step, 1e-16 * std::fabs(y));
+    y += lower ? -d : d;
+    step = 2 * d;
+  }
+  return lower ? -INFINITY : INFINITY;
 }
 /// phi'(y) = c1 iota |y|^{iota-1} + c2 varsigma |y|^{varsigma-1} over Y (0 not in Y).
 I dphi(const Params& P, const I& y) {
@@ -199,7 +233,8 @@ I dphi(const Params& P, const I& y) {
 ///  * z(h) <= b + h max(0, G(b)); where G(b) <= 0, also z(h) <= the backward-Euler value (G(z(s)) <=
 ///    G(z(h)) gives q(z(h)) <= 0 for the increasing q of q_at);
 ///  * z(h) = b + h G(b) + h^2/2 z''(xi), z'' = G'(z) G(z) = -kd phi'(z) G(z) enclosed over Y, where 0
-///    is not in Y (phi' is unbounded at 0).
+///    is not in Y (phi' is unbounded at 0);
+///  * z(h) <= max(b, y*), y* the equilibrium G(y*) = 0: a monotone scalar solution does not cross it.
 /// The lower bound is the mirror image with Dlo (a sub-solution from y_lo).
 I observer_step(const Params& P, const I& y, const I& t, const I& h) {
   const I D = ddot(P, t + I(0.0, h.upper()));
@@ -213,11 +248,15 @@ I observer_step(const Params& P, const I& y, const I& t, const I& h) {
   const double b = y.upper(), a = y.lower();
   const I Gb = G(D.upper(), I(b)), Ga = G(D.lower(), I(a));
   double up = (I(b) + h * I(std::max(0.0, Gb.upper()))).upper();
+  const I zb = second_order(b, D.upper(), Gb);
   if (Gb.upper() <= 0.0) up = std::min(up, be_bound(P, b, D.upper(), h, true));
-  up = std::min(up, second_order(b, D.upper(), Gb).upper());
+  up = std::min(up, zb.upper());
+  up = std::min(up, std::max(b, equilibrium_bound(P, D.upper(), false)));  // z never crosses y*
   double lo = (I(a) + h * I(std::min(0.0, Ga.lower()))).lower();
+  const I za = second_order(a, D.lower(), Ga);
   if (Ga.lower() >= 0.0) lo = std::max(lo, be_bound(P, a, D.lower(), h, false));
-  lo = std::max(lo, second_order(a, D.lower(), Ga).lower());
+  lo = std::max(lo, za.lower());
+  lo = std::max(lo, std::min(a, equilibrium_bound(P, D.lower(), true)));
   return I(lo, up);
 }
 

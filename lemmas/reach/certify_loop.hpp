@@ -34,9 +34,9 @@ namespace ftaudit::lemmas::reach {
 struct CertifyOptions {
   double t_end = 1.0;
   sim::TriggerMode trigger = sim::TriggerMode::aetm;
-  int order = 10;              // Taylor order of the plant integrator
-  int substeps = 8;             // plant steps per sampling period
-  int observer_substeps = 100;  // FTDO comparison steps per sampling period
+  int order = 12;               // Taylor order of the plant integrator
+  int substeps = 16;            // plant steps per sampling period
+  int observer_substeps = 1000;  // FTDO comparison steps per sampling period
   double max_width = 1e-2;     // stop when a state's enclosure is wider
 };
 

@@ -36,7 +36,9 @@ void contains_the_reference(sim::TriggerMode mode, double t_end) {
   reach::CertifyOptions o;
   o.t_end = t_end;
   o.trigger = mode;
+  o.order = 10;
   o.substeps = 8;
+  o.observer_substeps = 100;  // cheaper than the defaults; 0.2 s is certified either way
   const reach::CertifyResult r = reach::certify_numerical(o);
   ASSERT_TRUE(r.reached_t_end) << r.stop_cause << ": " << r.stop_detail;
   EXPECT_GT(r.min_margin_e1, 0.0);
@@ -77,6 +79,8 @@ TEST(CertifiedLoop, FixedThresholdEnclosuresContainTheReferenceRunAndItsEvents) 
 TEST(CertifiedLoop, StopsWithANamedCauseAndTheUndecidedConditionContainsZero) {
   reach::CertifyOptions o;
   o.t_end = 1.0;
+  o.order = 10;
+  o.substeps = 8;
   o.observer_substeps = 20;  // cheaper, wider: stops earlier (0.72 s), still with a decision
   const reach::CertifyResult r = reach::certify_numerical(o);
   ASSERT_FALSE(r.reached_t_end);
