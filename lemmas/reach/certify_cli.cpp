@@ -22,7 +22,8 @@ namespace ftaudit::lemmas {
 namespace {
 
 struct CertifyCliOptions {
-  std::string example = "numerical", trigger = "aetm", t_end = "1", order = "12", substeps = "16", observer_substeps = "1000";
+  std::string example = "numerical", trigger = "aetm", t_end = "1", order = "12", substeps = "16",
+              observer_substeps = "1000";
   bool json = false;
 };
 
@@ -41,9 +42,12 @@ void run(const CertifyCliOptions& c) {
   if (c.example != "numerical") {
     throw InvalidParameter("--example", c.example, "numerical (robot-arm is not certified yet)");
   }
-  if (c.trigger == "aetm") o.trigger = sim::TriggerMode::aetm;
-  else if (c.trigger == "fixed") o.trigger = sim::TriggerMode::fixed;
-  else throw InvalidParameter("--trigger", c.trigger, "aetm | fixed");
+  if (c.trigger == "aetm")
+    o.trigger = sim::TriggerMode::aetm;
+  else if (c.trigger == "fixed")
+    o.trigger = sim::TriggerMode::fixed;
+  else
+    throw InvalidParameter("--trigger", c.trigger, "aetm | fixed");
   o.t_end = parse_range("--t-end", c.t_end, 0.01, 20.0, "a number in [0.01, 20] (seconds)");
   const double order = parse_range("--order", c.order, 4, 20, "an integer in [4, 20]");
   const double sub = parse_range("--substeps", c.substeps, 1, 64, "an integer in [1, 64]");
@@ -64,10 +68,11 @@ void run(const CertifyCliOptions& c) {
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   nlohmann::json j;
   j["command"] = "certify";
-  j["reproduce"] = "ftaudit certify --example numerical --trigger " + c.trigger + " --t-end " + c.t_end +
-                   " --order " + c.order + " --substeps " + c.substeps + " --observer-substeps " + c.observer_substeps + " --json";
-  j["settings"] = {{"example", c.example}, {"trigger", c.trigger}, {"t_end_s", o.t_end}, {"order", o.order},
-                   {"substeps", o.substeps}, {"observer_substeps", o.observer_substeps}, {"max_width", o.max_width}};
+  j["reproduce"] = "ftaudit certify --example numerical --trigger " + c.trigger + " --t-end " + c.t_end + " --order " +
+                   c.order + " --substeps " + c.substeps + " --observer-substeps " + c.observer_substeps + " --json";
+  j["settings"] = {{"example", c.example},    {"trigger", c.trigger},   {"t_end_s", o.t_end},
+                   {"order", o.order},        {"substeps", o.substeps}, {"observer_substeps", o.observer_substeps},
+                   {"max_width", o.max_width}};
   j["certified_horizon_s"] = r.horizon;
   j["reached_t_end"] = r.reached_t_end;
   j["samples_decided"] = r.samples;
@@ -77,13 +82,17 @@ void run(const CertifyCliOptions& c) {
   j["event_list"] = ev;
   j["min_margin_lower"] = {{"e1", r.min_margin_e1}, {"e2", r.min_margin_e2}};
   j["constraints_proved"] = r.min_margin_e1 > 0.0 && r.min_margin_e2 > 0.0 && r.samples > 0;
-  j["at_horizon"] = {{"x1", interval_json(r.x1)}, {"x2", interval_json(r.x2)}, {"u", interval_json(r.u)},
-                     {"d_tilde", interval_json(r.dtilde)}, {"width_x1", ia::width(r.x1)},
-                     {"width_x2", ia::width(r.x2)}, {"width_d_tilde", ia::width(r.dtilde)}};
+  j["at_horizon"] = {
+      {"x1", interval_json(r.x1)},           {"x2", interval_json(r.x2)},   {"u", interval_json(r.u)},
+      {"d_tilde", interval_json(r.dtilde)},  {"width_x1", ia::width(r.x1)}, {"width_x2", ia::width(r.x2)},
+      {"width_d_tilde", ia::width(r.dtilde)}};
   j["max_width_x"] = r.max_width_x;
   if (!r.reached_t_end) {
-    j["stop"] = {{"sample", r.stop_sample}, {"t_s", r.stop_t}, {"cause", r.stop_cause},
-                 {"detail", r.stop_detail}, {"condition", interval_json(r.stop_condition)}};
+    j["stop"] = {{"sample", r.stop_sample},
+                 {"t_s", r.stop_t},
+                 {"cause", r.stop_cause},
+                 {"detail", r.stop_detail},
+                 {"condition", interval_json(r.stop_condition)}};
   } else {
     j["stop"] = nullptr;
   }
@@ -95,7 +104,8 @@ void run(const CertifyCliOptions& c) {
   }
   std::cout << "certified on [0, " << r.horizon << "] s (" << r.samples << " samples, " << r.events.size()
             << " events), min barrier margins e1 >= " << r.min_margin_e1 << ", e2 >= " << r.min_margin_e2 << '\n';
-  if (!r.reached_t_end) std::cout << "stopped at sample " << r.stop_sample << ": " << r.stop_cause << " (" << r.stop_detail << ")\n";
+  if (!r.reached_t_end)
+    std::cout << "stopped at sample " << r.stop_sample << ": " << r.stop_cause << " (" << r.stop_detail << ")\n";
   std::cout << "time " << secs << " s\n";
 }
 
@@ -104,8 +114,9 @@ void run(const CertifyCliOptions& c) {
 void register_certify_cli(CLI::App& app) {
   auto opts = std::make_shared<CertifyCliOptions>();
   auto* sub = app.add_subcommand(
-      "certify", "Validated enclosure of the sampled closed loop (interval Taylor + Lohner): certified horizon, "
-                 "decided trigger events, barrier margins");
+      "certify",
+      "Validated enclosure of the sampled closed loop (interval Taylor + Lohner): certified horizon, "
+      "decided trigger events, barrier margins");
   sub->add_option("--example", opts->example, "numerical");
   sub->add_option("--trigger", opts->trigger, "aetm | fixed (default aetm)");
   sub->add_option("--t-end", opts->t_end, "horizon in seconds, [0.01, 20] (default 1)");

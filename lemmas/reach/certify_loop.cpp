@@ -39,12 +39,36 @@ Params make_params(const sim::Scenario& s) {
   const auto& b = s.barrier;
   const auto& ob = s.observer;
   const auto& tr = s.trigger;
-  return {enc(s.disturbance.a1), enc(s.disturbance.a2), enc_freq(s.disturbance.w1, "0.4"),
-          enc_freq(s.disturbance.w2, "0.7"), enc(b.ka1), enc(b.kb1), enc(b.ka2), enc(b.kb2),
-          enc(c.k11), enc(c.k12), enc(c.k21), enc(c.k22), enc(c.v), enc(c.w),
-          enc(ob.kd), enc(ob.c1), enc(ob.c2), enc(ob.iota), enc(ob.varsigma), enc(tr.kappa), enc(tr.rho),
-          enc(tr.h), enc(tr.lambda1), enc(tr.lambda2), enc(tr.lambda3), enc(tr.lambda4), enc(tr.epsilon),
-          enc(tr.Phi), enc(s.sim.Ts), tr.mode};
+  return {enc(s.disturbance.a1),
+          enc(s.disturbance.a2),
+          enc_freq(s.disturbance.w1, "0.4"),
+          enc_freq(s.disturbance.w2, "0.7"),
+          enc(b.ka1),
+          enc(b.kb1),
+          enc(b.ka2),
+          enc(b.kb2),
+          enc(c.k11),
+          enc(c.k12),
+          enc(c.k21),
+          enc(c.k22),
+          enc(c.v),
+          enc(c.w),
+          enc(ob.kd),
+          enc(ob.c1),
+          enc(ob.c2),
+          enc(ob.iota),
+          enc(ob.varsigma),
+          enc(tr.kappa),
+          enc(tr.rho),
+          enc(tr.h),
+          enc(tr.lambda1),
+          enc(tr.lambda2),
+          enc(tr.lambda3),
+          enc(tr.lambda4),
+          enc(tr.epsilon),
+          enc(tr.Phi),
+          enc(s.sim.Ts),
+          tr.mode};
 }
 
 /// The plant of Sec. 4.1 with u held (a state with u' = 0): the simulator's f_i, g_i templates.
@@ -113,7 +137,7 @@ Law<S> law_at(const Params& P, const I& t, const S& x1, const S& x2, const S& u,
   const S f2 = sim::formulas::fi_numerical<S>(sx2, cx2), g2 = sim::formulas::gi_numerical<S>(sx2, cx2);
   const T tt = T::variable(1, S(t));
   T x1t = T::constant(1, x1);
-  x1t[1] = f1 + g1 * x2;  // x1' along the model's flow
+  x1t[1] = f1 + g1 * x2;                            // x1' along the model's flow
   const T a = alpha1<S>(P, x1t, sin(tt), cos(tt));  // x_d = sin t (A = omega = 1)
   Law<S> L{x1 - S(ia::sin(t)), x2 - a[0], S(0.0), S(0.0)};
   const T e2(L.e2), Om2 = omega(e2, P.ka2, P.kb2), Om1 = omega(T(L.e1), P.ka1, P.kb1);
@@ -133,8 +157,10 @@ struct Thresholds {
 Thresholds thresholds(const Params& P, const Law<I>& L) {
   if (P.mode != sim::TriggerMode::aetm) return {P.rho, P.h};
   I delta = L.e2dot;  // Delta = d|e2|/dt = sign(e2) e2' (0 at e2 = 0)
-  if (L.e2.upper() < 0.0) delta = -L.e2dot;
-  else if (!(L.e2.lower() > 0.0)) delta = ia::hull(ia::hull(L.e2dot, -L.e2dot), I(0.0));
+  if (L.e2.upper() < 0.0)
+    delta = -L.e2dot;
+  else if (!(L.e2.lower() > 0.0))
+    delta = ia::hull(ia::hull(L.e2dot, -L.e2dot), I(0.0));
   bool first = true;
   I scale(1.0);
   auto add = [&](const I& f) {
@@ -286,7 +312,7 @@ MeanValue mean_value(const Params& P, const I& t, const LohnerSet<3>& set, const
     }
     mv.ok = true;
     const I diff = vg.v - X[2];
-    const bool s1_ok = diff.lower() > 0.0 || diff.upper() < 0.0, s2_ok = X[2].lower() > 0.0 || X[2].upper() < 0.0;
+    const bool s1_ok = diff.lower() > 0.0 || diff.upper()<0.0, s2_ok = X[2].lower()> 0.0 || X[2].upper() < 0.0;
     if (s1_ok && s2_ok) {
       const I s1(diff.lower() > 0.0 ? 1.0 : -1.0), s2(X[2].lower() > 0.0 ? 1.0 : -1.0);
       I cond = s1 * (mv.varpi_c - c2) - th.rho * s2 * c2 - th.h;
@@ -341,7 +367,7 @@ CertifyResult certify_numerical(const CertifyOptions& o) {
   LohnerOptions lo;
   lo.order = o.order;
   const Lohner<3> lohner(lo);
-  auto set = LohnerSet<3>::box({enc(s.init.x1), enc(s.init.x2), I(0.0)});  // u = 0 before t = 0
+  auto set = LohnerSet<3>::box({enc(s.init.x1), enc(s.init.x2), I(0.0)});         // u = 0 before t = 0
   I dtilde = P.a2 * ia::cos(I(0.0)) + P.a1 * ia::sin(I(0.0)) - enc(s.init.dhat);  // d(0) - d_hat(0)
   const long K = static_cast<long>(std::ceil(o.t_end / s.sim.Ts - 1e-9));
   const I hs = P.Ts / I(static_cast<double>(o.substeps));
@@ -359,7 +385,8 @@ CertifyResult certify_numerical(const CertifyOptions& o) {
     IVec<3> X = set.hull();
     R.max_width_x = std::max(R.max_width_x, max_width(X));
     if (max_width(X) > o.max_width) {
-      stop(k, "width_blow_up", "state enclosure wider than max_width " + ia::to_string(X[0]) + ", " + ia::to_string(X[1]));
+      stop(k, "width_blow_up",
+           "state enclosure wider than max_width " + ia::to_string(X[0]) + ", " + ia::to_string(X[1]));
       break;
     }
     const I dhat = P.a1 * ia::sin(P.w1 * t) + P.a2 * ia::cos(P.w2 * t) - dtilde;
@@ -410,7 +437,8 @@ CertifyResult certify_numerical(const CertifyOptions& o) {
       }
     }
     if (!ok) break;
-    for (int j = 0; j < o.observer_substeps; ++j) dtilde = observer_step(P, dtilde, t + I(static_cast<double>(j)) * ho, ho);
+    for (int j = 0; j < o.observer_substeps; ++j)
+      dtilde = observer_step(P, dtilde, t + I(static_cast<double>(j)) * ho, ho);
     R.samples = k + 1;
     R.horizon = (I(static_cast<double>(k + 1)) * P.Ts).lower();
     const IVec<3> Y = set.hull();

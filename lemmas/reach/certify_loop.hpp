@@ -34,10 +34,10 @@ namespace ftaudit::lemmas::reach {
 struct CertifyOptions {
   double t_end = 1.0;
   sim::TriggerMode trigger = sim::TriggerMode::aetm;
-  int order = 12;               // Taylor order of the plant integrator
-  int substeps = 16;            // plant steps per sampling period
+  int order = 12;                // Taylor order of the plant integrator
+  int substeps = 16;             // plant steps per sampling period
   int observer_substeps = 1000;  // FTDO comparison steps per sampling period
-  double max_width = 1e-2;     // stop when a state's enclosure is wider
+  double max_width = 1e-2;       // stop when a state's enclosure is wider
 };
 
 struct CertifiedEvent {
@@ -59,11 +59,11 @@ struct CertifyResult {
   std::string stop_cause;  // "" when t_end was reached
   std::string stop_detail;
   long stop_sample = -1;
-  double stop_t = 0.0;  // the stop sample's instant k Ts (midpoint of its enclosure)
+  double stop_t = 0.0;               // the stop sample's instant k Ts (midpoint of its enclosure)
   ia::Interval stop_condition{0.0};  // the trigger condition's enclosure where undecided
   std::vector<CertifiedEvent> events;
-  std::vector<SampleBox> tube;  // every decided sample
-  double min_margin_e1 = 0.0, min_margin_e2 = 0.0;  // lower bounds over [0, horizon]
+  std::vector<SampleBox> tube;                         // every decided sample
+  double min_margin_e1 = 0.0, min_margin_e2 = 0.0;     // lower bounds over [0, horizon]
   ia::Interval x1{0.0}, x2{0.0}, u{0.0}, dtilde{0.0};  // at the horizon
   double max_width_x = 0.0;                            // widest x enclosure met
 };

@@ -25,8 +25,8 @@ struct Grad {
   std::array<Interval, N> d{};
 
   Grad() { d.fill(Interval(0.0)); }
-  Grad(double c) : v(c) { d.fill(Interval(0.0)); }            // NOLINT: constants convert
-  Grad(const Interval& c) : v(c) { d.fill(Interval(0.0)); }   // NOLINT
+  Grad(double c) : v(c) { d.fill(Interval(0.0)); }           // NOLINT: constants convert
+  Grad(const Interval& c) : v(c) { d.fill(Interval(0.0)); }  // NOLINT
   static Grad seed(const Interval& value, int direction) {
     Grad g(value);
     g.d[static_cast<std::size_t>(direction)] = Interval(1.0);

@@ -65,8 +65,8 @@ struct NearestCentre : Sound {
 };
 
 struct LohnerOptions {
-  int order = 12;                  // p: Taylor polynomial of degree p - 1, remainder of order p
-  double inflation = 0.1;          // relative inflation of the Picard candidate
+  int order = 12;          // p: Taylor polynomial of degree p - 1, remainder of order p
+  double inflation = 0.1;  // relative inflation of the Picard candidate
   double absolute_inflation = 1e-14;
   int picard_iterations = 10;
 };
@@ -209,7 +209,6 @@ class Lohner {
     return true;
   }
 
-
  private:
   template <class F>
   bool apriori(const F& f, const IVec<N>& X, const Interval& T, const Interval& s_range, IVec<N>& B) const {
@@ -222,7 +221,8 @@ class Lohner {
     }
     for (int it = 0; it < o_.picard_iterations; ++it) {
       for (int i = 0; i < N; ++i) {
-        const double d = o_.inflation * ia::width(cand[i]) + o_.absolute_inflation * (1.0 + std::abs(ia::median(cand[i])));
+        const double d =
+            o_.inflation * ia::width(cand[i]) + o_.absolute_inflation * (1.0 + std::abs(ia::median(cand[i])));
         cand[i] = cand[i] + Interval(-d, d);
       }
       const IVec<N> fb = rhs_box<N>(f, T, cand);

@@ -143,7 +143,8 @@ class Taylor {
     const C pc(p);
     for (int k = 1; k <= a.k_; ++k) {
       C s(0.0);
-      for (int j = 1; j <= k; ++j) s = s + (pc * C(static_cast<double>(j)) - C(static_cast<double>(k - j))) * a[j] * c[k - j];
+      for (int j = 1; j <= k; ++j)
+        s = s + (pc * C(static_cast<double>(j)) - C(static_cast<double>(k - j))) * a[j] * c[k - j];
       c[k] = s / (C(static_cast<double>(k)) * a[0]);
     }
     return c;

@@ -48,8 +48,10 @@ void check(const char* name, Enc enc, Ref reference, double max_phase, double mi
       for (double k = std::floor(lo / two_pi - c) - 1; k <= std::ceil(hi / two_pi - c) + 1; k += 1.0) {
         const double p = two_pi * (k + c);
         if (p > lo + 1e-9 && p < hi - 1e-9) {
-          if (c == max_phase) rmax = 1.0;
-          else rmin = -1.0;
+          if (c == max_phase)
+            rmax = 1.0;
+          else
+            rmin = -1.0;
         }
       }
     }

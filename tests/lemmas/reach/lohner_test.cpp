@@ -43,16 +43,26 @@ R op(int (*f)(mpfr_ptr, mpfr_srcptr, mpfr_srcptr, mpfr_rnd_t), const R& a, const
   f(r.v, a.v, b.v, MPFR_RNDN);
   return r;
 }
-R operator+(const R& a, const R& b) { return op(&mpfr_add, a, b); }
-R operator-(const R& a, const R& b) { return op(&mpfr_sub, a, b); }
-R operator*(const R& a, const R& b) { return op(&mpfr_mul, a, b); }
-R operator/(const R& a, const R& b) { return op(&mpfr_div, a, b); }
+R operator+(const R& a, const R& b) {
+  return op(&mpfr_add, a, b);
+}
+R operator-(const R& a, const R& b) {
+  return op(&mpfr_sub, a, b);
+}
+R operator*(const R& a, const R& b) {
+  return op(&mpfr_mul, a, b);
+}
+R operator/(const R& a, const R& b) {
+  return op(&mpfr_div, a, b);
+}
 R fn(int (*f)(mpfr_ptr, mpfr_srcptr, mpfr_rnd_t), const R& a) {
   R r;
   f(r.v, a.v, MPFR_RNDN);
   return r;
 }
-bool contains(const Interval& x, const R& r) { return mpfr_cmp_d(r.v, x.lower()) >= 0 && mpfr_cmp_d(r.v, x.upper()) <= 0; }
+bool contains(const Interval& x, const R& r) {
+  return mpfr_cmp_d(r.v, x.lower()) >= 0 && mpfr_cmp_d(r.v, x.upper()) <= 0;
+}
 
 // ---- the systems: right-hand side (templated, as the closed loop's) and closed form ----
 

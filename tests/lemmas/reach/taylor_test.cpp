@@ -53,8 +53,8 @@ TEST(IntervalTaylor, ElementarySeriesContainTheirExactCoefficients) {
   expect_coefficients("exp", exp(s), e);
   expect_coefficients("sin", sin(s), sn);
   expect_coefficients("cos", cos(s), cs);
-  expect_coefficients("tanh", tanh(s), {{0, 1}, {1, 1}, {0, 1}, {-1, 3}, {0, 1}, {2, 15}, {0, 1}, {-17, 315},
-                                        {0, 1}, {62, 2835}});
+  expect_coefficients("tanh", tanh(s),
+                      {{0, 1}, {1, 1}, {0, 1}, {-1, 3}, {0, 1}, {2, 15}, {0, 1}, {-17, 315}, {0, 1}, {62, 2835}});
   const TI one_plus = TI(1.0) + s;
   expect_coefficients("sqrt", sqrt(one_plus), {{1, 1}, {1, 2}, {-1, 8}, {1, 16}, {-5, 128}, {7, 256}, {-21, 1024}});
   expect_coefficients("1/(1-s)", TI(1.0) / (TI(1.0) - s), std::vector<std::pair<long, long>>(kOrder + 1, {1, 1}));
