@@ -151,10 +151,12 @@ SummaryAccumulator::SummaryAccumulator(const SweepTable& header, SummaryOptions 
   c1_ = coord_column(head_.coord_names, "e1");
   c2_ = coord_column(head_.coord_names, "e2");
   const SweepTable& t = head_;
-  col_ = {t.metric_column("margin_e1"),         t.metric_column("margin_e2"),   t.metric_column("t_margin_e1"),
-          t.metric_column("t_margin_e2"),       t.metric_column(opt_.settle_metric),
-          t.metric_column("min_inter_event_s"), t.metric_column("iet_bound_s"), t.metric_column("zeno"),
-          t.metric_column("zeno_t"),            t.metric_column("zeno_x1"),     t.metric_column("zeno_x2")};
+  col_ = {t.metric_column("margin_e1"),        t.metric_column("margin_e2"),
+          t.metric_column("t_margin_e1"),      t.metric_column("t_margin_e2"),
+          t.metric_column(opt_.settle_metric), t.metric_column("min_inter_event_s"),
+          t.metric_column("iet_bound_s"),      t.metric_column("zeno"),
+          t.metric_column("zeno_t"),           t.metric_column("zeno_x1"),
+          t.metric_column("zeno_x2")};
   set_.st = Spill<1>(opt_.spill_dir, opt_.spill_buffer);
   set_.size_settle = Spill<2>(opt_.spill_dir, opt_.spill_buffer);
   iet_.miet = Spill<1>(opt_.spill_dir, opt_.spill_buffer);
@@ -322,8 +324,9 @@ nlohmann::json SummaryAccumulator::finish() const {
       for (std::size_t k = 0; k < t.coord_names.size() && k < iet_.best_coords.size(); ++k)
         c["worst"]["coords"][t.coord_names[k]] = json_number(iet_.best_coords[k]);
     }
-    c["ratio_to_bound"] = {
-        {"min", json_number(ratio.percentile(0.0))}, {"median", json_number(ratio.percentile(0.5))}, {"runs", ratio.size()}};
+    c["ratio_to_bound"] = {{"min", json_number(ratio.percentile(0.0))},
+                           {"median", json_number(ratio.percentile(0.5))},
+                           {"runs", ratio.size()}};
     c["below_bound"] = iet_.below;
     c["below_bound_samples"] = iet_.below_idx;
     if (n == 0) {

@@ -851,7 +851,8 @@ void register_cli(CLI::App& app) {
   {
     auto a = std::make_shared<InverseArgs>();
     auto* sub = app.add_subcommand(
-        "inverse", "NLopt + Monte Carlo search over unstated parameters for a setting that reproduces a printed number");
+        "inverse",
+        "NLopt + Monte Carlo search over unstated parameters for a setting that reproduces a printed number");
     add_common(sub, a->c);
     sub->add_option("--metric", a->metric, "the run metric to match (e.g. events)")->capture_default_str();
     sub->add_option("--target", a->target_text, "the printed value (required)");

@@ -42,8 +42,8 @@ struct FalsifyConfig {
   std::uint64_t budget = 200;             ///< simulations
   std::uint64_t seed = 1;                 ///< nlopt_srand
   std::string settle_metric = "band_1pct_s";
-  std::string target_metric;      ///< Objective::target: the metric to bring to `target`
-  double target = std::nan("");   ///< Objective::target: the printed number
+  std::string target_metric;     ///< Objective::target: the metric to bring to `target`
+  double target = std::nan("");  ///< Objective::target: the printed number
   SampleSpace space;
 };
 

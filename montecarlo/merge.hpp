@@ -19,11 +19,11 @@
 namespace ftaudit::montecarlo {
 
 struct MergePlan {
-  nlohmann::json sweep;            ///< the merged sweep.json (shard 0 of 1, [0, n))
-  std::string scenario_toml;       ///< the shards' common scenario
-  SweepTable header;               ///< the shards' common columns (rows empty)
-  std::vector<std::string> dirs;   ///< the shard directories in index order
-  std::uint64_t rows = 0;          ///< n
+  nlohmann::json sweep;           ///< the merged sweep.json (shard 0 of 1, [0, n))
+  std::string scenario_toml;      ///< the shards' common scenario
+  SweepTable header;              ///< the shards' common columns (rows empty)
+  std::vector<std::string> dirs;  ///< the shard directories in index order
+  std::uint64_t rows = 0;         ///< n
 };
 
 /// Checks the shards (any order; see above); InvalidParameter naming the shard, file and field.

@@ -21,11 +21,21 @@ std::vector<double> awkward_values(std::size_t n, std::uint64_t seed) {
   std::vector<double> v;
   for (std::size_t k = 0; k < n; ++k) {
     switch (g() % 10) {
-      case 0: v.push_back(std::nan("")); break;
-      case 1: v.push_back(g() % 2 ? HUGE_VAL : -HUGE_VAL); break;
-      case 2: v.push_back(g() % 2 ? 0.0 : 0.5); break;
-      case 3: v.push_back(4.9e-324 * static_cast<double>(g() % 5)); break;
-      default: v.push_back(u(g) * std::pow(10.0, static_cast<double>(g() % 40) - 20)); break;
+      case 0:
+        v.push_back(std::nan(""));
+        break;
+      case 1:
+        v.push_back(g() % 2 ? HUGE_VAL : -HUGE_VAL);
+        break;
+      case 2:
+        v.push_back(g() % 2 ? 0.0 : 0.5);
+        break;
+      case 3:
+        v.push_back(4.9e-324 * static_cast<double>(g() % 5));
+        break;
+      default:
+        v.push_back(u(g) * std::pow(10.0, static_cast<double>(g() % 40) - 20));
+        break;
     }
   }
   return v;

@@ -34,9 +34,12 @@ int main(int argc, char** argv) {
   bool twin = false;
   for (int k = 1; k < argc; ++k) {
     const std::string a = argv[k];
-    if (a == "--twin") twin = true;
-    else if (a == "--rows" && k + 1 < argc) rows = std::stoull(argv[++k]);
-    else if (a == "--headroom-mib" && k + 1 < argc) headroom_mib = std::stoull(argv[++k]);
+    if (a == "--twin")
+      twin = true;
+    else if (a == "--rows" && k + 1 < argc)
+      rows = std::stoull(argv[++k]);
+    else if (a == "--headroom-mib" && k + 1 < argc)
+      headroom_mib = std::stoull(argv[++k]);
     else {
       std::cerr << "usage: summary_memory_check [--rows N] [--headroom-mib M] [--twin]\n";
       return 2;
