@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <optional>
 #include <sstream>
 
@@ -11,7 +12,9 @@
 #include "src/core/error.hpp"
 #include "src/core/out_dir.hpp"
 #include "src/core/provenance.hpp"
+#include "src/scenario/enum_tables.hpp"
 #include "src/sim/simulate.hpp"
+#include "src/sim/simulate_baseline.hpp"
 #include "src/sim/simulate_n.hpp"
 
 namespace ftaudit::sim {
@@ -83,10 +86,15 @@ std::string keys_footer() {
   std::ostringstream os;
   os << "\nScenario keys (--set key=value, TOML tables [plant] [barrier] ...), current defaults of the numerical "
         "example:\n";
-  const auto help = key_help();
-  const auto vals = key_values(default_scenario(Example::numerical));
-  for (std::size_t i = 0; i < help.size(); ++i)
-    os << "  " << help[i].first << " = " << vals[i].second << "  -- " << help[i].second << "\n";
+  // The baselines' own keys are listed with their defaults under their design.
+  std::map<std::string, std::string> vals;
+  for (const Design d : {Design::fixed_time, Design::rbfnn, Design::fts, Design::fteso}) {
+    Scenario s = default_scenario(Example::numerical);
+    s.control.design = d;
+    for (const auto& [k, v] : key_values(s)) vals.emplace(k, v);
+  }
+  vals["control.design"] = "fixed-time";
+  for (const auto& [key, help] : key_help()) os << "  " << key << " = " << vals[key] << "  -- " << help << "\n";
   os << "\nOutputs: OUT/trajectory.csv (t,x1,x2,x_d,e1,e2,d,d_hat,u,varpi,V on the sim.output_dt grid), "
         "OUT/events.csv (t_k,u_k,inter_event_s), OUT/summary.json, OUT/scenario.toml.\n"
         "Exit codes: 0 ok, 1 solver failure / non-finite / Zeno guard (summary still written), 2 invalid input.\n";
@@ -160,6 +168,8 @@ void run(const Options& o) {
   }
   if (o.threads != 1 && o.threads != 2) throw InvalidParameter("--threads", std::to_string(o.threads), "1 or 2");
   const Scenario s = build_scenario(o.req);
+  if (is_baseline(s.control.design) && o.threads != 1)
+    throw InvalidParameter("--threads", std::to_string(o.threads), "1 (the baselines' loop has one thread)");
   // The output directory is taken (created, locked, checked) before any work.
   std::optional<OutDir> out;
   if (!o.no_files) {
@@ -178,7 +188,8 @@ void run(const Options& o) {
   ro.threads = o.threads;
   ro.record_trajectory = !o.no_files;
   ro.record_events = !o.no_files;
-  const RunResult r = simulate(s, ro);
+  const RunResult r =
+      is_baseline(s.control.design) ? simulate_baseline(s, !o.no_files).run : simulate(s, ro);
   nlohmann::json j = to_json(r.summary);
   j["command"] = "simulate";
   j["parameters"] = to_json(s);
@@ -192,7 +203,9 @@ void run(const Options& o) {
     std::cout << j.dump(2) << std::endl;
   } else {
     const Summary& S = r.summary;
-    std::cout << "simulate " << to_string(s.example) << " monitor=" << to_string(s.sim.monitor)
+    std::cout << "simulate " << to_string(s.example)
+              << (is_baseline(s.control.design) ? " design=" + name_of(kDesigns, s.control.design) : "")
+              << " monitor=" << to_string(s.sim.monitor)
               << " trigger=" << to_string(s.trigger.mode) << ": status " << to_string(S.status) << ", " << S.events
               << " events (TTM " << S.ttm_updates;
     if (S_ok(r))  // a run that stopped early has no saving and no verdict on the constraints

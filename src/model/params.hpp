@@ -32,8 +32,15 @@ enum class Lmm { automatic, adams, bdf };
 enum class Solver { cvode, erk, dopri5 };
 enum class ObserverSolver { cvode, radau5 };  // the literal FTDO's integrator (src/observer/observer_track.hpp)
 /// fixed_time: the paper's law (both exponents v and w); finite_time: the
-/// single-exponent baseline (the w-terms k12, k22 switched off).
-enum class Design { fixed_time, finite_time };
+/// single-exponent baseline (the w-terms k12, k22 switched off). The comparison baselines of
+/// Section 4.1 (docs/baselines.md; src/sim/simulate_baseline.hpp): rbfnn (adaptive RBF neural
+/// backstepping), fts (finite-time backstepping, no observer) and fteso (the proposed laws and
+/// trigger with a fixed-time extended state observer instead of the FTDO).
+enum class Design { fixed_time, finite_time, rbfnn, fts, fteso };
+/// true for the comparison baselines, which run on their own loop (simulate_baseline).
+inline bool is_baseline(Design d) {
+  return d == Design::rbfnn || d == Design::fts || d == Design::fteso;
+}
 
 /// A single-link robot arm turned by a brush DC motor (Dawson, Carroll and Schneider, IEEE
 /// Trans. Control Syst. Technol. 2(3), 1994), in the units of that model:
@@ -68,6 +75,18 @@ struct ControlParams {
   int r = 1;                                                                   // BLF exponent, positive integer
   double v = 0.7, w = 2.0;
   Design design = Design::fixed_time;
+};
+/// The comparison baselines' own parameters (the paper gives none; docs/baselines.md). fts
+/// uses control.k11, control.k21 and control.v (its single exponent); fteso the proposed
+/// control.* and trigger.* keys.
+struct BaselineParams {
+  // rbfnn: linear gains c1, c2, adaptation gain Gamma, sigma-modification, RBF nodes per
+  // input dimension, the dynamic-surface filter's time constant tau
+  double nn_c1 = 5.0, nn_c2 = 4.0, nn_gamma = 20.0, nn_sigma = 0.05, nn_tau = 0.02;
+  int nn_nodes = 7;
+  // fteso: exponents alpha in (2/3, 1) and gamma in (1, 4/3) of the homogeneous corrections,
+  // bandwidth omega (gains 3 omega, 3 omega^2, omega^3)
+  double eso_alpha = 0.8, eso_gamma = 1.2, eso_omega = 20.0;
 };
 struct ReferenceParams {
   double amplitude = 1.0, omega = 1.0;  // x_d = amplitude * sin(omega t)

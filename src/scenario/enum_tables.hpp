@@ -10,7 +10,11 @@ constexpr EnumName<Example> kExamples[] = {{"numerical", Example::numerical},
                                            {"robot-arm", Example::robot_arm, "robot_arm"},
                                            {"chain", Example::chain},
                                            {"motor-arm", Example::motor_arm, "motor_arm"}};
-constexpr EnumName<Design> kDesigns[] = {{"fixed-time", Design::fixed_time}, {"finite-time", Design::finite_time}};
+constexpr EnumName<Design> kDesigns[] = {{"fixed-time", Design::fixed_time},
+                                         {"finite-time", Design::finite_time},
+                                         {"rbfnn", Design::rbfnn},
+                                         {"fts", Design::fts},
+                                         {"fteso", Design::fteso}};
 constexpr EnumName<ObserverForm> kObserverForms[] = {{"literal", ObserverForm::literal},
                                                      {"implementable", ObserverForm::implementable}};
 constexpr EnumName<TriggerMode> kTriggerModes[] = {

@@ -9,6 +9,7 @@ nlohmann::json to_json(const Scenario& s) {
   nlohmann::json j = nlohmann::json::object();
   Scenario c = s;
   for (const auto& k : keys()) {
+    if (!key_applies(k, s)) continue;
     switch (k.kind) {
       case Kind::real:
         j[k.name] = k.real(c);

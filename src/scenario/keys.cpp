@@ -98,7 +98,32 @@ const std::vector<Key>& keys() {
     v.push_back(FT_REAL("control.v", control.v, "exponent v in (0, 1) (0.7)"));
     v.push_back(FT_REAL("control.w", control.w, "exponent w > 1 (2)"));
     v.push_back(choice_key<kDesigns, [](auto& s) -> auto& { return s.control.design; }>(
-        "control.design", "fixed-time (paper) | finite-time (no w-terms)"));
+        "control.design",
+        "fixed-time (paper) | finite-time (no w-terms) | rbfnn | fts | fteso (the comparison baselines, "
+        "docs/baselines.md; sampled and fixed-step monitoring)"));
+    auto only = [](Key key, Design d) {
+      key.only_design = static_cast<int>(d);
+      return key;
+    };
+    v.push_back(only(FT_REAL("rbfnn.c1", baseline.nn_c1, "rbfnn: linear gain of step 1, > 0 (5)"), Design::rbfnn));
+    v.push_back(only(FT_REAL("rbfnn.c2", baseline.nn_c2, "rbfnn: linear gain of step 2, > 0 (4)"), Design::rbfnn));
+    v.push_back(only(FT_REAL("rbfnn.gamma", baseline.nn_gamma, "rbfnn: adaptation gain Gamma, in (0, 1e4] (20)"),
+                     Design::rbfnn));
+    v.push_back(only(FT_REAL("rbfnn.sigma", baseline.nn_sigma, "rbfnn: sigma-modification, in (0, 100] (0.05)"),
+                     Design::rbfnn));
+    v.push_back(only(FT_REAL("rbfnn.tau", baseline.nn_tau, "rbfnn: surface filter time constant, >= Ts/2 (0.02)"),
+                     Design::rbfnn));
+    {
+      Key e{"rbfnn.nodes", Kind::integer, "rbfnn: RBF nodes per input dimension, 2..15 (7)"};
+      e.integer = [](Scenario& s) -> int& { return s.baseline.nn_nodes; };
+      v.push_back(only(e, Design::rbfnn));
+    }
+    v.push_back(only(FT_REAL("fteso.alpha", baseline.eso_alpha, "fteso: exponent alpha in (2/3, 1) (0.8)"),
+                     Design::fteso));
+    v.push_back(only(FT_REAL("fteso.gamma", baseline.eso_gamma, "fteso: exponent gamma in (1, 4/3) (1.2)"),
+                     Design::fteso));
+    v.push_back(only(FT_REAL("fteso.omega", baseline.eso_omega, "fteso: bandwidth omega in (0, 1e3] (20)"),
+                     Design::fteso));
     v.push_back(FT_REAL("reference.amplitude", reference.amplitude, "x_d = A sin(omega t): A (1)"));
     v.push_back(FT_REAL("reference.omega", reference.omega, "x_d = A sin(omega t): omega (1)"));
     v.push_back(choice_key<kObserverForms, [](auto& s) -> auto& { return s.observer.form; }>(
@@ -192,6 +217,10 @@ const std::vector<Key>& keys() {
   return k;
 }
 
+bool key_applies(const Key& k, const Scenario& s) {
+  return k.only_design < 0 || k.only_design == static_cast<int>(s.control.design);
+}
+
 const Key* find_key(std::string_view name) {
   for (const auto& k : keys())
     if (name == k.name) return &k;
@@ -276,6 +305,7 @@ std::vector<std::pair<std::string, std::string>> key_values(const Scenario& s_in
   Scenario s = s_in;
   std::vector<std::pair<std::string, std::string>> out;
   for (const auto& k : keys()) {
+    if (!key_applies(k, s_in)) continue;
     std::string v;
     switch (k.kind) {
       case Kind::real:

@@ -23,7 +23,13 @@ struct Key {
   std::string (*get_choice)(const Scenario&) = nullptr;
   bool (*set_choice)(Scenario&, std::string_view) = nullptr;
   const char* choices = "";
+  // A baseline's own key (rbfnn.*, fteso.*): read and written (to_json, to_toml,
+  // key_values) only when control.design is that design; settable always.
+  int only_design = -1;
 };
+
+/// false for a baseline's key when control.design is another design.
+bool key_applies(const Key& k, const Scenario& s);
 
 const std::vector<Key>& keys();
 const Key* find_key(std::string_view name);

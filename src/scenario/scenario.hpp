@@ -20,6 +20,7 @@ struct Scenario {
   PlantParams plant;
   BarrierParams barrier;
   ControlParams control;
+  BaselineParams baseline;  // control.design = rbfnn | fts | fteso only
   ReferenceParams reference;
   ObserverParams observer;
   TriggerParams trigger;

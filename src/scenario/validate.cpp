@@ -33,6 +33,41 @@ void check_initial_errors_n(const Scenario& s, int n) {
   }
 }
 
+/// The comparison baselines (docs/baselines.md): n = 2 examples, sampled or fixed-step
+/// monitoring, rbfnn and fts time-triggered (trigger.mode = ttm), their own ranges.
+void validate_baseline(const Scenario& s) {
+  const std::string d = s.control.design == Design::rbfnn ? "rbfnn" : (s.control.design == Design::fts ? "fts" : "fteso");
+  FTAUDIT_THROW_UNLESS(!is_order_n(s.example), "control.design", d,
+                       "fixed-time | finite-time (the baselines run the n = 2 examples numerical, robot-arm)");
+  FTAUDIT_THROW_UNLESS(s.sim.monitor != Monitor::continuous, "sim.monitor", "continuous",
+                       "sampled | fixed-step (control.design = " + d + " runs on the sampled loop)");
+  if (s.control.design != Design::fteso)
+    FTAUDIT_THROW_UNLESS(s.trigger.mode == TriggerMode::ttm, "trigger.mode",
+                         s.trigger.mode == TriggerMode::aetm ? "aetm" : "fixed",
+                         "ttm (control.design = " + d + " is time-triggered: u = u_bar at every Ts)");
+  if (s.control.design == Design::fteso)
+    FTAUDIT_THROW_UNLESS(s.observer.form == ObserverForm::literal, "observer.form", "implementable",
+                         "literal (fteso replaces the FTDO by its own observer)");
+  const BaselineParams& b = s.baseline;
+  auto in = [](const char* f, double x, double lo, double hi, bool lo_open, const char* range) {
+    const bool ok = std::isfinite(x) && (lo_open ? x > lo : x >= lo) && x <= hi;
+    FTAUDIT_THROW_UNLESS(ok, f, x, range);
+  };
+  if (s.control.design == Design::rbfnn) {
+    in("rbfnn.c1", b.nn_c1, 0.0, 1e6, true, "(0, 1e6]");
+    in("rbfnn.c2", b.nn_c2, 0.0, 1e6, true, "(0, 1e6]");
+    in("rbfnn.gamma", b.nn_gamma, 0.0, 1e4, true, "(0, 1e4]");
+    in("rbfnn.sigma", b.nn_sigma, 0.0, 100.0, true, "(0, 100]");
+    in("rbfnn.tau", b.nn_tau, s.sim.Ts / 2.0, 10.0, false, "[sim.Ts / 2, 10]");
+    FTAUDIT_THROW_UNLESS(b.nn_nodes >= 2 && b.nn_nodes <= 15, "rbfnn.nodes", b.nn_nodes, "integer in [2, 15]");
+  }
+  if (s.control.design == Design::fteso) {
+    in("fteso.alpha", b.eso_alpha, 2.0 / 3.0, 1.0, true, "(2/3, 1]");
+    in("fteso.gamma", b.eso_gamma, 1.0, 4.0 / 3.0, false, "[1, 4/3]");
+    in("fteso.omega", b.eso_omega, 0.0, 1e3, true, "(0, 1e3]");
+  }
+}
+
 /// The order-n examples: n, the gains and barriers of steps 3..n, the motor, the monitors and
 /// observer the order-n loop has, and e_i(0) inside every barrier.
 void validate_order_n(const Scenario& s) {
@@ -153,6 +188,7 @@ void validate(const Scenario& s) {
        << xd0 - s.barrier.ka1 << ", " << xd0 + s.barrier.kb1 << ")";
     throw InvalidParameter("init.x1", format_lossless(s.init.x1), os.str());
   }
+  if (is_baseline(s.control.design)) validate_baseline(s);
   if (is_order_n(s.example)) {
     validate_order_n(s);
     return;

@@ -1,5 +1,7 @@
 #include "src/scenario/scenario.hpp"
 
+#include <map>
+
 #include <gtest/gtest.h>
 
 #include <string>
@@ -169,13 +171,34 @@ TEST(Scenario, TomlRoundTripIsLossless) {
 
 TEST(Scenario, EveryKeyIsDocumentedAndSettable) {
   const auto help = key_help();
-  const auto vals = key_values(default_scenario(Example::numerical));
-  ASSERT_EQ(help.size(), vals.size());
-  for (std::size_t i = 0; i < help.size(); ++i) {
+  // A baseline's own keys are written only under its design: collect every key's value.
+  std::map<std::string, std::string> vals;
+  for (const Design d : {Design::fixed_time, Design::rbfnn, Design::fts, Design::fteso}) {
     Scenario s = default_scenario(Example::numerical);
-    EXPECT_NO_THROW(set_value(s, help[i].first, vals[i].second)) << help[i].first;
-    EXPECT_FALSE(help[i].second.empty());
+    s.control.design = d;
+    for (const auto& [k, v] : key_values(s)) vals.emplace(k, v);
   }
+  ASSERT_EQ(help.size(), vals.size());
+  for (const auto& [key, text] : help) {
+    Scenario s = default_scenario(Example::numerical);
+    ASSERT_TRUE(vals.count(key)) << key;
+    EXPECT_NO_THROW(set_value(s, key, vals[key])) << key;
+    EXPECT_FALSE(text.empty());
+  }
+}
+
+TEST(Scenario, BaselineKeysAreWrittenOnlyUnderTheirDesign) {
+  Scenario s = default_scenario(Example::numerical);
+  const auto proposed = to_json(s);
+  EXPECT_FALSE(proposed.contains("rbfnn.gamma"));
+  EXPECT_FALSE(proposed.contains("fteso.omega"));
+  set_value(s, "control.design", "rbfnn");
+  set_value(s, "rbfnn.gamma", "7.5");
+  EXPECT_TRUE(to_json(s).contains("rbfnn.gamma"));
+  EXPECT_FALSE(to_json(s).contains("fteso.omega"));
+  const Scenario back = parse_scenario_toml(to_toml(s), default_scenario(Example::numerical));
+  EXPECT_EQ(back.baseline.nn_gamma, 7.5);
+  EXPECT_EQ(back.control.design, Design::rbfnn);
 }
 
 namespace {

@@ -1,0 +1,44 @@
+#pragma once
+// The closed loop of a comparison baseline (control.design = rbfnn | fts | fteso,
+// docs/baselines.md) for the n = 2 examples, under sampled or fixed-step monitoring:
+//   at t_k = k Ts:  the controller (src/sim/baseline_controller.hpp) at (t_k, x, xi): rbfnn and fts
+//                   apply u = u_bar (time-triggered), fteso computes varpi (eq. 47) and updates
+//                   u = varpi when |varpi - u| >= rho |u| + h (trigger.mode; every sample under ttm)
+//                   and at t = 0;
+//   between:        the true plant x' (eq. 1) under the held u together with the controller's
+//                   states xi' (RBF weights and surface filter, or the FTESO), integrated by
+//                   Boost.Odeint's Dormand-Prince 5(4) at sim.rtol, sim.atol (sampled) or one RK4
+//                   or Euler step (fixed-step, sim.integrator).
+// The barriers are checked at every accepted step and at every sample (a run that reaches one
+// stops: status non_finite). Metrics are taken at the sampling instants and filled into the
+// n = 2 Summary (fields the baselines have no counterpart for, the eq. 33/56/57 residuals and
+// varpi', are null); the trajectory has the n = 2 columns (varpi = u_bar for time-triggered
+// designs, d_hat = 0 for rbfnn and fts).
+#include <functional>
+#include <vector>
+
+#include "src/scenario/scenario.hpp"
+#include "src/sim/baseline_controller.hpp"
+#include "src/sim/simulate.hpp"
+
+namespace ftaudit::sim {
+
+/// What the baselines' own checks read: per sampling instant, rbfnn's weight norms |W_1|, |W_2|
+/// and the sigma-modification bounds |S_i| |s_i| / sigma; fteso's and fts's V (Lyapunov).
+struct BaselineTrace {
+  std::vector<double> t, V, norm_W1, norm_W2, bound_W1, bound_W2;
+};
+
+struct BaselineResult {
+  RunResult run;
+  BaselineTrace trace;
+};
+
+/// The controller of s (validate() first).
+BaselineController make_baseline_controller(const Scenario& s);
+
+/// Runs a baseline scenario (validate() first; InvalidParameter for a design that is not a
+/// baseline). controller: the parts to run (a mutated twin), default make_baseline_controller(s).
+BaselineResult simulate_baseline(const Scenario& s, bool record = true, const BaselineController* controller = nullptr);
+
+}  // namespace ftaudit::sim
