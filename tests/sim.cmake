@@ -76,3 +76,11 @@ add_test(NAME format_every_cpp_source_is_clang_formatted
 add_test(NAME format_check_names_a_badly_laid_out_file
          COMMAND bash -c "printf 'int  main( ) {return 0 ;}\\n' > ${CMAKE_BINARY_DIR}/format_twin.cpp && bash ${PROJECT_SOURCE_DIR}/scripts/format.sh --check ${CMAKE_BINARY_DIR}/format_twin.cpp")
 set_tests_properties(format_check_names_a_badly_laid_out_file PROPERTIES WILL_FAIL TRUE)
+# The comparison baselines (src/sim/simulate_baseline.hpp, docs/baselines.md): their loop, their
+# own promises with mutated twins, the comparison record.
+ftaudit_gtest(baseline_test
+  SOURCES
+    ${CMAKE_CURRENT_SOURCE_DIR}/sim/baseline_checks_test.cpp
+  LIBS ftaudit_core
+  ENV FTAUDIT_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+  TIMEOUT 300)
