@@ -27,20 +27,28 @@ void print(const char* name, const PromiseVerdict& v) {
 }  // namespace
 
 TEST(BaselineChecks, RbfnnWeightsBoundedAndErrorInItsResidualSet) {
-  for (const Example ex : {Example::numerical, Example::robot_arm}) {
-    const PromiseVerdict v = check_rbfnn_promise(baseline_scenario(Design::rbfnn, ex));
-    print("rbfnn", v);
-    EXPECT_TRUE(v.holds) << v.why;
-  }
+  for (const Example ex : {Example::numerical, Example::robot_arm})
+    for (const Monitor m : {Monitor::sampled, Monitor::fixed_step}) {
+      Scenario s = baseline_scenario(Design::rbfnn, ex);
+      s.sim.monitor = m;
+      const PromiseVerdict v = check_rbfnn_promise(s);
+      print("rbfnn", v);
+      EXPECT_TRUE(v.holds) << v.why;
+    }
 }
 
 TEST(BaselineChecks, RbfnnTwinWithAFlippedAdaptiveLawFails) {
-  const Scenario s = baseline_scenario(Design::rbfnn);
-  BaselineController twin = make_baseline_controller(s);
-  twin.nn.adapt_sign = -1.0;
-  const PromiseVerdict v = check_rbfnn_promise(s, &twin);
-  print("rbfnn twin", v);
-  EXPECT_FALSE(v.holds);
+  // Fixed-step: the twin drives e1 to its barrier, where an adaptive step size would shrink
+  // without end (the sampled run stops there only when sim.max_steps is spent).
+  for (const Example ex : {Example::numerical, Example::robot_arm}) {
+    Scenario s = baseline_scenario(Design::rbfnn, ex);
+    s.sim.monitor = Monitor::fixed_step;
+    BaselineController twin = make_baseline_controller(s);
+    twin.nn.adapt_sign = -1.0;
+    const PromiseVerdict v = check_rbfnn_promise(s, &twin);
+    print("rbfnn twin", v);
+    EXPECT_FALSE(v.holds);
+  }
 }
 
 TEST(BaselineChecks, FtsFiniteTimeBoundAndSettlingTimeGrowingWithTheInitialError) {
