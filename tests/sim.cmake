@@ -81,6 +81,12 @@ set_tests_properties(format_check_names_a_badly_laid_out_file PROPERTIES WILL_FA
 ftaudit_gtest(baseline_test
   SOURCES
     ${CMAKE_CURRENT_SOURCE_DIR}/sim/baseline_checks_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/sim/simulate_baseline_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/sim/compare_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/cli/compare_cli_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/control/fts_law_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/control/rbfnn_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/control/fteso_test.cpp
   LIBS ftaudit_core
   ENV FTAUDIT_SOURCE_DIR=${PROJECT_SOURCE_DIR}
   TIMEOUT 300)

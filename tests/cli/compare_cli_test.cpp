@@ -1,0 +1,78 @@
+// `ftaudit compare` (src/cli/compare_cli.cpp): refusals before any work, the documented protocol.
+#include "src/cli/compare_cli.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "src/core/error.hpp"
+#include "src/sim/compare.hpp"
+
+using namespace ftaudit::sim;
+namespace fs = std::filesystem;
+
+namespace {
+std::string run_compare(std::vector<std::string> args) {
+  CLI::App app{"test"};
+  register_compare_cli(app);
+  args.insert(args.begin(), "compare");
+  std::vector<const char*> argv{"ftaudit"};
+  for (auto& a : args) argv.push_back(a.c_str());
+  std::ostringstream out;
+  auto* old = std::cout.rdbuf(out.rdbuf());
+  try {
+    app.parse(static_cast<int>(argv.size()), argv.data());
+  } catch (...) {
+    std::cout.rdbuf(old);
+    throw;
+  }
+  std::cout.rdbuf(old);
+  return out.str();
+}
+std::string refused_field(const std::vector<std::string>& args) {
+  try {
+    run_compare(args);
+  } catch (const ftaudit::InvalidParameter& e) {
+    return e.field();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(CompareCli, RefusesBadInputBeforeAnyWorkNamingTheOption) {
+  const fs::path d = fs::temp_directory_path() / ("ftaudit_compare_refused_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  EXPECT_EQ(refused_field({"--protocol", "tuned", "--out", d.string()}), "--protocol");
+  EXPECT_EQ(refused_field({"--methods", "proposed,nn", "--out", d.string()}), "--methods");
+  EXPECT_EQ(refused_field({"--methods", "fts,fts", "--out", d.string()}), "--methods");
+  EXPECT_EQ(refused_field({"--example", "chain", "--out", d.string()}), "--example");
+  EXPECT_EQ(refused_field({"--monitor", "continuous", "--out", d.string()}), "--monitor");
+  EXPECT_FALSE(fs::exists(d));  // refused before the output directory was taken
+}
+
+TEST(CompareCli, DocumentedProtocolWritesRecordsReplaysAndComparisons) {
+  const fs::path d = fs::temp_directory_path() / ("ftaudit_compare_doc_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  const auto j = nlohmann::json::parse(
+      run_compare({"--example", "numerical", "--methods", "proposed,rbfnn,fts,fteso", "--out", d.string(), "--json"}));
+  std::ifstream in(d / "compare.json");
+  ASSERT_TRUE(in.good());
+  EXPECT_EQ(nlohmann::json::parse(in)["records"], j["records"]);
+  ASSERT_EQ(j["records"].size(), 4U);
+  ASSERT_EQ(j["comparisons"].size(), 3U);
+  for (const auto& r : j["records"]) {
+    EXPECT_EQ(r["status"], "ok") << r["method"];
+    for (const auto& f : compare_fields()) EXPECT_TRUE(r.contains(f.info.name)) << f.info.name;
+  }
+  EXPECT_EQ(j["replay"]["numerical_rbfnn"],
+            "ftaudit simulate --example numerical --monitor sampled --trigger ttm --set control.design=rbfnn --json");
+  EXPECT_TRUE(fs::exists(d / "trajectory_numerical_fteso.csv"));
+  EXPECT_TRUE(fs::exists(d / "manifest.json"));
+  // The record of a method equals the record of its replayed run.
+  const CompareRun again = run_documented("fts", Example::numerical, Monitor::sampled);
+  EXPECT_EQ(to_json(again.record), j["records"][2]);
+  fs::remove_all(d);
+}

@@ -1,0 +1,52 @@
+// The comparison record and protocol (src/sim/compare.hpp).
+#include "src/sim/compare.hpp"
+
+#include <gtest/gtest.h>
+
+
+#include "src/core/error.hpp"
+
+using namespace ftaudit::sim;
+
+
+TEST(CompareRecord, IntegralsOfAKnownTrajectory) {
+  // e1 = 0.1 on [0, 10] (grid 0.5 s), u = 2 from t = 0 and -1 from t = 4.
+  Scenario s = default_scenario(Example::numerical);
+  RunResult r;
+  for (int k = 0; k <= 20; ++k) {
+    Trajectory& T = r.trajectory;
+    T.t.push_back(0.5 * k);
+    T.e1.push_back(0.1);
+    T.d.push_back(0.0);
+    T.dhat.push_back(0.0);
+  }
+  r.events = {{0.0, 2.0, std::nullopt}, {4.0, -1.0, 4.0}};
+  const CompareRecord c = compare_record("proposed", s, r);
+  EXPECT_DOUBLE_EQ(c.iae_e1, 1.0);
+  EXPECT_DOUBLE_EQ(c.itae_e1, 5.0);  // 0.1 * 10^2 / 2
+  ASSERT_TRUE(c.rms_e1_5_20s.has_value());
+  EXPECT_DOUBLE_EQ(*c.rms_e1_5_20s, 0.1);
+  EXPECT_DOUBLE_EQ(c.int_u2, 4.0 * 4.0 + 1.0 * 6.0);
+  EXPECT_DOUBLE_EQ(c.tv_u, 3.0);
+  EXPECT_DOUBLE_EQ(c.max_abs_u, 2.0);
+  EXPECT_EQ(c.updates, 2);
+  EXPECT_DOUBLE_EQ(c.max_abs_e1_after_1s, 0.1);
+  EXPECT_TRUE(c.max_abs_dtilde_after_1s.has_value());  // the proposed method estimates d
+  s.control.design = Design::fts;
+  EXPECT_FALSE(compare_record("fts", s, r).max_abs_dtilde_after_1s.has_value());
+}
+
+TEST(CompareRecord, PairCountsABandNeverEnteredAsALoss) {
+  CompareRecord p, b;
+  p.method = "proposed", b.method = "rbfnn";
+  p.band_1pct_s = 0.3;
+  p.iae_e1 = 1.0, b.iae_e1 = 2.0;
+  b.max_abs_e2 = 1.0, p.max_abs_e2 = 3.0;
+  const auto j = compare_pair(p, b);
+  EXPECT_EQ(j["metrics"]["band_1pct_s"]["winner"], "proposed");
+  EXPECT_EQ(j["metrics"]["iae_e1"]["ratio"], 2.0);
+  EXPECT_EQ(j["metrics"]["max_abs_e2"]["winner"], "baseline");
+  EXPECT_EQ(j["metrics"]["band_05pct_s"]["winner"], "neither");
+  EXPECT_FALSE(j["proposed_wins_every_metric"].get<bool>());
+}
+
