@@ -51,8 +51,11 @@ TEST(SimulateBaseline, EveryDesignRunsBothExamplesUnderBothMonitorsInsideTheBarr
         }
         // Only fteso estimates d. Under fixed-step RK4 at Ts = 0.01 its estimate (like the
         // FTDO's) need not enter the 0.5 % band on the arm: the low powers chatter at that step.
-        if (d != Design::fteso) EXPECT_FALSE(S.observer_settling_s.has_value());
-        if (d == Design::fteso && m == Monitor::sampled) EXPECT_TRUE(S.observer_settling_s.has_value());
+        if (d != Design::fteso) {
+          EXPECT_FALSE(S.observer_settling_s.has_value());
+        } else if (m == Monitor::sampled) {
+          EXPECT_TRUE(S.observer_settling_s.has_value());
+        }
       }
 }
 
