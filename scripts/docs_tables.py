@@ -18,6 +18,10 @@ Blocks:
                            motor-arm) under sampled monitoring at Ts = 0.01 and 0.001.
   reconstruction-kick      docs/reconstruction.md: the sampled-monitoring kick at a zero crossing
                            of e1 (sample 78426 of the 1e5 sweep), replayed.
+  baselines-defaults       docs/baselines.md: every key of the comparison baselines with its default
+                           and range (`ftaudit simulate --help-keys`).
+  baselines-documented     docs/baselines.md: the documented comparison protocol, both examples
+                           (`ftaudit compare --json`).
   bounds-n-table           docs/bounds.md: Theorem 2 for n = 2..16, r = 1, 2 (`ftaudit bounds
                            --n-table`), between `<!-- bounds n-table begin -->` and `... end -->`;
                            --perturb moves k22 by 1e-7.
@@ -193,6 +197,50 @@ def order_n_results(ftaudit, perturb):
     return "\n".join(lines)
 
 
+def baselines_defaults(ftaudit, perturb):
+    out = subprocess.run([ftaudit, "simulate", "--help-keys"], check=True, capture_output=True, text=True).stdout
+    rows = ["| key | default | meaning and range |", "|---|---|---|"]
+    for line in out.splitlines():
+        line = line.strip()
+        if not (line.startswith("rbfnn.") or line.startswith("fteso.")):
+            continue
+        key, rest = line.split(" = ", 1)
+        val, help_ = rest.split("  -- ", 1)
+        rows.append(f"| `{key}` | {val} | {help_} |")
+    return "\n".join(rows)
+
+
+COMPARE_COLUMNS = [("band_1pct_s", "1 % band [s]"), ("band_05pct_s", "0.5 % band [s]"), ("iae_e1", "IAE"),
+                   ("rms_e1_5_20s", "RMS e1 5-20 s"), ("max_abs_e1_after_1s", "max abs e1 after 1 s"),
+                   ("max_abs_u", "max abs u"), ("int_u2", "int u^2"), ("updates", "updates"),
+                   ("max_abs_dtilde_after_1s", "max abs d~ after 1 s")]
+
+
+def baselines_documented(ftaudit, perturb):
+    with tempfile.TemporaryDirectory() as tmp:
+        out = subprocess.run([ftaudit, "compare", "--methods", "proposed,proposed-ttm,rbfnn,fts,fteso", "--json",
+                              "--out", os.path.join(tmp, "compare")], check=True, capture_output=True, text=True).stdout
+    j = json.loads(out)
+    head = "| example | method | trigger | " + " | ".join(c[1] for c in COMPARE_COLUMNS) + " |"
+    rows = [head, "|" + "---|" * (3 + len(COMPARE_COLUMNS))]
+    for r in j["records"]:
+        cells = []
+        for k, _ in COMPARE_COLUMNS:
+            v = r[k]
+            cells.append("never" if v is None and k.startswith("band") else ("-" if v is None else
+                         (str(v) if isinstance(v, int) else fmt(v, 3))))
+        rows.append(f"| {r['example']} | {r['method']} | {r['trigger']} | " + " | ".join(cells) + " |")
+    rows.append("")
+    rows.append("Against the proposed method (AETM), the ranked metrics each side wins, the rest tied (of "
+                f"{len(j['comparisons'][0]['metrics'])} ranked: the bands, IAE, ITAE, RMS, max abs e1 after 1 s, max abs e2):")
+    rows.append("")
+    for c in j["comparisons"]:
+        lost = [k for k, v in c["metrics"].items() if v["winner"] == "baseline"]
+        rows.append(f"- {c['example']}, {c['baseline']}: proposed {c['proposed_wins']}, baseline {c['baseline_wins']}"
+                    + (f" ({', '.join('`' + k + '`' for k in lost)})" if lost else ""))
+    return "\n".join(rows)
+
+
 def bounds_n_table(ftaudit, perturb):
     """The order-n table of Theorem 2, as `ftaudit bounds --n-table` prints it (numerical example)."""
     cmd = [ftaudit, "bounds", "--example", "numerical", "--n-table"]
@@ -203,6 +251,8 @@ def bounds_n_table(ftaudit, perturb):
 
 
 BLOCKS = {"reconstruction-results": ("docs/reconstruction.md", reconstruction_results),
+          "baselines-defaults": ("docs/baselines.md", baselines_defaults),
+          "baselines-documented": ("docs/baselines.md", baselines_documented),
           "reconstruction-kick": ("docs/reconstruction.md", reconstruction_kick),
           "order-n-results": ("docs/reconstruction.md", order_n_results),
           "bounds-n-table": ("docs/bounds.md", bounds_n_table)}

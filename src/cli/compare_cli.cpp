@@ -83,8 +83,7 @@ void run(const CompareOptions& o) {
   j["protocol"] = o.protocol;
   j["monitor"] = to_string(mon);
   j["methods"] = methods;
-  nlohmann::json records = nlohmann::json::array(), replay = nlohmann::json::object(),
-                 pairs = nlohmann::json::array();
+  nlohmann::json records = nlohmann::json::array(), replay = nlohmann::json::object(), pairs = nlohmann::json::array();
   for (const Example ex : examples) {
     std::vector<CompareRecord> recs;
     for (const auto& me : methods) {
@@ -103,7 +102,8 @@ void run(const CompareOptions& o) {
         std::cout << "compare " << to_string(ex) << " " << me << ": status " << to_string(r.record.status)
                   << ", iae_e1 " << r.record.iae_e1 << ", max|u| " << r.record.max_abs_u << "\n";
     }
-    const auto p = std::find_if(recs.begin(), recs.end(), [](const CompareRecord& c) { return c.method == "proposed"; });
+    const auto p =
+        std::find_if(recs.begin(), recs.end(), [](const CompareRecord& c) { return c.method == "proposed"; });
     if (p != recs.end())
       for (const auto& b : recs)
         if (b.method != "proposed") pairs.push_back(compare_pair(*p, b));
@@ -125,7 +125,8 @@ void run(const CompareOptions& o) {
 
 void register_compare_cli(CLI::App& app) {
   auto o = std::make_shared<CompareOptions>();
-  auto* sub = app.add_subcommand("compare", "Compare the proposed method with the baselines rbfnn, fts, fteso (Sec. 4.1)");
+  auto* sub =
+      app.add_subcommand("compare", "Compare the proposed method with the baselines rbfnn, fts, fteso (Sec. 4.1)");
   sub->add_option("--example", o->example, "numerical | robot-arm | both")->capture_default_str();
   sub->add_option("--methods", o->methods, std::string("comma-separated: ") + kCompareMethods)->capture_default_str();
   sub->add_option("--protocol", o->protocol, "documented (every method at its documented defaults)")

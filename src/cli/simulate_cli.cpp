@@ -190,8 +190,7 @@ void run(const Options& o) {
   ro.threads = o.threads;
   ro.record_trajectory = !o.no_files;
   ro.record_events = !o.no_files;
-  const RunResult r =
-      is_baseline(s.control.design) ? simulate_baseline(s, !o.no_files).run : simulate(s, ro);
+  const RunResult r = is_baseline(s.control.design) ? simulate_baseline(s, !o.no_files).run : simulate(s, ro);
   nlohmann::json j = to_json(r.summary);
   j["command"] = "simulate";
   j["parameters"] = to_json(s);
@@ -207,9 +206,8 @@ void run(const Options& o) {
     const Summary& S = r.summary;
     std::cout << "simulate " << to_string(s.example)
               << (is_baseline(s.control.design) ? " design=" + name_of(kDesigns, s.control.design) : "")
-              << " monitor=" << to_string(s.sim.monitor)
-              << " trigger=" << to_string(s.trigger.mode) << ": status " << to_string(S.status) << ", " << S.events
-              << " events (TTM " << S.ttm_updates;
+              << " monitor=" << to_string(s.sim.monitor) << " trigger=" << to_string(s.trigger.mode) << ": status "
+              << to_string(S.status) << ", " << S.events << " events (TTM " << S.ttm_updates;
     if (S_ok(r))  // a run that stopped early has no saving and no verdict on the constraints
       std::cout << ", saving " << S.saving_percent << " %), constraints " << (S.constraints_ok ? "hold" : "VIOLATED");
     else

@@ -31,7 +31,9 @@ namespace ftaudit::sim {
 struct RbfGrid {
   int dim = 1, nodes = 7;
   double lo[2] = {-2.0, -4.0}, hi[2] = {2.0, 4.0};
-  std::size_t size() const { return dim == 1 ? static_cast<std::size_t>(nodes) : static_cast<std::size_t>(nodes * nodes); }
+  std::size_t size() const {
+    return dim == 1 ? static_cast<std::size_t>(nodes) : static_cast<std::size_t>(nodes * nodes);
+  }
   double centre(int k, int j) const { return lo[k] + (hi[k] - lo[k]) * j / (nodes - 1); }
   double width(int k) const { return (hi[k] - lo[k]) / (nodes - 1); }
   /// S(Z) into out (size()), Z = (z0) or (z0, z1) by dim.

@@ -118,12 +118,13 @@ const std::vector<Key>& keys() {
       e.integer = [](Scenario& s) -> int& { return s.baseline.nn_nodes; };
       v.push_back(only(e, Design::rbfnn));
     }
-    v.push_back(only(FT_REAL("fteso.alpha", baseline.eso_alpha, "fteso: exponent alpha in (2/3, 1) (0.8)"),
-                     Design::fteso));
-    v.push_back(only(FT_REAL("fteso.gamma", baseline.eso_gamma, "fteso: exponent gamma in (1, 4/3) (1.2)"),
-                     Design::fteso));
-    v.push_back(only(FT_REAL("fteso.omega", baseline.eso_omega, "fteso: bandwidth omega in (0, 1e3] (20)"),
-                     Design::fteso));
+    v.push_back(
+        only(FT_REAL("fteso.alpha", baseline.eso_alpha, "fteso: exponent alpha in (2/3, 1] (0.8)"), Design::fteso));
+    v.push_back(only(
+        FT_REAL("fteso.gamma", baseline.eso_gamma, "fteso: exponent gamma in [1, 4/3] (1.2; 1: no fixed-time part)"),
+        Design::fteso));
+    v.push_back(
+        only(FT_REAL("fteso.omega", baseline.eso_omega, "fteso: bandwidth omega in (0, 1e3] (20)"), Design::fteso));
     v.push_back(FT_REAL("reference.amplitude", reference.amplitude, "x_d = A sin(omega t): A (1)"));
     v.push_back(FT_REAL("reference.omega", reference.omega, "x_d = A sin(omega t): omega (1)"));
     v.push_back(choice_key<kObserverForms, [](auto& s) -> auto& { return s.observer.form; }>(

@@ -36,7 +36,8 @@ void check_initial_errors_n(const Scenario& s, int n) {
 /// The comparison baselines (docs/baselines.md): n = 2 examples, sampled or fixed-step
 /// monitoring, rbfnn and fts time-triggered (trigger.mode = ttm), their own ranges.
 void validate_baseline(const Scenario& s) {
-  const std::string d = s.control.design == Design::rbfnn ? "rbfnn" : (s.control.design == Design::fts ? "fts" : "fteso");
+  const std::string d =
+      s.control.design == Design::rbfnn ? "rbfnn" : (s.control.design == Design::fts ? "fts" : "fteso");
   FTAUDIT_THROW_UNLESS(!is_order_n(s.example), "control.design", d,
                        "fixed-time | finite-time (the baselines run the n = 2 examples numerical, robot-arm)");
   FTAUDIT_THROW_UNLESS(s.sim.monitor != Monitor::continuous, "sim.monitor", "continuous",

@@ -55,8 +55,8 @@ PromiseVerdict check_rbfnn_promise(const Scenario& s, const BaselineController* 
     v.why = "e1 never enters and stays in its residual set (5 % of max|x_d|)";
   } else {
     v.holds = true;
-    v.why = "weights within the sigma-modification bound; e1 in its residual set from t = " + fmt(*S.band_5pct_s) +
-            " s";
+    v.why =
+        "weights within the sigma-modification bound; e1 in its residual set from t = " + fmt(*S.band_5pct_s) + " s";
   }
   return v;
 }
@@ -112,8 +112,8 @@ PromiseVerdict check_fts_promise(const Scenario& s, const FtsPromiseOptions& o, 
     const double el = std::log(T[j] / T[j - 1]) / std::log(o.initial_errors[j] / o.initial_errors[j - 1]);
     v.figures.emplace_back("elasticity " + std::to_string(j), el);
     if (!(el > 0.0)) {
-      v.why = "the settling time does not grow with the initial error between e(0) = " +
-              fmt(o.initial_errors[j - 1]) + " and " + fmt(o.initial_errors[j]) + " (elasticity " + fmt(el) + ")";
+      v.why = "the settling time does not grow with the initial error between e(0) = " + fmt(o.initial_errors[j - 1]) +
+              " and " + fmt(o.initial_errors[j]) + " (elasticity " + fmt(el) + ")";
       return v;
     }
   }

@@ -25,7 +25,7 @@ namespace ftaudit::sim {
 
 struct PromiseVerdict {
   bool holds = false;
-  std::string why;                                     // what failed, or what held
+  std::string why;                                      // what failed, or what held
   std::vector<std::pair<std::string, double>> figures;  // the measured quantities
 };
 
@@ -38,7 +38,7 @@ struct FtsPromiseOptions {
   double v_floor = 1e-8;  // V at which the run counts as settled
   double Ts = 1e-3;       // fixed-step RK4 with u = u_bar every Ts (close to continuous)
   double t_end = 4.0;
-  double slack = 0.02;    // on V^{1-a}
+  double slack = 0.02;  // on V^{1-a}
 };
 /// fts on s with d = 0; control: the laws to run (a twin), default s.control. The promise is
 /// always computed from s.control.

@@ -19,17 +19,21 @@ constexpr CompareField kCompareFields[] = {
     {{"message", "", "failure message (empty when ok)", Aggregation::value}, &CompareRecord::message},
     {{"band_5pct_s", "s", "|e1| in 5 % of max|x_d|", Aggregation::enter_and_stay}, &CompareRecord::band_5pct_s, true},
     {{"band_1pct_s", "s", "|e1| in 1 % of max|x_d|", Aggregation::enter_and_stay}, &CompareRecord::band_1pct_s, true},
-    {{"band_05pct_s", "s", "|e1| in 0.5 % of max|x_d|", Aggregation::enter_and_stay}, &CompareRecord::band_05pct_s,
+    {{"band_05pct_s", "s", "|e1| in 0.5 % of max|x_d|", Aggregation::enter_and_stay},
+     &CompareRecord::band_05pct_s,
      true},
-    {{"iae_e1", "s", "integral of |e1| dt (trapezoids on the grid)", Aggregation::derived}, &CompareRecord::iae_e1,
+    {{"iae_e1", "s", "integral of |e1| dt (trapezoids on the grid)", Aggregation::derived},
+     &CompareRecord::iae_e1,
      true},
     {{"itae_e1", "s^2", "integral of t |e1| dt", Aggregation::derived}, &CompareRecord::itae_e1, true},
-    {{"rms_e1_5_20s", "1", "RMS of e1 over [5, 20] s (to t_end if shorter; null if t_end <= 5)",
-      Aggregation::derived},
-     &CompareRecord::rms_e1_5_20s, true},
+    {{"rms_e1_5_20s", "1", "RMS of e1 over [5, 20] s (to t_end if shorter; null if t_end <= 5)", Aggregation::derived},
+     &CompareRecord::rms_e1_5_20s,
+     true},
     {{"max_abs_e1_after_1s", "1", "max |e1| over t >= 1 s", Aggregation::max_over_grid},
-     &CompareRecord::max_abs_e1_after_1s, true},
-    {{"max_abs_e2", "1", "max |e2| (the design's own e2)", Aggregation::max_over_grid}, &CompareRecord::max_abs_e2,
+     &CompareRecord::max_abs_e1_after_1s,
+     true},
+    {{"max_abs_e2", "1", "max |e2| (the design's own e2)", Aggregation::max_over_grid},
+     &CompareRecord::max_abs_e2,
      true},
     {{"margin_e1", "1", "min distance of e1 to its barrier", Aggregation::min_over_grid}, &CompareRecord::margin_e1},
     {{"margin_e2", "1", "min distance of e2 to its barrier", Aggregation::min_over_grid}, &CompareRecord::margin_e2},
@@ -132,8 +136,8 @@ Scenario documented_scenario(const std::string& method, Example ex, Monitor m) {
 
 std::vector<std::string> replay_argv(const std::string& method, Example ex, Monitor m) {
   const Scenario s = documented_scenario(method, ex, m);
-  std::vector<std::string> a = {"ftaudit",   "simulate", "--example", to_string(ex), "--monitor",
-                                to_string(m), "--trigger", to_string(s.trigger.mode)};
+  std::vector<std::string> a = {"ftaudit",   "simulate",   "--example", to_string(ex),
+                                "--monitor", to_string(m), "--trigger", to_string(s.trigger.mode)};
   if (is_baseline(s.control.design)) a.insert(a.end(), {"--set", "control.design=" + method});
   a.push_back("--json");
   return a;

@@ -41,9 +41,8 @@ struct CompareRecord {
   std::optional<double> max_abs_dtilde_after_1s, observer_settling_s;
 };
 
-using CompareMember =
-    std::variant<std::string CompareRecord::*, RunStatus CompareRecord::*, double CompareRecord::*,
-                 long CompareRecord::*, std::optional<double> CompareRecord::*>;
+using CompareMember = std::variant<std::string CompareRecord::*, RunStatus CompareRecord::*, double CompareRecord::*,
+                                   long CompareRecord::*, std::optional<double> CompareRecord::*>;
 struct CompareField {
   FieldInfo info;
   CompareMember member;

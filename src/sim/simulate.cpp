@@ -132,7 +132,8 @@ RunResult run_validated(const Scenario& s, const RunOptions& opt, const RunParts
     throw InvalidParameter("example", to_string(s.example), "numerical | robot-arm (chain and motor-arm: simulate_n)");
   if (opt.threads != 1 && opt.threads != 2) throw InvalidParameter("threads", std::to_string(opt.threads), "1 or 2");
   if (is_baseline(s.control.design))
-    throw InvalidParameter("control.design", "a baseline", "fixed-time | finite-time (the baselines: simulate_baseline)");
+    throw InvalidParameter("control.design", "a baseline",
+                           "fixed-time | finite-time (the baselines: simulate_baseline)");
   bool worker_failed = false;
   RunResult r = simulate_attempt(s, opt, parts, worker_failed);
   if (!worker_failed) return r;

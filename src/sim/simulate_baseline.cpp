@@ -45,7 +45,12 @@ struct StopIntegration {
 class BaselineLoop {
  public:
   BaselineLoop(const Scenario& s, const BaselineController& c, BaselineResult& out, bool record)
-      : s_(s), c_(c), out_(out), record_(record), truth_(true_plant(s)), trig_{s.trigger, s.control.r},
+      : s_(s),
+        c_(c),
+        out_(out),
+        record_(record),
+        truth_(true_plant(s)),
+        trig_{s.trigger, s.control.r},
         updates_(s.sim, record ? &out.run.events : nullptr) {}
   void run();
 

@@ -2,6 +2,7 @@
 // the metric columns of samples.csv and the metrics a sample carries; the docs, the report
 // schema and the claim registry name only metrics (and Summary fields) that exist.
 #include "montecarlo/sim_metrics.hpp"
+#include "src/sim/compare.hpp"
 #include "src/sim/simulate_n.hpp"
 
 #include <gtest/gtest.h>
@@ -43,6 +44,7 @@ std::set<std::string> known_names() {
   std::set<std::string> k;
   for (const auto& f : mc::sim_metric_fields()) k.insert(f.info.name);
   for (const auto& f : sim::summary_fields()) k.insert(f.info.name);
+  for (const auto& f : sim::compare_fields()) k.insert(f.info.name);  // the comparison record
   return k;
 }
 

@@ -3,11 +3,9 @@
 
 #include <gtest/gtest.h>
 
-
 #include "src/core/error.hpp"
 
 using namespace ftaudit::sim;
-
 
 TEST(CompareRecord, IntegralsOfAKnownTrajectory) {
   // e1 = 0.1 on [0, 10] (grid 0.5 s), u = 2 from t = 0 and -1 from t = 4.
@@ -49,4 +47,3 @@ TEST(CompareRecord, PairCountsABandNeverEnteredAsALoss) {
   EXPECT_EQ(j["metrics"]["band_05pct_s"]["winner"], "neither");
   EXPECT_FALSE(j["proposed_wins_every_metric"].get<bool>());
 }
-

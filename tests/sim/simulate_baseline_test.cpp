@@ -105,8 +105,8 @@ TEST(SimulateBaseline, FtesoUsesTheProposedLawsAndTriggerWithItsObserversEstimat
   Scenario s = baseline(Design::fteso, Example::numerical, Monitor::fixed_step);
   s.trigger.mode = TriggerMode::ttm;
   const BaselineResult r = simulate_baseline(s);
-  const VirtualLaw L = VirtualLaw::from(Plant::model(s.example, s.plant, s.disturbance), s.reference, s.barrier,
-                                        s.control);
+  const VirtualLaw L =
+      VirtualLaw::from(Plant::model(s.example, s.plant, s.disturbance), s.reference, s.barrier, s.control);
   const Trigger trig{s.trigger, s.control.r};
   const Trajectory& T = r.run.trajectory;
   for (std::size_t k = 1; k + 1 < T.t.size(); k += 89) {
