@@ -20,6 +20,7 @@
 #include <sstream>
 
 #include "montecarlo/checks.hpp"
+#include "montecarlo/compare_cli.hpp"
 #include "montecarlo/falsify.hpp"
 #include "montecarlo/falsify_verdict.hpp"
 #include "montecarlo/observer_sweep.hpp"
@@ -646,6 +647,7 @@ void run_falsify_cmd(FalsifyArgs& a) {
 }  // namespace
 
 void register_cli(CLI::App& app) {
+  register_compare_cli(app);
   {
     auto a = std::make_shared<SweepArgs>();
     auto* sub = app.add_subcommand("sweep", "Monte Carlo sweep over the admissible initial set (Theorem 2)");

@@ -64,3 +64,10 @@ set_tests_properties(cluster_slurm_array_merge_equals_single_run PROPERTIES
 # (std::function in the NFA's states): a false positive in the library, not in this test.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/sim_metrics_test.cpp
   PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+# The comparison protocols (montecarlo/compare_cli.cpp, montecarlo/compare_tuned.hpp; docs/baselines.md).
+ftaudit_gtest(compare_test
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/compare_cli_test.cpp
+          ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/compare_tuned_test.cpp
+  LIBS ftaudit_montecarlo ftaudit_core
+  ENV FTAUDIT_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+  TIMEOUT 300)

@@ -83,7 +83,6 @@ ftaudit_gtest(baseline_test
     ${CMAKE_CURRENT_SOURCE_DIR}/sim/baseline_checks_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/sim/simulate_baseline_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/sim/compare_test.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/cli/compare_cli_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/control/fts_law_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/control/rbfnn_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/control/fteso_test.cpp

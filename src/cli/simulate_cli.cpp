@@ -1,7 +1,5 @@
 #include "src/cli/simulate_cli.hpp"
 
-#include "src/cli/compare_cli.hpp"
-
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -242,7 +240,6 @@ void register_cli(CLI::App& app) {
   sub->add_flag("--help-keys", opts->help_keys, "print every scenario key with its default and range, then exit");
   sub->footer(keys_footer());
   sub->callback([opts] { run(*opts); });
-  register_compare_cli(app);
 }
 
 }  // namespace ftaudit::sim

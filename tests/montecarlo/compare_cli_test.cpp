@@ -1,5 +1,6 @@
-// `ftaudit compare` (src/cli/compare_cli.cpp): refusals before any work, the documented protocol.
-#include "src/cli/compare_cli.hpp"
+// `ftaudit compare` (montecarlo/compare_cli.cpp): refusals before any work, the documented and the
+// tuned protocol.
+#include "montecarlo/compare_cli.hpp"
 
 #include <gtest/gtest.h>
 
@@ -12,6 +13,7 @@
 #include "src/sim/compare.hpp"
 
 using namespace ftaudit::sim;
+using ftaudit::montecarlo::register_compare_cli;
 namespace fs = std::filesystem;
 
 namespace {
@@ -45,7 +47,11 @@ std::string refused_field(const std::vector<std::string>& args) {
 TEST(CompareCli, RefusesBadInputBeforeAnyWorkNamingTheOption) {
   const fs::path d = fs::temp_directory_path() / ("ftaudit_compare_refused_" + std::to_string(::getpid()));
   fs::remove_all(d);
-  EXPECT_EQ(refused_field({"--protocol", "tuned", "--out", d.string()}), "--protocol");
+  EXPECT_EQ(refused_field({"--protocol", "sweep", "--out", d.string()}), "--protocol");
+  EXPECT_EQ(refused_field({"--protocol", "tuned", "--methods", "fts", "--out", d.string()}), "--methods");
+  EXPECT_EQ(refused_field({"--protocol", "tuned", "--budget", "1", "--out", d.string()}), "--budget");
+  EXPECT_EQ(refused_field({"--protocol", "tuned", "--objective", "rms", "--out", d.string()}), "--objective");
+  EXPECT_EQ(refused_field({"--protocol", "tuned", "--algorithm", "LD_MMA", "--out", d.string()}), "algorithm");
   EXPECT_EQ(refused_field({"--methods", "proposed,nn", "--out", d.string()}), "--methods");
   EXPECT_EQ(refused_field({"--methods", "fts,fts", "--out", d.string()}), "--methods");
   EXPECT_EQ(refused_field({"--example", "chain", "--out", d.string()}), "--example");
@@ -74,5 +80,28 @@ TEST(CompareCli, DocumentedProtocolWritesRecordsReplaysAndComparisons) {
   // The record of a method equals the record of its replayed run.
   const CompareRun again = run_documented("fts", Example::numerical, Monitor::sampled);
   EXPECT_EQ(to_json(again.record), j["records"][2]);
+  fs::remove_all(d);
+}
+
+TEST(CompareCli, TunedProtocolTunesEachBaselineAtTheProposedEffort) {
+  const fs::path d = fs::temp_directory_path() / ("ftaudit_compare_tuned_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  const auto j =
+      nlohmann::json::parse(run_compare({"--example", "numerical", "--methods", "proposed,fts", "--protocol", "tuned",
+                                         "--monitor", "fixed-step", "--budget", "12", "--out", d.string(), "--json"}));
+  const auto& res = j["tuned"]["results"];
+  ASSERT_EQ(res.size(), 2U);  // fts x (iae_e1, band_1pct_s)
+  const auto& proposed = j["records"][0];
+  for (const auto& r : res) {
+    EXPECT_EQ(r["method"], "fts");
+    EXPECT_LE(r["evaluations"].get<long>(), 12);
+    EXPECT_TRUE(r["gains"].contains("control.k11"));
+    if (r["feasible"].get<bool>()) {
+      EXPECT_LE(r["record"]["max_abs_u"].get<double>(), proposed["max_abs_u"].get<double>());
+      EXPECT_LE(r["record"]["int_u2"].get<double>(), proposed["int_u2"].get<double>());
+    }
+    EXPECT_EQ(r["proposed_wins"].get<bool>(), r["proposed"].get<double>() < r["baseline"].get<double>());
+    EXPECT_NE(r["replay"].get<std::string>().find("--set control.k11="), std::string::npos);
+  }
   fs::remove_all(d);
 }
