@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <optional>
 
 #include "src/core/error.hpp"
 #include "src/core/text.hpp"
@@ -33,10 +34,16 @@ double from_unit(const TuneParam& p, double u) {
   return p.log ? p.lo * std::pow(p.hi / p.lo, u) : p.lo + u * (p.hi - p.lo);
 }
 
-/// The objective's value of a record (never entering the band: twice t_end).
-double metric_of(const sim::CompareRecord& r, const std::string& objective, double t_end) {
+/// The objective's value of a record (null: the band never entered).
+std::optional<double> metric_of(const sim::CompareRecord& r, const std::string& objective) {
   if (objective == "iae_e1") return r.iae_e1;
-  return r.band_1pct_s.value_or(2.0 * t_end);
+  return r.band_1pct_s;
+}
+/// What the search minimises: the metric, or for a band never entered 2 t_end plus max|e1|
+/// after 1 s in units of the band (a slope towards entering it).
+double search_value(const sim::CompareRecord& r, const std::string& objective, const sim::Scenario& s) {
+  if (const auto v = metric_of(r, objective)) return *v;
+  return 2.0 * s.sim.t_end + r.max_abs_e1_after_1s / (0.01 * s.reference.amplitude);
 }
 
 /// Relative effort above the proposed method's (0: feasible).
@@ -84,7 +91,7 @@ double objective_cb(unsigned n, const double* x, double*, void* data) {
     e.rec = sim::compare_record(*c->method, s, r.run);
     e.ok = e.rec.status == sim::RunStatus::ok;
     e.viol = e.ok ? violation(e.rec, *c->proposed) : HUGE_VAL;
-    e.f = e.ok ? metric_of(e.rec, c->cfg->objective, s.sim.t_end) + kPenalty * e.viol : kFailed;
+    e.f = e.ok ? search_value(e.rec, c->cfg->objective, s) + kPenalty * e.viol : kFailed;
     c->evals->push_back(e);
     return e.f;
   } catch (...) {
@@ -183,12 +190,12 @@ nlohmann::json to_json(const TuneResult& r, const sim::CompareRecord& proposed, 
   j["feasible"] = r.feasible;
   j["evaluations"] = r.evaluations;
   j["nlopt_result"] = r.nlopt_result;
-  const double t_end = sim::documented_scenario(r.method, ex, m).sim.t_end;
-  const double vp = metric_of(proposed, r.objective, t_end), vb = metric_of(r.best, r.objective, t_end);
-  j["proposed"] = vp;
-  j["baseline"] = vb;
-  j["ratio"] = vp > 0.0 ? nlohmann::json(vb / vp) : nlohmann::json(nullptr);
-  j["proposed_wins"] = vp < vb;
+  const auto vp = metric_of(proposed, r.objective), vb = metric_of(r.best, r.objective);
+  j["proposed"] = vp ? nlohmann::json(*vp) : nlohmann::json(nullptr);
+  j["baseline"] = vb ? nlohmann::json(*vb) : nlohmann::json(nullptr);
+  j["ratio"] = vp && vb && *vp > 0.0 ? nlohmann::json(*vb / *vp) : nlohmann::json(nullptr);
+  // A band never entered loses to one entered; neither entered: no winner.
+  j["proposed_wins"] = vp && (!vb || *vp < *vb);
   std::string replay = "ftaudit";
   for (const auto& a : sim::replay_argv(r.method, ex, m)) {
     if (a == "ftaudit" || a == "--json") continue;

@@ -55,7 +55,7 @@ sim::Scenario tuned_scenario(const std::string& method, sim::Example ex, sim::Mo
                              const std::vector<std::pair<std::string, double>>& gains);
 
 /// {method, example, objective, gains, record, feasible, evaluations, nlopt_result, proposed,
-/// baseline, ratio (baseline / proposed), proposed_wins, replay}.
+/// baseline (null: the band never entered), ratio (baseline / proposed), proposed_wins, replay}.
 nlohmann::json to_json(const TuneResult& r, const sim::CompareRecord& proposed, sim::Example ex, sim::Monitor m);
 
 }  // namespace ftaudit::montecarlo

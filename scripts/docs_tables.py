@@ -22,6 +22,8 @@ Blocks:
                            and range (`ftaudit simulate --help-keys`).
   baselines-documented     docs/baselines.md: the documented comparison protocol, both examples
                            (`ftaudit compare --json`).
+  baselines-tuned          docs/baselines.md: the tuned-at-equal-effort protocol for rbfnn and fts,
+                           both examples, budget 40 (`ftaudit compare --protocol tuned --json`).
   bounds-n-table           docs/bounds.md: Theorem 2 for n = 2..16, r = 1, 2 (`ftaudit bounds
                            --n-table`), between `<!-- bounds n-table begin -->` and `... end -->`;
                            --perturb moves k22 by 1e-7.
@@ -241,6 +243,24 @@ def baselines_documented(ftaudit, perturb):
     return "\n".join(rows)
 
 
+def baselines_tuned(ftaudit, perturb):
+    with tempfile.TemporaryDirectory() as tmp:
+        out = subprocess.run([ftaudit, "compare", "--methods", "proposed,rbfnn,fts", "--protocol", "tuned",
+                              "--budget", "40", "--seed", "1", "--json", "--out", os.path.join(tmp, "compare")],
+                             check=True, capture_output=True, text=True).stdout
+    j = json.loads(out)
+    rows = ["| example | baseline | objective | tuned gains | baseline | proposed | ratio | proposed wins |",
+            "|---|---|---|---|---|---|---|---|"]
+    for r in j["tuned"]["results"]:
+        gains = ", ".join(f"`{k}` = {fmt(v, 3)}" for k, v in r["gains"].items())
+        b = "never" if r["baseline"] is None else fmt(r["baseline"], 3)
+        ratio = "-" if r["ratio"] is None else fmt(r["ratio"], 3)
+        feas = "" if r["feasible"] else " (no feasible gains)"
+        rows.append(f"| {r['example']} | {r['method']} | `{r['objective']}` | {gains}{feas} | {b} | "
+                    f"{fmt(r['proposed'], 3)} | {ratio} | {'yes' if r['proposed_wins'] else 'no'} |")
+    return "\n".join(rows)
+
+
 def bounds_n_table(ftaudit, perturb):
     """The order-n table of Theorem 2, as `ftaudit bounds --n-table` prints it (numerical example)."""
     cmd = [ftaudit, "bounds", "--example", "numerical", "--n-table"]
@@ -253,6 +273,7 @@ def bounds_n_table(ftaudit, perturb):
 BLOCKS = {"reconstruction-results": ("docs/reconstruction.md", reconstruction_results),
           "baselines-defaults": ("docs/baselines.md", baselines_defaults),
           "baselines-documented": ("docs/baselines.md", baselines_documented),
+          "baselines-tuned": ("docs/baselines.md", baselines_tuned),
           "reconstruction-kick": ("docs/reconstruction.md", reconstruction_kick),
           "order-n-results": ("docs/reconstruction.md", order_n_results),
           "bounds-n-table": ("docs/bounds.md", bounds_n_table)}

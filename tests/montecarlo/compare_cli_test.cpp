@@ -100,7 +100,9 @@ TEST(CompareCli, TunedProtocolTunesEachBaselineAtTheProposedEffort) {
       EXPECT_LE(r["record"]["max_abs_u"].get<double>(), proposed["max_abs_u"].get<double>());
       EXPECT_LE(r["record"]["int_u2"].get<double>(), proposed["int_u2"].get<double>());
     }
-    EXPECT_EQ(r["proposed_wins"].get<bool>(), r["proposed"].get<double>() < r["baseline"].get<double>());
+    if (!r["baseline"].is_null()) {
+      EXPECT_EQ(r["proposed_wins"].get<bool>(), r["proposed"].get<double>() < r["baseline"].get<double>());
+    }
     EXPECT_NE(r["replay"].get<std::string>().find("--set control.k11="), std::string::npos);
   }
   fs::remove_all(d);
