@@ -8,9 +8,10 @@
 // what is allowed); then DIR is taken (locked, manifest). documented: every (method, example)
 // run writes DIR/trajectory_<example>_<method>.csv and DIR/events_<example>_<method>.csv, and
 // DIR/compare.json holds the records, the replay command of each run and each baseline's
-// comparison with the proposed method. tuned: also each baseline's gains tuned at the proposed
-// method's effort, per objective ("tuned" in compare.json). A run that fails is a record (its
-// status), not an error of the command.
+// comparison with the proposed method, and summary.<example>.<baseline> the verdicts by name
+// (documented_proposed_wins, ..., tuned_<objective>.proposed_wins, .ratio). tuned: also each baseline's gains tuned at
+// the proposed method's effort, per objective ("tuned" in compare.json). A run that fails is a record (its status), not
+// an error of the command.
 #include "montecarlo/compare_cli.hpp"
 
 #include <algorithm>
@@ -113,7 +114,7 @@ void run(const CompareOptions& o) {
   j["monitor"] = sim::to_string(plan.monitor);
   j["methods"] = plan.methods;
   nlohmann::json records = nlohmann::json::array(), replay = nlohmann::json::object(), pairs = nlohmann::json::array(),
-                 tuned = nlohmann::json::array();
+                 tuned = nlohmann::json::array(), summary = nlohmann::json::object();
   for (const Example ex : plan.examples) {
     std::vector<CompareRecord> recs;
     for (const auto& me : plan.methods) {
@@ -135,8 +136,17 @@ void run(const CompareOptions& o) {
     const auto p =
         std::find_if(recs.begin(), recs.end(), [](const CompareRecord& c) { return c.method == "proposed"; });
     if (p == recs.end()) continue;
-    for (const auto& b : recs)
-      if (b.method != "proposed") pairs.push_back(sim::compare_pair(*p, b));
+    // summary.<example>.<baseline>: the verdicts by name (example with '_' for '-').
+    std::string exkey = sim::to_string(ex);
+    std::replace(exkey.begin(), exkey.end(), '-', '_');
+    for (const auto& b : recs) {
+      if (b.method == "proposed") continue;
+      pairs.push_back(sim::compare_pair(*p, b));
+      const auto& c = pairs.back();
+      summary[exkey][b.method] = {{"documented_proposed_wins", c["proposed_wins"]},
+                                  {"documented_baseline_wins", c["baseline_wins"]},
+                                  {"documented_proposed_wins_every_metric", c["proposed_wins_every_metric"]}};
+    }
     if (o.protocol != "tuned") continue;
     for (const auto& me : plan.methods) {
       if (me == "proposed" || me == "proposed-ttm") continue;
@@ -145,6 +155,9 @@ void run(const CompareOptions& o) {
         c.objective = obj;
         const TuneResult t = tune_baseline(me, ex, plan.monitor, *p, c);
         tuned.push_back(to_json(t, *p, ex, plan.monitor));
+        summary[exkey][me]["tuned_" + obj] = {{"proposed_wins", tuned.back()["proposed_wins"]},
+                                              {"ratio", tuned.back()["ratio"]},
+                                              {"feasible", tuned.back()["feasible"]}};
         if (!o.json)
           std::cout << "tuned " << sim::to_string(ex) << " " << me << " (" << obj << "): " << tuned.back()["baseline"]
                     << " against " << tuned.back()["proposed"] << (t.feasible ? "" : " (no feasible gains)") << "\n";
@@ -154,6 +167,7 @@ void run(const CompareOptions& o) {
   j["records"] = records;
   j["replay"] = replay;
   j["comparisons"] = pairs;
+  j["summary"] = summary;
   if (o.protocol == "tuned")
     j["tuned"] = {{"budget", o.tune.budget},
                   {"seed", o.tune.seed},

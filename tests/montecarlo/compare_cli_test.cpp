@@ -104,6 +104,10 @@ TEST(CompareCli, TunedProtocolTunesEachBaselineAtTheProposedEffort) {
       EXPECT_EQ(r["proposed_wins"].get<bool>(), r["proposed"].get<double>() < r["baseline"].get<double>());
     }
     EXPECT_NE(r["replay"].get<std::string>().find("--set control.k11="), std::string::npos);
+    const auto& v = j["summary"]["numerical"]["fts"]["tuned_" + r["objective"].get<std::string>()];
+    EXPECT_EQ(v["proposed_wins"], r["proposed_wins"]);
+    EXPECT_EQ(v["ratio"], r["ratio"]);
   }
+  EXPECT_EQ(j["summary"]["numerical"]["fts"]["documented_proposed_wins"], j["comparisons"][0]["proposed_wins"]);
   fs::remove_all(d);
 }
