@@ -40,9 +40,9 @@ class FakeReportTest(unittest.TestCase):
 
     def test_generation_succeeds_and_shows_progress_per_stage(self):
         self.assertEqual(self.p1.returncode, 0, self.p1.stderr[-2000:])
-        for stage in ("simulate", "lemmas", "bounds", "sweep", "falsify", "sensitivity", "claims",
+        for stage in ("simulate", "lemmas", "bounds", "sweep", "falsify", "compare", "sensitivity", "claims",
                       "figures", "write"):
-            self.assertRegex(self.p1.stderr, r"\[report \d+/9\] %s" % stage)
+            self.assertRegex(self.p1.stderr, r"\[report \d+/10\] %s" % stage)
 
     def test_report_json_validates_against_the_schema(self):
         self.assertEqual(validate(self.r1), [])

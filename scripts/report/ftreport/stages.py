@@ -18,7 +18,7 @@ from dataclasses import dataclass, field
 
 from . import data, rules, runner
 
-STAGES = ("simulate", "lemmas", "bounds", "sweep", "falsify")
+STAGES = ("simulate", "lemmas", "bounds", "sweep", "falsify", "compare")
 
 
 @dataclass
