@@ -1,17 +1,20 @@
 // `ftaudit compare`: the comparison of Section 4.1 (src/sim/compare.hpp, montecarlo/compare_tuned.hpp,
-// docs/baselines.md).
+// montecarlo/compare_sweep.hpp, docs/baselines.md).
 //   ftaudit compare [--example numerical|robot-arm|both] [--methods proposed,rbfnn,fts,fteso]
-//                   [--protocol documented|tuned] [--monitor sampled|fixed-step]
+//                   [--protocol documented|tuned|sweep] [--monitor sampled|fixed-step] [--n N]
 //                   [--budget N] [--seed S] [--algorithm A] [--objective iae_e1|band_1pct_s|both]
 //                   [--out DIR] [--force] [--json]
 // Every argument is checked before any run (exit 2 naming the option, the value as typed and
-// what is allowed); then DIR is taken (locked, manifest). documented: every (method, example)
-// run writes DIR/trajectory_<example>_<method>.csv and DIR/events_<example>_<method>.csv, and
-// DIR/compare.json holds the records, the replay command of each run and each baseline's
-// comparison with the proposed method, and summary.<example>.<baseline> the verdicts by name
-// (documented_proposed_wins, ..., tuned_<objective>.proposed_wins, .ratio). tuned: also each baseline's gains tuned at
-// the proposed method's effort, per objective ("tuned" in compare.json). A run that fails is a record (its status), not
-// an error of the command.
+// what is allowed); then DIR is taken (locked, manifest).
+//   documented: every (method, example) run writes DIR/trajectory_<example>_<method>.csv and
+//     DIR/events_<example>_<method>.csv; DIR/compare.json holds the records, the replay command
+//     of each run, each baseline's comparison with the proposed method, and
+//     summary.<example>.<baseline> the verdicts by name;
+//   tuned: also each baseline's gains tuned at the proposed method's effort, per objective
+//     ("tuned"; summary ... .tuned_<objective>.proposed_wins, .ratio);
+//   sweep: also the gains tuned for the first objective over a Sobol sweep of initial states,
+//     with win rates and Wilson intervals ("sweep"; summary ... .sweep).
+// A run that fails is a record (its status), not an error of the command.
 #include "montecarlo/compare_cli.hpp"
 
 #include <algorithm>
@@ -20,6 +23,7 @@
 #include <memory>
 #include <set>
 
+#include "montecarlo/compare_sweep.hpp"
 #include "montecarlo/compare_tuned.hpp"
 #include "src/core/error.hpp"
 #include "src/core/out_dir.hpp"
@@ -38,6 +42,7 @@ struct CompareOptions {
   std::string example = "both", methods = "proposed,rbfnn,fts,fteso", protocol = "documented";
   std::string monitor = "sampled", out = "out/compare", objective = "both";
   TuneConfig tune;
+  SweepCompareConfig sweep;
   bool force = false, json = false;
 };
 
@@ -56,8 +61,8 @@ struct Plan {
 /// Every option checked before any run.
 Plan check(const CompareOptions& o) {
   Plan p;
-  if (o.protocol != "documented" && o.protocol != "tuned")
-    throw InvalidParameter("--protocol", o.protocol, "documented | tuned (sweep is not implemented yet)");
+  if (o.protocol != "documented" && o.protocol != "tuned" && o.protocol != "sweep")
+    throw InvalidParameter("--protocol", o.protocol, "documented | tuned | sweep");
   if (o.monitor == "sampled")
     p.monitor = Monitor::sampled;
   else if (o.monitor == "fixed-step")
@@ -84,7 +89,7 @@ Plan check(const CompareOptions& o) {
   }
   for (const Example ex : p.examples)
     for (const auto& me : p.methods) sim::documented_scenario(me, ex, p.monitor);  // validates each scenario
-  if (o.protocol == "tuned") {
+  if (o.protocol != "documented") {
     if (!seen.count("proposed"))
       throw InvalidParameter("--methods", o.methods, "a list with proposed (the tuned protocol's reference)");
     if (o.objective == "both")
@@ -97,6 +102,11 @@ Plan check(const CompareOptions& o) {
     c.objective = p.objectives.front();
     check_tune_config(c);
   }
+  if (o.protocol == "sweep") {
+    SweepCompareConfig c = o.sweep;
+    c.seed = o.tune.seed;
+    check_sweep_compare_config(c);
+  }
   return p;
 }
 
@@ -106,7 +116,7 @@ void run(const CompareOptions& o) {
   spec.kind = "compare";
   spec.describe = "a compare run";
   spec.force = o.force;
-  if (o.protocol == "tuned") spec.seed = o.tune.seed;
+  if (o.protocol != "documented") spec.seed = o.tune.seed;
   OutDir out(o.out, spec);
   nlohmann::json j;
   j["command"] = "compare";
@@ -114,7 +124,7 @@ void run(const CompareOptions& o) {
   j["monitor"] = sim::to_string(plan.monitor);
   j["methods"] = plan.methods;
   nlohmann::json records = nlohmann::json::array(), replay = nlohmann::json::object(), pairs = nlohmann::json::array(),
-                 tuned = nlohmann::json::array(), summary = nlohmann::json::object();
+                 tuned = nlohmann::json::array(), summary = nlohmann::json::object(), sweeps = nlohmann::json::array();
   for (const Example ex : plan.examples) {
     std::vector<CompareRecord> recs;
     for (const auto& me : plan.methods) {
@@ -147,7 +157,9 @@ void run(const CompareOptions& o) {
                                   {"documented_baseline_wins", c["baseline_wins"]},
                                   {"documented_proposed_wins_every_metric", c["proposed_wins_every_metric"]}};
     }
-    if (o.protocol != "tuned") continue;
+    if (o.protocol == "documented") continue;
+    // The sweep runs each baseline at the gains tuned for the first objective.
+    std::vector<std::pair<std::string, std::vector<std::pair<std::string, double>>>> sweep_gains;
     for (const auto& me : plan.methods) {
       if (me == "proposed" || me == "proposed-ttm") continue;
       for (const auto& obj : plan.objectives) {
@@ -158,9 +170,21 @@ void run(const CompareOptions& o) {
         summary[exkey][me]["tuned_" + obj] = {{"proposed_wins", tuned.back()["proposed_wins"]},
                                               {"ratio", tuned.back()["ratio"]},
                                               {"feasible", tuned.back()["feasible"]}};
+        if (obj == plan.objectives.front()) sweep_gains.emplace_back(me, t.gains);
         if (!o.json)
           std::cout << "tuned " << sim::to_string(ex) << " " << me << " (" << obj << "): " << tuned.back()["baseline"]
                     << " against " << tuned.back()["proposed"] << (t.feasible ? "" : " (no feasible gains)") << "\n";
+      }
+    }
+    if (o.protocol == "sweep") {
+      SweepCompareConfig c = o.sweep;
+      c.seed = o.tune.seed;
+      sweeps.push_back(sweep_compare(ex, plan.monitor, sweep_gains, c));
+      for (const auto& [me, g] : sweep_gains) {
+        const auto& r = sweeps.back()["baselines"][me];
+        summary[exkey][me]["sweep"] = {{"iae_e1_win_rate", r["iae_e1"]["win_rate"]},
+                                       {"band_1pct_s_win_rate", r["band_1pct_s"]["win_rate"]},
+                                       {"iae_e1_ci95", r["iae_e1"]["ci95"]}};
       }
     }
   }
@@ -168,7 +192,8 @@ void run(const CompareOptions& o) {
   j["replay"] = replay;
   j["comparisons"] = pairs;
   j["summary"] = summary;
-  if (o.protocol == "tuned")
+  if (o.protocol == "sweep") j["sweep"] = sweeps;
+  if (o.protocol != "documented")
     j["tuned"] = {{"budget", o.tune.budget},
                   {"seed", o.tune.seed},
                   {"algorithm", o.tune.algorithm},
@@ -195,7 +220,7 @@ void register_compare_cli(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--protocol", o->protocol,
                   "documented (every method at its documented defaults) | tuned (also each baseline tuned at the "
-                  "proposed method's effort)")
+                  "proposed method's effort) | sweep (also the tuned gains over initial states)")
       ->capture_default_str();
   sub->add_option("--monitor", o->monitor, "sampled | fixed-step")->capture_default_str();
   sub->add_option("--budget", o->tune.budget, "tuned: evaluations per baseline and objective, 2..10000")
@@ -204,6 +229,10 @@ void register_compare_cli(CLI::App& app) {
   sub->add_option("--algorithm", o->tune.algorithm, "tuned: LN_SBPLX | LN_COBYLA | GN_CRS2_LM | GN_ISRES")
       ->capture_default_str();
   sub->add_option("--objective", o->objective, "tuned: iae_e1 | band_1pct_s | both")->capture_default_str();
+  sub->add_option("--n", o->sweep.n,
+                  "sweep: initial states (Sobol over the admissible set), 1..100000; the baselines at the gains "
+                  "tuned for the first objective")
+      ->capture_default_str();
   sub->add_option("--out", o->out, "output directory (locked while the run writes it)")->capture_default_str();
   sub->add_flag("--force", o->force, "clear --out first when it holds another kind of run or other files");
   sub->add_flag("--json", o->json, "print compare.json on stdout");

@@ -68,6 +68,7 @@ set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/sim_metrics_t
 ftaudit_gtest(compare_test
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/compare_cli_test.cpp
           ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/compare_tuned_test.cpp
+          ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/compare_sweep_test.cpp
   LIBS ftaudit_montecarlo ftaudit_core
   ENV FTAUDIT_SOURCE_DIR=${PROJECT_SOURCE_DIR}
   TIMEOUT 300)

@@ -47,7 +47,8 @@ std::string refused_field(const std::vector<std::string>& args) {
 TEST(CompareCli, RefusesBadInputBeforeAnyWorkNamingTheOption) {
   const fs::path d = fs::temp_directory_path() / ("ftaudit_compare_refused_" + std::to_string(::getpid()));
   fs::remove_all(d);
-  EXPECT_EQ(refused_field({"--protocol", "sweep", "--out", d.string()}), "--protocol");
+  EXPECT_EQ(refused_field({"--protocol", "random", "--out", d.string()}), "--protocol");
+  EXPECT_EQ(refused_field({"--protocol", "sweep", "--n", "0", "--out", d.string()}), "--n");
   EXPECT_EQ(refused_field({"--protocol", "tuned", "--methods", "fts", "--out", d.string()}), "--methods");
   EXPECT_EQ(refused_field({"--protocol", "tuned", "--budget", "1", "--out", d.string()}), "--budget");
   EXPECT_EQ(refused_field({"--protocol", "tuned", "--objective", "rms", "--out", d.string()}), "--objective");
@@ -109,5 +110,29 @@ TEST(CompareCli, TunedProtocolTunesEachBaselineAtTheProposedEffort) {
     EXPECT_EQ(v["ratio"], r["ratio"]);
   }
   EXPECT_EQ(j["summary"]["numerical"]["fts"]["documented_proposed_wins"], j["comparisons"][0]["proposed_wins"]);
+  fs::remove_all(d);
+}
+
+TEST(CompareCli, SweepProtocolCountsWinsOverInitialStatesWithWilsonIntervals) {
+  const fs::path d = fs::temp_directory_path() / ("ftaudit_compare_sweep_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  const auto j = nlohmann::json::parse(
+      run_compare({"--example", "numerical", "--methods", "proposed,fts", "--protocol", "sweep", "--monitor",
+                   "fixed-step", "--budget", "4", "--objective", "iae_e1", "--n", "6", "--out", d.string(), "--json"}));
+  ASSERT_EQ(j["sweep"].size(), 1U);
+  const auto& s = j["sweep"][0];
+  EXPECT_EQ(s["n"], 6);
+  const auto& fts = s["baselines"]["fts"];
+  // The sweep runs the gains the tuned protocol found.
+  EXPECT_EQ(fts["gains"], j["tuned"]["results"][0]["gains"]);
+  const long accounted = fts["refused_states"].get<long>() + fts["failed_runs"].get<long>() +
+                         fts["iae_e1"]["compared"].get<long>() + s["proposed_failed"].get<long>();
+  EXPECT_EQ(accounted, 6);
+  if (fts["iae_e1"]["compared"].get<long>() > 0) {
+    const double rate = fts["iae_e1"]["win_rate"].get<double>();
+    EXPECT_LE(fts["iae_e1"]["ci95"][0].get<double>(), rate);
+    EXPECT_GE(fts["iae_e1"]["ci95"][1].get<double>(), rate);
+  }
+  EXPECT_EQ(j["summary"]["numerical"]["fts"]["sweep"]["iae_e1_win_rate"], fts["iae_e1"]["win_rate"]);
   fs::remove_all(d);
 }
