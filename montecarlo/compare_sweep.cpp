@@ -43,7 +43,8 @@ std::pair<double, double> wilson95(long wins, long n) {
   const double z = 1.959963984540054, nn = static_cast<double>(n), p = static_cast<double>(wins) / nn;
   const double d = 1.0 + z * z / nn, c = (p + z * z / (2.0 * nn)) / d;
   const double h = z * std::sqrt(p * (1.0 - p) / nn + z * z / (4.0 * nn * nn)) / d;
-  return {std::max(0.0, c - h), std::min(1.0, c + h)};
+  // The interval's ends at 0 and n wins are 0 and 1 exactly (the formula leaves rounding there).
+  return {wins == 0 ? 0.0 : std::max(0.0, c - h), wins == n ? 1.0 : std::min(1.0, c + h)};
 }
 
 nlohmann::json sweep_compare(

@@ -24,6 +24,8 @@ Blocks:
                            (`ftaudit compare --json`).
   baselines-tuned          docs/baselines.md: the tuned-at-equal-effort protocol for rbfnn and fts,
                            both examples, budget 40 (`ftaudit compare --protocol tuned --json`).
+  baselines-sweep          docs/baselines.md: the over-initial-states protocol for rbfnn and fts,
+                           both examples, 64 Sobol states (`ftaudit compare --protocol sweep --json`).
   bounds-n-table           docs/bounds.md: Theorem 2 for n = 2..16, r = 1, 2 (`ftaudit bounds
                            --n-table`), between `<!-- bounds n-table begin -->` and `... end -->`;
                            --perturb moves k22 by 1e-7.
@@ -261,6 +263,30 @@ def baselines_tuned(ftaudit, perturb):
     return "\n".join(rows)
 
 
+def baselines_sweep(ftaudit, perturb):
+    with tempfile.TemporaryDirectory() as tmp:
+        out = subprocess.run([ftaudit, "compare", "--methods", "proposed,rbfnn,fts", "--protocol", "sweep",
+                              "--budget", "40", "--objective", "iae_e1", "--n", "64", "--seed", "1", "--json",
+                              "--out", os.path.join(tmp, "compare")], check=True, capture_output=True, text=True).stdout
+    j = json.loads(out)
+    metrics = ["band_1pct_s", "iae_e1", "rms_e1_5_20s", "max_abs_e1_after_1s"]
+    rows = ["| example | baseline | states refused / failed (proposed failed) | " +
+            " | ".join(f"`{m}`: proposed wins (95 % CI)" for m in metrics) + " |",
+            "|" + "---|" * (3 + len(metrics))]
+    for s in j["sweep"]:
+        for b, e in s["baselines"].items():
+            cells = []
+            for m in metrics:
+                r = e[m]
+                if r["compared"] == 0:
+                    cells.append("-")
+                else:
+                    cells.append(f"{r['proposed_wins']}/{r['compared']} ({fmt(r['ci95'][0], 2)}–{fmt(r['ci95'][1], 2)})")
+            rows.append(f"| {s['example']} | {b} | {e['refused_states']} / {e['failed_runs']} ({s['proposed_failed']}) | "
+                        + " | ".join(cells) + " |")
+    return "\n".join(rows)
+
+
 def bounds_n_table(ftaudit, perturb):
     """The order-n table of Theorem 2, as `ftaudit bounds --n-table` prints it (numerical example)."""
     cmd = [ftaudit, "bounds", "--example", "numerical", "--n-table"]
@@ -274,6 +300,7 @@ BLOCKS = {"reconstruction-results": ("docs/reconstruction.md", reconstruction_re
           "baselines-defaults": ("docs/baselines.md", baselines_defaults),
           "baselines-documented": ("docs/baselines.md", baselines_documented),
           "baselines-tuned": ("docs/baselines.md", baselines_tuned),
+          "baselines-sweep": ("docs/baselines.md", baselines_sweep),
           "reconstruction-kick": ("docs/reconstruction.md", reconstruction_kick),
           "order-n-results": ("docs/reconstruction.md", order_n_results),
           "bounds-n-table": ("docs/bounds.md", bounds_n_table)}

@@ -14,7 +14,7 @@ TEST(CompareSweep, WilsonIntervalOfKnownCounts) {
   EXPECT_NEAR(lo, 0.4902, 1e-4);
   EXPECT_NEAR(hi, 0.9433, 1e-4);
   const auto [lo0, hi0] = wilson95(0, 5);
-  EXPECT_EQ(lo0, 0.0);
+  EXPECT_EQ(lo0, 0.0);  // exactly
   EXPECT_GT(hi0, 0.0);
   const auto [lo1, hi1] = wilson95(5, 5);
   EXPECT_LT(lo1, 1.0);
