@@ -82,6 +82,7 @@ ftaudit_gtest(baseline_test
   SOURCES
     ${CMAKE_CURRENT_SOURCE_DIR}/sim/baseline_checks_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/sim/simulate_baseline_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/sim/baseline_controller_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/sim/compare_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/control/fts_law_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/control/rbfnn_test.cpp
