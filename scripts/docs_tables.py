@@ -22,9 +22,9 @@ Blocks:
                            and range (`ftaudit simulate --help-keys`).
   baselines-documented     docs/baselines.md: the documented comparison protocol, both examples
                            (`ftaudit compare --json`).
-  baselines-tuned          docs/baselines.md: the tuned-at-equal-effort protocol for rbfnn and fts,
+  baselines-tuned          docs/baselines.md: the tuned-at-equal-effort protocol for the baselines,
                            both examples, budget 40 (`ftaudit compare --protocol tuned --json`).
-  baselines-sweep          docs/baselines.md: the over-initial-states protocol for rbfnn and fts,
+  baselines-sweep          docs/baselines.md: the over-initial-states protocol for the baselines,
                            both examples, 64 Sobol states (`ftaudit compare --protocol sweep --json`).
   bounds-n-table           docs/bounds.md: Theorem 2 for n = 2..16, r = 1, 2 (`ftaudit bounds
                            --n-table`), between `<!-- bounds n-table begin -->` and `... end -->`;
@@ -247,7 +247,7 @@ def baselines_documented(ftaudit, perturb):
 
 def baselines_tuned(ftaudit, perturb):
     with tempfile.TemporaryDirectory() as tmp:
-        out = subprocess.run([ftaudit, "compare", "--methods", "proposed,rbfnn,fts", "--protocol", "tuned",
+        out = subprocess.run([ftaudit, "compare", "--methods", "proposed,rbfnn,fts,fteso", "--protocol", "tuned",
                               "--budget", "40", "--seed", "1", "--json", "--out", os.path.join(tmp, "compare")],
                              check=True, capture_output=True, text=True).stdout
     j = json.loads(out)
@@ -265,7 +265,7 @@ def baselines_tuned(ftaudit, perturb):
 
 def baselines_sweep(ftaudit, perturb):
     with tempfile.TemporaryDirectory() as tmp:
-        out = subprocess.run([ftaudit, "compare", "--methods", "proposed,rbfnn,fts", "--protocol", "sweep",
+        out = subprocess.run([ftaudit, "compare", "--methods", "proposed,rbfnn,fts,fteso", "--protocol", "sweep",
                               "--budget", "40", "--objective", "iae_e1", "--n", "64", "--seed", "1", "--json",
                               "--out", os.path.join(tmp, "compare")], check=True, capture_output=True, text=True).stdout
     j = json.loads(out)

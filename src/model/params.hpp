@@ -84,9 +84,10 @@ struct BaselineParams {
   // input dimension, the dynamic-surface filter's time constant tau
   double nn_c1 = 5.0, nn_c2 = 4.0, nn_gamma = 20.0, nn_sigma = 0.05, nn_tau = 0.02;
   int nn_nodes = 7;
-  // fteso: exponents alpha in (2/3, 1) and gamma in (1, 4/3) of the homogeneous corrections,
-  // bandwidth omega (gains 3 omega, 3 omega^2, omega^3)
-  double eso_alpha = 0.8, eso_gamma = 1.2, eso_omega = 20.0;
+  // fteso: exponents alpha in (2/3, 1] and gamma in [1, 4/3] of the homogeneous corrections,
+  // bandwidth omega (gains 3 omega, 3 omega^2, omega^3). alpha = 0.9 keeps alpha_3 = 0.7: at
+  // alpha = 0.8 (alpha_3 = 0.4) the sampled loop takes about 17 times as many steps.
+  double eso_alpha = 0.9, eso_gamma = 1.2, eso_omega = 20.0;
 };
 struct ReferenceParams {
   double amplitude = 1.0, omega = 1.0;  // x_d = amplitude * sin(omega t)

@@ -119,7 +119,7 @@ const std::vector<Key>& keys() {
       v.push_back(only(e, Design::rbfnn));
     }
     v.push_back(
-        only(FT_REAL("fteso.alpha", baseline.eso_alpha, "fteso: exponent alpha in (2/3, 1] (0.8)"), Design::fteso));
+        only(FT_REAL("fteso.alpha", baseline.eso_alpha, "fteso: exponent alpha in (2/3, 1] (0.9)"), Design::fteso));
     v.push_back(only(
         FT_REAL("fteso.gamma", baseline.eso_gamma, "fteso: exponent gamma in [1, 4/3] (1.2; 1: no fixed-time part)"),
         Design::fteso));
