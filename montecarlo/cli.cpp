@@ -21,6 +21,7 @@
 #include <sstream>
 
 #include "montecarlo/checks.hpp"
+#include "montecarlo/compare_cli.hpp"
 #include "montecarlo/falsify.hpp"
 #include "montecarlo/falsify_verdict.hpp"
 #include "montecarlo/inverse.hpp"
@@ -805,6 +806,7 @@ void run_inverse_cmd(InverseArgs& a) {
 }  // namespace
 
 void register_cli(CLI::App& app) {
+  register_compare_cli(app);
   {
     auto a = std::make_shared<SweepArgs>();
     auto* sub = app.add_subcommand("sweep", "Monte Carlo sweep over the admissible initial set (Theorem 2)");

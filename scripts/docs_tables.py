@@ -20,6 +20,14 @@ Blocks:
                            the numerical example's f1, g1, f2, g2 (plant.sign_flips).
   reconstruction-kick      docs/reconstruction.md: the sampled-monitoring kick at a zero crossing
                            of e1 (sample 78426 of the 1e5 sweep), replayed.
+  baselines-defaults       docs/baselines.md: every key of the comparison baselines with its default
+                           and range (`ftaudit simulate --help-keys`).
+  baselines-documented     docs/baselines.md: the documented comparison protocol, both examples
+                           (`ftaudit compare --json`).
+  baselines-tuned          docs/baselines.md: the tuned-at-equal-effort protocol for the baselines,
+                           both examples, budget 40 (`ftaudit compare --protocol tuned --json`).
+  baselines-sweep          docs/baselines.md: the over-initial-states protocol for the baselines,
+                           both examples, 64 Sobol states (`ftaudit compare --protocol sweep --json`).
   bounds-n-table           docs/bounds.md: Theorem 2 for n = 2..16, r = 1, 2 (`ftaudit bounds
                            --n-table`), between `<!-- bounds n-table begin -->` and `... end -->`;
                            --perturb moves k22 by 1e-7.
@@ -199,6 +207,92 @@ def order_n_results(ftaudit, perturb):
     return "\n".join(lines)
 
 
+def baselines_defaults(ftaudit, perturb):
+    out = subprocess.run([ftaudit, "simulate", "--help-keys"], check=True, capture_output=True, text=True).stdout
+    rows = ["| key | default | meaning and range |", "|---|---|---|"]
+    for line in out.splitlines():
+        line = line.strip()
+        if not (line.startswith("rbfnn.") or line.startswith("fteso.")):
+            continue
+        key, rest = line.split(" = ", 1)
+        val, help_ = rest.split("  -- ", 1)
+        rows.append(f"| `{key}` | {val} | {help_} |")
+    return "\n".join(rows)
+
+
+COMPARE_COLUMNS = [("band_1pct_s", "1 % band [s]"), ("band_05pct_s", "0.5 % band [s]"), ("iae_e1", "IAE"),
+                   ("rms_e1_5_20s", "RMS e1 5-20 s"), ("max_abs_e1_after_1s", "max abs e1 after 1 s"),
+                   ("max_abs_u", "max abs u"), ("int_u2", "int u^2"), ("updates", "updates"),
+                   ("max_abs_dtilde_after_1s", "max abs d~ after 1 s")]
+
+
+def baselines_documented(ftaudit, perturb):
+    with tempfile.TemporaryDirectory() as tmp:
+        out = subprocess.run([ftaudit, "compare", "--methods", "proposed,proposed-ttm,rbfnn,fts,fteso", "--json",
+                              "--out", os.path.join(tmp, "compare")], check=True, capture_output=True, text=True).stdout
+    j = json.loads(out)
+    head = "| example | method | trigger | " + " | ".join(c[1] for c in COMPARE_COLUMNS) + " |"
+    rows = [head, "|" + "---|" * (3 + len(COMPARE_COLUMNS))]
+    for r in j["records"]:
+        cells = []
+        for k, _ in COMPARE_COLUMNS:
+            v = r[k]
+            cells.append("never" if v is None and k.startswith("band") else ("-" if v is None else
+                         (str(v) if isinstance(v, int) else fmt(v, 3))))
+        rows.append(f"| {r['example']} | {r['method']} | {r['trigger']} | " + " | ".join(cells) + " |")
+    rows.append("")
+    rows.append("Against the proposed method (AETM), the ranked metrics each side wins, the rest tied (of "
+                f"{len(j['comparisons'][0]['metrics'])} ranked: the bands, IAE, ITAE, RMS, max abs e1 after 1 s, max abs e2):")
+    rows.append("")
+    for c in j["comparisons"]:
+        lost = [k for k, v in c["metrics"].items() if v["winner"] == "baseline"]
+        rows.append(f"- {c['example']}, {c['baseline']}: proposed {c['proposed_wins']}, baseline {c['baseline_wins']}"
+                    + (f" ({', '.join('`' + k + '`' for k in lost)})" if lost else ""))
+    return "\n".join(rows)
+
+
+def baselines_tuned(ftaudit, perturb):
+    with tempfile.TemporaryDirectory() as tmp:
+        out = subprocess.run([ftaudit, "compare", "--methods", "proposed,rbfnn,fts,fteso", "--protocol", "tuned",
+                              "--budget", "40", "--seed", "1", "--json", "--out", os.path.join(tmp, "compare")],
+                             check=True, capture_output=True, text=True).stdout
+    j = json.loads(out)
+    rows = ["| example | baseline | objective | tuned gains | baseline | proposed | ratio | proposed wins |",
+            "|---|---|---|---|---|---|---|---|"]
+    for r in j["tuned"]["results"]:
+        gains = ", ".join(f"`{k}` = {fmt(v, 3)}" for k, v in r["gains"].items())
+        b = "never" if r["baseline"] is None else fmt(r["baseline"], 3)
+        ratio = "-" if r["ratio"] is None else fmt(r["ratio"], 3)
+        feas = "" if r["feasible"] else " (no feasible gains)"
+        rows.append(f"| {r['example']} | {r['method']} | `{r['objective']}` | {gains}{feas} | {b} | "
+                    f"{fmt(r['proposed'], 3)} | {ratio} | {'yes' if r['proposed_wins'] else 'no'} |")
+    return "\n".join(rows)
+
+
+def baselines_sweep(ftaudit, perturb):
+    with tempfile.TemporaryDirectory() as tmp:
+        out = subprocess.run([ftaudit, "compare", "--methods", "proposed,rbfnn,fts,fteso", "--protocol", "sweep",
+                              "--budget", "40", "--objective", "iae_e1", "--n", "64", "--seed", "1", "--json",
+                              "--out", os.path.join(tmp, "compare")], check=True, capture_output=True, text=True).stdout
+    j = json.loads(out)
+    metrics = ["band_1pct_s", "iae_e1", "rms_e1_5_20s", "max_abs_e1_after_1s"]
+    rows = ["| example | baseline | states refused / failed (proposed failed) | " +
+            " | ".join(f"`{m}`: proposed wins (95 % CI)" for m in metrics) + " |",
+            "|" + "---|" * (3 + len(metrics))]
+    for s in j["sweep"]:
+        for b, e in s["baselines"].items():
+            cells = []
+            for m in metrics:
+                r = e[m]
+                if r["compared"] == 0:
+                    cells.append("-")
+                else:
+                    cells.append(f"{r['proposed_wins']}/{r['compared']} ({fmt(r['ci95'][0], 2)}–{fmt(r['ci95'][1], 2)})")
+            rows.append(f"| {s['example']} | {b} | {e['refused_states']} / {e['failed_runs']} ({s['proposed_failed']}) | "
+                        + " | ".join(cells) + " |")
+    return "\n".join(rows)
+
+
 def bounds_n_table(ftaudit, perturb):
     """The order-n table of Theorem 2, as `ftaudit bounds --n-table` prints it (numerical example)."""
     cmd = [ftaudit, "bounds", "--example", "numerical", "--n-table"]
@@ -277,6 +371,10 @@ def sign_patterns(ftaudit, perturb):
 
 BLOCKS = {"reconstruction-results": ("docs/reconstruction.md", reconstruction_results),
           "sign-patterns": ("docs/reconstruction.md", sign_patterns),
+          "baselines-defaults": ("docs/baselines.md", baselines_defaults),
+          "baselines-documented": ("docs/baselines.md", baselines_documented),
+          "baselines-tuned": ("docs/baselines.md", baselines_tuned),
+          "baselines-sweep": ("docs/baselines.md", baselines_sweep),
           "reconstruction-kick": ("docs/reconstruction.md", reconstruction_kick),
           "order-n-results": ("docs/reconstruction.md", order_n_results),
           "bounds-n-table": ("docs/bounds.md", bounds_n_table)}

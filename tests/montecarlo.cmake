@@ -93,3 +93,11 @@ set_tests_properties(montecarlo_summary_of_1e7_rows_fits_in_bounded_memory
                      LABELS rlimit)
 set_tests_properties(montecarlo_summary_memory_check_rejects_values_kept_in_memory PROPERTIES
                      PASS_REGULAR_EXPRESSION "out of memory under RLIMIT_AS")
+# The comparison protocols (montecarlo/compare_cli.cpp, montecarlo/compare_tuned.hpp; docs/baselines.md).
+ftaudit_gtest(compare_test
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/compare_cli_test.cpp
+          ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/compare_tuned_test.cpp
+          ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/compare_sweep_test.cpp
+  LIBS ftaudit_montecarlo ftaudit_core
+  ENV FTAUDIT_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+  TIMEOUT 300)
