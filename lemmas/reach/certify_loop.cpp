@@ -245,7 +245,7 @@ double equilibrium_bound(const Params& P, double Dv, bool lower) {
     y += lower ? -d : d;
     step = 2 * d;
   }
-  return lower ? -INFINITY : INFINITY;
+  return lower ? -HUGE_VAL : HUGE_VAL;
 }
 /// phi'(y) = c1 iota |y|^{iota-1} + c2 varsigma |y|^{varsigma-1} over Y (0 not in Y).
 I dphi(const Params& P, const I& y) {
@@ -268,7 +268,7 @@ I observer_step(const Params& P, const I& y, const I& t, const I& h) {
   auto G = [&](double Dv, const I& z) { return I(Dv) - P.kd * phi(P, z); };
   auto second_order = [&](double y0, double Dv, const I& G0) {  // enclosure of z(h), or hull(R)
     const I Y = ia::hull(I(y0), I(y0) + h * G0);
-    if (ia::zero_in(Y)) return I(-INFINITY, INFINITY);
+    if (ia::zero_in(Y)) return I(-HUGE_VAL, HUGE_VAL);
     return I(y0) + h * G0 + half_h2 * (-P.kd * dphi(P, Y) * G(Dv, Y));
   };
   const double b = y.upper(), a = y.lower();
@@ -373,7 +373,7 @@ CertifyResult certify_numerical(const CertifyOptions& o) {
   const I hs = P.Ts / I(static_cast<double>(o.substeps));
   const I ho = P.Ts / I(static_cast<double>(o.observer_substeps));
   CertifyResult R;
-  R.min_margin_e1 = R.min_margin_e2 = INFINITY;
+  R.min_margin_e1 = R.min_margin_e2 = HUGE_VAL;
   auto stop = [&](long k, const char* cause, const std::string& detail) {
     R.stop_sample = k;
     R.stop_t = ia::median(I(static_cast<double>(k)) * P.Ts);

@@ -18,10 +18,10 @@ using ia::Interval;
 namespace {
 
 double below(double v) {
-  return std::nextafter(v, -INFINITY);
+  return std::nextafter(v, -HUGE_VAL);
 }
 double above(double v) {
-  return std::nextafter(v, INFINITY);
+  return std::nextafter(v, HUGE_VAL);
 }
 
 template <class Enc, class Ref>
@@ -95,7 +95,7 @@ TEST(IntervalTrig, ExtremaInsideAndFullPeriods) {
   const Interval full = ia::sin(Interval(0.0, 7.0));
   EXPECT_EQ(full.lower(), -1.0);
   EXPECT_EQ(full.upper(), 1.0);
-  const Interval unbounded = ia::cos(Interval(0.0, INFINITY));
+  const Interval unbounded = ia::cos(Interval(0.0, HUGE_VAL));
   EXPECT_EQ(unbounded.lower(), -1.0);
   EXPECT_EQ(unbounded.upper(), 1.0);
   // sin(pi/2) over the enclosure of pi/2 contains 1 and is not wider than 1 ulp below it

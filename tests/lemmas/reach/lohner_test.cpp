@@ -156,8 +156,8 @@ Outcome run(std::array<double, Sys::N> c, double rho, double h, int n, reach::Lo
     ++out.steps;
     const double s = unit(g) * h, t_end = (j + 1) * h;
     std::array<double, N> lo, hi;
-    lo.fill(INFINITY);
-    hi.fill(-INFINITY);
+    lo.fill(HUGE_VAL);
+    hi.fill(-HUGE_VAL);
     for (const auto& p : pts) {
       const auto xe = Sys::exact(t_end, p);
       const auto xs = Sys::exact(t + s, p);
