@@ -71,6 +71,10 @@ add_test(NAME docs_tables_hold_the_numbers_the_build_gives
 add_test(NAME docs_tables_check_rejects_a_moved_run
          COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/docs_tables.py --ftaudit $<TARGET_FILE:ftaudit> --check --perturb)
 set_tests_properties(docs_tables_check_rejects_a_moved_run PROPERTIES WILL_FAIL TRUE)
+# Hundreds of runs (sign patterns, tuned comparisons): `slow`, so the ASan preset (which excludes
+# `slow`) does not repeat them with an instrumented ftaudit; the release suite checks the numbers.
+set_tests_properties(docs_tables_hold_the_numbers_the_build_gives docs_tables_check_rejects_a_moved_run
+                     PROPERTIES LABELS slow TIMEOUT 600)
 # Every C++ source in clang-format's layout (.clang-format, column limit 120), and the check's
 # twin: a badly laid out file must be named.
 add_test(NAME format_every_cpp_source_is_clang_formatted
