@@ -4,6 +4,8 @@
 A 20 000-sample sweep is started and stopped at random points (random delays, seeded):
 >= KILLS times with SIGINT or SIGTERM and >= KILLS times with SIGKILL, in turn, then
 continued with `ftaudit sweep --resume DIR` (which may be stopped again) until it completes.
+A sweep that completes before enough stops landed is checked against the reference too and
+started again from nothing, so the count does not depend on the machine's speed.
 Asserts:
   - every run stopped by SIGINT/SIGTERM exits 128 + signal and leaves manifest.json with
     status interrupted, its rows in samples.partial.csv (a prefix of the slice, matching the
@@ -52,7 +54,7 @@ ref = os.path.join(tmp, "ref")
 subprocess.run([exe] + SWEEP + ["--out", ref], check=True, capture_output=True)
 
 d = os.path.join(tmp, "killed")
-kills = sigkills = attempts = 0
+kills = sigkills = attempts = restarts = 0
 done = False
 SIGNALS = [signal.SIGINT, signal.SIGKILL, signal.SIGTERM, signal.SIGKILL]
 part = os.path.join(d, "samples.partial.csv")
@@ -85,7 +87,18 @@ while not done and attempts < 300:
             kills += 1
     err = p.communicate()[1]
     rc = p.returncode
+    m = manifest(d)
+    if rc != 0 and m is not None and m.get("status") == "complete" and rc in (-signal.SIGKILL, -sig, 128 + sig):
+        rc = 0  # the stop landed after the run had finished its files: a completed run
     if rc == 0:
+        if kills < kills_wanted or sigkills < kills_wanted:
+            # the sweep outran the stops (a fast or idle machine): compare this run too, then start over
+            for f in FILES:
+                if read(os.path.join(d, f)) != read(os.path.join(ref, f)):
+                    fail.append(f"attempt {attempts}: {f} of a completed, resumed run differs from the uninterrupted run")
+            shutil.rmtree(d)
+            restarts += 1
+            continue
         done = True
         break
     m = manifest(d)
@@ -154,5 +167,5 @@ else:
 shutil.rmtree(tmp)
 for f in fail:
     print("FAIL:", f)
-print(f"resume_test: {kills} SIGINT/SIGTERM, {sigkills} SIGKILL, {attempts} runs:", "FAILED" if fail else "passed")
+print(f"resume_test: {kills} SIGINT/SIGTERM, {sigkills} SIGKILL, {attempts} runs, {restarts} restarts:", "FAILED" if fail else "passed")
 sys.exit(1 if fail else 0)
