@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "src/sim/control_loop.hpp"
+#include "src/sim/sample_grid.hpp"
 
 namespace ftaudit::sim {
 
@@ -14,7 +15,7 @@ bool run_fixed_step(ControlLoop& loop, bool record_trajectory, DriverStats& stat
   ClosedLoopSystem& sys = loop.system();
   const int n = sys.full_n();
   const double Ts = s.sim.Ts, t_end = s.sim.t_end;
-  const long N = static_cast<long>(std::floor(t_end / Ts * (1 + 1e-12) + 1e-9));
+  const long N = last_grid_index(Ts, t_end);
   const long stride = std::max(1L, std::lround(s.sim.output_dt / Ts));
   std::vector<double> y(n), k1(n), k2(n), k3(n), k4(n), tmp(n);
   y[0] = s.init.x1;

@@ -5,13 +5,15 @@
 #include <algorithm>
 #include <cmath>
 
+#include "src/sim/sample_grid.hpp"
+
 namespace ftaudit::sim {
 
 struct Grid {
   double dt;
   long n;  // last index with j*dt <= t_end (+1e-9 relative slack)
   long j = 0;
-  Grid(double step, double t_end) : dt(step), n(static_cast<long>(std::floor(t_end / step * (1 + 1e-12) + 1e-9))) {}
+  Grid(double step, double t_end) : dt(step), n(last_grid_index(step, t_end)) {}
   double next() const { return static_cast<double>(j) * dt; }
   bool done() const { return j > n; }
 };

@@ -13,6 +13,7 @@
 #include "src/core/stats.hpp"
 #include "src/scenario/components.hpp"
 #include "src/sim/control_updates.hpp"
+#include "src/sim/sample_grid.hpp"
 
 namespace ftaudit::sim {
 
@@ -211,14 +212,9 @@ void BaselineLoop::run() {
   y_[0] = s_.init.x1;
   y_[1] = s_.init.x2;
   c_.init(s_.init.x1, s_.init.x2, s_.init.dhat, y_.data() + 2);
-  const double Ts = s_.sim.Ts, t_end = s_.sim.t_end;
-  const long N = static_cast<long>(std::floor(t_end / Ts * (1 + 1e-12) + 1e-9));
-  for (long k = 0; k <= N; ++k) {
-    const double t = static_cast<double>(k) * Ts;
-    if (!sample(t, k == N)) break;
-    if (k == N) break;
-    if (!advance(t, static_cast<double>(k + 1) * Ts)) break;
-  }
+  for_each_sample(
+      s_.sim.Ts, s_.sim.t_end, [this](double t, bool last) { return sample(t, last); },
+      [this](double t0, double t1) { return advance(t0, t1); });
   finish();
 }
 

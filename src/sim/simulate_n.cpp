@@ -17,6 +17,7 @@
 #include "src/observer/observer_track.hpp"
 #include "src/scenario/components.hpp"
 #include "src/sim/control_updates.hpp"
+#include "src/sim/sample_grid.hpp"
 #include "src/sim/track_setup.hpp"
 #include "src/solvers/sundials_context.hpp"
 
@@ -244,14 +245,9 @@ void LoopN::run() {
   }
   const Plant dsrc = disturbance_source(truth_);
   track_ = make_track(s_, Observer{s_.observer}, dsrc, ctx.get());
-  const double Ts = s_.sim.Ts, t_end = s_.sim.t_end;
-  const long N = static_cast<long>(std::floor(t_end / Ts * (1 + 1e-12) + 1e-9));
-  for (long k = 0; k <= N; ++k) {
-    const double t = static_cast<double>(k) * Ts;
-    if (!sample(t, k == N)) break;
-    if (k == N) break;
-    if (!advance(t, static_cast<double>(k + 1) * Ts)) break;
-  }
+  for_each_sample(
+      s_.sim.Ts, s_.sim.t_end, [this](double t, bool last) { return sample(t, last); },
+      [this](double t0, double t1) { return advance(t0, t1); });
   S.steps = steps_ + track_->steps();
   track_.reset();  // before ctx
   finish();
