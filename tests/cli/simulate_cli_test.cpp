@@ -7,9 +7,11 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <utility>
 
 #include "src/core/cli.hpp"
 #include "src/core/error.hpp"
+#include "tests/cli/run_in_process.hpp"
 
 using namespace ftaudit::sim;
 namespace fs = std::filesystem;
@@ -17,21 +19,7 @@ namespace fs = std::filesystem;
 namespace {
 // Runs `ftaudit simulate ARGS` in-process; returns stdout.
 std::string run_cli(std::vector<std::string> args) {
-  CLI::App app{"test"};
-  register_cli(app);
-  args.insert(args.begin(), "simulate");
-  std::vector<const char*> argv{"ftaudit"};
-  for (auto& a : args) argv.push_back(a.c_str());
-  std::ostringstream out;
-  auto* old = std::cout.rdbuf(out.rdbuf());
-  try {
-    app.parse(static_cast<int>(argv.size()), argv.data());
-  } catch (...) {
-    std::cout.rdbuf(old);
-    throw;
-  }
-  std::cout.rdbuf(old);
-  return out.str();
+  return ftaudit::testing::run_in_process(register_cli, "simulate", std::move(args));
 }
 
 fs::path temp_dir(const std::string& name) {

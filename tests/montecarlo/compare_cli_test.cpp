@@ -8,9 +8,11 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <utility>
 
 #include "src/core/error.hpp"
 #include "src/sim/compare.hpp"
+#include "tests/cli/run_in_process.hpp"
 
 using namespace ftaudit::sim;
 using ftaudit::montecarlo::register_compare_cli;
@@ -18,21 +20,7 @@ namespace fs = std::filesystem;
 
 namespace {
 std::string run_compare(std::vector<std::string> args) {
-  CLI::App app{"test"};
-  register_compare_cli(app);
-  args.insert(args.begin(), "compare");
-  std::vector<const char*> argv{"ftaudit"};
-  for (auto& a : args) argv.push_back(a.c_str());
-  std::ostringstream out;
-  auto* old = std::cout.rdbuf(out.rdbuf());
-  try {
-    app.parse(static_cast<int>(argv.size()), argv.data());
-  } catch (...) {
-    std::cout.rdbuf(old);
-    throw;
-  }
-  std::cout.rdbuf(old);
-  return out.str();
+  return ftaudit::testing::run_in_process(register_compare_cli, "compare", std::move(args));
 }
 std::string refused_field(const std::vector<std::string>& args) {
   try {
