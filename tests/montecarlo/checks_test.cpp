@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "montecarlo/zeno.hpp"
 
@@ -84,6 +86,23 @@ mc::SweepTable sim_like_header() {
   t.metric_names = {"margin_e1", "margin_e2", "band_1pct_s", "min_inter_event_s"};
   return t;
 }
+
+// The options and table of a continuous-monitoring slice: sim_like_header plus iet_bound_s, n
+// rows whose coordinates and metrics row(i, x) gives (x = sin(i * freq)); every 50th row from
+// the 7th a solver failure.
+template <class Row>
+std::pair<mc::SummaryOptions, mc::SweepTable> continuous_slice(std::uint64_t n, double freq, Row row) {
+  mc::SummaryOptions o;
+  o.settle_metric = "band_1pct_s";
+  o.continuous_monitoring = true;
+  auto t = sim_like_header();
+  t.metric_names.push_back("iet_bound_s");
+  for (std::uint64_t i = 0; i < n; ++i) {
+    const auto [coords, metrics] = row(i, std::sin(double(i) * freq));
+    t.rows.push_back({i, {}, coords, metrics, i % 50 == 7 ? "solver_failure" : "ok"});
+  }
+  return {o, t};
+}
 }  // namespace
 
 TEST(Summary, AnEmptySliceIsNoEvidenceNotASuccess) {
@@ -141,19 +160,10 @@ TEST(Summary, UndefinedSettlingTimesAreCountedAndExplained) {
 }
 
 TEST(Summary, TheAccumulatorGivesTheSameSummaryRowByRow) {
-  mc::SummaryOptions o;
-  o.settle_metric = "band_1pct_s";
-  o.continuous_monitoring = true;
-  auto t = sim_like_header();
-  t.metric_names.push_back("iet_bound_s");
-  for (std::uint64_t i = 0; i < 500; ++i) {
-    const double x = std::sin(double(i));
-    t.rows.push_back({i,
-                      {},
-                      {x, 2 * x},
-                      {0.9 - std::abs(x), 5 - x, 0.2 + 0.1 * x * x, 0.01 + 0.001 * x, 0.005},
-                      i % 50 == 7 ? "solver_failure" : "ok"});
-  }
+  auto [o, t] = continuous_slice(500, 1.0, [](std::uint64_t, double x) {
+    return std::pair{std::vector<double>{x, 2 * x},
+                     std::vector<double>{0.9 - std::abs(x), 5 - x, 0.2 + 0.1 * x * x, 0.01 + 0.001 * x, 0.005}};
+  });
   mc::SummaryAccumulator acc(t, o);
   for (const auto& r : t.rows) acc.add(r);
   EXPECT_EQ(acc.rows(), 500U);
@@ -161,20 +171,12 @@ TEST(Summary, TheAccumulatorGivesTheSameSummaryRowByRow) {
 }
 
 TEST(Summary, TheAccumulatorGivesTheSameBytesWhenItsValuesSpillToDisk) {
-  mc::SummaryOptions o;
-  o.settle_metric = "band_1pct_s";
-  o.continuous_monitoring = true;
-  auto t = sim_like_header();
-  t.metric_names.push_back("iet_bound_s");
-  for (std::uint64_t i = 0; i < 3000; ++i) {
-    const double x = std::sin(double(i) * 0.37);
-    t.rows.push_back({i,
-                      {},
-                      {x * std::pow(10.0, double(i % 7) - 3), 2 * x},
-                      {0.9 - std::abs(x), 5 - x, i % 97 == 3 ? HUGE_VAL : 0.2 + 0.1 * x * x,
-                       i % 13 == 5 ? std::nan("") : 0.01 + 0.001 * x, 0.005 + 0.001 * std::cos(double(i))},
-                      i % 50 == 7 ? "solver_failure" : "ok"});
-  }
+  auto [o, t] = continuous_slice(3000, 0.37, [](std::uint64_t i, double x) {
+    return std::pair{
+        std::vector<double>{x * std::pow(10.0, double(i % 7) - 3), 2 * x},
+        std::vector<double>{0.9 - std::abs(x), 5 - x, i % 97 == 3 ? HUGE_VAL : 0.2 + 0.1 * x * x,
+                            i % 13 == 5 ? std::nan("") : 0.01 + 0.001 * x, 0.005 + 0.001 * std::cos(double(i))}};
+  });
   const std::string in_memory = mc::summarize(t, o).dump();
   for (std::size_t buffer : {1U, 2U, 999U}) {
     o.spill_buffer = buffer;
