@@ -11,30 +11,29 @@ std::string Real::str() const {
   return std::string(buf.data());
 }
 
-Real exp(double x) {
+namespace {
+// r = f(x) in round-to-nearest at the working precision, for one of MPFR's unary functions.
+Real unary(int (*f)(mpfr_ptr, mpfr_srcptr, mpfr_rnd_t), double x) {
   Real r(x);
-  mpfr_exp(r.get(), r.get(), MPFR_RNDN);
+  f(r.get(), r.get(), MPFR_RNDN);
   return r;
+}
+}  // namespace
+
+Real exp(double x) {
+  return unary(mpfr_exp, x);
 }
 Real log(double x) {
-  Real r(x);
-  mpfr_log(r.get(), r.get(), MPFR_RNDN);
-  return r;
+  return unary(mpfr_log, x);
 }
 Real tanh(double x) {
-  Real r(x);
-  mpfr_tanh(r.get(), r.get(), MPFR_RNDN);
-  return r;
+  return unary(mpfr_tanh, x);
 }
 Real sin(double x) {
-  Real r(x);
-  mpfr_sin(r.get(), r.get(), MPFR_RNDN);
-  return r;
+  return unary(mpfr_sin, x);
 }
 Real cos(double x) {
-  Real r(x);
-  mpfr_cos(r.get(), r.get(), MPFR_RNDN);
-  return r;
+  return unary(mpfr_cos, x);
 }
 Real pow(double x, double y) {
   Real r(x);
