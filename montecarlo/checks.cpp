@@ -156,7 +156,10 @@ SummaryAccumulator::SummaryAccumulator(const SweepTable& header, SummaryOptions 
           t.metric_column(opt_.settle_metric), t.metric_column("min_inter_event_s"),
           t.metric_column("iet_bound_s"),      t.metric_column("zeno"),
           t.metric_column("zeno_t"),           t.metric_column("zeno_x1"),
-          t.metric_column("zeno_x2")};
+          t.metric_column("zeno_x2"),          {}};
+  for (int i = 3; t.metric_column("margin_e" + std::to_string(i)) >= 0; ++i)
+    col_.margin_hi.push_back(t.metric_column("margin_e" + std::to_string(i)));
+  con_.w_hi.resize(col_.margin_hi.size());
   set_.st = Spill<1>(opt_.spill_dir, opt_.spill_buffer);
   set_.size_settle = Spill<2>(opt_.spill_dir, opt_.spill_buffer);
   iet_.miet = Spill<1>(opt_.spill_dir, opt_.spill_buffer);
@@ -171,7 +174,13 @@ void SummaryAccumulator::add(const SampleRecord& r) {
   const double m1 = at(col_.margin_e1), m2 = at(col_.margin_e2);
   if (!std::isnan(m1) && m1 < con_.w1.v) con_.w1 = {m1, r.index, at(col_.t_margin_e1), true};
   if (!std::isnan(m2) && m2 < con_.w2.v) con_.w2 = {m2, r.index, at(col_.t_margin_e2), true};
-  if ((!std::isnan(m1) && m1 <= 0) || (!std::isnan(m2) && m2 <= 0)) {
+  bool violated = (!std::isnan(m1) && m1 <= 0) || (!std::isnan(m2) && m2 <= 0);
+  for (std::size_t k = 0; k < col_.margin_hi.size(); ++k) {
+    const double mk = at(col_.margin_hi[k]);
+    if (!std::isnan(mk) && mk < con_.w_hi[k].v) con_.w_hi[k] = {mk, r.index, std::nan(""), true};
+    violated = violated || (!std::isnan(mk) && mk <= 0);
+  }
+  if (violated) {
     ++con_.violations;
     if (con_.first_violators.size() < 5) con_.first_violators.push_back(r.index);
   }
@@ -240,9 +249,16 @@ nlohmann::json SummaryAccumulator::finish() const {
   s["violations"] = con_.violations;
   s["worst_margin_e1"] = con_.w1.any ? json_number(con_.w1.v) : nlohmann::json(nullptr);
   s["worst_margin_e2"] = con_.w2.any ? json_number(con_.w2.v) : nlohmann::json(nullptr);
+  for (std::size_t k = 0; k < con_.w_hi.size(); ++k)
+    s["worst_margin_e" + std::to_string(k + 3)] =
+        con_.w_hi[k].any ? json_number(con_.w_hi[k].v) : nlohmann::json(nullptr);
   {
     nlohmann::json c;
-    c["claim"] = "Theorem 2 (1): -k_a1 < e1 < k_b1 and -k_a2 < e2 < k_b2 for all t, for every admissible initial state";
+    c["claim"] = con_.w_hi.empty()
+                     ? "Theorem 2 (1): -k_a1 < e1 < k_b1 and -k_a2 < e2 < k_b2 for all t, for every "
+                       "admissible initial state"
+                     : "Theorem 2 (1): -k_ai < e_i < k_bi, i = 1.." + std::to_string(con_.w_hi.size() + 2) +
+                           ", for all t, for every admissible initial state";
     c["verdict"] = n == 0                ? "no_samples"
                    : con_.violations > 0 ? "violated"
                                          : (failed > 0 ? "inconclusive" : "satisfied");
@@ -260,6 +276,10 @@ nlohmann::json SummaryAccumulator::finish() const {
                        {"index", con_.w2.idx},
                        {"t", json_number(con_.w2.t)},
                        {"replay", replay(con_.w2.idx)}};
+    for (std::size_t k = 0; k < con_.w_hi.size(); ++k)
+      if (con_.w_hi[k].any)
+        c["worst_e" + std::to_string(k + 3)] = {
+            {"margin", json_number(con_.w_hi[k].v)}, {"index", con_.w_hi[k].idx}, {"replay", replay(con_.w_hi[k].idx)}};
     s["checks"]["constraints"] = c;
   }
 

@@ -104,6 +104,7 @@ class SummaryAccumulator {
   struct Columns {
     int margin_e1 = -1, margin_e2 = -1, t_margin_e1 = -1, t_margin_e2 = -1, settle = -1;
     int min_iet = -1, iet_bound = -1, zeno = -1, zeno_t = -1, zeno_x1 = -1, zeno_x2 = -1;
+    std::vector<int> margin_hi;  ///< margin_e3, margin_e4, ... (the order-n model), in order
   };
   struct Worst {
     double v = HUGE_VAL;
@@ -115,6 +116,7 @@ class SummaryAccumulator {
   struct Constraints {
     std::size_t violations = 0;
     Worst w1, w2;
+    std::vector<Worst> w_hi;  ///< e3, e4, ... (parallel to Columns::margin_hi)
     std::vector<std::uint64_t> first_violators;
   };
   /// The settling times of e1: the values, the unsettled and undefined runs, the largest, and

@@ -77,7 +77,7 @@ double parse_bound(const std::string& field, const std::string& text) {
 }
 
 void add_common(CLI::App* sub, Common& c) {
-  sub->add_option("--example", c.example, "numerical | robot-arm")->capture_default_str();
+  sub->add_option("--example", c.example, "numerical | robot-arm | chain | motor-arm")->capture_default_str();
   sub->add_option("--scenario", c.scenario_file, "TOML scenario file (over the example's defaults)");
   sub->add_option("--set", c.sets, "KEY=VALUE scenario override (repeatable; see `ftaudit simulate --help-keys`)");
   sub->add_option("--monitor", c.monitor,
@@ -478,6 +478,9 @@ void run_sweep_cmd(SweepArgs& a, const CLI::App& sub) {
   cfg.shard = Shard::parse(a.shard);
   cfg.space = admissible_space(job.base, a.c.margin);
   apply_ranges(cfg.space, a.c.ranges, job.base);
+  FTAUDIT_THROW_UNLESS(!(a.baseline && sim::is_order_n(job.base.example)), "baseline",
+                       "with --example " + sim::to_string(job.base.example),
+                       "an example of order 2 (numerical | robot-arm): the finite-time baseline has no order-n loop");
   FTAUDIT_THROW_UNLESS(!(a.baseline && cfg.shard.count > 1), "baseline", "with --shard",
                        "an unsharded sweep (run the baseline as its own sweep with --set control.design=finite-time)");
   job.zeno = zeno_options(a.c);

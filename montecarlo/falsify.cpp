@@ -119,9 +119,13 @@ std::vector<double> box_point(const SampleSpace& space, const std::vector<double
 double objective_value(const FalsifyConfig& cfg, const SweepTable& t, const SampleRecord& r) {
   switch (cfg.objective) {
     case Objective::margin: {
-      const double a = t.metric(r, "margin_e1"), b = t.metric(r, "margin_e2");
-      if (std::isnan(a) && std::isnan(b)) return kPenalty;
-      return std::fmin(std::isnan(a) ? kPenalty : a, std::isnan(b) ? kPenalty : b);
+      // The smallest margin over e1, e2 (and e3.. of the order-n model); NaN ones are left out.
+      double worst = kPenalty;
+      for (int i = 1; i <= 2 || t.metric_column("margin_e" + std::to_string(i)) >= 0; ++i) {
+        const double m = t.metric(r, "margin_e" + std::to_string(i));
+        if (!std::isnan(m)) worst = std::fmin(worst, m);
+      }
+      return worst;
     }
     case Objective::inter_event: {
       const double v = t.metric(r, "min_inter_event_s");

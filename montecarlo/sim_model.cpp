@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "montecarlo/sim_metrics.hpp"
+#include "montecarlo/sim_model_n.hpp"
 #include "montecarlo/table.hpp"
 #include "src/control/virtual_law.hpp"
 #include "src/core/error.hpp"
@@ -18,6 +19,13 @@ namespace ftaudit::montecarlo {
 namespace {
 bool is_error_coord(const std::string& n) {
   return n == "e1" || n == "e2";
+}
+/// e3 .. e6: the errors of steps 3..6 of the order-n loop, set as init.e3 .. init.e6.
+int higher_error_index(const std::string& n) {
+  return n.size() == 2 && n[0] == 'e' && n[1] >= '3' && n[1] <= '6' ? n[1] - '0' : 0;
+}
+int plant_order(const sim::Scenario& s) {
+  return sim::is_order_n(s.example) ? sim::OrderNPlant::order_of(s.example, s.plant) : 2;
 }
 double opt_or(const std::optional<double>& v, double none) {
   return v ? *v : none;
@@ -30,6 +38,10 @@ SampleSpace admissible_space(const sim::Scenario& b, double margin, double dhat_
   const double f = 1.0 - margin;
   sp.coords.push_back({"e1", -f * b.barrier.ka1, f * b.barrier.kb1});
   sp.coords.push_back({"e2", -f * b.barrier.ka2, f * b.barrier.kb2});
+  for (int i = 3; i <= plant_order(b); ++i) {
+    const auto k = static_cast<std::size_t>(i - 3);
+    sp.coords.push_back({"e" + std::to_string(i), -f * b.barrier.ka_hi[k], f * b.barrier.kb_hi[k]});
+  }
   if (dhat_lo < dhat_hi) sp.coords.push_back({"init.dhat", dhat_lo, dhat_hi});
   return sp;
 }
@@ -53,7 +65,17 @@ void apply_ranges(SampleSpace& space, const std::vector<std::string>& specs, con
     const double lo = parse_number(rest.substr(0, colon), "range " + name);
     const double hi = parse_number(rest.substr(colon + 1), "range " + name);
     FTAUDIT_THROW_UNLESS(std::isfinite(lo) && std::isfinite(hi) && lo <= hi, "range", spec, "finite LO <= HI");
-    if (!is_error_coord(name)) {
+    if (const int i = higher_error_index(name); i > 0) {
+      FTAUDIT_THROW_UNLESS(
+          i <= plant_order(base), "range", spec,
+          "a coordinate of this example: e1..e" + std::to_string(plant_order(base)) + " or a scenario key");
+      const auto k = static_cast<std::size_t>(i - 3);
+      const double a = base.barrier.ka_hi[k], b = base.barrier.kb_hi[k];
+      const std::string ka = "ka" + std::to_string(i), kb = "kb" + std::to_string(i);
+      FTAUDIT_THROW_UNLESS(lo > -a && hi < b, "range " + name, rest,
+                           "LO:HI inside the admissible interval (-" + ka + ", " + kb + ") = (" + format_lossless(-a) +
+                               ", " + format_lossless(b) + ")");
+    } else if (!is_error_coord(name)) {
       sim::Scenario probe = base;
       sim::set_value(probe, name, format_number(lo));  // throws InvalidParameter for unknown keys
       FTAUDIT_THROW_UNLESS(name != "init.x1" && name != "init.x2", "range", name,
@@ -81,7 +103,9 @@ std::vector<std::string> set_keys_for(const SampleSpace& space) {
       std::any_of(space.coords.begin(), space.coords.end(), [](const Coordinate& c) { return is_error_coord(c.name); });
   if (err) keys = {"init.x1", "init.x2"};
   for (const auto& c : space.coords)
-    if (!is_error_coord(c.name)) keys.push_back(c.name);
+    if (higher_error_index(c.name) > 0) keys.push_back("init." + c.name);
+  for (const auto& c : space.coords)
+    if (!is_error_coord(c.name) && higher_error_index(c.name) == 0) keys.push_back(c.name);
   return keys;
 }
 
@@ -217,6 +241,7 @@ void apply_sweep_defaults(sim::Scenario& s) {
 }
 
 Model make_sim_model(const sim::Scenario& base, const SampleSpace& space, const ZenoOptions& zeno) {
+  if (sim::is_order_n(base.example)) return make_sim_model_n(base, space, zeno);
   space.validate();
   Model m;
   m.set_keys = set_keys_for(space);
@@ -309,8 +334,8 @@ void check_sim_row(const SweepTable& header, const SampleRecord& r, const std::s
       if (!(v >= 0 && std::isfinite(v) && v == std::floor(v))) allowed = "a whole number >= 0";
     } else if (name == "zeno") {
       if (!(v == 0 || v == 1)) allowed = "0 or 1";
-    } else if (name == "margin_e1" || name == "margin_e2" || name == "zeno_x1" || name == "zeno_x2" ||
-               name == "worst_eq57_residual") {
+    } else if (name.rfind("margin_e", 0) == 0 || name == "zeno_x1" || name == "zeno_x2" ||
+               name == "worst_eq57_residual" || name == "worst_step_residual") {
       if (!std::isfinite(v)) allowed = "a finite number or empty";
     } else if (name.rfind("max_abs_", 0) == 0 || name.rfind("t_", 0) == 0 ||
                (name.size() > 2 && name.compare(name.size() - 2, 2, "_s") == 0) || name == "varpi_dot_implied" ||

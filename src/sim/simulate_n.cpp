@@ -205,6 +205,8 @@ bool LoopN::advance(double t0, double t1) {
     const BacksteppingN::Eval E = law_.eval(t, x.data(), 0.0);  // e_i do not depend on d_hat
     for (int i = 1; i <= n_; ++i)
       if (!law_.step(i).b.inside(E.e[static_cast<std::size_t>(i - 1)])) {
+        double& margin = out_.summary.margin_e[static_cast<std::size_t>(i - 1)];
+        margin = std::min(margin, law_.step(i).b.margin(E.e[static_cast<std::size_t>(i - 1)]));  // <= 0
         char buf[160];
         std::snprintf(buf, sizeof buf, "e%d reached the barrier (e%d = %.17g) between samples", i, i,
                       E.e[static_cast<std::size_t>(i - 1)]);

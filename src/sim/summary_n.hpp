@@ -58,7 +58,10 @@ inline constexpr SummaryNField kSummaryNFields[] = {
      &SummaryN::min_inter_event_s},
     {{"max_abs_e", "1", "max |e_i| per step i = 1..n at the sampling instants", Aggregation::max_over_grid},
      &SummaryN::max_abs_e},
-    {{"margin_e", "1", "min distance of e_i to its barrier per step (> 0: satisfied)", Aggregation::min_over_grid},
+    {{"margin_e", "1",
+      "min distance of e_i to its barrier per step, at the sampling instants and at the crossing that stopped a run (> "
+      "0: satisfied)",
+      Aggregation::min_over_grid},
      &SummaryN::margin_e},
     {{"max_abs_alpha", "1", "max |alpha_i| per virtual law i = 1..n-1", Aggregation::max_over_grid},
      &SummaryN::max_abs_alpha},
