@@ -15,6 +15,8 @@ add_test(NAME report_rules_judge_mutated_claims_false_and_missing_data_untested
          COMMAND python3 ${_rep}/test_rules.py)
 add_test(NAME report_generator_judges_every_claim_on_synthetic_outputs
          COMMAND python3 ${_rep}/test_report_fake.py)
+add_test(NAME report_comparison_figures_overlay_every_method_and_each_verdict_is_reachable
+         COMMAND python3 ${_rep}/test_compare_report.py)
 add_test(NAME report_a_key_missing_from_a_run_output_fails_naming_the_run_and_the_key
          COMMAND python3 ${_rep}/test_strict_keys.py)
 add_test(NAME report_quick_profile_is_generated_from_the_real_ftaudit
@@ -67,6 +69,7 @@ set_tests_properties(
   report_compare_lists_a_flipped_verdict_and_a_moved_number_and_nothing_else
   report_rules_judge_mutated_claims_false_and_missing_data_untested
   report_generator_judges_every_claim_on_synthetic_outputs
+  report_comparison_figures_overlay_every_method_and_each_verdict_is_reachable
   report_a_key_missing_from_a_run_output_fails_naming_the_run_and_the_key
   report_quick_profile_is_generated_from_the_real_ftaudit
   report_quick_report_validates_and_judges_every_claim

@@ -85,6 +85,22 @@ class FakeReportTest(unittest.TestCase):
         for n in range(1, 17):   # the paper's Figures 1-16
             self.assertTrue(any(f["paper_figure"] == "Figure %d" % n for f in ok), n)
 
+    def test_the_comparison_claims_show_figures_1_to_6_with_every_method(self):
+        from ftreport import figures
+        figs = {f["id"]: f for f in self.r1["figures"]}
+        with open(os.path.join(self.out, "index.html")) as f:
+            page = f.read()
+        for c in self.r1["claims"]:
+            if not c["id"].startswith("s41_compare_"):
+                continue
+            for fid in c["figures"]:
+                self.assertEqual(figs[fid]["status"], "ok", (fid, figs[fid]["reason"]))
+                self.assertIn("href='#f-%s'" % fid, page)
+        methods = ["proposed", "rbfnn", "fts", "fteso"]
+        for prefix in ("cmp_num", "cmp_arm"):
+            self.assertEqual(figures.compare_figure_problems(self.r1["figures"], os.path.join(self.out, "figures"),
+                                                             methods, prefix), [])
+
     def test_markdown_has_the_verdict_table(self):
         with open(os.path.join(self.out, "report.md")) as f:
             md = f.read()

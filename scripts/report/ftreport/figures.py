@@ -5,7 +5,8 @@ x_d with the constraint band, x2 against α1 = x2 − e2 with its band, e1 and e
 with their barriers, d and d̂, the observer error d − d̂, the control input u
 (held) and ϖ, and the inter-event times.  Then the sweeps (settling time against
 the initial error, margin and inter-event histograms), the bounds' θ trade-off
-and the sensitivity plots.  Each figure's data (.dat) and gnuplot script (.gp)
+and the sensitivity plots.  The comparison of Section 4.1: Figures 1-6 with every method of the
+compare run overlaid, and |e1| on a log scale (compare_figures).  Each figure's data (.dat) and gnuplot script (.gp)
 are kept beside its PNG so it can be redrawn.  A figure whose data is missing is
 listed with the reason, never drawn from invented numbers.
 """
@@ -531,6 +532,150 @@ def tornado_figure(P, sens_rows, summaries, metric="events", example="numerical"
                    "status": "pending", "reason": None, "runs": [r["run"] for r in sens_rows], "path": png, "gp": gp})
 
 
+# ------------------------------------------------- the comparison of Section 4.1 (Figures 1-6)
+COMPARE_RUN = "compare_tuned"
+# (example as in the CSV names, figure-id prefix, label, the paper's figure numbers or None)
+COMPARE_EXAMPLES = (("numerical", "cmp_num", "numerical example", 1),
+                    ("robot-arm", "cmp_arm", "robot arm", None))
+COMPARE_TAGS = ("fig01_x1", "fig02_x2", "fig03_e1", "fig04_e2", "fig05_d", "fig06_dtilde", "log_abs_e1")
+
+
+def compare_figure_ids(prefix):
+    """The ids of one example's comparison figures (Figures 1-6 and the log-scale |e1| panel)."""
+    return ["%s_%s" % (prefix, t) for t in COMPARE_TAGS]
+
+
+def _compare_methods(summaries, out_dir, example):
+    """The methods of the compare run, in its order, and the trajectory CSV of each (None when
+    the run wrote none for it)."""
+    import glob
+    s = summaries.get(COMPARE_RUN)
+    methods = list(s.get("methods", [])) if isinstance(s, dict) else []
+    if not methods and out_dir:
+        pre = "trajectory_%s_" % example
+        methods = sorted(os.path.basename(f)[len(pre):-4] for f in glob.glob(os.path.join(out_dir, pre + "*.csv")))
+    paths = {}
+    for m in methods:
+        f = os.path.join(out_dir, "trajectory_%s_%s.csv" % (example, m)) if out_dir else None
+        paths[m] = f if f and os.path.isfile(f) else None
+    return methods, paths
+
+
+def compare_figures(P, files, summaries, paper_params):
+    """Figures 1-6 as the paper draws them, every method of the compare run overlaid, from its
+    documented-protocol trajectories (DIR/trajectory_<example>_<method>.csv), and |e1| on a log
+    scale. Each method's series is labelled `<method>: ...`, so that compare_figure_problems can
+    check that none is missing. A method without a trajectory is left out and named in the title
+    (the check then rejects the figure)."""
+    from .data import Table
+    out_dir = files.out_dirs.get(COMPARE_RUN)
+    ka1, kb1 = paper_params["ka1"], paper_params["kb1"]
+    ka2, kb2 = paper_params["ka2"], paper_params["kb2"]
+    for example, prefix, label, first in COMPARE_EXAMPLES:
+        ids = compare_figure_ids(prefix)
+        methods, paths = _compare_methods(summaries, out_dir, example)
+        tabs = {}
+        for m in methods:
+            if paths[m]:
+                try:
+                    tabs[m] = Table(paths[m])
+                except (OSError, Missing):
+                    pass
+        if not tabs:
+            for fid in ids:
+                P.missing(fid, "%s: comparison figure %s" % (label, fid), None,
+                          "run %s wrote no trajectory for %s" % (COMPARE_RUN, example), [COMPARE_RUN])
+            continue
+        absent = [m for m in methods if m not in tabs]
+        note = "" if not absent else " (no trajectory: %s)" % ", ".join(absent)
+        ref = tabs[next(m for m in methods if m in tabs)]
+
+        def per_method(fn, style="lines"):
+            out = []
+            for m in methods:
+                if m in tabs:
+                    lab, xs, ys = fn(m, tabs[m])
+                    out.append(("%s: %s" % (m, lab), xs, ys, style))
+            return out
+
+        def estimate(m, t):
+            dh = t.column("d_hat")
+            if all(v == 0.0 for v in dh):
+                return "no estimate (d̂ = 0)", t.column("t"), dh
+            return "d̂", t.column("t"), dh
+
+        def obs_error(m, t):
+            dt = [abs(a - b) for a, b in zip(t.column("d"), t.column("d_hat"))]
+            no = all(v == 0.0 for v in t.column("d_hat"))
+            return ("|d| (no estimate)" if no else "|d − d̂|"), t.column("t"), dt
+
+        t0, xd = ref.column("t"), ref.column("x_d")
+        band05 = 0.005 * max(abs(v) for v in xd if math.isfinite(v))
+        specs = [
+            ("x1 of each method, x_d and the constraint band x_d − k_a1 < x1 < x_d + k_b1",
+             lambda: per_method(lambda m, t: ("x1", t.column("t"), t.column("x1"))) +
+             [("x_d", t0, xd, "dashed"), ("x_d − k_a1", t0, [v - ka1 for v in xd], "dashed"),
+              ("x_d + k_b1", t0, [v + kb1 for v in xd], "dashed")], "x1", False),
+            ("x2 of each method", lambda: per_method(lambda m, t: ("x2", t.column("t"), t.column("x2"))), "x2", False),
+            ("tracking error e1 of each method with its barrier (−k_a1, k_b1)",
+             lambda: per_method(lambda m, t: ("e1", t.column("t"), t.column("e1"))) +
+             [("−k_a1", t0, [-ka1] * len(t0), "dashed"), ("k_b1", t0, [kb1] * len(t0), "dashed")], "e1", False),
+            ("error e2 of each method (its own x2 − α1) with the barrier (−k_a2, k_b2)",
+             lambda: per_method(lambda m, t: ("e2", t.column("t"), t.column("e2"))) +
+             [("−k_a2", t0, [-ka2] * len(t0), "dashed"), ("k_b2", t0, [kb2] * len(t0), "dashed")], "e2", False),
+            ("disturbance d and each method's estimate",
+             lambda: [("d", t0, ref.column("d"), "lines")] + per_method(estimate, "dashed"), "d, d̂", False),
+            ("observer error |d − d̂| of each method (log scale)", lambda: per_method(obs_error),
+             "|d − d̂| (log scale)", True),
+            ("|e1| of each method on a log scale with the 0.5 % band of max|x_d|",
+             lambda: per_method(lambda m, t: ("|e1|", t.column("t"), [abs(v) for v in t.column("e1")])) +
+             [("0.5 % of max|x_d|", t0, [band05] * len(t0), "dashed")], "|e1| (log scale)", True),
+        ]
+        for i, (fid, (title, fn, ylabel, logy)) in enumerate(zip(ids, specs)):
+            paper = "Figure %d" % (first + i) if first is not None and i < 6 else None
+            full = "%s, %s: %s%s" % (label, "paper " + paper if paper else "comparison", title, note)
+            try:
+                series = fn()
+            except Missing as exc:
+                P.missing(fid, full, paper, str(exc), [COMPARE_RUN])
+                continue
+            P.plot(fid, full, paper, [COMPARE_RUN], series, ylabel=ylabel, logy=logy)
+
+
+def figure_series(fig_dir, fid):
+    """The labels of the series a drawn figure's data file holds (each with at least one point)."""
+    path = os.path.join(fig_dir, fid + ".dat")
+    labels, cur, n = [], None, 0
+    with open(path) as f:
+        for line in f:
+            if line.startswith("# "):
+                if cur is not None and n:
+                    labels.append(cur)
+                cur, n = line[2:].rstrip("\n"), 0
+            elif line.strip():
+                n += 1
+    if cur is not None and n:
+        labels.append(cur)
+    return labels
+
+
+def compare_figure_problems(figs, fig_dir, methods, prefix):
+    """What is wrong with one example's comparison figures: a figure not drawn, or a method of
+    `methods` without a series in it. Empty: every figure exists and overlays every method."""
+    by = {f["id"]: f for f in figs}
+    problems = []
+    for fid in compare_figure_ids(prefix):
+        f = by.get(fid)
+        if f is None or f.get("status") != "ok" or not os.path.isfile(os.path.join(fig_dir, fid + ".png")):
+            problems.append("%s: not drawn (%s)" % (fid, (f or {}).get("reason") or "absent"))
+            continue
+        carried = {lab.split(":", 1)[0] for lab in figure_series(fig_dir, fid) if ":" in lab}
+        for m in methods:
+            if m not in carried:
+                problems.append("%s: no series for %s" % (fid, m))
+    return problems
+
+
 def make_all(fig_dir, files, summaries, run_results, sens_rows, reg, note):
     P = Plotter(fig_dir, note)
     pp = reg.get("paper_params", {"ka1": 0.9, "kb1": 0.9, "ka2": 6.0, "kb2": 6.0})
@@ -543,6 +688,7 @@ def make_all(fig_dir, files, summaries, run_results, sens_rows, reg, note):
     paper_events = reg.get("paper_numbers", {}).get("events")
     reader_figures(P, files, summaries, paper_events)
     tornado_figure(P, sens_rows, summaries, paper_value=paper_events)
+    compare_figures(P, files, summaries, pp)
     P.flush()
     for f in P.figs:
         f.pop("gp", None)
