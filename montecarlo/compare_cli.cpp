@@ -11,7 +11,8 @@
 //     of each run, each baseline's comparison with the proposed method, and
 //     summary.<example>.<baseline> the verdicts by name;
 //   tuned: also each baseline's gains tuned at the proposed method's effort, per objective
-//     ("tuned"; summary ... .tuned_<objective>.proposed_wins, .ratio);
+//     ("tuned", with every evaluation of the search; summary ... .tuned_<objective>.proposed_wins,
+//     .ratio, .evaluated, and .tuned_wins, .settings_disagree against .documented_wins);
 //   sweep: also the gains tuned for the first objective over a Sobol sweep of initial states,
 //     with win rates and Wilson intervals ("sweep"; summary ... .sweep).
 // A run that fails is a record (its status), not an error of the command.
@@ -153,9 +154,14 @@ void run(const CompareOptions& o) {
       if (b.method == "proposed") continue;
       pairs.push_back(sim::compare_pair(*p, b));
       const auto& c = pairs.back();
+      const bool iae = c["metrics"]["iae_e1"]["winner"] == "proposed";
+      const bool band = c["metrics"]["band_1pct_s"]["winner"] == "proposed";
       summary[exkey][b.method] = {{"documented_proposed_wins", c["proposed_wins"]},
                                   {"documented_baseline_wins", c["baseline_wins"]},
-                                  {"documented_proposed_wins_every_metric", c["proposed_wins_every_metric"]}};
+                                  {"documented_proposed_wins_every_metric", c["proposed_wins_every_metric"]},
+                                  {"documented_iae_e1_proposed_wins", iae},
+                                  {"documented_band_1pct_s_proposed_wins", band},
+                                  {"documented_wins", iae && band}};
     }
     if (o.protocol == "documented") continue;
     // The sweep runs each baseline at the gains tuned for the first objective.
@@ -169,7 +175,14 @@ void run(const CompareOptions& o) {
         tuned.push_back(to_json(t, *p, ex, plan.monitor));
         summary[exkey][me]["tuned_" + obj] = {{"proposed_wins", tuned.back()["proposed_wins"]},
                                               {"ratio", tuned.back()["ratio"]},
-                                              {"feasible", tuned.back()["feasible"]}};
+                                              {"feasible", tuned.back()["feasible"]},
+                                              {"evaluated", tuned.back()["evaluated_summary"]}};
+        // tuned_wins: the proposed method wins every tuned objective; settings_disagree: it wins
+        // at the documented defaults but not tuned, or the reverse (the verdict not-reproducible).
+        auto& sb = summary[exkey][me];
+        sb["tuned_wins"] = (obj == plan.objectives.front() || sb["tuned_wins"].get<bool>()) &&
+                           tuned.back()["proposed_wins"].get<bool>();
+        sb["settings_disagree"] = sb["documented_wins"].get<bool>() != sb["tuned_wins"].get<bool>();
         if (obj == plan.objectives.front()) sweep_gains.emplace_back(me, t.gains);
         if (!o.json)
           std::cout << "tuned " << sim::to_string(ex) << " " << me << " (" << obj << "): " << tuned.back()["baseline"]

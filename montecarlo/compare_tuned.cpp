@@ -170,12 +170,58 @@ TuneResult tune_baseline(const std::string& method, sim::Example ex, sim::Monito
     const bool best_feas = best && best->ok && best->viol == 0.0;
     if (!best || (feas && (!best_feas || e.f < best->f)) || (!feas && !best_feas && e.viol < best->viol)) best = &e;
   }
+  for (const auto& e : evals) {
+    TuneEvaluation t;
+    t.gains = e.gains;
+    t.ok = e.ok;
+    t.feasible = e.ok && e.viol == 0.0;
+    t.iae_e1 = e.rec.iae_e1;
+    t.band_1pct_s = e.rec.band_1pct_s;
+    out.evaluated.push_back(std::move(t));
+  }
   if (best) {
     out.gains = best->gains;
     out.best = best->rec;
     out.feasible = best->ok && best->viol == 0.0;
   }
   return out;
+}
+
+namespace {
+/// The objective's value of one evaluation (null: the band never entered).
+std::optional<double> evaluated_metric(const TuneEvaluation& e, const std::string& objective) {
+  if (objective == "iae_e1") return e.iae_e1;
+  return e.band_1pct_s;
+}
+/// baseline / proposed on the objective (null: a value missing or the proposed one 0).
+nlohmann::json ratio_json(std::optional<double> vb, std::optional<double> vp) {
+  return vp && vb && *vp > 0.0 ? nlohmann::json(*vb / *vp) : nlohmann::json(nullptr);
+}
+/// A band never entered loses to one entered; neither entered: no winner.
+bool proposed_beats(std::optional<double> vp, std::optional<double> vb) {
+  return vp && (!vb || *vp < *vb);
+}
+}  // namespace
+
+nlohmann::json evaluated_summary(const TuneResult& r, const sim::CompareRecord& proposed) {
+  const auto vp = metric_of(proposed, r.objective);
+  long feasible = 0, wins = 0;
+  std::optional<double> lo, hi;
+  for (const auto& e : r.evaluated) {
+    if (!e.feasible) continue;
+    ++feasible;
+    const auto vb = evaluated_metric(e, r.objective);
+    wins += proposed_beats(vp, vb);
+    if (vp && vb && *vp > 0.0) {
+      const double q = *vb / *vp;
+      lo = lo ? std::min(*lo, q) : q;
+      hi = hi ? std::max(*hi, q) : q;
+    }
+  }
+  return {{"feasible", feasible},
+          {"proposed_wins", wins},
+          {"ratio_min", lo ? nlohmann::json(*lo) : nlohmann::json(nullptr)},
+          {"ratio_max", hi ? nlohmann::json(*hi) : nlohmann::json(nullptr)}};
 }
 
 nlohmann::json to_json(const TuneResult& r, const sim::CompareRecord& proposed, sim::Example ex, sim::Monitor m) {
@@ -193,9 +239,23 @@ nlohmann::json to_json(const TuneResult& r, const sim::CompareRecord& proposed, 
   const auto vp = metric_of(proposed, r.objective), vb = metric_of(r.best, r.objective);
   j["proposed"] = vp ? nlohmann::json(*vp) : nlohmann::json(nullptr);
   j["baseline"] = vb ? nlohmann::json(*vb) : nlohmann::json(nullptr);
-  j["ratio"] = vp && vb && *vp > 0.0 ? nlohmann::json(*vb / *vp) : nlohmann::json(nullptr);
-  // A band never entered loses to one entered; neither entered: no winner.
-  j["proposed_wins"] = vp && (!vb || *vp < *vb);
+  j["ratio"] = ratio_json(vb, vp);
+  j["proposed_wins"] = proposed_beats(vp, vb);
+  nlohmann::json ev = nlohmann::json::array();
+  for (const auto& e : r.evaluated) {
+    nlohmann::json eg = nlohmann::json::object();
+    for (const auto& [k, v] : e.gains) eg[k] = v;
+    const auto eb = evaluated_metric(e, r.objective);
+    ev.push_back({{"gains", eg},
+                  {"ok", e.ok},
+                  {"feasible", e.feasible},
+                  {"iae_e1", e.ok ? nlohmann::json(e.iae_e1) : nlohmann::json(nullptr)},
+                  {"band_1pct_s", e.ok && e.band_1pct_s ? nlohmann::json(*e.band_1pct_s) : nlohmann::json(nullptr)},
+                  {"ratio", e.ok ? ratio_json(eb, vp) : nlohmann::json(nullptr)},
+                  {"proposed_wins", e.ok ? nlohmann::json(proposed_beats(vp, eb)) : nlohmann::json(nullptr)}});
+  }
+  j["evaluated"] = ev;
+  j["evaluated_summary"] = evaluated_summary(r, proposed);
   std::string replay = "ftaudit";
   for (const auto& a : sim::replay_argv(r.method, ex, m)) {
     if (a == "ftaudit" || a == "--json") continue;

@@ -9,6 +9,7 @@
 // count as failed runs; the result is the best *feasible* evaluation (or, with
 // none, the least infeasible), whether the proposed method still wins, and by what ratio.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,8 +37,19 @@ struct TuneConfig {
 /// Throws InvalidParameter naming the field (objective, budget, algorithm).
 void check_tune_config(const TuneConfig& c);
 
+/// One evaluation of the search, kept so that the report can show how the comparison varies
+/// over the settings tried (docs/baselines.md, "The sensitivity of a comparison").
+struct TuneEvaluation {
+  std::vector<std::pair<std::string, double>> gains;
+  bool ok = false;        // the scenario accepted the gains and the run finished
+  bool feasible = false;  // ok, and within the proposed method's effort
+  double iae_e1 = 0.0;
+  std::optional<double> band_1pct_s;  // null: never entered
+};
+
 struct TuneResult {
   std::string method, objective;
+  std::vector<TuneEvaluation> evaluated;              // every evaluation, in the search's order
   std::vector<std::pair<std::string, double>> gains;  // the best evaluation's
   sim::CompareRecord best;
   bool feasible = false;
@@ -55,7 +67,14 @@ sim::Scenario tuned_scenario(const std::string& method, sim::Example ex, sim::Mo
                              const std::vector<std::pair<std::string, double>>& gains);
 
 /// {method, example, objective, gains, record, feasible, evaluations, nlopt_result, proposed,
-/// baseline (null: the band never entered), ratio (baseline / proposed), proposed_wins, replay}.
+/// baseline (null: the band never entered), ratio (baseline / proposed), proposed_wins, replay,
+/// evaluated (every evaluation: gains, ok, feasible, iae_e1, band_1pct_s, and against the proposed
+/// method the objective's ratio and proposed_wins; null for a run that failed), evaluated_summary}.
 nlohmann::json to_json(const TuneResult& r, const sim::CompareRecord& proposed, sim::Example ex, sim::Monitor m);
+
+/// Over the feasible evaluations of r: {feasible (count), proposed_wins (how many the proposed
+/// method wins on r's objective), ratio_min, ratio_max (of baseline / proposed; null when none
+/// has a ratio)}. The sensitivity of the comparison to the baseline's settings.
+nlohmann::json evaluated_summary(const TuneResult& r, const sim::CompareRecord& proposed);
 
 }  // namespace ftaudit::montecarlo

@@ -257,15 +257,26 @@ def baselines_tuned(ftaudit, perturb):
                               "--budget", "40", "--seed", "1", "--json", "--out", os.path.join(tmp, "compare")],
                              check=True, capture_output=True, text=True).stdout
     j = json.loads(out)
-    rows = ["| example | baseline | objective | tuned gains | baseline | proposed | ratio | proposed wins |",
-            "|---|---|---|---|---|---|---|---|"]
+    rows = ["| example | baseline | objective | tuned gains | baseline | proposed | ratio | proposed wins | "
+            "settings evaluated: feasible, proposed wins, ratio range |",
+            "|---|---|---|---|---|---|---|---|---|"]
     for r in j["tuned"]["results"]:
         gains = ", ".join(f"`{k}` = {fmt(v, 3)}" for k, v in r["gains"].items())
         b = "never" if r["baseline"] is None else fmt(r["baseline"], 3)
         ratio = "-" if r["ratio"] is None else fmt(r["ratio"], 3)
         feas = "" if r["feasible"] else " (no feasible gains)"
+        e = r["evaluated_summary"]
+        rng = "-" if e["ratio_min"] is None else f"{fmt(e['ratio_min'], 3)}–{fmt(e['ratio_max'], 3)}"
         rows.append(f"| {r['example']} | {r['method']} | `{r['objective']}` | {gains}{feas} | {b} | "
-                    f"{fmt(r['proposed'], 3)} | {ratio} | {'yes' if r['proposed_wins'] else 'no'} |")
+                    f"{fmt(r['proposed'], 3)} | {ratio} | {'yes' if r['proposed_wins'] else 'no'} | "
+                    f"{e['feasible']}, {e['proposed_wins']}, {rng} |")
+    rows += ["", "The proposed method wins (IAE and 1 % band) at the documented settings and tuned (both objectives); "
+             "`settings_disagree` is the claims' not-reproducible outcome:", ""]
+    for ex, by in j["summary"].items():
+        for b, v in by.items():
+            yn = {True: "yes", False: "no"}
+            rows.append(f"- {ex.replace('_', '-')}, {b}: documented {yn[v['documented_wins']]}, tuned "
+                        f"{yn[v['tuned_wins']]}, settings disagree {yn[v['settings_disagree']]}")
     return "\n".join(rows)
 
 

@@ -110,6 +110,17 @@ TEST(CompareCli, TunedProtocolTunesEachBaselineAtTheProposedEffort) {
     EXPECT_EQ(v["ratio"], r["ratio"]);
   }
   EXPECT_EQ(j["summary"]["numerical"]["fts"]["documented_proposed_wins"], j["comparisons"][0]["proposed_wins"]);
+  // The verdict's inputs: wins at the documented defaults (IAE and 1 % band), wins tuned (both
+  // objectives), and whether the two disagree (not-reproducible).
+  const auto& sf = j["summary"]["numerical"]["fts"];
+  const auto& cm = j["comparisons"][0]["metrics"];
+  const bool doc = cm["iae_e1"]["winner"] == "proposed" && cm["band_1pct_s"]["winner"] == "proposed";
+  EXPECT_EQ(sf["documented_wins"].get<bool>(), doc);
+  const bool tuned = res[0]["proposed_wins"].get<bool>() && res[1]["proposed_wins"].get<bool>();
+  EXPECT_EQ(sf["tuned_wins"].get<bool>(), tuned);
+  EXPECT_EQ(sf["settings_disagree"].get<bool>(), doc != tuned);
+  EXPECT_EQ(sf["tuned_iae_e1"]["evaluated"], res[0]["evaluated_summary"]);
+  EXPECT_EQ(res[0]["evaluated"].size(), res[0]["evaluations"].get<std::size_t>());
   fs::remove_all(d);
 }
 

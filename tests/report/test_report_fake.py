@@ -85,7 +85,7 @@ class FakeReportTest(unittest.TestCase):
         for n in range(1, 17):   # the paper's Figures 1-16
             self.assertTrue(any(f["paper_figure"] == "Figure %d" % n for f in ok), n)
 
-    def test_the_comparison_claims_show_figures_1_to_6_with_every_method(self):
+    def test_the_comparison_claims_show_figures_1_to_6_with_every_method_and_their_sensitivity(self):
         from ftreport import figures
         figs = {f["id"]: f for f in self.r1["figures"]}
         with open(os.path.join(self.out, "index.html")) as f:
@@ -93,6 +93,7 @@ class FakeReportTest(unittest.TestCase):
         for c in self.r1["claims"]:
             if not c["id"].startswith("s41_compare_"):
                 continue
+            self.assertIn("cmp_sens_" + c["id"].rsplit("_", 1)[1], c["figures"])
             for fid in c["figures"]:
                 self.assertEqual(figs[fid]["status"], "ok", (fid, figs[fid]["reason"]))
                 self.assertIn("href='#f-%s'" % fid, page)

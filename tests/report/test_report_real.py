@@ -97,7 +97,7 @@ def cmd_reproduce(a):
         if c["verdict"] == "untested" or not c["runs"]:
             continue
         tr = rules.Trace()
-        for key in ("sound_if", "rule", "corrected_rule", "counterexample"):
+        for key in ("sound_if", "rule", "corrected_rule", "not_reproducible_if", "counterexample"):
             if c.get(key):
                 try:
                     ev.evaluate(c[key], tr)

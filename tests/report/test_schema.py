@@ -13,7 +13,7 @@ MINIMAL_CLAIM = {
     "check": "events within 1 % of 715", "verdict": "holds", "reason": "the rule holds",
     "evidence": [{"run": "num", "key": "events", "value": 716}], "reproduce": "build/ftaudit simulate",
     "runs": ["num"], "errata": [], "slack": None, "weak_evidence": False, "failed_comparison": None,
-    "sensitivity": None, "rule": "abs(num.events - 715) <= 7.15", "corrected_rule": None,
+    "sensitivity": None, "rule": "abs(num.events - 715) <= 7.15", "corrected_rule": None, "not_reproducible_if": None,
     "sound_if": None, "counterexample": None, "title": "715 AETM triggers",
     "finding": "The AETM run triggers 716 times.", "severity": "headline",
     "grade": {"kind": "single-run", "text": "single run"}, "margin": None, "reading": None,

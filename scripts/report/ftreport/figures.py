@@ -676,6 +676,45 @@ def compare_figure_problems(figs, fig_dir, methods, prefix):
     return problems
 
 
+def compare_sensitivity_figures(P, summaries):
+    """Per baseline: the IAE ratio (baseline / proposed) at every feasible setting the tuned
+    protocol evaluated (the search for each objective, in its order; evaluation 1 is the
+    documented default), per example. Above 1 the proposed method tracks better."""
+    s = summaries.get(COMPARE_RUN)
+    results = (s.get("tuned") or {}).get("results") if isinstance(s, dict) else None
+    records = s.get("records", []) if isinstance(s, dict) else []
+    for b in ("rbfnn", "fts", "fteso"):
+        fid = "cmp_sens_%s" % b
+        title = "%s: IAE ratio %s / proposed at every feasible setting the tuned protocol evaluated" % (b, b)
+        if not isinstance(results, list):
+            P.missing(fid, title, None, "run %s has no tuned results" % COMPARE_RUN, [COMPARE_RUN])
+            continue
+        series, xs_all = [], []
+        for r in results:
+            if r.get("method") != b or not isinstance(r.get("evaluated"), list):
+                continue
+            ex = r.get("example")
+            p = next((q.get("iae_e1") for q in records if q.get("method") == "proposed" and q.get("example") == ex),
+                     None)
+            if not isinstance(p, (int, float)) or p <= 0:
+                continue
+            pts = [(i + 1, e["iae_e1"] / p) for i, e in enumerate(r["evaluated"])
+                   if e.get("feasible") and isinstance(e.get("iae_e1"), (int, float))]
+            if not pts:
+                continue
+            xs_all += [x for x, _ in pts]
+            wins = sum(1 for _, q in pts if q > 1.0)
+            series.append(("%s, search on %s: proposed wins at %d of %d" % (ex, r.get("objective"), wins, len(pts)),
+                           [x for x, _ in pts], [q for _, q in pts], "points"))
+        if not series:
+            P.missing(fid, title, None, "no feasible evaluation of %s in run %s" % (b, COMPARE_RUN), [COMPARE_RUN])
+            continue
+        series.append(("ratio 1 (above: the proposed method wins)", [1, max(xs_all)], [1.0, 1.0], "dashed"))
+        P.plot(fid, title, None, [COMPARE_RUN], series, xlabel="evaluation of the search (1: documented default)",
+               ylabel="IAE %s / IAE proposed (log scale)" % b, logy=True,
+               extra=("set offsets 0.5, 0.5, graph 0.08, graph 0.08", "set key below"))
+
+
 def make_all(fig_dir, files, summaries, run_results, sens_rows, reg, note):
     P = Plotter(fig_dir, note)
     pp = reg.get("paper_params", {"ka1": 0.9, "kb1": 0.9, "ka2": 6.0, "kb2": 6.0})
@@ -689,6 +728,7 @@ def make_all(fig_dir, files, summaries, run_results, sens_rows, reg, note):
     reader_figures(P, files, summaries, paper_events)
     tornado_figure(P, sens_rows, summaries, paper_value=paper_events)
     compare_figures(P, files, summaries, pp)
+    compare_sensitivity_figures(P, summaries)
     P.flush()
     for f in P.figs:
         f.pop("gp", None)

@@ -81,9 +81,9 @@ def runs_in(text):
 def _header(claim, results, errata_list):
     """The entry's fields that do not depend on the verdict."""
     entry = {k: claim.get(k) for k in ("id", "location", "quote", "check", "rule", "corrected_rule",
-                                       "sound_if", "counterexample")}
+                                       "not_reproducible_if", "sound_if", "counterexample")}
     used = []
-    for key in ("sound_if", "rule", "corrected_rule", "slack"):
+    for key in ("sound_if", "rule", "corrected_rule", "not_reproducible_if", "slack"):
         if claim.get(key):
             used += [r for r in runs_in(claim[key]) if r in results]
     used += [r for r in claim.get("reproduce_runs", []) if r in results]
@@ -164,6 +164,8 @@ def _judge_false(claim, entry, ev, rec, trace, comps):
                 reason += "; the corrected form fails too: %s" % (_cmp_text(f2) if f2 else "")
         except (rules.StageFailed, rules.Missing) as exc:
             reason += "; the corrected form could not be evaluated: %s" % exc
+    if verdict == "fails" and claim.get("not_reproducible_if"):
+        verdict, reason = _not_reproducible_if(claim, ev, trace, verdict, reason)
     if verdict == "fails" and claim.get("unspecified"):
         sens = sensitivity_reach(claim, rec.sensitivity)
         entry["sensitivity"] = sens
@@ -190,6 +192,24 @@ def _judge_false(claim, entry, ev, rec, trace, comps):
             reason += "; counterexample not available: %s" % exc
     entry["verdict"], entry["reason"] = verdict, reason
     return comps
+
+
+def _not_reproducible_if(claim, ev, trace, verdict, reason):
+    """A claim whose rule is false but whose outcome depends on what the paper leaves out (e.g.
+    a comparison the proposed method wins at the baseline's documented settings but not tuned,
+    or the reverse): `not_reproducible_if` true -> not-reproducible, its values as evidence."""
+    t2 = rules.Trace()
+    try:
+        ok, _ = ev.evaluate(claim["not_reproducible_if"], t2)
+    except (rules.StageFailed, rules.Missing) as exc:
+        return verdict, reason + "; not_reproducible_if could not be evaluated: %s" % exc
+    for item in t2.evidence:
+        if item not in trace.evidence:
+            trace.evidence.append(item)
+    if not ok:
+        return verdict, reason
+    why = claim.get("not_reproducible_reason") or claim["not_reproducible_if"]
+    return "not-reproducible", "%s; the outcome depends on what the paper does not give: %s" % (reason, why)
 
 
 def _slack(claim, entry, ev, comps, weak_slack):

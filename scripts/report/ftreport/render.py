@@ -115,6 +115,8 @@ def markdown(r) -> str:
             out.append("- Rule: `%s`" % c["rule"])
         if c.get("corrected_rule"):
             out.append("- Corrected rule: `%s`" % c["corrected_rule"])
+        if c.get("not_reproducible_if"):
+            out.append("- Not reproducible if: `%s`" % c["not_reproducible_if"])
         out.append("- Reason: %s" % c["reason"])
         out.append("- Values: %s" % _ev_text(c))
         if c.get("slack"):
@@ -262,6 +264,8 @@ def html(r, figs) -> str:
             parts.append("<li>Rule: <code>%s</code></li>" % e(c["rule"]))
         if c.get("corrected_rule"):
             parts.append("<li>Corrected rule: <code>%s</code></li>" % e(c["corrected_rule"]))
+        if c.get("not_reproducible_if"):
+            parts.append("<li>Not reproducible if: <code>%s</code></li>" % e(c["not_reproducible_if"]))
         parts.append("<li>Reason: %s</li><li>Values: %s</li>" % (e(c["reason"]), e(_ev_text(c))))
         if c.get("slack"):
             parts.append("<li>Slack: %s</li>" % e(_slack_text(c) or "n/a"))
