@@ -40,12 +40,15 @@ void validate_baseline(const Scenario& s) {
       s.control.design == Design::rbfnn ? "rbfnn" : (s.control.design == Design::fts ? "fts" : "fteso");
   FTAUDIT_THROW_UNLESS(!is_order_n(s.example), "control.design", d,
                        "fixed-time | finite-time (the baselines run the n = 2 examples numerical, robot-arm)");
-  FTAUDIT_THROW_UNLESS(s.sim.monitor != Monitor::continuous, "sim.monitor", "continuous",
-                       "sampled | fixed-step (control.design = " + d + " runs on the sampled loop)");
   if (s.control.design != Design::fteso)
     FTAUDIT_THROW_UNLESS(s.trigger.mode == TriggerMode::ttm, "trigger.mode",
                          s.trigger.mode == TriggerMode::aetm ? "aetm" : "fixed",
                          "ttm (control.design = " + d + " is time-triggered: u = u_bar at every Ts)");
+  // Continuous monitoring: rbfnn's weights make more states than the dopri5 plant solver takes.
+  if (s.sim.monitor == Monitor::continuous && s.control.design == Design::rbfnn)
+    FTAUDIT_THROW_UNLESS(s.sim.solver != Solver::dopri5, "sim.solver", "dopri5",
+                         "cvode | erk (control.design = rbfnn under continuous monitoring: its RBF weights are "
+                         "more states than dopri5's at most 5)");
   if (s.control.design == Design::fteso)
     FTAUDIT_THROW_UNLESS(s.observer.form == ObserverForm::literal, "observer.form", "implementable",
                          "literal (fteso replaces the FTDO by its own observer)");

@@ -257,7 +257,10 @@ BaselineResult simulate_baseline(const Scenario& s, bool record, const BaselineC
   const auto t0 = std::chrono::steady_clock::now();
   BaselineResult r;
   const BaselineController c = controller ? *controller : make_baseline_controller(s);
-  BaselineLoop(s, c, r, record).run();
+  if (s.sim.monitor == Monitor::continuous)
+    detail::simulate_baseline_continuous(s, c, r, record);
+  else
+    BaselineLoop(s, c, r, record).run();
   r.run.summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }

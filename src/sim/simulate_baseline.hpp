@@ -1,6 +1,7 @@
 #pragma once
 // The closed loop of a comparison baseline (control.design = rbfnn | fts | fteso,
-// docs/baselines.md) for the n = 2 examples, under sampled or fixed-step monitoring:
+// docs/baselines.md) for the n = 2 examples, under sampled or fixed-step monitoring (continuous:
+// src/sim/simulate_baseline_continuous.cpp):
 //   at t_k = k Ts:  the controller (src/sim/baseline_controller.hpp) at (t_k, x, xi): rbfnn and fts
 //                   apply u = u_bar (time-triggered), fteso computes varpi (eq. 47) and updates
 //                   u = varpi when |varpi - u| >= rho |u| + h (trigger.mode; every sample under ttm)
@@ -39,6 +40,12 @@ BaselineController make_baseline_controller(const Scenario& s);
 
 /// Runs a baseline scenario (validate() first; InvalidParameter for a design that is not a
 /// baseline). controller: the parts to run (a mutated twin), default make_baseline_controller(s).
+/// sim.monitor = continuous runs on the event machinery of src/sim/simulate_baseline_continuous.cpp.
 BaselineResult simulate_baseline(const Scenario& s, bool record = true, const BaselineController* controller = nullptr);
+
+namespace detail {
+/// Continuous monitoring (src/sim/simulate_baseline_continuous.cpp): fills out.run and out.trace.
+void simulate_baseline_continuous(const Scenario& s, const BaselineController& c, BaselineResult& out, bool record);
+}  // namespace detail
 
 }  // namespace ftaudit::sim

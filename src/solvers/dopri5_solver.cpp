@@ -17,8 +17,10 @@ std::unique_ptr<PlantSolver> make_dopri5_solver(const PlantSolverSettings& s, Od
       return std::make_unique<Dopri5<3>>(s, sys);
     case 4:
       return std::make_unique<Dopri5<4>>(s, sys);
+    case 5:  // the fteso baseline under continuous monitoring (x1, x2, z1..z3)
+      return std::make_unique<Dopri5<5>>(s, sys);
     default:
-      throw std::invalid_argument("dopri5 plant solver: n = " + std::to_string(s.n) + " (allowed: 2, 3, 4)");
+      throw std::invalid_argument("dopri5 plant solver: n = " + std::to_string(s.n) + " (allowed: 2 to 5)");
   }
 }
 

@@ -72,6 +72,33 @@ TEST(SimulateCli, InvalidSetIsRejectedNamingTheField) {
   EXPECT_THROW(run_cli({"--monitor", "weekly", "--no-files"}), ftaudit::InvalidParameter);
 }
 
+TEST(SimulateCli, BaselinesRunUnderContinuousMonitoringAndTheTimeTriggeredOnesRefuseAnEventTrigger) {
+  // fteso: the proposed trigger with its observer, events located as roots.
+  const auto j =
+      nlohmann::json::parse(run_cli({"--example", "numerical", "--monitor", "continuous", "--trigger", "aetm", "--set",
+                                     "control.design=fteso", "--set", "sim.t_end=1", "--json", "--no-files"}));
+  EXPECT_EQ(j["status"], "ok");
+  EXPECT_EQ(j["parameters"]["sim.monitor"], "continuous");
+  EXPECT_GT(j["events"].get<long>(), 10);
+  // rbfnn and fts under an event trigger: refused before any work, naming trigger.mode, under
+  // every monitor.
+  for (const char* d : {"control.design=rbfnn", "control.design=fts"})
+    for (const char* m : {"continuous", "sampled", "fixed-step"})
+      for (const char* t : {"aetm", "fixed"}) {
+        try {
+          run_cli({"--monitor", m, "--trigger", t, "--set", d, "--json", "--no-files"});
+          ADD_FAILURE() << d << " " << m << " " << t << " accepted";
+        } catch (const ftaudit::InvalidParameter& e) {
+          EXPECT_EQ(e.field(), "trigger.mode") << d << " " << m << " " << t;
+        }
+      }
+  // Time-triggered, they run continuous (an update at every Ts).
+  const auto f = nlohmann::json::parse(run_cli({"--monitor", "continuous", "--trigger", "ttm", "--set",
+                                                "control.design=fts", "--set", "sim.t_end=1", "--json", "--no-files"}));
+  EXPECT_EQ(f["status"], "ok");
+  EXPECT_EQ(f["events"], 100);
+}
+
 TEST(SimulateCli, ThreadsTwoGivesTheSameSummaryAndOtherCountsAreRejected) {
   const std::vector<std::string> base{"--example", "robot-arm", "--set", "sim.t_end=3", "--json", "--no-files"};
   auto with = [&](const char* n) {

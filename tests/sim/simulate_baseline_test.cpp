@@ -60,8 +60,21 @@ TEST(SimulateBaseline, EveryDesignRunsBothExamplesUnderBothMonitorsInsideTheBarr
 }
 
 TEST(SimulateBaseline, RefusesWhatItCannotRunNamingTheKey) {
-  EXPECT_EQ(invalid_field(baseline(Design::rbfnn, Example::numerical, Monitor::continuous)), "sim.monitor");
-  Scenario s = baseline(Design::fts, Example::numerical, Monitor::sampled);
+  // rbfnn and fts are time-triggered under every monitor: an event trigger names trigger.mode.
+  for (const Design d : {Design::rbfnn, Design::fts})
+    for (const Monitor m : {Monitor::continuous, Monitor::sampled, Monitor::fixed_step})
+      for (const TriggerMode tm : {TriggerMode::aetm, TriggerMode::fixed}) {
+        Scenario e = baseline(d, Example::numerical, m);
+        e.trigger.mode = tm;
+        EXPECT_EQ(invalid_field(e), "trigger.mode") << static_cast<int>(d) << " " << static_cast<int>(m);
+      }
+  // rbfnn's weights are more states than the dopri5 plant solver takes.
+  Scenario s = baseline(Design::rbfnn, Example::numerical, Monitor::continuous);
+  s.sim.solver = Solver::dopri5;
+  EXPECT_EQ(invalid_field(s), "sim.solver");
+  s.sim.solver = Solver::cvode;
+  EXPECT_EQ(invalid_field(s), "");
+  s = baseline(Design::fts, Example::numerical, Monitor::sampled);
   s.trigger.mode = TriggerMode::aetm;
   EXPECT_EQ(invalid_field(s), "trigger.mode");
   s = baseline(Design::rbfnn, Example::chain, Monitor::sampled);
@@ -113,4 +126,125 @@ TEST(SimulateBaseline, FtesoUsesTheProposedLawsAndTriggerWithItsObserversEstimat
     const VirtualLaw::Eval E = L.eval(T.t[k], T.x1[k], T.x2[k], T.dhat[k]);
     EXPECT_NEAR(T.u[k], trig.varpi(E.e2, E.ubar, s.trigger.rho), 1e-9 * (1.0 + std::fabs(T.u[k]))) << T.t[k];
   }
+}
+
+namespace {
+Scenario short_run(Design d, Monitor m, double Ts, double t_end) {
+  Scenario s = baseline(d, Example::numerical, m);
+  s.sim.Ts = Ts;
+  s.sim.output_dt = Ts;
+  s.sim.t_end = t_end;
+  if (d == Design::rbfnn) s.baseline.nn_tau = std::max(s.baseline.nn_tau, Ts);
+  return s;
+}
+}  // namespace
+
+TEST(SimulateBaseline, FtesoUnderContinuousMonitoringAgreesWithSampledMonitoringAtAFineTs) {
+  // The proposed trigger with the FTESO; events are roots of the event condition located on
+  // the solver's interpolant. Against the sampled loop at Ts = 1e-4 (the condition checked every
+  // Ts): the same tracking (e1 on the grid, band time, effort, observer settling), and at least
+  // as many events (continuous monitoring catches every crossing; the sampled count grows
+  // towards it as Ts shrinks). The proposed design's own continuous run (src/sim/simulate.cpp)
+  // triggers as often: the same laws, trigger and event machinery, another observer.
+  Scenario p = default_scenario(Example::numerical);
+  p.sim.monitor = Monitor::continuous;
+  p.sim.t_end = 1.0;
+  p.sim.Ts = p.sim.output_dt = 1e-3;
+  const RunResult proposed = simulate(p);
+  ASSERT_EQ(proposed.summary.status, RunStatus::ok);
+  const BaselineResult fine = simulate_baseline(short_run(Design::fteso, Monitor::sampled, 1e-4, 1.0));
+  const BaselineResult coarse = simulate_baseline(short_run(Design::fteso, Monitor::sampled, 1e-3, 1.0));
+  ASSERT_EQ(fine.run.summary.status, RunStatus::ok) << fine.run.summary.message;
+  for (const Solver sv : {Solver::dopri5, Solver::cvode}) {
+    SCOPED_TRACE(sv == Solver::dopri5 ? "dopri5" : "cvode");
+    Scenario c = short_run(Design::fteso, Monitor::continuous, 1e-3, 1.0);
+    c.sim.solver = sv;
+    const BaselineResult rc = simulate_baseline(c);
+    const Summary& C = rc.run.summary;
+    ASSERT_EQ(C.status, RunStatus::ok) << C.message;
+    EXPECT_EQ(C.plant_solver, sv == Solver::dopri5 ? "dopri5" : "cvode-adams");
+    const Trajectory& T = rc.run.trajectory;
+    ASSERT_EQ(T.t.size(), 1001U);
+    // Events are roots, not grid instants: most event times are not multiples of Ts.
+    long off_grid = 0;
+    for (const Event& e : rc.run.events) off_grid += std::fabs(e.t / 1e-3 - std::round(e.t / 1e-3)) > 1e-6;
+    EXPECT_GT(off_grid, static_cast<long>(rc.run.events.size()) / 2);
+    ASSERT_TRUE(C.min_inter_event_s.has_value());
+    EXPECT_GT(*C.min_inter_event_s, 0.0);
+    // The tracking of the sampled loop at the fine Ts.
+    const Trajectory& S = fine.run.trajectory;
+    double err = 0.0;
+    for (std::size_t k = 0; k < T.t.size(); ++k) {
+      ASSERT_NEAR(S.t[10 * k], T.t[k], 1e-12);
+      err = std::max(err, std::fabs(S.e1[10 * k] - T.e1[k]));
+    }
+    EXPECT_LT(err, 2e-3);
+    ASSERT_TRUE(C.band_1pct_s && fine.run.summary.band_1pct_s);
+    EXPECT_NEAR(*C.band_1pct_s, *fine.run.summary.band_1pct_s, 0.02);
+    EXPECT_NEAR(C.max_abs_u, fine.run.summary.max_abs_u, 0.01 * fine.run.summary.max_abs_u);
+    ASSERT_TRUE(C.observer_settling_s && fine.run.summary.observer_settling_s);
+    EXPECT_NEAR(*C.observer_settling_s, *fine.run.summary.observer_settling_s, 0.02);
+    EXPECT_GE(C.events, fine.run.summary.events);
+    EXPECT_GE(fine.run.summary.events, coarse.run.summary.events);
+    EXPECT_LT(std::labs(C.events - proposed.summary.events), proposed.summary.events / 10);
+  }
+}
+
+TEST(SimulateBaseline, EveryDesignRunsUnderContinuousMonitoringInsideTheBarriers) {
+  for (const Design d : {Design::rbfnn, Design::fts, Design::fteso}) {
+    Scenario s = baseline(d, Example::numerical, Monitor::continuous);
+    s.sim.t_end = 5.0;
+    const BaselineResult r = simulate_baseline(s);
+    const Summary& S = r.run.summary;
+    SCOPED_TRACE(static_cast<int>(d));
+    ASSERT_EQ(S.status, RunStatus::ok) << S.message;
+    EXPECT_TRUE(S.constraints_ok);
+    EXPECT_GT(S.margin_e1, 0.0);
+    EXPECT_EQ(r.run.trajectory.t.size(), 501U);
+    EXPECT_EQ(r.run.trajectory.u.size(), 501U);
+    EXPECT_TRUE(S.band_5pct_s.has_value());
+    if (d != Design::fteso) {
+      EXPECT_EQ(S.events, 500);  // time-triggered: an update at every k Ts but the last
+    } else {
+      EXPECT_LT(S.events, 500);
+      EXPECT_GT(S.events, 10);
+      EXPECT_TRUE(S.observer_settling_s.has_value());
+    }
+    // Time-triggered: the sampled loop's result, to the integrators' tolerance over the
+    // transient (in the chattering that follows, sig^v amplifies rounding-level differences).
+    if (d == Design::fts) {
+      Scenario q = s;
+      q.sim.monitor = Monitor::sampled;
+      const BaselineResult rq = simulate_baseline(q);
+      const Trajectory &A = r.run.trajectory, &B = rq.run.trajectory;
+      double err = 0.0, ia = 0.0, ib = 0.0;
+      for (std::size_t k = 0; k < A.t.size(); ++k) {
+        if (A.t[k] <= 0.5) err = std::max(err, std::fabs(A.e1[k] - B.e1[k]));
+        ia += std::fabs(A.e1[k]), ib += std::fabs(B.e1[k]);
+      }
+      EXPECT_LT(err, 1e-6);
+      EXPECT_NEAR(ia, ib, 1e-3 * ib);
+    }
+  }
+}
+
+TEST(SimulateBaseline, ContinuousMonitoringStopsAtTheBarrierRootBetweenGridPoints) {
+  // Weak gains and a coarse grid: e2 reaches its barrier between grid points. Continuous
+  // monitoring locates the crossing as a root of the margin (no later than the sampled loop,
+  // which sees it at the end of an accepted step); neither waits for the next grid point.
+  Scenario s = baseline(Design::fts, Example::numerical, Monitor::continuous);
+  s.control.k11 = s.control.k21 = 0.5;
+  s.sim.Ts = s.sim.output_dt = 0.2;
+  const Summary C = simulate_baseline(s).run.summary;
+  s.sim.monitor = Monitor::sampled;
+  const Summary S = simulate_baseline(s).run.summary;
+  for (const Summary* x : {&C, &S}) {
+    EXPECT_EQ(x->status, RunStatus::non_finite);
+    EXPECT_FALSE(x->constraints_ok);
+    EXPECT_NE(x->message.find("e2 reached the barrier"), std::string::npos) << x->message;
+    EXPECT_GT(x->fail_t, 0.2);
+    EXPECT_LT(x->fail_t, 0.4);
+  }
+  EXPECT_NE(C.message.find("between grid points"), std::string::npos) << C.message;
+  EXPECT_LE(C.fail_t, S.fail_t);
 }

@@ -1,0 +1,338 @@
+// Continuous monitoring of a comparison baseline (sim.monitor = continuous; docs/baselines.md),
+// with the event machinery of the proposed loop's adaptive driver (src/sim/adaptive_driver.cpp):
+// one plant solver (src/solvers/plant_solver.hpp) integrates the plant and the controller's
+// states xi under the held u, with the barrier margins as root functions (direction down) and,
+// for fteso under an event trigger (trigger.mode = aetm | fixed), the event condition of
+// eqs. 47-49 (Trigger::decide, the proposed loop's; direction up) and, under the AETM, the
+// switching functions of its thresholds (Trigger::switches). A root of the condition is an
+// event: u = varpi there, and the solver restarts. Time-triggered (trigger.mode = ttm, the only
+// mode of rbfnn and fts): u = u_bar (fteso: varpi) at every k Ts, as the proposed loop does
+// under continuous monitoring with ttm. The metrics and the trajectory are taken at the grid
+// k Ts from the solver's interpolant (the sampled loop takes them at its samples).
+// Solver: sim.solver = dopri5 (Boost.Odeint, roots by TOMS 748 on its interpolant; at most 5
+// states: fts, fteso), cvode (CVODE Adams with fixed-point iteration: any number of states) or
+// erk (ARKODE Dormand-Prince).
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <cvode/cvode.h>
+
+#include "src/control/trigger.hpp"
+#include "src/core/stats.hpp"
+#include "src/scenario/components.hpp"
+#include "src/sim/control_updates.hpp"
+#include "src/sim/simulate_baseline.hpp"
+#include "src/solvers/plant_solver.hpp"
+#include "src/solvers/sundials_codes.hpp"
+#include "src/solvers/sundials_context.hpp"
+
+namespace ftaudit::sim::detail {
+namespace {
+
+/// The baseline's closed loop as the plant solver sees it: y = (x1, x2, xi...), u held.
+class BaselineSystem final : public OdeSystem {
+ public:
+  BaselineSystem(const Plant& truth, const BaselineController& c, const Trigger& trig, std::size_t nroots,
+                 bool switches)
+      : truth_(truth), c_(c), trig_(trig), nroots_(nroots), switches_(switches), n_(2 + c.states()) {}
+  void rhs(double t, const double* y, double* yd) override {
+    ++rhs_evals;
+    const double x1 = y[0], x2 = y[1];
+    yd[0] = truth_.f1(x1) + truth_.g1(x1) * x2;
+    yd[1] = truth_.f2(x1, x2) + truth_.g2(x1, x2) * u + truth_.d(t);
+    if (n_ > 2) c_.eval(t, x1, x2, y + 2, u, yd + 2);
+  }
+  bool roots(double t, const double* y, double* g) override {
+    ++root_evals;
+    const BaselineController::Eval E = c_.eval(t, y[0], y[1], y + 2, u, nullptr);
+    g[0] = E.margin1;
+    g[1] = E.margin2;
+    if (nroots_ == 3) {
+      const double cond = trig_.decide(E.e2, E.e2_dot, E.ubar, u).cond;
+      g[2] = std::isnan(cond) ? 1.0 : cond;  // a non-finite condition fires (the proposed loop's rule)
+    }
+    if (switches_) {
+      const auto w = trig_.switches(E.e2, E.e2_dot);
+      std::copy(w.begin(), w.end(), g + nroots_);
+    }
+    return true;
+  }
+  /// Forward differences (the solvers used here, Adams with fixed-point iteration and the
+  /// explicit Runge-Kutta pairs, do not call it).
+  void jacobian(double t, const double* y, double* J) override {
+    std::vector<double> yp(y, y + n_), f0(n_), f1(n_);
+    rhs(t, y, f0.data());
+    for (std::size_t j = 0; j < n_; ++j) {
+      const double h = 1e-7 * std::max(1.0, std::fabs(y[j]));
+      yp[j] = y[j] + h;
+      rhs(t, yp.data(), f1.data());
+      yp[j] = y[j];
+      for (std::size_t i = 0; i < n_; ++i) J[j * n_ + i] = (f1[i] - f0[i]) / h;
+    }
+  }
+  double u = 0.0;
+  long rhs_evals = 0, root_evals = 0;
+
+ private:
+  const Plant& truth_;
+  const BaselineController& c_;
+  const Trigger& trig_;
+  std::size_t nroots_;
+  bool switches_;
+  std::size_t n_;
+};
+
+PlantSolverKind solver_of(const Scenario& s) {
+  if (s.sim.solver == Solver::dopri5) return PlantSolverKind::dopri5;
+  if (s.sim.solver == Solver::erk) return PlantSolverKind::erk;
+  return PlantSolverKind::cvode_adams;
+}
+
+class ContinuousBaseline {
+ public:
+  ContinuousBaseline(const Scenario& s, const BaselineController& c, BaselineResult& out, bool record)
+      : s_(s),
+        c_(c),
+        out_(out),
+        record_(record),
+        truth_(true_plant(s)),
+        trig_{s.trigger, s.control.r},
+        event_(!c.time_triggered() && s.trigger.mode != TriggerMode::ttm),
+        sys_(truth_, c_, trig_, event_ ? 3 : 2, event_ && s.trigger.mode == TriggerMode::aetm),
+        updates_(s.sim, record ? &out.run.events : nullptr) {}
+  void run();
+
+ private:
+  /// varpi at (t, y) under the held u: u_bar for rbfnn and fts, eq. 47 for fteso.
+  double varpi_at(double t, const double* y) const {
+    const BaselineController::Eval E = c_.eval(t, y[0], y[1], y + 2, sys_.u, nullptr);
+    return c_.time_triggered() ? E.ubar : trig_.decide(E.e2, E.e2_dot, E.ubar, sys_.u).varpi;
+  }
+  bool observe(double t, const double* y);
+  bool fire(double t, const double* y);
+  bool solver_ok(int flag, const char* what, double t, const double* y);
+  void fail(RunStatus st, const std::string& msg, double t, const double* y);
+  void finish(const std::string& solver, long steps);
+
+  const Scenario& s_;
+  const BaselineController& c_;
+  BaselineResult& out_;
+  bool record_;
+  Plant truth_;
+  Trigger trig_;
+  bool event_;  // fteso under an event trigger: events are roots of the condition
+  BaselineSystem sys_;
+  ControlUpdates updates_;
+  std::unique_ptr<PlantSolver> solver_;
+  struct Samples {  // at the grid points
+    std::vector<double> t, abs_e1, abs_dtilde;
+    double max_xd = 0.0, max_d = 0.0;
+  } pts_;
+  long restarts_ = 0;
+  bool failed_ = false;
+};
+
+void ContinuousBaseline::fail(RunStatus st, const std::string& msg, double t, const double* y) {
+  if (failed_) return;
+  failed_ = true;
+  Summary& S = out_.run.summary;
+  S.status = st;
+  S.message = msg;
+  S.fail_t = t;
+  S.fail_state.assign(y, y + 2);
+}
+
+bool ContinuousBaseline::solver_ok(int flag, const char* what, double t, const double* y) {
+  if (cvode_ok(flag)) return true;
+  const std::string& m = solver_->message();
+  fail(RunStatus::solver_failure,
+       std::string(what) + " returned " + solver_->code_name(flag) + (m.empty() ? "" : " (" + m + ")"), t, y);
+  out_.run.summary.cvode_code = flag;
+  out_.run.summary.cvode_code_name = solver_->code_name(flag);
+  return false;
+}
+
+/// The grid point t: the metrics, the trace and (record) the trajectory but u, which the caller
+/// pushes after any update at t.
+bool ContinuousBaseline::observe(double t, const double* y) {
+  Summary& S = out_.run.summary;
+  for (std::size_t i = 0; i < 2 + c_.states(); ++i)
+    if (!std::isfinite(y[i])) {
+      fail(RunStatus::non_finite, "non-finite state", t, y);
+      return false;
+    }
+  const double d = truth_.d(t);
+  const BaselineController::Eval E = c_.eval(t, y[0], y[1], y + 2, sys_.u, nullptr);
+  const bool first = pts_.t.empty();
+  for (int i = 0; i < 2; ++i) {
+    const double m = i == 0 ? E.margin1 : E.margin2, e = i == 0 ? E.e1 : E.e2;
+    double& margin = i == 0 ? S.margin_e1 : S.margin_e2;
+    if (first || m < margin) margin = m, (i == 0 ? S.t_margin_e1 : S.t_margin_e2) = t;
+    double& mx = i == 0 ? S.max_abs_e1 : S.max_abs_e2;
+    mx = std::max(mx, std::fabs(e));
+    if (!(m > 0.0)) {
+      S.constraints_ok = false;
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "e%d reached the barrier (e%d = %.17g) at a grid point", i + 1, i + 1, e);
+      fail(RunStatus::non_finite, buf, t, y);
+      return false;
+    }
+  }
+  const double varpi = varpi_at(t, y);
+  if (!std::isfinite(varpi) || !std::isfinite(E.ubar)) {
+    fail(RunStatus::non_finite, "non-finite control (u_bar = " + std::to_string(E.ubar) + ")", t, y);
+    return false;
+  }
+  S.max_abs_varpi = std::max(S.max_abs_varpi, std::fabs(varpi));
+  pts_.t.push_back(t);
+  pts_.abs_e1.push_back(std::fabs(E.e1));
+  pts_.abs_dtilde.push_back(std::fabs(d - E.dhat));
+  pts_.max_xd = std::max(pts_.max_xd, std::fabs(E.xd));
+  pts_.max_d = std::max(pts_.max_d, std::fabs(d));
+  BaselineTrace& tr = out_.trace;
+  tr.t.push_back(t);
+  tr.V.push_back(E.V);
+  if (c_.design == Design::rbfnn) {
+    const std::size_t n1 = c_.nn.net1.size(), n2 = c_.nn.net2.size();
+    double w1 = 0.0, w2 = 0.0;
+    for (std::size_t j = 0; j < n1; ++j) w1 += y[3 + j] * y[3 + j];
+    for (std::size_t j = 0; j < n2; ++j) w2 += y[3 + n1 + j] * y[3 + n1 + j];
+    tr.norm_W1.push_back(std::sqrt(w1));
+    tr.norm_W2.push_back(std::sqrt(w2));
+    tr.bound_W1.push_back(E.norm_S1 * std::fabs(E.s1) / s_.baseline.nn_sigma);
+    tr.bound_W2.push_back(E.norm_S2 * std::fabs(E.s2) / s_.baseline.nn_sigma);
+  }
+  if (record_) {
+    Trajectory& T = out_.run.trajectory;
+    T.t.push_back(t), T.x1.push_back(y[0]), T.x2.push_back(y[1]), T.xd.push_back(E.xd);
+    T.e1.push_back(E.e1), T.e2.push_back(E.e2), T.d.push_back(d), T.dhat.push_back(E.dhat);
+    T.varpi.push_back(varpi), T.V.push_back(E.V);
+  }
+  return true;
+}
+
+/// A control update at t: u = varpi (counted, guarded against Zeno behaviour).
+bool ContinuousBaseline::fire(double t, const double* y) {
+  const double v = varpi_at(t, y);
+  if (!std::isfinite(v)) {
+    fail(RunStatus::non_finite, "non-finite control at an update", t, y);
+    return false;
+  }
+  sys_.u = v;
+  if (const auto stop = updates_.add(t, v)) {
+    fail(RunStatus::zeno_guard, *stop, t, y);
+    return false;
+  }
+  return true;
+}
+
+void ContinuousBaseline::run() {
+  const std::size_t n = 2 + c_.states();
+  std::vector<double> y(n, 0.0), yq(n, 0.0);
+  y[0] = s_.init.x1;
+  y[1] = s_.init.x2;
+  c_.init(s_.init.x1, s_.init.x2, s_.init.dhat, y.data() + 2);
+  const double Ts = s_.sim.Ts, t_end = s_.sim.t_end;
+  const long N = static_cast<long>(std::floor(t_end / Ts * (1 + 1e-12) + 1e-9));
+  PlantSolverSettings ps;
+  ps.kind = solver_of(s_);
+  ps.n = static_cast<int>(n);
+  ps.root_directions = {-1, -1};
+  if (event_) ps.root_directions.push_back(+1);
+  ps.switches = event_ && s_.trigger.mode == TriggerMode::aetm ? Trigger::kSwitches : 0;
+  ps.rtol = s_.sim.rtol;
+  ps.atol = s_.sim.atol;
+  ps.max_steps = s_.sim.max_steps;
+  SundialsContext ctx;
+  auto done = [&] { finish(to_string(ps.kind), solver_ ? solver_->steps() : 0); };
+  if (!ctx.ok()) {
+    fail(RunStatus::solver_failure, "SUNContext_Create failed", 0.0, y.data());
+    return done();
+  }
+  // t = 0: the first update, then the grid point (u after the update, as the sampled loop).
+  if (!fire(0.0, y.data()) || !observe(0.0, y.data())) return done();
+  if (record_) out_.run.trajectory.u.push_back(sys_.u);
+  solver_ = make_plant_solver(ps, sys_, ctx.get());
+  if (!solver_ok(solver_->init(0.0, y.data()), "solver init", 0.0, y.data())) return done();
+  long k = 1;
+  double tr = 0.0;
+  while (k <= N) {
+    const int flag = solver_->step(t_end, tr);
+    double* ys = solver_->y();
+    if (!solver_ok(flag, "step", tr, ys)) return done();
+    // The grid points inside the step, in time order, before a root found in it.
+    bool restarted = false;
+    while (k <= N && static_cast<double>(k) * Ts <= tr) {
+      const double tq = static_cast<double>(k) * Ts;
+      if (!solver_ok(solver_->dense(tq, yq.data()), "dense output", tq, ys)) return done();
+      if (!observe(tq, yq.data())) return done();
+      const bool update = !event_ && k < N;  // time-triggered: an update at every k Ts
+      if (update && !fire(tq, yq.data())) return done();
+      if (record_) out_.run.trajectory.u.push_back(sys_.u);
+      ++k;
+      if (update) {
+        ++restarts_;
+        if (!solver_ok(solver_->restart(tq, yq.data()), "restart", tq, yq.data())) return done();
+        restarted = true;
+        break;
+      }
+    }
+    if (restarted || k > N || flag != CV_ROOT_RETURN) continue;
+    int found[3] = {0, 0, 0};
+    if (!solver_ok(solver_->root_info(found), "root_info", tr, ys)) return done();
+    if (found[0] || found[1]) {
+      out_.run.summary.constraints_ok = false;
+      const BaselineController::Eval E = c_.eval(tr, ys[0], ys[1], ys + 2, sys_.u, nullptr);
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "e%d reached the barrier (e%d = %.17g) between grid points", found[0] ? 1 : 2,
+                    found[0] ? 1 : 2, found[0] ? E.e1 : E.e2);
+      fail(RunStatus::non_finite, buf, tr, ys);
+      return done();
+    }
+    std::copy(ys, ys + n, y.begin());
+    if (!fire(tr, y.data())) return done();
+    ++restarts_;
+    if (!solver_ok(solver_->restart(tr, y.data()), "restart", tr, y.data())) return done();
+  }
+  done();
+}
+
+void ContinuousBaseline::finish(const std::string& solver, long steps) {
+  Summary& S = out_.run.summary;
+  updates_.write_to(S);
+  S.t_final = pts_.t.empty() ? 0.0 : pts_.t.back();
+  S.max_abs_xd = pts_.max_xd;
+  S.max_abs_d = pts_.max_d;
+  S.steps = steps;
+  S.rhs_evals = sys_.rhs_evals;
+  S.root_evals = sys_.root_evals;
+  S.restarts = restarts_;
+  S.plant_solver = solver;
+  S.trig_math = "libm";
+  // No counterpart in the baselines' designs (eqs. 33, 56, 57 are the proposed laws').
+  S.worst_eq57_residual = S.worst_eq33_residual = S.worst_eq56_residual = std::nan("");
+  S.max_abs_varpi_dot = std::nan("");
+  if (S.status == RunStatus::ok) {
+    S.settling_time_e1_s = enter_and_stay(pts_.t, pts_.abs_e1, s_.sim.settle_band * pts_.max_xd);
+    S.band_5pct_s = enter_and_stay(pts_.t, pts_.abs_e1, 0.05 * pts_.max_xd);
+    S.band_1pct_s = enter_and_stay(pts_.t, pts_.abs_e1, 0.01 * pts_.max_xd);
+    S.band_05pct_s = enter_and_stay(pts_.t, pts_.abs_e1, 0.005 * pts_.max_xd);
+    if (c_.design != Design::fts && c_.design != Design::rbfnn)
+      S.observer_settling_s = enter_and_stay(pts_.t, pts_.abs_dtilde, s_.sim.observer_band * pts_.max_d);
+  } else {
+    S.saving_percent = std::nan("");
+  }
+}
+
+}  // namespace
+
+void simulate_baseline_continuous(const Scenario& s, const BaselineController& c, BaselineResult& out, bool record) {
+  ContinuousBaseline(s, c, out, record).run();
+}
+
+}  // namespace ftaudit::sim::detail
