@@ -1,7 +1,7 @@
 // `ftaudit compare`: the comparison of Section 4.1 (src/sim/compare.hpp, montecarlo/compare_tuned.hpp,
 // montecarlo/compare_sweep.hpp, docs/baselines.md).
 //   ftaudit compare [--example numerical|robot-arm|both] [--methods proposed,rbfnn,fts,fteso]
-//                   [--protocol documented|tuned|sweep] [--monitor sampled|fixed-step] [--n N]
+//                   [--protocol documented|tuned|sweep] [--monitor continuous|sampled|fixed-step] [--n N]
 //                   [--budget N] [--seed S] [--algorithm A] [--objective iae_e1|band_1pct_s|both]
 //                   [--out DIR] [--force] [--json]
 // Every argument is checked before any run (exit 2 naming the option, the value as typed and
@@ -64,12 +64,14 @@ Plan check(const CompareOptions& o) {
   Plan p;
   if (o.protocol != "documented" && o.protocol != "tuned" && o.protocol != "sweep")
     throw InvalidParameter("--protocol", o.protocol, "documented | tuned | sweep");
-  if (o.monitor == "sampled")
+  if (o.monitor == "continuous")
+    p.monitor = Monitor::continuous;
+  else if (o.monitor == "sampled")
     p.monitor = Monitor::sampled;
   else if (o.monitor == "fixed-step")
     p.monitor = Monitor::fixed_step;
   else
-    throw InvalidParameter("--monitor", o.monitor, "sampled | fixed-step (the baselines' loop)");
+    throw InvalidParameter("--monitor", o.monitor, "continuous | sampled | fixed-step");
   if (o.example == "both")
     p.examples = {Example::numerical, Example::robot_arm};
   else if (o.example == "numerical" || o.example == "robot-arm")
@@ -235,7 +237,7 @@ void register_compare_cli(CLI::App& app) {
                   "documented (every method at its documented defaults) | tuned (also each baseline tuned at the "
                   "proposed method's effort) | sweep (also the tuned gains over initial states)")
       ->capture_default_str();
-  sub->add_option("--monitor", o->monitor, "sampled | fixed-step")->capture_default_str();
+  sub->add_option("--monitor", o->monitor, "continuous | sampled | fixed-step")->capture_default_str();
   sub->add_option("--budget", o->tune.budget, "tuned: evaluations per baseline and objective, 2..10000")
       ->capture_default_str();
   sub->add_option("--seed", o->tune.seed, "tuned: NLopt's seed (stochastic algorithms)")->capture_default_str();

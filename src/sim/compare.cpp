@@ -13,7 +13,7 @@ namespace {
 constexpr CompareField kCompareFields[] = {
     {{"method", "", "proposed | proposed-ttm | rbfnn | fts | fteso", Aggregation::value}, &CompareRecord::method},
     {{"example", "", "the scenario's example", Aggregation::value}, &CompareRecord::example},
-    {{"monitor", "", "sampled | fixed-step", Aggregation::value}, &CompareRecord::monitor},
+    {{"monitor", "", "continuous | sampled | fixed-step", Aggregation::value}, &CompareRecord::monitor},
     {{"trigger", "", "aetm | fixed | ttm: how u was updated", Aggregation::value}, &CompareRecord::trigger},
     {{"status", "", "outcome of the run", Aggregation::value}, &CompareRecord::status},
     {{"message", "", "failure message (empty when ok)", Aggregation::value}, &CompareRecord::message},

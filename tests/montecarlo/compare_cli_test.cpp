@@ -56,7 +56,7 @@ TEST(CompareCli, RefusesBadInputBeforeAnyWorkNamingTheOption) {
   EXPECT_EQ(refused_field({"--methods", "proposed,nn", "--out", d.string()}), "--methods");
   EXPECT_EQ(refused_field({"--methods", "fts,fts", "--out", d.string()}), "--methods");
   EXPECT_EQ(refused_field({"--example", "chain", "--out", d.string()}), "--example");
-  EXPECT_EQ(refused_field({"--monitor", "continuous", "--out", d.string()}), "--monitor");
+  EXPECT_EQ(refused_field({"--monitor", "weekly", "--out", d.string()}), "--monitor");
   EXPECT_FALSE(fs::exists(d));  // refused before the output directory was taken
 }
 
@@ -81,6 +81,37 @@ TEST(CompareCli, DocumentedProtocolWritesRecordsReplaysAndComparisons) {
   // The record of a method equals the record of its replayed run.
   const CompareRun again = run_documented("fts", Example::numerical, Monitor::sampled);
   EXPECT_EQ(to_json(again.record), j["records"][2]);
+  fs::remove_all(d);
+}
+
+TEST(CompareCli, DocumentedProtocolUnderContinuousMonitoring) {
+  // Every method under continuous monitoring: the proposed design and fteso with events located
+  // as roots of the event condition, rbfnn and fts time-triggered; the trigger mode and the
+  // monitor are part of each record.
+  const fs::path d = fs::temp_directory_path() / ("ftaudit_compare_cont_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  const auto j = nlohmann::json::parse(run_compare({"--example", "numerical", "--methods", "proposed,rbfnn,fts,fteso",
+                                                    "--monitor", "continuous", "--out", d.string(), "--json"}));
+  EXPECT_EQ(j["monitor"], "continuous");
+  ASSERT_EQ(j["records"].size(), 4U);
+  for (const auto& r : j["records"]) {
+    EXPECT_EQ(r["status"], "ok") << r["method"];
+    EXPECT_EQ(r["monitor"], "continuous");
+  }
+  const auto& p = j["records"][0];
+  const auto& fteso = j["records"][3];
+  EXPECT_EQ(p["trigger"], "aetm");
+  EXPECT_EQ(j["records"][1]["trigger"], "ttm");
+  EXPECT_EQ(j["records"][1]["updates"], 2000);
+  EXPECT_EQ(fteso["trigger"], "aetm");
+  // The same laws and trigger with another observer: about as many events, the same band time.
+  EXPECT_LT(std::labs(fteso["updates"].get<long>() - p["updates"].get<long>()), p["updates"].get<long>() / 10);
+  EXPECT_NEAR(fteso["band_1pct_s"].get<double>(), p["band_1pct_s"].get<double>(), 0.02);
+  EXPECT_EQ(j["replay"]["numerical_fteso"],
+            "ftaudit simulate --example numerical --monitor continuous --trigger aetm --set control.design=fteso "
+            "--json");
+  // The record of a method equals the record of its replayed run.
+  EXPECT_EQ(to_json(run_documented("fteso", Example::numerical, Monitor::continuous).record), fteso);
   fs::remove_all(d);
 }
 
