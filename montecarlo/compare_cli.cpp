@@ -1,7 +1,7 @@
 // `ftaudit compare`: the comparison of Section 4.1 (src/sim/compare.hpp, montecarlo/compare_tuned.hpp,
 // montecarlo/compare_sweep.hpp, docs/baselines.md).
 //   ftaudit compare [--example numerical|robot-arm|both] [--methods proposed,rbfnn,fts,fteso]
-//                   [--protocol documented|tuned|sweep] [--monitor sampled|fixed-step] [--n N]
+//                   [--protocol documented|tuned|sweep] [--monitor continuous|sampled|fixed-step] [--n N]
 //                   [--budget N] [--seed S] [--algorithm A] [--objective iae_e1|band_1pct_s|both]
 //                   [--out DIR] [--force] [--json]
 // Every argument is checked before any run (exit 2 naming the option, the value as typed and
@@ -11,7 +11,8 @@
 //     of each run, each baseline's comparison with the proposed method, and
 //     summary.<example>.<baseline> the verdicts by name;
 //   tuned: also each baseline's gains tuned at the proposed method's effort, per objective
-//     ("tuned"; summary ... .tuned_<objective>.proposed_wins, .ratio);
+//     ("tuned", with every evaluation of the search; summary ... .tuned_<objective>.proposed_wins,
+//     .ratio, .evaluated, and .tuned_wins, .settings_disagree against .documented_wins);
 //   sweep: also the gains tuned for the first objective over a Sobol sweep of initial states,
 //     with win rates and Wilson intervals ("sweep"; summary ... .sweep).
 // A run that fails is a record (its status), not an error of the command.
@@ -63,12 +64,14 @@ Plan check(const CompareOptions& o) {
   Plan p;
   if (o.protocol != "documented" && o.protocol != "tuned" && o.protocol != "sweep")
     throw InvalidParameter("--protocol", o.protocol, "documented | tuned | sweep");
-  if (o.monitor == "sampled")
+  if (o.monitor == "continuous")
+    p.monitor = Monitor::continuous;
+  else if (o.monitor == "sampled")
     p.monitor = Monitor::sampled;
   else if (o.monitor == "fixed-step")
     p.monitor = Monitor::fixed_step;
   else
-    throw InvalidParameter("--monitor", o.monitor, "sampled | fixed-step (the baselines' loop)");
+    throw InvalidParameter("--monitor", o.monitor, "continuous | sampled | fixed-step");
   if (o.example == "both")
     p.examples = {Example::numerical, Example::robot_arm};
   else if (o.example == "numerical" || o.example == "robot-arm")
@@ -153,9 +156,14 @@ void run(const CompareOptions& o) {
       if (b.method == "proposed") continue;
       pairs.push_back(sim::compare_pair(*p, b));
       const auto& c = pairs.back();
+      const bool iae = c["metrics"]["iae_e1"]["winner"] == "proposed";
+      const bool band = c["metrics"]["band_1pct_s"]["winner"] == "proposed";
       summary[exkey][b.method] = {{"documented_proposed_wins", c["proposed_wins"]},
                                   {"documented_baseline_wins", c["baseline_wins"]},
-                                  {"documented_proposed_wins_every_metric", c["proposed_wins_every_metric"]}};
+                                  {"documented_proposed_wins_every_metric", c["proposed_wins_every_metric"]},
+                                  {"documented_iae_e1_proposed_wins", iae},
+                                  {"documented_band_1pct_s_proposed_wins", band},
+                                  {"documented_wins", iae && band}};
     }
     if (o.protocol == "documented") continue;
     // The sweep runs each baseline at the gains tuned for the first objective.
@@ -169,7 +177,14 @@ void run(const CompareOptions& o) {
         tuned.push_back(to_json(t, *p, ex, plan.monitor));
         summary[exkey][me]["tuned_" + obj] = {{"proposed_wins", tuned.back()["proposed_wins"]},
                                               {"ratio", tuned.back()["ratio"]},
-                                              {"feasible", tuned.back()["feasible"]}};
+                                              {"feasible", tuned.back()["feasible"]},
+                                              {"evaluated", tuned.back()["evaluated_summary"]}};
+        // tuned_wins: the proposed method wins every tuned objective; settings_disagree: it wins
+        // at the documented defaults but not tuned, or the reverse (the verdict not-reproducible).
+        auto& sb = summary[exkey][me];
+        sb["tuned_wins"] = (obj == plan.objectives.front() || sb["tuned_wins"].get<bool>()) &&
+                           tuned.back()["proposed_wins"].get<bool>();
+        sb["settings_disagree"] = sb["documented_wins"].get<bool>() != sb["tuned_wins"].get<bool>();
         if (obj == plan.objectives.front()) sweep_gains.emplace_back(me, t.gains);
         if (!o.json)
           std::cout << "tuned " << sim::to_string(ex) << " " << me << " (" << obj << "): " << tuned.back()["baseline"]
@@ -222,7 +237,7 @@ void register_compare_cli(CLI::App& app) {
                   "documented (every method at its documented defaults) | tuned (also each baseline tuned at the "
                   "proposed method's effort) | sweep (also the tuned gains over initial states)")
       ->capture_default_str();
-  sub->add_option("--monitor", o->monitor, "sampled | fixed-step")->capture_default_str();
+  sub->add_option("--monitor", o->monitor, "continuous | sampled | fixed-step")->capture_default_str();
   sub->add_option("--budget", o->tune.budget, "tuned: evaluations per baseline and objective, 2..10000")
       ->capture_default_str();
   sub->add_option("--seed", o->tune.seed, "tuned: NLopt's seed (stochastic algorithms)")->capture_default_str();

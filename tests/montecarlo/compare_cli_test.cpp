@@ -44,7 +44,7 @@ TEST(CompareCli, RefusesBadInputBeforeAnyWorkNamingTheOption) {
   EXPECT_EQ(refused_field({"--methods", "proposed,nn", "--out", d.string()}), "--methods");
   EXPECT_EQ(refused_field({"--methods", "fts,fts", "--out", d.string()}), "--methods");
   EXPECT_EQ(refused_field({"--example", "chain", "--out", d.string()}), "--example");
-  EXPECT_EQ(refused_field({"--monitor", "continuous", "--out", d.string()}), "--monitor");
+  EXPECT_EQ(refused_field({"--monitor", "weekly", "--out", d.string()}), "--monitor");
   EXPECT_FALSE(fs::exists(d));  // refused before the output directory was taken
 }
 
@@ -69,6 +69,37 @@ TEST(CompareCli, DocumentedProtocolWritesRecordsReplaysAndComparisons) {
   // The record of a method equals the record of its replayed run.
   const CompareRun again = run_documented("fts", Example::numerical, Monitor::sampled);
   EXPECT_EQ(to_json(again.record), j["records"][2]);
+  fs::remove_all(d);
+}
+
+TEST(CompareCli, DocumentedProtocolUnderContinuousMonitoring) {
+  // Every method under continuous monitoring: the proposed design and fteso with events located
+  // as roots of the event condition, rbfnn and fts time-triggered; the trigger mode and the
+  // monitor are part of each record.
+  const fs::path d = fs::temp_directory_path() / ("ftaudit_compare_cont_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  const auto j = nlohmann::json::parse(run_compare({"--example", "numerical", "--methods", "proposed,rbfnn,fts,fteso",
+                                                    "--monitor", "continuous", "--out", d.string(), "--json"}));
+  EXPECT_EQ(j["monitor"], "continuous");
+  ASSERT_EQ(j["records"].size(), 4U);
+  for (const auto& r : j["records"]) {
+    EXPECT_EQ(r["status"], "ok") << r["method"];
+    EXPECT_EQ(r["monitor"], "continuous");
+  }
+  const auto& p = j["records"][0];
+  const auto& fteso = j["records"][3];
+  EXPECT_EQ(p["trigger"], "aetm");
+  EXPECT_EQ(j["records"][1]["trigger"], "ttm");
+  EXPECT_EQ(j["records"][1]["updates"], 2000);
+  EXPECT_EQ(fteso["trigger"], "aetm");
+  // The same laws and trigger with another observer: about as many events, the same band time.
+  EXPECT_LT(std::labs(fteso["updates"].get<long>() - p["updates"].get<long>()), p["updates"].get<long>() / 10);
+  EXPECT_NEAR(fteso["band_1pct_s"].get<double>(), p["band_1pct_s"].get<double>(), 0.02);
+  EXPECT_EQ(j["replay"]["numerical_fteso"],
+            "ftaudit simulate --example numerical --monitor continuous --trigger aetm --set control.design=fteso "
+            "--json");
+  // The record of a method equals the record of its replayed run.
+  EXPECT_EQ(to_json(run_documented("fteso", Example::numerical, Monitor::continuous).record), fteso);
   fs::remove_all(d);
 }
 
@@ -98,6 +129,17 @@ TEST(CompareCli, TunedProtocolTunesEachBaselineAtTheProposedEffort) {
     EXPECT_EQ(v["ratio"], r["ratio"]);
   }
   EXPECT_EQ(j["summary"]["numerical"]["fts"]["documented_proposed_wins"], j["comparisons"][0]["proposed_wins"]);
+  // The verdict's inputs: wins at the documented defaults (IAE and 1 % band), wins tuned (both
+  // objectives), and whether the two disagree (not-reproducible).
+  const auto& sf = j["summary"]["numerical"]["fts"];
+  const auto& cm = j["comparisons"][0]["metrics"];
+  const bool doc = cm["iae_e1"]["winner"] == "proposed" && cm["band_1pct_s"]["winner"] == "proposed";
+  EXPECT_EQ(sf["documented_wins"].get<bool>(), doc);
+  const bool tuned = res[0]["proposed_wins"].get<bool>() && res[1]["proposed_wins"].get<bool>();
+  EXPECT_EQ(sf["tuned_wins"].get<bool>(), tuned);
+  EXPECT_EQ(sf["settings_disagree"].get<bool>(), doc != tuned);
+  EXPECT_EQ(sf["tuned_iae_e1"]["evaluated"], res[0]["evaluated_summary"]);
+  EXPECT_EQ(res[0]["evaluated"].size(), res[0]["evaluations"].get<std::size_t>());
   fs::remove_all(d);
 }
 
