@@ -2,6 +2,7 @@
 // the metric columns of samples.csv and the metrics a sample carries; the docs, the report
 // schema and the claim registry name only metrics (and Summary fields) that exist.
 #include "montecarlo/sim_metrics.hpp"
+#include "montecarlo/sim_model_n.hpp"
 #include "src/sim/compare.hpp"
 #include "src/sim/simulate_n.hpp"
 
@@ -44,7 +45,9 @@ std::set<std::string> known_names() {
   std::set<std::string> k;
   for (const auto& f : mc::sim_metric_fields()) k.insert(f.info.name);
   for (const auto& f : sim::summary_fields()) k.insert(f.info.name);
-  for (const auto& f : sim::compare_fields()) k.insert(f.info.name);  // the comparison record
+  for (const auto& f : sim::compare_fields()) k.insert(f.info.name);    // the comparison record
+  for (const auto& name : mc::order_n_metric_names(6)) k.insert(name);  // montecarlo/sim_model_n.hpp
+  for (const auto& f : sim::summary_n_fields()) k.insert(f.info.name);
   return k;
 }
 
@@ -186,7 +189,7 @@ TEST(SimMetrics, MutatedTwinDocWithATypodMetricNameIsCaught) {
   const auto doc = replaced(read("docs/montecarlo.md"), "min_inter_event_s", "min_inter_event_sec");
   EXPECT_EQ(unknown_metric_words(doc), std::set<std::string>{"min_inter_event_sec"});
   EXPECT_EQ(unknown_metric_words("the column `iet_p5_s`"), std::set<std::string>{"iet_p5_s"});
-  EXPECT_EQ(unknown_metric_words("`max_abs_e3` and `margin_e1`"), std::set<std::string>{"max_abs_e3"});
+  EXPECT_EQ(unknown_metric_words("`max_abs_e7` and `margin_e1`"), std::set<std::string>{"max_abs_e7"});  // order <= 6
 }
 
 TEST(SimMetrics, MutatedTwinClaimsWithATypodKeyIsCaught) {
