@@ -12,6 +12,7 @@
 #include "src/core/error.hpp"
 #include "src/core/stats.hpp"
 #include "src/scenario/components.hpp"
+#include "src/sim/baseline_record.hpp"
 #include "src/sim/control_updates.hpp"
 #include "src/sim/sample_grid.hpp"
 
@@ -52,7 +53,8 @@ class BaselineLoop {
         record_(record),
         truth_(true_plant(s)),
         trig_{s.trigger, s.control.r},
-        updates_(s.sim, record ? &out.run.events : nullptr) {}
+        updates_(s.sim, record ? &out.run.events : nullptr),
+        rec_(s, c, out, record) {}
   void run();
 
  private:
@@ -65,7 +67,6 @@ class BaselineLoop {
   }
   bool sample(double t, bool last);
   bool advance(double t0, double t1);
-  void fail(RunStatus st, const std::string& msg, double t, const State& y);
   void finish();
 
   const Scenario& s_;
@@ -75,90 +76,30 @@ class BaselineLoop {
   Plant truth_;
   Trigger trig_;
   ControlUpdates updates_;
+  detail::BaselineRecord rec_;
   State y_;
   double u_ = 0.0;
-  struct Samples {  // at the sampling instants
-    std::vector<double> t, abs_e1, abs_dtilde;
-    double max_xd = 0.0, max_d = 0.0;
-  } pts_;
+  bool first_ = true;  // no sample taken yet: the update at t = 0
   struct Counters {
     long steps = 0, rhs_evals = 0;
   } count_;
-  bool failed_ = false;
 };
 
-void BaselineLoop::fail(RunStatus st, const std::string& msg, double t, const State& y) {
-  if (failed_) return;
-  failed_ = true;
-  Summary& S = out_.run.summary;
-  S.status = st;
-  S.message = msg;
-  S.fail_t = t;
-  S.fail_state.assign(y.begin(), y.begin() + 2);
-}
-
 bool BaselineLoop::sample(double t, bool last) {
-  Summary& S = out_.run.summary;
-  for (double v : y_)
-    if (!std::isfinite(v)) {
-      fail(RunStatus::non_finite, "non-finite state", t, y_);
-      return false;
-    }
-  const double x1 = y_[0], x2 = y_[1], d = truth_.d(t);
-  const BaselineController::Eval E = c_.eval(t, x1, x2, y_.data() + 2, u_, nullptr);
-  const bool first = pts_.t.empty();
-  for (int i = 0; i < 2; ++i) {
-    const double m = i == 0 ? E.margin1 : E.margin2, e = i == 0 ? E.e1 : E.e2;
-    double& margin = i == 0 ? S.margin_e1 : S.margin_e2;
-    if (first || m < margin) margin = m, (i == 0 ? S.t_margin_e1 : S.t_margin_e2) = t;
-    (i == 0 ? S.max_abs_e1 : S.max_abs_e2) = std::max(i == 0 ? S.max_abs_e1 : S.max_abs_e2, std::fabs(e));
-    if (!(m > 0.0)) {
-      S.constraints_ok = false;
-      char buf[160];
-      std::snprintf(buf, sizeof buf, "e%d reached the barrier (e%d = %.17g) at a sampling instant", i + 1, i + 1, e);
-      fail(RunStatus::non_finite, buf, t, y_);
-      return false;
-    }
-  }
-  double varpi = E.ubar, cond = 0.0;
+  const auto E = rec_.check(t, y_.data(), u_, "a sampling instant");
+  if (!E) return false;
+  double varpi = E->ubar, cond = 0.0;
   if (!c_.time_triggered()) {
-    const Trigger::Decision D = trig_.decide(E.e2, E.e2_dot, E.ubar, u_);
+    const Trigger::Decision D = trig_.decide(E->e2, E->e2_dot, E->ubar, u_);
     varpi = D.varpi, cond = D.cond;
   }
-  if (!std::isfinite(varpi) || !std::isfinite(E.ubar)) {
-    fail(RunStatus::non_finite, "non-finite control (u_bar = " + std::to_string(E.ubar) + ")", t, y_);
-    return false;
-  }
-  S.max_abs_varpi = std::max(S.max_abs_varpi, std::fabs(varpi));
-  pts_.t.push_back(t);
-  pts_.abs_e1.push_back(std::fabs(E.e1));
-  pts_.abs_dtilde.push_back(std::fabs(d - E.dhat));
-  pts_.max_xd = std::max(pts_.max_xd, std::fabs(E.xd));
-  pts_.max_d = std::max(pts_.max_d, std::fabs(d));
-  BaselineTrace& tr = out_.trace;
-  tr.t.push_back(t);
-  tr.V.push_back(E.V);
-  if (c_.design == Design::rbfnn) {
-    const std::size_t n1 = c_.nn.net1.size(), n2 = c_.nn.net2.size();
-    double w1 = 0.0, w2 = 0.0;
-    for (std::size_t j = 0; j < n1; ++j) w1 += y_[3 + j] * y_[3 + j];
-    for (std::size_t j = 0; j < n2; ++j) w2 += y_[3 + n1 + j] * y_[3 + n1 + j];
-    tr.norm_W1.push_back(std::sqrt(w1));
-    tr.norm_W2.push_back(std::sqrt(w2));
-    tr.bound_W1.push_back(E.norm_S1 * std::fabs(E.s1) / s_.baseline.nn_sigma);
-    tr.bound_W2.push_back(E.norm_S2 * std::fabs(E.s2) / s_.baseline.nn_sigma);
-  }
-  if (record_) {
-    Trajectory& T = out_.run.trajectory;
-    T.t.push_back(t), T.x1.push_back(x1), T.x2.push_back(x2), T.xd.push_back(E.xd);
-    T.e1.push_back(E.e1), T.e2.push_back(E.e2), T.d.push_back(d), T.dhat.push_back(E.dhat);
-    T.varpi.push_back(varpi), T.V.push_back(E.V);
-  }
-  const bool fire = !last && (first || c_.time_triggered() || s_.trigger.mode == TriggerMode::ttm || cond >= 0.0);
+  if (!rec_.record(t, y_.data(), *E, varpi)) return false;
+  const bool fire = !last && (first_ || c_.time_triggered() || s_.trigger.mode == TriggerMode::ttm || cond >= 0.0);
+  first_ = false;
   if (fire) {
     u_ = varpi;
     if (const auto stop = updates_.add(t, u_)) {
-      fail(RunStatus::zeno_guard, *stop, t, y_);
+      rec_.fail(RunStatus::zeno_guard, *stop, t, y_.data());
       return false;
     }
   }
@@ -201,7 +142,7 @@ bool BaselineLoop::advance(double t0, double t1) {
   } catch (const StopIntegration& stop) {
     const bool barrier = stop.why.find("barrier") != std::string::npos;
     if (barrier) out_.run.summary.constraints_ok = false;
-    fail(barrier ? RunStatus::non_finite : RunStatus::solver_failure, stop.why, stop.t, stop.y);
+    rec_.fail(barrier ? RunStatus::non_finite : RunStatus::solver_failure, stop.why, stop.t, stop.y.data());
     return false;
   }
   return true;
@@ -219,28 +160,8 @@ void BaselineLoop::run() {
 }
 
 void BaselineLoop::finish() {
-  Summary& S = out_.run.summary;
-  updates_.write_to(S);
-  S.t_final = pts_.t.empty() ? 0.0 : pts_.t.back();
-  S.max_abs_xd = pts_.max_xd;
-  S.max_abs_d = pts_.max_d;
-  S.steps = count_.steps;
-  S.rhs_evals = count_.rhs_evals;
-  S.plant_solver = s_.sim.monitor == Monitor::fixed_step ? "fixed-step" : "dopri5";
-  S.trig_math = "libm";
-  // No counterpart in the baselines' designs (eqs. 33, 56, 57 are the proposed laws').
-  S.worst_eq57_residual = S.worst_eq33_residual = S.worst_eq56_residual = std::nan("");
-  S.max_abs_varpi_dot = std::nan("");
-  if (S.status == RunStatus::ok) {
-    S.settling_time_e1_s = enter_and_stay(pts_.t, pts_.abs_e1, s_.sim.settle_band * pts_.max_xd);
-    S.band_5pct_s = enter_and_stay(pts_.t, pts_.abs_e1, 0.05 * pts_.max_xd);
-    S.band_1pct_s = enter_and_stay(pts_.t, pts_.abs_e1, 0.01 * pts_.max_xd);
-    S.band_05pct_s = enter_and_stay(pts_.t, pts_.abs_e1, 0.005 * pts_.max_xd);
-    if (c_.design != Design::fts && c_.design != Design::rbfnn)
-      S.observer_settling_s = enter_and_stay(pts_.t, pts_.abs_dtilde, s_.sim.observer_band * pts_.max_d);
-  } else {
-    S.saving_percent = std::nan("");
-  }
+  rec_.finish(updates_, s_.sim.monitor == Monitor::fixed_step ? "fixed-step" : "dopri5", count_.steps,
+              count_.rhs_evals);
 }
 
 }  // namespace

@@ -25,7 +25,9 @@
 #include "src/control/trigger.hpp"
 #include "src/core/stats.hpp"
 #include "src/scenario/components.hpp"
+#include "src/sim/baseline_record.hpp"
 #include "src/sim/control_updates.hpp"
+#include "src/sim/sample_grid.hpp"
 #include "src/sim/simulate_baseline.hpp"
 #include "src/solvers/plant_solver.hpp"
 #include "src/solvers/sundials_codes.hpp"
@@ -104,7 +106,8 @@ class ContinuousBaseline {
         trig_{s.trigger, s.control.r},
         event_(!c.time_triggered() && s.trigger.mode != TriggerMode::ttm),
         sys_(truth_, c_, trig_, event_ ? 3 : 2, event_ && s.trigger.mode == TriggerMode::aetm),
-        updates_(s.sim, record ? &out.run.events : nullptr) {}
+        updates_(s.sim, record ? &out.run.events : nullptr),
+        rec_(s, c, out, record) {}
   void run();
 
  private:
@@ -116,7 +119,7 @@ class ContinuousBaseline {
   bool observe(double t, const double* y);
   bool fire(double t, const double* y);
   bool solver_ok(int flag, const char* what, double t, const double* y);
-  void fail(RunStatus st, const std::string& msg, double t, const double* y);
+  void fail(RunStatus st, const std::string& msg, double t, const double* y) { rec_.fail(st, msg, t, y); }
   void finish(const std::string& solver, long steps);
 
   const Scenario& s_;
@@ -128,24 +131,10 @@ class ContinuousBaseline {
   bool event_;  // fteso under an event trigger: events are roots of the condition
   BaselineSystem sys_;
   ControlUpdates updates_;
+  BaselineRecord rec_;
   std::unique_ptr<PlantSolver> solver_;
-  struct Samples {  // at the grid points
-    std::vector<double> t, abs_e1, abs_dtilde;
-    double max_xd = 0.0, max_d = 0.0;
-  } pts_;
   long restarts_ = 0;
-  bool failed_ = false;
 };
-
-void ContinuousBaseline::fail(RunStatus st, const std::string& msg, double t, const double* y) {
-  if (failed_) return;
-  failed_ = true;
-  Summary& S = out_.run.summary;
-  S.status = st;
-  S.message = msg;
-  S.fail_t = t;
-  S.fail_state.assign(y, y + 2);
-}
 
 bool ContinuousBaseline::solver_ok(int flag, const char* what, double t, const double* y) {
   if (cvode_ok(flag)) return true;
@@ -160,60 +149,8 @@ bool ContinuousBaseline::solver_ok(int flag, const char* what, double t, const d
 /// The grid point t: the metrics, the trace and (record) the trajectory but u, which the caller
 /// pushes after any update at t.
 bool ContinuousBaseline::observe(double t, const double* y) {
-  Summary& S = out_.run.summary;
-  for (std::size_t i = 0; i < 2 + c_.states(); ++i)
-    if (!std::isfinite(y[i])) {
-      fail(RunStatus::non_finite, "non-finite state", t, y);
-      return false;
-    }
-  const double d = truth_.d(t);
-  const BaselineController::Eval E = c_.eval(t, y[0], y[1], y + 2, sys_.u, nullptr);
-  const bool first = pts_.t.empty();
-  for (int i = 0; i < 2; ++i) {
-    const double m = i == 0 ? E.margin1 : E.margin2, e = i == 0 ? E.e1 : E.e2;
-    double& margin = i == 0 ? S.margin_e1 : S.margin_e2;
-    if (first || m < margin) margin = m, (i == 0 ? S.t_margin_e1 : S.t_margin_e2) = t;
-    double& mx = i == 0 ? S.max_abs_e1 : S.max_abs_e2;
-    mx = std::max(mx, std::fabs(e));
-    if (!(m > 0.0)) {
-      S.constraints_ok = false;
-      char buf[160];
-      std::snprintf(buf, sizeof buf, "e%d reached the barrier (e%d = %.17g) at a grid point", i + 1, i + 1, e);
-      fail(RunStatus::non_finite, buf, t, y);
-      return false;
-    }
-  }
-  const double varpi = varpi_at(t, y);
-  if (!std::isfinite(varpi) || !std::isfinite(E.ubar)) {
-    fail(RunStatus::non_finite, "non-finite control (u_bar = " + std::to_string(E.ubar) + ")", t, y);
-    return false;
-  }
-  S.max_abs_varpi = std::max(S.max_abs_varpi, std::fabs(varpi));
-  pts_.t.push_back(t);
-  pts_.abs_e1.push_back(std::fabs(E.e1));
-  pts_.abs_dtilde.push_back(std::fabs(d - E.dhat));
-  pts_.max_xd = std::max(pts_.max_xd, std::fabs(E.xd));
-  pts_.max_d = std::max(pts_.max_d, std::fabs(d));
-  BaselineTrace& tr = out_.trace;
-  tr.t.push_back(t);
-  tr.V.push_back(E.V);
-  if (c_.design == Design::rbfnn) {
-    const std::size_t n1 = c_.nn.net1.size(), n2 = c_.nn.net2.size();
-    double w1 = 0.0, w2 = 0.0;
-    for (std::size_t j = 0; j < n1; ++j) w1 += y[3 + j] * y[3 + j];
-    for (std::size_t j = 0; j < n2; ++j) w2 += y[3 + n1 + j] * y[3 + n1 + j];
-    tr.norm_W1.push_back(std::sqrt(w1));
-    tr.norm_W2.push_back(std::sqrt(w2));
-    tr.bound_W1.push_back(E.norm_S1 * std::fabs(E.s1) / s_.baseline.nn_sigma);
-    tr.bound_W2.push_back(E.norm_S2 * std::fabs(E.s2) / s_.baseline.nn_sigma);
-  }
-  if (record_) {
-    Trajectory& T = out_.run.trajectory;
-    T.t.push_back(t), T.x1.push_back(y[0]), T.x2.push_back(y[1]), T.xd.push_back(E.xd);
-    T.e1.push_back(E.e1), T.e2.push_back(E.e2), T.d.push_back(d), T.dhat.push_back(E.dhat);
-    T.varpi.push_back(varpi), T.V.push_back(E.V);
-  }
-  return true;
+  const auto E = rec_.check(t, y, sys_.u, "a grid point");
+  return E && rec_.record(t, y, *E, varpi_at(t, y));
 }
 
 /// A control update at t: u = varpi (counted, guarded against Zeno behaviour).
@@ -238,7 +175,7 @@ void ContinuousBaseline::run() {
   y[1] = s_.init.x2;
   c_.init(s_.init.x1, s_.init.x2, s_.init.dhat, y.data() + 2);
   const double Ts = s_.sim.Ts, t_end = s_.sim.t_end;
-  const long N = static_cast<long>(std::floor(t_end / Ts * (1 + 1e-12) + 1e-9));
+  const long N = last_grid_index(Ts, t_end);
   PlantSolverSettings ps;
   ps.kind = solver_of(s_);
   ps.n = static_cast<int>(n);
@@ -303,30 +240,9 @@ void ContinuousBaseline::run() {
 }
 
 void ContinuousBaseline::finish(const std::string& solver, long steps) {
-  Summary& S = out_.run.summary;
-  updates_.write_to(S);
-  S.t_final = pts_.t.empty() ? 0.0 : pts_.t.back();
-  S.max_abs_xd = pts_.max_xd;
-  S.max_abs_d = pts_.max_d;
-  S.steps = steps;
-  S.rhs_evals = sys_.rhs_evals;
-  S.root_evals = sys_.root_evals;
-  S.restarts = restarts_;
-  S.plant_solver = solver;
-  S.trig_math = "libm";
-  // No counterpart in the baselines' designs (eqs. 33, 56, 57 are the proposed laws').
-  S.worst_eq57_residual = S.worst_eq33_residual = S.worst_eq56_residual = std::nan("");
-  S.max_abs_varpi_dot = std::nan("");
-  if (S.status == RunStatus::ok) {
-    S.settling_time_e1_s = enter_and_stay(pts_.t, pts_.abs_e1, s_.sim.settle_band * pts_.max_xd);
-    S.band_5pct_s = enter_and_stay(pts_.t, pts_.abs_e1, 0.05 * pts_.max_xd);
-    S.band_1pct_s = enter_and_stay(pts_.t, pts_.abs_e1, 0.01 * pts_.max_xd);
-    S.band_05pct_s = enter_and_stay(pts_.t, pts_.abs_e1, 0.005 * pts_.max_xd);
-    if (c_.design != Design::fts && c_.design != Design::rbfnn)
-      S.observer_settling_s = enter_and_stay(pts_.t, pts_.abs_dtilde, s_.sim.observer_band * pts_.max_d);
-  } else {
-    S.saving_percent = std::nan("");
-  }
+  rec_.finish(updates_, solver, steps, sys_.rhs_evals);
+  out_.run.summary.root_evals = sys_.root_evals;
+  out_.run.summary.restarts = restarts_;
 }
 
 }  // namespace
