@@ -11,10 +11,21 @@
 namespace ftaudit::montecarlo {
 
 namespace {
-const char* const kTail[] = {"band_5pct_s",       "band_1pct_s",          "band_05pct_s",         "observer_settling_s",
-                             "events",            "min_inter_event_s",    "max_abs_u",            "max_abs_alpha",
-                             "min_abs_e1_at_sample", "e1_sign_changes",   "worst_step_residual",  "worst_eq57_residual",
-                             "t_final",           "zeno",                 "zeno_t"};
+const char* const kTail[] = {"band_5pct_s",
+                             "band_1pct_s",
+                             "band_05pct_s",
+                             "observer_settling_s",
+                             "events",
+                             "min_inter_event_s",
+                             "max_abs_u",
+                             "max_abs_alpha",
+                             "min_abs_e1_at_sample",
+                             "e1_sign_changes",
+                             "worst_step_residual",
+                             "worst_eq57_residual",
+                             "t_final",
+                             "zeno",
+                             "zeno_t"};
 
 int order_of(const sim::Scenario& s) {
   return sim::OrderNPlant::order_of(s.example, s.plant);
@@ -49,14 +60,14 @@ SampleResult metrics_of_n(const sim::RunResultN& r, const ZenoOptions& zopt) {
   for (int i = 0; i < m.n; ++i) out.metrics.push_back(m.margin_e[static_cast<std::size_t>(i)]);
   for (int i = 0; i < m.n; ++i) out.metrics.push_back(m.max_abs_e[static_cast<std::size_t>(i)]);
   const bool bands = ok;  // the bands are fractions of max|x_d| > 0 (x_d = sin t on every order-n example)
-  out.metrics.insert(out.metrics.end(),
-                     {bands ? opt(m.band_5pct_s, never) : nan, bands ? opt(m.band_1pct_s, never) : nan,
-                      bands ? opt(m.band_05pct_s, never) : nan, opt(m.observer_settling_s, never),
-                      static_cast<double>(m.events), opt(m.min_inter_event_s, nan), m.max_abs_u,
-                      max_or_nan(m.max_abs_alpha), opt(m.min_abs_e1_at_sample, nan),
-                      static_cast<double>(m.e1_sign_changes), max_or_nan(m.worst_step_residual),
-                      std::isfinite(m.worst_eq57_residual) ? m.worst_eq57_residual : nan, m.t_final,
-                      z.detected ? 1.0 : 0.0, z.detected ? z.t : nan});
+  out.metrics.insert(
+      out.metrics.end(),
+      {bands ? opt(m.band_5pct_s, never) : nan, bands ? opt(m.band_1pct_s, never) : nan,
+       bands ? opt(m.band_05pct_s, never) : nan, opt(m.observer_settling_s, never), static_cast<double>(m.events),
+       opt(m.min_inter_event_s, nan), m.max_abs_u, max_or_nan(m.max_abs_alpha), opt(m.min_abs_e1_at_sample, nan),
+       static_cast<double>(m.e1_sign_changes), max_or_nan(m.worst_step_residual),
+       std::isfinite(m.worst_eq57_residual) ? m.worst_eq57_residual : nan, m.t_final, z.detected ? 1.0 : 0.0,
+       z.detected ? z.t : nan});
   return out;
 }
 
@@ -85,7 +96,9 @@ Model make_sim_model_n(const sim::Scenario& base, const SampleSpace& space, cons
   for (const auto& o : others) m.set_keys.push_back(o.first);
   m.metric_names = order_n_metric_names(n);
   const auto law0 = sim::make_laws_n(base);
-  const auto xd0 = [](const sim::Scenario& s) { return sim::Reference{s.reference.amplitude, s.reference.omega}.xd(0.0); };
+  const auto xd0 = [](const sim::Scenario& s) {
+    return sim::Reference{s.reference.amplitude, s.reference.omega}.xd(0.0);
+  };
   const double base_e1 = base.init.x1 - xd0(base);
   const double x0[2] = {base.init.x1, base.init.x2};
   const double base_e2 = base.init.x2 - law0.alpha(1, 0.0, x0);
