@@ -16,6 +16,8 @@ Blocks:
                            the 0.5 % band time, constraint margins and the FTDO settling time.
   order-n-results          docs/reconstruction.md: the order-n examples (chain n = 2..6,
                            motor-arm) under sampled monitoring at Ts = 0.01 and 0.001.
+  order-n-tolerance        docs/reconstruction.md: the order-n examples from the gentle start
+                           (e2(0) = 0.1) at Ts = 0.001 for sim.rtol = 1e-6, 1e-8, 1e-8 (1 + 1e-7), 1e-10.
   sign-patterns            docs/reconstruction.md: the AETM run for each of the 256 sign patterns of
                            the numerical example's f1, g1, f2, g2 (plant.sign_flips).
   reconstruction-kick      docs/reconstruction.md: the sampled-monitoring kick at a zero crossing
@@ -207,6 +209,40 @@ def order_n_results(ftaudit, perturb):
     return "\n".join(lines)
 
 
+def gentle_start(ftaudit):
+    """--set init.x2=... that gives e2(0) = 0.1 on the order-n examples (alpha_1(0) from the
+    first row of the order-2 chain's trajectory: every example of order n has the same alpha_1(0))."""
+    with tempfile.TemporaryDirectory() as tmp:
+        out = os.path.join(tmp, "two")
+        subprocess.run([ftaudit, "simulate", "--example", "chain", "--set", "plant.n=2", "--out", out],
+                       check=True, capture_output=True)
+        with open(os.path.join(out, "trajectory.csv")) as f:
+            head = f.readline().strip().split(",")
+            first = dict(zip(head, map(float, f.readline().split(","))))
+    return f"init.x2={first['x2'] - first['e2'] + 0.1!r}"
+
+
+def order_n_tolerance(ftaudit, perturb):
+    """The order-n examples from the gentle start at Ts = 0.001 for three plant tolerances."""
+    gentle = gentle_start(ftaudit)
+    lines = ["| example | sim.rtol | status | stops at t | events | e1 sign changes | min \\|e1\\| at a sample | "
+             "max \\|alpha_{n-1}\\| | max \\|u\\| |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    with tempfile.TemporaryDirectory() as tmp:
+        for ex, sets in (("chain", ["plant.n=3"]), ("motor-arm", [])):
+            for rtol in ("1e-6", "1e-8", "1.0000001e-8", "1e-10"):  # the second: 1e-8 moved by 1e-7 relative
+                r = "1.0000002e-8" if perturb and rtol == "1.0000001e-8" else rtol
+                j, _ = run_order_n(ftaudit, tmp, ex, sets + [gentle, "sim.Ts=0.001", f"sim.rtol={r}"])
+                stop = "—" if j["status"] == "ok" else fmt(j["fail_t"], 3) + " s"
+                e1min = j["min_abs_e1_at_sample"]
+                lines.append(f"| {ex} (n = {j['n']}) | {rtol} | {j['status']} | {stop} | {j['events']} | "
+                             f"{j['e1_sign_changes']} | {'—' if e1min is None else fmt(e1min)} | "
+                             f"{fmt(j['max_abs_alpha'][-1], 3)} | {fmt(j['max_abs_u'], 3)} |")
+    lines += ["", "Replay: `ftaudit simulate --example chain --set plant.n=3 "
+              f"--set {gentle} --set sim.Ts=0.001 --set sim.rtol=RTOL --json` (`--example motor-arm` for the arm)."]
+    return "\n".join(lines)
+
+
 def baselines_defaults(ftaudit, perturb):
     out = subprocess.run([ftaudit, "simulate", "--help-keys"], check=True, capture_output=True, text=True).stdout
     rows = ["| key | default | meaning and range |", "|---|---|---|"]
@@ -388,6 +424,7 @@ BLOCKS = {"reconstruction-results": ("docs/reconstruction.md", reconstruction_re
           "baselines-sweep": ("docs/baselines.md", baselines_sweep),
           "reconstruction-kick": ("docs/reconstruction.md", reconstruction_kick),
           "order-n-results": ("docs/reconstruction.md", order_n_results),
+          "order-n-tolerance": ("docs/reconstruction.md", order_n_tolerance),
           "bounds-n-table": ("docs/bounds.md", bounds_n_table)}
 MARKERS = {"bounds-n-table": ("<!-- bounds n-table begin -->", "<!-- bounds n-table end -->")}
 
