@@ -7,6 +7,9 @@
 //                                      no splice): the in-run baseline of the ratio printed last
 //   BM_SweepFixedStep/threads:2        fixed-step RK4 monitor at T_s, for comparison
 //   BM_SweepOverhead/threads:2         the sweep machinery alone (trivial model)
+//   BM_SweepMotorArm/threads:2,        the order-n examples (montecarlo/sim_model_n.hpp), sweep
+//   BM_SweepChain3/threads:2           defaults, sampled (target: >= 500 samples/s); their runs stop
+//                                      at a barrier within the transient (docs/reconstruction.md)
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -21,12 +24,14 @@ namespace sim = ftaudit::sim;
 
 namespace {
 
-double g_rate[2] = {0.0, 0.0};  // [defaults, reference] samples/s, for the ratio
+double g_rate[4] = {0.0, 0.0, 0.0, 0.0};  // [defaults, reference, motor-arm, chain n = 3] samples/s
 
-void sweep_bench(benchmark::State& state, const char* monitor, std::uint64_t n, int which = -1) {
-  auto base = sim::default_scenario(sim::Example::numerical);
+void sweep_bench(benchmark::State& state, const char* monitor, std::uint64_t n, int which = -1,
+                 sim::Example ex = sim::Example::numerical, const char* order = nullptr) {
+  auto base = sim::default_scenario(ex);
   if (which != 1) mc::apply_sweep_defaults(base);
   sim::set_value(base, "sim.monitor", monitor);
+  if (order) sim::set_value(base, "plant.n", order);
   mc::SweepConfig c;
   c.n = n;
   c.threads = static_cast<int>(state.range(0));
@@ -57,6 +62,13 @@ void BM_SweepFixedStep(benchmark::State& state) {
   sweep_bench(state, "fixed-step", 400);
 }
 
+void BM_SweepMotorArm(benchmark::State& state) {
+  sweep_bench(state, "sampled", 400, 2, sim::Example::motor_arm);
+}
+void BM_SweepChain3(benchmark::State& state) {
+  sweep_bench(state, "sampled", 400, 3, sim::Example::chain, "3");
+}
+
 void BM_SweepOverhead(benchmark::State& state) {
   mc::Model m;
   m.set_keys = {"a", "b"};
@@ -81,6 +93,8 @@ void BM_SweepOverhead(benchmark::State& state) {
 BENCHMARK(BM_SweepSampled)->Arg(2)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 BENCHMARK(BM_SweepSampledReference)->Arg(2)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 BENCHMARK(BM_SweepFixedStep)->Arg(2)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK(BM_SweepMotorArm)->Arg(2)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK(BM_SweepChain3)->Arg(2)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 BENCHMARK(BM_SweepOverhead)->Arg(2)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
@@ -91,5 +105,10 @@ int main(int argc, char** argv) {
         "sweep numerical/sampled, 2 threads: %.0f samples/s with the sweep defaults (target 1000), "
         "%.0f with the reference solver, ratio %.1f\n",
         g_rate[0], g_rate[1], g_rate[0] / g_rate[1]);
+  if (g_rate[0] > 0.0 && g_rate[2] > 0.0 && g_rate[3] > 0.0)
+    std::printf(
+        "sweep order 3, sampled, 2 threads: motor-arm %.0f, chain %.0f samples/s (target 500), ratio to the "
+        "numerical example %.2f and %.2f (their runs stop within the transient)\n",
+        g_rate[2], g_rate[3], g_rate[2] / g_rate[0], g_rate[3] / g_rate[0]);
   return 0;
 }
