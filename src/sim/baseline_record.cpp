@@ -22,8 +22,7 @@ void BaselineRecord::fail(RunStatus st, const std::string& msg, double t, const 
   S.fail_state.assign(y, y + 2);
 }
 
-std::optional<BaselineController::Eval> BaselineRecord::check(double t, const double* y, double u,
-                                                              const char* where) {
+std::optional<BaselineController::Eval> BaselineRecord::check(double t, const double* y, double u, const char* where) {
   Summary& S = out_.run.summary;
   for (std::size_t i = 0; i < 2 + c_.states(); ++i)
     if (!std::isfinite(y[i])) {

@@ -64,6 +64,10 @@ def _run(tool, rid, argv, od, timeout, accept_exit=(0,)):
     # the out dir is passed as cited (relative to the repository when inside it;
     # commands run from the repository root), so outputs do not depend on the
     # checkout's location
+    if argv and argv[0] == "simulate" and od is None and "--out" not in argv and "--no-files" not in argv:
+        # without --out a simulation writes to the default out/simulate, which two reports (or a
+        # report and a reproduce check) running at once would contend for: write no files
+        argv = argv + ["--no-files"]
     res = runner.run_command(rid, tool.exe, tool.display, argv, od, timeout=timeout, cwd=tool.root,
                              accept_exit=tuple(accept_exit))
     res.out_dir = os.path.join(tool.root, od) if od and not os.path.isabs(od) else od
