@@ -31,6 +31,14 @@ add_test(NAME certify_cli_json_reports_horizon_events_and_margins
           "-DARGS=certify;--example;numerical;--t-end;0.1;--substeps;8;--json"
           "-DEXPECT_OUT=certified_horizon_s;reached_t_end;event_list;min_margin_lower;constraints_proved;provenance"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/bounds/cli_check.cmake)
+# certify --replay: a small sweep's violating row is a proved violation (its clean twin is not);
+# a bad SWEEP_DIR, INDEX or a continuous-monitoring sweep exits 2 naming --replay.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME certify_replay_proves_a_sweep_violation_and_refuses_bad_specs
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/reach/certify_replay_test.py $<TARGET_FILE:ftaudit>)
+  set_tests_properties(certify_replay_proves_a_sweep_violation_and_refuses_bad_specs PROPERTIES TIMEOUT 300)
+endif()
 set_tests_properties(certify_cli_rejects_a_horizon_out_of_range_with_exit_code_2
   certify_cli_rejects_an_unknown_trigger_with_exit_code_2
   certify_cli_json_reports_horizon_events_and_margins PROPERTIES TIMEOUT 60)

@@ -1,12 +1,17 @@
-// `ftaudit certify --example numerical [--trigger aetm|fixed] [--t-end T] [--order P]
-//                  [--substeps M] [--observer-substeps M] [--json]`
-// A validated enclosure of the sampled closed loop from the paper's initial state
-// (lemmas/reach/certify_loop.hpp): the certified horizon, the decided trigger events, the
-// barrier margins' lower bounds, and where certification stops, the sample and its cause.
-// Every option is validated before any work (InvalidParameter: exit 2).
+// `ftaudit certify (--example numerical | --replay SWEEP_DIR:INDEX) [--trigger aetm|fixed]
+//                  [--t-end T] [--order P] [--substeps M] [--observer-substeps M] [--tube FILE]
+//                  [--json]`
+// A validated enclosure of the sampled closed loop (lemmas/reach/certify_loop.hpp) from the
+// paper's initial state, or from a sweep sample's scenario and initial state (--replay, read by
+// the same code as `simulate --replay`): the certified horizon, the decided trigger events, the
+// barrier margins' lower bounds, a proved violation, and where certification stops, the sample and
+// its cause. Every option is validated before any work (InvalidParameter: exit 2).
 #include "lemmas/reach/certify_cli.hpp"
 
 #include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -14,6 +19,7 @@
 
 #include "lemmas/interval/interval.hpp"
 #include "lemmas/reach/certify_loop.hpp"
+#include "src/cli/simulate_cli.hpp"
 #include "src/core/error.hpp"
 #include "src/core/provenance.hpp"
 #include "src/core/text.hpp"
@@ -22,8 +28,8 @@ namespace ftaudit::lemmas {
 namespace {
 
 struct CertifyCliOptions {
-  std::string example = "numerical", trigger = "aetm", t_end = "1", order = "12", substeps = "16",
-              observer_substeps = "1000";
+  std::string example = "numerical", trigger, t_end = "1", order = "12", substeps = "16", observer_substeps = "1000",
+              replay, tube;
   bool json = false;
 };
 
@@ -37,17 +43,65 @@ nlohmann::json interval_json(const ia::Interval& x) {
   return nlohmann::json::array({x.lower(), x.upper()});
 }
 
+/// The replayed scenario (the code of `simulate --replay`), refused where the certified loop does
+/// not model it.
+sim::Scenario replay_scenario(const std::string& spec) {
+  const auto colon = spec.rfind(':');
+  const std::string allowed = "SWEEP_DIR:INDEX with SWEEP_DIR/scenario.toml and a row INDEX of SWEEP_DIR/samples.csv";
+  if (colon != std::string::npos && colon > 0 && !std::filesystem::is_directory(spec.substr(0, colon)))
+    throw InvalidParameter("--replay", spec, allowed + " (" + spec.substr(0, colon) + " is not a directory)");
+  sim::Scenario s = sim::apply_replay(spec, sim::default_scenario(sim::Example::numerical));
+  sim::validate(s);
+  const std::string why = reach::uncertifiable_key(s, true);
+  if (!why.empty()) {
+    throw InvalidParameter("--replay", spec,
+                           "a sweep of the numerical example under sampled monitoring, aetm or fixed thresholds, "
+                           "the default plant, reference, design and literal FTDO (this scenario has " +
+                               why + ")");
+  }
+  return s;
+}
+
+void write_tube(const std::string& file, const reach::CertifyResult& r, const sim::Scenario& s) {
+  std::ofstream out(file);
+  if (!out) throw CommandFailed("certify: cannot write --tube " + file);
+  out << "sample,t_s,e1_lo,e1_hi,e2_lo,e2_hi,e1_period_lo,e1_period_hi,e2_period_lo,e2_period_hi,x1_lo,x1_hi,x2_lo,"
+         "x2_hi,u_lo,u_hi,dtilde_lo,dtilde_hi,ka1,kb1,ka2,kb2\n";
+  auto iv = [&out](const ia::Interval& x) {
+    out << ',' << format_lossless(x.lower()) << ',' << format_lossless(x.upper());
+  };
+  for (const auto& b : r.tube) {
+    out << b.sample << ',' << format_lossless(static_cast<double>(b.sample) * s.sim.Ts);
+    iv(b.e1);
+    iv(b.e2);
+    iv(b.e1_period);
+    iv(b.e2_period);
+    iv(b.x1);
+    iv(b.x2);
+    iv(b.u);
+    iv(b.dtilde);
+    out << ',' << format_lossless(s.barrier.ka1) << ',' << format_lossless(s.barrier.kb1) << ','
+        << format_lossless(s.barrier.ka2) << ',' << format_lossless(s.barrier.kb2) << '\n';
+  }
+  if (!out) throw CommandFailed("certify: cannot write --tube " + file);
+}
+
 void run(const CertifyCliOptions& c) {
   reach::CertifyOptions o;
-  if (c.example != "numerical") {
+  sim::Scenario s = sim::default_scenario(sim::Example::numerical);
+  if (!c.replay.empty()) {
+    s = replay_scenario(c.replay);
+  } else if (c.example != "numerical") {
     throw InvalidParameter("--example", c.example, "numerical (robot-arm is not certified yet)");
   }
   if (c.trigger == "aetm")
-    o.trigger = sim::TriggerMode::aetm;
+    s.trigger.mode = sim::TriggerMode::aetm;
   else if (c.trigger == "fixed")
-    o.trigger = sim::TriggerMode::fixed;
-  else
+    s.trigger.mode = sim::TriggerMode::fixed;
+  else if (!c.trigger.empty())
     throw InvalidParameter("--trigger", c.trigger, "aetm | fixed");
+  o.trigger = s.trigger.mode;
+  const std::string trigger = sim::to_string(s.trigger.mode);
   o.t_end = parse_range("--t-end", c.t_end, 0.01, 20.0, "a number in [0.01, 20] (seconds)");
   const double order = parse_range("--order", c.order, 4, 20, "an integer in [4, 20]");
   const double sub = parse_range("--substeps", c.substeps, 1, 64, "an integer in [1, 64]");
@@ -60,19 +114,43 @@ void run(const CertifyCliOptions& c) {
   o.observer_substeps = static_cast<int>(osub);
   o.order = static_cast<int>(order);
   o.substeps = static_cast<int>(sub);
+  if (!c.tube.empty()) {
+    const std::filesystem::path parent = std::filesystem::absolute(c.tube).parent_path();
+    if (!std::filesystem::is_directory(parent))
+      throw InvalidParameter("--tube", c.tube, "a file in an existing directory");
+  }
   if (!ia::outward_rounding_self_test()) {
     throw CommandFailed("certify: outward rounding self-test failed on this platform; nothing is certified");
   }
   const auto t0 = std::chrono::steady_clock::now();
-  const reach::CertifyResult r = reach::certify_numerical(o);
+  const reach::CertifyResult r = reach::certify_scenario(s, o);
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!c.tube.empty()) write_tube(c.tube, r, s);
   nlohmann::json j;
   j["command"] = "certify";
-  j["reproduce"] = "ftaudit certify --example numerical --trigger " + c.trigger + " --t-end " + c.t_end + " --order " +
+  const std::string source = c.replay.empty() ? "--example numerical" : "--replay " + c.replay;
+  j["reproduce"] = "ftaudit certify " + source + " --trigger " + trigger + " --t-end " + c.t_end + " --order " +
                    c.order + " --substeps " + c.substeps + " --observer-substeps " + c.observer_substeps + " --json";
-  j["settings"] = {{"example", c.example},    {"trigger", c.trigger},   {"t_end_s", o.t_end},
+  j["settings"] = {{"example", "numerical"},  {"trigger", trigger},     {"t_end_s", o.t_end},
                    {"order", o.order},        {"substeps", o.substeps}, {"observer_substeps", o.observer_substeps},
                    {"max_width", o.max_width}};
+  if (!c.replay.empty()) {
+    j["replay"] = {{"spec", c.replay},
+                   {"initial_state", {{"x1", s.init.x1}, {"x2", s.init.x2}, {"dhat", s.init.dhat}}},
+                   {"simulate", "ftaudit simulate --replay " + c.replay + " --monitor sampled --json"}};
+  }
+  // proved_violation: a barrier margin's upper bound < 0 at some instant; proved_safe: every margin
+  // positive on [0, t_end] (and every decision decided); else undecided (stop says why)
+  j["verdict"] = r.violation_proved ? "proved_violation" : (r.reached_t_end ? "proved_safe" : "undecided");
+  if (r.violation_proved) {
+    j["violation"] = {{"sample", r.violation.sample},
+                      {"t_s", interval_json(r.violation.t)},
+                      {"barrier", r.violation.barrier},
+                      {"margin", interval_json(r.violation.margin)}};
+  } else {
+    j["violation"] = nullptr;
+  }
+  j["decided_until_s"] = r.decided_until;
   j["certified_horizon_s"] = r.horizon;
   j["reached_t_end"] = r.reached_t_end;
   j["samples_decided"] = r.samples;
@@ -104,7 +182,10 @@ void run(const CertifyCliOptions& c) {
   }
   std::cout << "certified on [0, " << r.horizon << "] s (" << r.samples << " samples, " << r.events.size()
             << " events), min barrier margins e1 >= " << r.min_margin_e1 << ", e2 >= " << r.min_margin_e2 << '\n';
-  if (!r.reached_t_end)
+  if (r.violation_proved)
+    std::cout << "proved violation at sample " << r.violation.sample << ": " << r.violation.barrier << " in "
+              << ia::to_string(r.violation.margin) << " at t in " << ia::to_string(r.violation.t) << '\n';
+  else if (!r.reached_t_end)
     std::cout << "stopped at sample " << r.stop_sample << ": " << r.stop_cause << " (" << r.stop_detail << ")\n";
   std::cout << "time " << secs << " s\n";
 }
@@ -118,12 +199,18 @@ void register_certify_cli(CLI::App& app) {
       "Validated enclosure of the sampled closed loop (interval Taylor + Lohner): certified horizon, "
       "decided trigger events, barrier margins");
   sub->add_option("--example", opts->example, "numerical");
-  sub->add_option("--trigger", opts->trigger, "aetm | fixed (default aetm)");
+  sub->add_option("--replay", opts->replay,
+                  "SWEEP_DIR:INDEX: the sweep's scenario and sample INDEX's initial state (as simulate --replay); "
+                  "proves a violation, or safety on [0, T], or says why it cannot");
+  sub->add_option("--trigger", opts->trigger, "aetm | fixed (default: the scenario's, aetm)");
   sub->add_option("--t-end", opts->t_end, "horizon in seconds, [0.01, 20] (default 1)");
   sub->add_option("--order", opts->order, "Taylor order of the plant integrator, 4..20 (default 12)");
   sub->add_option("--substeps", opts->substeps, "plant steps per sampling period, 1..64 (default 16)");
   sub->add_option("--observer-substeps", opts->observer_substeps,
                   "FTDO comparison steps per sampling period, 1..10000 (default 1000)");
+  sub->add_option("--tube", opts->tube,
+                  "write the per-sample enclosures (e1, e2 at the sample and over its period, x1, x2, u, d~) "
+                  "and the barriers to this CSV");
   sub->add_flag("--json", opts->json, "JSON output");
   sub->callback([opts] { run(*opts); });
 }

@@ -22,8 +22,10 @@ using G1 = Grad<1>;
 I enc(double p) {
   return ia::hull(I(p), ia::enclose_decimal(format_lossless(p)));
 }
-/// A frequency c pi (the paper's 0.4 pi, 0.7 pi) with the simulator's double for it.
-I enc_freq(double w, const char* c) {
+/// A frequency c pi (the paper's 0.4 pi, 0.7 pi) with the simulator's double for it, where w is
+/// that double (the default scenario's); any other w as itself.
+I enc_freq(double w, double w_default, const char* c) {
+  if (w != w_default) return enc(w);
   return ia::hull(enc(w), ia::enclose_decimal(c) * ia::pi());
 }
 
@@ -39,10 +41,11 @@ Params make_params(const sim::Scenario& s) {
   const auto& b = s.barrier;
   const auto& ob = s.observer;
   const auto& tr = s.trigger;
+  const sim::DisturbanceParams d0;
   return {enc(s.disturbance.a1),
           enc(s.disturbance.a2),
-          enc_freq(s.disturbance.w1, "0.4"),
-          enc_freq(s.disturbance.w2, "0.7"),
+          enc_freq(s.disturbance.w1, d0.w1, "0.4"),
+          enc_freq(s.disturbance.w2, d0.w2, "0.7"),
           enc(b.ka1),
           enc(b.kb1),
           enc(b.ka2),
@@ -353,15 +356,101 @@ bool reset(LohnerSet<3>& set, const MeanValue& mv, const I& vp) {
   return true;
 }
 
+constexpr int kMaxHalvings = 12;     // a plant step is split down to Ts / substeps / 4096 at most
+constexpr double kMaxApriori = 0.5;  // widest a-priori box of x1, x2 a step is accepted with
+
 double max_width(const IVec<3>& x) {
   return std::max(ia::width(x[0]), ia::width(x[1]));
 }
 
+/// The four barrier margins kb1 - e1, e1 + ka1, kb2 - e2, e2 + ka2 over a box of the state at
+/// the times T (e2 = x2 - alpha_1(x1, T): only where e1 is proved inside its barrier, else the e2
+/// margins are unknown, [-inf, inf]).
+struct Margins {
+  I e1{0.0}, e2{0.0};
+  std::array<I, 4> m{};
+  bool e2_known = false;
+  I min1() const { return ia::min(m[0], m[1]); }
+  I min2() const { return ia::min(m[2], m[3]); }
+};
+const char* const kBarrierNames[4] = {"kb1 - e1", "e1 + ka1", "kb2 - e2", "e2 + ka2"};
+
+Margins margins(const Params& P, const I& x1, const I& x2, const I& T) {
+  Margins M;
+  M.e1 = x1 - ia::sin(T);
+  M.m[0] = P.kb1 - M.e1;
+  M.m[1] = M.e1 + P.ka1;
+  const I whole(-HUGE_VAL, HUGE_VAL);
+  M.m[2] = M.m[3] = M.e2 = whole;
+  if (M.m[0].lower() > 0.0 && M.m[1].lower() > 0.0) {
+    try {
+      const I a = alpha1<I>(P, TS<I>(x1), TS<I>(ia::sin(T)), TS<I>(ia::cos(T)))[0];
+      M.e2 = ia::checked(x2 - a);
+      M.m[2] = P.kb2 - M.e2;
+      M.m[3] = M.e2 + P.ka2;
+      M.e2_known = true;
+    } catch (const std::exception&) {
+      M.m[2] = M.m[3] = M.e2 = whole;
+    }
+  }
+  return M;
+}
+/// The first margin proved negative (upper bound < 0), or -1.
+int violated(const Margins& M) {
+  for (int b = 0; b < 4; ++b)
+    if (M.m[b].upper() < 0.0) return b;
+  return -1;
+}
+
 }  // namespace
+
+std::string uncertifiable_key(const sim::Scenario& s, bool require_sampled) {
+  if (s.example != sim::Example::numerical) return "example = " + sim::to_string(s.example);
+  if (s.trigger.mode != sim::TriggerMode::aetm && s.trigger.mode != sim::TriggerMode::fixed)
+    return "trigger.mode = " + sim::to_string(s.trigger.mode);
+  if (require_sampled && s.sim.monitor != sim::Monitor::sampled)
+    return "sim.monitor = " + sim::to_string(s.sim.monitor);
+  // read by the certified loop (make_params, the initial state, Ts, the monitoring checked above)
+  static const char* const modelled[] = {
+      "barrier.ka1",     "barrier.kb1",     "barrier.ka2",     "barrier.kb2",     "control.k11",
+      "control.k12",     "control.k21",     "control.k22",     "control.v",       "control.w",
+      "observer.kd",     "observer.c1",     "observer.c2",     "observer.iota",   "observer.varsigma",
+      "trigger.mode",    "trigger.rho",     "trigger.h",       "trigger.kappa",   "trigger.lambda1",
+      "trigger.lambda2", "trigger.lambda3", "trigger.lambda4", "trigger.epsilon", "trigger.Phi",
+      "disturbance.a1",  "disturbance.w1",  "disturbance.a2",  "disturbance.w2",  "init.x1",
+      "init.x2",         "init.dhat",       "sim.Ts",          "sim.monitor"};
+  // irrelevant to the certified loop: the simulator's numerics and guards, the baselines' and
+  // the higher orders' parameters (n = 2), the implementable observer's gain
+  auto irrelevant = [](const std::string& k) {
+    static const char* const prefixes[] = {"sim.",   "rbfnn.",     "fteso.",
+                                           "init.e", "observer.l", "trigger.allow_zero_threshold"};
+    for (const char* p : prefixes)
+      if (k.rfind(p, 0) == 0) return true;
+    for (const char* hi : {"barrier.ka", "barrier.kb", "control.k"}) {
+      const std::string h(hi);
+      if (k.rfind(h, 0) == 0 && k.size() > h.size() && k[h.size()] >= '3' && k[h.size()] <= '9') return true;
+    }
+    return false;
+  };
+  const auto base = sim::key_values(sim::default_scenario(sim::Example::numerical));
+  const auto vals = sim::key_values(s);
+  for (std::size_t i = 0; i < vals.size() && i < base.size(); ++i) {
+    const std::string& k = vals[i].first;
+    bool known = false;
+    for (const char* m : modelled) known = known || k == m;
+    if (known || irrelevant(k)) continue;
+    if (vals[i].second != base[i].second) return k + " = " + vals[i].second;
+  }
+  return "";
+}
 
 CertifyResult certify_numerical(const CertifyOptions& o) {
   sim::Scenario s = sim::default_scenario(sim::Example::numerical);
   s.trigger.mode = o.trigger;
+  return certify_scenario(s, o);
+}
+
+CertifyResult certify_scenario(const sim::Scenario& s, const CertifyOptions& o) {
   const Params P = make_params(s);
   const PlantRhs rhs{&P};
   LohnerOptions lo;
@@ -380,6 +469,23 @@ CertifyResult certify_numerical(const CertifyOptions& o) {
     R.stop_cause = cause;
     R.stop_detail = detail;
   };
+  auto margins_text = [](const Margins& M) {
+    return "e1 margin " + ia::to_string(M.min1()) + ", e2 margin " + ia::to_string(M.min2());
+  };
+  // After the first step whose margins are not proved positive (the first undecided margin,
+  // `undecided`), safety is no longer certified (the horizon ends before that period), but the
+  // loop goes on while every decision is decided, to prove a violation later: a margin whose
+  // upper bound is < 0 at some instant.
+  bool undecided = false;
+  std::string undecided_detail;
+  long undecided_sample = -1;
+  auto prove = [&](long k, const I& T, const Margins& M, int b) {
+    R.violation_proved = true;
+    R.violation = {k, T, kBarrierNames[b], M.m[static_cast<std::size_t>(b)]};
+    stop(k, "barrier_violated",
+         std::string(kBarrierNames[b]) + " in " + ia::to_string(M.m[static_cast<std::size_t>(b)]) + " at t in " +
+             ia::to_string(T));
+  };
   for (long k = 0; k < K; ++k) {
     const I t = I(static_cast<double>(k)) * P.Ts;
     IVec<3> X = set.hull();
@@ -388,6 +494,18 @@ CertifyResult certify_numerical(const CertifyOptions& o) {
       stop(k, "width_blow_up",
            "state enclosure wider than max_width " + ia::to_string(X[0]) + ", " + ia::to_string(X[1]));
       break;
+    }
+    if (undecided) {  // the barrier at the sampling instant itself: the law needs e1, e2 inside
+      const Margins M = margins(P, X[0], X[1], t);
+      if (const int b = violated(M); b >= 0) {
+        prove(k, t, M, b);
+        break;
+      }
+      if (!(M.min1().lower() > 0.0) || !(M.min2().lower() > 0.0)) {
+        stop(undecided_sample, "barrier_margin_undecided",
+             undecided_detail + "; at sample " + std::to_string(k) + " " + margins_text(M));
+        break;
+      }
     }
     const I dhat = P.a1 * ia::sin(P.w1 * t) + P.a2 * ia::cos(P.w2 * t) - dtilde;
     const I e1 = X[0] - ia::sin(t);
@@ -407,48 +525,103 @@ CertifyResult certify_numerical(const CertifyOptions& o) {
       stop(k, "undecided_trigger", "trigger condition in " + ia::to_string(cond));
       break;
     }
-    R.tube.push_back({k, X[0], X[1], X[2], dtilde});
+    SampleBox box{k, X[0], X[1], X[2], dtilde, L.e1, L.e2, L.e1, L.e2};
     if (fire) {
       if (!reset(set, mv, vp)) set = LohnerSet<3>::box({X[0], X[1], vp});
       R.events.push_back({k, ia::median(t), set.hull()[2]});
     }
     bool ok = true;
-    for (int i = 0; i < o.substeps && ok; ++i) {
-      const I ti = t + I(static_cast<double>(i)) * hs;
-      const auto st = lohner.step(rhs, set, ti, hs);
+    // Each of the period's `substeps` steps is tried whole; a step that fails, or whose end set is
+    // much wider than its start set (a Taylor series that does not converge over h: after a
+    // large u, x2' ~ 1e4), is halved, up to kMaxHalvings times. Every accepted piece is a sound
+    // step; the choice only costs or saves width.
+    struct Piece {
+      I t0, h;
+      int depth;
+    };
+    std::vector<Piece> todo;
+    for (int i = o.substeps - 1; i >= 0; --i) todo.push_back({t + I(static_cast<double>(i)) * hs, hs, 0});
+    while (ok && !todo.empty()) {
+      const Piece pc = todo.back();
+      todo.pop_back();
+      LohnerStep<3> st;
+      LohnerSet<3> trial = set;
+      std::string why = "a-priori enclosure not verified";
+      try {
+        st = lohner.step(rhs, trial, pc.t0, pc.h);
+      } catch (const std::exception& e) {  // an unbounded enclosure (an overflow of the series)
+        st.ok = false;
+        why = std::string("enclosure not finite: ") + e.what();
+      }
+      const IVec<3> H0 = set.hull(), H1 = trial.hull();
+      // the a-priori box of x1, x2 at most kMaxApriori wide: sin and cos of it, hence the Taylor
+      // remainder, stay small (after an event with |u| ~ 1e4 a whole substep sweeps x2 over many
+      // radians); and no component more than 100 times wider than before the step (an overflow)
+      bool accept = st.ok && ia::width(st.apriori[0]) <= kMaxApriori && ia::width(st.apriori[1]) <= kMaxApriori;
+      for (int c = 0; c < 3; ++c)  // u too: it is constant, but its hull can grow with the wrapping
+        accept = accept && ia::width(H1[c]) <=
+                               std::max(100.0 * ia::width(H0[c]),
+                                        1e-6 * (1.0 + std::max(std::fabs(H0[c].lower()), std::fabs(H0[c].upper()))));
+      if (!accept && pc.depth < kMaxHalvings) {
+        const I h2 = pc.h / I(2.0);
+        todo.push_back({pc.t0 + h2, h2, pc.depth + 1});
+        todo.push_back({pc.t0, h2, pc.depth + 1});
+        continue;
+      }
       if (!st.ok) {
-        stop(k, "integrator_failed", "a-priori enclosure not verified");
+        stop(k, "integrator_failed",
+             why + " on a step of " + ia::to_string(pc.h) + " s from t in " + ia::to_string(pc.t0) + " (u in " +
+                 ia::to_string(set.hull()[2]) + ")");
         ok = false;
         break;
       }
-      const I T = ti + I(0.0, hs.upper());
-      const I e1w = st.whole[0] - ia::sin(T);
-      const I m1 = ia::min(P.kb1 - e1w, e1w + P.ka1);
-      const I a = alpha1<I>(P, TS<I>(st.whole[0]), TS<I>(ia::sin(T)), TS<I>(ia::cos(T)))[0];
-      const I e2w = st.whole[1] - a;
-      const I m2 = ia::min(P.kb2 - e2w, e2w + P.ka2);
-      R.min_margin_e1 = std::min(R.min_margin_e1, m1.lower());
-      R.min_margin_e2 = std::min(R.min_margin_e2, m2.lower());
-      if (!(m1.lower() > 0.0) || !(m2.lower() > 0.0)) {
-        const bool violated = m1.upper() < 0.0 || m2.upper() < 0.0;
-        stop(k, violated ? "barrier_violated" : "barrier_margin_undecided",
-             "e1 margin " + ia::to_string(m1) + ", e2 margin " + ia::to_string(m2));
+      set = trial;
+      const I T = pc.t0 + I(0.0, pc.h.upper());
+      const Margins W = margins(P, st.whole[0], st.whole[1], T);  // over the whole step
+      box.e1_period = ia::hull(box.e1_period, W.e1);
+      box.e2_period = ia::hull(box.e2_period, W.e2);
+      if (!undecided) {
+        R.min_margin_e1 = std::min(R.min_margin_e1, W.min1().lower());
+        R.min_margin_e2 = std::min(R.min_margin_e2, W.min2().lower());
+      }
+      if (W.min1().lower() > 0.0 && W.min2().lower() > 0.0) continue;
+      if (const int b = violated(W); b >= 0) {  // negative over the whole step
+        prove(k, T, W, b);
         ok = false;
+        break;
+      }
+      const I te = pc.t0 + pc.h;  // the step's end instant: the end set, tighter than the whole step
+      const IVec<3> E = set.hull();
+      const Margins M = margins(P, E[0], E[1], te);
+      if (const int b = violated(M); b >= 0) {
+        prove(k, te, M, b);
+        ok = false;
+        break;
+      }
+      if (!undecided) {
+        undecided = true;
+        undecided_sample = k;
+        undecided_detail = "from t in " + ia::to_string(T) + ": " + margins_text(W);
       }
     }
+    R.tube.push_back(box);  // a period cut short by a stop: its ranges up to the stop
     if (!ok) break;
     for (int j = 0; j < o.observer_substeps; ++j)
       dtilde = observer_step(P, dtilde, t + I(static_cast<double>(j)) * ho, ho);
     R.samples = k + 1;
-    R.horizon = (I(static_cast<double>(k + 1)) * P.Ts).lower();
+    R.decided_until = (I(static_cast<double>(k + 1)) * P.Ts).lower();
+    if (undecided) continue;
+    R.horizon = R.decided_until;
     const IVec<3> Y = set.hull();
     R.x1 = Y[0];
     R.x2 = Y[1];
     R.u = Y[2];
     R.dtilde = dtilde;
   }
+  if (undecided && R.stop_cause.empty())
+    stop(undecided_sample, "barrier_margin_undecided", undecided_detail + " (no violation proved before t_end)");
   R.reached_t_end = R.stop_cause.empty();
-  if (R.reached_t_end) R.horizon = o.t_end;
+  if (R.reached_t_end) R.horizon = R.decided_until = o.t_end;
   return R;
 }
 

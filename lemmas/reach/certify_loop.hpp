@@ -28,6 +28,7 @@
 
 #include "lemmas/interval/interval.hpp"
 #include "src/model/params.hpp"
+#include "src/scenario/scenario.hpp"
 
 namespace ftaudit::lemmas::reach {
 
@@ -46,10 +47,23 @@ struct CertifiedEvent {
   ia::Interval u;
 };
 
-/// The enclosure of the state at one sample, before its decision (x1, x2, the held u, d~).
+/// The enclosure of the state at one sample, before its decision (x1, x2, the held u, d~), the
+/// errors e1, e2 there, and the ranges of e1, e2 over the whole period [t_k, t_k + Ts] that follows
+/// (the hull of the whole-step ranges: the tube).
 struct SampleBox {
   long sample;
   ia::Interval x1, x2, u, dtilde;
+  ia::Interval e1{0.0}, e2{0.0}, e1_period{0.0}, e2_period{0.0};
+};
+
+/// A proved barrier violation: over the time interval t (a sub-step's end instant, or a whole
+/// sub-step, or a sampling instant), the margin of `barrier` (e.g. "kb1 - e1") is enclosed in
+/// `margin`, whose upper bound is < 0.
+struct Violation {
+  long sample = -1;  // the sampling period [t_k, t_k + Ts] it lies in
+  ia::Interval t{0.0};
+  std::string barrier;
+  ia::Interval margin{0.0};
 };
 
 struct CertifyResult {
@@ -61,6 +75,10 @@ struct CertifyResult {
   long stop_sample = -1;
   double stop_t = 0.0;               // the stop sample's instant k Ts (midpoint of its enclosure)
   ia::Interval stop_condition{0.0};  // the trigger condition's enclosure where undecided
+  bool violation_proved = false;     // stop_cause "barrier_violated": see violation
+  Violation violation;
+  double decided_until = 0.0;  // decisions certified on [0, decided_until] (>= horizon: after an
+                               // undecided margin the loop goes on, to prove a violation)
   std::vector<CertifiedEvent> events;
   std::vector<SampleBox> tube;                         // every decided sample
   double min_margin_e1 = 0.0, min_margin_e2 = 0.0;     // lower bounds over [0, horizon]
@@ -68,7 +86,18 @@ struct CertifyResult {
   double max_width_x = 0.0;                            // widest x enclosure met
 };
 
-/// Certifies the sampled loop of the numerical example from its default scenario.
+/// Certifies the sampled loop of the numerical example from its default scenario (trigger o.trigger).
 CertifyResult certify_numerical(const CertifyOptions& o);
+
+/// Certifies the sampled loop of the scenario s (numerical example, its parameters and initial
+/// state; o.trigger is ignored: s.trigger.mode, aetm or fixed). Call certifiable() first.
+CertifyResult certify_scenario(const sim::Scenario& s, const CertifyOptions& o);
+
+/// "" if the certified loop models s; else the first scenario key (with its value) whose value
+/// the certifier does not model: another example, design, reference, plant, observer form, BLF
+/// exponent r, trigger mode other than aetm | fixed, or monitoring other than sampled (when
+/// require_sampled). Keys of the simulator's numerics (solver, tolerances, output grid, guards)
+/// and of the baseline designs are irrelevant to the certified loop and are accepted.
+std::string uncertifiable_key(const sim::Scenario& s, bool require_sampled);
 
 }  // namespace ftaudit::lemmas::reach

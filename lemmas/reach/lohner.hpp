@@ -189,6 +189,11 @@ class Lohner {
   /// The same for a step (M = [J] A) and for a reset map x -> g(x) (M = [Dg] A). hull: the
   /// new set's hull. False when Q^-1 cannot be enclosed (s unchanged).
   static bool rewrap(Set& s, const IVec<N>& z, const IMat& M, IVec<N>& hull) {
+    for (int i = 0; i < N; ++i) {  // an unbounded centre or matrix has no mid point to wrap around
+      if (!std::isfinite(z[i].lower()) || !std::isfinite(z[i].upper())) return false;
+      for (int j = 0; j < N; ++j)
+        if (!std::isfinite(M[i][j].lower()) || !std::isfinite(M[i][j].upper())) return false;
+    }
     Set next;
     for (int i = 0; i < N; ++i) next.u[i] = ia::median(z[i]);
     next.A = orthonormal_basis(M, s.r);

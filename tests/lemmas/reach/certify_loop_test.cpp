@@ -91,3 +91,82 @@ TEST(CertifiedLoop, StopsWithANamedCauseAndTheUndecidedConditionContainsZero) {
     EXPECT_TRUE(ia::zero_in(r.stop_condition)) << ia::to_string(r.stop_condition);
   }
 }
+
+namespace {
+
+/// Sample 32 of `ftaudit sweep --example numerical --n 40 --sampler sobol --seed 1 --monitor
+/// sampled`: e1(0) = -0.878 near -ka1; the simulator stops at t = 0.00113 s with e2 at its barrier.
+sim::Scenario sweep_violator() {
+  sim::Scenario s = sim::default_scenario(sim::Example::numerical);
+  s.sim.monitor = sim::Monitor::sampled;
+  s.init.x1 = -0.87832358736922012;
+  s.init.x2 = 31.729162407192533;
+  s.init.dhat = -0.88212011962596915;
+  return s;
+}
+
+reach::CertifyOptions cheap(double t_end) {
+  reach::CertifyOptions o;
+  o.t_end = t_end;
+  o.order = 10;
+  o.substeps = 8;
+  o.observer_substeps = 100;
+  return o;
+}
+
+}  // namespace
+
+TEST(CertifiedLoop, ProvesTheBarrierViolationOfASweepSampleNoEarlierThanTheSimulatorsCrossing) {
+  const sim::Scenario s = sweep_violator();
+  ASSERT_EQ(reach::uncertifiable_key(s, true), "");
+  const reach::CertifyResult r = reach::certify_scenario(s, cheap(0.05));
+  ASSERT_TRUE(r.violation_proved) << r.stop_cause << ": " << r.stop_detail;
+  EXPECT_EQ(r.stop_cause, "barrier_violated");
+  EXPECT_LT(r.violation.margin.upper(), 0.0);
+  EXPECT_FALSE(r.violation.barrier.empty());
+  EXPECT_FALSE(r.reached_t_end);
+  EXPECT_LE(r.horizon, r.violation.t.lower());
+  // the reference: the simulator's own run from that state reaches the barrier first (a violation
+  // cannot be proved before the true trajectory gets there)
+  sim::Scenario ref = s;
+  ref.sim.t_end = 0.05;
+  ref.sim.rtol = 1e-12;
+  ref.sim.atol = 1e-14;
+  const sim::RunResult rr = sim::simulate(ref);
+  ASSERT_FALSE(rr.summary.constraints_ok);
+  EXPECT_GE(r.violation.t.upper(), rr.summary.t_final - 1e-9) << ia::to_string(r.violation.t);
+}
+
+TEST(CertifiedLoop, TwinACleanSampleOfTheSameSweepIsNoProvedViolation) {
+  // the twin: sample 0 of the same sweep (e1(0) = 0.82, e2(0) = -1.28; the simulator keeps it
+  // inside both barriers) must not be a proved violation; a checker that "proves" one whatever
+  // the trajectory does would
+  sim::Scenario s = sweep_violator();
+  s.init.x1 = 0.82014516263077986;
+  s.init.x2 = -11.773830205669251;
+  s.init.dhat = -0.28837011962596915;
+  const reach::CertifyResult r = reach::certify_scenario(s, cheap(0.05));
+  EXPECT_FALSE(r.violation_proved) << r.stop_detail;
+  EXPECT_GT(r.samples, 0) << r.stop_cause << ": " << r.stop_detail;
+}
+
+TEST(CertifiedLoop, UncertifiableKeysAreNamedAndTheSimulatorsNumericsAreAccepted) {
+  sim::Scenario s = sim::default_scenario(sim::Example::numerical);
+  EXPECT_EQ(reach::uncertifiable_key(s, false), "");
+  EXPECT_EQ(reach::uncertifiable_key(s, true), "sim.monitor = continuous");
+  s.sim.monitor = sim::Monitor::sampled;
+  s.sim.rtol = 1e-6;
+  s.sim.t_end = 3;
+  s.init.x1 = 0.5;
+  s.barrier.kb2 = 7;
+  EXPECT_EQ(reach::uncertifiable_key(s, true), "");
+  sim::Scenario f = s;
+  f.plant.f1_scale = 2;
+  EXPECT_EQ(reach::uncertifiable_key(f, true), "plant.f1_scale = 2");
+  sim::Scenario t = s;
+  t.trigger.mode = sim::TriggerMode::ttm;
+  EXPECT_EQ(reach::uncertifiable_key(t, true), "trigger.mode = ttm");
+  sim::Scenario r = s;
+  r.reference.amplitude = 2;
+  EXPECT_EQ(reach::uncertifiable_key(r, true), "reference.amplitude = 2");
+}
