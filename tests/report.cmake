@@ -17,6 +17,8 @@ add_test(NAME report_generator_judges_every_claim_on_synthetic_outputs
          COMMAND python3 ${_rep}/test_report_fake.py)
 add_test(NAME report_comparison_figures_overlay_every_method_and_each_verdict_is_reachable
          COMMAND python3 ${_rep}/test_compare_report.py)
+add_test(NAME report_certify_stage_grades_proved_on_the_horizon_and_cites_the_certified_counterexample
+         COMMAND python3 ${_rep}/test_certify_stage.py)
 add_test(NAME report_a_key_missing_from_a_run_output_fails_naming_the_run_and_the_key
          COMMAND python3 ${_rep}/test_strict_keys.py)
 add_test(NAME report_quick_profile_is_generated_from_the_real_ftaudit

@@ -3,7 +3,7 @@
 
     python3 scripts/report/generate.py [--quick] [--ftaudit build/ftaudit] [--out report]
 
-Stages (progress on stderr): simulate, lemmas, bounds, sweep, falsify,
+Stages (progress on stderr): simulate, lemmas, bounds, sweep, falsify, certify, compare,
 sensitivity, claims, figures, write.  The report uses ONLY the outputs of the
 ftaudit CLI (JSON on stdout, CSVs under --out).  A command that is missing or
 fails makes the claims that need it `untested` with its exit code and stderr;

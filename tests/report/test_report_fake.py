@@ -40,9 +40,9 @@ class FakeReportTest(unittest.TestCase):
 
     def test_generation_succeeds_and_shows_progress_per_stage(self):
         self.assertEqual(self.p1.returncode, 0, self.p1.stderr[-2000:])
-        for stage in ("simulate", "lemmas", "bounds", "sweep", "falsify", "compare", "sensitivity", "claims",
+        for stage in ("simulate", "lemmas", "bounds", "sweep", "falsify", "certify", "compare", "sensitivity", "claims",
                       "figures", "write"):
-            self.assertRegex(self.p1.stderr, r"\[report \d+/10\] %s" % stage)
+            self.assertRegex(self.p1.stderr, r"\[report \d+/11\] %s" % stage)
 
     def test_report_json_validates_against_the_schema(self):
         self.assertEqual(validate(self.r1), [])
@@ -114,7 +114,7 @@ class FakeReportTest(unittest.TestCase):
         for c in self.r1["claims"]:
             self.assertTrue(c["title"] and c["finding"], c["id"])
             self.assertNotRegex(c["finding"], r"[{}]", c["id"])          # every field filled
-            self.assertIn(c["grade"]["kind"], ("proved", "exhaustive", "swept", "single-run",
+            self.assertIn(c["grade"]["kind"], ("proved", "proved-on-horizon", "exhaustive", "swept", "single-run",
                                                "arithmetic", "formula-enclosure", "none"), c["id"])
             if c["grade"]["kind"] == "swept":
                 self.assertIsInstance(c["grade"]["n"], int, c["id"])

@@ -715,12 +715,38 @@ def compare_sensitivity_figures(P, summaries):
                extra=("set offsets 0.5, 0.5, graph 0.08, graph 0.08", "set key below"))
 
 
+def certify_figures(P, files, run_results, run="certify_num"):
+    """The certified tube of the paper's run (`ftaudit certify --tube`): per sampling period the
+    enclosure of e1 and of e2 over the whole period (lower and upper bounds as steps) with the
+    barriers, over the certified horizon."""
+    for e, (ka, kb) in (("e1", ("ka1", "kb1")), ("e2", ("ka2", "kb2"))):
+        fid = "certify_tube_%s" % e
+        title = "certified tube of %s (enclosure over each sampling period) and its barrier" % e
+        if run not in run_results or not run_results[run].ok:
+            reason = run_results[run].error if run in run_results else "not run"
+            P.missing(fid, title, None, "run %s failed: %s" % (run, reason), [run])
+            continue
+        try:
+            tab = files.table(run, "tube")
+            t = tab.column("t_s")
+            lo, hi = tab.column("%s_period_lo" % e), tab.column("%s_period_hi" % e)
+            a, b = tab.column(ka), tab.column(kb)
+        except Missing as exc:
+            P.missing(fid, title, None, str(exc), [run])
+            continue
+        P.plot(fid, title, None, [run],
+               [("%s: lower bound" % e, t, lo, "steps"), ("%s: upper bound" % e, t, hi, "steps"),
+                ("−%s" % ka, t, [-v for v in a], "dashed"), (kb, t, b, "dashed")],
+               ylabel=e, extra=("set offsets 0, 0, %g, %g" % (0.1 * max(b, default=1), 0.1 * max(a, default=1)),))
+
+
 def make_all(fig_dir, files, summaries, run_results, sens_rows, reg, note):
     P = Plotter(fig_dir, note)
     pp = reg.get("paper_params", {"ka1": 0.9, "kb1": 0.9, "ka2": 6.0, "kb2": 6.0})
     example_figures(P, files, summaries, "num_sampled", "num", 1, "numerical example", pp)
     example_figures(P, files, summaries, "arm_sampled", "arm", 9, "robot arm", pp)
     sweep_figures(P, files, run_results)
+    certify_figures(P, files, run_results)
     observer_figure(P, summaries)
     tradeoff_figures(P, summaries)
     sensitivity_figures(P, sens_rows)

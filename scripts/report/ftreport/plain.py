@@ -20,10 +20,13 @@ from . import rules
 SEVERITIES = ("theorem", "headline", "cosmetic")
 SEVERITY_WORDS = {"theorem": "changes a theorem", "headline": "changes a headline number",
                   "cosmetic": "a cosmetic erratum"}
-GRADES = ("proved", "exhaustive", "swept", "single-run", "arithmetic", "formula-enclosure", "none")
+GRADES = ("proved", "proved-on-horizon", "exhaustive", "swept", "single-run", "arithmetic", "formula-enclosure",
+          "none")
 GRADE_WORDS = {
     "proved": "proved (outward-rounded interval arithmetic over the whole stated domain; "
               "the prover refutes mutated twins of the statement)",
+    "proved-on-horizon": "proved on [0, T] (validated enclosure of the sampled closed loop, `ftaudit certify`: "
+                         "every barrier margin's lower bound is positive over every step)",
     "exhaustive": "exhaustive over a box (every point of a bounded box covered by interval enclosures)",
     "swept": "swept",
     "single-run": "single run (one simulation at the paper's settings)",
@@ -169,6 +172,14 @@ def grade(claim, entry, ev):
     if entry["verdict"] == "untested":
         kind = "none" if claim.get("untested_reason") else kind
     g = {"kind": kind, "text": GRADE_WORDS.get(kind, kind)}
+    if claim.get("grade_proved_if") and entry["verdict"] in ("holds", "holds-after-correction"):
+        on = _proved_on(claim, ev)
+        if on is not None:
+            return {"kind": "proved-on-horizon", "horizon_s": on,
+                    "text": "proved on [0, %.3g s] under sampled monitoring (validated enclosure of the "
+                            "sampled closed loop, `ftaudit certify`: every barrier margin's lower bound is "
+                            "positive over every step); beyond %.3g s, and under continuous monitoring: %s"
+                            % (on, on, GRADE_WORDS.get(kind, kind))}
     if kind != "swept":
         return g
     vals = {}
@@ -199,6 +210,20 @@ def grade(claim, entry, ev):
             n if n is not None else "n/a", sampler or "n/a", what)
     g["text"] = re.sub(r"  +", " ", g["text"])
     return g
+
+
+def _proved_on(claim, ev):
+    """The certified horizon T > 0 where grade_proved_if is true (the certifier proved the
+    constraints on [0, T], T = grade_proved_on), else None (the run failed, proved nothing, or
+    its horizon is 0)."""
+    try:
+        proved, _ = ev.evaluate(claim["grade_proved_if"], rules.Trace())
+        on, _ = ev.evaluate(claim["grade_proved_on"], rules.Trace())
+    except (rules.StageFailed, rules.Missing):
+        return None
+    if proved is True and isinstance(on, (int, float)) and not isinstance(on, bool) and math.isfinite(on) and on > 0:
+        return float(on)
+    return None
 
 
 def margin_words(claim, entry):

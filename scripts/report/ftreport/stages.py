@@ -18,7 +18,50 @@ from dataclasses import dataclass, field
 
 from . import data, rules, runner
 
-STAGES = ("simulate", "lemmas", "bounds", "sweep", "falsify", "compare")
+STAGES = ("simulate", "lemmas", "bounds", "sweep", "falsify", "certify", "compare")
+
+# Placeholders inside an argument, resolved when the run starts (after the earlier stages):
+# {dir} the run's own directory (created; no --out is added), {out:RID} run RID's --out
+# directory, {json:RID:a.b.0} a value of run RID's JSON output (list items by index).
+_PLACEHOLDER = re.compile(r"\{(dir|out:[A-Za-z0-9_]+|json:[A-Za-z0-9_]+:[A-Za-z0-9_.]+)\}")
+
+
+class NotReady(Exception):
+    """A placeholder names a run that failed or a value its output lacks: the run is skipped."""
+
+
+def resolve(argv, rid, tool, rec):
+    """(argv with the placeholders replaced, the run's own directory or None); NotReady when a
+    placeholder cannot be resolved."""
+    own = []
+
+    def one(m):
+        ph = m.group(1)
+        if ph == "dir":
+            d = os.path.join(tool.out_disp, "runs", rid)
+            own.append(d)
+            return d
+        kind, _, rest = ph.partition(":")
+        src = rest.split(":", 1)[0]
+        res = rec.results.get(src)
+        if res is None or not res.ok:
+            raise NotReady("run %s %s" % (src, "is not in the registry" if res is None else "failed"))
+        if kind == "out":
+            if not res.out_dir:
+                raise NotReady("run %s has no --out directory" % src)
+            return os.path.relpath(res.out_dir, tool.root) if not os.path.isabs(tool.out_disp) else res.out_dir
+        v = res.stdout_json
+        for part in rest.split(":", 1)[1].split("."):
+            if isinstance(v, list) and part.isdigit() and int(part) < len(v):
+                v = v[int(part)]
+            elif isinstance(v, dict) and part in v:
+                v = v[part]
+            else:
+                raise NotReady("the output of run %s has no %s" % (src, rest.split(":", 1)[1]))
+        return str(v)
+
+    out = [_PLACEHOLDER.sub(one, a) for a in argv]
+    return out, (own[0] if own else None)
 
 
 @dataclass
@@ -50,7 +93,7 @@ def expand(argv, profile):
     """argv with each {name} replaced by the profile's value."""
     out = []
     for a in argv:
-        if a.startswith("{") and a.endswith("}"):
+        if re.fullmatch(r"\{[A-Za-z0-9_]+\}", a):
             key = a[1:-1]
             if key not in profile:
                 raise SystemExit("registry: profile has no value for %s" % a)
@@ -76,11 +119,25 @@ def run_registry(reg, profile, tool, prog, rec):
     for stage in STAGES:
         ids = [rid for rid, spec in reg["runs"].items() if spec.get("stage") == stage]
         prog.stage(stage, "%d command(s) with %s" % (len(ids), tool.display))
-        n_ok = 0
+        n_ok = n_skip = 0
         for rid in ids:
             spec = reg["runs"][rid]
             od = os.path.join(tool.out_disp, "runs", rid) if spec.get("out") else None
-            res = _run(tool, rid, expand(spec["argv"], profile), od, timeout, spec.get("accept_exit", [0]))
+            try:
+                argv, own = resolve(expand(spec["argv"], profile), rid, tool, rec)
+            except NotReady as exc:
+                res = runner.RunResult(rid, [], " ".join(spec["argv"]), None)
+                res.error = "not run: %s" % exc
+                rec.results[rid] = res
+                rec.timing["runs"][rid] = 0.0
+                prog.note("SKIP   %-16s %s" % (rid, res.error[:160]))
+                n_skip += 1
+                continue
+            if own:
+                os.makedirs(own if os.path.isabs(own) else os.path.join(tool.root, own), exist_ok=True)
+            res = _run(tool, rid, argv, od, timeout, spec.get("accept_exit", [0]))
+            if own:
+                res.out_dir = own if os.path.isabs(own) else os.path.join(tool.root, own)
             rec.results[rid] = res
             rec.timing["runs"][rid] = round(res.wall_s, 3)
             if res.ok:
@@ -90,9 +147,13 @@ def run_registry(reg, profile, tool, prog, rec):
                 prog.note("ok     %-16s %.2f s" % (rid, res.wall_s))
             else:
                 prog.note("FAILED %-16s %s" % (rid, res.error.splitlines()[0][:160]))
-        rec.timing["stages"][stage] = round(prog.done("(%d ok, %d failed)" % (n_ok, len(ids) - n_ok)), 3)
-        rec.stages.append({"id": stage, "runs": ids, "ok": n_ok, "failed": len(ids) - n_ok,
-                           "status": "ok" if n_ok == len(ids) else ("partial" if n_ok else "failed")})
+        # a skipped run (its input is not there: e.g. a sweep without a violating sample to
+        # certify) is neither ok nor failed
+        n_fail = len(ids) - n_ok - n_skip
+        rec.timing["stages"][stage] = round(prog.done(
+            "(%d ok, %d failed%s)" % (n_ok, n_fail, ", %d skipped" % n_skip if n_skip else "")), 3)
+        rec.stages.append({"id": stage, "runs": ids, "ok": n_ok, "failed": n_fail,
+                           "status": "ok" if n_fail == 0 else ("partial" if n_ok else "failed")})
 
 
 def _values(p, k):
