@@ -33,11 +33,41 @@ add_test(NAME certify_cli_json_reports_horizon_events_and_margins
           -P ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/bounds/cli_check.cmake)
 # certify --replay: a small sweep's violating row is a proved violation (its clean twin is not);
 # a bad SWEEP_DIR, INDEX or a continuous-monitoring sweep exits 2 naming --replay.
+# certify --box: a box outside the barrier, without e2, or with LO > HI exits 2 naming --box
+add_test(NAME certify_box_rejects_a_box_beyond_the_barrier_with_exit_code_2
+  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ftaudit> -DEXPECT_RC=2
+          "-DARGS=certify;--box;e1=0.5:0.95,e2=0:1" "-DEXPECT_ERR=--box;e1=0.5:0.95,e2=0:1;(-0.9, 0.9)"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/bounds/cli_check.cmake)
+add_test(NAME certify_box_rejects_a_box_without_e2_with_exit_code_2
+  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ftaudit> -DEXPECT_RC=2
+          "-DARGS=certify;--box;e1=0.5:0.6" "-DEXPECT_ERR=--box;e1=0.5:0.6;e1=LO:HI,e2=LO:HI"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/bounds/cli_check.cmake)
+add_test(NAME certify_box_rejects_lo_above_hi_with_exit_code_2
+  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ftaudit> -DEXPECT_RC=2
+          "-DARGS=certify;--box;e1=0.6:0.5,e2=0:1" "-DEXPECT_ERR=--box;e1=0.6:0.5,e2=0:1;LO <= HI"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/bounds/cli_check.cmake)
+add_test(NAME certify_box_rejects_a_depth_out_of_range_with_exit_code_2
+  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ftaudit> -DEXPECT_RC=2
+          "-DARGS=certify;--box;e1=0.5:0.6,e2=0:1;--max-depth;99" "-DEXPECT_ERR=--max-depth;99;[0, 24]"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/bounds/cli_check.cmake)
+add_test(NAME certify_box_json_reports_leaves_and_volume_fractions
+  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ftaudit> -DEXPECT_RC=0
+          "-DARGS=certify;--box;e1=0.5999999:0.6000001,e2=-0.0000001:0.0000001;--t-end;0.01;--max-depth;1;--order;10;--substeps;8;--observer-substeps;100;--json"
+          "-DEXPECT_OUT=volume_fraction;leaves;counts;reproduce"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/bounds/cli_check.cmake)
+set_tests_properties(certify_box_rejects_a_box_beyond_the_barrier_with_exit_code_2
+  certify_box_rejects_a_box_without_e2_with_exit_code_2 certify_box_rejects_lo_above_hi_with_exit_code_2
+  certify_box_rejects_a_depth_out_of_range_with_exit_code_2 certify_box_json_reports_leaves_and_volume_fractions
+  PROPERTIES TIMEOUT 60)
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
   add_test(NAME certify_replay_proves_a_sweep_violation_and_refuses_bad_specs
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/reach/certify_replay_test.py $<TARGET_FILE:ftaudit>)
   set_tests_properties(certify_replay_proves_a_sweep_violation_and_refuses_bad_specs PROPERTIES TIMEOUT 300)
+  add_test(NAME certify_box_cli_tiles_the_box_and_draws_its_plane
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/reach/certify_box_test.py $<TARGET_FILE:ftaudit>
+            ${PROJECT_SOURCE_DIR})
+  set_tests_properties(certify_box_cli_tiles_the_box_and_draws_its_plane PROPERTIES TIMEOUT 300)
 endif()
 set_tests_properties(certify_cli_rejects_a_horizon_out_of_range_with_exit_code_2
   certify_cli_rejects_an_unknown_trigger_with_exit_code_2

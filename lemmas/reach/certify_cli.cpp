@@ -29,7 +29,7 @@ namespace {
 
 struct CertifyCliOptions {
   std::string example = "numerical", trigger, t_end = "1", order = "12", substeps = "16", observer_substeps = "1000",
-              replay, tube;
+              replay, tube, box, max_depth = "8", max_boxes = "128", boxes_csv;
   bool json = false;
 };
 
@@ -86,6 +86,116 @@ void write_tube(const std::string& file, const reach::CertifyResult& r, const si
   if (!out) throw CommandFailed("certify: cannot write --tube " + file);
 }
 
+/// --box e1=a:b,e2=c:d[,dhat=e:f] inside the admissible set (e1 in (-ka1, kb1), e2 in (-ka2, kb2)).
+reach::BoxOptions parse_box(const std::string& spec, const sim::Scenario& s) {
+  const std::string allowed = "e1=LO:HI,e2=LO:HI[,dhat=LO:HI] with LO <= HI, e1 inside (-ka1, kb1) = (" +
+                              format_lossless(-s.barrier.ka1) + ", " + format_lossless(s.barrier.kb1) +
+                              "), e2 inside (-ka2, kb2) = (" + format_lossless(-s.barrier.ka2) + ", " +
+                              format_lossless(s.barrier.kb2) + ")";
+  reach::BoxOptions b;
+  b.dhat = ia::Interval(s.init.dhat);
+  bool has1 = false, has2 = false;
+  std::size_t pos = 0;
+  while (pos <= spec.size()) {
+    const std::size_t comma = std::min(spec.find(',', pos), spec.size());
+    const std::string part = spec.substr(pos, comma - pos);
+    pos = comma + 1;
+    const auto eq = part.find('='), colon = part.find(':');
+    if (eq == std::string::npos || colon == std::string::npos || colon < eq)
+      throw InvalidParameter("--box", spec, allowed);
+    const std::string name = part.substr(0, eq);
+    double lo = 0.0, hi = 0.0;
+    if (!parse_double(part.substr(eq + 1, colon - eq - 1), lo) || !parse_double(part.substr(colon + 1), hi) ||
+        !(lo <= hi))
+      throw InvalidParameter("--box", spec, allowed);
+    if (name == "e1") {
+      if (!(lo > -s.barrier.ka1 && hi < s.barrier.kb1)) throw InvalidParameter("--box", spec, allowed);
+      b.e1 = ia::Interval(lo, hi);
+      has1 = true;
+    } else if (name == "e2") {
+      if (!(lo > -s.barrier.ka2 && hi < s.barrier.kb2)) throw InvalidParameter("--box", spec, allowed);
+      b.e2 = ia::Interval(lo, hi);
+      has2 = true;
+    } else if (name == "dhat") {
+      b.dhat = ia::Interval(lo, hi);
+    } else {
+      throw InvalidParameter("--box", spec, allowed);
+    }
+  }
+  if (!has1 || !has2) throw InvalidParameter("--box", spec, allowed);
+  return b;
+}
+
+const char* outcome_name(reach::BoxOutcome o) {
+  return o == reach::BoxOutcome::safe ? "safe" : (o == reach::BoxOutcome::violating ? "violating" : "undecided");
+}
+
+void run_box(const CertifyCliOptions& c, const sim::Scenario& s, const reach::CertifyOptions& o, reach::BoxOptions b) {
+  const double depth = parse_range("--max-depth", c.max_depth, 0, 24, "an integer in [0, 24]");
+  const double boxes = parse_range("--max-boxes", c.max_boxes, 1, 100000, "an integer in [1, 100000]");
+  if (depth != std::floor(depth)) throw InvalidParameter("--max-depth", c.max_depth, "an integer in [0, 24]");
+  if (boxes != std::floor(boxes)) throw InvalidParameter("--max-boxes", c.max_boxes, "an integer in [1, 100000]");
+  b.max_depth = static_cast<int>(depth);
+  b.max_boxes = static_cast<long>(boxes);
+  if (!c.boxes_csv.empty() && !std::filesystem::is_directory(std::filesystem::absolute(c.boxes_csv).parent_path()))
+    throw InvalidParameter("--boxes-csv", c.boxes_csv, "a file in an existing directory");
+  if (!ia::outward_rounding_self_test()) {
+    throw CommandFailed("certify: outward rounding self-test failed on this platform; nothing is certified");
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto leaves = reach::certify_boxes(s, o, b);
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double area = ia::width(b.e1) * ia::width(b.e2);
+  double frac[3] = {0.0, 0.0, 0.0};
+  long count[3] = {0, 0, 0};
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& l : leaves) {
+    const int k = static_cast<int>(l.outcome);
+    // a degenerate box (a point or a segment) counts its leaves instead of their area
+    frac[k] += area > 0.0 ? ia::width(l.e1) * ia::width(l.e2) / area : 1.0 / static_cast<double>(leaves.size());
+    ++count[k];
+    list.push_back({{"e1", interval_json(l.e1)},
+                    {"e2", interval_json(l.e2)},
+                    {"depth", l.depth},
+                    {"outcome", outcome_name(l.outcome)},
+                    {"certified_horizon_s", l.horizon},
+                    {"cause", l.cause},
+                    {"detail", l.detail}});
+  }
+  if (!c.boxes_csv.empty()) {
+    std::ofstream out(c.boxes_csv);
+    out << "e1_lo,e1_hi,e2_lo,e2_hi,depth,outcome,certified_horizon_s,cause\n";
+    for (const auto& l : leaves)
+      out << format_lossless(l.e1.lower()) << ',' << format_lossless(l.e1.upper()) << ','
+          << format_lossless(l.e2.lower()) << ',' << format_lossless(l.e2.upper()) << ',' << l.depth << ','
+          << outcome_name(l.outcome) << ',' << format_lossless(l.horizon) << ',' << l.cause << '\n';
+    if (!out) throw CommandFailed("certify: cannot write --boxes-csv " + c.boxes_csv);
+  }
+  nlohmann::json j;
+  j["command"] = "certify";
+  j["mode"] = "box";
+  j["reproduce"] = "ftaudit certify --example numerical --box " + c.box + " --trigger " +
+                   sim::to_string(s.trigger.mode) + " --t-end " + c.t_end + " --order " + c.order + " --substeps " +
+                   c.substeps + " --observer-substeps " + c.observer_substeps + " --max-depth " + c.max_depth +
+                   " --max-boxes " + c.max_boxes + " --json";
+  j["settings"] = {{"t_end_s", o.t_end},       {"order", o.order},
+                   {"substeps", o.substeps},   {"observer_substeps", o.observer_substeps},
+                   {"max_depth", b.max_depth}, {"max_boxes", b.max_boxes}};
+  j["box"] = {{"e1", interval_json(b.e1)}, {"e2", interval_json(b.e2)}, {"dhat", interval_json(b.dhat)}};
+  j["leaves"] = list;
+  j["counts"] = {{"safe", count[0]}, {"violating", count[1]}, {"undecided", count[2]}};
+  j["volume_fraction"] = {{"safe", frac[0]}, {"violating", frac[1]}, {"undecided", frac[2]}};
+  j["elapsed_s"] = secs;
+  j["provenance"] = provenance_json();
+  if (c.json) {
+    std::cout << j.dump(2) << '\n';
+    return;
+  }
+  std::cout << leaves.size() << " boxes: safe " << count[0] << " (" << frac[0] << " of the area), violating "
+            << count[1] << " (" << frac[1] << "), undecided " << count[2] << " (" << frac[2] << ")\ntime " << secs
+            << " s\n";
+}
+
 void run(const CertifyCliOptions& c) {
   reach::CertifyOptions o;
   sim::Scenario s = sim::default_scenario(sim::Example::numerical);
@@ -114,6 +224,11 @@ void run(const CertifyCliOptions& c) {
   o.observer_substeps = static_cast<int>(osub);
   o.order = static_cast<int>(order);
   o.substeps = static_cast<int>(sub);
+  if (!c.box.empty()) {
+    if (!c.replay.empty()) throw InvalidParameter("--box", c.box, "a box of the default scenario, not with --replay");
+    if (!c.tube.empty()) throw InvalidParameter("--tube", c.tube, "a point run (--example or --replay), not --box");
+    return run_box(c, s, o, parse_box(c.box, s));
+  }
   if (!c.tube.empty()) {
     const std::filesystem::path parent = std::filesystem::absolute(c.tube).parent_path();
     if (!std::filesystem::is_directory(parent))
@@ -211,6 +326,12 @@ void register_certify_cli(CLI::App& app) {
   sub->add_option("--tube", opts->tube,
                   "write the per-sample enclosures (e1, e2 at the sample and over its period, x1, x2, u, d~) "
                   "and the barriers to this CSV");
+  sub->add_option("--box", opts->box,
+                  "e1=LO:HI,e2=LO:HI[,dhat=LO:HI]: box mode, adaptive bisection of these initial errors into "
+                  "boxes certified safe on [0, T], certified violating, or undecided");
+  sub->add_option("--max-depth", opts->max_depth, "box mode: bisections per box, 0..24 (default 8)");
+  sub->add_option("--max-boxes", opts->max_boxes, "box mode: certifications in all, 1..100000 (default 128)");
+  sub->add_option("--boxes-csv", opts->boxes_csv, "box mode: write the boxes and their outcomes to this CSV");
   sub->add_flag("--json", opts->json, "JSON output");
   sub->callback([opts] { run(*opts); });
 }

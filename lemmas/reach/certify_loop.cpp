@@ -2,6 +2,7 @@
 #include "lemmas/reach/certify_loop.hpp"
 
 #include <cmath>
+#include <deque>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -450,14 +451,35 @@ CertifyResult certify_numerical(const CertifyOptions& o) {
   return certify_scenario(s, o);
 }
 
+namespace {
+CertifyResult certify_from(const sim::Scenario& s, const CertifyOptions& o, const Params& P, const I& x1_0,
+                           const I& x2_0, const I& dhat_0);
+}  // namespace
+
 CertifyResult certify_scenario(const sim::Scenario& s, const CertifyOptions& o) {
   const Params P = make_params(s);
+  return certify_from(s, o, P, enc(s.init.x1), enc(s.init.x2), enc(s.init.dhat));
+}
+
+CertifyResult certify_initial_box(const sim::Scenario& s, const CertifyOptions& o, const ia::Interval& e1,
+                                  const ia::Interval& e2, const ia::Interval& dhat) {
+  const Params P = make_params(s);
+  // x_d(0) = sin 0 = 0: x1(0) = e1(0); x2(0) = alpha_1(x1(0), 0) + e2(0) over the whole box (the
+  // sweep's map, montecarlo/sim_model.cpp, in intervals)
+  const I x1 = e1;
+  const I a = alpha1<I>(P, TS<I>(x1), TS<I>(I(0.0)), TS<I>(I(1.0)))[0];
+  return certify_from(s, o, P, x1, ia::checked(a + e2), dhat);
+}
+
+namespace {
+CertifyResult certify_from(const sim::Scenario& s, const CertifyOptions& o, const Params& P, const I& x1_0,
+                           const I& x2_0, const I& dhat_0) {
   const PlantRhs rhs{&P};
   LohnerOptions lo;
   lo.order = o.order;
   const Lohner<3> lohner(lo);
-  auto set = LohnerSet<3>::box({enc(s.init.x1), enc(s.init.x2), I(0.0)});         // u = 0 before t = 0
-  I dtilde = P.a2 * ia::cos(I(0.0)) + P.a1 * ia::sin(I(0.0)) - enc(s.init.dhat);  // d(0) - d_hat(0)
+  auto set = LohnerSet<3>::box({x1_0, x2_0, I(0.0)});                   // u = 0 before t = 0
+  I dtilde = P.a2 * ia::cos(I(0.0)) + P.a1 * ia::sin(I(0.0)) - dhat_0;  // d(0) - d_hat(0)
   const long K = static_cast<long>(std::ceil(o.t_end / s.sim.Ts - 1e-9));
   const I hs = P.Ts / I(static_cast<double>(o.substeps));
   const I ho = P.Ts / I(static_cast<double>(o.observer_substeps));
@@ -623,6 +645,50 @@ CertifyResult certify_scenario(const sim::Scenario& s, const CertifyOptions& o) 
   R.reached_t_end = R.stop_cause.empty();
   if (R.reached_t_end) R.horizon = R.decided_until = o.t_end;
   return R;
+}
+}  // namespace
+
+std::vector<BoxLeaf> certify_boxes(const sim::Scenario& s, const CertifyOptions& o, const BoxOptions& b) {
+  struct Todo {
+    I e1, e2;
+    int depth;
+  };
+  std::vector<BoxLeaf> leaves;
+  std::deque<Todo> todo{{b.e1, b.e2, 0}};  // breadth first, lower half first: a deterministic order
+  const double w1 = ia::width(b.e1), w2 = ia::width(b.e2);
+  long certified = 0;
+  while (!todo.empty()) {
+    const Todo t = todo.front();
+    todo.pop_front();
+    BoxLeaf leaf{t.e1, t.e2, t.depth, BoxOutcome::undecided, "", "", 0.0};
+    CertifyResult r;
+    ++certified;
+    try {
+      r = certify_initial_box(s, o, t.e1, t.e2, b.dhat);
+    } catch (const std::exception& e) {  // alpha_1 undefined over the box (e1 at its barrier)
+      r.stop_cause = "initial_state_not_enclosed";
+      r.stop_detail = e.what();
+    }
+    leaf.horizon = r.horizon;
+    leaf.cause = r.stop_cause;
+    leaf.detail = r.stop_detail;
+    if (r.violation_proved) {
+      leaf.outcome = BoxOutcome::violating;
+    } else if (r.reached_t_end) {
+      leaf.outcome = BoxOutcome::safe;
+    } else if (t.depth < b.max_depth && certified + static_cast<long>(todo.size()) + 2 <= b.max_boxes) {
+      // split the side that is wider relative to the whole box's
+      const bool cut1 = w2 <= 0.0 || (w1 > 0.0 && ia::width(t.e1) / w1 >= ia::width(t.e2) / w2);
+      const I& c = cut1 ? t.e1 : t.e2;
+      const double m = ia::median(c);
+      const I lo(c.lower(), m), hi(m, c.upper());
+      todo.push_back(cut1 ? Todo{lo, t.e2, t.depth + 1} : Todo{t.e1, lo, t.depth + 1});
+      todo.push_back(cut1 ? Todo{hi, t.e2, t.depth + 1} : Todo{t.e1, hi, t.depth + 1});
+      continue;
+    }
+    leaves.push_back(leaf);
+  }
+  return leaves;
 }
 
 }  // namespace ftaudit::lemmas::reach

@@ -93,6 +93,32 @@ CertifyResult certify_numerical(const CertifyOptions& o);
 /// state; o.trigger is ignored: s.trigger.mode, aetm or fixed). Call certifiable() first.
 CertifyResult certify_scenario(const sim::Scenario& s, const CertifyOptions& o);
 
+/// Certifies the loop of s from every initial state of the box e1(0) in e1, e2(0) in e2,
+/// d_hat(0) in dhat (x1(0) = e1(0), x2(0) = alpha_1(x1(0), 0) + e2(0), the sweep's coordinates).
+CertifyResult certify_initial_box(const sim::Scenario& s, const CertifyOptions& o, const ia::Interval& e1,
+                                  const ia::Interval& e2, const ia::Interval& dhat);
+
+/// Box mode: adaptive bisection of a box of (e1(0), e2(0)) into boxes certified safe on [0, t_end]
+/// (every trajectory from the box stays inside both barriers and every decision is decided),
+/// certified violating (every trajectory from the box leaves a barrier: a margin's enclosure over
+/// the whole box is < 0 at some instant), or undecided (a box whose certification stopped
+/// otherwise is split in two across its relatively wider side, until max_depth or max_boxes
+/// certifications). Deterministic order (breadth first, lower half first).
+enum class BoxOutcome { safe, violating, undecided };
+struct BoxOptions {
+  ia::Interval e1{0.0}, e2{0.0}, dhat{0.0};
+  int max_depth = 8;
+  long max_boxes = 128;
+};
+struct BoxLeaf {
+  ia::Interval e1, e2;
+  int depth;
+  BoxOutcome outcome;
+  std::string cause, detail;  // the stop of its certification (undecided and violating boxes)
+  double horizon;
+};
+std::vector<BoxLeaf> certify_boxes(const sim::Scenario& s, const CertifyOptions& o, const BoxOptions& b);
+
 /// "" if the certified loop models s; else the first scenario key (with its value) whose value
 /// the certifier does not model: another example, design, reference, plant, observer form, BLF
 /// exponent r, trigger mode other than aetm | fixed, or monitoring other than sampled (when

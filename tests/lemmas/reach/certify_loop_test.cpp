@@ -170,3 +170,40 @@ TEST(CertifiedLoop, UncertifiableKeysAreNamedAndTheSimulatorsNumericsAreAccepted
   r.reference.amplitude = 2;
   EXPECT_EQ(reach::uncertifiable_key(r, true), "reference.amplitude = 2");
 }
+
+TEST(CertifiedBoxes, ATinyBoxAroundThePapersInitialStateIsCertifiedSafeOver02s) {
+  // e2(0) of the paper's state from the simulator (x2(0) - alpha_1(x1(0), 0))
+  const sim::RunResult ref = reference(sim::TriggerMode::aetm, 0.05);
+  const double e2 = ref.trajectory.e2[0];
+  reach::BoxOptions b;
+  b.e1 = ia::Interval(0.6 - 1e-9, 0.6 + 1e-9);
+  b.e2 = ia::Interval(e2 - 1e-9, e2 + 1e-9);
+  b.max_depth = 2;
+  b.max_boxes = 8;
+  const sim::Scenario s = sim::default_scenario(sim::Example::numerical);
+  const auto leaves = reach::certify_boxes(s, cheap(0.2), b);
+  ASSERT_FALSE(leaves.empty());
+  double area = 0.0;
+  for (const auto& l : leaves) {
+    EXPECT_EQ(l.outcome, reach::BoxOutcome::safe) << l.cause << ": " << l.detail;
+    area += ia::width(l.e1) * ia::width(l.e2);
+  }
+  EXPECT_NEAR(area, ia::width(b.e1) * ia::width(b.e2), 1e-30);  // the leaves tile the box
+}
+
+TEST(CertifiedBoxes, ABoxAroundASweepViolatorHasViolatingAndNoSafeBoxes) {
+  const sim::Scenario s = sim::default_scenario(sim::Example::numerical);
+  reach::BoxOptions b;  // sample 32 of the 40-sample sweep: e1(0) = -0.8783, e2(0) = 1.8756
+  b.e1 = ia::Interval(-0.87832358736922012 - 1e-8, -0.87832358736922012 + 1e-8);
+  b.e2 = ia::Interval(1.8755552060211533 - 1e-8, 1.8755552060211533 + 1e-8);
+  b.dhat = ia::Interval(-0.88212011962596915);
+  b.max_depth = 2;
+  b.max_boxes = 8;
+  const auto leaves = reach::certify_boxes(s, cheap(0.05), b);
+  long violating = 0;
+  for (const auto& l : leaves) {
+    EXPECT_NE(l.outcome, reach::BoxOutcome::safe);
+    violating += l.outcome == reach::BoxOutcome::violating;
+  }
+  EXPECT_GT(violating, 0);
+}
