@@ -6,7 +6,8 @@ horizon: its violations happen in the first milliseconds) has violating rows; th
 certified: the certifier must prove the violation (a barrier margin whose upper bound is < 0) no
 earlier than the sweep's own crossing instant, write its tube, and print a reproduce command that
 gives the same verdict. The twin: a row of the same sweep without a violation is not a proved
-violation. Refusals (exit 2, before any work, naming --replay and the value): a directory that
+violation; scripts/certify_violations.py proves every violating row of the sweep, none before its
+crossing. Refusals (exit 2, before any work, naming --replay and the value): a directory that
 does not exist, an INDEX that is not a row, an INDEX that is not a number, a sweep under
 continuous monitoring.
 
@@ -85,6 +86,17 @@ with tempfile.TemporaryDirectory() as tmp:
     p, j = certify(sweep + ":" + good[0]["index"])
     check(p.returncode == 0 and j and j["verdict"] != "proved_violation",
           "a clean row (%s) is no proved violation: %s" % (good[0]["index"], j and j["verdict"]))
+
+    # every violating row of the sweep, by scripts/certify_violations.py: all proved, none before
+    # the sweep's own crossing
+    script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "scripts",
+                          "certify_violations.py")
+    p = subprocess.run([sys.executable, script, "--ftaudit", EXE, sweep], capture_output=True, text=True, timeout=600)
+    check(p.returncode == 0, "certify_violations.py exits 0: %s" % p.stderr)
+    if p.returncode == 0:
+        s = json.loads(p.stdout)
+        check(s["violations"] == len(bad) and s["proved"] == len(bad) and s["proved_before_crossing"] == 0,
+              "every violation proved, none before its crossing: %s" % s)
 
     # refusals: exit 2 naming the option and the value, before any work
     def refused(spec, word):
