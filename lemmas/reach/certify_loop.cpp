@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <deque>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -433,14 +434,15 @@ std::string uncertifiable_key(const sim::Scenario& s, bool require_sampled) {
     }
     return false;
   };
-  const auto base = sim::key_values(sim::default_scenario(sim::Example::numerical));
-  const auto vals = sim::key_values(s);
-  for (std::size_t i = 0; i < vals.size() && i < base.size(); ++i) {
-    const std::string& k = vals[i].first;
+  // by key (a design's own keys are listed only under it, so the two lists need not align)
+  std::map<std::string, std::string> base;
+  for (auto& kv : sim::key_values(sim::default_scenario(sim::Example::numerical))) base.insert(std::move(kv));
+  for (const auto& [k, v] : sim::key_values(s)) {
     bool known = false;
     for (const char* m : modelled) known = known || k == m;
     if (known || irrelevant(k)) continue;
-    if (vals[i].second != base[i].second) return k + " = " + vals[i].second;
+    const auto it = base.find(k);
+    if (it == base.end() || it->second != v) return k + " = " + v;
   }
   return "";
 }

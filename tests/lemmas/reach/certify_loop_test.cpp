@@ -169,6 +169,9 @@ TEST(CertifiedLoop, UncertifiableKeysAreNamedAndTheSimulatorsNumericsAreAccepted
   sim::Scenario r = s;
   r.reference.amplitude = 2;
   EXPECT_EQ(reach::uncertifiable_key(r, true), "reference.amplitude = 2");
+  sim::Scenario d = s;
+  d.control.design = sim::Design::rbfnn;  // another design: its own keys appear, named first or the design
+  EXPECT_NE(reach::uncertifiable_key(d, true), "");
 }
 
 TEST(CertifiedBoxes, ATinyBoxAroundThePapersInitialStateIsCertifiedSafeOver02s) {
