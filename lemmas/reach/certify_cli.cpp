@@ -29,7 +29,7 @@ namespace {
 
 struct CertifyCliOptions {
   std::string example = "numerical", trigger, t_end = "1", order = "12", substeps = "16", observer_substeps = "1000",
-              replay, tube, box, max_depth = "8", max_boxes = "128", boxes_csv;
+              replay, tube, box, box_around, max_depth = "8", max_boxes = "128", boxes_csv;
   bool json = false;
 };
 
@@ -174,10 +174,11 @@ void run_box(const CertifyCliOptions& c, const sim::Scenario& s, const reach::Ce
   nlohmann::json j;
   j["command"] = "certify";
   j["mode"] = "box";
-  j["reproduce"] = "ftaudit certify --example numerical --box " + c.box + " --trigger " +
-                   sim::to_string(s.trigger.mode) + " --t-end " + c.t_end + " --order " + c.order + " --substeps " +
-                   c.substeps + " --observer-substeps " + c.observer_substeps + " --max-depth " + c.max_depth +
-                   " --max-boxes " + c.max_boxes + " --json";
+  const std::string where = c.box_around.empty() ? "--box " + c.box : "--box-around " + c.box_around;
+  j["reproduce"] = "ftaudit certify --example numerical " + where + " --trigger " + sim::to_string(s.trigger.mode) +
+                   " --t-end " + c.t_end + " --order " + c.order + " --substeps " + c.substeps +
+                   " --observer-substeps " + c.observer_substeps + " --max-depth " + c.max_depth + " --max-boxes " +
+                   c.max_boxes + " --json";
   j["settings"] = {{"t_end_s", o.t_end},       {"order", o.order},
                    {"substeps", o.substeps},   {"observer_substeps", o.observer_substeps},
                    {"max_depth", b.max_depth}, {"max_boxes", b.max_boxes}};
@@ -224,6 +225,19 @@ void run(const CertifyCliOptions& c) {
   o.observer_substeps = static_cast<int>(osub);
   o.order = static_cast<int>(order);
   o.substeps = static_cast<int>(sub);
+  if (!c.box_around.empty()) {
+    if (!c.box.empty()) throw InvalidParameter("--box-around", c.box_around, "either --box or --box-around");
+    if (!c.replay.empty())
+      throw InvalidParameter("--box-around", c.box_around, "a box of the default scenario, not with --replay");
+    const double hw = parse_range("--box-around", c.box_around, 0.0, 0.01, "a half-width in [0, 0.01]");
+    const auto e = reach::initial_errors(s);
+    reach::BoxOptions b;
+    const double c1 = ia::median(e[0]), c2 = ia::median(e[1]);
+    b.e1 = ia::hull(ia::Interval(c1 - hw, c1 + hw), e[0]);  // around the state's own enclosure
+    b.e2 = ia::hull(ia::Interval(c2 - hw, c2 + hw), e[1]);
+    b.dhat = ia::Interval(s.init.dhat);
+    return run_box(c, s, o, b);
+  }
   if (!c.box.empty()) {
     if (!c.replay.empty()) throw InvalidParameter("--box", c.box, "a box of the default scenario, not with --replay");
     if (!c.tube.empty()) throw InvalidParameter("--tube", c.tube, "a point run (--example or --replay), not --box");
@@ -329,6 +343,8 @@ void register_certify_cli(CLI::App& app) {
   sub->add_option("--box", opts->box,
                   "e1=LO:HI,e2=LO:HI[,dhat=LO:HI]: box mode, adaptive bisection of these initial errors into "
                   "boxes certified safe on [0, T], certified violating, or undecided");
+  sub->add_option("--box-around", opts->box_around,
+                  "HW: box mode on the box of half-width HW (in e1(0), e2(0)) around the paper's initial state");
   sub->add_option("--max-depth", opts->max_depth, "box mode: bisections per box, 0..24 (default 8)");
   sub->add_option("--max-boxes", opts->max_boxes, "box mode: certifications in all, 1..100000 (default 128)");
   sub->add_option("--boxes-csv", opts->boxes_csv, "box mode: write the boxes and their outcomes to this CSV");

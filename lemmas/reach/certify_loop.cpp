@@ -463,6 +463,13 @@ CertifyResult certify_scenario(const sim::Scenario& s, const CertifyOptions& o) 
   return certify_from(s, o, P, enc(s.init.x1), enc(s.init.x2), enc(s.init.dhat));
 }
 
+std::array<ia::Interval, 2> initial_errors(const sim::Scenario& s) {
+  const Params P = make_params(s);
+  const I x1 = enc(s.init.x1);
+  const I a = alpha1<I>(P, TS<I>(x1), TS<I>(I(0.0)), TS<I>(I(1.0)))[0];
+  return {x1, ia::checked(enc(s.init.x2) - a)};
+}
+
 CertifyResult certify_initial_box(const sim::Scenario& s, const CertifyOptions& o, const ia::Interval& e1,
                                   const ia::Interval& e2, const ia::Interval& dhat) {
   const Params P = make_params(s);

@@ -23,6 +23,7 @@
 // non-Lipschitz at 0 but non-increasing in d~, so solutions are unique forward in time and the
 // comparison principle holds; it is enclosed step by step between a sub- and a super-solution
 // (certify_loop.cpp, observer_step).
+#include <array>
 #include <string>
 #include <vector>
 
@@ -97,6 +98,9 @@ CertifyResult certify_scenario(const sim::Scenario& s, const CertifyOptions& o);
 /// d_hat(0) in dhat (x1(0) = e1(0), x2(0) = alpha_1(x1(0), 0) + e2(0), the sweep's coordinates).
 CertifyResult certify_initial_box(const sim::Scenario& s, const CertifyOptions& o, const ia::Interval& e1,
                                   const ia::Interval& e2, const ia::Interval& dhat);
+
+/// The initial errors (e1(0), e2(0)) of s's initial state, enclosed (e2 = x2 - alpha_1(x1, 0)).
+std::array<ia::Interval, 2> initial_errors(const sim::Scenario& s);
 
 /// Box mode: adaptive bisection of a box of (e1(0), e2(0)) into boxes certified safe on [0, t_end]
 /// (every trajectory from the box stays inside both barriers and every decision is decided),

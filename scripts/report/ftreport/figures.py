@@ -12,6 +12,7 @@ listed with the reason, never drawn from invented numbers.
 """
 from __future__ import annotations
 
+import csv
 import math
 import os
 import re
@@ -740,6 +741,44 @@ def certify_figures(P, files, run_results, run="certify_num"):
                ylabel=e, extra=("set offsets 0, 0, %g, %g" % (0.1 * max(b, default=1), 0.1 * max(a, default=1)),))
 
 
+BOX_COLOURS = {"safe": "#2ca02c", "violating": "#d62728", "undecided": "#9a9a9a"}
+
+
+def certify_box_figure(P, run_results, run="certify_box"):
+    """Box mode (`ftaudit certify --box-around HW --boxes-csv`): the (e1(0), e2(0)) plane around
+    the paper's initial state, each box coloured by its outcome (the box centres as points carry
+    the legend)."""
+    fid = "certify_box_plane"
+    title = "certify --box: boxes of initial errors around the paper's state, by outcome over 0.2 s"
+    res = run_results.get(run)
+    if res is None or not res.ok:
+        return P.missing(fid, title, None, "run %s failed: %s" % (run, res.error if res else "not run"), [run])
+    path = os.path.join(res.out_dir or "", "boxes.csv")
+    try:
+        with open(path, newline="") as f:
+            rows = list(csv.DictReader(f))
+        b = [[float(r[k]) for k in ("e1_lo", "e1_hi", "e2_lo", "e2_hi")] + [r["outcome"]] for r in rows]
+    except (OSError, KeyError, ValueError) as exc:
+        return P.missing(fid, title, None, "run %s wrote no boxes CSV: %s" % (run, exc), [run])
+    # the offsets from the box's centre (the plane spans a few 1e-6: absolute values would not
+    # resolve in the tics)
+    x0 = 0.5 * (min(r[0] for r in b) + max(r[1] for r in b))
+    y0 = 0.5 * (min(r[2] for r in b) + max(r[3] for r in b))
+    extra = ["set object %d rect from %.17g,%.17g to %.17g,%.17g fc rgb '%s' fs solid 0.5 border lc rgb 'black'"
+             % (i, r[0] - x0, r[2] - y0, r[1] - x0, r[3] - y0, BOX_COLOURS.get(r[4], "#000000"))
+             for i, r in enumerate(b, start=1)]
+    hx = 0.55 * (max(r[1] for r in b) - min(r[0] for r in b)) or 1e-12
+    hy = 0.55 * (max(r[3] for r in b) - min(r[2] for r in b)) or 1e-12
+    extra += ["set xrange [%.17g:%.17g]" % (-hx, hx), "set yrange [%.17g:%.17g]" % (-hy, hy)]
+    series = []
+    for name in ("safe", "violating", "undecided"):
+        pts = [r for r in b if r[4] == name]
+        series.append(("%s (%d)" % (name, len(pts)), [0.5 * (r[0] + r[1]) - x0 for r in pts],
+                       [0.5 * (r[2] + r[3]) - y0 for r in pts], "points"))
+    P.plot(fid, title, None, [run], series, xlabel="e1(0) − %.10g" % x0, ylabel="e2(0) − %.10g" % y0,
+           extra=extra)
+
+
 def make_all(fig_dir, files, summaries, run_results, sens_rows, reg, note):
     P = Plotter(fig_dir, note)
     pp = reg.get("paper_params", {"ka1": 0.9, "kb1": 0.9, "ka2": 6.0, "kb2": 6.0})
@@ -747,6 +786,7 @@ def make_all(fig_dir, files, summaries, run_results, sens_rows, reg, note):
     example_figures(P, files, summaries, "arm_sampled", "arm", 9, "robot arm", pp)
     sweep_figures(P, files, run_results)
     certify_figures(P, files, run_results)
+    certify_box_figure(P, run_results)
     observer_figure(P, summaries)
     tradeoff_figures(P, summaries)
     sensitivity_figures(P, sens_rows)

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """`ftaudit certify --box` end to end (CTest certify_box_cli): the leaves of a small box around
-the paper's initial state tile it, their volume fractions sum to 1, the boxes CSV is written and
+the paper's initial state tile it, their volume fractions sum to 1, the boxes CSV is written,
+--box-around HW certifies the box around the paper's state (safe; HW out of range exits 2), and
 scripts/certify_box_figure.py draws the (e1(0), e2(0)) plane from it (when gnuplot is there);
 the figure script refuses a CSV that is not a boxes CSV (exit 2 naming it).
 
@@ -44,6 +45,18 @@ with tempfile.TemporaryDirectory() as tmp:
         check("--box e1=0.599999:0.600001,e2=4.412284:4.412286" in j["reproduce"], "reproduce: %s" % j["reproduce"])
         rows = list(csv.DictReader(open(boxes)))
         check(len(rows) == len(j["leaves"]) and {"e1_lo", "e2_hi", "outcome"} <= set(rows[0]), "the boxes CSV")
+    # --box-around HW: the same box mode around the paper's state (e2(0) computed, not typed)
+    p = subprocess.run([EXE, "certify", "--box-around", "0.000000001", "--t-end", "0.05", "--max-depth", "1",
+                        "--order", "10", "--substeps", "8", "--observer-substeps", "100", "--json"],
+                       capture_output=True, text=True, timeout=300)
+    check(p.returncode == 0, "certify --box-around exits 0: %s" % p.stderr)
+    if p.returncode == 0:
+        k = json.loads(p.stdout)
+        check(k["counts"]["safe"] == len(k["leaves"]) > 0, "the box around the paper's state is safe: %s" % k["counts"])
+        check(abs(k["box"]["e2"][0] - 4.412284) < 1e-5 and "--box-around 0.000000001" in k["reproduce"],
+              "centred on the paper's e2(0): %s" % k["box"])
+    p = subprocess.run([EXE, "certify", "--box-around", "0.5"], capture_output=True, text=True, timeout=60)
+    check(p.returncode == 2 and "--box-around" in p.stderr and "0.5" in p.stderr, "--box-around 0.5: exit 2")
     png = os.path.join(tmp, "plane.png")
     if shutil.which("gnuplot"):
         q = subprocess.run([sys.executable, FIG, boxes, png], capture_output=True, text=True, timeout=60)
