@@ -172,8 +172,9 @@ def run_order_n(ftaudit, tmp, ex, sets):
     return json.loads(res.stdout), " ".join(["ftaudit simulate --example", ex] + [f"--set {kv}" for kv in sets])
 
 
-def order_n_results(ftaudit, perturb):
-    """The order-n examples under sampled monitoring at the paper's Ts and at Ts / 10."""
+def gentle_start(ftaudit):
+    """--set init.x2=... that gives e2(0) = 0.1 on the order-n examples (alpha_1(0) from the
+    first row of the order-2 chain's trajectory: every example of order n has the same alpha_1(0))."""
     with tempfile.TemporaryDirectory() as tmp:
         out = os.path.join(tmp, "two")
         subprocess.run([ftaudit, "simulate", "--example", "chain", "--set", "plant.n=2", "--out", out],
@@ -181,9 +182,13 @@ def order_n_results(ftaudit, perturb):
         with open(os.path.join(out, "trajectory.csv")) as f:
             head = f.readline().strip().split(",")
             first = dict(zip(head, map(float, f.readline().split(","))))
+    return f"init.x2={first['x2'] - first['e2'] + 0.1!r}"
+
+
+def order_n_results(ftaudit, perturb):
+    """The order-n examples under sampled monitoring at the paper's Ts and at Ts / 10."""
     # x2(0) = 0 puts e2(0) = -alpha_1(0) near its barrier; the gentle start has e2(0) = 0.1 too
-    # (alpha_1(0) = x2(0) - e2(0) from the first row of the order-2 run's trajectory).
-    gentle = f"init.x2={first['x2'] - first['e2'] + 0.1!r}"
+    gentle = gentle_start(ftaudit)
     cases = [("chain", [f"plant.n={n}"]) for n in range(2, 7)] + [("motor-arm", [])]
     cases += [("chain", [f"plant.n={n}", gentle]) for n in (3, 4)] + [("motor-arm", [gentle])]
     lines = ["| example | Ts | status | stops at t | why | events | min \\|e1\\| at a sample | max \\|alpha_{n-1}\\| | max \\|u\\| |",
@@ -207,19 +212,6 @@ def order_n_results(ftaudit, perturb):
               "(`--example motor-arm` for the arm; the gentle start adds " f"`--set {gentle}`); "
               "defaults otherwise (`ftaudit simulate --help-keys`)."]
     return "\n".join(lines)
-
-
-def gentle_start(ftaudit):
-    """--set init.x2=... that gives e2(0) = 0.1 on the order-n examples (alpha_1(0) from the
-    first row of the order-2 chain's trajectory: every example of order n has the same alpha_1(0))."""
-    with tempfile.TemporaryDirectory() as tmp:
-        out = os.path.join(tmp, "two")
-        subprocess.run([ftaudit, "simulate", "--example", "chain", "--set", "plant.n=2", "--out", out],
-                       check=True, capture_output=True)
-        with open(os.path.join(out, "trajectory.csv")) as f:
-            head = f.readline().strip().split(",")
-            first = dict(zip(head, map(float, f.readline().split(","))))
-    return f"init.x2={first['x2'] - first['e2'] + 0.1!r}"
 
 
 def order_n_tolerance(ftaudit, perturb):
