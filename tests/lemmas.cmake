@@ -22,6 +22,13 @@ add_test(NAME certify_cli_rejects_a_horizon_out_of_range_with_exit_code_2
   COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ftaudit> -DEXPECT_RC=2
           "-DARGS=certify;--t-end;99" "-DEXPECT_ERR=--t-end;99;[0.01, 20]"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/bounds/cli_check.cmake)
+# an output file that cannot be written (/proc takes no new files, even from root) is refused
+# before the 20-s certification starts (the test's timeout is far below that run's time)
+add_test(NAME certify_cli_rejects_an_unwritable_tube_file_before_any_work
+  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ftaudit> -DEXPECT_RC=2
+          "-DARGS=certify;--t-end;20;--tube;/proc/ftaudit_tube.csv" "-DEXPECT_ERR=--tube;/proc/ftaudit_tube.csv;can write"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/bounds/cli_check.cmake)
+set_tests_properties(certify_cli_rejects_an_unwritable_tube_file_before_any_work PROPERTIES TIMEOUT 10)
 add_test(NAME certify_cli_rejects_an_unknown_trigger_with_exit_code_2
   COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ftaudit> -DEXPECT_RC=2
           "-DARGS=certify;--trigger;ttm" "-DEXPECT_ERR=--trigger;ttm;aetm | fixed"

@@ -17,6 +17,9 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include <stdlib.h>
+#include <unistd.h>
+
 #include "lemmas/interval/interval.hpp"
 #include "lemmas/reach/certify_loop.hpp"
 #include "src/cli/simulate_cli.hpp"
@@ -60,6 +63,26 @@ sim::Scenario replay_scenario(const std::string& spec) {
                                why + ")");
   }
   return s;
+}
+
+/// An output file named by `option` must be writable before any work: a file (not a directory)
+/// in an existing directory where a file can be created (probed with a temporary file that is
+/// removed at once: permission bits do not tell for root or for /proc) and, if it exists, opened
+/// for writing.
+void check_output_file(const char* option, const std::string& file) {
+  namespace fs = std::filesystem;
+  const fs::path path = fs::absolute(file), parent = path.parent_path();
+  if (!fs::is_directory(parent) || fs::is_directory(path))
+    throw InvalidParameter(option, file, "a file in an existing directory");
+  std::string probe = (parent / ".ftaudit-probe-XXXXXX").string();
+  const int fd = ::mkstemp(probe.data());
+  if (fd >= 0) {
+    ::close(fd);
+    ::unlink(probe.c_str());
+  }
+  const bool file_ok = !fs::exists(path) || ::access(path.c_str(), W_OK) == 0;
+  if (fd < 0 || !file_ok)
+    throw InvalidParameter(option, file, "a file this process can write (its directory or the file is not writable)");
 }
 
 void write_tube(const std::string& file, const reach::CertifyResult& r, const sim::Scenario& s) {
@@ -137,8 +160,7 @@ void run_box(const CertifyCliOptions& c, const sim::Scenario& s, const reach::Ce
   if (boxes != std::floor(boxes)) throw InvalidParameter("--max-boxes", c.max_boxes, "an integer in [1, 100000]");
   b.max_depth = static_cast<int>(depth);
   b.max_boxes = static_cast<long>(boxes);
-  if (!c.boxes_csv.empty() && !std::filesystem::is_directory(std::filesystem::absolute(c.boxes_csv).parent_path()))
-    throw InvalidParameter("--boxes-csv", c.boxes_csv, "a file in an existing directory");
+  if (!c.boxes_csv.empty()) check_output_file("--boxes-csv", c.boxes_csv);
   if (!ia::outward_rounding_self_test()) {
     throw CommandFailed("certify: outward rounding self-test failed on this platform; nothing is certified");
   }
@@ -243,11 +265,7 @@ void run(const CertifyCliOptions& c) {
     if (!c.tube.empty()) throw InvalidParameter("--tube", c.tube, "a point run (--example or --replay), not --box");
     return run_box(c, s, o, parse_box(c.box, s));
   }
-  if (!c.tube.empty()) {
-    const std::filesystem::path parent = std::filesystem::absolute(c.tube).parent_path();
-    if (!std::filesystem::is_directory(parent))
-      throw InvalidParameter("--tube", c.tube, "a file in an existing directory");
-  }
+  if (!c.tube.empty()) check_output_file("--tube", c.tube);
   if (!ia::outward_rounding_self_test()) {
     throw CommandFailed("certify: outward rounding self-test failed on this platform; nothing is certified");
   }
