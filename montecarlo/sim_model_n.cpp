@@ -100,8 +100,10 @@ Model make_sim_model_n(const sim::Scenario& base, const SampleSpace& space, cons
     return sim::Reference{s.reference.amplitude, s.reference.omega}.xd(0.0);
   };
   const double base_e1 = base.init.x1 - xd0(base);
-  const double x0[2] = {base.init.x1, base.init.x2};
-  const double base_e2 = base.init.x2 - law0.alpha(1, 0.0, x0);
+  // alpha(i, t, x) reads x_1..x_n (only x_1..x_i matter): full-length states, the rest 0
+  sim::BacksteppingN::Values x0{};
+  x0[0] = base.init.x1, x0[1] = base.init.x2;
+  const double base_e2 = base.init.x2 - law0.alpha(1, 0.0, x0.data());
   m.map = [=](const std::vector<double>& c) {
     sim::Scenario s = base;
     for (const auto& [name, k] : others) sim::set_value(s, name, format_number(c[k]));
@@ -110,9 +112,10 @@ Model make_sim_model_n(const sim::Scenario& base, const SampleSpace& space, cons
       const auto law = sim::make_laws_n(s);
       const double e1 = ie1 >= 0 ? c[static_cast<std::size_t>(ie1)] : base_e1;
       const double e2 = ie2 >= 0 ? c[static_cast<std::size_t>(ie2)] : base_e2;
-      const double x[2] = {xd0(s) + e1, 0.0};
+      sim::BacksteppingN::Values x{};
+      x[0] = xd0(s) + e1;
       out.push_back(x[0]);
-      out.push_back(law.alpha(1, 0.0, x) + e2);
+      out.push_back(law.alpha(1, 0.0, x.data()) + e2);
     }
     for (const auto& h : higher) out.push_back(c[h.second]);
     for (const auto& o : others) out.push_back(c[o.second]);

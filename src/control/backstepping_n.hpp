@@ -57,6 +57,7 @@ class BacksteppingN {
 
   Eval eval(double t, const double* x, double dhat) const;
   /// alpha_i(x_1..x_i, t) alone, i = 1..n-1 (from the same series; for difference checks).
+  /// x must hold n values (x_{i+1}..x_n are read, and do not change the result).
   double alpha(int i, double t, const double* x) const;
 
   /// The barrier Lyapunov function V_n = sum_i V(e_i) (eqs. 28, 34).

@@ -52,9 +52,10 @@ TEST(SimSweepN, ErrorsMapToTheInitialStateThroughTheOrderNLaws) {
   EXPECT_EQ(m.metric_names, mc::order_n_metric_names(3));
   const auto v = m.map({0.2, -0.3, 0.4, 0.5});
   const auto L = sim::make_laws_n(s);
-  const double x[2] = {0.2, 0.0};
+  sim::BacksteppingN::Values x{};  // alpha() reads x_1..x_n
+  x[0] = 0.2;
   EXPECT_EQ(v[0], 0.2);  // x_d(0) = 0
-  EXPECT_EQ(v[1], L.alpha(1, 0.0, x) - 0.3);
+  EXPECT_EQ(v[1], L.alpha(1, 0.0, x.data()) - 0.3);
   EXPECT_EQ(v[2], 0.4);
   EXPECT_EQ(v[3], 0.5);
 }
