@@ -15,6 +15,7 @@ ftaudit_gtest(reach_test
     ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/reach/taylor_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/reach/lohner_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/reach/certify_loop_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/reach/simulation_check_test.cpp
   LIBS ftaudit_lemmas
   TIMEOUT 300)
 # certify's command line: bad input exits 2 naming the option, before any work.
@@ -36,7 +37,7 @@ add_test(NAME certify_cli_rejects_an_unknown_trigger_with_exit_code_2
 add_test(NAME certify_cli_json_reports_horizon_events_and_margins
   COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ftaudit> -DEXPECT_RC=0
           "-DARGS=certify;--example;numerical;--t-end;0.1;--substeps;8;--json"
-          "-DEXPECT_OUT=certified_horizon_s;reached_t_end;event_list;min_margin_lower;constraints_proved;provenance"
+          "-DEXPECT_OUT=certified_horizon_s;reached_t_end;event_list;min_margin_lower;constraints_proved;simulation;first_wrong_decision;provenance"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/bounds/cli_check.cmake)
 # certify --replay: a small sweep's violating row is a proved violation (its clean twin is not);
 # a bad SWEEP_DIR, INDEX or a continuous-monitoring sweep exits 2 naming --replay.

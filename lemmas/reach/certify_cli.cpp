@@ -10,6 +10,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -22,10 +23,12 @@
 
 #include "lemmas/interval/interval.hpp"
 #include "lemmas/reach/certify_loop.hpp"
+#include "lemmas/reach/simulation_check.hpp"
 #include "src/cli/simulate_cli.hpp"
 #include "src/core/error.hpp"
 #include "src/core/provenance.hpp"
 #include "src/core/text.hpp"
+#include "src/sim/simulate.hpp"
 
 namespace ftaudit::lemmas {
 namespace {
@@ -44,6 +47,44 @@ double parse_range(const char* field, const std::string& text, double lo, double
 
 nlohmann::json interval_json(const ia::Interval& x) {
   return nlohmann::json::array({x.lower(), x.upper()});
+}
+
+/// x with 6 significant digits (a sampling instant k Ts in words).
+std::string short_number(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", x);
+  return buf;
+}
+
+/// The simulator's run of the same scenario under sampled monitoring (its own solver settings),
+/// its decisions checked against the certified ones (simulation_check.hpp): the first decision
+/// the enclosure proves wrong, or null.
+nlohmann::json simulation_json(sim::Scenario s, const reach::CertifyResult& r, const std::string& reproduce) {
+  s.sim.monitor = sim::Monitor::sampled;
+  sim::RunOptions ro;
+  ro.record_trajectory = false;
+  const sim::RunResult run = sim::simulate(s, ro);
+  const reach::DecisionCheck c = reach::check_decisions(r, run.events, s.sim.Ts, run.summary.t_final);
+  nlohmann::json j = {{"status", sim::to_string(run.summary.status)},
+                      {"events", run.summary.events},
+                      {"samples_compared", c.samples_compared},
+                      {"agreeing_events", c.agreeing_events},
+                      {"reproduce", reproduce}};
+  const std::string compared = std::to_string(c.samples_compared) + " certified samples";
+  if (c.first_wrong >= 0) {
+    const double t = static_cast<double>(c.first_wrong) * s.sim.Ts;
+    const char* simulated = c.simulated_fires ? "fires" : "holds";
+    const char* certified = c.certified_fires ? "fires" : "holds";
+    j["first_wrong_decision"] = {
+        {"sample", c.first_wrong}, {"t_s", t}, {"simulated", simulated}, {"certified", certified}};
+    j["statement"] = "takes a decision the enclosure proves wrong at sample " + std::to_string(c.first_wrong) +
+                     " (t = " + short_number(t) + " s): it " + simulated + " where every certified trajectory " +
+                     certified + "; its events from there on are not the loop's";
+  } else {
+    j["first_wrong_decision"] = nullptr;
+    j["statement"] = "takes every certified decision (" + compared + ")";
+  }
+  return j;
 }
 
 /// The replayed scenario (the code of `simulate --replay`), refused where the certified loop does
@@ -321,6 +362,9 @@ void run(const CertifyCliOptions& c) {
   } else {
     j["stop"] = nullptr;
   }
+  j["simulation"] = simulation_json(s, r,
+                                    "ftaudit simulate " + (c.replay.empty() ? "--example numerical" : source) +
+                                        " --monitor sampled --trigger " + trigger + " --json");
   j["elapsed_s"] = secs;
   j["provenance"] = provenance_json();
   if (c.json) {
