@@ -237,11 +237,11 @@ void run_box(const CertifyCliOptions& c, const sim::Scenario& s, const reach::Ce
   nlohmann::json j;
   j["command"] = "certify";
   j["mode"] = "box";
-  const std::string where = c.box_around.empty() ? "--box " + c.box : "--box-around " + c.box_around;
-  j["reproduce"] = "ftaudit certify --example numerical " + where + " --trigger " + sim::to_string(s.trigger.mode) +
-                   " --t-end " + c.t_end + " --order " + c.order + " --substeps " + c.substeps +
-                   " --observer-substeps " + c.observer_substeps + " --max-depth " + c.max_depth + " --max-boxes " +
-                   c.max_boxes + " --json";
+  const std::string where = (c.replay.empty() ? "--example numerical " : "--replay " + c.replay + " ") +
+                            (c.box_around.empty() ? "--box " + c.box : "--box-around " + c.box_around);
+  j["reproduce"] = "ftaudit certify " + where + " --trigger " + sim::to_string(s.trigger.mode) + " --t-end " + c.t_end +
+                   " --order " + c.order + " --substeps " + c.substeps + " --observer-substeps " + c.observer_substeps +
+                   " --max-depth " + c.max_depth + " --max-boxes " + c.max_boxes + " --json";
   j["settings"] = {{"t_end_s", o.t_end},       {"order", o.order},
                    {"substeps", o.substeps},   {"observer_substeps", o.observer_substeps},
                    {"max_depth", b.max_depth}, {"max_boxes", b.max_boxes}};
@@ -290,8 +290,6 @@ void run(const CertifyCliOptions& c) {
   o.substeps = static_cast<int>(sub);
   if (!c.box_around.empty()) {
     if (!c.box.empty()) throw InvalidParameter("--box-around", c.box_around, "either --box or --box-around");
-    if (!c.replay.empty())
-      throw InvalidParameter("--box-around", c.box_around, "a box of the default scenario, not with --replay");
     const double hw = parse_range("--box-around", c.box_around, 0.0, 0.01, "a half-width in [0, 0.01]");
     const auto e = reach::initial_errors(s);
     reach::BoxOptions b;
@@ -406,7 +404,8 @@ void register_certify_cli(CLI::App& app) {
                   "e1=LO:HI,e2=LO:HI[,dhat=LO:HI]: box mode, adaptive bisection of these initial errors into "
                   "boxes certified safe on [0, T], certified violating, or undecided");
   sub->add_option("--box-around", opts->box_around,
-                  "HW: box mode on the box of half-width HW (in e1(0), e2(0)) around the paper's initial state");
+                  "HW: box mode on the box of half-width HW (in e1(0), e2(0)) around the paper's initial state "
+                  "(with --replay: around the sweep sample's)");
   sub->add_option("--max-depth", opts->max_depth, "box mode: bisections per box, 0..24 (default 8)");
   sub->add_option("--max-boxes", opts->max_boxes, "box mode: certifications in all, 1..100000 (default 128)");
   sub->add_option("--boxes-csv", opts->boxes_csv, "box mode: write the boxes and their outcomes to this CSV");

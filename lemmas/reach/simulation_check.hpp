@@ -15,10 +15,10 @@
 namespace ftaudit::lemmas::reach {
 
 struct DecisionCheck {
-  long samples_compared = 0;   // the samples 0 .. samples_compared - 1
-  long first_wrong = -1;       // the first sample whose simulated decision differs, -1 if none
+  long samples_compared = 0;  // the samples 0 .. samples_compared - 1
+  long first_wrong = -1;      // the first sample whose simulated decision differs, -1 if none
   bool simulated_fires = false, certified_fires = false;  // the two decisions there
-  long agreeing_events = 0;    // events before first_wrong (all certified events if none)
+  long agreeing_events = 0;                               // events before first_wrong (all certified events if none)
 };
 
 /// Compares the events of a simulated run (sampled monitoring, sampling period ts: an event at

@@ -89,25 +89,36 @@ class RulesCanFailTest(unittest.TestCase):
         cls.root = os.path.join(cls.tmp, "hermetic")
         os.makedirs(os.path.join(cls.root, "docs"))
         shutil.copy(os.path.join(ROOT, "docs", "report-schema.json"), os.path.join(cls.root, "docs"))
-        cls.out = os.path.join(cls.tmp, "rep")
-        # 715 triggers: the synthetic runs reproduce the paper's numbers, so that each
-        # fixture is what makes a rule false
-        p = generate(cls.out, FAKE, no_figures=True, env={"FAKE_FTAUDIT_EVENTS": "715"},
-                     extra=["--root", cls.root, "--profile-set", 'sensitivity_parameters=["trigger.lambda3"]'])
-        assert p.returncode == 0, p.stderr[-2000:]
-        cls.report = load(cls.out)
+        cls.reports = {}
+        cls.report = cls.base_report({})
         with open(REGISTRY, "rb") as f:
             cls.claims = [c for c in tomllib.load(f)["claim"] if c.get("rule")]
         with open(FALSIFIERS, "rb") as f:
             cls.fixtures = tomllib.load(f)
 
     @classmethod
+    def base_report(cls, env):
+        """The synthetic report the fixtures change: 715 triggers (the synthetic runs reproduce the
+        paper's numbers, so that each fixture is what makes a rule false), plus a fixture's
+        `base_env` (e.g. FAKE_FTAUDIT_VIOLATIONS = "1" for a claim whose run needs a sweep
+        violator); one report per distinct environment."""
+        key = tuple(sorted(env.items()))
+        if key not in cls.reports:
+            out = os.path.join(cls.tmp, "rep%d" % len(cls.reports))
+            p = generate(out, FAKE, no_figures=True, env={"FAKE_FTAUDIT_EVENTS": "715", **env},
+                         extra=["--root", cls.root, "--profile-set", 'sensitivity_parameters=["trigger.lambda3"]'])
+            assert p.returncode == 0, p.stderr[-2000:]
+            cls.reports[key] = load(out)
+        return cls.reports[key]
+
+    @classmethod
     def tearDownClass(cls):
         shutil.rmtree(cls.tmp, ignore_errors=True)
 
     def evaluator(self, fixture, name):
-        ns = {r["id"]: copy.deepcopy(r["summary"]) for r in self.report["runs"] if r["status"] == "ok"}
-        dirs = {r["id"]: r["out_dir"] for r in self.report["runs"] if r["out_dir"]}
+        report = self.base_report(fixture.get("base_env", {}))
+        ns = {r["id"]: copy.deepcopy(r["summary"]) for r in report["runs"] if r["status"] == "ok"}
+        dirs = {r["id"]: r["out_dir"] for r in report["runs"] if r["out_dir"]}
         for path, value in fixture.get("set", {}).items():
             n = set_path(ns, path, value)
             self.assertGreater(n, 0, "%s: fixture path %r names nothing in the runs" % (name, path))
@@ -135,11 +146,11 @@ class RulesCanFailTest(unittest.TestCase):
         self.assertEqual(unknown, [], "fixtures of claims that do not exist (or have no rule)")
 
     def test_every_rule_is_false_on_its_fixture_and_true_without_it(self):
-        plain = self.evaluator({}, "plain")
         for c in self.claims:
             fx = self.fixtures.get(c["id"])
             if fx is None:
                 continue
+            plain = self.evaluator({"base_env": fx.get("base_env", {})}, "plain")
             with self.subTest(claim=c["id"]):
                 for key in ("rule", "corrected_rule"):
                     if not c.get(key):

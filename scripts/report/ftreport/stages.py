@@ -45,7 +45,8 @@ def resolve(argv, rid, tool, rec):
         src = rest.split(":", 1)[0]
         res = rec.results.get(src)
         if res is None or not res.ok:
-            raise NotReady("run %s %s" % (src, "is not in the registry" if res is None else "failed"))
+            raise NotReady("run %s %s" % (src, "is not in the registry" if res is None else
+                                          "failed (%s)" % (res.error or "no error recorded")))
         if kind == "out":
             if not res.out_dir:
                 raise NotReady("run %s has no --out directory" % src)

@@ -5,7 +5,8 @@ A small sweep of the numerical example under the paper's 0.01-s sampling (seeded
 horizon: its violations happen in the first milliseconds) has violating rows; the first one is
 certified: the certifier must prove the violation (a barrier margin whose upper bound is < 0) no
 earlier than the sweep's own crossing instant, write its tube, and print a reproduce command that
-gives the same verdict. The twin: a row of the same sweep without a violation is not a proved
+gives the same verdict; a box of half-width 1e-8 around it (--box-around) has violating leaves and no
+safe one. The twin: a row of the same sweep without a violation is not a proved
 violation; scripts/certify_violations.py proves every violating row of the sweep, none before its
 crossing. Refusals (exit 2, before any work, naming --replay and the value): a directory that
 does not exist, an INDEX that is not a row, an INDEX that is not a number, a sweep under
@@ -82,6 +83,15 @@ with tempfile.TemporaryDirectory() as tmp:
         with open(tube) as f:
             trows = list(csv.DictReader(f))
         check(len(trows) >= 1 and "e2_period_lo" in trows[0] and "kb2" in trows[0], "the tube CSV is written")
+    # box mode around the sample (--replay with --box-around): a whole box of initial states
+    # certified violating, none safe; the reproduce command names the replay
+    p, j = certify(spec, "--box-around", "0.00000001", "--max-depth", "1", "--max-boxes", "3")
+    check(p.returncode == 0, "certify --replay --box-around exits 0: %s" % p.stderr)
+    if j:
+        check(j["counts"]["violating"] >= 1 and j["counts"]["safe"] == 0,
+              "the box around violating row %s has violating and no safe leaves: %s" % (row["index"], j["counts"]))
+        check("--replay " + spec in j["reproduce"] and "--box-around" in j["reproduce"],
+              "box reproduce names the replay: %s" % j["reproduce"])
     # the twin: a clean row is no proved violation
     p, j = certify(sweep + ":" + good[0]["index"])
     check(p.returncode == 0 and j and j["verdict"] != "proved_violation",
