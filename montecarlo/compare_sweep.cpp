@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <map>
+#include <nlohmann/json.hpp>
 
 #include "montecarlo/compare_tuned.hpp"
 #include "montecarlo/sampler.hpp"

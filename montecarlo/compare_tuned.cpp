@@ -1,6 +1,7 @@
 #include "montecarlo/compare_tuned.hpp"
 
 #include <nlopt.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>

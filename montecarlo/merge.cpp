@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "src/core/error.hpp"
 #include "src/core/out_dir.hpp"

@@ -13,7 +13,7 @@
 // which T_s ~ 2 |d~(0)|^(1-iota) / (k_d c1 (1-iota)) grows without bound. Both
 // sweeps are judged by judge_independence (checks.hpp).
 #include <cstdint>
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <vector>
 

@@ -6,6 +6,7 @@
 #include "lemmas/bounds/bounds_cli.hpp"
 
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
 #include <vector>

@@ -2,6 +2,7 @@
 #include "lemmas/bounds/bounds_report.hpp"
 
 #include <mpfr.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <cstdio>

@@ -11,7 +11,7 @@
 // (corrected entries: printed_lower | printed_higher | overlap)}.
 // Every number is an outward-rounded enclosure; none is NaN or infinite (a
 // non-finite enclosure raises CommandFailed instead of reaching the output).
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
 

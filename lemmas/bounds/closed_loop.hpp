@@ -19,7 +19,7 @@
 //              (settling_time_e1_s) is compared likewise.
 // A violation is a finding (numerical evidence from one run, reported with the
 // run's numbers), never a reason to change a bound.
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 #include "lemmas/bounds/bound_inputs.hpp"
 #include "src/sim/simulate.hpp"

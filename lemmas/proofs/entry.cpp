@@ -2,6 +2,7 @@
 #include "lemmas/proofs/entry.hpp"
 
 #include <chrono>
+#include <nlohmann/json.hpp>
 
 namespace ftaudit::lemmas::proofs {
 

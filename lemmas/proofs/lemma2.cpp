@@ -1,6 +1,8 @@
 // Lemma 2 (weighted Young inequality); see lemmas/proofs/lemma2.hpp.
 #include "lemmas/proofs/lemma2.hpp"
 
+#include <nlohmann/json.hpp>
+
 namespace ftaudit::lemmas::proofs {
 namespace {
 

@@ -2,6 +2,7 @@
 #include "lemmas/proofs/lemma3.hpp"
 
 #include <limits>
+#include <nlohmann/json.hpp>
 
 namespace ftaudit::lemmas::proofs {
 namespace {

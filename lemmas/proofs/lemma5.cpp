@@ -3,6 +3,7 @@
 
 #include <functional>
 #include <limits>
+#include <nlohmann/json.hpp>
 
 namespace ftaudit::lemmas::proofs {
 namespace {

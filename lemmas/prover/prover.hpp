@@ -30,7 +30,7 @@
 // some box only makes that box unknown; it is recorded, never ignored.
 #include <cstddef>
 #include <functional>
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <string>
 #include <vector>

@@ -1,6 +1,7 @@
 #include "src/core/provenance.hpp"
 
 #include <sundials/sundials_config.h>
+#include <nlohmann/json.hpp>
 
 #include <Eigen/Core>
 #include <boost/version.hpp>

@@ -2,7 +2,7 @@
 // Provenance of every result ftaudit writes: tool version, git commit (recorded
 // at build time by cmake/GitCommit.cmake), compiler, and the versions of the
 // libraries a number can depend on. Every JSON output embeds provenance_json().
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 namespace ftaudit {
 

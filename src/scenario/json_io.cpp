@@ -1,6 +1,8 @@
 // to_json(Scenario): every key with its typed value (the "parameters" of a summary).
 #include "src/scenario/keys.hpp"
 
+#include <nlohmann/json.hpp>
+
 namespace ftaudit::sim {
 
 using namespace detail;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <nlohmann/json.hpp>
 
 #include "src/core/error.hpp"
 #include "src/scenario/enum_tables.hpp"

@@ -1,5 +1,6 @@
 // Summary to JSON, trajectory and events to CSV (src/sim/summary.hpp).
 #include <cstdio>
+#include <nlohmann/json.hpp>
 
 #include "src/core/enum_names.hpp"
 #include "src/core/error.hpp"

@@ -1,6 +1,7 @@
 // SummaryN to JSON (from its field table) and the order-n trajectory to CSV (summary_n.hpp).
 #include <cmath>
 #include <cstdio>
+#include <nlohmann/json.hpp>
 
 #include "src/core/error.hpp"
 #include "src/sim/record_json.hpp"

@@ -1,6 +1,7 @@
 #include "src/cli/simulate_cli.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cstdlib>
 #include <filesystem>

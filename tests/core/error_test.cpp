@@ -1,6 +1,7 @@
 #include "src/core/error.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "src/core/provenance.hpp"
 

@@ -2,6 +2,7 @@
 #include "montecarlo/checks.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <utility>

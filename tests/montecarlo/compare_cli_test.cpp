@@ -3,6 +3,7 @@
 #include "montecarlo/compare_cli.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <fstream>

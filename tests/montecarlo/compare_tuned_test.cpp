@@ -2,6 +2,7 @@
 #include "montecarlo/compare_tuned.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "src/core/error.hpp"
 #include "src/sim/simulate_baseline.hpp"

@@ -7,6 +7,7 @@
 #include "src/sim/simulate_n.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cstdlib>

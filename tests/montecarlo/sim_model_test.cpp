@@ -3,6 +3,7 @@
 #include "montecarlo/sim_model.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <filesystem>

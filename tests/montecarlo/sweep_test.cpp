@@ -3,6 +3,7 @@
 #include "montecarlo/sweep.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <atomic>

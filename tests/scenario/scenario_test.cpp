@@ -1,6 +1,7 @@
 #include "src/scenario/scenario.hpp"
 
 #include <map>
+#include <nlohmann/json.hpp>
 
 #include <gtest/gtest.h>
 

@@ -2,6 +2,7 @@
 #include "src/sim/compare.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "src/core/error.hpp"
 

@@ -4,6 +4,7 @@
 // saving and no "constraints held" verdict (a violation seen before the stop stays false); a
 // JSON with a dropped or an extra key disagrees with the table (the check can fail).
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <set>
 #include <string>

@@ -4,6 +4,7 @@
 #include "tests/sim/mutants.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>

@@ -3,6 +3,7 @@
 #include "src/sim/summary.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 namespace sim = ftaudit::sim;
 

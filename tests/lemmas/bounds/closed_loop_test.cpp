@@ -5,6 +5,7 @@
 // reported as a violation and one that satisfies it as holding: they fail if the
 // machinery is broken, never because the paper is wrong.
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <string>

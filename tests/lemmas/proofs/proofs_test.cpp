@@ -3,6 +3,7 @@
 // is enclosed to 1e-12 and agrees with a 256-bit MPFR computation, and the
 // hand-derived derivatives agree with finite differences.
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <iostream>

@@ -3,6 +3,7 @@
 #include "lemmas/prover/prover.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <limits>
