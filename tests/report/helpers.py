@@ -1,8 +1,11 @@
 """Shared helpers of the report tests (stdlib only)."""
 import json
 import os
+import shutil
 import subprocess
 import sys
+import tempfile
+import unittest
 
 sys.dont_write_bytecode = True   # no __pycache__ in the source tree
 
@@ -27,6 +30,38 @@ def generate(out, ftaudit, quick=True, extra=(), env=None, no_figures=False):
     e.update(env or {})
     p = subprocess.run(cmd, capture_output=True, text=True, env=e, cwd=ROOT, timeout=600)
     return p
+
+
+def hermetic_root(parent, name="hermetic"):
+    """A repository root for the generator under parent holding the schema only (the shared
+    tree's docs change while the tests run)."""
+    root = os.path.join(parent, name)
+    os.makedirs(os.path.join(root, "docs"))
+    shutil.copy(SCHEMA, os.path.join(root, "docs"))
+    return root
+
+
+class FakeFtauditTest(unittest.TestCase):
+    """Runs the generator on the fake ftaudit (fixtures/fake_ftaudit.py) in a temporary
+    directory `tmp` (removed afterwards) with a hermetic repository root `root`."""
+    PREFIX = "ftreport-"
+
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.mkdtemp(prefix=cls.PREFIX)
+        cls.root = hermetic_root(cls.tmp)
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.tmp, ignore_errors=True)
+
+    @classmethod
+    def generate_fake(cls, name, extra=(), env=None, no_figures=False, ftaudit=FAKE, root=None):
+        """The report of tmp/name on the fake (or on ftaudit) with --root root (default: the
+        hermetic one); returns the generator's process and the report's directory."""
+        out = os.path.join(cls.tmp, name)
+        p = generate(out, ftaudit, extra=list(extra) + ["--root", root or cls.root], env=env, no_figures=no_figures)
+        return p, out
 
 
 def load(out):

@@ -13,7 +13,7 @@ import shutil
 import tempfile
 import unittest
 
-from helpers import FAKE, ROOT, generate, load, validate
+from helpers import FakeFtauditTest, load, validate
 from ftreport import plain, rules, runner, stages
 
 FEW = ["--profile-set", 'sensitivity_parameters=["trigger.lambda3"]', "--no-figures"]
@@ -87,24 +87,17 @@ class PlaceholderTest(unittest.TestCase):
         self.assertEqual(stages.expand(["{n}", "{out:sweep}"], {"n": 3}), ["3", "{out:sweep}"])
 
 
-class FakeReportTest(unittest.TestCase):
-    @classmethod
-    def setUpClass(cls):
-        cls.tmp = tempfile.mkdtemp(prefix="ftreport-cert-")
-        cls.root = os.path.join(cls.tmp, "hermetic")
-        os.makedirs(os.path.join(cls.root, "docs"))
-        shutil.copy(os.path.join(ROOT, "docs", "report-schema.json"), os.path.join(cls.root, "docs"))
-        base = FEW + ["--root", cls.root]
-        cls.pa = generate(os.path.join(cls.tmp, "a"), FAKE, extra=base)
-        cls.pb = generate(os.path.join(cls.tmp, "b"), FAKE, extra=base,
-                          env={"FAKE_FTAUDIT_CERTIFY": "unproved", "FAKE_FTAUDIT_VIOLATIONS": "1"})
-        cls.a = load(os.path.join(cls.tmp, "a")) if cls.pa.returncode == 0 else None
-        cls.b = load(os.path.join(cls.tmp, "b")) if cls.pb.returncode in (0, 1) and os.path.exists(
-            os.path.join(cls.tmp, "b", "report.json")) else None
+class FakeReportTest(FakeFtauditTest):
+    PREFIX = "ftreport-cert-"
 
     @classmethod
-    def tearDownClass(cls):
-        shutil.rmtree(cls.tmp, ignore_errors=True)
+    def setUpClass(cls):
+        super().setUpClass()
+        cls.pa, a = cls.generate_fake("a", extra=FEW)
+        cls.pb, b = cls.generate_fake("b", extra=FEW,
+                                      env={"FAKE_FTAUDIT_CERTIFY": "unproved", "FAKE_FTAUDIT_VIOLATIONS": "1"})
+        cls.a = load(a) if cls.pa.returncode == 0 else None
+        cls.b = load(b) if cls.pb.returncode in (0, 1) and os.path.exists(os.path.join(b, "report.json")) else None
 
     def claim(self, rep, cid):
         return next(c for c in rep["claims"] if c["id"] == cid)

@@ -9,11 +9,9 @@ import sys as _sys
 _sys.dont_write_bytecode = True
 import os
 import re
-import shutil
-import tempfile
 import unittest
 
-from helpers import FAKE, ROOT, generate, load
+from helpers import ROOT, FakeFtauditTest, load
 
 sys_path = os.path.join(ROOT, "scripts", "report")
 _sys.path.insert(0, sys_path)
@@ -84,26 +82,15 @@ class UnitTest(unittest.TestCase):
         self.assertEqual(b["reading"], "continuous-time theorem")
 
 
-class GeneratorTest(unittest.TestCase):
+class GeneratorTest(FakeFtauditTest):
     """On the synthetic fixture with a Zeno-like accumulation (theorem2_no_zeno fails)."""
-
-    @classmethod
-    def setUpClass(cls):
-        cls.tmp = tempfile.mkdtemp(prefix="ftreport-cons-")
-        cls.root = os.path.join(cls.tmp, "hermetic")
-        os.makedirs(os.path.join(cls.root, "docs"))
-        shutil.copy(os.path.join(ROOT, "docs", "report-schema.json"), os.path.join(cls.root, "docs"))
-        cls.args = ["--root", cls.root, "--profile-set", 'sensitivity_parameters=["trigger.lambda3"]']
-        cls.env = {"FAKE_FTAUDIT_ZENO": "1"}
-
-    @classmethod
-    def tearDownClass(cls):
-        shutil.rmtree(cls.tmp, ignore_errors=True)
+    PREFIX = "ftreport-cons-"
+    ARGS = ["--profile-set", 'sensitivity_parameters=["trigger.lambda3"]']
+    ENV = {"FAKE_FTAUDIT_ZENO": "1"}
 
     def run_with(self, registry, name):
-        out = os.path.join(self.tmp, name)
-        extra = self.args + (["--registry", registry] if registry else [])
-        return generate(out, FAKE, no_figures=True, env=self.env, extra=extra), out
+        extra = self.ARGS + (["--registry", registry] if registry else [])
+        return self.generate_fake(name, extra=extra, env=self.ENV, no_figures=True)
 
     def test_the_new_rule_passes_the_check(self):
         p, out = self.run_with(None, "new")

@@ -8,11 +8,9 @@ _sys.dont_write_bytecode = True
 import base64
 import os
 import re
-import shutil
-import tempfile
 import unittest
 
-from helpers import FAKE, ROOT, generate, load, strip_timing, validate
+from helpers import FAKE, FakeFtauditTest, hermetic_root, load, strip_timing, validate
 
 SMALL = ["--profile-set", "sensitivity_points=1"]
 # two readings of one parameter: enough for the not-reproducible logic, few runs
@@ -21,22 +19,12 @@ MUTANTS = os.path.join(os.path.dirname(FAKE), "mutated_claims.toml")
 SHAPE = os.path.join(os.path.dirname(FAKE), "shape_mismatch_claim.toml")
 
 
-class FakeReportTest(unittest.TestCase):
+class FakeReportTest(FakeFtauditTest):
     @classmethod
     def setUpClass(cls):
-        cls.tmp = tempfile.mkdtemp(prefix="ftreport-")
-        # a hermetic repository root: the schema only (the shared tree's docs change)
-        cls.root = os.path.join(cls.tmp, "hermetic")
-        os.makedirs(os.path.join(cls.root, "docs"))
-        shutil.copy(os.path.join(ROOT, "docs", "report-schema.json"), os.path.join(cls.root, "docs"))
-        cls.base = ["--root", cls.root]
-        cls.out = os.path.join(cls.tmp, "a")
-        cls.p1 = generate(cls.out, FAKE, extra=["--extra-claims", MUTANTS] + FEW + cls.base)
+        super().setUpClass()
+        cls.p1, cls.out = cls.generate_fake("a", extra=["--extra-claims", MUTANTS] + FEW)
         cls.r1 = load(cls.out) if cls.p1.returncode == 0 else None
-
-    @classmethod
-    def tearDownClass(cls):
-        shutil.rmtree(cls.tmp, ignore_errors=True)
 
     def test_generation_succeeds_and_shows_progress_per_stage(self):
         self.assertEqual(self.p1.returncode, 0, self.p1.stderr[-2000:])
@@ -143,11 +131,11 @@ class FakeReportTest(unittest.TestCase):
         self.assertFalse("class='weak'" in page)   # the old label is replaced by grade + margin
 
     def test_two_runs_give_identical_json_apart_from_timing(self):
-        out2 = os.path.join(self.tmp, "a")    # same place: commands cite the same paths
         import json
         with open(os.path.join(self.out, "report.json")) as f:
             first = json.load(f)
-        p = generate(out2, FAKE, extra=["--extra-claims", MUTANTS] + FEW + self.base)
+        # same place: commands cite the same paths
+        p, out2 = self.generate_fake("a", extra=["--extra-claims", MUTANTS] + FEW)
         self.assertEqual(p.returncode, 0, p.stderr[-2000:])
         second = load(out2)
         self.assertEqual(strip_timing(first), strip_timing(second))
@@ -158,9 +146,8 @@ class FakeReportTest(unittest.TestCase):
             self.assertNotIn(key, text)
 
     def test_failing_commands_make_their_claims_untested_with_exit_code_and_stderr(self):
-        out = os.path.join(self.tmp, "fail")
-        p = generate(out, FAKE, no_figures=True, env={"FAKE_FTAUDIT_FAIL": "lemmas,bounds,sweep"},
-                     extra=SMALL + self.base + ["--extra-claims", SHAPE])
+        p, out = self.generate_fake("fail", extra=SMALL + ["--extra-claims", SHAPE], no_figures=True,
+                                    env={"FAKE_FTAUDIT_FAIL": "lemmas,bounds,sweep"})
         self.assertEqual(p.returncode, 0, p.stderr[-2000:])
         r = load(out)
         self.assertEqual(validate(r), [])
@@ -177,8 +164,7 @@ class FakeReportTest(unittest.TestCase):
         self.assertEqual(st["simulate"], "ok")
 
     def test_a_missing_executable_gives_untested_claims_not_a_crash(self):
-        out = os.path.join(self.tmp, "none")
-        p = generate(out, "/nonexistent/ftaudit", no_figures=True, extra=SMALL + self.base)
+        p, out = self.generate_fake("none", extra=SMALL, no_figures=True, ftaudit="/nonexistent/ftaudit")
         self.assertEqual(p.returncode, 0, p.stderr[-2000:])
         r = load(out)
         self.assertEqual(validate(r), [])
@@ -189,14 +175,11 @@ class FakeReportTest(unittest.TestCase):
         self.assertEqual(r["summary"]["verdicts"]["holds"], 1)   # only the paper's own arithmetic
 
     def test_errata_of_the_docs_are_listed_and_cited_by_matching_claims(self):
-        root = os.path.join(self.tmp, "root")
-        os.makedirs(os.path.join(root, "docs"))
-        shutil.copy(os.path.join(ROOT, "docs", "report-schema.json"), os.path.join(root, "docs"))
+        root = hermetic_root(self.tmp, "root")
         with open(os.path.join(root, "docs", "bounds.md"), "w") as f:
             f.write("# Bounds\n\n- **Erratum B1** (eq. 68): the printed T swaps γ1 and γ2.\n"
                     "  Correction: T ≤ 2/(γ1 θ (1 − v)) + 2/(γ2 θ (w − 1)).\n")
-        out = os.path.join(self.tmp, "err")
-        p = generate(out, FAKE, no_figures=True, extra=["--root", root] + SMALL)
+        p, out = self.generate_fake("err", extra=SMALL, no_figures=True, root=root)
         self.assertEqual(p.returncode, 0, p.stderr[-2000:])
         r = load(out)
         self.assertEqual([e["id"] for e in r["errata"]], ["B1", "T_gamma_swap"])
