@@ -6,6 +6,9 @@
 #   "src/control/barrier.hpp", "lemmas/interval/interval.hpp".
 # ftaudit_gtest(NAME SOURCES... LIBS... [ENV k=v...] [LABELS l...]): a GoogleTest
 #   executable registered in CTest test by test.
+# ftaudit_cli_test(NAME EXIT rc ARGS a... [STDOUT s...] [STDERR e...] [TIMEOUT s]): a CTest
+#   test that runs `ftaudit ARGS` through tests/lemmas/bounds/cli_check.cmake and fails unless
+#   it exits with rc, its stdout holds every s and its stderr every e.
 function(ftaudit_library name dir)
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${dir}/*.cpp)
   list(FILTER srcs EXCLUDE REGEX "/app/")
@@ -45,4 +48,24 @@ function(ftaudit_gtest name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
     WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
     PROPERTIES ${props})
+endfunction()
+
+function(ftaudit_cli_test name)
+  cmake_parse_arguments(PARSE_ARGV 1 T "" "EXIT;TIMEOUT" "ARGS;STDOUT;STDERR")
+  # Each list is one -D argument of the script; its separators are escaped so that it stays one
+  # argument when ${cmd} is expanded into add_test's COMMAND.
+  string(REPLACE ";" "\\;" args "${T_ARGS}")
+  set(cmd ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ftaudit> -DEXPECT_RC=${T_EXIT} "-DARGS=${args}")
+  if(DEFINED T_STDOUT)
+    string(REPLACE ";" "\\;" out "${T_STDOUT}")
+    list(APPEND cmd "-DEXPECT_OUT=${out}")
+  endif()
+  if(DEFINED T_STDERR)
+    string(REPLACE ";" "\\;" err "${T_STDERR}")
+    list(APPEND cmd "-DEXPECT_ERR=${err}")
+  endif()
+  add_test(NAME ${name} COMMAND ${cmd} -P ${PROJECT_SOURCE_DIR}/tests/lemmas/bounds/cli_check.cmake)
+  if(T_TIMEOUT)
+    set_tests_properties(${name} PROPERTIES TIMEOUT ${T_TIMEOUT})
+  endif()
 endfunction()

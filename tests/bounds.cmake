@@ -12,55 +12,34 @@ target_compile_definitions(bounds_test PRIVATE
   FTAUDIT_BOUNDS_REFERENCE_JSON="${CMAKE_CURRENT_SOURCE_DIR}/lemmas/bounds/reference/bounds_reference.json")
 
 # The CLI itself: JSON with both forms for both examples, and exit code 2 on bad input.
-add_test(NAME bounds_cli_json_has_printed_and_corrected_entries_for_both_examples
-  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ftaudit> -DEXPECT_RC=0
-          "-DARGS=bounds;--json"
-          "-DEXPECT_OUT=theorem1_T1;theorem2_T;theorem2_Xi;printed;corrected;numerical;robot-arm;tradeoff;errata;provenance"
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/bounds/cli_check.cmake)
-add_test(NAME bounds_cli_rejects_a_reversed_interval_with_exit_code_2
-  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ftaudit> -DEXPECT_RC=2
-          "-DARGS=bounds;--set;observer.kd=[16,14]"
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/bounds/cli_check.cmake)
-add_test(NAME bounds_cli_rejects_an_unknown_example_with_exit_code_2
-  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ftaudit> -DEXPECT_RC=2
-          "-DARGS=bounds;--example;pendulum"
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/bounds/cli_check.cmake)
-set_tests_properties(bounds_cli_json_has_printed_and_corrected_entries_for_both_examples
-  bounds_cli_rejects_a_reversed_interval_with_exit_code_2
-  bounds_cli_rejects_an_unknown_example_with_exit_code_2 PROPERTIES TIMEOUT 60)
+ftaudit_cli_test(bounds_cli_json_has_printed_and_corrected_entries_for_both_examples EXIT 0
+  ARGS bounds --json
+  STDOUT theorem1_T1 theorem2_T theorem2_Xi printed corrected numerical robot-arm tradeoff errata provenance
+  TIMEOUT 60)
+ftaudit_cli_test(bounds_cli_rejects_a_reversed_interval_with_exit_code_2 EXIT 2
+  ARGS bounds --set observer.kd=[16,14] TIMEOUT 60)
+ftaudit_cli_test(bounds_cli_rejects_an_unknown_example_with_exit_code_2 EXIT 2
+  ARGS bounds --example pendulum TIMEOUT 60)
 
 # Theorem 2 for any n: --n N (2..16) and the order-n table (--n-table); bad n exits 2 naming
 # --n, the value as typed and the range.
-add_test(NAME bounds_cli_order_3_json_entries_carry_n
-  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ftaudit> -DEXPECT_RC=0
-          "-DARGS=bounds;--example;numerical;--n;3;--json"
-          "-DEXPECT_OUT=\"n\": 3;theorem2_T;k_i1;steps_beyond_2"
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/bounds/cli_check.cmake)
-add_test(NAME bounds_cli_n_table_shows_where_the_printed_bounds_are_unsound
-  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ftaudit> -DEXPECT_RC=0
-          "-DARGS=bounds;--example;numerical;--n-table"
-          "-DEXPECT_OUT=| 1 | 9 |;unsound;conservative;first rigorously unsound at n = 9;below the corrected T at n = 50"
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/bounds/cli_check.cmake)
-add_test(NAME bounds_cli_n_table_json
-  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ftaudit> -DEXPECT_RC=0
-          "-DARGS=bounds;--example;numerical;--n-table;--json"
-          "-DEXPECT_OUT=first_unsound;T_printed;T_corrected;gamma2_corrected;eq68;theorem2_n_table;theorem2_n_first_unsound"
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/bounds/cli_check.cmake)
-set_tests_properties(bounds_cli_order_3_json_entries_carry_n bounds_cli_n_table_shows_where_the_printed_bounds_are_unsound
-  bounds_cli_n_table_json PROPERTIES TIMEOUT 60)
+ftaudit_cli_test(bounds_cli_order_3_json_entries_carry_n EXIT 0
+  ARGS bounds --example numerical --n 3 --json
+  STDOUT "\"n\": 3" theorem2_T k_i1 steps_beyond_2 TIMEOUT 60)
+ftaudit_cli_test(bounds_cli_n_table_shows_where_the_printed_bounds_are_unsound EXIT 0
+  ARGS bounds --example numerical --n-table
+  STDOUT "| 1 | 9 |" unsound conservative "first rigorously unsound at n = 9" "below the corrected T at n = 50"
+  TIMEOUT 60)
+ftaudit_cli_test(bounds_cli_n_table_json EXIT 0
+  ARGS bounds --example numerical --n-table --json
+  STDOUT first_unsound T_printed T_corrected gamma2_corrected eq68 theorem2_n_table theorem2_n_first_unsound
+  TIMEOUT 60)
 foreach(bad 0 1 17 3.5 abc)
-  add_test(NAME bounds_cli_rejects_order_${bad}_with_exit_code_2
-    COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ftaudit> -DEXPECT_RC=2
-            "-DARGS=bounds;--n;${bad}"
-            "-DEXPECT_ERR=--n = ${bad};an integer in [2, 16]"
-            -P ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/bounds/cli_check.cmake)
-  set_tests_properties(bounds_cli_rejects_order_${bad}_with_exit_code_2 PROPERTIES TIMEOUT 60)
+  ftaudit_cli_test(bounds_cli_rejects_order_${bad}_with_exit_code_2 EXIT 2
+    ARGS bounds --n ${bad} STDERR "--n = ${bad}" "an integer in [2, 16]" TIMEOUT 60)
 endforeach()
-add_test(NAME bounds_cli_rejects_n_table_with_simulate_with_exit_code_2
-  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ftaudit> -DEXPECT_RC=2
-          "-DARGS=bounds;--n-table;--simulate" "-DEXPECT_ERR=--n-table"
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/bounds/cli_check.cmake)
-set_tests_properties(bounds_cli_rejects_n_table_with_simulate_with_exit_code_2 PROPERTIES TIMEOUT 60)
+ftaudit_cli_test(bounds_cli_rejects_n_table_with_simulate_with_exit_code_2 EXIT 2
+  ARGS bounds --n-table --simulate STDERR --n-table TIMEOUT 60)
 # The n-table of docs/bounds.md is the build's (scripts/docs_tables.py, block bounds-n-table); the
 # twin moves k22 by 1e-7 and must differ.
 add_test(NAME docs_bounds_n_table_holds_the_numbers_the_build_gives

@@ -18,54 +18,32 @@ ftaudit_gtest(reach_test
   LIBS ftaudit_lemmas
   TIMEOUT 300)
 # certify's command line: bad input exits 2 naming the option, before any work.
-add_test(NAME certify_cli_rejects_a_horizon_out_of_range_with_exit_code_2
-  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ftaudit> -DEXPECT_RC=2
-          "-DARGS=certify;--t-end;99" "-DEXPECT_ERR=--t-end;99;[0.01, 20]"
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/bounds/cli_check.cmake)
+ftaudit_cli_test(certify_cli_rejects_a_horizon_out_of_range_with_exit_code_2 EXIT 2
+  ARGS certify --t-end 99 STDERR --t-end 99 "[0.01, 20]" TIMEOUT 60)
 # an output file that cannot be written (/proc takes no new files, even from root) is refused
 # before the 20-s certification starts (the test's timeout is far below that run's time)
-add_test(NAME certify_cli_rejects_an_unwritable_tube_file_before_any_work
-  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ftaudit> -DEXPECT_RC=2
-          "-DARGS=certify;--t-end;20;--tube;/proc/ftaudit_tube.csv" "-DEXPECT_ERR=--tube;/proc/ftaudit_tube.csv;can write"
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/bounds/cli_check.cmake)
-set_tests_properties(certify_cli_rejects_an_unwritable_tube_file_before_any_work PROPERTIES TIMEOUT 10)
-add_test(NAME certify_cli_rejects_an_unknown_trigger_with_exit_code_2
-  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ftaudit> -DEXPECT_RC=2
-          "-DARGS=certify;--trigger;ttm" "-DEXPECT_ERR=--trigger;ttm;aetm | fixed"
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/bounds/cli_check.cmake)
-add_test(NAME certify_cli_json_reports_horizon_events_and_margins
-  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ftaudit> -DEXPECT_RC=0
-          "-DARGS=certify;--example;numerical;--t-end;0.1;--substeps;8;--json"
-          "-DEXPECT_OUT=certified_horizon_s;reached_t_end;event_list;min_margin_lower;constraints_proved;provenance"
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/bounds/cli_check.cmake)
+ftaudit_cli_test(certify_cli_rejects_an_unwritable_tube_file_before_any_work EXIT 2
+  ARGS certify --t-end 20 --tube /proc/ftaudit_tube.csv STDERR --tube /proc/ftaudit_tube.csv "can write" TIMEOUT 10)
+ftaudit_cli_test(certify_cli_rejects_an_unknown_trigger_with_exit_code_2 EXIT 2
+  ARGS certify --trigger ttm STDERR --trigger ttm "aetm | fixed" TIMEOUT 60)
+ftaudit_cli_test(certify_cli_json_reports_horizon_events_and_margins EXIT 0
+  ARGS certify --example numerical --t-end 0.1 --substeps 8 --json
+  STDOUT certified_horizon_s reached_t_end event_list min_margin_lower constraints_proved provenance TIMEOUT 60)
 # certify --replay: a small sweep's violating row is a proved violation (its clean twin is not);
 # a bad SWEEP_DIR, INDEX or a continuous-monitoring sweep exits 2 naming --replay.
 # certify --box: a box outside the barrier, without e2, or with LO > HI exits 2 naming --box
-add_test(NAME certify_box_rejects_a_box_beyond_the_barrier_with_exit_code_2
-  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ftaudit> -DEXPECT_RC=2
-          "-DARGS=certify;--box;e1=0.5:0.95,e2=0:1" "-DEXPECT_ERR=--box;e1=0.5:0.95,e2=0:1;(-0.9, 0.9)"
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/bounds/cli_check.cmake)
-add_test(NAME certify_box_rejects_a_box_without_e2_with_exit_code_2
-  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ftaudit> -DEXPECT_RC=2
-          "-DARGS=certify;--box;e1=0.5:0.6" "-DEXPECT_ERR=--box;e1=0.5:0.6;e1=LO:HI,e2=LO:HI"
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/bounds/cli_check.cmake)
-add_test(NAME certify_box_rejects_lo_above_hi_with_exit_code_2
-  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ftaudit> -DEXPECT_RC=2
-          "-DARGS=certify;--box;e1=0.6:0.5,e2=0:1" "-DEXPECT_ERR=--box;e1=0.6:0.5,e2=0:1;LO <= HI"
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/bounds/cli_check.cmake)
-add_test(NAME certify_box_rejects_a_depth_out_of_range_with_exit_code_2
-  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ftaudit> -DEXPECT_RC=2
-          "-DARGS=certify;--box;e1=0.5:0.6,e2=0:1;--max-depth;99" "-DEXPECT_ERR=--max-depth;99;[0, 24]"
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/bounds/cli_check.cmake)
-add_test(NAME certify_box_json_reports_leaves_and_volume_fractions
-  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ftaudit> -DEXPECT_RC=0
-          "-DARGS=certify;--box;e1=0.5999999:0.6000001,e2=-0.0000001:0.0000001;--t-end;0.01;--max-depth;1;--order;10;--substeps;8;--observer-substeps;100;--json"
-          "-DEXPECT_OUT=volume_fraction;leaves;counts;reproduce"
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/bounds/cli_check.cmake)
-set_tests_properties(certify_box_rejects_a_box_beyond_the_barrier_with_exit_code_2
-  certify_box_rejects_a_box_without_e2_with_exit_code_2 certify_box_rejects_lo_above_hi_with_exit_code_2
-  certify_box_rejects_a_depth_out_of_range_with_exit_code_2 certify_box_json_reports_leaves_and_volume_fractions
-  PROPERTIES TIMEOUT 60)
+ftaudit_cli_test(certify_box_rejects_a_box_beyond_the_barrier_with_exit_code_2 EXIT 2
+  ARGS certify --box e1=0.5:0.95,e2=0:1 STDERR --box e1=0.5:0.95,e2=0:1 "(-0.9, 0.9)" TIMEOUT 60)
+ftaudit_cli_test(certify_box_rejects_a_box_without_e2_with_exit_code_2 EXIT 2
+  ARGS certify --box e1=0.5:0.6 STDERR --box e1=0.5:0.6 e1=LO:HI,e2=LO:HI TIMEOUT 60)
+ftaudit_cli_test(certify_box_rejects_lo_above_hi_with_exit_code_2 EXIT 2
+  ARGS certify --box e1=0.6:0.5,e2=0:1 STDERR --box e1=0.6:0.5,e2=0:1 "LO <= HI" TIMEOUT 60)
+ftaudit_cli_test(certify_box_rejects_a_depth_out_of_range_with_exit_code_2 EXIT 2
+  ARGS certify --box e1=0.5:0.6,e2=0:1 --max-depth 99 STDERR --max-depth 99 "[0, 24]" TIMEOUT 60)
+ftaudit_cli_test(certify_box_json_reports_leaves_and_volume_fractions EXIT 0
+  ARGS certify --box e1=0.5999999:0.6000001,e2=-0.0000001:0.0000001 --t-end 0.01 --max-depth 1 --order 10
+       --substeps 8 --observer-substeps 100 --json
+  STDOUT volume_fraction leaves counts reproduce TIMEOUT 60)
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
   add_test(NAME certify_replay_proves_a_sweep_violation_and_refuses_bad_specs
@@ -76,6 +54,3 @@ if(Python3_Interpreter_FOUND)
             ${PROJECT_SOURCE_DIR})
   set_tests_properties(certify_box_cli_tiles_the_box_and_draws_its_plane PROPERTIES TIMEOUT 300)
 endif()
-set_tests_properties(certify_cli_rejects_a_horizon_out_of_range_with_exit_code_2
-  certify_cli_rejects_an_unknown_trigger_with_exit_code_2
-  certify_cli_json_reports_horizon_events_and_margins PROPERTIES TIMEOUT 60)
