@@ -10,7 +10,21 @@
 namespace ftaudit::sim::detail {
 
 BaselineRecord::BaselineRecord(const Scenario& s, const BaselineController& c, BaselineResult& out, bool record)
-    : s_(s), c_(c), out_(out), record_(record), truth_(true_plant(s)) {}
+    : s_(s),
+      c_(c),
+      out_(out),
+      record_(record),
+      truth_(true_plant(s)),
+      trig_{s.trigger, s.control.r},
+      updates_(s.sim, record ? &out.run.events : nullptr) {}
+
+bool BaselineRecord::update(double t, double u, const double* y) {
+  if (const auto stop = updates_.add(t, u)) {
+    fail(RunStatus::zeno_guard, *stop, t, y);
+    return false;
+  }
+  return true;
+}
 
 void BaselineRecord::fail(RunStatus st, const std::string& msg, double t, const double* y) {
   if (failed_) return;
@@ -83,9 +97,9 @@ bool BaselineRecord::record(double t, const double* y, const BaselineController:
   return true;
 }
 
-void BaselineRecord::finish(const ControlUpdates& updates, const std::string& solver, long steps, long rhs_evals) {
+void BaselineRecord::finish(const std::string& solver, long steps, long rhs_evals) {
   Summary& S = out_.run.summary;
-  updates.write_to(S);
+  updates_.write_to(S);
   S.t_final = pts_.t.empty() ? 0.0 : pts_.t.back();
   S.max_abs_xd = pts_.max_xd;
   S.max_abs_d = pts_.max_d;

@@ -13,7 +13,6 @@
 #include "src/core/stats.hpp"
 #include "src/scenario/components.hpp"
 #include "src/sim/baseline_record.hpp"
-#include "src/sim/control_updates.hpp"
 #include "src/sim/sample_grid.hpp"
 
 namespace ftaudit::sim {
@@ -47,22 +46,16 @@ struct StopIntegration {
 class BaselineLoop {
  public:
   BaselineLoop(const Scenario& s, const BaselineController& c, BaselineResult& out, bool record)
-      : s_(s),
-        c_(c),
-        out_(out),
-        record_(record),
-        truth_(true_plant(s)),
-        trig_{s.trigger, s.control.r},
-        updates_(s.sim, record ? &out.run.events : nullptr),
-        rec_(s, c, out, record) {}
+      : s_(s), c_(c), out_(out), record_(record), rec_(s, c, out, record) {}
   void run();
 
  private:
   void rhs(const State& y, State& dy, double t) const {
     dy.assign(y.size(), 0.0);
+    const Plant& truth = rec_.truth();
     const double x1 = y[0], x2 = y[1];
-    dy[0] = truth_.f1(x1) + truth_.g1(x1) * x2;
-    dy[1] = truth_.f2(x1, x2) + truth_.g2(x1, x2) * u_ + truth_.d(t);
+    dy[0] = truth.f1(x1) + truth.g1(x1) * x2;
+    dy[1] = truth.f2(x1, x2) + truth.g2(x1, x2) * u_ + truth.d(t);
     if (y.size() > 2) c_.eval(t, x1, x2, y.data() + 2, u_, dy.data() + 2);
   }
   bool sample(double t, bool last);
@@ -73,10 +66,7 @@ class BaselineLoop {
   const BaselineController& c_;
   BaselineResult& out_;
   bool record_;
-  Plant truth_;
-  Trigger trig_;
-  ControlUpdates updates_;
-  detail::BaselineRecord rec_;
+  detail::BaselineRecord rec_;  // the true plant, the trigger, the update log and the records
   State y_;
   double u_ = 0.0;
   bool first_ = true;  // no sample taken yet: the update at t = 0
@@ -90,7 +80,7 @@ bool BaselineLoop::sample(double t, bool last) {
   if (!E) return false;
   double varpi = E->ubar, cond = 0.0;
   if (!c_.time_triggered()) {
-    const Trigger::Decision D = trig_.decide(E->e2, E->e2_dot, E->ubar, u_);
+    const Trigger::Decision D = rec_.trigger().decide(E->e2, E->e2_dot, E->ubar, u_);
     varpi = D.varpi, cond = D.cond;
   }
   if (!rec_.record(t, y_.data(), *E, varpi)) return false;
@@ -98,10 +88,7 @@ bool BaselineLoop::sample(double t, bool last) {
   first_ = false;
   if (fire) {
     u_ = varpi;
-    if (const auto stop = updates_.add(t, u_)) {
-      rec_.fail(RunStatus::zeno_guard, *stop, t, y_.data());
-      return false;
-    }
+    if (!rec_.update(t, u_, y_.data())) return false;
   }
   if (record_) out_.run.trajectory.u.push_back(u_);
   return true;
@@ -160,8 +147,7 @@ void BaselineLoop::run() {
 }
 
 void BaselineLoop::finish() {
-  rec_.finish(updates_, s_.sim.monitor == Monitor::fixed_step ? "fixed-step" : "dopri5", count_.steps,
-              count_.rhs_evals);
+  rec_.finish(s_.sim.monitor == Monitor::fixed_step ? "fixed-step" : "dopri5", count_.steps, count_.rhs_evals);
 }
 
 }  // namespace

@@ -24,9 +24,7 @@
 
 #include "src/control/trigger.hpp"
 #include "src/core/stats.hpp"
-#include "src/scenario/components.hpp"
 #include "src/sim/baseline_record.hpp"
-#include "src/sim/control_updates.hpp"
 #include "src/sim/sample_grid.hpp"
 #include "src/sim/simulate_baseline.hpp"
 #include "src/solvers/plant_solver.hpp"
@@ -102,19 +100,16 @@ class ContinuousBaseline {
         c_(c),
         out_(out),
         record_(record),
-        truth_(true_plant(s)),
-        trig_{s.trigger, s.control.r},
+        rec_(s, c, out, record),
         event_(!c.time_triggered() && s.trigger.mode != TriggerMode::ttm),
-        sys_(truth_, c_, trig_, event_ ? 3 : 2, event_ && s.trigger.mode == TriggerMode::aetm),
-        updates_(s.sim, record ? &out.run.events : nullptr),
-        rec_(s, c, out, record) {}
+        sys_(rec_.truth(), c_, rec_.trigger(), event_ ? 3 : 2, event_ && s.trigger.mode == TriggerMode::aetm) {}
   void run();
 
  private:
   /// varpi at (t, y) under the held u: u_bar for rbfnn and fts, eq. 47 for fteso.
   double varpi_at(double t, const double* y) const {
     const BaselineController::Eval E = c_.eval(t, y[0], y[1], y + 2, sys_.u, nullptr);
-    return c_.time_triggered() ? E.ubar : trig_.decide(E.e2, E.e2_dot, E.ubar, sys_.u).varpi;
+    return c_.time_triggered() ? E.ubar : rec_.trigger().decide(E.e2, E.e2_dot, E.ubar, sys_.u).varpi;
   }
   bool observe(double t, const double* y);
   bool fire(double t, const double* y);
@@ -126,12 +121,9 @@ class ContinuousBaseline {
   const BaselineController& c_;
   BaselineResult& out_;
   bool record_;
-  Plant truth_;
-  Trigger trig_;
-  bool event_;  // fteso under an event trigger: events are roots of the condition
-  BaselineSystem sys_;
-  ControlUpdates updates_;
-  BaselineRecord rec_;
+  BaselineRecord rec_;  // the true plant, the trigger, the update log and the records
+  bool event_;          // fteso under an event trigger: events are roots of the condition
+  BaselineSystem sys_;  // reads rec_'s plant and trigger
   std::unique_ptr<PlantSolver> solver_;
   long restarts_ = 0;
 };
@@ -161,11 +153,7 @@ bool ContinuousBaseline::fire(double t, const double* y) {
     return false;
   }
   sys_.u = v;
-  if (const auto stop = updates_.add(t, v)) {
-    fail(RunStatus::zeno_guard, *stop, t, y);
-    return false;
-  }
-  return true;
+  return rec_.update(t, v, y);
 }
 
 void ContinuousBaseline::run() {
@@ -240,7 +228,7 @@ void ContinuousBaseline::run() {
 }
 
 void ContinuousBaseline::finish(const std::string& solver, long steps) {
-  rec_.finish(updates_, solver, steps, sys_.rhs_evals);
+  rec_.finish(solver, steps, sys_.rhs_evals);
   out_.run.summary.root_evals = sys_.root_evals;
   out_.run.summary.restarts = restarts_;
 }
