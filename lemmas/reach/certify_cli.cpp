@@ -17,13 +17,11 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include <stdlib.h>
-#include <unistd.h>
-
 #include "lemmas/interval/interval.hpp"
 #include "lemmas/reach/certify_loop.hpp"
 #include "src/cli/simulate_cli.hpp"
 #include "src/core/error.hpp"
+#include "src/core/out_dir.hpp"
 #include "src/core/provenance.hpp"
 #include "src/core/text.hpp"
 
@@ -63,26 +61,6 @@ sim::Scenario replay_scenario(const std::string& spec) {
                                why + ")");
   }
   return s;
-}
-
-/// An output file named by `option` must be writable before any work: a file (not a directory)
-/// in an existing directory where a file can be created (probed with a temporary file that is
-/// removed at once: permission bits do not tell for root or for /proc) and, if it exists, opened
-/// for writing.
-void check_output_file(const char* option, const std::string& file) {
-  namespace fs = std::filesystem;
-  const fs::path path = fs::absolute(file), parent = path.parent_path();
-  if (!fs::is_directory(parent) || fs::is_directory(path))
-    throw InvalidParameter(option, file, "a file in an existing directory");
-  std::string probe = (parent / ".ftaudit-probe-XXXXXX").string();
-  const int fd = ::mkstemp(probe.data());
-  if (fd >= 0) {
-    ::close(fd);
-    ::unlink(probe.c_str());
-  }
-  const bool file_ok = !fs::exists(path) || ::access(path.c_str(), W_OK) == 0;
-  if (fd < 0 || !file_ok)
-    throw InvalidParameter(option, file, "a file this process can write (its directory or the file is not writable)");
 }
 
 void write_tube(const std::string& file, const reach::CertifyResult& r, const sim::Scenario& s) {

@@ -149,6 +149,21 @@ void write_file_atomically(const std::string& path, const std::string& text) {
   atomic_write(path, text);
 }
 
+void check_output_file(const char* option, const std::string& file) {
+  const fs::path path = fs::absolute(file), parent = path.parent_path();
+  if (!fs::is_directory(parent) || fs::is_directory(path))
+    throw InvalidParameter(option, file, "a file in an existing directory");
+  std::string probe = (parent / ".ftaudit-probe-XXXXXX").string();
+  const int fd = ::mkstemp(probe.data());
+  if (fd >= 0) {
+    ::close(fd);
+    ::unlink(probe.c_str());
+  }
+  const bool file_ok = !fs::exists(path) || ::access(path.c_str(), W_OK) == 0;
+  if (fd < 0 || !file_ok)
+    throw InvalidParameter(option, file, "a file this process can write (its directory or the file is not writable)");
+}
+
 OutDir::OutDir(std::string dir, OutDirSpec spec) : dir_(std::move(dir)), spec_(std::move(spec)) {
   const std::string writable = "a directory that can be created and written";
   if (dir_.empty()) throw InvalidParameter("out", "(empty)", writable);

@@ -18,6 +18,8 @@
 //   digests, status complete | interrupted | failed. An OutDir destroyed without finish()
 //   (an exception) writes status "failed".
 // verify_manifest() checks files read back (--replay, merge) against the digests.
+// check_output_file() probes, before any work, that an output file a command writes outside an
+// OutDir (certify --tube, --boxes-csv) can be written, and refuses it naming the option (exit 2).
 #include <cstdint>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -82,6 +84,13 @@ void verify_manifest(const std::string& dir, const std::vector<std::string>& fil
 
 /// Writes path through a unique temporary next to it (mkstemp) and an atomic rename.
 void write_file_atomically(const std::string& path, const std::string& text);
+
+/// An output file named by `option` (e.g. "--tube") must be writable before any work: a file
+/// (not a directory) in an existing directory where a file can be created (probed with a
+/// temporary file that is removed at once: permission bits do not tell for root or for /proc)
+/// and, if it exists, opened for writing. Throws InvalidParameter(option, file, ...) otherwise
+/// (exit 2 naming the option); leaves nothing behind.
+void check_output_file(const char* option, const std::string& file);
 
 /// sha256 of scenario text and the like: a digest of a string.
 std::string digest_of(const std::string& text);

@@ -1,4 +1,5 @@
-// src/core/sha256.hpp and src/core/out_dir.hpp: digests, the lock, ownership, the manifest.
+// src/core/sha256.hpp and src/core/out_dir.hpp: digests, the lock, ownership, the manifest, the
+// writability probe of an output file.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <sys/file.h>
@@ -127,4 +128,39 @@ TEST(OutDir, RefusesAnotherRunUnlessForcedAndClearsStaleFilesOfARerun) {
   fs::create_directories(other);
   std::ofstream(other / "notes.txt") << "x\n";
   EXPECT_THROW(OutDir(other.string(), spec("simulate", "")), ftaudit::InvalidParameter);  // files without a manifest
+}
+
+TEST(CheckOutputFile, AcceptsAWritablePathAndLeavesNothingBehind) {
+  const fs::path d = fresh("probe");
+  fs::create_directories(d);
+  EXPECT_NO_THROW(ftaudit::check_output_file("--tube", (d / "tube.csv").string()));
+  EXPECT_TRUE(fs::is_empty(d));              // neither the file nor the probe's temporary
+  std::ofstream(d / "old.csv") << "kept\n";  // an existing file it may overwrite later
+  EXPECT_NO_THROW(ftaudit::check_output_file("--tube", (d / "old.csv").string()));
+  EXPECT_EQ(slurp(d / "old.csv"), "kept\n");
+  EXPECT_EQ(std::distance(fs::directory_iterator(d), fs::directory_iterator()), 1);
+}
+
+TEST(CheckOutputFile, TwinRefusesAnUnwritablePathNamingTheOption) {
+  // /proc takes no new files, even from root (permission bits would not tell)
+  try {
+    ftaudit::check_output_file("--tube", "/proc/ftaudit_tube.csv");
+    ADD_FAILURE() << "an unwritable path accepted";
+  } catch (const ftaudit::InvalidParameter& e) {
+    EXPECT_EQ(e.field(), "--tube");
+    EXPECT_EQ(e.value(), "/proc/ftaudit_tube.csv");
+    EXPECT_NE(e.allowed().find("can write"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists("/proc/ftaudit_tube.csv"));
+  const fs::path d = fresh("probe_twin");
+  fs::create_directories(d);
+  try {
+    ftaudit::check_output_file("--boxes-csv", (d / "missing" / "boxes.csv").string());
+    ADD_FAILURE() << "a file in a missing directory accepted";
+  } catch (const ftaudit::InvalidParameter& e) {
+    EXPECT_EQ(e.field(), "--boxes-csv");
+    EXPECT_EQ(e.allowed(), "a file in an existing directory");
+  }
+  EXPECT_THROW(ftaudit::check_output_file("--boxes-csv", d.string()), ftaudit::InvalidParameter);  // a directory
+  EXPECT_TRUE(fs::is_empty(d));
 }
