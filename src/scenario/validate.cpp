@@ -102,10 +102,6 @@ void validate_order_n(const Scenario& s) {
     FTAUDIT_THROW_UNLESS(std::isfinite(m.R) && m.R >= 0.0, "plant.motor_R", m.R, "[0, inf)");
     FTAUDIT_THROW_UNLESS(std::isfinite(m.KB), "plant.motor_KB", m.KB, "finite");
   }
-  FTAUDIT_THROW_UNLESS(s.sim.monitor != Monitor::continuous, "sim.monitor", "continuous",
-                       "sampled | fixed-step (the order-n loop has no continuous monitoring)");
-  FTAUDIT_THROW_UNLESS(s.observer.form == ObserverForm::literal, "observer.form", "implementable",
-                       "literal (the order-n loop integrates the literal FTDO)");
   check_initial_errors_n(s, n);
 }
 

@@ -1,48 +1,29 @@
 #include "src/sim/simulate_n.hpp"
 
 #include <algorithm>
-#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <memory>
 
 #include <boost/numeric/odeint.hpp>
 
-#include "src/control/observer.hpp"
-#include "src/control/trigger.hpp"
 #include "src/core/error.hpp"
 #include "src/core/stats.hpp"
-#include "src/observer/observer_track.hpp"
-#include "src/scenario/components.hpp"
-#include "src/sim/control_updates.hpp"
+#include "src/sim/loop_n.hpp"
 #include "src/sim/sample_grid.hpp"
 #include "src/sim/track_setup.hpp"
 #include "src/solvers/sundials_context.hpp"
 
-namespace ftaudit::sim {
+namespace ftaudit::sim::detail {
 namespace {
 
-using State = std::array<double, BacksteppingN::kMaxN>;
-
-/// x' of the true plant under the held u.
-struct PlantRhs {
-  const OrderNPlant& P;
-  double u;
-  void operator()(const State& x, State& dx, double t) const {
-    dx.fill(0.0);
-    const int n = P.n;
-    for (int i = 1; i < n; ++i)
-      dx[static_cast<std::size_t>(i - 1)] = P.f(i, x.data()) + P.g(i, x.data()) * x[static_cast<std::size_t>(i)];
-    dx[static_cast<std::size_t>(n - 1)] = P.f(n, x.data()) + P.g(n, x.data()) * u + P.d(t);
-  }
-};
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 /// Thrown by the step observer: the state left the barriers (or the step budget ran out).
 struct StopIntegration {
   double t;
-  State x;
+  LoopN::State x;
   std::string why;
 };
 
@@ -53,111 +34,92 @@ Plant disturbance_source(const OrderNPlant& p) {
   return Plant::model(Example::robot_arm, q, p.dist);  // d/J = d * scale_d
 }
 
-class LoopN {
- public:
-  LoopN(const Scenario& s, RunResultN& out, bool record)
-      : s_(s),
-        out_(out),
-        record_(record),
-        truth_(true_plant_n(s)),
-        law_(make_laws_n(s)),
-        trig_{s.trigger, s.control.r},
-        n_(truth_.n),
-        updates_(s.sim, record ? &out.events : nullptr) {}
+}  // namespace
 
-  void run();
+LoopN::LoopN(const Scenario& s, RunResultN& out, bool record, const PartsN& parts)
+    : s_(s),
+      out_(out),
+      record_(record),
+      parts_(parts),
+      truth_(true_plant_n(s)),
+      law_(make_laws_n(s)),
+      trig_{s.trigger, s.control.r},
+      obs_{s.observer},
+      updates_(s.sim, record ? &out.events : nullptr),
+      sys_(LoopModelN{truth_, law_, trig_, obs_, s.observer.form == ObserverForm::implementable},
+           s.sim.monitor == Monitor::continuous && s.trigger.mode != TriggerMode::ttm,
+           s.trigger.mode == TriggerMode::aetm) {}
 
- private:
-  bool sample(double t, bool last);
-  bool advance(double t0, double t1);
-  void fail(RunStatus st, const std::string& msg, double t, const State& x, double dhat);
-  void finish();
-
-  const Scenario& s_;
-  RunResultN& out_;
-  bool record_;
-  OrderNPlant truth_;
-  BacksteppingN law_;
-  Trigger trig_;
-  int n_;
-  ControlUpdates updates_;
-  State x_{};
-  double u_ = 0.0;
-  std::unique_ptr<ObserverTrack> track_;
-  struct Samples {  // at the sampling instants
-    std::vector<double> t, abs_e1, abs_dtilde;
-    double prev_e1 = 0.0, max_xd = 0.0, max_d = 0.0;
-  } pts_;
-  long steps_ = 0;
-  bool failed_ = false;
-};
-
-void LoopN::fail(RunStatus st, const std::string& msg, double t, const State& x, double dhat) {
+void LoopN::fail(RunStatus st, const std::string& msg, double t, const double* y) {
   if (failed_) return;
   failed_ = true;
   SummaryN& S = out_.summary;
   S.status = st;
   S.message = msg;
   S.fail_t = t;
-  S.fail_state.assign(x.begin(), x.begin() + n_);
-  S.fail_state.push_back(dhat);
+  S.fail_state.assign(y, y + truth_.n);
+  double dh = kNaN;
+  if (!sys_.dhat(t, y, dh)) dh = kNaN;
+  S.fail_state.push_back(dh);
 }
 
-bool LoopN::sample(double t, bool last) {
+std::optional<Trigger::Decision> LoopN::observe(double t, const double* y, At at) {
   SummaryN& S = out_.summary;
-  if (!track_->ensure(t)) {
-    fail(RunStatus::solver_failure, "FTDO: " + track_->message(), t, x_, std::nan(""));
-    return false;
+  double dhat = 0.0;
+  if (!sys_.dhat(t, y, dhat)) {
+    fail(RunStatus::solver_failure, sys_.message(), t, y);
+    return std::nullopt;
   }
-  const double dhat = track_->dhat(t), d = truth_.d(t);
-  for (int i = 0; i < n_; ++i)
-    if (!std::isfinite(x_[static_cast<std::size_t>(i)])) {
-      fail(RunStatus::non_finite, "non-finite state", t, x_, dhat);
-      return false;
+  const double d = truth_.d(t);
+  for (int i = 0; i < sys_.ny(); ++i)
+    if (!std::isfinite(y[i])) {
+      fail(RunStatus::non_finite, "non-finite state", t, y);
+      return std::nullopt;
     }
-  const BacksteppingN::Eval E = law_.eval(t, x_.data(), dhat);
-  for (int i = 1; i <= n_; ++i) {
+  const ClosedLoopN::Seen seen = sys_.see(t, y, dhat);
+  const BacksteppingN::Eval& E = seen.E;
+  const bool first = pts_.t.empty();
+  for (int i = 1; i <= truth_.n; ++i) {
     const auto k = static_cast<std::size_t>(i - 1);
     const Barrier& b = law_.step(i).b;
     const double m = b.margin(E.e[k]);
-    S.margin_e[k] = pts_.t.empty() ? m : std::min(S.margin_e[k], m);
+    S.margin_e[k] = first ? m : std::min(S.margin_e[k], m);
     S.max_abs_e[k] = std::max(S.max_abs_e[k], std::fabs(E.e[k]));
     if (!b.inside(E.e[k])) {
       S.constraints_ok = false;
       char buf[160];
-      std::snprintf(buf, sizeof buf, "e%d reached the barrier (e%d = %.17g) at a sampling instant", i, i, E.e[k]);
-      fail(RunStatus::non_finite, buf, t, x_, dhat);
-      return false;
+      std::snprintf(buf, sizeof buf, "e%d reached the barrier (e%d = %.17g) at %s", i, i, E.e[k],
+                    at == At::event ? "an event" : "a sampling instant");
+      fail(RunStatus::non_finite, buf, t, y);
+      return std::nullopt;
     }
   }
-  const auto kn = static_cast<std::size_t>(n_ - 1);
-  const double en = E.e[kn];
-  const double endot = E.f[kn] + E.g[kn] * u_ + dhat - E.alpha_dot[kn - 1];
-  const Trigger::Decision D = trig_.decide(en, endot, E.ubar, u_);
-  const double varpi = D.varpi, cond = D.cond;
-  if (!std::isfinite(varpi) || !std::isfinite(E.ubar)) {
+  const auto kn = static_cast<std::size_t>(truth_.n - 1);
+  const Trigger::Decision& D = seen.D;
+  if (!std::isfinite(D.varpi) || !std::isfinite(E.ubar)) {
     char buf[200];
-    std::snprintf(buf, sizeof buf, "non-finite control (u_bar = %g, alpha_%d' = %g, e1 = %g)", E.ubar, n_ - 1,
+    std::snprintf(buf, sizeof buf, "non-finite control (u_bar = %g, alpha_%d' = %g, e1 = %g)", E.ubar, truth_.n - 1,
                   E.alpha_dot[kn - 1], E.e[0]);
-    fail(RunStatus::non_finite, buf, t, x_, dhat);
-    return false;
+    fail(RunStatus::non_finite, buf, t, y);
+    return std::nullopt;
   }
-  for (int i = 1; i < n_; ++i) {
+  for (int i = 1; i < truth_.n; ++i) {
     const auto k = static_cast<std::size_t>(i - 1);
     S.max_abs_alpha[k] = std::max(S.max_abs_alpha[k], std::fabs(E.alpha[k]));
   }
   S.max_abs_ubar = std::max(S.max_abs_ubar, std::fabs(E.ubar));
   const BacksteppingN::Values res = law_.step_residuals(E);
-  for (int i = 1; i < n_; ++i) {
+  for (int i = 1; i < truth_.n; ++i) {
     const auto k = static_cast<std::size_t>(i - 1);
     S.worst_step_residual[k] = std::max(S.worst_step_residual[k], res[k]);
   }
-  const bool first = pts_.t.empty();
-  if (!first && cond <= 0.0)
+  if (!first && D.cond <= 0.0)
     S.worst_eq57_residual =
-        std::max(S.worst_eq57_residual, law_.last_step_residual(E, u_, d, dhat, s_.trigger.kappa, D.th.h));
+        std::max(S.worst_eq57_residual, law_.last_step_residual(E, sys_.u(), d, dhat, s_.trigger.kappa, D.th.h));
   if (!first) {
-    S.min_abs_e1_at_sample = std::min(S.min_abs_e1_at_sample.value_or(HUGE_VAL), std::fabs(E.e[0]));
+    const double a = std::fabs(E.e[0]);
+    auto& m = at == At::event ? S.min_abs_e1_at_event : S.min_abs_e1_at_sample;
+    m = std::min(m.value_or(std::numeric_limits<double>::infinity()), a);
     if ((E.e[0] > 0.0 && pts_.prev_e1 < 0.0) || (E.e[0] < 0.0 && pts_.prev_e1 > 0.0)) ++S.e1_sign_changes;
   }
   pts_.prev_e1 = E.e[0];
@@ -172,26 +134,39 @@ bool LoopN::sample(double t, bool last) {
     tr.xd.push_back(E.xd);
     tr.d.push_back(d);
     tr.dhat.push_back(dhat);
-    for (int i = 0; i < n_; ++i) {
-      tr.x[static_cast<std::size_t>(i)].push_back(x_[static_cast<std::size_t>(i)]);
+    for (int i = 0; i < truth_.n; ++i) {
+      tr.x[static_cast<std::size_t>(i)].push_back(y[i]);
       tr.e[static_cast<std::size_t>(i)].push_back(E.e[static_cast<std::size_t>(i)]);
     }
   }
-  const bool fire = !last && (first || s_.trigger.mode == TriggerMode::ttm || cond >= 0.0);
-  if (fire) {
-    u_ = varpi;
-    if (const auto stop = updates_.add(t, u_)) {
-      fail(RunStatus::zeno_guard, *stop, t, x_, dhat);
-      return false;
-    }
+  return D;
+}
+
+bool LoopN::fire(double t, double varpi, const double* y) {
+  sys_.hold(varpi);
+  if (const auto stop = updates_.add(t, varpi)) {
+    fail(RunStatus::zeno_guard, *stop, t, y);
+    return false;
   }
-  if (record_) out_.trajectory.u.push_back(u_);
+  return true;
+}
+
+bool LoopN::sample(double t, bool last) {
+  const bool first = pts_.t.empty();
+  const auto D = observe(t, x_.data(), At::sample);
+  if (!D) return false;
+  const bool go = !last && (first || s_.trigger.mode == TriggerMode::ttm || D->cond >= 0.0);
+  if (go && !fire(t, D->varpi, x_.data())) return false;
+  if (record_) out_.trajectory.u.push_back(sys_.u());
   return true;
 }
 
 bool LoopN::advance(double t0, double t1) {
   namespace odeint = boost::numeric::odeint;
-  const PlantRhs rhs{truth_, u_};
+  auto rhs = [this](const State& x, State& dx, double t) {
+    dx.fill(0.0);
+    sys_.rhs(t, x.data(), dx.data());
+  };
   if (s_.sim.monitor == Monitor::fixed_step) {
     odeint::runge_kutta4<State> rk4;
     rk4.do_step(rhs, x_, t0, t1 - t0);
@@ -203,7 +178,7 @@ bool LoopN::advance(double t0, double t1) {
     if (t == t0) return;
     if (++steps_ > s_.sim.max_steps) throw StopIntegration{t, x, "step budget sim.max_steps exhausted"};
     const BacksteppingN::Eval E = law_.eval(t, x.data(), 0.0);  // e_i do not depend on d_hat
-    for (int i = 1; i <= n_; ++i)
+    for (int i = 1; i <= truth_.n; ++i)
       if (!law_.step(i).b.inside(E.e[static_cast<std::size_t>(i - 1)])) {
         double& margin = out_.summary.margin_e[static_cast<std::size_t>(i - 1)];
         margin = std::min(margin, law_.step(i).b.margin(E.e[static_cast<std::size_t>(i - 1)]));  // <= 0
@@ -216,10 +191,9 @@ bool LoopN::advance(double t0, double t1) {
   try {
     odeint::integrate_adaptive(stepper, rhs, x_, t0, t1, (t1 - t0) / 4.0, check);
   } catch (const StopIntegration& stop) {
-    out_.summary.constraints_ok = stop.why.find("barrier") == std::string::npos && out_.summary.constraints_ok;
-    const double dhat = track_->ensure(stop.t) ? track_->dhat(stop.t) : std::nan("");
-    fail(stop.why.find("barrier") != std::string::npos ? RunStatus::non_finite : RunStatus::solver_failure, stop.why,
-         stop.t, stop.x, dhat);
+    const bool barrier = stop.why.find("barrier") != std::string::npos;
+    if (barrier) out_.summary.constraints_ok = false;
+    fail(barrier ? RunStatus::non_finite : RunStatus::solver_failure, stop.why, stop.t, stop.x.data());
     return false;
   }
   return true;
@@ -227,30 +201,41 @@ bool LoopN::advance(double t0, double t1) {
 
 void LoopN::run() {
   SummaryN& S = out_.summary;
-  S.n = n_;
-  S.max_abs_e.assign(static_cast<std::size_t>(n_), 0.0);
-  S.margin_e.assign(static_cast<std::size_t>(n_), 0.0);
-  S.max_abs_alpha.assign(static_cast<std::size_t>(n_ - 1), 0.0);
-  S.worst_step_residual.assign(static_cast<std::size_t>(n_ - 1), -HUGE_VAL);
-  S.worst_eq57_residual = -HUGE_VAL;
+  S.n = truth_.n;
+  S.max_abs_e.assign(static_cast<std::size_t>(truth_.n), 0.0);
+  S.margin_e.assign(static_cast<std::size_t>(truth_.n), 0.0);
+  S.max_abs_alpha.assign(static_cast<std::size_t>(truth_.n - 1), 0.0);
+  S.worst_step_residual.assign(static_cast<std::size_t>(truth_.n - 1), -std::numeric_limits<double>::infinity());
+  S.worst_eq57_residual = -std::numeric_limits<double>::infinity();
   if (record_) {
-    out_.trajectory.x.assign(static_cast<std::size_t>(n_), {});
-    out_.trajectory.e.assign(static_cast<std::size_t>(n_), {});
+    out_.trajectory.x.assign(static_cast<std::size_t>(truth_.n), {});
+    out_.trajectory.e.assign(static_cast<std::size_t>(truth_.n), {});
   }
   const auto x0 = initial_state_n(s_);
   std::copy(x0.begin(), x0.end(), x_.begin());
+  if (s_.observer.form == ObserverForm::implementable) {
+    x_[static_cast<std::size_t>(truth_.n)] = s_.init.dhat;
+    x_[static_cast<std::size_t>(truth_.n + 1)] = x_[static_cast<std::size_t>(truth_.n - 1)];  // z(0) = the measured x_n(0)
+  }
   const SundialsContext ctx;
   if (!ctx.ok()) {
-    fail(RunStatus::solver_failure, "SUNContext_Create failed", 0.0, x_, s_.init.dhat);
+    fail(RunStatus::solver_failure, "SUNContext_Create failed", 0.0, x_.data());
     finish();
     return;
   }
   const Plant dsrc = disturbance_source(truth_);
-  track_ = make_track(s_, Observer{s_.observer}, dsrc, ctx.get());
-  for_each_sample(
-      s_.sim.Ts, s_.sim.t_end, [this](double t, bool last) { return sample(t, last); },
-      [this](double t0, double t1) { return advance(t0, t1); });
-  S.steps = steps_ + track_->steps();
+  if (s_.observer.form == ObserverForm::literal) {
+    track_ = make_track(s_, obs_, dsrc, ctx.get());
+    sys_.set_track(track_.get());
+  }
+  if (s_.sim.monitor == Monitor::continuous)
+    run_continuous(ctx.get());
+  else
+    for_each_sample(
+        s_.sim.Ts, s_.sim.t_end, [this](double t, bool last) { return sample(t, last); },
+        [this](double t0, double t1) { return advance(t0, t1); });
+  S.steps = steps_ + (track_ ? track_->steps() : 0);
+  sys_.set_track(nullptr);
   track_.reset();  // before ctx
   finish();
 }
@@ -271,20 +256,23 @@ void LoopN::finish() {
     S.band_05pct_s = enter_and_stay(pts_.t, pts_.abs_e1, 0.005 * pts_.max_xd);
     S.observer_settling_s = enter_and_stay(pts_.t, pts_.abs_dtilde, s_.sim.observer_band * pts_.max_d);
   }
-  if (S.worst_eq57_residual == -HUGE_VAL) S.worst_eq57_residual = 0.0;
+  const double lowest = -std::numeric_limits<double>::infinity();
+  if (S.worst_eq57_residual == lowest) S.worst_eq57_residual = 0.0;
   for (double& w : S.worst_step_residual)
-    if (w == -HUGE_VAL) w = 0.0;
+    if (w == lowest) w = 0.0;
 }
 
-}  // namespace
+}  // namespace ftaudit::sim::detail
 
-RunResultN simulate_n(const Scenario& s, bool record) {
+namespace ftaudit::sim {
+
+RunResultN simulate_n(const Scenario& s, bool record, const PartsN& parts) {
   validate(s);
   if (!is_order_n(s.example))
     throw InvalidParameter("example", to_string(s.example), "chain | motor-arm (the order-n loop)");
   const auto t0 = std::chrono::steady_clock::now();
   RunResultN r;
-  LoopN(s, r, record).run();
+  detail::LoopN(s, r, record, parts).run();
   r.summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }

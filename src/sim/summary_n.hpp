@@ -1,6 +1,7 @@
 #pragma once
 // The record of one order-n run (src/sim/simulate_n.hpp): its outcome, the summary metrics
-// taken at the sampling instants (per-step vectors index step i at i - 1), the trajectory at
+// taken at the evaluation points (the sampling instants; continuous monitoring: the grid k Ts and
+// the events; per-step vectors index step i at i - 1), the trajectory at
 // the sampling instants, and its field table (the one description of its JSON).
 #include <optional>
 #include <span>
@@ -30,7 +31,8 @@ struct SummaryN {
   bool constraints_ok = true;
   double max_abs_u = 0.0, max_abs_ubar = 0.0;
   std::optional<double> min_abs_e1_at_sample;  // smallest |e1| at a sampling instant after t = 0
-  long e1_sign_changes = 0;                    // between consecutive sampling instants
+  std::optional<double> min_abs_e1_at_event;   // smallest |e1| at a control update after t = 0
+  long e1_sign_changes = 0;                    // between consecutive evaluation points
   std::optional<double> band_5pct_s, band_1pct_s, band_05pct_s, observer_settling_s;
   std::vector<double> worst_step_residual;  // steps 1..n-1: <= 0 where the inequality held
   double worst_eq57_residual = 0.0;         // step n where eq. 50 holds
@@ -72,7 +74,11 @@ inline constexpr SummaryNField kSummaryNFields[] = {
      &SummaryN::max_abs_ubar},
     {{"min_abs_e1_at_sample", "1", "smallest |e1| at a sampling instant after t = 0", Aggregation::min_over_grid},
      &SummaryN::min_abs_e1_at_sample},
-    {{"e1_sign_changes", "1", "sign changes of e1 between consecutive sampling instants", Aggregation::count},
+    {{"min_abs_e1_at_event", "1", "smallest |e1| at a control update after t = 0", Aggregation::min_over_events},
+     &SummaryN::min_abs_e1_at_event},
+    {{"e1_sign_changes", "1",
+      "sign changes of e1 between consecutive evaluation points (the samples; continuous: the grid and the events)",
+      Aggregation::count},
      &SummaryN::e1_sign_changes},
     {{"band_5pct_s", "s", "|e1| in 5 % of max|x_d|", Aggregation::enter_and_stay}, &SummaryN::band_5pct_s},
     {{"band_1pct_s", "s", "|e1| in 1 % of max|x_d|", Aggregation::enter_and_stay}, &SummaryN::band_1pct_s},

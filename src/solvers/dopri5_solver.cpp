@@ -17,10 +17,16 @@ std::unique_ptr<PlantSolver> make_dopri5_solver(const PlantSolverSettings& s, Od
       return std::make_unique<Dopri5<3>>(s, sys);
     case 4:
       return std::make_unique<Dopri5<4>>(s, sys);
-    case 5:  // the fteso baseline under continuous monitoring (x1, x2, z1..z3)
+    case 5:  // the fteso baseline under continuous monitoring (x1, x2, z1..z3); order 5
       return std::make_unique<Dopri5<5>>(s, sys);
+    case 6:  // the order-n loop under continuous monitoring: n = 6, or n = 4 with (d_hat, z)
+      return std::make_unique<Dopri5<6>>(s, sys);
+    case 7:
+      return std::make_unique<Dopri5<7>>(s, sys);
+    case 8:
+      return std::make_unique<Dopri5<8>>(s, sys);
     default:
-      throw std::invalid_argument("dopri5 plant solver: n = " + std::to_string(s.n) + " (allowed: 2 to 5)");
+      throw std::invalid_argument("dopri5 plant solver: n = " + std::to_string(s.n) + " (allowed: 2 to 8)");
   }
 }
 

@@ -29,7 +29,7 @@ namespace ftaudit::sim {
 
 class SwitchAwareRootLocator {
  public:
-  static constexpr std::size_t kMaxFunctions = 8;
+  static constexpr std::size_t kMaxFunctions = 12;
   using G = std::array<double, kMaxFunctions>;  // root-function values, then the switching functions'
 
   SwitchAwareRootLocator(std::vector<int> directions, std::size_t switches)

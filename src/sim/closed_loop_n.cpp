@@ -1,0 +1,82 @@
+#include "src/sim/closed_loop_n.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ftaudit::sim {
+
+ClosedLoopN::ClosedLoopN(const LoopModelN& m, bool event, bool switches)
+    : m_(m), n_(m.truth.n), event_(event), switches_(event && switches) {}
+
+void ClosedLoopN::rhs(double t, const double* y, double* yd) {
+  ++rhs_evals_;
+  const OrderNPlant& P = m_.truth;
+  for (int i = 1; i < n_; ++i) yd[i - 1] = P.f(i, y) + P.g(i, y) * y[i];
+  yd[n_ - 1] = P.f(n_, y) + P.g(n_, y) * u_ + P.d(t);
+  if (!m_.implementable) return;
+  const OrderNPlant& model = m_.law.model();
+  const double dhat = y[n_], z = y[n_ + 1];
+  const double fn_gnu = model.f(n_, y) + model.g(n_, y) * u_;
+  m_.obs.implementable(y[n_ - 1] - z, fn_gnu, dhat, yd[n_ + 1], yd[n_]);
+}
+
+bool ClosedLoopN::dhat(double t, const double* y, double& dhat) {
+  if (m_.implementable) {
+    dhat = y[n_];
+    return true;
+  }
+  if (!track_->ensure(t)) {
+    msg_ = "FTDO: " + track_->message();
+    return false;
+  }
+  dhat = track_->dhat(t);
+  return true;
+}
+
+ClosedLoopN::Seen ClosedLoopN::see(double t, const double* y, double dhat) const {
+  Seen s;
+  s.E = m_.law.eval(t, y, dhat);
+  const auto kn = static_cast<std::size_t>(n_ - 1);
+  s.en_dot = s.E.f[kn] + s.E.g[kn] * u_ + dhat - s.E.alpha_dot[kn - 1];
+  s.D = m_.trig.decide(s.E.e[kn], s.en_dot, s.E.ubar, u_);
+  return s;
+}
+
+bool ClosedLoopN::roots(double t, const double* y, double* g) {
+  ++root_evals_;
+  double dh = 0.0;
+  if (event_) {
+    if (!dhat(t, y, dh)) return false;
+  }
+  // The e_i do not depend on d_hat: the barrier margins alone need no observer.
+  const Seen s = see(t, y, dh);
+  for (int i = 1; i <= n_; ++i) {
+    const double m = m_.law.step(i).b.margin(s.E.e[static_cast<std::size_t>(i - 1)]);
+    g[i - 1] = std::isfinite(m) ? m : -1.0;
+  }
+  if (!event_) return true;
+  g[n_] = std::isnan(s.D.cond) ? 1.0 : s.D.cond;  // a non-finite condition fires (the n = 2 rule)
+  if (switches_) {
+    const auto w = m_.trig.switches(s.E.e[static_cast<std::size_t>(n_ - 1)], s.en_dot);
+    std::copy(w.begin(), w.end(), g + n_ + 1);
+  }
+  return true;
+}
+
+void ClosedLoopN::jacobian(double t, const double* y, double* J) {
+  const int ny_ = ny();
+  Y yp{}, f0{}, f1{};
+  std::copy(y, y + ny_, yp.begin());
+  rhs(t, y, f0.data());
+  for (int j = 0; j < ny_; ++j) {
+    const auto uj = static_cast<std::size_t>(j);
+    const double h = 1e-7 * std::max(1.0, std::fabs(y[j]));
+    yp[uj] = y[j] + h;
+    rhs(t, yp.data(), f1.data());
+    yp[uj] = y[j];
+    for (int i = 0; i < ny_; ++i)
+      J[j * ny_ + i] = (f1[static_cast<std::size_t>(i)] - f0[static_cast<std::size_t>(i)]) / h;
+  }
+}
+
+}  // namespace ftaudit::sim

@@ -1,0 +1,179 @@
+// The closed loop of order n (src/sim/simulate_n.hpp) under continuous monitoring and with the
+// implementable FTDO: every run ends at t_end or with a named status, time and finite state;
+// events are located (the condition changes sign within kEventBracket_s before each), with the
+// twin whose solver reports roots mid-step; the chain of order 2 against the n = 2 loop; Zeno
+// bursts end at the guard; the implementable FTDO tracks d, with an under-gained twin.
+#include "src/sim/simulate_n.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "src/scenario/keys.hpp"
+#include "src/sim/simulate.hpp"
+#include "tests/sim/mutants.hpp"
+
+using namespace ftaudit::sim;
+
+namespace {
+
+/// The chain of order n or the motor-arm from the gentle start (docs_tables.py gentle_start():
+/// e2(0) = 0.1, Ts = 0.001), continuous monitoring, to t_end.
+Scenario continuous(Example ex, int n, double t_end) {
+  Scenario s = default_scenario(ex);
+  if (ex == Example::chain) s.plant.n = n;
+  s.sim.monitor = Monitor::continuous;
+  s.sim.Ts = 0.001;
+  s.sim.t_end = t_end;
+  s.init.x2 = -4.31228524746027;
+  return s;
+}
+
+bool named_end(const SummaryN& S, std::string& why) {
+  if (S.status == RunStatus::ok) return true;
+  if (S.message.empty()) {
+    why = "a failed run without a message";
+    return false;
+  }
+  if (!(S.fail_t >= 0.0 && S.fail_t <= 20.0)) {
+    why = "fail_t outside the run";
+    return false;
+  }
+  if (S.fail_state.size() != static_cast<std::size_t>(S.n) + 1) {
+    why = "fail_state has the wrong length";
+    return false;
+  }
+  for (double v : S.fail_state)
+    if (!std::isfinite(v)) {
+      why = "a non-finite entry in fail_state";
+      return false;
+    }
+  return true;
+}
+
+/// Events with a bracket (the step began before t_k - kEventBracket_s) that have no sign
+/// change of the condition in it; and how many were checked.
+struct BracketCount {
+  long checked = 0, unlocated = 0;
+};
+BracketCount unlocated_events(const RunResultN& r) {
+  BracketCount c;
+  for (const EventBracket& b : r.brackets) {
+    if (std::isnan(b.before)) continue;
+    ++c.checked;
+    if (!(b.before < 0.0 && b.at >= 0.0)) ++c.unlocated;
+  }
+  return c;
+}
+
+}  // namespace
+
+TEST(SimulateN, ContinuousRunsOfOrderTwoThreeAndFourAndTheMotorArmEndAtTheHorizonOrWithANamedStatus) {
+  struct Case {
+    Example ex;
+    int n;
+  };
+  for (const Case c : {Case{Example::chain, 2}, Case{Example::chain, 3}, Case{Example::chain, 4},
+                       Case{Example::motor_arm, 3}}) {
+    const RunResultN r = simulate_n(continuous(c.ex, c.n, 3.0), true);
+    std::string why;
+    EXPECT_TRUE(named_end(r.summary, why)) << to_string(c.ex) << " n = " << c.n << ": " << why;
+    EXPECT_GE(r.summary.events, 1);
+    std::printf("%s n = %d: %s at %.4g s, %ld events (%s)\n", to_string(c.ex).c_str(), c.n,
+                to_string(r.summary.status).c_str(), r.summary.status == RunStatus::ok ? r.summary.t_final : r.summary.fail_t,
+                r.summary.events, r.summary.message.c_str());
+  }
+}
+
+TEST(SimulateN, EveryLocatedEventHasTheConditionsSignChangeWithinItsBracket) {
+  for (const int n : {2, 3}) {
+    for (const Solver solver : {Solver::cvode, Solver::dopri5}) {
+      Scenario s = continuous(Example::chain, n, 2.0);
+      s.sim.solver = solver;
+      const RunResultN r = simulate_n(s, true);
+      const BracketCount c = unlocated_events(r);
+      EXPECT_GT(c.checked, 10) << "n = " << n;
+      EXPECT_EQ(c.unlocated, 0) << "n = " << n << ", solver " << static_cast<int>(solver) << ": of " << c.checked;
+    }
+  }
+}
+
+TEST(SimulateN, TheTwinWhoseSolverReportsRootsMidStepFailsTheBracketCheck) {
+  const RunResultN r = simulate_n(continuous(Example::chain, 2, 2.0), true, mutants::mid_step_roots());
+  const BracketCount c = unlocated_events(r);
+  ASSERT_GT(c.checked, 0);
+  EXPECT_GT(c.unlocated, c.checked / 2) << "the mid-step twin's events look located";
+}
+
+TEST(SimulateN, TheChainOfOrderTwoUnderContinuousMonitoringAgreesWithTheNumericalExample) {
+  // The chain of order 2 is the numerical example (same f, g, laws, trigger, d); the n = 2
+  // loop's continuous run at the paper's initial state, against the order-n loop's.
+  Scenario two = default_scenario(Example::numerical);
+  two.sim.monitor = Monitor::continuous;
+  RunOptions o;
+  o.record_trajectory = false;
+  o.record_events = false;
+  const RunResult a = simulate(two, o);
+  Scenario chain = default_scenario(Example::chain);
+  chain.plant.n = 2;
+  chain.sim.monitor = Monitor::continuous;
+  const RunResultN b = simulate_n(chain, false);
+  ASSERT_EQ(a.summary.status, RunStatus::ok);
+  ASSERT_EQ(b.summary.status, RunStatus::ok) << b.summary.message;
+  // Event counts are not converged quantities (docs/reconstruction.md, results): the spread of
+  // tests/answers/event_spread.json, 381-475 for this run.
+  EXPECT_NEAR(static_cast<double>(b.summary.events), static_cast<double>(a.summary.events), 0.25 * a.summary.events);
+  EXPECT_NEAR(b.summary.max_abs_e[0], a.summary.max_abs_e1, 1e-6);
+  EXPECT_NEAR(b.summary.margin_e[0], a.summary.margin_e1, 1e-3);
+  EXPECT_NEAR(b.summary.margin_e[1], a.summary.margin_e2, 1e-2);
+  std::printf("numerical (n = 2 loop): %ld events; chain n = 2 (order-n loop): %ld events\n", a.summary.events,
+              b.summary.events);
+}
+
+TEST(SimulateN, AZenoBurstUnderZeroThresholdsEndsAtTheGuardWithANamedStatus) {
+  Scenario s = continuous(Example::chain, 3, 2.0);
+  s.trigger.mode = TriggerMode::fixed;
+  s.trigger.rho = 0.0;
+  s.trigger.h = 0.0;
+  s.trigger.allow_zero_threshold = true;
+  const RunResultN r = simulate_n(s, false);
+  EXPECT_EQ(r.summary.status, RunStatus::zeno_guard) << r.summary.message;
+  std::string why;
+  EXPECT_TRUE(named_end(r.summary, why)) << why;
+}
+
+namespace {
+/// The largest |d - d_hat| over the trajectory after t_from, relative to max |d|.
+double observer_error_after(const RunResultN& r, double t_from) {
+  double worst = 0.0, dmax = 0.0;
+  for (std::size_t k = 0; k < r.trajectory.t.size(); ++k) {
+    dmax = std::max(dmax, std::fabs(r.trajectory.d[k]));
+    if (r.trajectory.t[k] >= t_from) worst = std::max(worst, std::fabs(r.trajectory.d[k] - r.trajectory.dhat[k]));
+  }
+  return dmax > 0.0 ? worst / dmax : worst;
+}
+}  // namespace
+
+TEST(SimulateN, TheImplementableFtdoOfOrderThreeTracksTheDisturbanceUnderEveryMonitor) {
+  for (const Monitor m : {Monitor::sampled, Monitor::continuous}) {
+    Scenario s = continuous(Example::motor_arm, 3, 3.0);
+    s.sim.monitor = m;
+    s.observer.form = ObserverForm::implementable;
+    const RunResultN r = simulate_n(s, true);
+    std::string why;
+    ASSERT_TRUE(named_end(r.summary, why)) << why;
+    ASSERT_GT(r.summary.status == RunStatus::ok ? r.summary.t_final : r.summary.fail_t, 2.5) << r.summary.message;
+    EXPECT_LT(observer_error_after(r, 1.0), 0.1) << to_string(m);
+  }
+}
+
+TEST(SimulateN, AnUnderGainedImplementableFtdoFailsTheTrackingCheck) {
+  Scenario s = continuous(Example::motor_arm, 3, 3.0);
+  s.sim.monitor = Monitor::sampled;
+  s.observer.form = ObserverForm::implementable;
+  s.observer.kd = 0.01;
+  const RunResultN r = simulate_n(s, true);
+  ASSERT_GT(r.trajectory.t.size(), 1000u);
+  EXPECT_GT(observer_error_after(r, 1.0), 0.1);
+}
