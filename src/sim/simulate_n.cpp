@@ -143,12 +143,21 @@ std::optional<Trigger::Decision> LoopN::observe(double t, const double* y, At at
 }
 
 bool LoopN::fire(double t, double varpi, const double* y) {
-  sys_.hold(varpi);
-  if (const auto stop = updates_.add(t, varpi)) {
-    fail(RunStatus::zeno_guard, *stop, t, y);
-    return false;
+  // Under continuous monitoring the update repeats at t while the condition holds under the
+  // new u (with zero thresholds the infimum of eq. 47 is t_k itself), as for n = 2.
+  const bool event = sys_.nroots() > truth_.n;
+  for (;;) {
+    sys_.hold(varpi);
+    if (const auto stop = updates_.add(t, varpi)) {
+      fail(RunStatus::zeno_guard, *stop, t, y);
+      return false;
+    }
+    double dhat = 0.0;
+    if (!event || !sys_.dhat(t, y, dhat)) return true;
+    const Trigger::Decision D = sys_.see(t, y, dhat).D;
+    if (!(D.cond >= 0.0) || !std::isfinite(D.varpi)) return true;
+    varpi = D.varpi;
   }
-  return true;
 }
 
 bool LoopN::sample(double t, bool last) {
@@ -215,7 +224,8 @@ void LoopN::run() {
   std::copy(x0.begin(), x0.end(), x_.begin());
   if (s_.observer.form == ObserverForm::implementable) {
     x_[static_cast<std::size_t>(truth_.n)] = s_.init.dhat;
-    x_[static_cast<std::size_t>(truth_.n + 1)] = x_[static_cast<std::size_t>(truth_.n - 1)];  // z(0) = the measured x_n(0)
+    x_[static_cast<std::size_t>(truth_.n + 1)] =
+        x_[static_cast<std::size_t>(truth_.n - 1)];  // z(0) = the measured x_n(0)
   }
   const SundialsContext ctx;
   if (!ctx.ok()) {

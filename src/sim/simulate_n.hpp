@@ -23,8 +23,8 @@
 #include <vector>
 
 #include "src/scenario/scenario.hpp"
-#include "src/solvers/plant_solver.hpp"
 #include "src/sim/summary_n.hpp"
+#include "src/solvers/plant_solver.hpp"
 
 namespace ftaudit::sim {
 

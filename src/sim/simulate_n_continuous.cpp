@@ -40,9 +40,8 @@ bool LoopN::solver_ok(int flag, const char* what, double t, const double* y, con
   if (!failed_) {
     char buf[64];
     std::snprintf(buf, sizeof buf, " at t = %.17g", t);
-    fail(RunStatus::solver_failure, std::string(what) + " returned " + ps.code_name(flag) + buf +
-                                        (m.empty() ? "" : " (" + m + ")"),
-         t, y);
+    fail(RunStatus::solver_failure,
+         std::string(what) + " returned " + ps.code_name(flag) + buf + (m.empty() ? "" : " (" + m + ")"), t, y);
   }
   return false;
 }
@@ -66,8 +65,7 @@ void LoopN::run_continuous(SUNContext ctx) {
   const auto D0 = observe(0.0, y.data(), At::sample);
   if (!D0 || !fire(0.0, D0->varpi, y.data())) return;
   if (record_) out_.trajectory.u.push_back(sys_.u());
-  std::unique_ptr<PlantSolver> solver =
-      parts_.solver ? parts_.solver(ps, sys_, ctx) : make_plant_solver(ps, sys_, ctx);
+  std::unique_ptr<PlantSolver> solver = parts_.solver ? parts_.solver(ps, sys_, ctx) : make_plant_solver(ps, sys_, ctx);
   PlantSolver& S = *solver;
   auto done = [&] { steps_ += S.steps(); };
   if (!solver_ok(S.init(0.0, y.data()), "solver init", 0.0, y.data(), S)) return done();

@@ -240,7 +240,15 @@ TEST(Scenario, AnInitialErrorOfOrderNOutsideItsBarrierIsNamed) {
   Scenario s = default_scenario(Example::chain);
   s.init.e_hi[0] = 6.5;  // e3(0) beyond kb3 = 6
   EXPECT_EQ(invalid_field(s), "init.e3 = 6.5 ((-ka3, kb3) = (-6, 6))");
-  s.init.e_hi[0] = 0.1;
-  s.sim.monitor = Monitor::continuous;
-  EXPECT_NE(invalid_field(s).find("sim.monitor"), std::string::npos);
+}
+
+TEST(Scenario, TheOrderNLoopTakesEveryMonitorAndBothObserverForms) {
+  for (const Monitor m : {Monitor::continuous, Monitor::sampled, Monitor::fixed_step})
+    for (const ObserverForm f : {ObserverForm::literal, ObserverForm::implementable})
+      for (const Example ex : {Example::chain, Example::motor_arm}) {
+        Scenario s = default_scenario(ex);
+        s.sim.monitor = m;
+        s.observer.form = f;
+        EXPECT_EQ(invalid_field(s), "") << to_string(ex) << " " << to_string(m);
+      }
 }

@@ -74,15 +74,16 @@ TEST(SimulateN, ContinuousRunsOfOrderTwoThreeAndFourAndTheMotorArmEndAtTheHorizo
     Example ex;
     int n;
   };
-  for (const Case c : {Case{Example::chain, 2}, Case{Example::chain, 3}, Case{Example::chain, 4},
-                       Case{Example::motor_arm, 3}}) {
+  for (const Case c :
+       {Case{Example::chain, 2}, Case{Example::chain, 3}, Case{Example::chain, 4}, Case{Example::motor_arm, 3}}) {
     const RunResultN r = simulate_n(continuous(c.ex, c.n, 3.0), true);
     std::string why;
     EXPECT_TRUE(named_end(r.summary, why)) << to_string(c.ex) << " n = " << c.n << ": " << why;
     EXPECT_GE(r.summary.events, 1);
     std::printf("%s n = %d: %s at %.4g s, %ld events (%s)\n", to_string(c.ex).c_str(), c.n,
-                to_string(r.summary.status).c_str(), r.summary.status == RunStatus::ok ? r.summary.t_final : r.summary.fail_t,
-                r.summary.events, r.summary.message.c_str());
+                to_string(r.summary.status).c_str(),
+                r.summary.status == RunStatus::ok ? r.summary.t_final : r.summary.fail_t, r.summary.events,
+                r.summary.message.c_str());
   }
 }
 
@@ -107,32 +108,49 @@ TEST(SimulateN, TheTwinWhoseSolverReportsRootsMidStepFailsTheBracketCheck) {
 }
 
 TEST(SimulateN, TheChainOfOrderTwoUnderContinuousMonitoringAgreesWithTheNumericalExample) {
-  // The chain of order 2 is the numerical example (same f, g, laws, trigger, d); the n = 2
-  // loop's continuous run at the paper's initial state, against the order-n loop's.
-  Scenario two = default_scenario(Example::numerical);
-  two.sim.monitor = Monitor::continuous;
-  RunOptions o;
-  o.record_trajectory = false;
-  o.record_events = false;
-  const RunResult a = simulate(two, o);
-  Scenario chain = default_scenario(Example::chain);
-  chain.plant.n = 2;
-  chain.sim.monitor = Monitor::continuous;
-  const RunResultN b = simulate_n(chain, false);
-  ASSERT_EQ(a.summary.status, RunStatus::ok);
-  ASSERT_EQ(b.summary.status, RunStatus::ok) << b.summary.message;
-  // Event counts are not converged quantities (docs/reconstruction.md, results): the spread of
-  // tests/answers/event_spread.json, 381-475 for this run.
-  EXPECT_NEAR(static_cast<double>(b.summary.events), static_cast<double>(a.summary.events), 0.25 * a.summary.events);
-  EXPECT_NEAR(b.summary.max_abs_e[0], a.summary.max_abs_e1, 1e-6);
-  EXPECT_NEAR(b.summary.margin_e[0], a.summary.margin_e1, 1e-3);
-  EXPECT_NEAR(b.summary.margin_e[1], a.summary.margin_e2, 1e-2);
-  std::printf("numerical (n = 2 loop): %ld events; chain n = 2 (order-n loop): %ld events\n", a.summary.events,
-              b.summary.events);
+  // The chain of order 2 is the numerical example (same f, g, laws, trigger, d): the n = 2
+  // loop's continuous run at the paper's initial state against the order-n loop's, with the
+  // literal FTDO (its own track in both) and with the implementable one (in the plant's solver).
+  for (const ObserverForm form : {ObserverForm::literal, ObserverForm::implementable}) {
+    Scenario two = default_scenario(Example::numerical);
+    two.sim.monitor = Monitor::continuous;
+    two.observer.form = form;
+    RunOptions o;
+    o.record_trajectory = false;
+    o.record_events = false;
+    const RunResult a = simulate(two, o);
+    Scenario chain = default_scenario(Example::chain);
+    chain.plant.n = 2;
+    chain.sim.monitor = Monitor::continuous;
+    chain.observer.form = form;
+    const RunResultN b = simulate_n(chain, false);
+    ASSERT_EQ(a.summary.status, RunStatus::ok);
+    ASSERT_EQ(b.summary.status, RunStatus::ok) << b.summary.message;
+    // Event counts are not converged in the solver settings (docs/reconstruction.md, results:
+    // 381-475 over the settings of tests/answers/event_spread.json for this run): 10 %.
+    const auto ea = static_cast<double>(a.summary.events);
+    EXPECT_NEAR(static_cast<double>(b.summary.events), ea, 0.1 * ea);
+    EXPECT_NEAR(b.summary.max_abs_e[0], a.summary.max_abs_e1, 1e-6);
+    EXPECT_NEAR(b.summary.margin_e[0], a.summary.margin_e1, 1e-3);
+    EXPECT_NEAR(b.summary.margin_e[1], a.summary.margin_e2, 1e-2);
+    std::printf("observer %s: numerical (n = 2 loop) %ld events, chain n = 2 (order-n loop) %ld events\n",
+                form == ObserverForm::literal ? "literal" : "implementable", a.summary.events, b.summary.events);
+  }
+}
+
+TEST(SimulateN, AZenoBurstAtAZeroCrossingOfE1EndsAtTheGuardWithANamedStatus) {
+  // The motor-arm from the gentle start: the first burst at a zero crossing of e1.
+  const RunResultN r = simulate_n(continuous(Example::motor_arm, 3, 2.0), false);
+  EXPECT_EQ(r.summary.status, RunStatus::zeno_guard) << r.summary.message;
+  ASSERT_TRUE(r.summary.min_abs_e1_at_event.has_value());
+  EXPECT_LT(*r.summary.min_abs_e1_at_event, 1e-6);
+  std::string why;
+  EXPECT_TRUE(named_end(r.summary, why)) << why;
 }
 
 TEST(SimulateN, AZenoBurstUnderZeroThresholdsEndsAtTheGuardWithANamedStatus) {
-  Scenario s = continuous(Example::chain, 3, 2.0);
+  Scenario s = default_scenario(Example::chain);  // n = 2: configs/zeno_twin.toml on the chain
+  s.sim.monitor = Monitor::continuous;
   s.trigger.mode = TriggerMode::fixed;
   s.trigger.rho = 0.0;
   s.trigger.h = 0.0;
@@ -155,25 +173,31 @@ double observer_error_after(const RunResultN& r, double t_from) {
 }
 }  // namespace
 
-TEST(SimulateN, TheImplementableFtdoOfOrderThreeTracksTheDisturbanceUnderEveryMonitor) {
-  for (const Monitor m : {Monitor::sampled, Monitor::continuous}) {
-    Scenario s = continuous(Example::motor_arm, 3, 3.0);
-    s.sim.monitor = m;
+TEST(SimulateN, TheImplementableFtdoTracksTheDisturbanceUnderEveryMonitor) {
+  // Sampled: the chain of order 3 (its run stops at 2.5 s, see docs/reconstruction.md);
+  // continuous: the chain of order 2 (runs of order 3 stop at the first Zeno burst, 0.56 s).
+  struct Case {
+    int n;
+    Monitor m;
+  };
+  for (const Case c : {Case{3, Monitor::sampled}, Case{2, Monitor::continuous}}) {
+    Scenario s = continuous(Example::chain, c.n, 2.0);
+    s.sim.monitor = c.m;
     s.observer.form = ObserverForm::implementable;
     const RunResultN r = simulate_n(s, true);
     std::string why;
     ASSERT_TRUE(named_end(r.summary, why)) << why;
-    ASSERT_GT(r.summary.status == RunStatus::ok ? r.summary.t_final : r.summary.fail_t, 2.5) << r.summary.message;
-    EXPECT_LT(observer_error_after(r, 1.0), 0.1) << to_string(m);
+    ASSERT_EQ(r.summary.status, RunStatus::ok) << r.summary.message;
+    EXPECT_LT(observer_error_after(r, 1.0), 0.1) << to_string(c.m);
   }
 }
 
 TEST(SimulateN, AnUnderGainedImplementableFtdoFailsTheTrackingCheck) {
-  Scenario s = continuous(Example::motor_arm, 3, 3.0);
+  Scenario s = continuous(Example::chain, 3, 2.0);
   s.sim.monitor = Monitor::sampled;
   s.observer.form = ObserverForm::implementable;
-  s.observer.kd = 0.01;
+  s.observer.kd = 1.0;
   const RunResultN r = simulate_n(s, true);
-  ASSERT_GT(r.trajectory.t.size(), 1000u);
+  ASSERT_EQ(r.summary.status, RunStatus::ok) << r.summary.message;
   EXPECT_GT(observer_error_after(r, 1.0), 0.1);
 }
