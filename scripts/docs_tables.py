@@ -18,6 +18,8 @@ Blocks:
                            motor-arm) under sampled monitoring at Ts = 0.01 and 0.001.
   order-n-tolerance        docs/reconstruction.md: the order-n examples from the gentle start
                            (e2(0) = 0.1) at Ts = 0.001 for sim.rtol = 1e-6, 1e-8, 1e-8 (1 + 1e-7), 1e-10.
+  order-n-continuous       docs/reconstruction.md: the same under continuous monitoring (events located
+                           by CVODE root finding) for sim.rtol = 1e-6, 1e-8, 1e-10, and the chain of order 4.
   sign-patterns            docs/reconstruction.md: the AETM run for each of the 256 sign patterns of
                            the numerical example's f1, g1, f2, g2 (plant.sign_flips).
   reconstruction-kick      docs/reconstruction.md: the sampled-monitoring kick at a zero crossing
@@ -235,6 +237,32 @@ def order_n_tolerance(ftaudit, perturb):
     return "\n".join(lines)
 
 
+def order_n_continuous(ftaudit, perturb):
+    """The order-n examples from the gentle start under continuous monitoring (grid Ts = 0.001)."""
+    gentle = gentle_start(ftaudit)
+    lines = ["| example | sim.rtol | status | stops at t | events | e1 sign changes | min \\|e1\\| at an event | "
+             "min inter-event | max \\|alpha_{n-1}\\| | max \\|e_n\\| | max \\|u\\| | inside every barrier (margin_e > 0) |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    cases = [(ex, sets, rtol) for ex, sets in (("chain", ["plant.n=3"]), ("motor-arm", []))
+             for rtol in ("1e-6", "1e-8", "1e-10")] + [("chain", ["plant.n=4"], "1e-8")]
+    with tempfile.TemporaryDirectory() as tmp:
+        for ex, sets, rtol in cases:
+            r = "1.0000001e-8" if perturb and ex == "motor-arm" and rtol == "1e-8" else rtol
+            j, _ = run_order_n(ftaudit, tmp, ex, sets + [gentle, "sim.Ts=0.001", f"sim.rtol={r}",
+                                                          "sim.monitor=continuous"])
+            stop = "—" if j["status"] == "ok" else fmt(j["fail_t"], 3) + " s"
+            e1min, gap = j["min_abs_e1_at_event"], j["min_inter_event_s"]
+            lines.append(f"| {ex} (n = {j['n']}) | {rtol} | {j['status']} | {stop} | {j['events']} | "
+                         f"{j['e1_sign_changes']} | {'—' if e1min is None else fmt(e1min)} | "
+                         f"{'—' if gap is None else fmt(gap) + ' s'} | {fmt(j['max_abs_alpha'][-1], 3)} | "
+                         f"{fmt(j['max_abs_e'][-1], 3)} | {fmt(j['max_abs_u'], 3)} | "
+                         f"{'yes' if min(j['margin_e']) > 0 else 'no'} |")
+    lines += ["", "Replay: `ftaudit simulate --example chain --set plant.n=3 "
+              f"--set {gentle} --set sim.Ts=0.001 --set sim.rtol=RTOL --monitor continuous --json` "
+              "(`--example motor-arm` for the arm)."]
+    return "\n".join(lines)
+
+
 def baselines_defaults(ftaudit, perturb):
     out = subprocess.run([ftaudit, "simulate", "--help-keys"], check=True, capture_output=True, text=True).stdout
     rows = ["| key | default | meaning and range |", "|---|---|---|"]
@@ -417,6 +445,7 @@ BLOCKS = {"reconstruction-results": ("docs/reconstruction.md", reconstruction_re
           "reconstruction-kick": ("docs/reconstruction.md", reconstruction_kick),
           "order-n-results": ("docs/reconstruction.md", order_n_results),
           "order-n-tolerance": ("docs/reconstruction.md", order_n_tolerance),
+          "order-n-continuous": ("docs/reconstruction.md", order_n_continuous),
           "bounds-n-table": ("docs/bounds.md", bounds_n_table)}
 MARKERS = {"bounds-n-table": ("<!-- bounds n-table begin -->", "<!-- bounds n-table end -->")}
 
