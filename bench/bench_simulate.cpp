@@ -15,6 +15,12 @@
 //                           run with the literal FTDO at this tolerance)
 // and, last, the medians and ratios against the naive loop measured in the same run
 // (target: <= 2 ms for numerical/continuous at rtol 1e-8). docs/performance.md.
+// The loop of order n (simulate_n): whole runs of the chain of order 2..6 and of the motor-arm,
+// sampled and continuous, from the gentle start (e2(0) = 0.1, Ts = 0.001 s: docs_tables.py's
+// gentle_start()), each printed with the horizon it reached (runs of order >= 3 stop at their
+// barrier or at the Zeno guard, docs/reconstruction.md), and the ratio of the chain of order 3's
+// continuous run to the chain of order 2's, over the whole runs and over the same horizon
+// (the order-2 run cut at the order-3 run's stop); issue target: within 3x.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -31,6 +37,7 @@
 #include "src/observer/reference_cache.hpp"
 #include "src/scenario/components.hpp"
 #include "src/sim/simulate.hpp"
+#include "src/sim/simulate_n.hpp"
 
 namespace {
 using namespace ftaudit::sim;
@@ -160,6 +167,36 @@ void register_all() {
       ->ReportAggregatesOnly(true);
 }
 
+/// The order-n examples from the gentle start: x2(0) = alpha_1(0) + 0.1, Ts = 0.001 s.
+Scenario gentle(Example ex, int n, Monitor m) {
+  Scenario s = default_scenario(ex);
+  if (ex == Example::chain) s.plant.n = n;
+  s.sim.monitor = m;
+  s.sim.Ts = 0.001;
+  s.init.x2 = -4.31228524746027;
+  return s;
+}
+void order_n_case(benchmark::State& st, Scenario s) {
+  SummaryN S;
+  for (auto _ : st) {
+    S = simulate_n(s, false).summary;
+    benchmark::DoNotOptimize(S.events);
+  }
+  st.counters["horizon_s"] = S.status == RunStatus::ok ? S.t_final : S.fail_t;
+  st.counters["events"] = static_cast<double>(S.events);
+}
+void register_order_n() {
+  for (const Monitor m : {Monitor::sampled, Monitor::continuous}) {
+    const std::string mn = m == Monitor::sampled ? "sampled" : "continuous";
+    for (int n = 2; n <= 6; ++n)
+      benchmark::RegisterBenchmark(("order_n/chain" + std::to_string(n) + "/" + mn).c_str(), order_n_case,
+                                   gentle(Example::chain, n, m))
+          ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("order_n/motor-arm/" + mn).c_str(), order_n_case, gentle(Example::motor_arm, 3, m))
+        ->Unit(benchmark::kMillisecond);
+  }
+}
+
 double ms_of(const std::function<void()>& f) {
   return ftaudit::bench::wall_time<std::milli>(f);
 }
@@ -177,8 +214,64 @@ std::function<void()> sim_run(Monitor m, Variant v) {
 }
 }  // namespace
 
+/// The order-n rows of the same-run summary, interleaved as above.
+void order_n_summary() {
+  struct RowN {
+    std::string name;
+    Scenario s;
+    double horizon = 0.0;
+    long events = 0;
+    std::string status;
+    std::vector<double> t;
+  };
+  std::vector<RowN> rows;
+  for (const Monitor m : {Monitor::sampled, Monitor::continuous}) {
+    const std::string mn = m == Monitor::sampled ? "sampled" : "continuous";
+    for (int n = 2; n <= 6; ++n)
+      rows.push_back({"chain n = " + std::to_string(n) + ", " + mn, gentle(Example::chain, n, m), 0.0, 0, "", {}});
+    rows.push_back({"motor-arm, " + mn, gentle(Example::motor_arm, 3, m), 0.0, 0, "", {}});
+  }
+  for (RowN& r : rows) {
+    const SummaryN S = simulate_n(r.s, false).summary;  // warm-up, and what the row times
+    r.horizon = S.status == RunStatus::ok ? S.t_final : S.fail_t;
+    r.events = S.events;
+    r.status = to_string(S.status);
+  }
+  const std::size_t c2 = 6, c3 = 7;  // the chain of order 2 and 3, continuous
+  RowN cut{"chain n = 2, continuous, cut at the n = 3 run's stop", rows[c2].s, 0.0, 0, "", {}};
+  cut.s.sim.t_end = rows[c3].horizon;
+  {
+    const SummaryN S = simulate_n(cut.s, false).summary;
+    cut.horizon = S.status == RunStatus::ok ? S.t_final : S.fail_t;
+    cut.events = S.events;
+    cut.status = to_string(S.status);
+  }
+  rows.push_back(cut);
+  constexpr int kRounds = 7;
+  for (int k = 0; k < kRounds; ++k)
+    for (RowN& r : rows)
+      r.t.push_back(ms_of([&r] { benchmark::DoNotOptimize(simulate_n(r.s, false).summary.events); }));
+  std::printf("order n, gentle start (e2(0) = 0.1, Ts = 0.001 s), rtol 1e-8, medians over %d interleaved rounds:\n",
+              kRounds);
+  for (const RowN& r : rows)
+    std::printf("  %-52s %9.3f ms  reached t = %-9.4g s (%s, %ld events)\n", r.name.c_str(), median(r.t), r.horizon,
+                r.status.c_str(), r.events);
+  auto ratio = [&](const RowN& a, const RowN& b) {
+    std::vector<double> q;
+    for (int k = 0; k < kRounds; ++k) q.push_back(a.t[static_cast<std::size_t>(k)] / b.t[static_cast<std::size_t>(k)]);
+    return median(q);
+  };
+  std::printf(
+      "  chain n = 3 / n = 2, continuous: whole runs x%.2f (horizons %.4g s and %.4g s); same horizon x%.2f; "
+      "per simulated second x%.1f; per event x%.2f  (issue target: within 3x)\n",
+      ratio(rows[c3], rows[c2]), rows[c3].horizon, rows[c2].horizon, ratio(rows[c3], rows.back()),
+      ratio(rows[c3], rows[c2]) * rows[c2].horizon / rows[c3].horizon,
+      ratio(rows[c3], rows.back()) * static_cast<double>(rows.back().events) / static_cast<double>(rows[c3].events));
+}
+
 int main(int argc, char** argv) {
   register_all();
+  register_order_n();
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
@@ -238,5 +331,6 @@ int main(int argc, char** argv) {
       "  observer alone (literal FTDO, 20 s): cvode %.3f ms | radau5 %.3f ms (x%.1f), the floor of a single "
       "run without the splice\n",
       ms(12), ms(13), ratio(12, 13));
+  order_n_summary();
   return 0;
 }
