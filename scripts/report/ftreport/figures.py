@@ -779,6 +779,35 @@ def certify_box_figure(P, run_results, run="certify_box"):
            extra=extra)
 
 
+def order_n_figures(P, run_results):
+    """The chain of order n = 2..6 from the gentle start, sampled and continuous: the horizon
+    each run reached, and its wall time (the run's own wall_s; machine-dependent)."""
+    series_h, series_c = [], []
+    runs = []
+    for mon in ("sampled", "continuous"):
+        ns, hs, cs = [], [], []
+        for n in range(2, 7):
+            rid = "cost_chain%d_%s" % (n, mon)
+            runs.append(rid)
+            res = run_results.get(rid)
+            j = res.stdout_json if res is not None and res.ok else None
+            if not isinstance(j, dict):
+                continue
+            h = j.get("t_final") if j.get("status") == "ok" else j.get("fail_t")
+            w = j.get("wall_s")
+            if isinstance(h, (int, float)) and isinstance(w, (int, float)):
+                ns.append(n)
+                hs.append(h)
+                cs.append(1e3 * w)
+        series_h.append((mon, ns, hs, "lines"))
+        series_c.append((mon, ns, cs, "lines"))
+    xt = ["set xtics 1"]
+    P.plot("order_n_horizon", "chain of order n from e2(0) = 0.1, Ts = 0.001: the horizon each run reaches (20 s: the "
+           "whole run)", None, runs, series_h, xlabel="n", ylabel="t reached [s]", logy=True, extra=xt)
+    P.plot("order_n_cost", "chain of order n from e2(0) = 0.1, Ts = 0.001: wall time of the run to that horizon "
+           "(this machine)", None, runs, series_c, xlabel="n", ylabel="wall time [ms]", logy=True, extra=xt)
+
+
 def make_all(fig_dir, files, summaries, run_results, sens_rows, reg, note):
     P = Plotter(fig_dir, note)
     pp = reg.get("paper_params", {"ka1": 0.9, "kb1": 0.9, "ka2": 6.0, "kb2": 6.0})
@@ -795,6 +824,7 @@ def make_all(fig_dir, files, summaries, run_results, sens_rows, reg, note):
     tornado_figure(P, sens_rows, summaries, paper_value=paper_events)
     compare_figures(P, files, summaries, pp)
     compare_sensitivity_figures(P, summaries)
+    order_n_figures(P, run_results)
     P.flush()
     for f in P.figs:
         f.pop("gp", None)
