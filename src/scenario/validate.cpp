@@ -72,8 +72,8 @@ void validate_baseline(const Scenario& s) {
   }
 }
 
-/// The order-n examples: n, the gains and barriers of steps 3..n, the motor, the monitors and
-/// observer the order-n loop has, and e_i(0) inside every barrier.
+/// The order-n examples: n, the gains and barriers of steps 3..n, the motor, and e_i(0) inside
+/// every barrier (the order-n loop has every monitor and both FTDO forms).
 void validate_order_n(const Scenario& s) {
   const int n = OrderNPlant::order_of(s.example, s.plant);
   if (s.example == Example::chain)
