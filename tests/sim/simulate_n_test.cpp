@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "src/scenario/keys.hpp"
@@ -107,35 +108,78 @@ TEST(SimulateN, TheTwinWhoseSolverReportsRootsMidStepFailsTheBracketCheck) {
   EXPECT_GT(c.unlocated, c.checked / 2) << "the mid-step twin's events look located";
 }
 
+namespace {
+/// The n = 2 loop's continuous run of the numerical example and the order-n loop's of the chain
+/// of order 2 (the same f, g, laws, trigger, d), observer form f; chain_k11 moves the chain's
+/// k11 (a mutated twin: a different system).
+std::string order_two_disagreement(ObserverForm f, double chain_k11, long& ea, long& eb) {
+  Scenario two = default_scenario(Example::numerical);
+  two.sim.monitor = Monitor::continuous;
+  two.observer.form = f;
+  RunOptions o;
+  o.record_trajectory = false;
+  o.record_events = false;
+  const RunResult a = simulate(two, o);
+  Scenario chain = default_scenario(Example::chain);
+  chain.plant.n = 2;
+  chain.sim.monitor = Monitor::continuous;
+  chain.observer.form = f;
+  chain.control.k11 = chain_k11;
+  const RunResultN b = simulate_n(chain, false);
+  ea = a.summary.events;
+  eb = b.summary.events;
+  if (a.summary.status != RunStatus::ok || b.summary.status != RunStatus::ok) return "a run did not end ok";
+  std::string why;
+  // Event counts are not converged in the solver settings (docs/reconstruction.md, results:
+  // 381-475 over the settings of tests/answers/event_spread.json for this run): 10 %.
+  if (std::fabs(static_cast<double>(eb - ea)) > 0.1 * static_cast<double>(ea)) why += " events;";
+  if (std::fabs(b.summary.max_abs_e[0] - a.summary.max_abs_e1) > 1e-6) why += " max_abs_e1;";
+  if (std::fabs(b.summary.margin_e[0] - a.summary.margin_e1) > 1e-3) why += " margin_e1;";
+  if (std::fabs(b.summary.margin_e[1] - a.summary.margin_e2) > 1e-2) why += " margin_e2;";
+  return why;
+}
+}  // namespace
+
 TEST(SimulateN, TheChainOfOrderTwoUnderContinuousMonitoringAgreesWithTheNumericalExample) {
-  // The chain of order 2 is the numerical example (same f, g, laws, trigger, d): the n = 2
-  // loop's continuous run at the paper's initial state against the order-n loop's, with the
-  // literal FTDO (its own track in both) and with the implementable one (in the plant's solver).
-  for (const ObserverForm form : {ObserverForm::literal, ObserverForm::implementable}) {
-    Scenario two = default_scenario(Example::numerical);
-    two.sim.monitor = Monitor::continuous;
-    two.observer.form = form;
-    RunOptions o;
-    o.record_trajectory = false;
-    o.record_events = false;
-    const RunResult a = simulate(two, o);
-    Scenario chain = default_scenario(Example::chain);
-    chain.plant.n = 2;
-    chain.sim.monitor = Monitor::continuous;
-    chain.observer.form = form;
-    const RunResultN b = simulate_n(chain, false);
-    ASSERT_EQ(a.summary.status, RunStatus::ok);
-    ASSERT_EQ(b.summary.status, RunStatus::ok) << b.summary.message;
-    // Event counts are not converged in the solver settings (docs/reconstruction.md, results:
-    // 381-475 over the settings of tests/answers/event_spread.json for this run): 10 %.
-    const auto ea = static_cast<double>(a.summary.events);
-    EXPECT_NEAR(static_cast<double>(b.summary.events), ea, 0.1 * ea);
-    EXPECT_NEAR(b.summary.max_abs_e[0], a.summary.max_abs_e1, 1e-6);
-    EXPECT_NEAR(b.summary.margin_e[0], a.summary.margin_e1, 1e-3);
-    EXPECT_NEAR(b.summary.margin_e[1], a.summary.margin_e2, 1e-2);
+  for (const ObserverForm f : {ObserverForm::literal, ObserverForm::implementable}) {
+    long ea = 0, eb = 0;
+    EXPECT_EQ(order_two_disagreement(f, 5.0, ea, eb), "");
     std::printf("observer %s: numerical (n = 2 loop) %ld events, chain n = 2 (order-n loop) %ld events\n",
-                form == ObserverForm::literal ? "literal" : "implementable", a.summary.events, b.summary.events);
+                f == ObserverForm::literal ? "literal" : "implementable", ea, eb);
   }
+}
+
+TEST(SimulateN, TheOrderTwoComparisonRejectsAChainWithAnotherGain) {
+  long ea = 0, eb = 0;
+  EXPECT_NE(order_two_disagreement(ObserverForm::literal, 7.0, ea, eb), "");
+}
+
+TEST(SimulateN, ASolverFailureNamesItsTimeStateAndCode) {
+  Scenario s = continuous(Example::motor_arm, 3, 2.0);
+  s.sim.max_steps = 40;
+  const RunResultN r = simulate_n(s, false);
+  EXPECT_EQ(r.summary.status, RunStatus::solver_failure);
+  EXPECT_NE(r.summary.message.find("CV_TOO_MUCH_WORK"), std::string::npos) << r.summary.message;
+  EXPECT_NE(r.summary.message.find("at t = "), std::string::npos) << r.summary.message;
+  std::string why;
+  EXPECT_TRUE(named_end(r.summary, why)) << why;
+}
+
+TEST(SimulateN, TheNamedEndCheckRejectsAFailureWithoutAMessageOrWithANonFiniteState) {
+  SummaryN S;
+  S.n = 3;
+  S.status = RunStatus::zeno_guard;
+  S.message = "Zeno guard";
+  S.fail_t = 0.5;
+  S.fail_state = {0.1, 0.2, 0.3, 0.4};
+  std::string why;
+  ASSERT_TRUE(named_end(S, why)) << why;
+  SummaryN no_message = S;
+  no_message.message.clear();
+  EXPECT_FALSE(named_end(no_message, why));
+  SummaryN nan_state = S;
+  nan_state.fail_state[2] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(named_end(nan_state, why));
 }
 
 TEST(SimulateN, AZenoBurstAtAZeroCrossingOfE1EndsAtTheGuardWithANamedStatus) {
