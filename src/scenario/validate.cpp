@@ -72,8 +72,8 @@ void validate_baseline(const Scenario& s) {
   }
 }
 
-/// The order-n examples: n, the gains and barriers of steps 3..n, the motor, the monitors and
-/// observer the order-n loop has, and e_i(0) inside every barrier.
+/// The order-n examples: n, the gains and barriers of steps 3..n, the motor, and e_i(0) inside
+/// every barrier (the order-n loop has every monitor and both FTDO forms).
 void validate_order_n(const Scenario& s) {
   const int n = OrderNPlant::order_of(s.example, s.plant);
   if (s.example == Example::chain)
@@ -102,10 +102,6 @@ void validate_order_n(const Scenario& s) {
     FTAUDIT_THROW_UNLESS(std::isfinite(m.R) && m.R >= 0.0, "plant.motor_R", m.R, "[0, inf)");
     FTAUDIT_THROW_UNLESS(std::isfinite(m.KB), "plant.motor_KB", m.KB, "finite");
   }
-  FTAUDIT_THROW_UNLESS(s.sim.monitor != Monitor::continuous, "sim.monitor", "continuous",
-                       "sampled | fixed-step (the order-n loop has no continuous monitoring)");
-  FTAUDIT_THROW_UNLESS(s.observer.form == ObserverForm::literal, "observer.form", "implementable",
-                       "literal (the order-n loop integrates the literal FTDO)");
   check_initial_errors_n(s, n);
 }
 
