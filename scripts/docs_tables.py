@@ -33,10 +33,16 @@ Blocks:
   bounds-n-table           docs/bounds.md: Theorem 2 for n = 2..16, r = 1, 2 (`ftaudit bounds
                            --n-table`), between `<!-- bounds n-table begin -->` and `... end -->`;
                            --perturb moves k22 by 1e-7.
+  certify-results          docs/certify.md: `ftaudit certify --t-end 20` at the defaults for the
+                           numerical example and the robot arm, aetm and fixed thresholds (about a
+                           minute each); --perturb certifies at cheaper settings. Slow: checked by
+                           its own CTest (label slow), skipped unless named by --block or --all.
 
-  docs_tables.py ... --block NAME                   only that block (repeatable)
+  docs_tables.py ... --block NAME                   only that block (repeatable; slow blocks too)
+  docs_tables.py ... --all                          every block, the slow ones too
 """
 import argparse
+import concurrent.futures
 import json
 import os
 import shutil
@@ -408,6 +414,42 @@ def sign_patterns(ftaudit, perturb):
     return "\n".join(lines)
 
 
+CERTIFY_CASES = [("numerical", "aetm"), ("numerical", "fixed"), ("robot-arm", "aetm"), ("robot-arm", "fixed")]
+
+
+def certify_results(ftaudit, perturb):
+    """`ftaudit certify --t-end 20` at the defaults, both examples, both triggers (two at a time)."""
+    cheap = ["--order", "10", "--substeps", "8", "--observer-substeps", "100"] if perturb else []
+
+    def one(case):
+        ex, trig = case
+        cmd = [ftaudit, "certify", "--example", ex, "--trigger", trig, "--t-end", "20", *cheap, "--json"]
+        return json.loads(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout)
+
+    with concurrent.futures.ThreadPoolExecutor(max_workers=2) as pool:
+        runs = list(pool.map(one, CERTIFY_CASES))
+
+    def iv(x, digits=3):
+        return f"[{fmt(x[0], digits)}, {fmt(x[1], digits)}]"
+
+    lines = ["| example | trigger | certified horizon | events | stop: sample, instant, cause | "
+             "condition at the stop | widths at the horizon (x1, x2, d̃) | min margins (e1, e2) |",
+             "|---|---|---|---|---|---|---|---|"]
+    for (ex, trig), j in zip(CERTIFY_CASES, runs):
+        st = j["stop"]
+        horizon = fmt(j["certified_horizon_s"], 4) + " s" + (" (reached)" if j["reached_t_end"] else "")
+        stop = "—" if st is None else f"{st['sample']}, {fmt(st['t_s'], 4)} s, {st['cause']}"
+        cond = "—" if st is None or st["cause"] != "undecided_trigger" else iv(st["condition"])
+        h = j["at_horizon"]
+        widths = f"{fmt(h['width_x1'])}, {fmt(h['width_x2'])}, {fmt(h['width_d_tilde'])}"
+        m = j["min_margin_lower"]
+        lines.append(f"| {ex} | {trig} | {horizon} | {j['events']} | {stop} | {cond} | {widths} | "
+                     f"{fmt(m['e1'], 4)}, {fmt(m['e2'], 4)} |")
+    lines += ["", "Replay: `ftaudit certify --example EXAMPLE --trigger TRIGGER --t-end 20 --json` (the defaults: "
+              "order 12, 16 plant and 1000 FTDO steps per sampling period)."]
+    return "\n".join(lines)
+
+
 BLOCKS = {"reconstruction-results": ("docs/reconstruction.md", reconstruction_results),
           "sign-patterns": ("docs/reconstruction.md", sign_patterns),
           "baselines-defaults": ("docs/baselines.md", baselines_defaults),
@@ -417,7 +459,9 @@ BLOCKS = {"reconstruction-results": ("docs/reconstruction.md", reconstruction_re
           "reconstruction-kick": ("docs/reconstruction.md", reconstruction_kick),
           "order-n-results": ("docs/reconstruction.md", order_n_results),
           "order-n-tolerance": ("docs/reconstruction.md", order_n_tolerance),
-          "bounds-n-table": ("docs/bounds.md", bounds_n_table)}
+          "bounds-n-table": ("docs/bounds.md", bounds_n_table),
+          "certify-results": ("docs/certify.md", certify_results)}
+SLOW_BLOCKS = {"certify-results"}  # run only when named by --block, or with --all
 MARKERS = {"bounds-n-table": ("<!-- bounds n-table begin -->", "<!-- bounds n-table end -->")}
 
 
@@ -435,11 +479,15 @@ def main():
     g.add_argument("--write", action="store_true")
     ap.add_argument("--perturb", action="store_true")
     ap.add_argument("--block", action="append", choices=sorted(BLOCKS), help="only this block (repeatable)")
+    ap.add_argument("--all", action="store_true", help="every block, the slow ones (%s) too" % ", ".join(sorted(SLOW_BLOCKS)))
     a = ap.parse_args()
     ftaudit = os.path.abspath(a.ftaudit)
     bad = 0
     for name, (doc, make) in BLOCKS.items():
         if a.block and name not in a.block:
+            continue
+        if not a.block and not a.all and name in SLOW_BLOCKS:
+            print(f"docs_tables: skipped the slow block {name} (--block {name} or --all)")
             continue
         path = os.path.join(ROOT, doc)
         text = open(path, encoding="utf-8").read()

@@ -75,6 +75,12 @@ if(Python3_Interpreter_FOUND)
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/reach/certify_box_test.py $<TARGET_FILE:ftaudit>
             ${PROJECT_SOURCE_DIR})
   set_tests_properties(certify_box_cli_tiles_the_box_and_draws_its_plane PROPERTIES TIMEOUT 300)
+  # certify on the robot arm: the point run, --replay of an arm sweep, --box-around; the twin: an
+  # example the certified loop does not model exits 2 naming --example (and --replay)
+  add_test(NAME certify_arm_cli_certifies_the_arm_its_sweep_rows_and_boxes_and_refuses_other_examples
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/reach/certify_arm_cli_test.py $<TARGET_FILE:ftaudit>)
+  set_tests_properties(certify_arm_cli_certifies_the_arm_its_sweep_rows_and_boxes_and_refuses_other_examples
+    PROPERTIES TIMEOUT 300)
 endif()
 set_tests_properties(certify_cli_rejects_a_horizon_out_of_range_with_exit_code_2
   certify_cli_rejects_an_unknown_trigger_with_exit_code_2

@@ -1,4 +1,4 @@
-// `ftaudit certify (--example numerical | --replay SWEEP_DIR:INDEX) [--trigger aetm|fixed]
+// `ftaudit certify (--example numerical|robot-arm | --replay SWEEP_DIR:INDEX) [--trigger aetm|fixed]
 //                  [--t-end T] [--order P] [--substeps M] [--observer-substeps M] [--tube FILE]
 //                  [--json]`
 // A validated enclosure of the sampled closed loop (lemmas/reach/certify_loop.hpp) from the
@@ -53,13 +53,14 @@ sim::Scenario replay_scenario(const std::string& spec) {
   const std::string allowed = "SWEEP_DIR:INDEX with SWEEP_DIR/scenario.toml and a row INDEX of SWEEP_DIR/samples.csv";
   if (colon != std::string::npos && colon > 0 && !std::filesystem::is_directory(spec.substr(0, colon)))
     throw InvalidParameter("--replay", spec, allowed + " (" + spec.substr(0, colon) + " is not a directory)");
-  sim::Scenario s = sim::apply_replay(spec, sim::default_scenario(sim::Example::numerical));
+  sim::Scenario s = sim::apply_replay(spec, sim::default_scenario(sim::Example::numerical));  // the sweep's example
   sim::validate(s);
   const std::string why = reach::uncertifiable_key(s, true);
   if (!why.empty()) {
     throw InvalidParameter("--replay", spec,
-                           "a sweep of the numerical example under sampled monitoring, aetm or fixed thresholds, "
-                           "the default plant, reference, design and literal FTDO (this scenario has " +
+                           "a sweep of the numerical or robot-arm example under sampled monitoring, aetm or fixed "
+                           "thresholds, the default reference and design, no sign flips and the literal FTDO (this "
+                           "scenario has " +
                                why + ")");
   }
   return s;
@@ -197,10 +198,10 @@ void run_box(const CertifyCliOptions& c, const sim::Scenario& s, const reach::Ce
   j["command"] = "certify";
   j["mode"] = "box";
   const std::string where = c.box_around.empty() ? "--box " + c.box : "--box-around " + c.box_around;
-  j["reproduce"] = "ftaudit certify --example numerical " + where + " --trigger " + sim::to_string(s.trigger.mode) +
-                   " --t-end " + c.t_end + " --order " + c.order + " --substeps " + c.substeps +
-                   " --observer-substeps " + c.observer_substeps + " --max-depth " + c.max_depth + " --max-boxes " +
-                   c.max_boxes + " --json";
+  j["reproduce"] = "ftaudit certify --example " + sim::to_string(s.example) + " " + where + " --trigger " +
+                   sim::to_string(s.trigger.mode) + " --t-end " + c.t_end + " --order " + c.order + " --substeps " +
+                   c.substeps + " --observer-substeps " + c.observer_substeps + " --max-depth " + c.max_depth +
+                   " --max-boxes " + c.max_boxes + " --json";
   j["settings"] = {{"t_end_s", o.t_end},       {"order", o.order},
                    {"substeps", o.substeps},   {"observer_substeps", o.observer_substeps},
                    {"max_depth", b.max_depth}, {"max_boxes", b.max_boxes}};
@@ -221,12 +222,10 @@ void run_box(const CertifyCliOptions& c, const sim::Scenario& s, const reach::Ce
 
 void run(const CertifyCliOptions& c) {
   reach::CertifyOptions o;
-  sim::Scenario s = sim::default_scenario(sim::Example::numerical);
-  if (!c.replay.empty()) {
-    s = replay_scenario(c.replay);
-  } else if (c.example != "numerical") {
-    throw InvalidParameter("--example", c.example, "numerical (robot-arm is not certified yet)");
-  }
+  if (c.example != "numerical" && c.example != "robot-arm")
+    throw InvalidParameter("--example", c.example, "numerical | robot-arm");
+  sim::Scenario s = sim::default_scenario(sim::parse_example(c.example));
+  if (!c.replay.empty()) s = replay_scenario(c.replay);
   if (c.trigger == "aetm")
     s.trigger.mode = sim::TriggerMode::aetm;
   else if (c.trigger == "fixed")
@@ -275,10 +274,11 @@ void run(const CertifyCliOptions& c) {
   if (!c.tube.empty()) write_tube(c.tube, r, s);
   nlohmann::json j;
   j["command"] = "certify";
-  const std::string source = c.replay.empty() ? "--example numerical" : "--replay " + c.replay;
+  const std::string example = sim::to_string(s.example);
+  const std::string source = c.replay.empty() ? "--example " + example : "--replay " + c.replay;
   j["reproduce"] = "ftaudit certify " + source + " --trigger " + trigger + " --t-end " + c.t_end + " --order " +
                    c.order + " --substeps " + c.substeps + " --observer-substeps " + c.observer_substeps + " --json";
-  j["settings"] = {{"example", "numerical"},  {"trigger", trigger},     {"t_end_s", o.t_end},
+  j["settings"] = {{"example", example},      {"trigger", trigger},     {"t_end_s", o.t_end},
                    {"order", o.order},        {"substeps", o.substeps}, {"observer_substeps", o.observer_substeps},
                    {"max_width", o.max_width}};
   if (!c.replay.empty()) {
@@ -345,7 +345,7 @@ void register_certify_cli(CLI::App& app) {
       "certify",
       "Validated enclosure of the sampled closed loop (interval Taylor + Lohner): certified horizon, "
       "decided trigger events, barrier margins");
-  sub->add_option("--example", opts->example, "numerical");
+  sub->add_option("--example", opts->example, "numerical | robot-arm (default numerical)");
   sub->add_option("--replay", opts->replay,
                   "SWEEP_DIR:INDEX: the sweep's scenario and sample INDEX's initial state (as simulate --replay); "
                   "proves a violation, or safety on [0, T], or says why it cannot");

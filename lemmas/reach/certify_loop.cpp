@@ -1,4 +1,5 @@
-// The sampled closed loop of the numerical example, enclosed; see certify_loop.hpp.
+// The sampled closed loop of the numerical example and of the single-link arm, enclosed; see
+// certify_loop.hpp.
 #include "lemmas/reach/certify_loop.hpp"
 
 #include <cmath>
@@ -31,8 +32,56 @@ I enc_freq(double w, double w_default, const char* c) {
   return ia::hull(enc(w), ia::enclose_decimal(c) * ia::pi());
 }
 
+/// The example's plant (eq. 1, n = 2) by the simulator's templates (src/model/example_formulas.hpp,
+/// as src/model/plant.hpp calls them), on the coefficient types T of the enclosures, with the
+/// parameters enclosed: the numerical example (Sec. 4.1) or the single-link arm (Sec. 4.2). With
+/// a scale s (PlantParams::*_scale: the truth's mismatch; 1 for the controller's model) each
+/// f_i, g_i is s times the formula (the arm's inside f2_arm, g2_arm). The lumped disturbance
+/// is d (numerical) or d / J (the arm).
+struct PlantFormulas {
+  sim::Example example = sim::Example::numerical;
+  I J{1.0}, B{0.0}, mgl{0.0};  // the arm's
+  bool arm() const { return example == sim::Example::robot_arm; }
+  /// s x, and x itself where s is the point 1 (the model: the same enclosure as before scaling).
+  template <class T>
+  static T scaled(const I& s, const T& x) {
+    if (s.lower() == 1.0 && s.upper() == 1.0) return x;
+    return T(s) * x;
+  }
+  /// f1, g1 from sin x1, cos x1.
+  template <class T>
+  T f1(const I& scale, const T& s1, const T& c1) const {
+    if (arm()) return T(0.0);
+    return scaled(scale, sim::formulas::f1_numerical<T>(s1, c1));
+  }
+  template <class T>
+  T g1(const I& scale, const T& s1, const T& c1) const {
+    if (arm()) return T(scale);
+    return scaled(scale, sim::formulas::g1_numerical<T>(s1, c1));
+  }
+  /// f2, g2 from sin x1, x2, sin x2, cos x2.
+  template <class T>
+  T f2(const I& scale, const T& s1, const T& x2, const T& s2, const T& c2) const {
+    if (arm()) return sim::formulas::f2_arm<T, I>(scale, mgl, B, J, s1, x2);
+    return scaled(scale, sim::formulas::fi_numerical<T>(s2, c2));
+  }
+  template <class T>
+  T g2(const I& scale, const T& s2, const T& c2) const {
+    if (arm()) return sim::formulas::g2_arm<T, I>(scale, J);
+    return scaled(scale, sim::formulas::gi_numerical<T>(s2, c2));
+  }
+  /// The lumped disturbance from d = a1 sin(w1 t) + a2 cos(w2 t) (or its derivative).
+  template <class T>
+  T lumped(const T& raw) const {
+    if (arm()) return raw / T(J);
+    return raw;
+  }
+};
+
 /// The parameters, enclosed (a plain record).
 struct Params {
+  PlantFormulas plant;
+  I sf1, sg1, sf2, sg2;  // the truth's scales (the model's are 1)
   I a1, a2, w1, w2, ka1, kb1, ka2, kb2, k11, k12, k21, k22, v, w;
   I kd, c1, c2, iota, varsigma, kappa, rho, h, lambda1, lambda2, lambda3, lambda4, eps, Phi, Ts;
   sim::TriggerMode mode;
@@ -44,7 +93,15 @@ Params make_params(const sim::Scenario& s) {
   const auto& ob = s.observer;
   const auto& tr = s.trigger;
   const sim::DisturbanceParams d0;
-  return {enc(s.disturbance.a1),
+  PlantFormulas plant;
+  plant.example = s.example;
+  if (plant.arm()) plant = {s.example, enc(s.plant.J), enc(s.plant.B), enc(s.plant.mgl)};
+  return {plant,
+          enc(s.plant.f1_scale),
+          enc(s.plant.g1_scale),
+          enc(s.plant.f2_scale),
+          enc(s.plant.g2_scale),
+          enc(s.disturbance.a1),
           enc(s.disturbance.a2),
           enc_freq(s.disturbance.w1, d0.w1, "0.4"),
           enc_freq(s.disturbance.w2, d0.w2, "0.7"),
@@ -76,17 +133,20 @@ Params make_params(const sim::Scenario& s) {
           tr.mode};
 }
 
-/// The plant of Sec. 4.1 with u held (a state with u' = 0): the simulator's f_i, g_i templates.
+/// The true plant with u held (a state with u' = 0): the simulator's f_i, g_i templates, scaled.
 struct PlantRhs {
   const Params* p;
   template <class T>
   std::array<T, 3> operator()(const T& t, const std::array<T, 3>& x) const {
     using std::cos;
     using std::sin;
-    const T s1 = sin(x[0]), c1 = cos(x[0]), s2 = sin(x[1]), c2 = cos(x[1]);
-    const T f1 = sim::formulas::f1_numerical<T>(s1, c1), g1 = sim::formulas::g1_numerical<T>(s1, c1);
-    const T f2 = sim::formulas::fi_numerical<T>(s2, c2), g2 = sim::formulas::gi_numerical<T>(s2, c2);
-    const T d = T(p->a1) * sin(T(p->w1) * t) + T(p->a2) * cos(T(p->w2) * t);
+    const PlantFormulas& pl = p->plant;
+    const T s1 = sin(x[0]);
+    const T c1 = pl.arm() ? T(0.0) : cos(x[0]);
+    const T s2 = pl.arm() ? T(0.0) : sin(x[1]), c2 = pl.arm() ? T(0.0) : cos(x[1]);
+    const T f1 = pl.f1<T>(p->sf1, s1, c1), g1 = pl.g1<T>(p->sg1, s1, c1);
+    const T f2 = pl.f2<T>(p->sf2, s1, x[1], s2, c2), g2 = pl.g2<T>(p->sg2, s2, c2);
+    const T d = pl.lumped(T(p->a1) * sin(T(p->w1) * t) + T(p->a2) * cos(T(p->w2) * t));
     return {f1 + g1 * x[1], f2 + g2 * x[2] + d, T(0.0)};
   }
 };
@@ -118,8 +178,9 @@ TS<S> omega(const TS<S>& e, const I& ka, const I& kb) {
 template <class S>
 TS<S> alpha1(const Params& P, const TS<S>& x1, const TS<S>& xd, const TS<S>& xd_dot) {
   using T = TS<S>;
-  const T s = sin(x1), c = cos(x1);
-  const T f1 = sim::formulas::f1_numerical<T>(s, c), g1 = sim::formulas::g1_numerical<T>(s, c);
+  const I one(1.0);
+  const T s = P.plant.arm() ? T(0.0) : sin(x1), c = P.plant.arm() ? T(0.0) : cos(x1);
+  const T f1 = P.plant.f1<T>(one, s, c), g1 = P.plant.g1<T>(one, s, c);
   const T e1 = x1 - xd;
   const T Om = omega(e1, P.ka1, P.kb1);
   const I half = ia::enclose_ratio(1, 2);
@@ -137,9 +198,12 @@ struct Law {
 template <class S>
 Law<S> law_at(const Params& P, const I& t, const S& x1, const S& x2, const S& u, const I& dhat) {
   using T = TS<S>;
-  const S sx1 = coef::sin(x1), cx1 = coef::cos(x1), sx2 = coef::sin(x2), cx2 = coef::cos(x2);
-  const S f1 = sim::formulas::f1_numerical<S>(sx1, cx1), g1 = sim::formulas::g1_numerical<S>(sx1, cx1);
-  const S f2 = sim::formulas::fi_numerical<S>(sx2, cx2), g2 = sim::formulas::gi_numerical<S>(sx2, cx2);
+  const bool arm = P.plant.arm();
+  const S sx1 = coef::sin(x1), cx1 = arm ? S(0.0) : coef::cos(x1);
+  const S sx2 = arm ? S(0.0) : coef::sin(x2), cx2 = arm ? S(0.0) : coef::cos(x2);
+  const I one(1.0);  // the controller's model
+  const S f1 = P.plant.f1<S>(one, sx1, cx1), g1 = P.plant.g1<S>(one, sx1, cx1);
+  const S f2 = P.plant.f2<S>(one, sx1, x2, sx2, cx2), g2 = P.plant.g2<S>(one, sx2, cx2);
   const T tt = T::variable(1, S(t));
   T x1t = T::constant(1, x1);
   x1t[1] = f1 + g1 * x2;                            // x1' along the model's flow
@@ -194,7 +258,11 @@ I phi(const Params& P, const I& y) {
   return P.c1 * ia::sig_pow(y, P.iota) + P.c2 * ia::sig_pow(y, P.varsigma);
 }
 I ddot(const Params& P, const I& t) {
-  return P.a1 * P.w1 * ia::cos(P.w1 * t) - P.a2 * P.w2 * ia::sin(P.w2 * t);
+  return P.plant.lumped(P.a1 * P.w1 * ia::cos(P.w1 * t) - P.a2 * P.w2 * ia::sin(P.w2 * t));
+}
+/// The lumped disturbance at t.
+I dist(const Params& P, const I& t) {
+  return P.plant.lumped(P.a1 * ia::sin(P.w1 * t) + P.a2 * ia::cos(P.w2 * t));
 }
 /// q(y) = y - y0 - h D + h kd phi(y), increasing in y; its enclosure at the point y.
 I q_at(const Params& P, double y, double y0, double D, const I& h) {
@@ -407,7 +475,8 @@ int violated(const Margins& M) {
 }  // namespace
 
 std::string uncertifiable_key(const sim::Scenario& s, bool require_sampled) {
-  if (s.example != sim::Example::numerical) return "example = " + sim::to_string(s.example);
+  if (s.example != sim::Example::numerical && s.example != sim::Example::robot_arm)
+    return "example = " + sim::to_string(s.example);
   if (s.trigger.mode != sim::TriggerMode::aetm && s.trigger.mode != sim::TriggerMode::fixed)
     return "trigger.mode = " + sim::to_string(s.trigger.mode);
   if (require_sampled && s.sim.monitor != sim::Monitor::sampled)
@@ -420,12 +489,14 @@ std::string uncertifiable_key(const sim::Scenario& s, bool require_sampled) {
       "trigger.mode",    "trigger.rho",     "trigger.h",       "trigger.kappa",   "trigger.lambda1",
       "trigger.lambda2", "trigger.lambda3", "trigger.lambda4", "trigger.epsilon", "trigger.Phi",
       "disturbance.a1",  "disturbance.w1",  "disturbance.a2",  "disturbance.w2",  "init.x1",
-      "init.x2",         "init.dhat",       "sim.Ts",          "sim.monitor"};
+      "init.x2",         "init.dhat",       "sim.Ts",          "sim.monitor",     "plant.f1_scale",
+      "plant.g1_scale",  "plant.f2_scale",  "plant.g2_scale",  "plant.J",         "plant.B",
+      "plant.mgl"};
   // irrelevant to the certified loop: the simulator's numerics and guards, the baselines' and
-  // the higher orders' parameters (n = 2), the implementable observer's gain
+  // the higher orders' and the motor-arm's parameters (n = 2), the implementable observer's gain
   auto irrelevant = [](const std::string& k) {
-    static const char* const prefixes[] = {"sim.",   "rbfnn.",     "fteso.",
-                                           "init.e", "observer.l", "trigger.allow_zero_threshold"};
+    static const char* const prefixes[] = {
+        "sim.", "rbfnn.", "fteso.", "init.e", "observer.l", "trigger.allow_zero_threshold", "plant.motor_"};
     for (const char* p : prefixes)
       if (k.rfind(p, 0) == 0) return true;
     for (const char* hi : {"barrier.ka", "barrier.kb", "control.k"}) {
@@ -436,7 +507,7 @@ std::string uncertifiable_key(const sim::Scenario& s, bool require_sampled) {
   };
   // by key (a design's own keys are listed only under it, so the two lists need not align)
   std::map<std::string, std::string> base;
-  for (auto& kv : sim::key_values(sim::default_scenario(sim::Example::numerical))) base.insert(std::move(kv));
+  for (auto& kv : sim::key_values(sim::default_scenario(s.example))) base.insert(std::move(kv));
   for (const auto& [k, v] : sim::key_values(s)) {
     bool known = false;
     for (const char* m : modelled) known = known || k == m;
@@ -447,10 +518,14 @@ std::string uncertifiable_key(const sim::Scenario& s, bool require_sampled) {
   return "";
 }
 
-CertifyResult certify_numerical(const CertifyOptions& o) {
-  sim::Scenario s = sim::default_scenario(sim::Example::numerical);
+CertifyResult certify_example(sim::Example example, const CertifyOptions& o) {
+  sim::Scenario s = sim::default_scenario(example);
   s.trigger.mode = o.trigger;
   return certify_scenario(s, o);
+}
+
+CertifyResult certify_numerical(const CertifyOptions& o) {
+  return certify_example(sim::Example::numerical, o);
 }
 
 namespace {
@@ -487,8 +562,8 @@ CertifyResult certify_from(const sim::Scenario& s, const CertifyOptions& o, cons
   LohnerOptions lo;
   lo.order = o.order;
   const Lohner<3> lohner(lo);
-  auto set = LohnerSet<3>::box({x1_0, x2_0, I(0.0)});                   // u = 0 before t = 0
-  I dtilde = P.a2 * ia::cos(I(0.0)) + P.a1 * ia::sin(I(0.0)) - dhat_0;  // d(0) - d_hat(0)
+  auto set = LohnerSet<3>::box({x1_0, x2_0, I(0.0)});  // u = 0 before t = 0
+  I dtilde = dist(P, I(0.0)) - dhat_0;                 // d(0) - d_hat(0)
   const long K = static_cast<long>(std::ceil(o.t_end / s.sim.Ts - 1e-9));
   const I hs = P.Ts / I(static_cast<double>(o.substeps));
   const I ho = P.Ts / I(static_cast<double>(o.observer_substeps));
@@ -538,7 +613,7 @@ CertifyResult certify_from(const sim::Scenario& s, const CertifyOptions& o, cons
         break;
       }
     }
-    const I dhat = P.a1 * ia::sin(P.w1 * t) + P.a2 * ia::cos(P.w2 * t) - dtilde;
+    const I dhat = dist(P, t) - dtilde;
     const I e1 = X[0] - ia::sin(t);
     if (ia::zero_in(e1)) {
       stop(k, "e1_contains_zero", "e1 in " + ia::to_string(e1) + ": alpha_1' is unbounded at e1 = 0");

@@ -1,5 +1,6 @@
 #pragma once
-// The sampled closed loop of the numerical example (Sec. 4.1, n = 2), enclosed.
+// The sampled closed loop of the numerical example (Sec. 4.1) and of the single-link arm
+// (Sec. 4.2), n = 2, enclosed.
 //
 // What is proved (docs/certify.md). For the paper's initial state, every trajectory of the
 // sampled-data loop (trigger checked at t_k = k Ts, u held between samples) whose parameters lie
@@ -15,7 +16,9 @@
 // Parameters: every scenario double p is enclosed as hull(p, decimal(shortest(p))), and the
 // frequencies 0.4 pi, 0.7 pi as hull(double, 0.4 * [pi]): both the paper's decimal plant and the
 // simulator's doubles are inside. The plant's f_i, g_i are the simulator's templates
-// (src/model/example_formulas.hpp) on interval Taylor series; the control law, the thresholds,
+// (src/model/example_formulas.hpp: f1_numerical, ..., f2_arm, g2_arm with enclosed J, B, mgl) on
+// interval Taylor series, the truth's scaled by PlantParams::*_scale, the controller's model
+// unscaled, as src/model/plant.hpp does; the arm's lumped disturbance is d / J. The control law, the thresholds,
 // varpi and the trigger condition are evaluated in interval arithmetic here (the simulator's
 // law branches on signs, which an interval cannot do).
 // FTDO: the error d~ = d - d_hat of the literal observer obeys the scalar ODE
@@ -87,11 +90,15 @@ struct CertifyResult {
   double max_width_x = 0.0;                            // widest x enclosure met
 };
 
-/// Certifies the sampled loop of the numerical example from its default scenario (trigger o.trigger).
+/// Certifies the sampled loop of `example` (numerical or robot_arm) from its default scenario
+/// (trigger o.trigger).
+CertifyResult certify_example(sim::Example example, const CertifyOptions& o);
+/// certify_example(numerical, o).
 CertifyResult certify_numerical(const CertifyOptions& o);
 
-/// Certifies the sampled loop of the scenario s (numerical example, its parameters and initial
-/// state; o.trigger is ignored: s.trigger.mode, aetm or fixed). Call certifiable() first.
+/// Certifies the sampled loop of the scenario s (numerical or robot-arm example, its parameters
+/// and initial state; o.trigger is ignored: s.trigger.mode, aetm or fixed). Call
+/// uncertifiable_key() first.
 CertifyResult certify_scenario(const sim::Scenario& s, const CertifyOptions& o);
 
 /// Certifies the loop of s from every initial state of the box e1(0) in e1, e2(0) in e2,
@@ -124,7 +131,8 @@ struct BoxLeaf {
 std::vector<BoxLeaf> certify_boxes(const sim::Scenario& s, const CertifyOptions& o, const BoxOptions& b);
 
 /// "" if the certified loop models s; else the first scenario key (with its value) whose value
-/// the certifier does not model: another example, design, reference, plant, observer form, BLF
+/// the certifier does not model: another example (numerical and robot-arm are), design,
+/// reference, the numerical example's sign flips, observer form, BLF
 /// exponent r, trigger mode other than aetm | fixed, or monitoring other than sampled (when
 /// require_sampled). Keys of the simulator's numerics (solver, tolerances, output grid, guards)
 /// and of the baseline designs are irrelevant to the certified loop and are accepted.

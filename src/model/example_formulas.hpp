@@ -35,10 +35,16 @@ T gi_numerical(const T& s, const T& c) {
   return T(1.0) + FTAUDIT_DECIMAL(T, 0.2) * s + FTAUDIT_DECIMAL(T, 0.4) * c;
 }
 /// -scale (a sin x1 + b x2) / m: the arm's f_2 (a = mgl, b = B, m = J) and the motor-arm's
-/// (a = N, b = B, m = M).
-template <class T>
-T f2_arm(double scale, double a, double b, double m, const T& sin_x1, const T& x2) {
+/// (a = N, b = B, m = M). P: the parameters' type (double for the simulator; an enclosure of
+/// them for lemmas/reach), each converted to T as it enters.
+template <class T, class P = double>
+T f2_arm(const P& scale, const P& a, const P& b, const P& m, const T& sin_x1, const T& x2) {
   return T(-scale) * (T(a) * sin_x1 + T(b) * x2) / T(m);
+}
+/// scale / m: the arm's g_2 (m = J).
+template <class T, class P = double>
+T g2_arm(const P& scale, const P& m) {
+  return T(scale) / T(m);
 }
 
 }  // namespace ftaudit::sim::formulas

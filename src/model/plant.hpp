@@ -97,7 +97,8 @@ struct Plant {
   }
   /// The same from q1 = (sin x1, cos x1) and q2 = (sin x2, cos x2).
   AtX2 at_x2(double x2, SinCos q1, SinCos q2) const {
-    if (example == Example::robot_arm) return {formulas::f2_arm(sf2, p.mgl, p.B, p.J, q1.s, x2), sg2 / p.J};
+    if (example == Example::robot_arm)
+      return {formulas::f2_arm(sf2, p.mgl, p.B, p.J, q1.s, x2), formulas::g2_arm<double>(sg2, p.J)};
     return {sf2 * formulas::fi_numerical(sign(f2_sin) * q2.s, sign(f2_cos) * q2.c),
             sg2 * formulas::gi_numerical(sign(g2_sin) * q2.s, sign(g2_cos) * q2.c)};
   }

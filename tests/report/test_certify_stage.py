@@ -124,6 +124,25 @@ class FakeReportTest(unittest.TestCase):
     def test_twin_unproved_constraints_keep_the_single_run_grade(self):
         self.assertEqual(self.claim(self.b, "s41_constraints")["grade"]["kind"], "single-run")
 
+    def test_the_arms_constraints_are_graded_proved_on_the_arms_certified_horizon(self):
+        c = self.claim(self.a, "s42_constraints")
+        self.assertEqual(c["verdict"], "holds")   # the fake arm sweep has no violation
+        self.assertEqual(c["grade"]["kind"], "proved-on-horizon")
+        self.assertEqual(c["grade"]["horizon_s"], 0.2)   # the quick profile's 0.2 s, reached
+        self.assertIn("proved (validated enclosure) on [0, 0.2 s], margins at least 0.25 (e1) and 1.25 (e2)",
+                      c["finding"])
+        self.assertIn("--example robot-arm", c["reproduce"])
+
+    def test_twin_the_arms_unproved_constraints_keep_the_swept_grade(self):
+        self.assertEqual(self.claim(self.b, "s42_constraints")["grade"]["kind"], "swept")
+
+    def test_the_fake_refuses_an_example_the_certifier_does_not_model(self):
+        import subprocess
+        p = subprocess.run([_sys.executable, FAKE, "certify", "--example", "chain", "--json"], capture_output=True,
+                           text=True)
+        self.assertEqual(p.returncode, 2)
+        self.assertIn("--example = chain", p.stderr)
+
     def test_without_a_violating_sample_the_replay_is_skipped_not_failed(self):
         st = next(s for s in self.a["stages"] if s["id"] == "certify")
         self.assertEqual((st["status"], st["failed"]), ("ok", 0))

@@ -17,8 +17,12 @@ namespace sim = ftaudit::sim;
 
 namespace {
 
-sim::RunResult reference(sim::TriggerMode mode, double t_end) {
-  sim::Scenario s = sim::default_scenario(sim::Example::numerical);
+// the stated upper bounds of the arm's widths at 0.2 s (cheap settings; the measured widths are
+// below them by a margin, CHANGELOG.md)
+constexpr double kArmWidthX1 = 1e-7, kArmWidthX2 = 1e-6, kArmWidthDtilde = 1e-7;
+
+sim::RunResult reference(sim::TriggerMode mode, double t_end, sim::Example example = sim::Example::numerical) {
+  sim::Scenario s = sim::default_scenario(example);
   s.sim.monitor = sim::Monitor::sampled;
   s.trigger.mode = mode;
   s.sim.t_end = t_end;
@@ -32,29 +36,48 @@ bool near_in(double x, const ia::Interval& X, double tol) {
   return x >= X.lower() - tol && x <= X.upper() + tol;
 }
 
-void contains_the_reference(sim::TriggerMode mode, double t_end) {
+reach::CertifyOptions cheap_options(sim::TriggerMode mode, double t_end) {
   reach::CertifyOptions o;
   o.t_end = t_end;
   o.trigger = mode;
   o.order = 10;
   o.substeps = 8;
   o.observer_substeps = 100;  // cheaper than the defaults; 0.2 s is certified either way
-  const reach::CertifyResult r = reach::certify_numerical(o);
+  return o;
+}
+
+/// The samples of r's tube whose enclosure of x1, x2 or d~ misses the reference ref (widened by
+/// the reference's own error, rtol 1e-12 over a few hundred steps).
+long misses(const reach::CertifyResult& r, const sim::RunResult& ref, bool report) {
+  // the reference's output grid is the sampling grid (output_dt = Ts): point k is sample k
+  EXPECT_GE(ref.trajectory.t.size(), r.tube.size());
+  const double tol = 1e-8;
+  long n = 0;
+  for (const auto& b : r.tube) {
+    const auto k = static_cast<std::size_t>(b.sample);
+    if (k >= ref.trajectory.t.size()) break;
+    EXPECT_NEAR(ref.trajectory.t[k], static_cast<double>(b.sample) / 100.0, 1e-12);
+    const double dtilde = ref.trajectory.d[k] - ref.trajectory.dhat[k];
+    const bool in1 = near_in(ref.trajectory.x1[k], b.x1, tol), in2 = near_in(ref.trajectory.x2[k], b.x2, tol),
+               in3 = near_in(dtilde, b.dtilde, tol);
+    if (report) {
+      EXPECT_TRUE(in1) << "sample " << k << " x1 " << ref.trajectory.x1[k] << " not in " << ia::to_string(b.x1);
+      EXPECT_TRUE(in2) << "sample " << k << " x2 " << ref.trajectory.x2[k] << " not in " << ia::to_string(b.x2);
+      EXPECT_TRUE(in3) << "sample " << k << " d~ " << dtilde << " not in " << ia::to_string(b.dtilde);
+    }
+    n += !(in1 && in2 && in3);
+  }
+  return n;
+}
+
+void contains_the_reference(sim::TriggerMode mode, double t_end, sim::Example example = sim::Example::numerical) {
+  const reach::CertifyResult r = reach::certify_example(example, cheap_options(mode, t_end));
   ASSERT_TRUE(r.reached_t_end) << r.stop_cause << ": " << r.stop_detail;
   EXPECT_GT(r.min_margin_e1, 0.0);
   EXPECT_GT(r.min_margin_e2, 0.0);
-  const sim::RunResult ref = reference(mode, t_end);
-  // the reference's output grid is the sampling grid (output_dt = Ts): point k is sample k
+  const sim::RunResult ref = reference(mode, t_end, example);
   ASSERT_GE(ref.trajectory.t.size(), r.tube.size());
-  const double tol = 1e-8;  // the reference's own error (rtol 1e-12, a few hundred steps)
-  for (const auto& b : r.tube) {
-    const auto k = static_cast<std::size_t>(b.sample);
-    EXPECT_NEAR(ref.trajectory.t[k], static_cast<double>(b.sample) / 100.0, 1e-12);
-    EXPECT_TRUE(near_in(ref.trajectory.x1[k], b.x1, tol)) << "sample " << k << " x1 " << ref.trajectory.x1[k];
-    EXPECT_TRUE(near_in(ref.trajectory.x2[k], b.x2, tol)) << "sample " << k << " x2 " << ref.trajectory.x2[k];
-    const double dtilde = ref.trajectory.d[k] - ref.trajectory.dhat[k];
-    EXPECT_TRUE(near_in(dtilde, b.dtilde, tol)) << "sample " << k << " d~ " << dtilde;
-  }
+  EXPECT_EQ(misses(r, ref, true), 0);
   // the certified events are the reference's (instants and count, before t_end)
   std::size_t n = 0;
   for (const auto& e : ref.events)
@@ -74,6 +97,47 @@ TEST(CertifiedLoop, AetmEnclosuresContainTheReferenceRunAndItsEvents) {
 
 TEST(CertifiedLoop, FixedThresholdEnclosuresContainTheReferenceRunAndItsEvents) {
   contains_the_reference(sim::TriggerMode::fixed, 0.2);
+}
+
+TEST(CertifiedLoop, RobotArmAetmEnclosuresContainTheReferenceRunAndItsEvents) {
+  contains_the_reference(sim::TriggerMode::aetm, 0.2, sim::Example::robot_arm);
+}
+
+TEST(CertifiedLoop, RobotArmFixedThresholdEnclosuresContainTheReferenceRunAndItsEvents) {
+  contains_the_reference(sim::TriggerMode::fixed, 0.2, sim::Example::robot_arm);
+}
+
+TEST(CertifiedLoop, RobotArmWidthsAt02sAreWithinTheirStatedBounds) {
+  // the stated upper bounds of the enclosures' widths at 0.2 s (docs/certify.md, cheap settings)
+  for (const auto mode : {sim::TriggerMode::aetm, sim::TriggerMode::fixed}) {
+    const reach::CertifyResult r = reach::certify_example(sim::Example::robot_arm, cheap_options(mode, 0.2));
+    ASSERT_TRUE(r.reached_t_end) << r.stop_cause << ": " << r.stop_detail;
+    EXPECT_LT(ia::width(r.x1), kArmWidthX1) << sim::to_string(mode);
+    EXPECT_LT(ia::width(r.x2), kArmWidthX2) << sim::to_string(mode);
+    EXPECT_LT(ia::width(r.dtilde), kArmWidthDtilde) << sim::to_string(mode);
+    EXPECT_GT(ia::width(r.x2), 0.0);  // an enclosure, not a point
+  }
+}
+
+TEST(CertifiedLoop, TwinTheArmCertifiedWithItsGravityTermMovedMissesTheReference) {
+  // the mutated twin: the arm's loop certified (soundly) for mgl 1 % off the scenario's; the
+  // containment check above must reject it against the reference of the true arm
+  sim::Scenario s = sim::default_scenario(sim::Example::robot_arm);
+  s.plant.mgl = 9.8 * 1.01;
+  const reach::CertifyResult r = reach::certify_scenario(s, cheap_options(sim::TriggerMode::aetm, 0.2));
+  ASSERT_GT(r.samples, 5) << r.stop_cause;
+  const sim::RunResult ref = reference(sim::TriggerMode::aetm, 0.2, sim::Example::robot_arm);
+  EXPECT_GT(misses(r, ref, false), 0);
+}
+
+TEST(CertifiedLoop, TwinTheNumericalPlantFromTheArmsStateMissesTheArmsReference) {
+  // the other twin: the numerical example's f_i, g_i in place of the arm's, from the arm's state
+  sim::Scenario s = sim::default_scenario(sim::Example::robot_arm);
+  s.example = sim::Example::numerical;
+  const reach::CertifyResult r = reach::certify_scenario(s, cheap_options(sim::TriggerMode::aetm, 0.2));
+  ASSERT_GT(r.samples, 5) << r.stop_cause;
+  const sim::RunResult ref = reference(sim::TriggerMode::aetm, 0.2, sim::Example::robot_arm);
+  EXPECT_GT(misses(r, ref, false), 0);
 }
 
 TEST(CertifiedLoop, StopsWithANamedCauseAndTheUndecidedConditionContainsZero) {
@@ -160,9 +224,14 @@ TEST(CertifiedLoop, UncertifiableKeysAreNamedAndTheSimulatorsNumericsAreAccepted
   s.init.x1 = 0.5;
   s.barrier.kb2 = 7;
   EXPECT_EQ(reach::uncertifiable_key(s, true), "");
+  s.plant.f1_scale = 2;  // the truth's mismatch is modelled
+  EXPECT_EQ(reach::uncertifiable_key(s, true), "");
   sim::Scenario f = s;
-  f.plant.f1_scale = 2;
-  EXPECT_EQ(reach::uncertifiable_key(f, true), "plant.f1_scale = 2");
+  f.plant.sign_flips = 2;
+  EXPECT_EQ(reach::uncertifiable_key(f, true), "plant.sign_flips = 2");
+  sim::Scenario c = s;
+  c.example = sim::Example::chain;
+  EXPECT_EQ(reach::uncertifiable_key(c, true), "example = chain");
   sim::Scenario t = s;
   t.trigger.mode = sim::TriggerMode::ttm;
   EXPECT_EQ(reach::uncertifiable_key(t, true), "trigger.mode = ttm");
@@ -172,6 +241,23 @@ TEST(CertifiedLoop, UncertifiableKeysAreNamedAndTheSimulatorsNumericsAreAccepted
   sim::Scenario d = s;
   d.control.design = sim::Design::rbfnn;  // another design: its own keys appear, named first or the design
   EXPECT_NE(reach::uncertifiable_key(d, true), "");
+}
+
+TEST(CertifiedLoop, UncertifiableKeyAcceptsTheRobotArmAndItsParameters) {
+  sim::Scenario s = sim::default_scenario(sim::Example::robot_arm);
+  EXPECT_EQ(reach::uncertifiable_key(s, false), "");
+  s.sim.monitor = sim::Monitor::sampled;
+  s.plant.mgl = 9.0;
+  s.plant.J = 0.6;
+  s.plant.g2_scale = 1.2;
+  s.init.x1 = 0.3;
+  EXPECT_EQ(reach::uncertifiable_key(s, true), "");
+  sim::Scenario r = s;
+  r.reference.omega = 2;
+  EXPECT_EQ(reach::uncertifiable_key(r, true), "reference.omega = 2");
+  sim::Scenario o = s;
+  o.observer.form = sim::ObserverForm::implementable;
+  EXPECT_NE(reach::uncertifiable_key(o, true), "");
 }
 
 TEST(CertifiedBoxes, ATinyBoxAroundThePapersInitialStateIsCertifiedSafeOver02s) {
