@@ -44,6 +44,7 @@ Blocks:
 import argparse
 import concurrent.futures
 import json
+import math
 import os
 import shutil
 import subprocess
@@ -433,8 +434,8 @@ def certify_results(ftaudit, perturb):
         return f"[{fmt(x[0], digits)}, {fmt(x[1], digits)}]"
 
     lines = ["| example | trigger | certified horizon | events | stop: sample, instant, cause | "
-             "condition at the stop | widths at the horizon (x1, x2, d̃) | min margins (e1, e2) |",
-             "|---|---|---|---|---|---|---|---|"]
+             "condition at the stop | widths at the horizon (x1, x2, d̃) | e1 at the horizon | min margins (e1, e2) |",
+             "|---|---|---|---|---|---|---|---|---|"]
     for (ex, trig), j in zip(CERTIFY_CASES, runs):
         st = j["stop"]
         horizon = fmt(j["certified_horizon_s"], 4) + " s" + (" (reached)" if j["reached_t_end"] else "")
@@ -443,7 +444,9 @@ def certify_results(ftaudit, perturb):
         h = j["at_horizon"]
         widths = f"{fmt(h['width_x1'])}, {fmt(h['width_x2'])}, {fmt(h['width_d_tilde'])}"
         m = j["min_margin_lower"]
-        lines.append(f"| {ex} | {trig} | {horizon} | {j['events']} | {stop} | {cond} | {widths} | "
+        # e1 = x1 - sin t at the horizon, from the midpoint of x1's enclosure (x_d = sin t)
+        e1 = (h["x1"][0] + h["x1"][1]) / 2 - math.sin(j["certified_horizon_s"])
+        lines.append(f"| {ex} | {trig} | {horizon} | {j['events']} | {stop} | {cond} | {widths} | {fmt(e1)} | "
                      f"{fmt(m['e1'], 4)}, {fmt(m['e2'], 4)} |")
     lines += ["", "Replay: `ftaudit certify --example EXAMPLE --trigger TRIGGER --t-end 20 --json` (the defaults: "
               "order 12, 16 plant and 1000 FTDO steps per sampling period)."]
