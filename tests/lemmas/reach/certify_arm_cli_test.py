@@ -69,7 +69,12 @@ with tempfile.TemporaryDirectory() as tmp:
             j = json.loads(p.stdout)
             check(j["settings"]["example"] == "robot-arm", "the replay certifies the arm: %s" % j["settings"])
             check(j["replay"]["initial_state"]["x1"] == float(rows[0]["set:init.x1"]), "from the row's state")
-            check(j["samples_decided"] >= 1, "at least one sample decided: %s" % j["stop"])
+            # a proved violation must be one the sweep saw too (its row violates a barrier)
+            violates = float(rows[0]["margin_e1"]) <= 0 or float(rows[0]["margin_e2"]) <= 0
+            if j["verdict"] == "proved_violation":
+                check(violates, "a proved violation of a row the sweep found clean: %s" % j["violation"])
+            else:
+                check(j["samples_decided"] >= 1, "at least one sample decided: %s" % j["stop"])
     chain = os.path.join(tmp, "chain")
     p = ftaudit("sweep", "--example", "chain", "--n", "2", "--sampler", "sobol", "--seed", "1", "--threads", "1",
                 "--monitor", "sampled", "--set", "sim.t_end=0.05", "--out", chain, "--json")
