@@ -493,14 +493,14 @@ def main():
             print(f"docs_tables: skipped the slow block {name} (--block {name} or --all)")
             continue
         path = os.path.join(ROOT, doc)
-        text = open(path, encoding="utf-8").read()
         begin, end = markers(name)
-        if begin not in text or end not in text:
+        if not all(m in open(path, encoding="utf-8").read() for m in (begin, end)):
             print(f"docs_tables: {doc} has no block {name}")
             bad += 1
             continue
-        i, j = text.index(begin) + len(begin), text.index(end)
         want = "\n" + make(ftaudit, a.perturb) + "\n"
+        text = open(path, encoding="utf-8").read()  # read after the runs: edits made meanwhile stay
+        i, j = text.index(begin) + len(begin), text.index(end)
         if a.write:
             with open(path, "w", encoding="utf-8") as f:
                 f.write(text[:i] + want + text[j:])
