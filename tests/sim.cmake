@@ -81,7 +81,9 @@ set_tests_properties(docs_tables_hold_the_numbers_the_build_gives docs_tables_ch
 # The certified loop's 20-s results (docs/certify.md): four certifications, two at a time (the
 # arm's fixed-threshold one certifies all 20 s: several minutes of CPU, over 20 min of wall time
 # on a loaded 2-core VM), so their own test (the default check above skips the block); the twin
-# certifies at cheaper settings, which stop elsewhere, and must be caught.
+# certifies at cheaper settings, which stop elsewhere, and must be caught. Label certify-docs:
+# outside the release preset's CI run (CMakePresets.json), run by `ctest --test-dir build -L
+# certify-docs` after a change to the certified loop (about 10 min on 2 idle cores).
 add_test(NAME docs_tables_certify_results_hold_the_numbers_the_build_gives
          COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/docs_tables.py --ftaudit $<TARGET_FILE:ftaudit> --check
                  --block certify-results)
@@ -91,7 +93,7 @@ add_test(NAME docs_tables_certify_results_check_rejects_cheaper_settings
 set_tests_properties(docs_tables_certify_results_check_rejects_cheaper_settings PROPERTIES WILL_FAIL TRUE)
 set_tests_properties(docs_tables_certify_results_hold_the_numbers_the_build_gives
                      docs_tables_certify_results_check_rejects_cheaper_settings
-                     PROPERTIES LABELS slow TIMEOUT 2400 RUN_SERIAL TRUE)
+                     PROPERTIES LABELS "slow;certify-docs" TIMEOUT 2400 RUN_SERIAL TRUE)
 # Every C++ source in clang-format's layout (.clang-format, column limit 120), and the check's
 # twin: a badly laid out file must be named.
 add_test(NAME format_every_cpp_source_is_clang_formatted

@@ -216,8 +216,9 @@ void run_box(const CertifyCliOptions& c, const sim::Scenario& s, const reach::Ce
   nlohmann::json j;
   j["command"] = "certify";
   j["mode"] = "box";
-  const std::string where = (c.replay.empty() ? "--example " + sim::to_string(s.example) + " " : "--replay " + c.replay + " ") +
-                            (c.box_around.empty() ? "--box " + c.box : "--box-around " + c.box_around);
+  const std::string where =
+      (c.replay.empty() ? "--example " + sim::to_string(s.example) + " " : "--replay " + c.replay + " ") +
+      (c.box_around.empty() ? "--box " + c.box : "--box-around " + c.box_around);
   j["reproduce"] = "ftaudit certify " + where + " --trigger " + sim::to_string(s.trigger.mode) + " --t-end " + c.t_end +
                    " --order " + c.order + " --substeps " + c.substeps + " --observer-substeps " + c.observer_substeps +
                    " --max-depth " + c.max_depth + " --max-boxes " + c.max_boxes + " --json";
@@ -338,9 +339,8 @@ void run(const CertifyCliOptions& c) {
   } else {
     j["stop"] = nullptr;
   }
-  j["simulation"] = simulation_json(s, r,
-                                    "ftaudit simulate " + source +
-                                        " --monitor sampled --trigger " + trigger + " --json");
+  j["simulation"] =
+      simulation_json(s, r, "ftaudit simulate " + source + " --monitor sampled --trigger " + trigger + " --json");
   j["elapsed_s"] = secs;
   j["provenance"] = provenance_json();
   if (c.json) {

@@ -13,7 +13,7 @@ import shutil
 import tempfile
 import unittest
 
-from helpers import FakeFtauditTest, load, validate
+from helpers import FAKE, FakeFtauditTest, load, validate
 from ftreport import plain, rules, runner, stages
 
 FEW = ["--profile-set", 'sensitivity_parameters=["trigger.lambda3"]', "--no-figures"]
