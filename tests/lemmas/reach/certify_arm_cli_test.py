@@ -13,23 +13,18 @@ usage: certify_arm_cli_test.py FTAUDIT
 import csv
 import json
 import os
-import subprocess
 import sys
 import tempfile
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from cli_checks import Checks  # noqa: E402
+
 EXE = sys.argv[1]
+_checks = Checks(EXE)
+check, ftaudit = _checks.check, _checks.ftaudit
 CHEAP = ["--order", "10", "--substeps", "8", "--observer-substeps", "100"]
-failures = []
 
 
-def check(cond, what):
-    if not cond:
-        failures.append(what)
-        print("FAIL:", what)
-
-
-def ftaudit(*args):
-    return subprocess.run([EXE, *args], capture_output=True, text=True, timeout=600)
 
 
 p = ftaudit("certify", "--example", "robot-arm", "--t-end", "0.05", *CHEAP, "--json")
@@ -83,7 +78,4 @@ with tempfile.TemporaryDirectory() as tmp:
         check(p.returncode == 2 and "--replay" in p.stderr and "example = chain" in p.stderr,
               "a chain sweep's replay exits 2 naming --replay and the example: rc %d %s" % (p.returncode, p.stderr))
 
-if failures:
-    print("%d failure(s)" % len(failures))
-    sys.exit(1)
-print("ok")
+_checks.finish()

@@ -15,15 +15,14 @@ import subprocess
 import sys
 import tempfile
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from cli_checks import Checks  # noqa: E402
+
 EXE, SRC = sys.argv[1], sys.argv[2]
+_checks = Checks(EXE)
+check, ftaudit = _checks.check, _checks.ftaudit
 FIG = os.path.join(SRC, "scripts", "certify_box_figure.py")
-failures = []
 
-
-def check(cond, what):
-    if not cond:
-        failures.append(what)
-        print("FAIL:", what)
 
 
 with tempfile.TemporaryDirectory() as tmp:
@@ -67,7 +66,4 @@ with tempfile.TemporaryDirectory() as tmp:
     q = subprocess.run([sys.executable, FIG, bad, png], capture_output=True, text=True, timeout=60)
     check(q.returncode == 2 and bad in q.stderr and "BOXES_CSV" in q.stderr, "a bad CSV exits 2: %s" % q.stderr)
 
-if failures:
-    print("%d failure(s)" % len(failures))
-    sys.exit(1)
-print("ok")
+_checks.finish()

@@ -22,18 +22,14 @@ import subprocess
 import sys
 import tempfile
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from cli_checks import Checks  # noqa: E402
+
 EXE = sys.argv[1]
-failures = []
+_checks = Checks(EXE)
+check, ftaudit = _checks.check, _checks.ftaudit
 
 
-def check(cond, what):
-    if not cond:
-        failures.append(what)
-        print("FAIL:", what)
-
-
-def ftaudit(*args):
-    return subprocess.run([EXE, *args], capture_output=True, text=True, timeout=600)
 
 
 def certify(spec, *extra):
@@ -124,7 +120,4 @@ with tempfile.TemporaryDirectory() as tmp:
     assert p.returncode == 0, p.stderr
     refused(cont + ":0", "sim.monitor = continuous")
 
-if failures:
-    print("%d failure(s)" % len(failures))
-    sys.exit(1)
-print("ok")
+_checks.finish()
