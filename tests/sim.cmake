@@ -16,6 +16,7 @@ ftaudit_gtest(sim_test
     ${CMAKE_CURRENT_SOURCE_DIR}/sim/simulate_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/sim/control_updates_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/sim/output_schedule_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/sim/event_driver_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/sim/sample_grid_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/sim/run_failure_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/sim/point_check_test.cpp

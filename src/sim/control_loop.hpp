@@ -53,7 +53,8 @@ struct DriverStats {
 };
 
 /// One step at a time of an adaptive integrator (CVODE, ARKODE ERK, dopri5), the query
-/// instants of the step answered from its interpolant (src/sim/adaptive_driver.cpp).
+/// instants of the step answered from its interpolant (src/sim/adaptive_driver.cpp, on the
+/// event loop of src/sim/event_driver.hpp).
 /// settings: kind, rtol, atol, max_steps (n, roots and switches are the driver's).
 bool run_adaptive(ControlLoop& loop, PlantSolverSettings settings, SUNContext ctx, bool record_trajectory,
                   DriverStats& stats);

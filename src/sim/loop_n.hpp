@@ -1,6 +1,7 @@
 #pragma once
 // The order-n loop's state between its two drivers (src/sim/simulate_n.cpp: sampled and
-// fixed-step; src/sim/simulate_n_continuous.cpp: continuous monitoring): the components, the
+// fixed-step; src/sim/simulate_n_continuous.cpp: continuous monitoring, on the event loop of
+// src/sim/event_driver.hpp): the components, the
 // control-update log, the metrics at the evaluation points and the failure record.
 #include <memory>
 #include <optional>
@@ -17,6 +18,8 @@
 namespace ftaudit::sim::detail {
 
 class LoopN {
+  friend class ContinuousN;  // the continuous driver's callbacks (simulate_n_continuous.cpp)
+
  public:
   using State = ClosedLoopN::Y;
   LoopN(const Scenario& s, RunResultN& out, bool record, const PartsN& parts);

@@ -11,7 +11,7 @@
 // simulate() composes the parts (docs/architecture.md): the closed-loop system
 // (closed_loop_system.hpp), the control-update log (control_updates.hpp), the point check
 // (point_check.hpp), the metrics (run_metrics.hpp) behind a point sink (point_sink.hpp,
-// grid_worker.hpp), a driver (adaptive_driver.cpp, fixed_step_driver.cpp) and the failure
+// grid_worker.hpp), a driver (adaptive_driver.cpp on event_driver.hpp, fixed_step_driver.cpp) and the failure
 // record (run_failure.hpp). It is thread-safe and deterministic: no globals, no static
 // mutable state; each call owns its SUNContext and integrator memory.
 #include <memory>

@@ -1,5 +1,5 @@
 // Continuous monitoring of a comparison baseline (sim.monitor = continuous; docs/baselines.md),
-// with the event machinery of the proposed loop's adaptive driver (src/sim/adaptive_driver.cpp):
+// on the event loop of every continuously monitored run (src/sim/event_driver.hpp):
 // one plant solver (src/solvers/plant_solver.hpp) integrates the plant and the controller's
 // states xi under the held u, with the barrier margins as root functions (direction down) and,
 // for fteso under an event trigger (trigger.mode = aetm | fixed), the event condition of
@@ -7,8 +7,8 @@
 // switching functions of its thresholds (Trigger::switches). A root of the condition is an
 // event: u = varpi there, and the solver restarts. Time-triggered (trigger.mode = ttm, the only
 // mode of rbfnn and fts): u = u_bar (fteso: varpi) at every k Ts, as the proposed loop does
-// under continuous monitoring with ttm. The metrics and the trajectory are taken at the grid
-// k Ts from the solver's interpolant (the sampled loop takes them at its samples).
+// under continuous monitoring with ttm. The metrics and the trajectory are taken at the output
+// grid (sim.output_dt) from the solver's interpolant (the sampled loop takes them at its samples).
 // Solver: sim.solver = dopri5 (Boost.Odeint, roots by TOMS 748 on its interpolant; at most 5
 // states: fts, fteso), cvode (CVODE Adams with fixed-point iteration: any number of states) or
 // erk (ARKODE Dormand-Prince).
@@ -20,12 +20,11 @@
 #include <string>
 #include <vector>
 
-#include <cvode/cvode.h>
-
 #include "src/control/trigger.hpp"
 #include "src/core/stats.hpp"
 #include "src/sim/baseline_record.hpp"
-#include "src/sim/sample_grid.hpp"
+#include "src/sim/event_driver.hpp"
+#include "src/sim/output_schedule.hpp"
 #include "src/sim/simulate_baseline.hpp"
 #include "src/solvers/plant_solver.hpp"
 #include "src/solvers/sundials_codes.hpp"
@@ -93,7 +92,7 @@ PlantSolverKind solver_of(const Scenario& s) {
   return PlantSolverKind::cvode_adams;
 }
 
-class ContinuousBaseline {
+class ContinuousBaseline final : public DrivenLoop {
  public:
   ContinuousBaseline(const Scenario& s, const BaselineController& c, BaselineResult& out, bool record)
       : s_(s),
@@ -105,6 +104,11 @@ class ContinuousBaseline {
         sys_(rec_.truth(), c_, rec_.trigger(), event_ ? 3 : 2, event_ && s.trigger.mode == TriggerMode::aetm) {}
   void run();
 
+  bool step_ok(double, const double*) override { return true; }
+  Next at_query(const Query& q, const double* y) override;
+  Next at_root(double tr, const double* y, const int* found) override;
+  void solver_failed(int flag, const char* what, double t, const double* y) override;
+
  private:
   /// varpi at (t, y) under the held u: u_bar for rbfnn and fts, eq. 47 for fteso.
   double varpi_at(double t, const double* y) const {
@@ -113,7 +117,6 @@ class ContinuousBaseline {
   }
   bool observe(double t, const double* y);
   bool fire(double t, const double* y);
-  bool solver_ok(int flag, const char* what, double t, const double* y);
   void fail(RunStatus st, const std::string& msg, double t, const double* y) { rec_.fail(st, msg, t, y); }
   void finish(const std::string& solver, long steps);
 
@@ -128,14 +131,12 @@ class ContinuousBaseline {
   long restarts_ = 0;
 };
 
-bool ContinuousBaseline::solver_ok(int flag, const char* what, double t, const double* y) {
-  if (cvode_ok(flag)) return true;
+void ContinuousBaseline::solver_failed(int flag, const char* what, double t, const double* y) {
   const std::string& m = solver_->message();
   fail(RunStatus::solver_failure,
        std::string(what) + " returned " + solver_->code_name(flag) + (m.empty() ? "" : " (" + m + ")"), t, y);
   out_.run.summary.cvode_code = flag;
   out_.run.summary.cvode_code_name = solver_->code_name(flag);
-  return false;
 }
 
 /// The grid point t: the metrics, the trace and (record) the trajectory but u, which the caller
@@ -156,14 +157,33 @@ bool ContinuousBaseline::fire(double t, const double* y) {
   return rec_.update(t, v, y);
 }
 
+DrivenLoop::Next ContinuousBaseline::at_query(const Query& q, const double* y) {
+  if (!observe(q.t, y)) return Next::stop;
+  const bool update = q.sample && !q.last;  // time-triggered: an update at every k Ts
+  if (update && !fire(q.t, y)) return Next::stop;
+  if (record_) out_.run.trajectory.u.push_back(sys_.u);
+  return update ? Next::restart : Next::go;
+}
+
+DrivenLoop::Next ContinuousBaseline::at_root(double tr, const double* y, const int* found) {
+  if (found[0] || found[1]) {
+    out_.run.summary.constraints_ok = false;
+    const BaselineController::Eval E = c_.eval(tr, y[0], y[1], y + 2, sys_.u, nullptr);
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "e%d reached the barrier (e%d = %.17g) between grid points", found[0] ? 1 : 2,
+                  found[0] ? 1 : 2, found[0] ? E.e1 : E.e2);
+    fail(RunStatus::non_finite, buf, tr, y);
+    return Next::stop;
+  }
+  return fire(tr, y) ? Next::restart : Next::stop;
+}
+
 void ContinuousBaseline::run() {
   const std::size_t n = 2 + c_.states();
-  std::vector<double> y(n, 0.0), yq(n, 0.0);
+  std::vector<double> y(n, 0.0);
   y[0] = s_.init.x1;
   y[1] = s_.init.x2;
   c_.init(s_.init.x1, s_.init.x2, s_.init.dhat, y.data() + 2);
-  const double Ts = s_.sim.Ts, t_end = s_.sim.t_end;
-  const long N = last_grid_index(Ts, t_end);
   PlantSolverSettings ps;
   ps.kind = solver_of(s_);
   ps.n = static_cast<int>(n);
@@ -183,47 +203,13 @@ void ContinuousBaseline::run() {
   if (!fire(0.0, y.data()) || !observe(0.0, y.data())) return done();
   if (record_) out_.run.trajectory.u.push_back(sys_.u);
   solver_ = make_plant_solver(ps, sys_, ctx.get());
-  if (!solver_ok(solver_->init(0.0, y.data()), "solver init", 0.0, y.data())) return done();
-  long k = 1;
-  double tr = 0.0;
-  while (k <= N) {
-    const int flag = solver_->step(t_end, tr);
-    double* ys = solver_->y();
-    if (!solver_ok(flag, "step", tr, ys)) return done();
-    // The grid points inside the step, in time order, before a root found in it.
-    bool restarted = false;
-    while (k <= N && static_cast<double>(k) * Ts <= tr) {
-      const double tq = static_cast<double>(k) * Ts;
-      if (!solver_ok(solver_->dense(tq, yq.data()), "dense output", tq, ys)) return done();
-      if (!observe(tq, yq.data())) return done();
-      const bool update = !event_ && k < N;  // time-triggered: an update at every k Ts
-      if (update && !fire(tq, yq.data())) return done();
-      if (record_) out_.run.trajectory.u.push_back(sys_.u);
-      ++k;
-      if (update) {
-        ++restarts_;
-        if (!solver_ok(solver_->restart(tq, yq.data()), "restart", tq, yq.data())) return done();
-        restarted = true;
-        break;
-      }
-    }
-    if (restarted || k > N || flag != CV_ROOT_RETURN) continue;
-    int found[3] = {0, 0, 0};
-    if (!solver_ok(solver_->root_info(found), "root_info", tr, ys)) return done();
-    if (found[0] || found[1]) {
-      out_.run.summary.constraints_ok = false;
-      const BaselineController::Eval E = c_.eval(tr, ys[0], ys[1], ys + 2, sys_.u, nullptr);
-      char buf[160];
-      std::snprintf(buf, sizeof buf, "e%d reached the barrier (e%d = %.17g) between grid points", found[0] ? 1 : 2,
-                    found[0] ? 1 : 2, found[0] ? E.e1 : E.e2);
-      fail(RunStatus::non_finite, buf, tr, ys);
-      return done();
-    }
-    std::copy(ys, ys + n, y.begin());
-    if (!fire(tr, y.data())) return done();
-    ++restarts_;
-    if (!solver_ok(solver_->restart(tr, y.data()), "restart", tr, y.data())) return done();
+  if (const int flag = solver_->init(0.0, y.data()); !cvode_ok(flag)) {
+    solver_failed(flag, "solver init", 0.0, y.data());
+    return done();
   }
+  // The metrics at the output grid (sim.output_dt); time-triggered updates at every k Ts.
+  OutputSchedule sched(s_.sim.output_dt, s_.sim.Ts, s_.sim.t_end, !event_);
+  drive(*solver_, ps.n, static_cast<int>(ps.root_directions.size()), sched, *this, restarts_);
   done();
 }
 

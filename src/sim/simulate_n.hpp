@@ -14,7 +14,8 @@
 // (src/solvers/plant_solver.hpp, as for n = 2) integrates the loop under the held u with the
 // barrier margins of e_1..e_n and the event condition as root functions; a root of the
 // condition is an event (u = varpi there, the solver restarts), a root of a margin stops the
-// run; the metrics are taken at the grid k Ts and at the events.
+// run; the metrics are taken at the output grid (sim.output_dt) and at the events
+// (src/sim/event_driver.hpp).
 // The barriers are checked at every accepted integrator step and at every sample; the step-i
 // Lyapunov inequalities (steps 1..n-1) at every sample, eq. 57 at the samples where eq. 50 holds.
 // Metrics are taken at the sampling instants.
