@@ -1,12 +1,13 @@
 ftaudit_gtest(core_error_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/core/error_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/core/vector_trig_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/core/spsc_ring_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/core/worker_thread_test.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/core/jet_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/core/text_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/core/stats_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/core/jet_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/core/sincos_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/core/text_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/core/stats_test.cpp
   LIBS ftaudit_core)
 # Reference closed loop (src/): one executable for plant, control, sim and the simulate CLI.
 ftaudit_gtest(sim_test
   SOURCES
     ${CMAKE_CURRENT_SOURCE_DIR}/model/plant_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/model/order_n_plant_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/control/barrier_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/control/virtual_law_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/control/trigger_test.cpp

@@ -52,7 +52,8 @@ BacksteppingN::Eval BacksteppingN::eval_impl(double t, const double* x, double d
   for (int m = 0; m < K; ++m) {
     for (int j = 1; j <= n - 1; ++j) {
       for (int q = 0; q <= j; ++q) Xm[static_cast<std::size_t>(q)] = X[static_cast<std::size_t>(q)].with_order(m);
-      const Jet F = model_.f(j, Xm.data()) + model_.g(j, Xm.data()) * Xm[static_cast<std::size_t>(j)];
+      const auto [fj, gj] = model_.fg(j, Xm.data());
+      const Jet F = fj + gj * Xm[static_cast<std::size_t>(j)];
       X[static_cast<std::size_t>(j - 1)][m + 1] = F[m] / (m + 1);
     }
   }
@@ -72,7 +73,7 @@ BacksteppingN::Eval BacksteppingN::eval_impl(double t, const double* x, double d
     const Jet xi = Xi[static_cast<std::size_t>(i - 1)];
     const Jet e = i == 1 ? xi - xd.with_order(ord) : xi - alpha_prev.with_order(ord);
     const Jet Om = S.b.Omega(e);
-    const Jet fi = model_.f(i, Xi.data()), gi = model_.g(i, Xi.data());
+    const auto [fi, gi] = model_.fg(i, Xi.data());
     Jet N = -power_terms(Om, e, S.k1, S.k2) - Jet(young_c) * gi * e - fi +
             (i == 1 ? xd_dot.with_order(ord) : alpha_prev_dot.with_order(ord));
     if (i >= 2)
@@ -97,7 +98,7 @@ BacksteppingN::Eval BacksteppingN::eval_impl(double t, const double* x, double d
   const Step& S = step(n);
   const double en = x[n - 1] - E.alpha[k - 1];
   const double Omn = S.b.Omega(en);
-  const double fn = model_.f(n, x), gn = model_.g(n, x);
+  const auto [fn, gn] = model_.fg(n, x);
   E.e[k] = en;
   E.Omega[k] = Omn;
   E.f[k] = fn;

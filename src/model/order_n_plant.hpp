@@ -13,7 +13,9 @@
 // d/L, a voltage disturbance). `truth` scales f_1, g_1 by plant.f1_scale, g1_scale and f_i, g_i
 // (i >= 2) by plant.f2_scale, g2_scale (multiplicative model mismatch, 1 = none).
 #include <cmath>
+#include <utility>
 
+#include "src/core/sincos.hpp"
 #include "src/model/example_formulas.hpp"
 #include "src/model/params.hpp"
 
@@ -53,42 +55,51 @@ struct OrderNPlant {
   /// f_i(x_1..x_i), i = 1..n (x[0] = x_1).
   template <class T>
   T f(int i, const T* x) const {
-    using std::cos;
-    using std::sin;
     const double s = i == 1 ? sf1 : sf;
     switch (example) {
       case Example::robot_arm:
         if (i == 1) return T(0.0);
-        return formulas::f2_arm<T>(s, p.mgl, p.B, p.J, sin(x[0]), x[1]);
+        return formulas::f2_arm<T>(s, p.mgl, p.B, p.J, sincos_of(x[0]).first, x[1]);
       case Example::motor_arm:
         if (i == 1) return T(0.0);
-        if (i == 2) return formulas::f2_arm<T>(s, p.motor.N, p.motor.B, p.motor.M, sin(x[0]), x[1]);
+        if (i == 2) return formulas::f2_arm<T>(s, p.motor.N, p.motor.B, p.motor.M, sincos_of(x[0]).first, x[1]);
         return T(-s) * (T(p.motor.R) * x[2] + T(p.motor.KB) * x[1]) / T(p.motor.L);
       case Example::numerical:
-      case Example::chain:
-        if (i == 1) return T(s) * formulas::f1_numerical<T>(sin(x[0]), cos(x[0]));
-        return T(s) * formulas::fi_numerical<T>(sin(x[i - 1]), cos(x[i - 1]));
+      case Example::chain: {
+        const auto [sn, cs] = sincos_of(x[i - 1]);
+        if (i == 1) return T(s) * formulas::f1_numerical<T>(sn, cs);
+        return T(s) * formulas::fi_numerical<T>(sn, cs);
+      }
     }
     return T(0.0);
   }
   /// g_i(x_1..x_i), i = 1..n.
   template <class T>
   T g(int i, const T* x) const {
-    using std::cos;
-    using std::sin;
     const double s = i == 1 ? sg1 : sg;
     switch (example) {
       case Example::robot_arm:
-        return i == 1 ? T(s) : T(s / p.J);
+        return i == 1 ? T(s) : formulas::g2_arm<T>(s, p.J);
       case Example::motor_arm:
         if (i == 1) return T(s);
-        return T(s / (i == 2 ? p.motor.M : p.motor.L));
+        return formulas::g2_arm<T>(s, i == 2 ? p.motor.M : p.motor.L);
       case Example::numerical:
-      case Example::chain:
-        if (i == 1) return T(s) * formulas::g1_numerical<T>(sin(x[0]), cos(x[0]));
-        return T(s) * formulas::gi_numerical<T>(sin(x[i - 1]), cos(x[i - 1]));
+      case Example::chain: {
+        const auto [sn, cs] = sincos_of(x[i - 1]);
+        if (i == 1) return T(s) * formulas::g1_numerical<T>(sn, cs);
+        return T(s) * formulas::gi_numerical<T>(sn, cs);
+      }
     }
     return T(1.0);
+  }
+  /// (f_i, g_i) at x: the numbers of f(i, x) and g(i, x), from one sin_cos of the coordinate
+  /// they read.
+  template <class T>
+  std::pair<T, T> fg(int i, const T* x) const {
+    if (example != Example::numerical && example != Example::chain) return {f(i, x), g(i, x)};
+    const auto [sn, cs] = sincos_of(x[i - 1]);
+    if (i == 1) return {T(sf1) * formulas::f1_numerical<T>(sn, cs), T(sg1) * formulas::g1_numerical<T>(sn, cs)};
+    return {T(sf) * formulas::fi_numerical<T>(sn, cs), T(sg) * formulas::gi_numerical<T>(sn, cs)};
   }
   /// The disturbance entering x_n' and its time derivative.
   double d(double t) const { return scale_d() * (dist.a1 * std::sin(dist.w1 * t) + dist.a2 * std::cos(dist.w2 * t)); }

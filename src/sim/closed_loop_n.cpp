@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace ftaudit::sim {
 
@@ -11,12 +12,17 @@ ClosedLoopN::ClosedLoopN(const LoopModelN& m, bool event, bool switches)
 void ClosedLoopN::rhs(double t, const double* y, double* yd) {
   ++rhs_evals_;
   const OrderNPlant& P = m_.truth;
-  for (int i = 1; i < n_; ++i) yd[i - 1] = P.f(i, y) + P.g(i, y) * y[i];
-  yd[n_ - 1] = P.f(n_, y) + P.g(n_, y) * u_ + P.d(t);
+  for (int i = 1; i < n_; ++i) {
+    const auto [fi, gi] = P.fg(i, y);
+    yd[i - 1] = fi + gi * y[i];
+  }
+  const auto [fn, gn] = P.fg(n_, y);
+  yd[n_ - 1] = fn + gn * u_ + P.d(t);
   if (!m_.implementable) return;
   const OrderNPlant& model = m_.law.model();
   const double dhat = y[n_], z = y[n_ + 1];
-  const double fn_gnu = model.f(n_, y) + model.g(n_, y) * u_;
+  const auto [fm, gm] = model.fg(n_, y);
+  const double fn_gnu = fm + gm * u_;
   m_.obs.implementable(y[n_ - 1] - z, fn_gnu, dhat, yd[n_ + 1], yd[n_]);
 }
 
@@ -35,7 +41,16 @@ bool ClosedLoopN::dhat(double t, const double* y, double& dhat) {
 
 ClosedLoopN::Seen ClosedLoopN::see(double t, const double* y, double dhat) const {
   Seen s;
-  s.E = m_.law.eval(t, y, dhat);
+  std::array<double, BacksteppingN::kMaxN + 2> key{};
+  key[0] = t;
+  std::copy(y, y + n_, key.begin() + 1);
+  key[static_cast<std::size_t>(n_) + 1] = dhat;
+  if (memo_.valid && std::memcmp(key.data(), memo_.key.data(), sizeof key) == 0) {
+    s.E = memo_.E;
+  } else {
+    s.E = m_.law.eval(t, y, dhat);
+    memo_ = {true, key, s.E};
+  }
   const auto kn = static_cast<std::size_t>(n_ - 1);
   s.en_dot = s.E.f[kn] + s.E.g[kn] * u_ + dhat - s.E.alpha_dot[kn - 1];
   s.D = m_.trig.decide(s.E.e[kn], s.en_dot, s.E.ubar, u_);

@@ -59,7 +59,9 @@ class ClosedLoopN final : public OdeSystem {
   /// cannot reach t; message() says why).
   bool dhat(double t, const double* y, double& dhat);
   const std::string& message() const { return msg_; }
-  /// What the trigger sees at (t, y) under the held u, and e_n, e_n' there.
+  /// What the trigger sees at (t, y) under the held u, and e_n, e_n' there. The laws'
+  /// evaluation at the last (t, x, d_hat) asked for is kept: an event asks for it again under
+  /// the new u (ControlUpdates' repeat check) and the solver's restart at the roots.
   struct Seen {
     BacksteppingN::Eval E;
     Trigger::Decision D;
@@ -78,6 +80,12 @@ class ClosedLoopN final : public OdeSystem {
   ObserverTrack* track_ = nullptr;
   std::string msg_;
   long rhs_evals_ = 0, root_evals_ = 0;
+  struct Memo {  // the last BacksteppingN::eval, keyed by the bits of (t, x_1..x_n, d_hat)
+    bool valid = false;
+    std::array<double, BacksteppingN::kMaxN + 2> key{};
+    BacksteppingN::Eval E;
+  };
+  mutable Memo memo_;
 };
 
 }  // namespace ftaudit::sim

@@ -112,3 +112,36 @@ TEST(ClosedLoopN, TheTwinWithoutSwitchesFailsTheRootOrderCheck) {
   EXPECT_EQ(sys.nswitches(), 0u);
   EXPECT_FALSE(roots_in_order(p, sys));
 }
+
+// see() keeps the laws' evaluation at the last (t, x, d_hat): every one of them, to the last bit,
+// is part of the key, and the kept evaluation is the one eval() gives.
+TEST(ClosedLoopN, WhatTheTriggerSeesIsTheLawsAtEveryBitOfTimeStateAndEstimate) {
+  Parts p(3);
+  ClosedLoopN sys(p.model(), true, true);
+  const double t = 0.25, dh = 0.1;
+  double y[3] = {std::sin(t) + 0.1, 0.0, 0.0};  // e_i = 0.1 inside every barrier
+  y[1] = p.law.alpha(1, t, y) + 0.1;
+  y[2] = p.law.alpha(2, t, y) + 0.1;
+  ASSERT_TRUE(std::isfinite(p.law.eval(t, y, dh).ubar));
+  auto ubar = [&](double tt, const double* yy, double d) { return sys.see(tt, yy, d).E.ubar; };
+  const double u0 = ubar(t, y, dh);
+  EXPECT_EQ(u0, p.law.eval(t, y, dh).ubar);
+  EXPECT_EQ(ubar(t, y, dh), u0);           // asked again: the same evaluation
+  for (const double step : {0.0, 1e-3}) {  // the next double, and a move the laws show
+    auto next = [step](double v) { return step == 0.0 ? std::nextafter(v, 1.0) : v + step; };
+    EXPECT_EQ(ubar(t, y, next(dh)), p.law.eval(t, y, next(dh)).ubar);
+    EXPECT_EQ(ubar(next(t), y, dh), p.law.eval(next(t), y, dh).ubar);
+    for (int i = 0; i < 3; ++i) {
+      double z[3] = {y[0], y[1], y[2]};
+      z[i] = next(z[i]);
+      EXPECT_EQ(ubar(t, z, dh), p.law.eval(t, z, dh).ubar) << "x" << i + 1;
+      if (step > 0.0) {
+        EXPECT_NE(ubar(t, z, dh), u0) << "x" << i + 1;
+      }
+    }
+    if (step > 0.0) {
+      EXPECT_NE(ubar(t, y, next(dh)), u0);
+      EXPECT_NE(ubar(next(t), y, dh), u0);
+    }
+  }
+}
