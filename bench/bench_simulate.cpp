@@ -223,28 +223,31 @@ void order_n_summary() {
     long events = 0;
     std::string status;
     std::vector<double> t;
+    long steps = 0;
   };
   std::vector<RowN> rows;
   for (const Monitor m : {Monitor::sampled, Monitor::continuous}) {
     const std::string mn = m == Monitor::sampled ? "sampled" : "continuous";
     for (int n = 2; n <= 6; ++n)
-      rows.push_back({"chain n = " + std::to_string(n) + ", " + mn, gentle(Example::chain, n, m), 0.0, 0, "", {}});
-    rows.push_back({"motor-arm, " + mn, gentle(Example::motor_arm, 3, m), 0.0, 0, "", {}});
+      rows.push_back({"chain n = " + std::to_string(n) + ", " + mn, gentle(Example::chain, n, m), 0.0, 0, "", {}, 0});
+    rows.push_back({"motor-arm, " + mn, gentle(Example::motor_arm, 3, m), 0.0, 0, "", {}, 0});
   }
   for (RowN& r : rows) {
     const SummaryN S = simulate_n(r.s, false).summary;  // warm-up, and what the row times
     r.horizon = S.status == RunStatus::ok ? S.t_final : S.fail_t;
     r.events = S.events;
     r.status = to_string(S.status);
+    r.steps = S.steps;
   }
   const std::size_t c2 = 6, c3 = 7;  // the chain of order 2 and 3, continuous
-  RowN cut{"chain n = 2, continuous, cut at the n = 3 run's stop", rows[c2].s, 0.0, 0, "", {}};
+  RowN cut{"chain n = 2, continuous, cut at the n = 3 run's stop", rows[c2].s, 0.0, 0, "", {}, 0};
   cut.s.sim.t_end = rows[c3].horizon;
   {
     const SummaryN S = simulate_n(cut.s, false).summary;
     cut.horizon = S.status == RunStatus::ok ? S.t_final : S.fail_t;
     cut.events = S.events;
     cut.status = to_string(S.status);
+    cut.steps = S.steps;
   }
   rows.push_back(cut);
   constexpr int kRounds = 7;
@@ -254,8 +257,8 @@ void order_n_summary() {
   std::printf("order n, gentle start (e2(0) = 0.1, Ts = 0.001 s), rtol 1e-8, medians over %d interleaved rounds:\n",
               kRounds);
   for (const RowN& r : rows)
-    std::printf("  %-52s %9.3f ms  reached t = %-9.4g s (%s, %ld events)\n", r.name.c_str(), median(r.t), r.horizon,
-                r.status.c_str(), r.events);
+    std::printf("  %-52s %9.3f ms  reached t = %-9.4g s (%s, %ld events, %ld solver steps)\n", r.name.c_str(),
+                median(r.t), r.horizon, r.status.c_str(), r.events, r.steps);
   auto ratio = [&](const RowN& a, const RowN& b) {
     std::vector<double> q;
     for (int k = 0; k < kRounds; ++k) q.push_back(a.t[static_cast<std::size_t>(k)] / b.t[static_cast<std::size_t>(k)]);
@@ -263,10 +266,11 @@ void order_n_summary() {
   };
   std::printf(
       "  chain n = 3 / n = 2, continuous: whole runs x%.2f (horizons %.4g s and %.4g s); same horizon x%.2f; "
-      "per simulated second x%.1f; per event x%.2f  (issue target: within 3x)\n",
+      "per simulated second x%.1f; per event x%.2f; per solver step x%.2f  (issue target: within 3x)\n",
       ratio(rows[c3], rows[c2]), rows[c3].horizon, rows[c2].horizon, ratio(rows[c3], rows.back()),
       ratio(rows[c3], rows[c2]) * rows[c2].horizon / rows[c3].horizon,
-      ratio(rows[c3], rows.back()) * static_cast<double>(rows.back().events) / static_cast<double>(rows[c3].events));
+      ratio(rows[c3], rows.back()) * static_cast<double>(rows.back().events) / static_cast<double>(rows[c3].events),
+      ratio(rows[c3], rows[c2]) * static_cast<double>(rows[c2].steps) / static_cast<double>(rows[c3].steps));
 }
 
 int main(int argc, char** argv) {

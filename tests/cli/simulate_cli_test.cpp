@@ -113,6 +113,27 @@ TEST(SimulateCli, ThreadsTwoGivesTheSameSummaryAndOtherCountsAreRejected) {
   }
 }
 
+TEST(SimulateCli, OneThreadLoopsRefuseTwoThreadsBeforeAnyFileIsWritten) {
+  const fs::path d = temp_dir("threads_order_n");
+  for (const std::vector<std::string>& ex :
+       {std::vector<std::string>{"--example", "motor-arm"}, std::vector<std::string>{"--example", "chain"},
+        std::vector<std::string>{"--example", "numerical", "--set", "control.design=fts", "--trigger", "ttm"}}) {
+    const fs::path out = d / ex[1];
+    auto a = ex;
+    a.insert(a.end(), {"--threads", "2", "--json", "--out", out.string()});
+    try {
+      run_cli(a);
+      ADD_FAILURE() << "accepted --threads 2 for " << ex[1];
+    } catch (const ftaudit::InvalidParameter& e) {
+      EXPECT_EQ(e.field(), "--threads");
+      EXPECT_EQ(e.value(), "2");
+      EXPECT_EQ(e.allowed().rfind("1 (", 0), 0u) << e.allowed();
+    }
+    EXPECT_FALSE(fs::exists(out)) << ex[1];
+  }
+  fs::remove_all(d);
+}
+
 TEST(SimulateCli, WritesTrajectoryEventsScenarioAndSummaryFiles) {
   const fs::path d = temp_dir("out");
   run_cli({"--example", "robot-arm", "--set", "sim.t_end=1", "--out", d.string()});
