@@ -118,6 +118,15 @@ Outcome run(ScriptedSolver& S, LoggingLoop& L, OutputSchedule sched) {
   return {ok, restarts};
 }
 
+/// The run finished after one restart of S, at t from the state y(t) = t.
+void expect_one_restart_at(const Outcome& r, const ScriptedSolver& S, double t) {
+  EXPECT_TRUE(r.ok);
+  EXPECT_EQ(r.restarts, 1);
+  ASSERT_EQ(S.restarts.size(), 1u);
+  EXPECT_EQ(S.restarts[0].t, t);
+  EXPECT_EQ(S.restarts[0].y, t);
+}
+
 TEST(EventDriver, AnswersTheInstantsOfAStepInTimeOrderBeforeItsRoot) {
   ScriptedSolver S(0.3, {0.4, 0.75});
   LoggingLoop L;
@@ -142,12 +151,7 @@ TEST(EventDriver, ARestartAtAnInstantDiscardsTheRestOfTheStepAndItsRoot) {
   ScriptedSolver S(0.3, {0.28});
   LoggingLoop L;
   L.restart_at = {0.25};
-  const Outcome r = run(S, L, OutputSchedule(0.125, 0.25, 0.5, false));
-  EXPECT_TRUE(r.ok);
-  EXPECT_EQ(r.restarts, 1);
-  ASSERT_EQ(S.restarts.size(), 1u);
-  EXPECT_EQ(S.restarts[0].t, 0.25);
-  EXPECT_EQ(S.restarts[0].y, 0.25);  // from the interpolant at the instant
+  expect_one_restart_at(run(S, L, OutputSchedule(0.125, 0.25, 0.5, false)), S, 0.25);  // the interpolant there
   const std::vector<std::string> want = {"q 0.125 o", "q 0.25 o", "q 0.375 o", "q 0.5 o l"};
   EXPECT_EQ(L.log, want);  // the root at 0.28 of the discarded step is not acted on
 }
@@ -156,12 +160,7 @@ TEST(EventDriver, ARestartAtARootRestartsFromTheRootState) {
   ScriptedSolver S(0.3, {0.2});
   LoggingLoop L;
   L.restart_at = {0.2};
-  const Outcome r = run(S, L, OutputSchedule(0.125, 0.25, 0.375, false));
-  EXPECT_TRUE(r.ok);
-  EXPECT_EQ(r.restarts, 1);
-  ASSERT_EQ(S.restarts.size(), 1u);
-  EXPECT_EQ(S.restarts[0].t, 0.2);
-  EXPECT_EQ(S.restarts[0].y, 0.2);
+  expect_one_restart_at(run(S, L, OutputSchedule(0.125, 0.25, 0.375, false)), S, 0.2);  // the root's state
   const std::vector<std::string> want = {"q 0.125 o", "r 0.2", "q 0.25 o", "q 0.375 o l"};
   EXPECT_EQ(L.log, want);
 }
