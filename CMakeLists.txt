@@ -23,7 +23,7 @@ option(FTAUDIT_WERROR "Treat warnings as errors" ON)
 option(FTAUDIT_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(FTAUDIT_TSAN "Build with ThreadSanitizer" OFF)
 option(FTAUDIT_BUILD_BENCH "Build the Google Benchmark programs in bench/" ON)
-option(FTAUDIT_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; the fuzz preset)" OFF)
+option(FTAUDIT_FUZZ "Build the libFuzzer targets of tests/fuzz (clang and FTAUDIT_SANITIZE; the asan preset)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
@@ -47,16 +47,23 @@ target_compile_options(ftaudit_warnings INTERFACE -Wall -Wextra -Wpedantic -Wsha
 if(FTAUDIT_WERROR)
   target_compile_options(ftaudit_warnings INTERFACE -Werror)
 endif()
-if(FTAUDIT_SANITIZE)
+# No fused multiply-add contraction: GCC's ISO mode (-std=c++20) does not contract a * b + c,
+# clang does by default (-ffp-contract=on, also when it folds constants), which changes the bits
+# of the closed loop and its pinned outputs (tests/answers/output_digests.py) in the asan preset.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  add_compile_options(-ffp-contract=off)
+endif()
+if(FTAUDIT_SANITIZE)  # the asan preset (clang-14; `make asan`, `make fuzz`)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
-if(FTAUDIT_FUZZ)  # the fuzz preset (scripts/fuzz.sh, docs/reliability.md): coverage for libFuzzer everywhere
-  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-    message(FATAL_ERROR "FTAUDIT_FUZZ needs clang (cmake --preset fuzz uses clang++-14)")
+# The libFuzzer targets of tests/fuzz (scripts/fuzz.sh, docs/reliability.md), built in the
+# sanitizer tree: libFuzzer's coverage (-fsanitize=fuzzer-no-link) on the three libraries and
+# the fuzz targets only (cmake/FtauditTargets.cmake, tests/fuzz), not on the tests.
+if(FTAUDIT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang" OR NOT FTAUDIT_SANITIZE)
+    message(FATAL_ERROR "FTAUDIT_FUZZ needs clang and FTAUDIT_SANITIZE (cmake --preset asan)")
   endif()
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
 endif()
 if(FTAUDIT_TSAN)  # the tsan preset (`make tsan`, the last stage of .ci/run)
   add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)

@@ -20,8 +20,10 @@ build: configure
 test: build
 	@ctest --preset $(PRESET) --output-junit junit.xml
 
-# Sanitizer build and its tests (the "slow" label is excluded).
+# Sanitizer build (clang-14, ASan + UBSan; build-asan/) and its tests (labels slow, report,
+# cluster, rlimit and certify-docs excluded); the same tree holds the libFuzzer targets of make fuzz.
 asan:
+	@bash scripts/deps.sh --fuzz
 	@$(MAKE) --no-print-directory test PRESET=asan BUILD=build-asan
 
 # ThreadSanitizer on the tests that run two threads (RunOptions::threads, SpscRing,
@@ -31,8 +33,9 @@ tsan: deps
 	@cmake --build --preset tsan
 	@ctest --preset tsan
 
-# libFuzzer targets of tests/fuzz (clang-14, ASan + UBSan; build-fuzz/), FUZZ_SECONDS each
-# (docs/reliability.md "Fuzzing"); non-zero exit on any finding. Not part of CI.
+# libFuzzer targets of tests/fuzz (clang-14, ASan + UBSan; the asan preset's tree build-asan/),
+# FUZZ_SECONDS each (docs/reliability.md "Fuzzing"); non-zero exit on any finding. CI runs it
+# after make asan with FUZZ_SECONDS=10 (.ci/run).
 FUZZ_SECONDS ?= 30
 fuzz:
 	@bash scripts/deps.sh --fuzz
@@ -46,4 +49,4 @@ bench: build
 	@bash scripts/bench.sh
 
 clean:
-	rm -rf build build-debug build-asan build-tsan build-fuzz report
+	rm -rf build build-debug build-asan build-tsan report

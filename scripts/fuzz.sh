@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
-# The fuzzed front door (docs/reliability.md "Fuzzing"): builds the fuzz preset
-# (clang-14, libFuzzer + ASan + UBSan; build-fuzz/) and runs each target of tests/fuzz for
+# The fuzzed front door (docs/reliability.md "Fuzzing"): builds the fuzz targets of the asan
+# preset (clang-14, libFuzzer + ASan + UBSan; build-asan/, build preset fuzz) and runs each target of tests/fuzz for
 # SECONDS (default 30) over a working copy of its seed corpus tests/fuzz/corpus/TARGET
-# (build-fuzz/fuzz-corpus/TARGET; the seeds in the tree are never modified).
+# (build-asan/fuzz-corpus/TARGET; the seeds in the tree are never modified).
 # Prints executions per second and corpus size per target and writes the same table to
-# build-fuzz/fuzz-stats.md; with FUZZ_UPDATE_DOC=1 it also replaces the generated block of
+# build-asan/fuzz-stats.md; with FUZZ_UPDATE_DOC=1 it also replaces the generated block of
 # docs/reliability.md. Exit status: non-zero on any finding (crash, sanitizer report, leak,
 # timeout, out-of-memory, an exception other than InvalidParameter, a failed check);
-# the reproducer is left in build-fuzz/fuzz-artifacts/TARGET/.
+# the reproducer is left in build-asan/fuzz-artifacts/TARGET/.
 # Usage: scripts/fuzz.sh [SECONDS] [TARGET...]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -17,9 +17,9 @@ TARGETS=("$@")
 if [ ${#TARGETS[@]} -eq 0 ]; then
   TARGETS=(scenario_toml set_value range bounds_inputs samples_csv box)
 fi
-BUILD=build-fuzz
+BUILD=build-asan
 
-cmake --preset fuzz >/dev/null
+cmake --preset asan >/dev/null
 cmake --build --preset fuzz -j 2
 
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}

@@ -5,7 +5,7 @@
 foreach(area sim lemmas bounds montecarlo report)
   include(${CMAKE_CURRENT_SOURCE_DIR}/${area}.cmake OPTIONAL)
 endforeach()
-# libFuzzer targets (FTAUDIT_FUZZ, the fuzz preset; scripts/fuzz.sh runs them).
+# libFuzzer targets (FTAUDIT_FUZZ, the asan preset; scripts/fuzz.sh runs them).
 if(FTAUDIT_FUZZ)
   add_subdirectory(fuzz)
 endif()

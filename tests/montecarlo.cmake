@@ -80,7 +80,7 @@ set_tests_properties(cluster_slurm_array_merge_equals_single_run PROPERTIES
 # GCC 12 at -O1 (the asan preset) reports -Wmaybe-uninitialized inside libstdc++'s std::regex
 # (std::function in the NFA's states): a false positive in the library, not in this test.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/sim_metrics_test.cpp
-  PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+  PROPERTIES COMPILE_OPTIONS $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 # The summary of 10^7 rows in bounded memory (values spill to disk), and its twin that keeps
 # them in memory and must run out under the same address-space limit.
 add_executable(summary_memory_check ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/summary_memory_check.cpp)
