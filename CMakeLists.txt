@@ -23,6 +23,7 @@ option(FTAUDIT_WERROR "Treat warnings as errors" ON)
 option(FTAUDIT_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(FTAUDIT_TSAN "Build with ThreadSanitizer" OFF)
 option(FTAUDIT_BUILD_BENCH "Build the Google Benchmark programs in bench/" ON)
+option(FTAUDIT_PCH "Precompiled headers for the libraries and the test executables (cmake/FtauditTargets.cmake; the asan preset)" OFF)
 option(FTAUDIT_FUZZ "Build the libFuzzer targets of tests/fuzz (clang and FTAUDIT_SANITIZE; the asan preset)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

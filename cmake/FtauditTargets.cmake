@@ -6,9 +6,18 @@
 #   "src/control/barrier.hpp", "lemmas/interval/interval.hpp".
 # ftaudit_gtest(NAME SOURCES... LIBS... [ENV k=v...] [LABELS l...]): a GoogleTest
 #   executable registered in CTest test by test.
+# Precompiled headers (FTAUDIT_PCH, on in the asan preset only): the standard and third-party
+#   headers that most translation units parse (nlohmann/json; gtest and rapidcheck in the tests)
+#   are parsed once per library and per test executable of two or more sources, not once per
+#   file. Under clang (asan) this saves about 15 % of the build's CPU time; under GCC (release,
+#   tsan) its 100-130 MB precompiled headers cost as much to load as they save.
 # ftaudit_cli_test(NAME EXIT rc ARGS a... [STDOUT s...] [STDERR e...] [TIMEOUT s]): a CTest
 #   test that runs `ftaudit ARGS` through tests/lemmas/bounds/cli_check.cmake and fails unless
 #   it exits with rc, its stdout holds every s and its stderr every e.
+set(FTAUDIT_PCH_HEADERS <algorithm> <array> <cmath> <cstddef> <cstdint> <filesystem> <fstream>
+  <functional> <iostream> <limits> <map> <memory> <optional> <set> <sstream> <stdexcept> <string>
+  <utility> <vector> <nlohmann/json.hpp>)
+
 function(ftaudit_library name dir)
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${dir}/*.cpp)
   list(FILTER srcs EXCLUDE REGEX "/app/")
@@ -23,6 +32,9 @@ function(ftaudit_library name dir)
   if(srcs)
     target_link_libraries(${name} PUBLIC ${ARGN})
     target_link_libraries(${name} PRIVATE ftaudit_warnings)
+    if(FTAUDIT_PCH)
+      target_precompile_headers(${name} PRIVATE ${FTAUDIT_PCH_HEADERS})
+    endif()
     if(FTAUDIT_FUZZ)  # libFuzzer's coverage of the code the fuzz targets reach (tests/fuzz)
       target_compile_options(${name} PRIVATE -fsanitize=fuzzer-no-link)
     endif()
@@ -35,6 +47,14 @@ function(ftaudit_gtest name)
   cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;ENV;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main ftaudit_warnings)
+  list(LENGTH T_SOURCES n_sources)
+  if(FTAUDIT_PCH AND n_sources GREATER 1)
+    set(pch ${FTAUDIT_PCH_HEADERS} <gtest/gtest.h>)
+    if(rapidcheck IN_LIST T_LIBS)
+      list(APPEND pch <rapidcheck.h>)
+    endif()
+    target_precompile_headers(${name} PRIVATE ${pch})
+  endif()
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 300)
   endif()
