@@ -1,0 +1,176 @@
+#!/usr/bin/env python3
+"""Record one run of the benchmarks behind docs/performance.md's figures (builds nothing).
+
+Runs the same-run summaries of BUILD/bench/bench_simulate, bench_sweep and bench_order_n (their
+Google Benchmark cases filtered out, except the two sweeps that bench_sweep's summary needs) and
+writes a record: the commit (and whether the tree was dirty), the date, the machine (CPUs, CPU
+model, load average at the start), the compiler and build type of BUILD/CMakeCache.txt, each
+exact command line, each program's raw stdout and stderr, and the figures parsed from the
+stdout. scripts/docs_tables.py (block bench-figures) renders the doc's table from the record
+alone, re-parsing the raw stdout with figures() below.
+
+  bench_record.py [--build build] [--out bench/results/current.json]
+
+Run it under `nice -n 5` on a shared machine; it takes about a minute.
+"""
+import argparse
+import datetime
+import glob
+import hashlib
+import json
+import os
+import platform
+import re
+import subprocess
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+RECORD = os.path.join("bench", "results", "current.json")
+# program, arguments: the summaries only (bench_sweep's summary is printed from its two sweeps)
+PROGRAMS = [("bench_simulate", ["--benchmark_filter=^$"]),
+            ("bench_sweep", ["--benchmark_filter=^BM_SweepSampled(Reference)?/"]),
+            ("bench_order_n", ["--benchmark_filter=^$"])]
+NUM = r"([-+]?(?:\d+\.?\d*(?:[eE][-+]?\d+)?|nan|inf))"
+
+
+def _fig(name, value, unit, ratio=None, ratio_of=None, **extra):
+    f = {"name": name, "value": float(value), "unit": unit}
+    if ratio is not None:
+        f["ratio"] = float(ratio)
+        f["ratio_of"] = ratio_of
+    f.update(extra)
+    return f
+
+
+def _search(pat, out, what):
+    m = re.search(pat, out)
+    if not m:
+        raise ValueError(f"bench_record: no {what} in the output")
+    return m
+
+
+def figures(program, out):
+    """The figures of one program's same-run summary (stdout), as a list of dicts."""
+    if program == "bench_simulate":
+        head = _search(r"numerical, rtol (\S+), medians over (\d+) interleaved rounds", out, "summary header")
+        naive = _search(r"naive BDF \+ full re-init " + NUM, out, "naive loop")
+        one = _search(r"\| dopri5 \+ radau5 " + NUM + r" \(x" + NUM + r"\) \| \+ libmvec", out, "dopri5 + radau5")
+        two = _search(r"two threads .*?: dopri5 \+ radau5 " + NUM + r" \(x" + NUM + r"\)", out, "two threads")
+        smp = _search(r"sweep settings " + NUM + r" \(x" + NUM + r"\)", out, "sampled, sweep settings")
+        nhead = _search(r"order n, gentle start .*?medians over (\d+) interleaved rounds", out, "order-n header")
+        figs = [_fig("simulate_rounds", head.group(2), "rounds", rtol=head.group(1)),
+                _fig("naive_ms", naive.group(1), "ms", 1.0, "naive / naive"),
+                _fig("continuous_dopri5_radau5_ms", one.group(1), "ms", one.group(2), "naive / row"),
+                _fig("continuous_dopri5_radau5_2threads_ms", two.group(1), "ms", two.group(2), "naive / row"),
+                _fig("sampled_sweep_settings_ms", smp.group(1), "ms", smp.group(2), "naive / row"),
+                _fig("order_n_rounds", nhead.group(1), "rounds")]
+        for n in (2, 3):
+            m = _search(rf"chain n = {n}, continuous +{NUM} ms +reached t = {NUM} +s \((\w+), (\d+) events\)", out,
+                        f"chain n = {n}, continuous")
+            figs.append(_fig(f"order_n_continuous_chain{n}_ms", m.group(1), "ms", horizon_s=float(m.group(2)),
+                             status=m.group(3), events=int(m.group(4))))
+        r = _search(r"chain n = 3 / n = 2, continuous: whole runs x" + NUM + r" .*?same horizon x" + NUM +
+                    r";.*?per event x" + NUM, out, "order-n ratios")
+        figs += [_fig("order_n_continuous_3_over_2_whole", r.group(1), "ratio"),
+                 _fig("order_n_continuous_3_over_2_same_horizon", r.group(2), "ratio"),
+                 _fig("order_n_continuous_3_over_2_per_event", r.group(3), "ratio")]
+        return figs
+    if program == "bench_sweep":
+        m = _search(NUM + r" samples/s with the sweep defaults.*?, " + NUM + r" with the reference solver, ratio " + NUM,
+                    out, "sweep summary")
+        return [_fig("sweep_defaults_samples_per_s", m.group(1), "samples/s", m.group(3), "defaults / reference"),
+                _fig("sweep_reference_samples_per_s", m.group(2), "samples/s")]
+    if program == "bench_order_n":
+        head = _search(r"order-n laws, median over (\d+) interleaved rounds", out, "laws header")
+        figs = [_fig("laws_rounds", head.group(1), "rounds")]
+        for n, us, q in re.findall(r" n=(\d+) " + NUM + r" \(x" + NUM + r"\)", out):
+            figs.append(_fig(f"laws_n{n}_us", us, "us", q, "row / n = 2"))
+        m = _search(r"order-n loop \(chain, n = 2\) " + NUM + r" ms \| n = 2 loop " + NUM + r" ms \| ratio " + NUM, out,
+                    "order-n loop")
+        figs += [_fig("order_n_loop_chain2_sampled_ms", m.group(1), "ms", m.group(3), "order-n loop / n = 2 loop"),
+                 _fig("n2_loop_sampled_ms", m.group(2), "ms")]
+        return figs
+    raise ValueError(f"bench_record: unknown program {program}")
+
+
+def git(*args):
+    return subprocess.run(["git", "-C", ROOT, *args], check=True, capture_output=True, text=True).stdout.strip()
+
+
+def cmake_cache(build):
+    got = {}
+    try:
+        with open(os.path.join(build, "CMakeCache.txt")) as f:
+            for line in f:
+                m = re.match(r"(CMAKE_BUILD_TYPE|CMAKE_CXX_COMPILER|CMAKE_CXX_FLAGS|CMAKE_CXX_FLAGS_RELEASE)(?::\w+)?=(.*)",
+                             line.strip())
+                if m:
+                    got[m.group(1)] = m.group(2)
+    except OSError:
+        return None
+    for path in glob.glob(os.path.join(build, "CMakeFiles", "*", "CMakeCXXCompiler.cmake")):
+        with open(path) as f:
+            for line in f:
+                m = re.match(r'set\((CMAKE_CXX_COMPILER_ID|CMAKE_CXX_COMPILER_VERSION) "(.*)"\)', line.strip())
+                if m:
+                    got[m.group(1)] = m.group(2)
+    return got
+
+
+def machine():
+    model = None
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    model = line.split(":", 1)[1].strip()
+                    break
+    except OSError:
+        pass
+    return {"nproc": len(os.sched_getaffinity(0)), "cpu_count": os.cpu_count(), "cpu_model": model,
+            "loadavg_at_start": list(os.getloadavg()), "kernel": platform.release(), "niceness": os.nice(0)}
+
+
+def sha256(path):
+    with open(path, "rb") as f:
+        return hashlib.sha256(f.read()).hexdigest()
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--build", default="build", help="the build directory (default build)")
+    ap.add_argument("--out", default=RECORD, help=f"the record file (default {RECORD})")
+    a = ap.parse_args()
+    build = os.path.relpath(os.path.abspath(a.build), ROOT)
+    rec = {"record": "bench_record.py", "command": ["scripts/bench_record.py", *sys.argv[1:]],
+           "commit": git("rev-parse", "HEAD"), "dirty": bool(git("status", "--porcelain", "--untracked-files=no")),
+           "date": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ"),
+           "machine": machine(), "build": {"dir": build, "cmake_cache": cmake_cache(os.path.join(ROOT, build))},
+           "python": platform.python_version(), "runs": []}
+    for program, args in PROGRAMS:
+        exe = os.path.join(build, "bench", program)
+        if not os.access(os.path.join(ROOT, exe), os.X_OK):
+            print(f"bench_record: error: {exe} is not built (cmake --build {build} --target {program})", file=sys.stderr)
+            return 2
+        print(f"bench_record: {exe} {' '.join(args)}", file=sys.stderr, flush=True)
+        t0 = datetime.datetime.now(datetime.timezone.utc)
+        res = subprocess.run([exe, *args], cwd=ROOT, capture_output=True, text=True)
+        wall = (datetime.datetime.now(datetime.timezone.utc) - t0).total_seconds()
+        if res.returncode != 0:
+            print(f"bench_record: error: {exe} exited {res.returncode}: {res.stderr[-2000:]}", file=sys.stderr)
+            return 1
+        rec["runs"].append({"program": program, "command": [exe, *args], "sha256": sha256(os.path.join(ROOT, exe)),
+                            "wall_s": round(wall, 1), "stdout": res.stdout, "stderr": res.stderr,
+                            "figures": figures(program, res.stdout)})
+    out = os.path.join(ROOT, a.out) if not os.path.isabs(a.out) else a.out
+    os.makedirs(os.path.dirname(out), exist_ok=True)
+    with open(out, "w", encoding="utf-8") as f:
+        json.dump(rec, f, indent=1, ensure_ascii=False)
+        f.write("\n")
+    print(f"bench_record: wrote {os.path.relpath(out, ROOT)} (commit {rec['commit'][:7]}"
+          f"{', dirty' if rec['dirty'] else ''})", file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
