@@ -124,8 +124,8 @@ TEST(EventDriver, AnswersTheInstantsOfAStepInTimeOrderBeforeItsRoot) {
   const Outcome r = run(S, L, OutputSchedule(0.125, 0.25, 1.0, false));
   EXPECT_TRUE(r.ok);
   EXPECT_EQ(r.restarts, 0);
-  const std::vector<std::string> want = {"q 0.125 o", "q 0.25 o",  "q 0.375 o", "r 0.4",     "q 0.5 o",
-                                         "q 0.625 o", "q 0.75 o",  "r 0.75",    "q 0.875 o", "q 1 o l"};
+  const std::vector<std::string> want = {"q 0.125 o", "q 0.25 o", "q 0.375 o", "r 0.4",     "q 0.5 o",
+                                         "q 0.625 o", "q 0.75 o", "r 0.75",    "q 0.875 o", "q 1 o l"};
   EXPECT_EQ(L.log, want);
   EXPECT_TRUE(L.failures.empty());
 }
