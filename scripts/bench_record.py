@@ -11,7 +11,7 @@ alone, re-parsing the raw stdout with figures() below.
 
   bench_record.py [--build build] [--out bench/results/current.json]
 
-Run it under `nice -n 5` on a shared machine; it takes about a minute.
+Run it under `nice -n 5` on a shared machine.
 """
 import argparse
 import datetime
@@ -76,8 +76,8 @@ def figures(program, out):
                  _fig("order_n_continuous_3_over_2_per_event", r.group(3), "ratio")]
         return figs
     if program == "bench_sweep":
-        m = _search(NUM + r" samples/s with the sweep defaults.*?, " + NUM + r" with the reference solver, ratio " + NUM,
-                    out, "sweep summary")
+        m = _search(NUM + r" samples/s with the sweep defaults.*?, " + NUM + r" with the reference solver, ratio "
+                    + NUM, out, "sweep summary")
         return [_fig("sweep_defaults_samples_per_s", m.group(1), "samples/s", m.group(3), "defaults / reference"),
                 _fig("sweep_reference_samples_per_s", m.group(2), "samples/s")]
     if program == "bench_order_n":
@@ -102,7 +102,7 @@ def cmake_cache(build):
     try:
         with open(os.path.join(build, "CMakeCache.txt")) as f:
             for line in f:
-                m = re.match(r"(CMAKE_BUILD_TYPE|CMAKE_CXX_COMPILER|CMAKE_CXX_FLAGS|CMAKE_CXX_FLAGS_RELEASE)(?::\w+)?=(.*)",
+                m = re.match(r"(CMAKE_BUILD_TYPE|CMAKE_CXX_COMPILER|CMAKE_CXX_FLAGS(?:_RELEASE)?)(?::\w+)?=(.*)",
                              line.strip())
                 if m:
                     got[m.group(1)] = m.group(2)
@@ -150,7 +150,8 @@ def main():
     for program, args in PROGRAMS:
         exe = os.path.join(build, "bench", program)
         if not os.access(os.path.join(ROOT, exe), os.X_OK):
-            print(f"bench_record: error: {exe} is not built (cmake --build {build} --target {program})", file=sys.stderr)
+            print(f"bench_record: error: {exe} is not built (cmake --build {build} --target {program})",
+                  file=sys.stderr)
             return 2
         print(f"bench_record: {exe} {' '.join(args)}", file=sys.stderr, flush=True)
         t0 = datetime.datetime.now(datetime.timezone.utc)

@@ -3,8 +3,9 @@
 
 Each generated block sits between `<!-- docs_tables.py: NAME begin -->` and
 `<!-- docs_tables.py: NAME end -->` in a doc; this script computes it from `ftaudit simulate`
-runs (and from the recorded spread tests/answers/event_spread.json) and either writes it or
-checks that the doc holds exactly what the build gives.
+runs (and from the recorded spread tests/answers/event_spread.json, and, for the benchmark
+figures, from the committed record bench/results/current.json) and either writes it or checks
+that the doc holds exactly what the build gives.
 
   docs_tables.py --ftaudit build/ftaudit --write    refresh every block
   docs_tables.py --ftaudit build/ftaudit --check    exit 1 when a block differs (CTest)
@@ -35,6 +36,9 @@ Blocks:
   bounds-n-table           docs/bounds.md: Theorem 2 for n = 2..16, r = 1, 2 (`ftaudit bounds
                            --n-table`), between `<!-- bounds n-table begin -->` and `... end -->`;
                            --perturb moves k22 by 1e-7.
+  bench-figures            docs/performance.md: the benchmark figures, rendered from the committed record
+                           bench/results/current.json alone (scripts/bench_record.py writes it; no
+                           benchmark runs); --perturb moves the naive loop's median by 10 %.
   certify-results          docs/certify.md: `ftaudit certify --t-end 20` at the defaults for the
                            numerical example and the robot arm, aetm and fixed thresholds (about a
                            minute each); --perturb certifies at cheaper settings. Slow: checked by
@@ -443,6 +447,88 @@ def sign_patterns(ftaudit, perturb):
     return "\n".join(lines)
 
 
+BENCH_RECORD = os.path.join(ROOT, "bench", "results", "current.json")
+
+
+def bench_figures(ftaudit, perturb):
+    """docs/performance.md's figures, from the committed record bench/results/current.json alone
+    (scripts/bench_record.py; no benchmark runs here: timings do not repeat). The figures are
+    re-parsed from the record's raw stdout and must equal the record's own; --perturb moves the
+    naive loop's median by 10 %."""
+    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+    import bench_record
+
+    with open(BENCH_RECORD, encoding="utf-8") as f:
+        rec = json.load(f)
+    figs = {}
+    for r in rec["runs"]:
+        parsed = bench_record.figures(r["program"], r["stdout"])
+        if parsed != r["figures"]:
+            raise SystemExit(f"docs_tables: {os.path.relpath(BENCH_RECORD, ROOT)}: the figures of {r['program']} "
+                             "differ from its recorded stdout")
+        figs.update({x["name"]: x for x in parsed})
+    if perturb:
+        figs["naive_ms"] = dict(figs["naive_ms"], value=figs["naive_ms"]["value"] * 1.1)
+
+    def sig3(x):  # three significant digits, no exponent
+        return f"{x:.0f}" if abs(x) >= 100 else fmt(x, 3)
+
+    def v(name):
+        return sig3(figs[name]["value"])
+
+    def q(name, decimals=1):  # as the bench prints it
+        return f"{figs[name]['ratio']:.{decimals}f}×"
+
+    def x(name, decimals=1):
+        return f"{figs[name]['value']:.{decimals}f}×"
+
+    def rate(x):
+        return f"{x:,.0f}".replace(",", " ")
+
+    def status(n):
+        f = figs[f"order_n_continuous_chain{n}_ms"]
+        why = "" if f["status"] == "ok" else f["status"].replace("_", " ").replace("zeno", "Zeno") + ", "
+        return f"{sig3(f['value'])} ms to {fmt(f['horizon_s'], 3)} s ({why}{f['events']} events)"
+
+    m = rec["machine"]
+    cache = (rec.get("build") or {}).get("cmake_cache") or {}
+    compiler = " ".join(x for x in (cache.get("CMAKE_CXX_COMPILER_ID"), cache.get("CMAKE_CXX_COMPILER_VERSION")) if x)
+    sweep = figs["sweep_defaults_samples_per_s"]
+    commit = rec["commit"][:7] + (" (dirty tree)" if rec["dirty"] else "")
+    lines = [
+        f"| run — commit {commit}, {rec['date'][:10]}, {m['nproc']} × {m['cpu_model']}, load "
+        f"{m['loadavg_at_start'][0]:.2f} at the start | median | ratio to the naive loop / reference |",
+        "|---|---|---|",
+        f"| naive loop (`bench_simulate`) | {v('naive_ms')} ms | 1 |",
+        f"| continuous, `dopri5` + `radau5`, one thread | {v('continuous_dopri5_radau5_ms')} ms | "
+        f"{q('continuous_dopri5_radau5_ms')} |",
+        f"| continuous, `dopri5` + `radau5`, two threads | {v('continuous_dopri5_radau5_2threads_ms')} ms | "
+        f"{q('continuous_dopri5_radau5_2threads_ms')} |",
+        f"| sampled, the sweep's settings | {v('sampled_sweep_settings_ms')} ms | {q('sampled_sweep_settings_ms')} |",
+        f"| sweep defaults, 2 threads (`bench_sweep`) | {rate(sweep['value'])} samples/s | "
+        f"{q('sweep_defaults_samples_per_s')} the reference solver "
+        f"({rate(figs['sweep_reference_samples_per_s']['value'])} samples/s) |",
+        f"| order-n laws, one evaluation (`bench_order_n`) | n = 2: {v('laws_n2_us')} µs, n = 3: {v('laws_n3_us')} µs, "
+        f"n = 6: {v('laws_n6_us')} µs | {q('laws_n3_us')} (n = 3), {q('laws_n6_us')} (n = 6) the cost at n = 2 |",
+        f"| order-n loop, chain of order 2, sampled 20 s | {v('order_n_loop_chain2_sampled_ms')} ms | "
+        f"{q('order_n_loop_chain2_sampled_ms', 2)} the n = 2 loop on the same system (CVODE, "
+        f"{v('n2_loop_sampled_ms')} ms) |",
+        f"| order-n loop, continuous, gentle start (`bench_simulate`) | chain n = 2: {status(2)}; n = 3: {status(3)} | "
+        f"n = 3 / n = 2: {x('order_n_continuous_3_over_2_whole')} whole runs, "
+        f"{x('order_n_continuous_3_over_2_same_horizon', 0)} the same horizon, "
+        f"{x('order_n_continuous_3_over_2_per_event')} per event |",
+        "",
+        f"Numerical example, rtol {figs['simulate_rounds']['rtol']}. Each time is the median over interleaved rounds "
+        "in one process",
+        f"({v('simulate_rounds')} for `bench_simulate`'s single runs, {v('order_n_rounds')} for its order-n runs, "
+        f"{v('laws_rounds')} for `bench_order_n`), each",
+        "ratio the median of the rounds' ratios; the sweep row is one sweep with each solver. Built",
+        (f"by {compiler}, " if compiler else "") + f"{cache.get('CMAKE_BUILD_TYPE') or 'build type unknown'}; "
+        "the commands, raw outputs and machine are in `bench/results/current.json`.",
+    ]
+    return "\n".join(lines)
+
+
 CERTIFY_CASES = [("numerical", "aetm"), ("numerical", "fixed"), ("robot-arm", "aetm"), ("robot-arm", "fixed")]
 
 
@@ -492,7 +578,8 @@ BLOCKS = {"reconstruction-results": ("docs/reconstruction.md", reconstruction_re
           "order-n-tolerance": ("docs/reconstruction.md", order_n_tolerance),
           "order-n-continuous": ("docs/reconstruction.md", order_n_continuous),
           "bounds-n-table": ("docs/bounds.md", bounds_n_table),
-          "certify-results": ("docs/certify.md", certify_results)}
+          "certify-results": ("docs/certify.md", certify_results),
+          "bench-figures": ("docs/performance.md", bench_figures)}
 SLOW_BLOCKS = {"certify-results"}  # run only when named by --block, or with --all
 MARKERS = {"bounds-n-table": ("<!-- bounds n-table begin -->", "<!-- bounds n-table end -->")}
 
@@ -535,8 +622,9 @@ def main():
                 f.write(text[:i] + want + text[j:])
             print(f"docs_tables: wrote {name} in {doc}")
         elif text[i:j] != want:
-            print(f"docs_tables: {doc}: block {name} differs from the build's numbers "
-                  f"(scripts/docs_tables.py --write)")
+            source = "the record's numbers (bench/results/current.json)" if name == "bench-figures" else \
+                "the build's numbers"
+            print(f"docs_tables: {doc}: block {name} differs from {source} (scripts/docs_tables.py --write)")
             for k, (x, y) in enumerate(zip(text[i:j].splitlines(), want.splitlines())):
                 if x != y:
                     print(f"  line {k}: doc   {x}\n  line {k}: build {y}")

@@ -80,6 +80,19 @@ set_tests_properties(docs_tables_check_rejects_a_moved_run PROPERTIES WILL_FAIL 
 # `slow`) does not repeat them with an instrumented ftaudit; the release suite checks the numbers.
 set_tests_properties(docs_tables_hold_the_numbers_the_build_gives docs_tables_check_rejects_a_moved_run
                      PROPERTIES LABELS slow TIMEOUT 600)
+# docs/performance.md's benchmark figures are the committed record's (bench/results/current.json,
+# scripts/bench_record.py): rendered from it alone, no benchmark runs, so fast and outside `slow`;
+# the twin moves the naive loop's median by 10 % and must be named as differing.
+add_test(NAME docs_tables_bench_figures_hold_the_recorded_run
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/docs_tables.py --ftaudit $<TARGET_FILE:ftaudit> --check
+                 --block bench-figures)
+add_test(NAME docs_tables_bench_figures_check_rejects_a_moved_figure
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/docs_tables.py --ftaudit $<TARGET_FILE:ftaudit> --check
+                 --block bench-figures --perturb)
+set_tests_properties(docs_tables_bench_figures_check_rejects_a_moved_figure PROPERTIES
+                     PASS_REGULAR_EXPRESSION "block bench-figures differs")
+set_tests_properties(docs_tables_bench_figures_hold_the_recorded_run docs_tables_bench_figures_check_rejects_a_moved_figure
+                     PROPERTIES TIMEOUT 60)
 # The certified loop's 20-s results (docs/certify.md): four certifications, two at a time (the
 # arm's fixed-threshold one certifies all 20 s: several minutes of CPU, over 20 min of wall time
 # on a loaded 2-core VM), so their own test (the default check above skips the block); the twin
