@@ -65,15 +65,18 @@ def figures(program, out):
                 _fig("sampled_sweep_settings_ms", smp.group(1), "ms", smp.group(2), "naive / row"),
                 _fig("order_n_rounds", nhead.group(1), "rounds")]
         for n in (2, 3):
-            m = _search(rf"chain n = {n}, continuous +{NUM} ms +reached t = {NUM} +s \((\w+), (\d+) events\)", out,
-                        f"chain n = {n}, continuous")
+            m = _search(rf"chain n = {n}, continuous +{NUM} ms +reached t = {NUM} +s \((\w+), (\d+) events"
+                        rf"(?:, (\d+) solver steps)?\)", out, f"chain n = {n}, continuous")
+            extra = {"steps": int(m.group(5))} if m.group(5) else {}
             figs.append(_fig(f"order_n_continuous_chain{n}_ms", m.group(1), "ms", horizon_s=float(m.group(2)),
-                             status=m.group(3), events=int(m.group(4))))
+                             status=m.group(3), events=int(m.group(4)), **extra))
         r = _search(r"chain n = 3 / n = 2, continuous: whole runs x" + NUM + r" .*?same horizon x" + NUM +
-                    r";.*?per event x" + NUM, out, "order-n ratios")
+                    r";.*?per event x" + NUM + r"(?:; per solver step x" + NUM + r")?", out, "order-n ratios")
         figs += [_fig("order_n_continuous_3_over_2_whole", r.group(1), "ratio"),
                  _fig("order_n_continuous_3_over_2_same_horizon", r.group(2), "ratio"),
                  _fig("order_n_continuous_3_over_2_per_event", r.group(3), "ratio")]
+        if r.group(4):
+            figs.append(_fig("order_n_continuous_3_over_2_per_step", r.group(4), "ratio"))
         return figs
     if program == "bench_sweep":
         m = _search(NUM + r" samples/s with the sweep defaults.*?, " + NUM + r" with the reference solver, ratio "

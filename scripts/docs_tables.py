@@ -516,7 +516,9 @@ def bench_figures(ftaudit, perturb):
         f"| order-n loop, continuous, gentle start (`bench_simulate`) | chain n = 2: {status(2)}; n = 3: {status(3)} | "
         f"n = 3 / n = 2: {x('order_n_continuous_3_over_2_whole')} whole runs, "
         f"{x('order_n_continuous_3_over_2_same_horizon', 0)} the same horizon, "
-        f"{x('order_n_continuous_3_over_2_per_event')} per event |",
+        f"{x('order_n_continuous_3_over_2_per_event')} per event"
+        + (f", {x('order_n_continuous_3_over_2_per_step')} per solver step" if "order_n_continuous_3_over_2_per_step"
+           in figs else "") + " |",
         "",
         f"Numerical example, rtol {figs['simulate_rounds']['rtol']}. Each time is the median over interleaved rounds "
         "in one process",
