@@ -34,11 +34,8 @@ class AdaptiveLoop final : public DrivenLoop {
 };
 
 void AdaptiveLoop::solver_failed(int flag, const char* what, double t, const double* y) {
-  const std::string name = solver_->code_name(flag);
-  const std::string& m = solver_->message();
-  loop_.failure().fail(RunStatus::solver_failure,
-                       std::string(what) + " returned " + name + (m.empty() ? "" : " (" + m + ")"), t,
-                       sys_.failure_state(t, y).data(), sys_.full_n(), flag, name);
+  loop_.failure().fail(RunStatus::solver_failure, failure_text(*solver_, flag, what), t,
+                       sys_.failure_state(t, y).data(), sys_.full_n(), flag, solver_->code_name(flag));
 }
 
 bool AdaptiveLoop::run(PlantSolverSettings ps, SUNContext ctx, DriverStats& stats) {

@@ -132,9 +132,7 @@ class ContinuousBaseline final : public DrivenLoop {
 };
 
 void ContinuousBaseline::solver_failed(int flag, const char* what, double t, const double* y) {
-  const std::string& m = solver_->message();
-  fail(RunStatus::solver_failure,
-       std::string(what) + " returned " + solver_->code_name(flag) + (m.empty() ? "" : " (" + m + ")"), t, y);
+  fail(RunStatus::solver_failure, failure_text(*solver_, flag, what), t, y);
   out_.run.summary.cvode_code = flag;
   out_.run.summary.cvode_code_name = solver_->code_name(flag);
 }

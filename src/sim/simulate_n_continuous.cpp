@@ -35,12 +35,10 @@ PlantSolverKind solver_of(const Scenario& s) {
 
 bool LoopN::solver_ok(int flag, const char* what, double t, const double* y, const PlantSolver& ps) {
   if (cvode_ok(flag)) return true;
-  const std::string& m = ps.message();
   if (!failed_) {
     char buf[64];
     std::snprintf(buf, sizeof buf, " at t = %.17g", t);
-    fail(RunStatus::solver_failure,
-         std::string(what) + " returned " + ps.code_name(flag) + buf + (m.empty() ? "" : " (" + m + ")"), t, y);
+    fail(RunStatus::solver_failure, failure_text(ps, flag, what, buf), t, y);
   }
   return false;
 }

@@ -21,6 +21,11 @@ std::string to_string(PlantSolverKind k) {
   return "?";
 }
 
+std::string failure_text(const PlantSolver& S, int flag, const std::string& what, const std::string& where) {
+  const std::string& m = S.message();
+  return what + " returned " + S.code_name(flag) + where + (m.empty() ? "" : " (" + m + ")");
+}
+
 std::string step_budget_message(long max_steps) {
   return "more than max_steps = " + std::to_string(max_steps) + " steps in total";
 }

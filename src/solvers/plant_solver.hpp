@@ -81,6 +81,8 @@ class PlantSolver {
 
 /// The message of every plant solver that has used up sim.max_steps.
 std::string step_budget_message(long max_steps);
+/// How a failed call of S reads in a run's failure: "WHAT returned CODE_NAME[WHERE][ (S's message)]".
+std::string failure_text(const PlantSolver& S, int flag, const std::string& what, const std::string& where = "");
 
 std::unique_ptr<PlantSolver> make_plant_solver(const PlantSolverSettings& s, OdeSystem& sys, SUNContext ctx);
 
