@@ -52,54 +52,40 @@ struct OrderNPlant {
     return pl;
   }
 
-  /// f_i(x_1..x_i), i = 1..n (x[0] = x_1).
-  template <class T>
-  T f(int i, const T* x) const {
-    const double s = i == 1 ? sf1 : sf;
-    switch (example) {
-      case Example::robot_arm:
-        if (i == 1) return T(0.0);
-        return formulas::f2_arm<T>(s, p.mgl, p.B, p.J, sincos_of(x[0]).first, x[1]);
-      case Example::motor_arm:
-        if (i == 1) return T(0.0);
-        if (i == 2) return formulas::f2_arm<T>(s, p.motor.N, p.motor.B, p.motor.M, sincos_of(x[0]).first, x[1]);
-        return T(-s) * (T(p.motor.R) * x[2] + T(p.motor.KB) * x[1]) / T(p.motor.L);
-      case Example::numerical:
-      case Example::chain: {
-        const auto [sn, cs] = sincos_of(x[i - 1]);
-        if (i == 1) return T(s) * formulas::f1_numerical<T>(sn, cs);
-        return T(s) * formulas::fi_numerical<T>(sn, cs);
-      }
-    }
-    return T(0.0);
-  }
-  /// g_i(x_1..x_i), i = 1..n.
-  template <class T>
-  T g(int i, const T* x) const {
-    const double s = i == 1 ? sg1 : sg;
-    switch (example) {
-      case Example::robot_arm:
-        return i == 1 ? T(s) : formulas::g2_arm<T>(s, p.J);
-      case Example::motor_arm:
-        if (i == 1) return T(s);
-        return formulas::g2_arm<T>(s, i == 2 ? p.motor.M : p.motor.L);
-      case Example::numerical:
-      case Example::chain: {
-        const auto [sn, cs] = sincos_of(x[i - 1]);
-        if (i == 1) return T(s) * formulas::g1_numerical<T>(sn, cs);
-        return T(s) * formulas::gi_numerical<T>(sn, cs);
-      }
-    }
-    return T(1.0);
-  }
-  /// (f_i, g_i) at x: the numbers of f(i, x) and g(i, x), from one sin_cos of the coordinate
+  /// (f_i(x_1..x_i), g_i(x_1..x_i)), i = 1..n (x[0] = x_1), from one sin_cos of the coordinate
   /// they read.
   template <class T>
   std::pair<T, T> fg(int i, const T* x) const {
-    if (example != Example::numerical && example != Example::chain) return {f(i, x), g(i, x)};
-    const auto [sn, cs] = sincos_of(x[i - 1]);
-    if (i == 1) return {T(sf1) * formulas::f1_numerical<T>(sn, cs), T(sg1) * formulas::g1_numerical<T>(sn, cs)};
-    return {T(sf) * formulas::fi_numerical<T>(sn, cs), T(sg) * formulas::gi_numerical<T>(sn, cs)};
+    const double s = i == 1 ? sf1 : sf, sgi = i == 1 ? sg1 : sg;
+    switch (example) {
+      case Example::robot_arm:
+        if (i == 1) return {T(0.0), T(sgi)};
+        return {formulas::f2_arm<T>(s, p.mgl, p.B, p.J, sincos_of(x[0]).first, x[1]), formulas::g2_arm<T>(sgi, p.J)};
+      case Example::motor_arm:
+        if (i == 1) return {T(0.0), T(sgi)};
+        if (i == 2)
+          return {formulas::f2_arm<T>(s, p.motor.N, p.motor.B, p.motor.M, sincos_of(x[0]).first, x[1]),
+                  formulas::g2_arm<T>(sgi, p.motor.M)};
+        return {T(-s) * (T(p.motor.R) * x[2] + T(p.motor.KB) * x[1]) / T(p.motor.L),
+                formulas::g2_arm<T>(sgi, p.motor.L)};
+      case Example::numerical:
+      case Example::chain: {
+        const auto [sn, cs] = sincos_of(x[i - 1]);
+        if (i == 1) return {T(s) * formulas::f1_numerical<T>(sn, cs), T(sgi) * formulas::g1_numerical<T>(sn, cs)};
+        return {T(s) * formulas::fi_numerical<T>(sn, cs), T(sgi) * formulas::gi_numerical<T>(sn, cs)};
+      }
+    }
+    return {T(0.0), T(1.0)};
+  }
+  /// f_i alone (fg's first).
+  template <class T>
+  T f(int i, const T* x) const {
+    return fg(i, x).first;
+  }
+  /// g_i alone (fg's second).
+  template <class T>
+  T g(int i, const T* x) const {
+    return fg(i, x).second;
   }
   /// The disturbance entering x_n' and its time derivative.
   double d(double t) const { return scale_d() * (dist.a1 * std::sin(dist.w1 * t) + dist.a2 * std::cos(dist.w2 * t)); }
