@@ -250,6 +250,23 @@ void order_n_summary() {
     cut.steps = S.steps;
   }
   rows.push_back(cut);
+  // The same continuous runs under the opt-in regularisation (control.sig_eps, a departure from
+  // the paper), which removes the singularity at e1 = 0 that stops the runs of order 3: the
+  // cost of order 3 against order 2 over the same 20 s.
+  constexpr double kSigEps = 0.01;
+  const std::size_t r2 = rows.size(), r3 = r2 + 1;
+  for (const auto& [name, ex, n] :
+       {std::tuple{"chain n = 2", Example::chain, 2}, std::tuple{"chain n = 3", Example::chain, 3},
+        std::tuple{"motor-arm", Example::motor_arm, 3}}) {
+    RowN r{std::string(name) + ", continuous, sig_eps = 0.01", gentle(ex, n, Monitor::continuous), 0.0, 0, "", {}, 0};
+    r.s.control.sig_eps = kSigEps;
+    const SummaryN S = simulate_n(r.s, false).summary;
+    r.horizon = S.status == RunStatus::ok ? S.t_final : S.fail_t;
+    r.events = S.events;
+    r.status = to_string(S.status);
+    r.steps = S.steps;
+    rows.push_back(r);
+  }
   constexpr int kRounds = 7;
   for (int k = 0; k < kRounds; ++k)
     for (RowN& r : rows)
@@ -264,13 +281,21 @@ void order_n_summary() {
     for (int k = 0; k < kRounds; ++k) q.push_back(a.t[static_cast<std::size_t>(k)] / b.t[static_cast<std::size_t>(k)]);
     return median(q);
   };
+  const RowN& cut_row = rows[r2 - 1];
   std::printf(
       "  chain n = 3 / n = 2, continuous: whole runs x%.2f (horizons %.4g s and %.4g s); same horizon x%.2f; "
       "per simulated second x%.1f; per event x%.2f; per solver step x%.2f  (issue target: within 3x)\n",
-      ratio(rows[c3], rows[c2]), rows[c3].horizon, rows[c2].horizon, ratio(rows[c3], rows.back()),
+      ratio(rows[c3], rows[c2]), rows[c3].horizon, rows[c2].horizon, ratio(rows[c3], cut_row),
       ratio(rows[c3], rows[c2]) * rows[c2].horizon / rows[c3].horizon,
-      ratio(rows[c3], rows.back()) * static_cast<double>(rows.back().events) / static_cast<double>(rows[c3].events),
+      ratio(rows[c3], cut_row) * static_cast<double>(cut_row.events) / static_cast<double>(rows[c3].events),
       ratio(rows[c3], rows[c2]) * static_cast<double>(rows[c2].steps) / static_cast<double>(rows[c3].steps));
+  const RowN &g2 = rows[r2], &g3 = rows[r3];
+  std::printf(
+      "  chain n = 3 / n = 2, continuous, sig_eps = %.2g (a departure): whole runs x%.2f (horizons %.4g s and %.4g s; "
+      "%ld and %ld events); per event x%.2f; per solver step x%.2f  (issue target: within 3x)\n",
+      kSigEps, ratio(g3, g2), g3.horizon, g2.horizon, g3.events, g2.events,
+      ratio(g3, g2) * static_cast<double>(g2.events) / static_cast<double>(g3.events),
+      ratio(g3, g2) * static_cast<double>(g2.steps) / static_cast<double>(g3.steps));
 }
 
 int main(int argc, char** argv) {

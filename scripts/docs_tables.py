@@ -21,6 +21,10 @@ Blocks:
                            (e2(0) = 0.1) at Ts = 0.001 for sim.rtol = 1e-6, 1e-8, 1e-8 (1 + 1e-7), 1e-10.
   order-n-continuous       docs/reconstruction.md: the same under continuous monitoring (events located
                            by CVODE root finding) for sim.rtol = 1e-6, 1e-8, 1e-10, and the chain of order 4.
+  order-n-regularised      docs/reconstruction.md: the order-n examples from the gentle start under the
+                           opt-in regularisation control.sig_eps (a departure), both monitors.
+  parameter-keys           docs/reconstruction.md: every scenario key, grouped by table
+                           (`ftaudit simulate --help-keys`).
   sign-patterns            docs/reconstruction.md: the AETM run for each of the 256 sign patterns of
                            the numerical example's f1, g1, f2, g2 (plant.sign_flips).
   reconstruction-kick      docs/reconstruction.md: the sampled-monitoring kick at a zero crossing
@@ -450,6 +454,51 @@ def sign_patterns(ftaudit, perturb):
 BENCH_RECORD = os.path.join(ROOT, "bench", "results", "current.json")
 
 
+def order_n_regularised(ftaudit, perturb):
+    """The order-n examples from the gentle start under control.sig_eps (a departure from the
+    paper), sampled and continuous monitoring, Ts = 0.001."""
+    gentle = gentle_start(ftaudit)
+    lines = ["| example | monitor | control.sig_eps | status | stops at t | events | e1 sign changes | "
+             "min inter-event | max \\|alpha_{n-1}\\| | max \\|u\\| | inside every barrier (margin_e > 0) |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
+    cases = [(ex, sets, mon, eps) for ex, sets in (("chain", ["plant.n=3"]), ("motor-arm", []), ("chain", ["plant.n=4"]))
+             for mon in ("sampled", "continuous") for eps in ("0.1", "0.01", "0.001")]
+    with tempfile.TemporaryDirectory() as tmp:
+        for ex, sets, mon, eps in cases:
+            extra = sets + [gentle, "sim.Ts=0.001", f"sim.monitor={mon}", f"control.sig_eps={eps}"]
+            if perturb and ex == "motor-arm" and mon == "continuous" and eps == "0.01":
+                extra.append("sim.rtol=1.0000001e-8")
+            j, _ = run_order_n(ftaudit, tmp, ex, extra)
+            if not j["departures"]:
+                raise SystemExit(f"docs_tables: {ex} with control.sig_eps={eps} lists no departure")
+            stop = "—" if j["status"] == "ok" else fmt(j["fail_t"], 3) + " s"
+            gap = j["min_inter_event_s"]
+            lines.append(f"| {ex} (n = {j['n']}) | {mon} | {eps} | {j['status']} | {stop} | {j['events']} | "
+                         f"{j['e1_sign_changes']} | {'—' if gap is None else fmt(gap) + ' s'} | "
+                         f"{fmt(j['max_abs_alpha'][-1], 3)} | {fmt(j['max_abs_u'], 3)} | "
+                         f"{'yes' if min(j['margin_e']) > 0 else 'no'} |")
+    lines += ["", "Replay: `ftaudit simulate --example chain --set plant.n=3 "
+              f"--set {gentle} --set sim.Ts=0.001 --set control.sig_eps=EPS --monitor MONITOR --json` "
+              "(`--example motor-arm` for the arm)."]
+    return "\n".join(lines)
+
+
+def parameter_keys(ftaudit, perturb):
+    """Every scenario key, grouped by its table, in key_help()'s order (`simulate --help-keys`)."""
+    out = subprocess.run([ftaudit, "simulate", "--help-keys"], check=True, capture_output=True, text=True).stdout
+    groups = {}
+    for line in out.splitlines():
+        if not line.startswith("  ") or " = " not in line:
+            continue
+        key = line.strip().split(" = ")[0]
+        table, _, name = key.rpartition(".")
+        groups.setdefault(table, []).append(name)
+    if perturb:
+        groups.setdefault("sim", []).append("moved")
+    parts = [f"`{names[0]}`" if not table else f"`{table}.{{{','.join(names)}}}`" for table, names in groups.items()]
+    return "; ".join(parts) + "."
+
+
 def bench_figures(ftaudit, perturb):
     """docs/performance.md's figures, from the committed record bench/results/current.json alone
     (scripts/bench_record.py; no benchmark runs here: timings do not repeat). The figures are
@@ -519,6 +568,21 @@ def bench_figures(ftaudit, perturb):
         f"{x('order_n_continuous_3_over_2_per_event')} per event"
         + (f", {x('order_n_continuous_3_over_2_per_step')} per solver step" if "order_n_continuous_3_over_2_per_step"
            in figs else "") + " |",
+    ]
+    if "order_n_continuous_reg_3_over_2_whole" in figs:
+        def reg(name):
+            f = figs[f"order_n_continuous_reg_{name}_ms"]
+            why = "" if f["status"] == "ok" else f["status"].replace("_", " ").replace("zeno", "Zeno") + ", "
+            return (f"{sig3(f['value'])} ms to {fmt(f['horizon_s'], 3)} s ({why}{f['events']} events, "
+                    f"{f['steps']} solver steps)")
+        eps = figs["order_n_continuous_reg_chain3_ms"]["sig_eps"]
+        lines.append(
+            f"| the same, `control.sig_eps = {eps:g}` (a departure) | chain n = 2: {reg('chain2')}; n = 3: "
+            f"{reg('chain3')}; motor-arm: {reg('motor_arm')} | n = 3 / n = 2: "
+            f"{x('order_n_continuous_reg_3_over_2_whole')} whole runs (the same 20 s), "
+            f"{x('order_n_continuous_reg_3_over_2_per_event', 2)} per event, "
+            f"{x('order_n_continuous_reg_3_over_2_per_step')} per solver step |")
+    lines += [
         "",
         f"Numerical example, rtol {figs['simulate_rounds']['rtol']}. Each time is the median over interleaved rounds "
         "in one process",
@@ -579,6 +643,8 @@ BLOCKS = {"reconstruction-results": ("docs/reconstruction.md", reconstruction_re
           "order-n-results": ("docs/reconstruction.md", order_n_results),
           "order-n-tolerance": ("docs/reconstruction.md", order_n_tolerance),
           "order-n-continuous": ("docs/reconstruction.md", order_n_continuous),
+          "order-n-regularised": ("docs/reconstruction.md", order_n_regularised),
+          "parameter-keys": ("docs/reconstruction.md", parameter_keys),
           "bounds-n-table": ("docs/bounds.md", bounds_n_table),
           "certify-results": ("docs/certify.md", certify_results),
           "bench-figures": ("docs/performance.md", bench_figures)}

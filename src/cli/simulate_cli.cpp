@@ -13,6 +13,7 @@
 #include "src/core/error.hpp"
 #include "src/core/out_dir.hpp"
 #include "src/core/provenance.hpp"
+#include "src/core/text.hpp"
 #include "src/scenario/enum_tables.hpp"
 #include "src/sim/simulate.hpp"
 #include "src/sim/simulate_baseline.hpp"
@@ -87,13 +88,15 @@ std::string keys_footer() {
   std::ostringstream os;
   os << "\nScenario keys (--set key=value, TOML tables [plant] [barrier] ...), current defaults of the numerical "
         "example:\n";
-  // The baselines' own keys are listed with their defaults under their design.
+  // The baselines' own keys are listed with their defaults under their design, the order-n
+  // examples' own (control.sig_eps) with the chain's.
   std::map<std::string, std::string> vals;
   for (const Design d : {Design::fixed_time, Design::rbfnn, Design::fts, Design::fteso}) {
     Scenario s = default_scenario(Example::numerical);
     s.control.design = d;
     for (const auto& [k, v] : key_values(s)) vals.emplace(k, v);
   }
+  for (const auto& [k, v] : key_values(default_scenario(Example::chain))) vals.emplace(k, v);
   vals["control.design"] = "fixed-time";
   for (const auto& [key, help] : key_help()) os << "  " << key << " = " << vals[key] << "  -- " << help << "\n";
   os << "\nOutputs: OUT/trajectory.csv (t,x1,x2,x_d,e1,e2,d,d_hat,u,varpi,V on the sim.output_dt grid), "
@@ -133,14 +136,26 @@ void write_run_files(OutDir& out, const std::string& dir_name, WriteTrajectory w
   out.finish(status == RunStatus::ok ? "complete" : "failed", {{"run_status", to_string(status)}});
 }
 
+/// The opt-in departures from the paper's design a scenario of order n asks for, one sentence each.
+std::vector<std::string> departures_n(const Scenario& s) {
+  std::vector<std::string> d;
+  if (s.control.sig_eps > 0.0)
+    d.push_back("control.sig_eps = " + format_lossless(s.control.sig_eps) +
+                ": every step's v-term |e|^{r(v-1)} is regularised to (e^2 + eps^2)^{r(v-1)/2}, not the paper's "
+                "design (docs/reconstruction.md, order n)");
+  return d;
+}
+
 /// The order-n examples (chain, motor-arm): simulate_n, the same files.
 void run_order_n(const Options& o, const Scenario& s, OutDir* out) {
+  const std::vector<std::string> departures = departures_n(s);
   const RunResultN r = simulate_n(s, out != nullptr);
   const SummaryN& S = r.summary;
   const bool ok = S.status == RunStatus::ok;
   nlohmann::json j = to_json(S);
   j["command"] = "simulate";
   j["parameters"] = to_json(s);
+  j["departures"] = departures;
   j["threads"] = 1;
   j["provenance"] = provenance_json();
   if (out)
@@ -158,6 +173,7 @@ void run_order_n(const Options& o, const Scenario& s, OutDir* out) {
     else
       std::cout << "; the run stopped at t = " << S.fail_t << " s: " << S.message;
     std::cout << ", wall " << S.wall_s << " s\n";
+    for (const std::string& d : departures) std::cout << "departure from the paper: " << d << "\n";
   }
   if (!ok) throw SolverFailure(to_string(S.status) + ": " + S.message, S.fail_t, S.fail_state, 0, to_string(S.status));
 }

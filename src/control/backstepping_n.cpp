@@ -15,6 +15,7 @@ BacksteppingN BacksteppingN::from(const OrderNPlant& model, const ReferenceParam
   L.v_ = c.v;
   L.w_ = c.w;
   L.r_ = c.r;
+  L.sig_eps_ = c.sig_eps;
   const bool ft = c.design == Design::finite_time;
   for (int i = 1; i <= model.n; ++i) {
     Step s{};
@@ -36,6 +37,9 @@ BacksteppingN BacksteppingN::from(const OrderNPlant& model, const ReferenceParam
 template <class T>
 T BacksteppingN::power_terms(const T& Om, const T& e, double k1, double k2) const {
   const double rd = static_cast<double>(r_);
+  if (sig_eps_ > 0.0)
+    return T(k1) * ppow(Om, (v_ - 1.0) / 2.0) * e * ppow(e * e + T(sig_eps_ * sig_eps_), rd * (v_ - 1.0) / 2.0) +
+           T(k2) * ppow(Om, (w_ - 1.0) / 2.0) * sigpow(e, rd * (w_ - 1.0) + 1.0);
   return T(k1) * ppow(Om, (v_ - 1.0) / 2.0) * sigpow(e, rd * (v_ - 1.0) + 1.0) +
          T(k2) * ppow(Om, (w_ - 1.0) / 2.0) * sigpow(e, rd * (w_ - 1.0) + 1.0);
 }
@@ -129,6 +133,10 @@ double BacksteppingN::decay(const Eval& E, int i) const {
   const double rd = static_cast<double>(r_);
   const Step& S = step(i);
   const double Om = E.Omega[k], e = E.e[k];
+  if (sig_eps_ > 0.0)
+    return S.k1 * std::pow(Om, (v_ + 1.0) / 2.0) * ipow(e, 2 * r_) *
+               std::pow(e * e + sig_eps_ * sig_eps_, rd * (v_ - 1.0) / 2.0) +
+           S.k2 * std::pow(Om, (w_ + 1.0) / 2.0) * std::pow(std::fabs(e), rd * (w_ + 1.0));
   return S.k1 * std::pow(Om, (v_ + 1.0) / 2.0) * std::pow(std::fabs(e), rd * (v_ + 1.0)) +
          S.k2 * std::pow(Om, (w_ + 1.0) / 2.0) * std::pow(std::fabs(e), rd * (w_ + 1.0));
 }

@@ -10,9 +10,11 @@
 //
 // Expected outcomes (a refuted claim, an empty box, a violated constraint) are
 // values, never exceptions.
+#include <charconv>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace ftaudit {
@@ -79,12 +81,19 @@ class CommandFailed : public std::runtime_error {
 };
 
 namespace detail {
+/// The value as the user typed it: a double in its shortest form that reads back to the same
+/// bits ("0.1", not 0.10000000000000001), anything else as a stream prints it.
 template <class T>
 std::string to_repr(const T& v) {
-  std::ostringstream os;
-  os.precision(17);
-  os << v;
-  return os.str();
+  if constexpr (std::is_floating_point_v<T>) {
+    char buf[64];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v);
+    return std::string(buf, r.ptr);
+  } else {
+    std::ostringstream os;
+    os << v;
+    return os.str();
+  }
 }
 }  // namespace detail
 

@@ -79,6 +79,9 @@ struct ControlParams {
   int r = 1;                                                                   // BLF exponent, positive integer
   double v = 0.7, w = 2.0;
   Design design = Design::fixed_time;
+  // Order-n examples, a departure from the paper (opt-in): eps > 0 replaces |e|^{r(v-1)} by
+  // (e^2 + eps^2)^{r(v-1)/2} in every step's v-term (src/control/backstepping_n.hpp). 0: the paper.
+  double sig_eps = 0.0;
 };
 /// The comparison baselines' own parameters (the paper gives none; docs/baselines.md). fts
 /// uses control.k11, control.k21 and control.v (its single exponent); fteso the proposed

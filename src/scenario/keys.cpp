@@ -104,6 +104,13 @@ const std::vector<Key>& keys() {
     }
     v.push_back(FT_REAL("control.v", control.v, "exponent v in (0, 1) (0.7)"));
     v.push_back(FT_REAL("control.w", control.w, "exponent w > 1 (2)"));
+    {
+      Key e = FT_REAL("control.sig_eps", control.sig_eps,
+                      "order-n examples, a departure from the paper: eps in [0, 1] of the regularisation |e|^{r(v-1)} "
+                      "-> (e^2 + eps^2)^{r(v-1)/2} of every step's v-term (0 = the paper's design)");
+      e.only_order_n = true;
+      v.push_back(e);
+    }
     v.push_back(choice_key<kDesigns, [](auto& s) -> auto& { return s.control.design; }>(
         "control.design",
         "fixed-time (paper) | finite-time (no w-terms) | rbfnn | fts | fteso (the comparison baselines, "
@@ -226,6 +233,7 @@ const std::vector<Key>& keys() {
 }
 
 bool key_applies(const Key& k, const Scenario& s) {
+  if (k.only_order_n && !is_order_n(s.example)) return false;
   return k.only_design < 0 || k.only_design == static_cast<int>(s.control.design);
 }
 

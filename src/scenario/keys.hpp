@@ -26,6 +26,8 @@ struct Key {
   // A baseline's own key (rbfnn.*, fteso.*): read and written (to_json, to_toml,
   // key_values) only when control.design is that design; settable always.
   int only_design = -1;
+  // An order-n example's key (control.sig_eps): read and written only for those examples.
+  bool only_order_n = false;
 };
 
 /// false for a baseline's key when control.design is another design.

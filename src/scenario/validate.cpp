@@ -193,6 +193,9 @@ void validate(const Scenario& s) {
     throw InvalidParameter("init.x1", format_lossless(s.init.x1), os.str());
   }
   if (is_baseline(s.control.design)) validate_baseline(s);
+  R("control.sig_eps", s.control.sig_eps,
+    s.control.sig_eps == 0.0 || (is_order_n(s.example) && s.control.sig_eps > 0.0 && s.control.sig_eps <= 1.0),
+    is_order_n(s.example) ? "[0, 1]" : "0 unless example = chain or motor-arm (the order-n laws' regularisation)");
   if (is_order_n(s.example)) {
     validate_order_n(s);
     return;

@@ -134,6 +134,21 @@ TEST(SimulateCli, OneThreadLoopsRefuseTwoThreadsBeforeAnyFileIsWritten) {
   fs::remove_all(d);
 }
 
+TEST(SimulateCli, AnOrderNRunListsItsDeparturesFromThePaper) {
+  const std::vector<std::string> base = {
+      "--example", "chain",        "--set", "plant.n=3",      "--set",  "init.x2=-4.31228524746027",
+      "--set",     "sim.Ts=0.001", "--set", "sim.t_end=0.05", "--json", "--no-files"};
+  const auto paper = nlohmann::json::parse(run_cli(base));
+  EXPECT_TRUE(paper["departures"].is_array());
+  EXPECT_TRUE(paper["departures"].empty());
+  auto a = base;
+  a.insert(a.end(), {"--set", "control.sig_eps=0.01"});
+  const auto reg = nlohmann::json::parse(run_cli(a));
+  ASSERT_EQ(reg["departures"].size(), 1u);
+  EXPECT_EQ(reg["departures"][0].get<std::string>().rfind("control.sig_eps = 0.01: ", 0), 0u);
+  EXPECT_EQ(reg["parameters"]["control.sig_eps"], 0.01);
+}
+
 TEST(SimulateCli, WritesTrajectoryEventsScenarioAndSummaryFiles) {
   const fs::path d = temp_dir("out");
   run_cli({"--example", "robot-arm", "--set", "sim.t_end=1", "--out", d.string()});

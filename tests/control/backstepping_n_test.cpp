@@ -11,9 +11,10 @@
 namespace ftaudit::sim {
 namespace {
 
-Scenario chain(int n) {
+Scenario chain(int n, double sig_eps = 0.0) {
   Scenario s = default_scenario(Example::chain);
   s.plant.n = n;
+  s.control.sig_eps = sig_eps;
   return s;
 }
 
@@ -128,6 +129,84 @@ TEST(BacksteppingN, AFlippedCrossTermAtStepTwoViolatesItsInequality) {
     BacksteppingN L = make_laws_n(s);
     L.set_cross_sign(2, +1.0);
     EXPECT_GT(worst_step(L, s, 2), 1e-3) << "n = " << n;
+  }
+}
+
+// The opt-in regularisation (control.sig_eps, a departure from the paper).
+
+TEST(BacksteppingN, AlphaDotIsTheFlowDerivativeUnderTheRegularisation) {
+  expect_alpha_dot_matches_differences(chain(3, 0.01));
+  expect_alpha_dot_matches_differences(chain(4, 0.01));
+}
+
+TEST(BacksteppingN, EveryStepInequalityHoldsUnderTheRegularisationForNEqualsTwoToFour) {
+  for (int n = 2; n <= 4; ++n) {
+    const Scenario s = chain(n, 0.05);
+    const BacksteppingN L = make_laws_n(s);
+    for (int i = 1; i <= n; ++i) EXPECT_LE(worst_step(L, s, i), 1e-9) << "n = " << n << ", step " << i;
+  }
+}
+
+/// The order-2 chain at e1 = e2 = e (x1 = x_d + e, x2 = alpha_1 + e), where Young's inequality
+/// of step 1 is tight and its residual is the decay term's alone.
+double tight_step_one(const BacksteppingN& laws, const BacksteppingN& judge, double e) {
+  const double t = 0.7;
+  std::array<double, 6> x{std::sin(t) + e, 0.0, 0.0, 0.0, 0.0, 0.0};
+  x[1] = laws.alpha(1, t, x.data()) + e;
+  return judge.step_residuals(laws.eval(t, x.data(), 0.0))[0];
+}
+
+TEST(BacksteppingN, TheRegularisedLawsMeetTheirOwnDecayButNotThePapersNearZero) {
+  const BacksteppingN reg = make_laws_n(chain(2, 0.05)), paper = make_laws_n(chain(2));
+  for (double e : {1e-3, -1e-3, 1e-2}) {
+    // The regularised decay k Omega^{(v+1)/2} e^{2r} (e^2 + eps^2)^{r(v-1)/2} is what the
+    // regularised law delivers (to rounding) ...
+    EXPECT_LE(tight_step_one(reg, reg, e), 1e-12) << "e = " << e;
+    // ... and it is less than the paper's k Omega^{(v+1)/2} |e|^{r(v+1)}: judged by the
+    // paper's inequality, the regularised law violates it (the departure is real).
+    EXPECT_GT(tight_step_one(reg, paper, e), 1e-7) << "e = " << e;
+    EXPECT_LE(tight_step_one(paper, paper, e), 1e-12) << "e = " << e;
+  }
+}
+
+TEST(BacksteppingN, TheRegularisationBoundsTheHigherLawsWhereE1CrossesZero) {
+  // At e1 = 1e-9 (n = 3) the paper's alpha_2' is of order |e1|^{r(v-1)-1} ~ 1e9; regularised
+  // it stays of the order of the plant's scales.
+  const double t = 0.3;
+  auto at = [&](double eps) {
+    const BacksteppingN L = make_laws_n(chain(3, eps));
+    std::array<double, 6> x{std::sin(t) + 1e-9, 0.0, 0.0, 0.0, 0.0, 0.0};
+    x[1] = L.alpha(1, t, x.data()) + 0.05;
+    x[2] = L.alpha(2, t, x.data()) + 0.05;
+    return L.eval(t, x.data(), 0.0);
+  };
+  const auto paper = at(0.0), reg = at(0.01);
+  EXPECT_GT(std::fabs(paper.alpha_dot[1]), 1e8);
+  EXPECT_LT(std::fabs(reg.alpha_dot[1]), 1e3);
+  EXPECT_LT(std::fabs(reg.ubar), 1e3);
+}
+
+TEST(BacksteppingN, TheRegularisedLawsTendToThePapersAsEpsilonSquared) {
+  // Away from e = 0 the regularisation changes |e|^{r(v-1)} by a relative
+  // (1 + eps^2/e^2)^{r(v-1)/2} - 1 = O(eps^2): from eps = 1e-3 down, each decade of eps
+  // divides u_bar's difference by about 100 (asserted: by more than 50).
+  for (int n = 2; n <= 4; ++n) {
+    const BacksteppingN paper = make_laws_n(chain(n));
+    double prev = HUGE_VAL;
+    for (double eps : {1e-3, 1e-4, 1e-5}) {
+      const BacksteppingN reg = make_laws_n(chain(n, eps));
+      std::mt19937_64 rng(5);
+      double worst = 0.0;
+      for (int k = 0; k < 50; ++k) {
+        const double t = 0.3 * k;
+        const auto x = random_state(paper, t, rng, 0.1);
+        const auto P = paper.eval(t, x.data(), 0.0), R = reg.eval(t, x.data(), 0.0);
+        worst = std::max(worst, std::fabs(P.ubar - R.ubar) / (1.0 + std::fabs(P.ubar)));
+      }
+      EXPECT_LT(worst, prev / 50.0) << "n = " << n << ", eps = " << eps;
+      prev = worst;
+    }
+    EXPECT_LT(prev, 1e-5) << "n = " << n;
   }
 }
 

@@ -38,6 +38,7 @@ const Bad kBad[] = {
     {"control.v", "1"},
     {"control.v", "0"},
     {"control.w", "1"},
+    {"control.sig_eps", "0.01"},  // the order-n laws' regularisation: refused for the paper's examples
     {"reference.amplitude", "-1"},
     {"reference.omega", "-2"},
     {"observer.kd", "0"},
@@ -172,13 +173,15 @@ TEST(Scenario, TomlRoundTripIsLossless) {
 
 TEST(Scenario, EveryKeyIsDocumentedAndSettable) {
   const auto help = key_help();
-  // A baseline's own keys are written only under its design: collect every key's value.
+  // A baseline's own keys are written only under its design, an order-n key only for those
+  // examples: collect every key's value.
   std::map<std::string, std::string> vals;
   for (const Design d : {Design::fixed_time, Design::rbfnn, Design::fts, Design::fteso}) {
     Scenario s = default_scenario(Example::numerical);
     s.control.design = d;
     for (const auto& [k, v] : key_values(s)) vals.emplace(k, v);
   }
+  for (const auto& [k, v] : key_values(default_scenario(Example::chain))) vals.emplace(k, v);
   ASSERT_EQ(help.size(), vals.size());
   for (const auto& [key, text] : help) {
     Scenario s = default_scenario(Example::numerical);
@@ -200,6 +203,29 @@ TEST(Scenario, BaselineKeysAreWrittenOnlyUnderTheirDesign) {
   const Scenario back = parse_scenario_toml(to_toml(s), default_scenario(Example::numerical));
   EXPECT_EQ(back.baseline.nn_gamma, 7.5);
   EXPECT_EQ(back.control.design, Design::rbfnn);
+}
+
+TEST(Scenario, TheRegularisationIsAnOrderNKeyWrittenOnlyForThoseExamples) {
+  EXPECT_FALSE(to_json(default_scenario(Example::numerical)).contains("control.sig_eps"));
+  EXPECT_FALSE(to_json(default_scenario(Example::robot_arm)).contains("control.sig_eps"));
+  Scenario s = default_scenario(Example::chain);
+  EXPECT_EQ(to_json(s)["control.sig_eps"], 0.0);
+  set_value(s, "plant.n", "3");
+  set_value(s, "control.sig_eps", "0.05");
+  EXPECT_NO_THROW(validate(s));
+  const Scenario back = parse_scenario_toml(to_toml(s), default_scenario(Example::chain));
+  EXPECT_EQ(back.control.sig_eps, 0.05);
+  for (const char* bad : {"-0.01", "1.5"}) {
+    set_value(s, "control.sig_eps", bad);
+    try {
+      validate(s);
+      ADD_FAILURE() << bad << " accepted";
+    } catch (const InvalidParameter& e) {
+      EXPECT_EQ(e.field(), "control.sig_eps");
+      EXPECT_EQ(e.value(), bad);  // as typed
+      EXPECT_EQ(e.allowed(), "[0, 1]");
+    }
+  }
 }
 
 namespace {
