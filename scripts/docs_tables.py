@@ -40,6 +40,11 @@ Blocks:
   bounds-n-table           docs/bounds.md: Theorem 2 for n = 2..16, r = 1, 2 (`ftaudit bounds
                            --n-table`), between `<!-- bounds n-table begin -->` and `... end -->`;
                            --perturb moves k22 by 1e-7.
+  bounds-numbers           docs/bounds.md: Theorem 2's T, rho, V* of Xi and the |e1| bound at theta = 0.5,
+                           printed and corrected (`ftaudit bounds --example numerical --json`).
+  event-spread             docs/performance.md: the event counts over solver settings and rounding-level
+                           moves of x1(0), from the recorded spread tests/answers/event_spread.json and
+                           the answer files (no runs); --perturb moves one recorded count by 1.
   bench-figures            docs/performance.md: the benchmark figures, rendered from the committed record
                            bench/results/current.json alone (scripts/bench_record.py writes it; no
                            benchmark runs); --perturb moves the naive loop's median by 10 %.
@@ -499,6 +504,55 @@ def parameter_keys(ftaudit, perturb):
     return "; ".join(parts) + "."
 
 
+def bounds_numbers(ftaudit, perturb):
+    """Theorem 2's numbers at theta = 0.5 for the numerical example, printed and corrected: each
+    enclosure's upper end for a printed bound and lower end for a corrected one (the ends the
+    report compares), to 4 significant digits; --perturb moves k22 to 4.1."""
+    cmd = [ftaudit, "bounds", "--example", "numerical", "--json"] + (["--set", "control.k22=4.1"] if perturb else [])
+    d = json.loads(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout)
+    enc = {(e["id"], e["form"]): e["enclosure"] for e in d["entries"] if e.get("theta") == 0.5}
+
+    def p(i):
+        return f"{enc[(i, 'printed')][1]:.4g}"
+
+    def c(i):
+        return f"{enc[(i, 'corrected')][0]:.4g}"
+
+    return (f"Numbers (numerical example, θ = 0.5): T printed {p('theorem2_T')} s, corrected {c('theorem2_T')} s; "
+            f"ϱ printed {p('theorem2_rho')}, corrected {c('theorem2_rho')}; V* printed {p('theorem2_Xi')}, "
+            f"corrected {c('theorem2_Xi')}, |e₁| ≤ {c('theorem2_e1_bound')} on Ξ (corrected; "
+            "`ftaudit bounds --example numerical --json`).")
+
+
+def event_spread(ftaudit, perturb):
+    """docs/performance.md's spread table, from tests/answers/event_spread.json (written by
+    tests/answers/event_spread.sh) and the answer files' unperturbed fixed-step counts."""
+    with open(SPREAD, encoding="utf-8") as f:
+        spread = json.load(f)
+    if perturb:
+        spread["numerical_sampled_aetm"] = spread["numerical_sampled_aetm"] + [max(spread["numerical_sampled_aetm"]) + 1]
+
+    def span(case):
+        v = spread[case]
+        return f"{min(v)} – {max(v)}"
+
+    def unperturbed(case):
+        with open(os.path.join(ROOT, "tests", "answers", case + ".json"), encoding="utf-8") as f:
+            return json.load(f)["events"]["value"]
+
+    lines = ["| case | event counts over the settings |", "|---|---|"]
+    for mon, label in (("continuous", "continuous"), ("sampled", "sampled")):
+        for trig, tl in (("aetm", "AETM"), ("fixed", "fixed thresholds")):
+            lines.append(f"| {label}, {tl} | {span(f'numerical_{mon}_{trig}')} |")
+    for trig, tl in (("aetm", "AETM (x1(0) perturbations only)"), ("fixed", "fixed thresholds")):
+        case = f"numerical_fixed-step_{trig}"
+        lines.append(f"| fixed-step RK4, {tl} | {span(case)}, and {unperturbed(case)} unperturbed |")
+    arm = {k: span(f"robot-arm_{k}") for k in ("sampled_aetm", "sampled_fixed", "continuous_aetm", "continuous_fixed")}
+    lines += ["", f"The robot arm's counts: sampled {arm['sampled_aetm']} (AETM) and {arm['sampled_fixed']} (fixed "
+              f"thresholds), continuous {arm['continuous_aetm']} and {arm['continuous_fixed']}."]
+    return "\n".join(lines)
+
+
 def bench_figures(ftaudit, perturb):
     """docs/performance.md's figures, from the committed record bench/results/current.json alone
     (scripts/bench_record.py; no benchmark runs here: timings do not repeat). The figures are
@@ -647,6 +701,8 @@ BLOCKS = {"reconstruction-results": ("docs/reconstruction.md", reconstruction_re
           "parameter-keys": ("docs/reconstruction.md", parameter_keys),
           "bounds-n-table": ("docs/bounds.md", bounds_n_table),
           "certify-results": ("docs/certify.md", certify_results),
+          "bounds-numbers": ("docs/bounds.md", bounds_numbers),
+          "event-spread": ("docs/performance.md", event_spread),
           "bench-figures": ("docs/performance.md", bench_figures)}
 SLOW_BLOCKS = {"certify-results"}  # run only when named by --block, or with --all
 MARKERS = {"bounds-n-table": ("<!-- bounds n-table begin -->", "<!-- bounds n-table end -->")}

@@ -42,12 +42,5 @@ ftaudit_cli_test(bounds_cli_rejects_n_table_with_simulate_with_exit_code_2 EXIT 
   ARGS bounds --n-table --simulate STDERR --n-table TIMEOUT 60)
 # The n-table of docs/bounds.md is the build's (scripts/docs_tables.py, block bounds-n-table); the
 # twin moves k22 by 1e-7 and must differ.
-add_test(NAME docs_bounds_n_table_holds_the_numbers_the_build_gives
-  COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/docs_tables.py --ftaudit $<TARGET_FILE:ftaudit> --check
-          --block bounds-n-table)
-add_test(NAME docs_bounds_n_table_check_rejects_a_moved_gain
-  COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/docs_tables.py --ftaudit $<TARGET_FILE:ftaudit> --check
-          --block bounds-n-table --perturb)
-set_tests_properties(docs_bounds_n_table_check_rejects_a_moved_gain PROPERTIES WILL_FAIL TRUE)
-set_tests_properties(docs_bounds_n_table_holds_the_numbers_the_build_gives
-  docs_bounds_n_table_check_rejects_a_moved_gain PROPERTIES TIMEOUT 120)
+ftaudit_docs_tables_test(NAME docs_bounds_n_table_holds_the_numbers_the_build_gives
+  TWIN docs_bounds_n_table_check_rejects_a_moved_gain BLOCK bounds-n-table TIMEOUT 120)

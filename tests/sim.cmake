@@ -71,44 +71,36 @@ set_tests_properties(classes_have_at_most_15_data_members class_size_check_rejec
                      PROPERTIES LABELS slow)
 # Numbers in docs come from runs (scripts/docs_tables.py): the doc's generated blocks equal what
 # the build gives; the twin moves one run and must be caught.
-add_test(NAME docs_tables_hold_the_numbers_the_build_gives
-         COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/docs_tables.py --ftaudit $<TARGET_FILE:ftaudit> --check)
-add_test(NAME docs_tables_check_rejects_a_moved_run
-         COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/docs_tables.py --ftaudit $<TARGET_FILE:ftaudit> --check --perturb)
-set_tests_properties(docs_tables_check_rejects_a_moved_run PROPERTIES WILL_FAIL TRUE)
 # Hundreds of runs (sign patterns, tuned comparisons): `slow`, so the ASan preset (which excludes
 # `slow`) does not repeat them with an instrumented ftaudit; the release suite checks the numbers.
-set_tests_properties(docs_tables_hold_the_numbers_the_build_gives docs_tables_check_rejects_a_moved_run
-                     PROPERTIES LABELS slow TIMEOUT 600)
+ftaudit_docs_tables_test(NAME docs_tables_hold_the_numbers_the_build_gives TWIN docs_tables_check_rejects_a_moved_run
+  LABELS slow TIMEOUT 600)
+# Blocks whose own perturbation the twin above could hide behind another block's: each checked
+# alone, its twin must name it (seconds each; the one of simulation runs `slow` as above).
+foreach(block order-n-regularised parameter-keys bounds-numbers event-spread)
+  set(labels "")
+  if(block STREQUAL "order-n-regularised")
+    set(labels slow)
+  endif()
+  ftaudit_docs_tables_test(NAME docs_tables_${block}_holds_the_build_s_numbers
+    TWIN docs_tables_${block}_check_names_the_moved_block BLOCK ${block}
+    TWIN_REGEX "block ${block} differs" TIMEOUT 120 LABELS ${labels})
+endforeach()
 # docs/performance.md's benchmark figures are the committed record's (bench/results/current.json,
 # scripts/bench_record.py): rendered from it alone, no benchmark runs, so fast and outside `slow`;
 # the twin moves the naive loop's median by 10 % and must be named as differing.
-add_test(NAME docs_tables_bench_figures_hold_the_recorded_run
-         COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/docs_tables.py --ftaudit $<TARGET_FILE:ftaudit> --check
-                 --block bench-figures)
-add_test(NAME docs_tables_bench_figures_check_rejects_a_moved_figure
-         COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/docs_tables.py --ftaudit $<TARGET_FILE:ftaudit> --check
-                 --block bench-figures --perturb)
-set_tests_properties(docs_tables_bench_figures_check_rejects_a_moved_figure PROPERTIES
-                     PASS_REGULAR_EXPRESSION "block bench-figures differs")
-set_tests_properties(docs_tables_bench_figures_hold_the_recorded_run docs_tables_bench_figures_check_rejects_a_moved_figure
-                     PROPERTIES TIMEOUT 60)
+ftaudit_docs_tables_test(NAME docs_tables_bench_figures_hold_the_recorded_run
+  TWIN docs_tables_bench_figures_check_rejects_a_moved_figure BLOCK bench-figures
+  TWIN_REGEX "block bench-figures differs" TIMEOUT 60)
 # The certified loop's 20-s results (docs/certify.md): four certifications, two at a time (the
 # arm's fixed-threshold one certifies all 20 s: several minutes of CPU, over 20 min of wall time
 # on a loaded 2-core VM), so their own test (the default check above skips the block); the twin
 # certifies at cheaper settings, which stop elsewhere, and must be caught. Label certify-docs:
 # outside the release preset's CI run (CMakePresets.json), run by `ctest --test-dir build -L
 # certify-docs` after a change to the certified loop (about 10 min on 2 idle cores).
-add_test(NAME docs_tables_certify_results_hold_the_numbers_the_build_gives
-         COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/docs_tables.py --ftaudit $<TARGET_FILE:ftaudit> --check
-                 --block certify-results)
-add_test(NAME docs_tables_certify_results_check_rejects_cheaper_settings
-         COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/docs_tables.py --ftaudit $<TARGET_FILE:ftaudit> --check
-                 --block certify-results --perturb)
-set_tests_properties(docs_tables_certify_results_check_rejects_cheaper_settings PROPERTIES WILL_FAIL TRUE)
-set_tests_properties(docs_tables_certify_results_hold_the_numbers_the_build_gives
-                     docs_tables_certify_results_check_rejects_cheaper_settings
-                     PROPERTIES LABELS "slow;certify-docs" TIMEOUT 2400 RUN_SERIAL TRUE)
+ftaudit_docs_tables_test(NAME docs_tables_certify_results_hold_the_numbers_the_build_gives
+  TWIN docs_tables_certify_results_check_rejects_cheaper_settings BLOCK certify-results
+  LABELS "slow;certify-docs" TIMEOUT 2400 RUN_SERIAL)
 # Every C++ source in clang-format's layout (.clang-format, column limit 120), and the check's
 # twin: a badly laid out file must be named.
 add_test(NAME format_every_cpp_source_is_clang_formatted
