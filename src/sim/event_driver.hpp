@@ -1,5 +1,6 @@
 #pragma once
-// The event loop of every continuously monitored run, whatever the closed loop: one internal
+// The event loop of every adaptively integrated run (continuous monitoring, and sampled
+// monitoring of the n = 2 loop and the loop of order n), whatever the closed loop: one internal
 // step of an adaptive plant integrator (CVODE, ARKODE ERK, dopri5; src/solvers/plant_solver.hpp)
 // at a time. Every query instant inside a step (output grid, sampling instants, t_end:
 // OutputSchedule) is answered from the integrator's interpolant, in time order, before a root
@@ -7,7 +8,7 @@
 // means. When it updates the control there, the integrator restarts at that instant from the
 // state it was given, and the rest of the step is discarded.
 // The loops it drives: the n = 2 loop (src/sim/adaptive_driver.cpp), the loop of order n
-// (src/sim/simulate_n_continuous.cpp) and the comparison baselines
+// (src/sim/simulate_n_adaptive.cpp) and the comparison baselines
 // (src/sim/simulate_baseline_continuous.cpp).
 #include "src/sim/output_schedule.hpp"
 #include "src/solvers/plant_solver.hpp"

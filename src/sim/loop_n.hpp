@@ -1,8 +1,8 @@
 #pragma once
-// The order-n loop's state between its two drivers (src/sim/simulate_n.cpp: sampled and
-// fixed-step; src/sim/simulate_n_continuous.cpp: continuous monitoring, on the event loop of
-// src/sim/event_driver.hpp): the components, the
-// control-update log, the metrics at the evaluation points and the failure record.
+// The order-n loop's state between its two drivers (src/sim/simulate_n.cpp: fixed-step;
+// src/sim/simulate_n_adaptive.cpp: sampled and continuous monitoring, on the event loop of
+// src/sim/event_driver.hpp): the components, the control-update log, the metrics at the
+// evaluation points and the failure record.
 #include <memory>
 #include <optional>
 #include <string>
@@ -18,7 +18,7 @@
 namespace ftaudit::sim::detail {
 
 class LoopN {
-  friend class ContinuousN;  // the continuous driver's callbacks (simulate_n_continuous.cpp)
+  friend class DrivenN;  // the adaptive driver's callbacks (simulate_n_adaptive.cpp)
 
  public:
   using State = ClosedLoopN::Y;
@@ -26,17 +26,16 @@ class LoopN {
   void run();
 
  private:
-  /// What an evaluation point is: a sampling instant, a grid point of the continuous loop,
-  /// or a located event.
+  /// What an evaluation point is: a sampling instant or grid point, or a located event.
   enum class At { sample, event };
   /// The checks, metrics and trajectory at (t, y) under the held u; the trigger's decision
   /// there, or nullopt when the run stopped.
   std::optional<Trigger::Decision> observe(double t, const double* y, At at);
   /// u = varpi at t (counted, guarded against Zeno bursts); false when a guard stopped the run.
   bool fire(double t, double varpi, const double* y);
-  bool sample(double t, bool last);  // the sampled loop at t_k
-  bool advance(double t0, double t1);
-  void run_continuous(SUNContext ctx);
+  bool sample(double t, bool last);    // the fixed-step loop at t_k
+  bool advance(double t0, double t1);  //   and one RK4 step to t_{k+1}
+  void run_adaptive(SUNContext ctx);   // sampled and continuous monitoring
   bool solver_ok(int flag, const char* what, double t, const double* y, const PlantSolver& ps);
   void fail(RunStatus st, const std::string& msg, double t, const double* y);
   void finish();

@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <limits>
 
-#include <boost/numeric/odeint.hpp>
+#include <boost/numeric/odeint/stepper/runge_kutta4.hpp>
 
 #include "src/core/error.hpp"
 #include "src/core/stats.hpp"
@@ -19,13 +19,6 @@ namespace ftaudit::sim::detail {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-/// Thrown by the step observer: the state left the barriers (or the step budget ran out).
-struct StopIntegration {
-  double t;
-  LoopN::State x;
-  std::string why;
-};
 
 /// The n = 2 Plant whose d(t), d'(t) are p's (the ObserverTrack reads them from a Plant).
 Plant disturbance_source(const OrderNPlant& p) {
@@ -171,40 +164,13 @@ bool LoopN::sample(double t, bool last) {
 }
 
 bool LoopN::advance(double t0, double t1) {
-  namespace odeint = boost::numeric::odeint;
   auto rhs = [this](const State& x, State& dx, double t) {
     dx.fill(0.0);
     sys_.rhs(t, x.data(), dx.data());
   };
-  if (s_.sim.monitor == Monitor::fixed_step) {
-    odeint::runge_kutta4<State> rk4;
-    rk4.do_step(rhs, x_, t0, t1 - t0);
-    ++steps_;
-    return true;
-  }
-  auto stepper = odeint::make_controlled(s_.sim.atol, s_.sim.rtol, odeint::runge_kutta_dopri5<State>());
-  auto check = [&](const State& x, double t) {
-    if (t == t0) return;
-    if (++steps_ > s_.sim.max_steps) throw StopIntegration{t, x, "step budget sim.max_steps exhausted"};
-    const BacksteppingN::Eval E = law_.eval(t, x.data(), 0.0);  // e_i do not depend on d_hat
-    for (int i = 1; i <= truth_.n; ++i)
-      if (!law_.step(i).b.inside(E.e[static_cast<std::size_t>(i - 1)])) {
-        double& margin = out_.summary.margin_e[static_cast<std::size_t>(i - 1)];
-        margin = std::min(margin, law_.step(i).b.margin(E.e[static_cast<std::size_t>(i - 1)]));  // <= 0
-        char buf[160];
-        std::snprintf(buf, sizeof buf, "e%d reached the barrier (e%d = %.17g) between samples", i, i,
-                      E.e[static_cast<std::size_t>(i - 1)]);
-        throw StopIntegration{t, x, buf};
-      }
-  };
-  try {
-    odeint::integrate_adaptive(stepper, rhs, x_, t0, t1, (t1 - t0) / 4.0, check);
-  } catch (const StopIntegration& stop) {
-    const bool barrier = stop.why.find("barrier") != std::string::npos;
-    if (barrier) out_.summary.constraints_ok = false;
-    fail(barrier ? RunStatus::non_finite : RunStatus::solver_failure, stop.why, stop.t, stop.x.data());
-    return false;
-  }
+  boost::numeric::odeint::runge_kutta4<State> rk4;
+  rk4.do_step(rhs, x_, t0, t1 - t0);
+  ++steps_;
   return true;
 }
 
@@ -238,8 +204,8 @@ void LoopN::run() {
     track_ = make_track(s_, obs_, dsrc, ctx.get());
     sys_.set_track(track_.get());
   }
-  if (s_.sim.monitor == Monitor::continuous)
-    run_continuous(ctx.get());
+  if (s_.sim.monitor != Monitor::fixed_step)
+    run_adaptive(ctx.get());
   else
     for_each_sample(
         s_.sim.Ts, s_.sim.t_end, [this](double t, bool last) { return sample(t, last); },

@@ -6,19 +6,19 @@
 //                   on e_n, and an update u = varpi when |varpi - u| >= rho |u| + h (or every
 //                   sample under ttm, and at t = 0);
 //   between:        x_i' = f_i + g_i x_{i+1}, x_n' = f_n + g_n u + d with u held, integrated by
-//                   Boost.Odeint's Dormand-Prince 5(4) (monitor sampled) or one classical RK4 step
-//                   (monitor fixed-step); the literal FTDO (eq. 18) on its own (ObserverTrack,
-//                   as for n = 2: it does not depend on the plant or on u), or the
-//                   implementable FTDO integrated with the plant (src/sim/closed_loop_n.hpp).
-// Continuous monitoring (src/sim/simulate_n_continuous.cpp): the plant solver of sim.solver
-// (src/solvers/plant_solver.hpp, as for n = 2) integrates the loop under the held u with the
-// barrier margins of e_1..e_n and the event condition as root functions; a root of the
-// condition is an event (u = varpi there, the solver restarts), a root of a margin stops the
-// run; the metrics are taken at the output grid (sim.output_dt) and at the events
-// (src/sim/event_driver.hpp).
-// The barriers are checked at every accepted integrator step and at every sample; the step-i
-// Lyapunov inequalities (steps 1..n-1) at every sample, eq. 57 at the samples where eq. 50 holds.
-// Metrics are taken at the sampling instants.
+//                   the plant solver of sim.solver (src/solvers/plant_solver.hpp, as for n = 2)
+//                   with the barrier margins of e_1..e_n as root functions (monitor sampled), or
+//                   by one classical RK4 step (monitor fixed-step); the literal FTDO (eq. 18) on
+//                   its own (ObserverTrack, as for n = 2: it does not depend on the plant or on
+//                   u), or the implementable FTDO integrated with the plant
+//                   (src/sim/closed_loop_n.hpp).
+// Continuous monitoring: the same plant solver with the event condition as a further root
+// function; a root of the condition is an event (u = varpi there, the solver restarts), a root
+// of a margin stops the run. Sampled and continuous monitoring run on the event loop of
+// src/sim/event_driver.hpp (src/sim/simulate_n_adaptive.cpp); their metrics are taken at the
+// output grid (sim.output_dt), the sampling instants and the events.
+// The step-i Lyapunov inequalities (steps 1..n-1) are checked at every evaluation point, eq. 57
+// at those where eq. 50 holds; fixed-step runs are evaluated at the sampling instants.
 #include <functional>
 #include <memory>
 #include <vector>

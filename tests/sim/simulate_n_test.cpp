@@ -218,14 +218,16 @@ double observer_error_after(const RunResultN& r, double t_from) {
 }  // namespace
 
 TEST(SimulateN, TheImplementableFtdoTracksTheDisturbanceUnderEveryMonitor) {
-  // Sampled: the chain of order 3 (its run stops at 2.5 s, see docs/reconstruction.md);
-  // continuous: the chain of order 2 (runs of order 3 stop at the first Zeno burst, 0.56 s).
+  // Sampled: the chain of order 3 over 1.4 s (its runs stop where e1 first nears zero, after
+  // 1.5 s under some plant solvers: docs/reconstruction.md); continuous: the chain of order 2
+  // (runs of order 3 stop at the first Zeno burst, 0.56 s).
   struct Case {
     int n;
     Monitor m;
+    double t_end;
   };
-  for (const Case c : {Case{3, Monitor::sampled}, Case{2, Monitor::continuous}}) {
-    Scenario s = continuous(Example::chain, c.n, 2.0);
+  for (const Case c : {Case{3, Monitor::sampled, 1.4}, Case{2, Monitor::continuous, 2.0}}) {
+    Scenario s = continuous(Example::chain, c.n, c.t_end);
     s.sim.monitor = c.m;
     s.observer.form = ObserverForm::implementable;
     const RunResultN r = simulate_n(s, true);

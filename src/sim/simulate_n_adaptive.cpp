@@ -1,13 +1,15 @@
-// Continuous monitoring of the order-n loop (src/sim/simulate_n.hpp) on the event loop of
-// every continuously monitored run (src/sim/event_driver.hpp): the plant solver of sim.solver
-// integrates ClosedLoopN under the held u with the barrier margins of e_1..e_n and the event
-// condition as root functions (and, under the AETM, the thresholds' switches). The metrics and
-// the trajectory are taken at the output grid (sim.output_dt) and at every event. A root of
-// the condition is an event (u = varpi there, the solver restarts: CVodeReInit / ERKStepReset /
-// the dopri5 step proposed last); a root of a margin stops the run at the barrier.
-// trigger.mode = ttm updates at every k Ts instead. Zeno bursts end at the guards of
-// ControlUpdates (sim.zeno_max_events in sim.zeno_window, sim.max_events); a solver failure
-// names its time, state and code.
+// Sampled and continuous monitoring of the order-n loop (src/sim/simulate_n.hpp) on the event
+// loop of every adaptively integrated run (src/sim/event_driver.hpp): the plant solver of
+// sim.solver integrates ClosedLoopN under the held u with the barrier margins of e_1..e_n as
+// root functions (a root stops the run at the barrier). Under sampled monitoring eq. 47's
+// condition is checked at every k Ts and an update restarts the solver there; under continuous
+// monitoring the condition is a root function too (and, under the AETM, the thresholds'
+// switches), a root of it is an event (u = varpi there, the solver restarts: CVodeReInit /
+// ERKStepReset / the dopri5 step proposed last). trigger.mode = ttm updates at every k Ts under
+// either monitor. The metrics and the trajectory are taken at the output grid (sim.output_dt),
+// the sampling instants and every event. Zeno bursts end at the guards of ControlUpdates
+// (sim.zeno_max_events in sim.zeno_window, sim.max_events); a solver failure names its time,
+// state and code.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -44,9 +46,9 @@ bool LoopN::solver_ok(int flag, const char* what, double t, const double* y, con
 }
 
 /// The loop of order n as the event loop sees it (src/sim/event_driver.hpp).
-class ContinuousN final : public DrivenLoop {
+class DrivenN final : public DrivenLoop {
  public:
-  ContinuousN(LoopN& L, PlantSolver& S) : L_(L), S_(S) {}
+  DrivenN(LoopN& L, PlantSolver& S) : L_(L), S_(S) {}
   bool step_ok(double tr, const double* y) override {
     if (!L_.sys_.message().empty()) L_.fail(RunStatus::solver_failure, L_.sys_.message(), tr, y);  // the FTDO track
     return !L_.failed_;
@@ -63,10 +65,12 @@ class ContinuousN final : public DrivenLoop {
   double t_restart_ = 0.0;  // the last restart (the bracket before an event stays after it)
 };
 
-DrivenLoop::Next ContinuousN::at_query(const Query& q, const double* y) {
+DrivenLoop::Next DrivenN::at_query(const Query& q, const double* y) {
   const auto D = L_.observe(q.t, y, LoopN::At::sample);
   if (!D) return Next::stop;
-  const bool update = q.sample && !q.last;  // time-triggered: an update at every k Ts
+  // A sampling instant (sampled monitoring, or ttm): ttm updates there, the event trigger where
+  // eq. 47's condition holds.
+  const bool update = q.sample && !q.last && (L_.s_.trigger.mode == TriggerMode::ttm || D->cond >= 0.0);
   if (update && !L_.fire(q.t, D->varpi, y)) return Next::stop;
   if (L_.record_) L_.out_.trajectory.u.push_back(L_.sys_.u());
   if (!update) return Next::go;
@@ -74,7 +78,7 @@ DrivenLoop::Next ContinuousN::at_query(const Query& q, const double* y) {
   return Next::restart;
 }
 
-DrivenLoop::Next ContinuousN::at_root(double tr, const double* y, const int* found) {
+DrivenLoop::Next DrivenN::at_root(double tr, const double* y, const int* found) {
   for (int i = 1; i <= L_.truth_.n; ++i)
     if (found[i - 1]) {
       L_.out_.summary.constraints_ok = false;
@@ -103,7 +107,7 @@ DrivenLoop::Next ContinuousN::at_root(double tr, const double* y, const int* fou
   return Next::restart;
 }
 
-void LoopN::run_continuous(SUNContext ctx) {
+void LoopN::run_adaptive(SUNContext ctx) {
   const bool event = s_.sim.monitor == Monitor::continuous && s_.trigger.mode != TriggerMode::ttm;
   PlantSolverSettings ps;
   ps.kind = solver_of(s_);
@@ -122,9 +126,9 @@ void LoopN::run_continuous(SUNContext ctx) {
   std::unique_ptr<PlantSolver> solver = parts_.solver ? parts_.solver(ps, sys_, ctx) : make_plant_solver(ps, sys_, ctx);
   PlantSolver& S = *solver;
   if (solver_ok(S.init(0.0, y.data()), "solver init", 0.0, y.data(), S)) {
-    // The metrics at the output grid and the events; ttm updates at every k Ts.
+    // The metrics at the output grid, the sampling instants and the events.
     OutputSchedule sched(s_.sim.output_dt, s_.sim.Ts, s_.sim.t_end, !event);
-    ContinuousN loop(*this, S);
+    DrivenN loop(*this, S);
     long restarts = 0;
     drive(S, ps.n, static_cast<int>(ps.root_directions.size()), sched, loop, restarts);
   }
