@@ -4,7 +4,8 @@
 //                     (Taylor jets) at a state inside the barriers, chain of order n = 2..6
 //   BM_Chain2Sampled  simulate_n, chain of order 2 (= the numerical example), sampled, 20 s
 //   BM_Num2Sampled    simulate(), the numerical example with its closed-form n = 2 laws, sampled,
-//                     CVODE (the reference solver), 20 s
+//                     20 s
+// both on the same event loop and plant solver (CVODE, the reference solver).
 // The summary prints the cost of the laws per order relative to n = 2 and the order-n loop's
 // time against the n = 2 loop's on the same system (medians of interleaved rounds). Runs of
 // order >= 3 stop at their barrier within the initial transient (docs/reconstruction.md), so a

@@ -614,7 +614,7 @@ def bench_figures(ftaudit, perturb):
         f"| order-n laws, one evaluation (`bench_order_n`) | n = 2: {v('laws_n2_us')} µs, n = 3: {v('laws_n3_us')} µs, "
         f"n = 6: {v('laws_n6_us')} µs | {q('laws_n3_us')} (n = 3), {q('laws_n6_us')} (n = 6) the cost at n = 2 |",
         f"| order-n loop, chain of order 2, sampled 20 s | {v('order_n_loop_chain2_sampled_ms')} ms | "
-        f"{q('order_n_loop_chain2_sampled_ms', 2)} the n = 2 loop on the same system (CVODE, "
+        f"{q('order_n_loop_chain2_sampled_ms', 2)} the n = 2 loop on the same system and solver (CVODE, "
         f"{v('n2_loop_sampled_ms')} ms) |",
         f"| order-n loop, continuous, gentle start (`bench_simulate`) | chain n = 2: {status(2)}; n = 3: {status(3)} | "
         f"n = 3 / n = 2: {x('order_n_continuous_3_over_2_whole')} whole runs, "
