@@ -149,14 +149,18 @@ SummaryOptions summary_options(const sim::Scenario& s, const Common& c, const st
 }
 
 nlohmann::json model_json(const sim::Scenario& s, const Common& c) {
-  return {{"example", sim::to_string(s.example)},
-          {"monitor", sim::to_string(s.sim.monitor)},
-          {"design", s.control.design == sim::Design::fixed_time ? "fixed-time" : "finite-time"},
-          {"settle_metric", c.settle_metric},
-          {"t_bound", std::isfinite(c.t_bound) ? nlohmann::json(format_number(c.t_bound)) : nlohmann::json(nullptr)},
-          {"margin", format_number(c.margin)},
-          {"sampling_period_s", format_number(s.sim.Ts)},
-          {"zeno", {{"window_s", format_number(c.zeno_window)}, {"max_events", c.zeno_max_events}}}};
+  nlohmann::json m = {
+      {"example", sim::to_string(s.example)},
+      {"monitor", sim::to_string(s.sim.monitor)},
+      {"design", s.control.design == sim::Design::fixed_time ? "fixed-time" : "finite-time"},
+      {"settle_metric", c.settle_metric},
+      {"t_bound", std::isfinite(c.t_bound) ? nlohmann::json(format_number(c.t_bound)) : nlohmann::json(nullptr)},
+      {"margin", format_number(c.margin)},
+      {"sampling_period_s", format_number(s.sim.Ts)},
+      {"zeno", {{"window_s", format_number(c.zeno_window)}, {"max_events", c.zeno_max_events}}}};
+  // Listed only when there are any: the model of a sweep of the paper's design is unchanged.
+  if (const auto d = sim::departures(s); !d.empty()) m["departures"] = d;
+  return m;
 }
 
 SummaryOptions summary_options_from(const nlohmann::json& model, const std::string& dir) {
@@ -204,6 +208,8 @@ void print_human(const nlohmann::json& s, std::ostream& os) {
   os << "min inter-event time [s] " << s["min_inter_event_s"] << "\n";
   for (const auto& [name, c] : s["checks"].items())
     if (c.contains("verdict")) os << "check " << name << ": " << c["verdict"].get<std::string>() << "\n";
+  if (s.contains("model") && s["model"].contains("departures"))
+    for (const auto& d : s["model"]["departures"]) os << "departure from the paper: " << d.get<std::string>() << "\n";
   if (s.contains("samples_per_s"))
     os << "performance: " << s["samples_per_s"] << " samples/s on " << s["threads"] << " thread(s) ("
        << s["samples_per_cpu_s"] << " samples per CPU-second)\n";

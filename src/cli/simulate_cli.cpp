@@ -13,7 +13,6 @@
 #include "src/core/error.hpp"
 #include "src/core/out_dir.hpp"
 #include "src/core/provenance.hpp"
-#include "src/core/text.hpp"
 #include "src/scenario/enum_tables.hpp"
 #include "src/sim/simulate.hpp"
 #include "src/sim/simulate_baseline.hpp"
@@ -136,19 +135,9 @@ void write_run_files(OutDir& out, const std::string& dir_name, WriteTrajectory w
   out.finish(status == RunStatus::ok ? "complete" : "failed", {{"run_status", to_string(status)}});
 }
 
-/// The opt-in departures from the paper's design a scenario of order n asks for, one sentence each.
-std::vector<std::string> departures_n(const Scenario& s) {
-  std::vector<std::string> d;
-  if (s.control.sig_eps > 0.0)
-    d.push_back("control.sig_eps = " + format_lossless(s.control.sig_eps) +
-                ": every step's v-term |e|^{r(v-1)} is regularised to (e^2 + eps^2)^{r(v-1)/2}, not the paper's "
-                "design (docs/reconstruction.md, order n)");
-  return d;
-}
-
 /// The order-n examples (chain, motor-arm): simulate_n, the same files.
 void run_order_n(const Options& o, const Scenario& s, OutDir* out) {
-  const std::vector<std::string> departures = departures_n(s);
+  const std::vector<std::string> departures = sim::departures(s);
   const RunResultN r = simulate_n(s, out != nullptr);
   const SummaryN& S = r.summary;
   const bool ok = S.status == RunStatus::ok;

@@ -1,6 +1,7 @@
 #include "src/scenario/scenario.hpp"
 
 #include "src/core/error.hpp"
+#include "src/core/text.hpp"
 #include "src/scenario/enum_tables.hpp"
 
 namespace ftaudit::sim {
@@ -28,6 +29,15 @@ Scenario default_scenario(Example ex) {
     s.sim.monitor = Monitor::sampled;  // the order-n loop's monitors: sampled, fixed-step
   }
   return s;
+}
+
+std::vector<std::string> departures(const Scenario& s) {
+  std::vector<std::string> d;
+  if (s.control.sig_eps > 0.0)
+    d.push_back("control.sig_eps = " + format_lossless(s.control.sig_eps) +
+                ": every step's v-term |e|^{r(v-1)} is regularised to (e^2 + eps^2)^{r(v-1)/2}, not the paper's "
+                "design (docs/reconstruction.md, order n)");
+  return d;
 }
 
 }  // namespace ftaudit::sim

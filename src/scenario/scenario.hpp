@@ -53,6 +53,9 @@ Scenario parse_scenario_toml(std::string_view text, Scenario base, const std::st
 /// Every range check (v in (0,1), w > 1, bounds > 0, rho in [0,1), kappa > 0,
 /// initial e1, e2 inside the barrier, ...). Throws InvalidParameter.
 void validate(const Scenario& s);
+/// The opt-in departures from the paper's design the scenario asks for, one sentence each (empty:
+/// the paper's design). Runs list them with their results.
+std::vector<std::string> departures(const Scenario& s);
 
 /// Lossless TOML (doubles as %.17g); load_scenario_toml(to_toml(s)) == s.
 std::string to_toml(const Scenario& s);

@@ -5,7 +5,8 @@ Asserts (exit 1 on any failure):
   1. samples.csv and summary.json are byte-identical at --threads 1 and --threads 2;
   2. --shard 0/3, 1/3, 2/3 merged with `ftaudit merge` equal the single run byte for byte;
   3. `ftaudit simulate --replay DIR:INDEX --json` reproduces the row's metrics exactly;
-  4. bad input exits with code 2 before any work.
+  4. bad input exits with code 2 before any work;
+  5. an opt-in departure from the paper (control.sig_eps) is listed in the sweep's model.
 Usage: cli_test.py path/to/ftaudit
 """
 import csv
@@ -88,6 +89,21 @@ run(["sweep", "--n", "0", "--out", os.path.join(tmp, "bad")], code=2)
 run(["sweep", "--n", "4", "--shard", "3/3", "--out", os.path.join(tmp, "bad")], code=2)
 run(["sweep", "--n", "4", "--sampler", "halton", "--out", os.path.join(tmp, "bad")], code=2)
 run(["merge", "--out", os.path.join(tmp, "bad"), shards[0]], code=2)  # incomplete
+
+# 5. a sweep of the paper's design lists no departure; one under control.sig_eps lists it in its
+#    model (summary.json) and on its text output.
+if "departures" in summary.get("model", {}):
+    fail.append("the paper's design lists a departure in the sweep's model")
+dr = os.path.join(tmp, "regularised")
+reg = ["sweep", "--example", "chain", "--set", "plant.n=3", "--set", "control.sig_eps=0.01", "--n", "4", "--seed", "1",
+       "--set", "sim.t_end=0.3", "--out", dr]
+text = run(reg).stdout
+with open(os.path.join(dr, "summary.json")) as f:
+    model = json.load(f).get("model", {})
+if not [d for d in model.get("departures", []) if d.startswith("control.sig_eps = 0.01: ")]:
+    fail.append(f"the regularised sweep's model lists no departure: {model}")
+if "departure from the paper: control.sig_eps = 0.01" not in text:
+    fail.append("the regularised sweep's text output names no departure")
 
 shutil.rmtree(tmp)
 for f in fail:
