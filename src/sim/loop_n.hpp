@@ -34,7 +34,7 @@ class LoopN {
   /// u = varpi at t (counted, guarded against Zeno bursts); false when a guard stopped the run.
   bool fire(double t, double varpi, const double* y);
   bool sample(double t, bool last);    // the fixed-step loop at t_k
-  bool advance(double t0, double t1);  //   and one RK4 step to t_{k+1}
+  bool advance(double t0, double t1);  //   and one step of sim.integrator to t_{k+1}
   void run_adaptive(SUNContext ctx);   // sampled and continuous monitoring
   bool solver_ok(int flag, const char* what, double t, const double* y, const PlantSolver& ps);
   void fail(RunStatus st, const std::string& msg, double t, const double* y);

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <limits>
 
+#include <boost/numeric/odeint/stepper/euler.hpp>
 #include <boost/numeric/odeint/stepper/runge_kutta4.hpp>
 
 #include "src/core/error.hpp"
@@ -168,8 +169,13 @@ bool LoopN::advance(double t0, double t1) {
     dx.fill(0.0);
     sys_.rhs(t, x.data(), dx.data());
   };
-  boost::numeric::odeint::runge_kutta4<State> rk4;
-  rk4.do_step(rhs, x_, t0, t1 - t0);
+  if (s_.sim.integrator == FixedStepMethod::euler) {
+    boost::numeric::odeint::euler<State> eu;
+    eu.do_step(rhs, x_, t0, t1 - t0);
+  } else {
+    boost::numeric::odeint::runge_kutta4<State> rk4;
+    rk4.do_step(rhs, x_, t0, t1 - t0);
+  }
   ++steps_;
   return true;
 }

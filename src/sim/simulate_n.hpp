@@ -8,7 +8,7 @@
 //   between:        x_i' = f_i + g_i x_{i+1}, x_n' = f_n + g_n u + d with u held, integrated by
 //                   the plant solver of sim.solver (src/solvers/plant_solver.hpp, as for n = 2)
 //                   with the barrier margins of e_1..e_n as root functions (monitor sampled), or
-//                   by one classical RK4 step (monitor fixed-step); the literal FTDO (eq. 18) on
+//                   by one step of sim.integrator, RK4 or Euler (monitor fixed-step); the literal FTDO (eq. 18) on
 //                   its own (ObserverTrack, as for n = 2: it does not depend on the plant or on
 //                   u), or the implementable FTDO integrated with the plant
 //                   (src/sim/closed_loop_n.hpp).

@@ -11,6 +11,7 @@
 #include <limits>
 #include <string>
 
+#include "src/scenario/components.hpp"
 #include "src/scenario/keys.hpp"
 #include "src/sim/simulate.hpp"
 #include "tests/sim/mutants.hpp"
@@ -216,6 +217,29 @@ double observer_error_after(const RunResultN& r, double t_from) {
   return dmax > 0.0 ? worst / dmax : worst;
 }
 }  // namespace
+
+TEST(SimulateN, TheFixedStepLoopTakesOneStepOfSimIntegrator) {
+  // One sampling period of the chain of order 2: x1(Ts) = x1(0) + Ts (f1 + g1 x2) under Euler
+  // (x1' does not depend on u or d), and RK4's x1(Ts) differs from it at order Ts^2.
+  auto x1_after_one_step = [](FixedStepMethod m) {
+    Scenario s = default_scenario(Example::chain);
+    s.plant.n = 2;
+    s.sim.monitor = Monitor::fixed_step;
+    s.sim.integrator = m;
+    s.sim.t_end = s.sim.Ts;
+    s.sim.output_dt = s.sim.Ts;
+    const RunResultN r = simulate_n(s, true);
+    EXPECT_EQ(r.trajectory.t.size(), 2u);
+    return r.trajectory.x[0].back();
+  };
+  Scenario s = default_scenario(Example::chain);
+  s.plant.n = 2;
+  const OrderNPlant P = true_plant_n(s);
+  const double x[2] = {s.init.x1, s.init.x2};
+  const double euler = s.init.x1 + s.sim.Ts * (P.f(1, x) + P.g(1, x) * x[1]);
+  EXPECT_NEAR(x1_after_one_step(FixedStepMethod::euler), euler, 1e-15);
+  EXPECT_GT(std::fabs(x1_after_one_step(FixedStepMethod::rk4) - euler), 1e-6);
+}
 
 TEST(SimulateN, TheImplementableFtdoTracksTheDisturbanceUnderEveryMonitor) {
   // Sampled: the chain of order 3 over 1.4 s (its runs stop where e1 first nears zero, after
