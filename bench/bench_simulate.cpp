@@ -267,6 +267,26 @@ void order_n_summary() {
     r.steps = S.steps;
     rows.push_back(r);
   }
+  // The chain of order 2 and 3 again with sim.solver = dopri5, which restarts at an event with
+  // its last step size (CVODE restarts at order 1).
+  const std::size_t d2 = rows.size(), d3 = d2 + 1;
+  for (const int n : {2, 3}) {
+    RowN r{"chain n = " + std::to_string(n) + ", continuous, sig_eps = 0.01, dopri5",
+           gentle(Example::chain, n, Monitor::continuous),
+           0.0,
+           0,
+           "",
+           {},
+           0};
+    r.s.control.sig_eps = kSigEps;
+    r.s.sim.solver = Solver::dopri5;
+    const SummaryN S = simulate_n(r.s, false).summary;
+    r.horizon = S.status == RunStatus::ok ? S.t_final : S.fail_t;
+    r.events = S.events;
+    r.status = to_string(S.status);
+    r.steps = S.steps;
+    rows.push_back(r);
+  }
   constexpr int kRounds = 7;
   for (int k = 0; k < kRounds; ++k)
     for (RowN& r : rows)
@@ -289,13 +309,15 @@ void order_n_summary() {
       ratio(rows[c3], rows[c2]) * rows[c2].horizon / rows[c3].horizon,
       ratio(rows[c3], cut_row) * static_cast<double>(cut_row.events) / static_cast<double>(rows[c3].events),
       ratio(rows[c3], rows[c2]) * static_cast<double>(rows[c2].steps) / static_cast<double>(rows[c3].steps));
-  const RowN &g2 = rows[r2], &g3 = rows[r3];
-  std::printf(
-      "  chain n = 3 / n = 2, continuous, sig_eps = %.2g (a departure): whole runs x%.2f (horizons %.4g s and %.4g s; "
-      "%ld and %ld events); per event x%.2f; per solver step x%.2f  (issue target: within 3x)\n",
-      kSigEps, ratio(g3, g2), g3.horizon, g2.horizon, g3.events, g2.events,
-      ratio(g3, g2) * static_cast<double>(g2.events) / static_cast<double>(g3.events),
-      ratio(g3, g2) * static_cast<double>(g2.steps) / static_cast<double>(g3.steps));
+  for (const auto& [a, b, solver] : {std::tuple{r2, r3, ""}, std::tuple{d2, d3, ", dopri5"}}) {
+    const RowN &g2 = rows[a], &g3 = rows[b];
+    std::printf(
+        "  chain n = 3 / n = 2, continuous, sig_eps = %.2g%s (a departure): whole runs x%.2f (horizons %.4g s and "
+        "%.4g s; %ld and %ld events); per event x%.2f; per solver step x%.2f  (issue target: within 3x)\n",
+        kSigEps, solver, ratio(g3, g2), g3.horizon, g2.horizon, g3.events, g2.events,
+        ratio(g3, g2) * static_cast<double>(g2.events) / static_cast<double>(g3.events),
+        ratio(g3, g2) * static_cast<double>(g2.steps) / static_cast<double>(g3.steps));
+  }
 }
 
 int main(int argc, char** argv) {

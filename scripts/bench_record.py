@@ -85,12 +85,22 @@ def figures(program, out):
                 figs.append(_fig(f"order_n_continuous_reg_{name}_ms", m.group(2), "ms", sig_eps=float(m.group(1)),
                                  horizon_s=float(m.group(3)), status=m.group(4), events=int(m.group(5)),
                                  steps=int(m.group(6))))
-        r = re.search(r"chain n = 3 / n = 2, continuous, sig_eps = \S+ \(a departure\): whole runs x" + NUM +
-                      r" .*?per event x" + NUM + r"; per solver step x" + NUM, out)
-        if r:
-            figs += [_fig("order_n_continuous_reg_3_over_2_whole", r.group(1), "ratio"),
-                     _fig("order_n_continuous_reg_3_over_2_per_event", r.group(2), "ratio"),
-                     _fig("order_n_continuous_reg_3_over_2_per_step", r.group(3), "ratio")]
+        for solver, suffix in (("", ""), (", dopri5", "_dopri5")):
+            if solver:
+                for n in (2, 3):
+                    m = re.search(rf"chain n = {n}, continuous, sig_eps = (\S+), dopri5 +" + NUM + r" ms +reached t = " +
+                                  NUM + r" +s \((\w+), (\d+) events, (\d+) solver steps\)", out)
+                    if m:
+                        figs.append(_fig(f"order_n_continuous_reg_chain{n}{suffix}_ms", m.group(2), "ms",
+                                         sig_eps=float(m.group(1)), horizon_s=float(m.group(3)), status=m.group(4),
+                                         events=int(m.group(5)), steps=int(m.group(6))))
+            r = re.search(r"chain n = 3 / n = 2, continuous, sig_eps = [^ ,]+" + re.escape(solver) +
+                          r" \(a departure\): whole runs x" + NUM + r" .*?per event x" + NUM + r"; per solver step x" +
+                          NUM, out)
+            if r:
+                figs += [_fig(f"order_n_continuous_reg{suffix}_3_over_2_whole", r.group(1), "ratio"),
+                         _fig(f"order_n_continuous_reg{suffix}_3_over_2_per_event", r.group(2), "ratio"),
+                         _fig(f"order_n_continuous_reg{suffix}_3_over_2_per_step", r.group(3), "ratio")]
         return figs
     if program == "bench_sweep":
         m = _search(NUM + r" samples/s with the sweep defaults.*?, " + NUM + r" with the reference solver, ratio "

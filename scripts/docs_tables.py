@@ -636,6 +636,12 @@ def bench_figures(ftaudit, perturb):
             f"{x('order_n_continuous_reg_3_over_2_whole')} whole runs (the same 20 s), "
             f"{x('order_n_continuous_reg_3_over_2_per_event', 2)} per event, "
             f"{x('order_n_continuous_reg_3_over_2_per_step')} per solver step |")
+    if "order_n_continuous_reg_dopri5_3_over_2_whole" in figs:
+        lines.append(
+            f"| the same, `sim.solver = dopri5` | chain n = 2: {reg('chain2_dopri5')}; n = 3: {reg('chain3_dopri5')} | "
+            f"n = 3 / n = 2: {x('order_n_continuous_reg_dopri5_3_over_2_whole')} whole runs (the same 20 s), "
+            f"{x('order_n_continuous_reg_dopri5_3_over_2_per_event', 2)} per event, "
+            f"{x('order_n_continuous_reg_dopri5_3_over_2_per_step')} per solver step |")
     lines += [
         "",
         f"Numerical example, rtol {figs['simulate_rounds']['rtol']}. Each time is the median over interleaved rounds "
