@@ -225,68 +225,47 @@ void order_n_summary() {
     std::vector<double> t;
     long steps = 0;
   };
+  // A row named NAME for scenario s, run once (the warm-up) for what it reaches.
+  auto measured = [](std::string name, Scenario s) {
+    RowN r{std::move(name), std::move(s), 0.0, 0, "", {}, 0};
+    const SummaryN S = simulate_n(r.s, false).summary;
+    r.horizon = S.status == RunStatus::ok ? S.t_final : S.fail_t;
+    r.events = S.events;
+    r.status = to_string(S.status);
+    r.steps = S.steps;
+    return r;
+  };
   std::vector<RowN> rows;
   for (const Monitor m : {Monitor::sampled, Monitor::continuous}) {
     const std::string mn = m == Monitor::sampled ? "sampled" : "continuous";
     for (int n = 2; n <= 6; ++n)
-      rows.push_back({"chain n = " + std::to_string(n) + ", " + mn, gentle(Example::chain, n, m), 0.0, 0, "", {}, 0});
-    rows.push_back({"motor-arm, " + mn, gentle(Example::motor_arm, 3, m), 0.0, 0, "", {}, 0});
-  }
-  for (RowN& r : rows) {
-    const SummaryN S = simulate_n(r.s, false).summary;  // warm-up, and what the row times
-    r.horizon = S.status == RunStatus::ok ? S.t_final : S.fail_t;
-    r.events = S.events;
-    r.status = to_string(S.status);
-    r.steps = S.steps;
+      rows.push_back(measured("chain n = " + std::to_string(n) + ", " + mn, gentle(Example::chain, n, m)));
+    rows.push_back(measured("motor-arm, " + mn, gentle(Example::motor_arm, 3, m)));
   }
   const std::size_t c2 = 6, c3 = 7;  // the chain of order 2 and 3, continuous
-  RowN cut{"chain n = 2, continuous, cut at the n = 3 run's stop", rows[c2].s, 0.0, 0, "", {}, 0};
-  cut.s.sim.t_end = rows[c3].horizon;
-  {
-    const SummaryN S = simulate_n(cut.s, false).summary;
-    cut.horizon = S.status == RunStatus::ok ? S.t_final : S.fail_t;
-    cut.events = S.events;
-    cut.status = to_string(S.status);
-    cut.steps = S.steps;
-  }
-  rows.push_back(cut);
+  Scenario cut = rows[c2].s;
+  cut.sim.t_end = rows[c3].horizon;
+  rows.push_back(measured("chain n = 2, continuous, cut at the n = 3 run's stop", cut));
   // The same continuous runs under the opt-in regularisation (control.sig_eps, a departure from
   // the paper), which removes the singularity at e1 = 0 that stops the runs of order 3: the
-  // cost of order 3 against order 2 over the same 20 s.
+  // cost of order 3 against order 2 over the same 20 s; then the chain of order 2 and 3 again
+  // with sim.solver = dopri5, which restarts at an event with its last step size (CVODE
+  // restarts at order 1).
   constexpr double kSigEps = 0.01;
+  auto regularised = [&](Example ex, int n, bool dopri5) {
+    Scenario s = gentle(ex, n, Monitor::continuous);
+    s.control.sig_eps = kSigEps;
+    if (dopri5) s.sim.solver = Solver::dopri5;
+    return s;
+  };
   const std::size_t r2 = rows.size(), r3 = r2 + 1;
-  for (const auto& [name, ex, n] :
-       {std::tuple{"chain n = 2", Example::chain, 2}, std::tuple{"chain n = 3", Example::chain, 3},
-        std::tuple{"motor-arm", Example::motor_arm, 3}}) {
-    RowN r{std::string(name) + ", continuous, sig_eps = 0.01", gentle(ex, n, Monitor::continuous), 0.0, 0, "", {}, 0};
-    r.s.control.sig_eps = kSigEps;
-    const SummaryN S = simulate_n(r.s, false).summary;
-    r.horizon = S.status == RunStatus::ok ? S.t_final : S.fail_t;
-    r.events = S.events;
-    r.status = to_string(S.status);
-    r.steps = S.steps;
-    rows.push_back(r);
-  }
-  // The chain of order 2 and 3 again with sim.solver = dopri5, which restarts at an event with
-  // its last step size (CVODE restarts at order 1).
+  rows.push_back(measured("chain n = 2, continuous, sig_eps = 0.01", regularised(Example::chain, 2, false)));
+  rows.push_back(measured("chain n = 3, continuous, sig_eps = 0.01", regularised(Example::chain, 3, false)));
+  rows.push_back(measured("motor-arm, continuous, sig_eps = 0.01", regularised(Example::motor_arm, 3, false)));
   const std::size_t d2 = rows.size(), d3 = d2 + 1;
-  for (const int n : {2, 3}) {
-    RowN r{"chain n = " + std::to_string(n) + ", continuous, sig_eps = 0.01, dopri5",
-           gentle(Example::chain, n, Monitor::continuous),
-           0.0,
-           0,
-           "",
-           {},
-           0};
-    r.s.control.sig_eps = kSigEps;
-    r.s.sim.solver = Solver::dopri5;
-    const SummaryN S = simulate_n(r.s, false).summary;
-    r.horizon = S.status == RunStatus::ok ? S.t_final : S.fail_t;
-    r.events = S.events;
-    r.status = to_string(S.status);
-    r.steps = S.steps;
-    rows.push_back(r);
-  }
+  for (const int n : {2, 3})
+    rows.push_back(measured("chain n = " + std::to_string(n) + ", continuous, sig_eps = 0.01, dopri5",
+                            regularised(Example::chain, n, true)));
   constexpr int kRounds = 7;
   for (int k = 0; k < kRounds; ++k)
     for (RowN& r : rows)
@@ -301,7 +280,7 @@ void order_n_summary() {
     for (int k = 0; k < kRounds; ++k) q.push_back(a.t[static_cast<std::size_t>(k)] / b.t[static_cast<std::size_t>(k)]);
     return median(q);
   };
-  const RowN& cut_row = rows[r2 - 1];
+  const RowN& cut_row = rows[r2 - 1];  // the order-2 run cut at the order-3 run's stop
   std::printf(
       "  chain n = 3 / n = 2, continuous: whole runs x%.2f (horizons %.4g s and %.4g s); same horizon x%.2f; "
       "per simulated second x%.1f; per event x%.2f; per solver step x%.2f  (issue target: within 3x)\n",
