@@ -194,6 +194,21 @@ def run_order_n(ftaudit, tmp, ex, sets):
     return json.loads(res.stdout), " ".join(["ftaudit simulate --example", ex] + [f"--set {kv}" for kv in sets])
 
 
+def stop_cell(j):
+    """An order-n run's stop: '—' where it reached its horizon, else the time it stopped."""
+    return "—" if j["status"] == "ok" else fmt(j["fail_t"], 3) + " s"
+
+
+def opt_cell(x, unit=""):
+    """An optional figure of a run ('—' where the run has none)."""
+    return "—" if x is None else fmt(x) + unit
+
+
+def inside_cell(j):
+    """Whether the run stayed inside every barrier (every margin_e > 0)."""
+    return "yes" if min(j["margin_e"]) > 0 else "no"
+
+
 def gentle_start(ftaudit):
     """--set init.x2=... that gives e2(0) = 0.1 on the order-n examples (alpha_1(0) from the
     first row of the order-2 chain's trajectory: every example of order n has the same alpha_1(0))."""
@@ -224,12 +239,10 @@ def order_n_results(ftaudit, perturb):
                 j, _ = run_order_n(ftaudit, tmp, ex, extra)
                 n = j["n"]
                 name = f"{ex} (n = {n})" + (", e2(0) = 0.1" if gentle in sets else "")
-                stop = "—" if j["status"] == "ok" else fmt(j["fail_t"], 3) + " s"
                 why = "—" if j["status"] == "ok" else j["message"].split(" (")[0]
                 amax = j["max_abs_alpha"][-1] if j["max_abs_alpha"] else float("nan")
-                e1min = j["min_abs_e1_at_sample"]
-                lines.append(f"| {name} | {ts} | {j['status']} | {stop} | {why} | {j['events']} | "
-                             f"{'—' if e1min is None else fmt(e1min)} | {fmt(amax, 3)} | {fmt(j['max_abs_u'], 3)} |")
+                lines.append(f"| {name} | {ts} | {j['status']} | {stop_cell(j)} | {why} | {j['events']} | "
+                             f"{opt_cell(j['min_abs_e1_at_sample'])} | {fmt(amax, 3)} | {fmt(j['max_abs_u'], 3)} |")
     lines += ["", "Replay: `ftaudit simulate --example chain --set plant.n=N --set sim.Ts=TS --json` "
               "(`--example motor-arm` for the arm; the gentle start adds " f"`--set {gentle}`); "
               "defaults otherwise (`ftaudit simulate --help-keys`)."]
@@ -247,10 +260,8 @@ def order_n_tolerance(ftaudit, perturb):
             for rtol in ("1e-6", "1e-8", "1.0000001e-8", "1e-10"):  # the second: 1e-8 moved by 1e-7 relative
                 r = "1.0000002e-8" if perturb and rtol == "1.0000001e-8" else rtol
                 j, _ = run_order_n(ftaudit, tmp, ex, sets + [gentle, "sim.Ts=0.001", f"sim.rtol={r}"])
-                stop = "—" if j["status"] == "ok" else fmt(j["fail_t"], 3) + " s"
-                e1min = j["min_abs_e1_at_sample"]
-                lines.append(f"| {ex} (n = {j['n']}) | {rtol} | {j['status']} | {stop} | {j['events']} | "
-                             f"{j['e1_sign_changes']} | {'—' if e1min is None else fmt(e1min)} | "
+                lines.append(f"| {ex} (n = {j['n']}) | {rtol} | {j['status']} | {stop_cell(j)} | {j['events']} | "
+                             f"{j['e1_sign_changes']} | {opt_cell(j['min_abs_e1_at_sample'])} | "
                              f"{fmt(j['max_abs_alpha'][-1], 3)} | {fmt(j['max_abs_u'], 3)} |")
     lines += ["", "Replay: `ftaudit simulate --example chain --set plant.n=3 "
               f"--set {gentle} --set sim.Ts=0.001 --set sim.rtol=RTOL --json` (`--example motor-arm` for the arm)."]
@@ -270,13 +281,10 @@ def order_n_continuous(ftaudit, perturb):
             r = "1.0000001e-8" if perturb and ex == "motor-arm" and rtol == "1e-8" else rtol
             j, _ = run_order_n(ftaudit, tmp, ex, sets + [gentle, "sim.Ts=0.001", f"sim.rtol={r}",
                                                           "sim.monitor=continuous"])
-            stop = "—" if j["status"] == "ok" else fmt(j["fail_t"], 3) + " s"
-            e1min, gap = j["min_abs_e1_at_event"], j["min_inter_event_s"]
-            lines.append(f"| {ex} (n = {j['n']}) | {rtol} | {j['status']} | {stop} | {j['events']} | "
-                         f"{j['e1_sign_changes']} | {'—' if e1min is None else fmt(e1min)} | "
-                         f"{'—' if gap is None else fmt(gap) + ' s'} | {fmt(j['max_abs_alpha'][-1], 3)} | "
-                         f"{fmt(j['max_abs_e'][-1], 3)} | {fmt(j['max_abs_u'], 3)} | "
-                         f"{'yes' if min(j['margin_e']) > 0 else 'no'} |")
+            lines.append(f"| {ex} (n = {j['n']}) | {rtol} | {j['status']} | {stop_cell(j)} | {j['events']} | "
+                         f"{j['e1_sign_changes']} | {opt_cell(j['min_abs_e1_at_event'])} | "
+                         f"{opt_cell(j['min_inter_event_s'], ' s')} | {fmt(j['max_abs_alpha'][-1], 3)} | "
+                         f"{fmt(j['max_abs_e'][-1], 3)} | {fmt(j['max_abs_u'], 3)} | {inside_cell(j)} |")
     lines += ["", "Replay: `ftaudit simulate --example chain --set plant.n=3 "
               f"--set {gentle} --set sim.Ts=0.001 --set sim.rtol=RTOL --monitor continuous --json` "
               "(`--example motor-arm` for the arm)."]
@@ -476,12 +484,9 @@ def order_n_regularised(ftaudit, perturb):
             j, _ = run_order_n(ftaudit, tmp, ex, extra)
             if not j["departures"]:
                 raise SystemExit(f"docs_tables: {ex} with control.sig_eps={eps} lists no departure")
-            stop = "—" if j["status"] == "ok" else fmt(j["fail_t"], 3) + " s"
-            gap = j["min_inter_event_s"]
-            lines.append(f"| {ex} (n = {j['n']}) | {mon} | {eps} | {j['status']} | {stop} | {j['events']} | "
-                         f"{j['e1_sign_changes']} | {'—' if gap is None else fmt(gap) + ' s'} | "
-                         f"{fmt(j['max_abs_alpha'][-1], 3)} | {fmt(j['max_abs_u'], 3)} | "
-                         f"{'yes' if min(j['margin_e']) > 0 else 'no'} |")
+            lines.append(f"| {ex} (n = {j['n']}) | {mon} | {eps} | {j['status']} | {stop_cell(j)} | {j['events']} | "
+                         f"{j['e1_sign_changes']} | {opt_cell(j['min_inter_event_s'], ' s')} | "
+                         f"{fmt(j['max_abs_alpha'][-1], 3)} | {fmt(j['max_abs_u'], 3)} | {inside_cell(j)} |")
     lines += ["", "Replay: `ftaudit simulate --example chain --set plant.n=3 "
               f"--set {gentle} --set sim.Ts=0.001 --set control.sig_eps=EPS --monitor MONITOR --json` "
               "(`--example motor-arm` for the arm)."]
