@@ -77,23 +77,18 @@ def figures(program, out):
                  _fig("order_n_continuous_3_over_2_per_event", r.group(3), "ratio")]
         if r.group(4):
             figs.append(_fig("order_n_continuous_3_over_2_per_step", r.group(4), "ratio"))
-        # the same continuous runs under the opt-in regularisation control.sig_eps (recorded since it exists)
-        for name, label in (("chain2", "chain n = 2"), ("chain3", "chain n = 3"), ("motor_arm", "motor-arm")):
-            m = re.search(re.escape(label) + r", continuous, sig_eps = (\S+) +" + NUM + r" ms +reached t = " + NUM +
-                          r" +s \((\w+), (\d+) events, (\d+) solver steps\)", out)
-            if m:
-                figs.append(_fig(f"order_n_continuous_reg_{name}_ms", m.group(2), "ms", sig_eps=float(m.group(1)),
-                                 horizon_s=float(m.group(3)), status=m.group(4), events=int(m.group(5)),
-                                 steps=int(m.group(6))))
-        for solver, suffix in (("", ""), (", dopri5", "_dopri5")):
-            if solver:
-                for n in (2, 3):
-                    m = re.search(rf"chain n = {n}, continuous, sig_eps = (\S+), dopri5 +" + NUM + r" ms +reached t = " +
-                                  NUM + r" +s \((\w+), (\d+) events, (\d+) solver steps\)", out)
-                    if m:
-                        figs.append(_fig(f"order_n_continuous_reg_chain{n}{suffix}_ms", m.group(2), "ms",
-                                         sig_eps=float(m.group(1)), horizon_s=float(m.group(3)), status=m.group(4),
-                                         events=int(m.group(5)), steps=int(m.group(6))))
+        # the same continuous runs under the opt-in regularisation control.sig_eps, then under dopri5
+        # (recorded since they exist)
+        for solver, suffix, rows in (("", "", (("chain2", "chain n = 2"), ("chain3", "chain n = 3"),
+                                               ("motor_arm", "motor-arm"))),
+                                     (", dopri5", "_dopri5", (("chain2", "chain n = 2"), ("chain3", "chain n = 3")))):
+            for name, label in rows:
+                m = re.search(re.escape(label) + r", continuous, sig_eps = ([^ ,]+)" + re.escape(solver) + " +" + NUM +
+                              r" ms +reached t = " + NUM + r" +s \((\w+), (\d+) events, (\d+) solver steps\)", out)
+                if m:
+                    figs.append(_fig(f"order_n_continuous_reg_{name}{suffix}_ms", m.group(2), "ms",
+                                     sig_eps=float(m.group(1)), horizon_s=float(m.group(3)), status=m.group(4),
+                                     events=int(m.group(5)), steps=int(m.group(6))))
             r = re.search(r"chain n = 3 / n = 2, continuous, sig_eps = [^ ,]+" + re.escape(solver) +
                           r" \(a departure\): whole runs x" + NUM + r" .*?per event x" + NUM + r"; per solver step x" +
                           NUM, out)
