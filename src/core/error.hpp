@@ -10,12 +10,13 @@
 //
 // Expected outcomes (a refuted claim, an empty box, a violated constraint) are
 // values, never exceptions.
-#include <charconv>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <vector>
+
+#include "src/core/text.hpp"
 
 namespace ftaudit {
 
@@ -86,9 +87,7 @@ namespace detail {
 template <class T>
 std::string to_repr(const T& v) {
   if constexpr (std::is_floating_point_v<T>) {
-    char buf[64];
-    const auto r = std::to_chars(buf, buf + sizeof buf, v);
-    return std::string(buf, r.ptr);
+    return format_lossless(static_cast<double>(v));
   } else {
     std::ostringstream os;
     os << v;
