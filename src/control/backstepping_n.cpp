@@ -44,46 +44,42 @@ T BacksteppingN::power_terms(const T& Om, const T& e, double k1, double k2) cons
   return vterm + T(k2) * ppow(Om, (w_ - 1.0) / 2.0) * sigpow(e, rd * (w_ - 1.0) + 1.0);
 }
 
-BacksteppingN::Eval BacksteppingN::eval_impl(double t, const double* x, double dhat, int upto) const {
-  const int n = model_.n, K = n - 1;
+template <int K>
+BacksteppingN::Eval BacksteppingN::eval_order(double t, const double* x, double dhat, int upto) const {
+  using J = FixedJet<K>;
+  const int n = model_.n;
   Eval E;
   E.n = n;
   std::copy(x, x + n, E.x.begin());
-  // Taylor series of x_1..x_n along the flow, order by order (x_n: its value only).
-  std::array<Jet, kMaxN> X;
-  for (int j = 0; j < n; ++j) X[static_cast<std::size_t>(j)] = Jet::constant(K, x[j]);
-  std::array<Jet, kMaxN> Xm;
+  // The series of x_1..x_n along the flow: pass m completes coefficient m + 1 of x_j from
+  // coefficient m of f_j + g_j x_{j+1} (which reads the coefficients 0..m, final by then). x_j is
+  // needed to order n - j only (by step j and above), so pass m stops at j = n - 1 - m.
+  std::array<J, kMaxN> X;
+  for (int j = 0; j < n; ++j) X[static_cast<std::size_t>(j)] = J(x[j]);
   for (int m = 0; m < K; ++m) {
-    for (int j = 1; j <= n - 1; ++j) {
-      for (int q = 0; q <= j; ++q) Xm[static_cast<std::size_t>(q)] = X[static_cast<std::size_t>(q)].with_order(m);
-      const auto [fj, gj] = model_.fg(j, Xm.data());
-      const Jet F = fj + gj * Xm[static_cast<std::size_t>(j)];
+    for (int j = 1; j <= n - 1 - m; ++j) {
+      const auto [fj, gj] = model_.fg(j, X.data());
+      const J F = fj + gj * X[static_cast<std::size_t>(j)];
       X[static_cast<std::size_t>(j - 1)][m + 1] = F[m] / (m + 1);
     }
   }
-  const Jet tj = Jet::variable(K, t);
-  const Jet wt = Jet(ref_.omega) * tj;
+  const J tj = J::variable(K, t);
+  const J wt = J(ref_.omega) * tj;
   const auto [sw, cw] = sin_cos(wt);
-  const Jet xd = Jet(ref_.A) * sw, xd_dot = Jet(ref_.A * ref_.omega) * cw;
+  const J xd = J(ref_.A) * sw, xd_dot = J(ref_.A * ref_.omega) * cw;
   E.xd = xd.value();
   E.xd_dot = xd_dot.value();
   const double young_c = (2.0 * r_ - 1.0) / (2.0 * r_), inv_2r = 1.0 / (2.0 * r_);
-  Jet alpha_prev, alpha_prev_dot, Om_prev, g_prev;
+  J alpha_prev, alpha_prev_dot, Om_prev, g_prev;
   for (int i = 1; i <= std::min(n - 1, upto); ++i) {
-    const int ord = n - i;
-    std::array<Jet, kMaxN> Xi;
-    for (int q = 0; q < i; ++q) Xi[static_cast<std::size_t>(q)] = X[static_cast<std::size_t>(q)].with_order(ord);
     const Step& S = step(i);
-    const Jet xi = Xi[static_cast<std::size_t>(i - 1)];
-    const Jet e = i == 1 ? xi - xd.with_order(ord) : xi - alpha_prev.with_order(ord);
-    const Jet Om = S.b.Omega(e);
-    const auto [fi, gi] = model_.fg(i, Xi.data());
-    Jet N = -power_terms(Om, e, S.k1, S.k2) - Jet(young_c) * gi * e - fi +
-            (i == 1 ? xd_dot.with_order(ord) : alpha_prev_dot.with_order(ord));
-    if (i >= 2)
-      N = N + Jet(cross_sign_[static_cast<std::size_t>(i - 1)] * inv_2r) * Om_prev.with_order(ord) *
-                  g_prev.with_order(ord) * e / Om;
-    const Jet a = N / gi;
+    const J& xi = X[static_cast<std::size_t>(i - 1)];
+    const J e = i == 1 ? xi - xd : xi - alpha_prev;
+    const J Om = S.b.Omega(e);
+    const auto [fi, gi] = model_.fg(i, X.data());
+    J N = -power_terms(Om, e, S.k1, S.k2) - J(young_c) * gi * e - fi + (i == 1 ? xd_dot : alpha_prev_dot);
+    if (i >= 2) N = N + J(cross_sign_[static_cast<std::size_t>(i - 1)] * inv_2r) * Om_prev * g_prev * e / Om;
+    const J a = N / gi;
     const auto k = static_cast<std::size_t>(i - 1);
     E.e[k] = e.value();
     E.Omega[k] = Om.value();
@@ -112,6 +108,21 @@ BacksteppingN::Eval BacksteppingN::eval_impl(double t, const double* x, double d
       -P.value() - fn + E.alpha_dot[k - 1] + cross_sign_[k] * inv_2r * E.Omega[k - 1] * E.g[k - 1] * en / Omn - dhat;
   E.ubar = N / gn;
   return E;
+}
+
+BacksteppingN::Eval BacksteppingN::eval_impl(double t, const double* x, double dhat, int upto) const {
+  switch (model_.n - 1) {
+    case 1:
+      return eval_order<1>(t, x, dhat, upto);
+    case 2:
+      return eval_order<2>(t, x, dhat, upto);
+    case 3:
+      return eval_order<3>(t, x, dhat, upto);
+    case 4:
+      return eval_order<4>(t, x, dhat, upto);
+    default:
+      return eval_order<5>(t, x, dhat, upto);
+  }
 }
 
 BacksteppingN::Eval BacksteppingN::eval(double t, const double* x, double dhat) const {

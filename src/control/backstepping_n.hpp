@@ -23,7 +23,10 @@
 // of x_1..x_{n-1} along x_j' = f_j + g_j x_{j+1} are computed order by order from the state
 // (the series of x_j to order n - j needs x_{j+1} to order n - j - 1, and x_n to order 0 only:
 // no u), and every alpha_i is evaluated on them (src/core/jet.hpp): alpha_i' = coefficient 1 of
-// alpha_i's series, which holds alpha_{i-1}' to order n - i.
+// alpha_i's series, which holds alpha_{i-1}' to order n - i. Every series is a FixedJet of the
+// order K = n - 1 that step 1 needs (eval_order<K>, one instance per n): step i's coefficients
+// above n - i are computed and not used, since coefficient k depends on the coefficients 0..k
+// alone, and the x_j series are completed in place, coefficient m + 1 in pass m.
 #include <array>
 #include <vector>
 
@@ -80,6 +83,8 @@ class BacksteppingN {
   T power_terms(const T& Om, const T& e, double k1, double k2) const;
   double decay(const Eval& E, int i) const;
   Eval eval_impl(double t, const double* x, double dhat, int upto) const;
+  template <int K>  // K = n - 1
+  Eval eval_order(double t, const double* x, double dhat, int upto) const;
 
   OrderNPlant model_;
   Reference ref_;

@@ -14,37 +14,59 @@
 // alpha'(t) = coefficient 1 and alpha''(t) = 2 coefficient 2: derivatives along the flow with
 // no finite differences (the virtual laws of order n, src/control/backstepping_n.hpp).
 // Where a power p < 1 meets a_0 = 0 the series does not exist: the higher coefficients are NaN.
+// Two kinds, one class template (every recurrence written once):
+//  - Jet: the order is a run-time value K <= 8; a constant is a series of order 0, and a
+//    combination takes the larger order of its operands (a lower-order operand enters as its
+//    zero extension: the coefficients above a series' order are stored as 0);
+//  - FixedJet<K>: the order is the compile-time K of the type, so that the loops over the
+//    coefficients unroll (the virtual laws of order n, whose orders 1..5 follow from n); a
+//    constant is the series of order K with zero higher coefficients.
+// Coefficient k of every operation depends on the coefficients 0..k of its operands only, by
+// the same sums in the same order whatever the order of the series: a FixedJet<K> and a Jet
+// of order K give the same coefficients, bit for bit (tests/core/jet_test.cpp), and a series
+// computed to a higher order holds, below, the coefficients of the lower-order one.
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <type_traits>
 #include <utility>
 
 namespace ftaudit {
 
-class Jet {
- public:
-  static constexpr int kMaxOrder = 8;
+template <int MaxOrder, bool Fixed>
+class BasicJet {
+  static_assert(MaxOrder >= 0);
 
-  /// The constant c (order 0: combined with a series of order K it acts as one of order K).
-  Jet(double c = 0.0) : k_(0) {  // NOLINT: constants convert, as T(1.0) in generic code
+ public:
+  static constexpr int kMaxOrder = MaxOrder;
+  static constexpr bool kFixed = Fixed;
+
+  /// The constant c (Jet: of order 0; FixedJet: of order K).
+  BasicJet(double c = 0.0) {  // NOLINT: constants convert, as T(1.0) in generic code
     c_.fill(0.0);
     c_[0] = c;
   }
   /// The constant c as a series of order K (all higher coefficients 0).
-  static Jet constant(int order, double c) {
-    Jet j(c);
-    j.k_ = order;
+  static BasicJet constant(int order, double c) {
+    BasicJet j(c);
+    j.set_order(order);
     return j;
   }
   /// The variable x0 + s (order K >= 1).
-  static Jet variable(int order, double x0) {
-    Jet j = constant(order, x0);
+  static BasicJet variable(int order, double x0) {
+    BasicJet j = constant(order, x0);
     if (order >= 1) j.c_[1] = 1.0;
     return j;
   }
 
-  int order() const { return k_; }
+  int order() const {
+    if constexpr (Fixed)
+      return MaxOrder;
+    else
+      return k_.k;
+  }
   double operator[](int k) const { return c_[static_cast<std::size_t>(k)]; }
+  /// Coefficient k <= order() (those above the order stay 0).
   double& operator[](int k) { return c_[static_cast<std::size_t>(k)]; }
   double value() const { return c_[0]; }
   /// d^k/ds^k a at s = 0, i.e. k! a_k.
@@ -53,59 +75,60 @@ class Jet {
     for (int i = 2; i <= k; ++i) f *= i;
     return f * c_[static_cast<std::size_t>(k)];
   }
-  /// a'(s) as a series of order K - 1 (the coefficients k a_k).
-  Jet derivative_series() const {
-    Jet d = constant(k_ > 0 ? k_ - 1 : 0, 0.0);
-    for (int k = 1; k <= k_; ++k) d[k - 1] = k * (*this)[k];
+  /// a'(s): the coefficients k a_k, of order K - 1 (FixedJet: of order K, its top coefficient
+  /// 0, which the series of a' to order K would need a_{K+1} for).
+  BasicJet derivative_series() const {
+    BasicJet d = constant(order() > 0 ? order() - 1 : 0, 0.0);
+    for (int k = 1; k <= order(); ++k) d[k - 1] = k * (*this)[k];
     return d;
   }
-  /// The same series truncated or zero-extended to order K.
-  Jet with_order(int order) const {
-    Jet j = constant(order, 0.0);
-    for (int k = 0; k <= order && k <= k_; ++k) j[k] = (*this)[k];
+  /// The same series truncated or zero-extended to order K (Jet only).
+  BasicJet with_order(int order) const requires(!Fixed) {
+    BasicJet j = constant(order, 0.0);
+    for (int k = 0; k <= order && k <= this->order(); ++k) j[k] = (*this)[k];
     return j;
   }
 
-  friend Jet operator+(const Jet& a, const Jet& b) {
-    Jet c = constant(common(a, b), 0.0);
-    for (int k = 0; k <= c.k_; ++k) c[k] = a.at(k) + b.at(k);
+  friend BasicJet operator+(const BasicJet& a, const BasicJet& b) {
+    BasicJet c = constant(common(a, b), 0.0);
+    for (int k = 0; k <= c.order(); ++k) c[k] = a[k] + b[k];
     return c;
   }
-  friend Jet operator-(const Jet& a, const Jet& b) {
-    Jet c = constant(common(a, b), 0.0);
-    for (int k = 0; k <= c.k_; ++k) c[k] = a.at(k) - b.at(k);
+  friend BasicJet operator-(const BasicJet& a, const BasicJet& b) {
+    BasicJet c = constant(common(a, b), 0.0);
+    for (int k = 0; k <= c.order(); ++k) c[k] = a[k] - b[k];
     return c;
   }
-  friend Jet operator-(const Jet& a) {
-    Jet c = constant(a.k_, 0.0);
-    for (int k = 0; k <= c.k_; ++k) c[k] = -a[k];
+  friend BasicJet operator-(const BasicJet& a) {
+    BasicJet c = constant(a.order(), 0.0);
+    for (int k = 0; k <= c.order(); ++k) c[k] = -a[k];
     return c;
   }
-  friend Jet operator*(const Jet& a, const Jet& b) {
-    Jet c = constant(common(a, b), 0.0);
-    for (int k = 0; k <= c.k_; ++k) {
+  friend BasicJet operator*(const BasicJet& a, const BasicJet& b) {
+    BasicJet c = constant(common(a, b), 0.0);
+    for (int k = 0; k <= c.order(); ++k) {
       double s = 0.0;
-      for (int j = 0; j <= k; ++j) s += a.at(j) * b.at(k - j);
+      for (int j = 0; j <= k; ++j) s += a[j] * b[k - j];
       c[k] = s;
     }
     return c;
   }
-  friend Jet operator/(const Jet& a, const Jet& b) {
-    Jet c = constant(common(a, b), 0.0);
-    for (int k = 0; k <= c.k_; ++k) {
-      double s = a.at(k);
-      for (int j = 1; j <= k; ++j) s -= b.at(j) * c[k - j];
+  friend BasicJet operator/(const BasicJet& a, const BasicJet& b) {
+    BasicJet c = constant(common(a, b), 0.0);
+    for (int k = 0; k <= c.order(); ++k) {
+      double s = a[k];
+      for (int j = 1; j <= k; ++j) s -= b[j] * c[k - j];
       c[k] = s / b[0];
     }
     return c;
   }
-  friend Jet sin(const Jet& a) { return sin_cos(a).first; }
-  friend Jet cos(const Jet& a) { return sin_cos(a).second; }
-  friend std::pair<Jet, Jet> sin_cos(const Jet& a) {
-    Jet s = constant(a.k_, 0.0), c = constant(a.k_, 0.0);
+  friend BasicJet sin(const BasicJet& a) { return sin_cos(a).first; }
+  friend BasicJet cos(const BasicJet& a) { return sin_cos(a).second; }
+  friend std::pair<BasicJet, BasicJet> sin_cos(const BasicJet& a) {
+    BasicJet s = constant(a.order(), 0.0), c = constant(a.order(), 0.0);
     s[0] = std::sin(a[0]);
     c[0] = std::cos(a[0]);
-    for (int k = 1; k <= a.k_; ++k) {
+    for (int k = 1; k <= a.order(); ++k) {
       double ss = 0.0, cc = 0.0;
       for (int j = 1; j <= k; ++j) {
         ss += j * a[j] * c[k - j];
@@ -116,20 +139,20 @@ class Jet {
     }
     return {s, c};
   }
-  friend Jet exp(const Jet& a) {
-    Jet e = constant(a.k_, 0.0);
+  friend BasicJet exp(const BasicJet& a) {
+    BasicJet e = constant(a.order(), 0.0);
     e[0] = std::exp(a[0]);
-    for (int k = 1; k <= a.k_; ++k) {
+    for (int k = 1; k <= a.order(); ++k) {
       double s = 0.0;
       for (int j = 1; j <= k; ++j) s += j * a[j] * e[k - j];
       e[k] = s / k;
     }
     return e;
   }
-  friend Jet log(const Jet& a) {
-    Jet l = constant(a.k_, 0.0);
+  friend BasicJet log(const BasicJet& a) {
+    BasicJet l = constant(a.order(), 0.0);
     l[0] = std::log(a[0]);
-    for (int k = 1; k <= a.k_; ++k) {
+    for (int k = 1; k <= a.order(); ++k) {
       double s = 0.0;
       for (int j = 1; j < k; ++j) s += j * l[j] * a[k - j];
       l[k] = (a[k] - s / k) / a[0];
@@ -137,16 +160,16 @@ class Jet {
     return l;
   }
   /// a^p for a_0 > 0 (a_0 = 0: value 0^p, the rest NaN unless p is a non-negative integer).
-  friend Jet ppow(const Jet& a, double p) {
-    Jet c = constant(a.k_, 0.0);
+  friend BasicJet ppow(const BasicJet& a, double p) {
+    BasicJet c = constant(a.order(), 0.0);
     if (a[0] == 0.0) {
       if (p == std::floor(p) && p >= 0.0) return ipow_jet(a, static_cast<int>(p));
       c[0] = std::pow(0.0, p);
-      for (int k = 1; k <= a.k_; ++k) c[k] = std::nan("");
+      for (int k = 1; k <= a.order(); ++k) c[k] = std::nan("");
       return c;
     }
     c[0] = std::pow(a[0], p);
-    for (int k = 1; k <= a.k_; ++k) {
+    for (int k = 1; k <= a.order(); ++k) {
       double s = 0.0;
       for (int j = 1; j <= k; ++j) s += (p * j - (k - j)) * a[j] * c[k - j];
       c[k] = s / (k * a[0]);
@@ -154,31 +177,45 @@ class Jet {
     return c;
   }
   /// sign(a) |a|^p (sig^p of the paper) for a_0 != 0; at a_0 = 0 see ppow.
-  friend Jet sigpow(const Jet& a, double p) {
+  friend BasicJet sigpow(const BasicJet& a, double p) {
     if (a[0] > 0.0) return ppow(a, p);
     if (a[0] < 0.0) return -ppow(-a, p);
     if (p == 1.0) return a;
-    Jet c = constant(a.k_, 0.0);
-    for (int k = 1; k <= a.k_; ++k) c[k] = std::nan("");
+    BasicJet c = constant(a.order(), 0.0);
+    for (int k = 1; k <= a.order(); ++k) c[k] = std::nan("");
     return c;
   }
   /// |a|^p
-  friend Jet abspow(const Jet& a, double p) { return a[0] < 0.0 ? ppow(-a, p) : ppow(a, p); }
+  friend BasicJet abspow(const BasicJet& a, double p) { return a[0] < 0.0 ? ppow(-a, p) : ppow(a, p); }
 
  private:
-  static int common(const Jet& a, const Jet& b) { return a.k_ > b.k_ ? a.k_ : b.k_; }
-  double at(int k) const { return k <= k_ ? c_[static_cast<std::size_t>(k)] : 0.0; }
-  static Jet ipow_jet(const Jet& a, int n) {
-    Jet y = constant(a.k_, 1.0);
+  static int common(const BasicJet& a, const BasicJet& b) { return a.order() > b.order() ? a.order() : b.order(); }
+  static BasicJet ipow_jet(const BasicJet& a, int n) {
+    BasicJet y = constant(a.order(), 1.0);
     for (int i = 0; i < n; ++i) y = y * a;
     return y;
   }
+  /// Jet: the order becomes K; FixedJet: K is the type's (and this does nothing).
+  void set_order(int order) {
+    if constexpr (!Fixed) k_.k = order;
+  }
 
-  int k_;
-  std::array<double, kMaxOrder + 1> c_;
+  struct RunTimeOrder {
+    int k = 0;
+  };
+  struct CompileTimeOrder {};
+  [[no_unique_address]] std::conditional_t<Fixed, CompileTimeOrder, RunTimeOrder> k_;
+  std::array<double, MaxOrder + 1> c_;
 };
 
-inline double value(const Jet& x) {
+/// A Taylor series of run-time order K <= 8.
+using Jet = BasicJet<8, false>;
+/// A Taylor series of the compile-time order K.
+template <int K>
+using FixedJet = BasicJet<K, true>;
+
+template <int MaxOrder, bool Fixed>
+inline double value(const BasicJet<MaxOrder, Fixed>& x) {
   return x.value();
 }
 

@@ -63,5 +63,67 @@ TEST(Jet, AMutatedRecurrenceIsCaught) {
   EXPECT_NE(twin[1], good[1]);
 }
 
+// A composition with every operation of the class (the laws of order n use all but exp and log).
+template <class J>
+J composition(const J& x) {
+  const J c = J(0.3) * x - J(1.0);
+  const auto [s, k] = sin_cos(x);
+  return s * exp(c) / (J(2.0) + k) + ppow(J(2.0) + k, -0.15) * sigpow(c, 1.7) - abspow(x, 2.0) + log(J(3.0) + s) - -x;
+}
+
+template <int K>
+void expect_fixed_equals_jet(double x0) {
+  const FixedJet<K> f = composition(FixedJet<K>::variable(K, x0));
+  const Jet j = composition(Jet::variable(K, x0));
+  ASSERT_EQ(j.order(), K);
+  for (int k = 0; k <= K; ++k) EXPECT_EQ(f[k], j[k]) << "K = " << K << ", k = " << k << ", x0 = " << x0;
+  const FixedJet<K> d = f.derivative_series();
+  for (int k = 0; k < K; ++k) EXPECT_EQ(d[k], j.derivative_series()[k]) << k;
+  EXPECT_EQ(d[K], 0.0);
+}
+
+TEST(Jet, AFixedOrderSeriesHasTheCoefficientsOfTheRunTimeOneBitForBit) {
+  for (const double x0 : {-2.1, -0.4, 0.37, 1.9}) {
+    expect_fixed_equals_jet<1>(x0);
+    expect_fixed_equals_jet<2>(x0);
+    expect_fixed_equals_jet<3>(x0);
+    expect_fixed_equals_jet<5>(x0);
+  }
+}
+
+// The property the laws of order n rest on (src/control/backstepping_n.hpp): coefficient k of a
+// composition does not depend on the order the series is carried to.
+TEST(Jet, ASeriesCarriedToAHigherOrderHoldsTheLowerOrdersCoefficients) {
+  for (const double x0 : {-2.1, 0.37}) {
+    const Jet hi = composition(Jet::variable(5, x0));
+    for (int K = 0; K < 5; ++K) {
+      const Jet lo = composition(Jet::variable(K, x0));
+      for (int k = 0; k <= K; ++k) EXPECT_EQ(lo[k], hi[k]) << K << " " << k;
+    }
+  }
+}
+
+TEST(Jet, AMutatedRecurrenceReadingAHigherCoefficientIsCaught) {
+  // The twin of the test above: a product that lets a_{k+1} into c_k (a non-causal recurrence)
+  // gives a different c_0 at order 1 than at order 0.
+  auto twin_square = [](const Jet& a) {
+    Jet c = Jet::constant(a.order(), 0.0);
+    for (int k = 0; k <= a.order(); ++k) c[k] = a[k] * a[k] + (k + 1 <= a.order() ? a[k + 1] : 0.0);
+    return c;
+  };
+  EXPECT_NE(twin_square(Jet::variable(1, 0.3))[0], twin_square(Jet::variable(0, 0.3))[0]);
+  EXPECT_EQ((Jet::variable(1, 0.3) * Jet::variable(1, 0.3))[0], (Jet::variable(0, 0.3) * Jet::variable(0, 0.3))[0]);
+}
+
+TEST(Jet, AFixedOrderConstantIsASeriesOfItsOrderAndALowerOrderJetEntersAsItsZeroExtension) {
+  const FixedJet<3> c(2.5);
+  EXPECT_EQ(c.order(), 3);
+  EXPECT_EQ(c[1], 0.0);
+  const Jet lo = Jet::variable(1, 0.5), hi = Jet::variable(3, 0.5) * Jet::variable(3, 0.5);
+  const Jet sum = lo + hi, zext = lo.with_order(3) + hi;
+  ASSERT_EQ(sum.order(), 3);
+  for (int k = 0; k <= 3; ++k) EXPECT_EQ(sum[k], zext[k]) << k;
+}
+
 }  // namespace
 }  // namespace ftaudit
