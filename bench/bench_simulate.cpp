@@ -20,7 +20,10 @@
 // gentle_start()), each printed with the horizon it reached (runs of order >= 3 stop at their
 // barrier or at the Zeno guard, docs/reconstruction.md), and the ratio of the chain of order 3's
 // continuous run to the chain of order 2's, over the whole runs and over the same horizon
-// (the order-2 run cut at the order-3 run's stop); issue target: within 3x.
+// (the order-2 run cut at the order-3 run's stop); issue target: within 3x. Each order-n row
+// names its events, solver steps and evaluations of the laws (SummaryN::law_evals), and the
+// regularised pairs split the ratio of whole runs into the ratio of law evaluations and the
+// ratio of time per law evaluation.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -223,16 +226,17 @@ void order_n_summary() {
     long events = 0;
     std::string status;
     std::vector<double> t;
-    long steps = 0;
+    long steps = 0, law_evals = 0;
   };
   // A row named NAME for scenario s, run once (the warm-up) for what it reaches.
   auto measured = [](std::string name, Scenario s) {
-    RowN r{std::move(name), std::move(s), 0.0, 0, "", {}, 0};
+    RowN r{std::move(name), std::move(s), 0.0, 0, "", {}, 0, 0};
     const SummaryN S = simulate_n(r.s, false).summary;
     r.horizon = S.status == RunStatus::ok ? S.t_final : S.fail_t;
     r.events = S.events;
     r.status = to_string(S.status);
     r.steps = S.steps;
+    r.law_evals = S.law_evals;
     return r;
   };
   std::vector<RowN> rows;
@@ -273,8 +277,8 @@ void order_n_summary() {
   std::printf("order n, gentle start (e2(0) = 0.1, Ts = 0.001 s), rtol 1e-8, medians over %d interleaved rounds:\n",
               kRounds);
   for (const RowN& r : rows)
-    std::printf("  %-52s %9.3f ms  reached t = %-9.4g s (%s, %ld events, %ld solver steps)\n", r.name.c_str(),
-                median(r.t), r.horizon, r.status.c_str(), r.events, r.steps);
+    std::printf("  %-52s %9.3f ms  reached t = %-9.4g s (%s, %ld events, %ld solver steps, %ld law evaluations)\n",
+                r.name.c_str(), median(r.t), r.horizon, r.status.c_str(), r.events, r.steps, r.law_evals);
   auto ratio = [&](const RowN& a, const RowN& b) {
     std::vector<double> q;
     for (int k = 0; k < kRounds; ++k) q.push_back(a.t[static_cast<std::size_t>(k)] / b.t[static_cast<std::size_t>(k)]);
@@ -292,10 +296,15 @@ void order_n_summary() {
     const RowN &g2 = rows[a], &g3 = rows[b];
     std::printf(
         "  chain n = 3 / n = 2, continuous, sig_eps = %.2g%s (a departure): whole runs x%.2f (horizons %.4g s and "
-        "%.4g s; %ld and %ld events); per event x%.2f; per solver step x%.2f  (issue target: within 3x)\n",
+        "%.4g s; %ld and %ld events); per event x%.2f; per solver step x%.2f; law evaluations x%.2f (%.1f and %.1f "
+        "per event); per law evaluation x%.2f  (issue target: within 3x)\n",
         kSigEps, solver, ratio(g3, g2), g3.horizon, g2.horizon, g3.events, g2.events,
         ratio(g3, g2) * static_cast<double>(g2.events) / static_cast<double>(g3.events),
-        ratio(g3, g2) * static_cast<double>(g2.steps) / static_cast<double>(g3.steps));
+        ratio(g3, g2) * static_cast<double>(g2.steps) / static_cast<double>(g3.steps),
+        static_cast<double>(g3.law_evals) / static_cast<double>(g2.law_evals),
+        static_cast<double>(g2.law_evals) / static_cast<double>(g2.events),
+        static_cast<double>(g3.law_evals) / static_cast<double>(g3.events),
+        ratio(g3, g2) * static_cast<double>(g2.law_evals) / static_cast<double>(g3.law_evals));
   }
 }
 

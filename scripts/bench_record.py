@@ -66,8 +66,10 @@ def figures(program, out):
                 _fig("order_n_rounds", nhead.group(1), "rounds")]
         for n in (2, 3):
             m = _search(rf"chain n = {n}, continuous +{NUM} ms +reached t = {NUM} +s \((\w+), (\d+) events"
-                        rf"(?:, (\d+) solver steps)?\)", out, f"chain n = {n}, continuous")
+                        rf"(?:, (\d+) solver steps)?(?:, (\d+) law evaluations)?\)", out, f"chain n = {n}, continuous")
             extra = {"steps": int(m.group(5))} if m.group(5) else {}
+            if m.group(6):
+                extra["law_evals"] = int(m.group(6))
             figs.append(_fig(f"order_n_continuous_chain{n}_ms", m.group(1), "ms", horizon_s=float(m.group(2)),
                              status=m.group(3), events=int(m.group(4)), **extra))
         r = _search(r"chain n = 3 / n = 2, continuous: whole runs x" + NUM + r" .*?same horizon x" + NUM +
@@ -84,18 +86,23 @@ def figures(program, out):
                                      (", dopri5", "_dopri5", (("chain2", "chain n = 2"), ("chain3", "chain n = 3")))):
             for name, label in rows:
                 m = re.search(re.escape(label) + r", continuous, sig_eps = ([^ ,]+)" + re.escape(solver) + " +" + NUM +
-                              r" ms +reached t = " + NUM + r" +s \((\w+), (\d+) events, (\d+) solver steps\)", out)
+                              r" ms +reached t = " + NUM + r" +s \((\w+), (\d+) events, (\d+) solver steps"
+                              r"(?:, (\d+) law evaluations)?\)", out)
                 if m:
+                    extra = {"law_evals": int(m.group(7))} if m.group(7) else {}
                     figs.append(_fig(f"order_n_continuous_reg_{name}{suffix}_ms", m.group(2), "ms",
                                      sig_eps=float(m.group(1)), horizon_s=float(m.group(3)), status=m.group(4),
-                                     events=int(m.group(5)), steps=int(m.group(6))))
+                                     events=int(m.group(5)), steps=int(m.group(6)), **extra))
             r = re.search(r"chain n = 3 / n = 2, continuous, sig_eps = [^ ,]+" + re.escape(solver) +
                           r" \(a departure\): whole runs x" + NUM + r" .*?per event x" + NUM + r"; per solver step x" +
-                          NUM, out)
+                          NUM + r"(?:; law evaluations x" + NUM + r" .*?; per law evaluation x" + NUM + r")?", out)
             if r:
                 figs += [_fig(f"order_n_continuous_reg{suffix}_3_over_2_whole", r.group(1), "ratio"),
                          _fig(f"order_n_continuous_reg{suffix}_3_over_2_per_event", r.group(2), "ratio"),
                          _fig(f"order_n_continuous_reg{suffix}_3_over_2_per_step", r.group(3), "ratio")]
+                if r.group(4):
+                    figs += [_fig(f"order_n_continuous_reg{suffix}_3_over_2_law_evals", r.group(4), "ratio"),
+                             _fig(f"order_n_continuous_reg{suffix}_3_over_2_per_law_eval", r.group(5), "ratio")]
         return figs
     if program == "bench_sweep":
         m = _search(NUM + r" samples/s with the sweep defaults.*?, " + NUM + r" with the reference solver, ratio "

@@ -632,21 +632,29 @@ def bench_figures(ftaudit, perturb):
         def reg(name):
             f = figs[f"order_n_continuous_reg_{name}_ms"]
             why = "" if f["status"] == "ok" else f["status"].replace("_", " ").replace("zeno", "Zeno") + ", "
+            evals = f", {f['law_evals']} law evaluations" if "law_evals" in f else ""
             return (f"{sig3(f['value'])} ms to {fmt(f['horizon_s'], 3)} s ({why}{f['events']} events, "
-                    f"{f['steps']} solver steps)")
+                    f"{f['steps']} solver steps{evals})")
+
+        def split(suffix):  # the whole-run ratio as law evaluations times time per law evaluation
+            key = f"order_n_continuous_reg{suffix}_3_over_2"
+            if f"{key}_law_evals" not in figs:
+                return ""
+            return (f", {x(f'{key}_law_evals', 2)} the law evaluations, {x(f'{key}_per_law_eval', 2)} per law "
+                    "evaluation")
         eps = figs["order_n_continuous_reg_chain3_ms"]["sig_eps"]
         lines.append(
             f"| the same, `control.sig_eps = {eps:g}` (a departure) | chain n = 2: {reg('chain2')}; n = 3: "
             f"{reg('chain3')}; motor-arm: {reg('motor_arm')} | n = 3 / n = 2: "
             f"{x('order_n_continuous_reg_3_over_2_whole')} whole runs (the same 20 s), "
             f"{x('order_n_continuous_reg_3_over_2_per_event', 2)} per event, "
-            f"{x('order_n_continuous_reg_3_over_2_per_step')} per solver step |")
+            f"{x('order_n_continuous_reg_3_over_2_per_step')} per solver step{split('')} |")
     if "order_n_continuous_reg_dopri5_3_over_2_whole" in figs:
         lines.append(
             f"| the same, `sim.solver = dopri5` | chain n = 2: {reg('chain2_dopri5')}; n = 3: {reg('chain3_dopri5')} | "
             f"n = 3 / n = 2: {x('order_n_continuous_reg_dopri5_3_over_2_whole')} whole runs (the same 20 s), "
             f"{x('order_n_continuous_reg_dopri5_3_over_2_per_event', 2)} per event, "
-            f"{x('order_n_continuous_reg_dopri5_3_over_2_per_step')} per solver step |")
+            f"{x('order_n_continuous_reg_dopri5_3_over_2_per_step')} per solver step{split('_dopri5')} |")
     lines += [
         "",
         f"Numerical example, rtol {figs['simulate_rounds']['rtol']}. Each time is the median over interleaved rounds "

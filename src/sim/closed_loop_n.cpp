@@ -49,6 +49,7 @@ ClosedLoopN::Seen ClosedLoopN::see(double t, const double* y, double dhat) const
     s.E = memo_.E;
   } else {
     s.E = m_.law.eval(t, y, dhat);
+    ++law_evals_;
     memo_ = {true, key, s.E};
   }
   const auto kn = static_cast<std::size_t>(n_ - 1);

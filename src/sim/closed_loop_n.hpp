@@ -71,6 +71,8 @@ class ClosedLoopN final : public OdeSystem {
 
   long rhs_evals() const { return rhs_evals_; }
   long root_evals() const { return root_evals_; }
+  /// Evaluations of the laws by see() (those the kept evaluation answered not counted).
+  long law_evals() const { return law_evals_; }
 
  private:
   LoopModelN m_;
@@ -86,6 +88,7 @@ class ClosedLoopN final : public OdeSystem {
     BacksteppingN::Eval E;
   };
   mutable Memo memo_;
+  mutable long law_evals_ = 0;
 };
 
 }  // namespace ftaudit::sim

@@ -217,6 +217,9 @@ void LoopN::run() {
         s_.sim.Ts, s_.sim.t_end, [this](double t, bool last) { return sample(t, last); },
         [this](double t0, double t1) { return advance(t0, t1); });
   S.steps = steps_ + (track_ ? track_->steps() : 0);
+  S.rhs_evals = sys_.rhs_evals();
+  S.root_evals = sys_.root_evals();
+  S.law_evals = sys_.law_evals();
   sys_.set_track(nullptr);
   track_.reset();  // before ctx
   finish();

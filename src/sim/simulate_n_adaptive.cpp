@@ -82,7 +82,7 @@ DrivenLoop::Next DrivenN::at_root(double tr, const double* y, const int* found) 
   for (int i = 1; i <= L_.truth_.n; ++i)
     if (found[i - 1]) {
       L_.out_.summary.constraints_ok = false;
-      const BacksteppingN::Eval E = L_.law_.eval(tr, y, 0.0);
+      const BacksteppingN::Eval E = L_.sys_.see(tr, y, 0.0).E;  // the e_i do not depend on d_hat
       const auto ki = static_cast<std::size_t>(i - 1);
       L_.out_.summary.margin_e[ki] = std::min(L_.out_.summary.margin_e[ki], L_.law_.step(i).b.margin(E.e[ki]));
       char buf[160];

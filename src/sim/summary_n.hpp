@@ -36,6 +36,8 @@ struct SummaryN {
   std::optional<double> band_5pct_s, band_1pct_s, band_05pct_s, observer_settling_s;
   std::vector<double> worst_step_residual;  // steps 1..n-1: <= 0 where the inequality held
   double worst_eq57_residual = 0.0;         // step n where eq. 50 holds
+  long rhs_evals = 0, root_evals = 0;       // of the closed loop (ClosedLoopN)
+  long law_evals = 0;                       // evaluations of the laws (BacksteppingN::eval, Taylor series)
   long steps = 0;
   double wall_s = 0.0;
 };
@@ -91,6 +93,12 @@ inline constexpr SummaryNField kSummaryNFields[] = {
     {{"worst_eq57_residual", "1", "max relative residual of eq. 57 where eq. 50 holds (<= 0: held)",
       Aggregation::max_over_grid},
      &SummaryN::worst_eq57_residual},
+    {{"rhs_evals", "1", "right-hand side evaluations of the closed loop", Aggregation::count}, &SummaryN::rhs_evals},
+    {{"root_evals", "1", "root function evaluations (barrier margins, eq. 47's condition)", Aggregation::count},
+     &SummaryN::root_evals},
+    {{"law_evals", "1", "evaluations of the virtual laws and u_bar with their derivatives along the flow",
+      Aggregation::count},
+     &SummaryN::law_evals},
     {{"steps", "1", "integrator steps (plant and FTDO)", Aggregation::count}, &SummaryN::steps},
     {{"wall_s", "s", "wall-clock time of the run", Aggregation::value}, &SummaryN::wall_s},
 };

@@ -145,3 +145,26 @@ TEST(ClosedLoopN, WhatTheTriggerSeesIsTheLawsAtEveryBitOfTimeStateAndEstimate) {
     }
   }
 }
+
+// law_evals counts the evaluations see() makes, not those its kept evaluation answers; roots()
+// evaluates through see().
+TEST(ClosedLoopN, TheLawEvaluationsCountedAreThoseNotAnsweredByTheKeptOne) {
+  const Parts p(3, ObserverForm::implementable);
+  ClosedLoopN sys(p.model(), true, true);
+  const double t = 0.25, dh = 0.1;
+  double y[5] = {std::sin(t) + 0.1, 0.0, 0.0, dh, 0.0};  // x_1..x_3, d_hat, z
+  y[1] = p.law.alpha(1, t, y) + 0.1;
+  y[2] = p.law.alpha(2, t, y) + 0.1;
+  y[4] = y[2];
+  EXPECT_EQ(sys.law_evals(), 0);
+  sys.see(t, y, dh);
+  sys.see(t, y, dh);
+  EXPECT_EQ(sys.law_evals(), 1);
+  sys.see(t, y, std::nextafter(dh, 1.0));
+  EXPECT_EQ(sys.law_evals(), 2);
+  double g[12] = {};
+  ASSERT_TRUE(sys.roots(t, y, g));
+  ASSERT_TRUE(sys.roots(t, y, g));
+  EXPECT_EQ(sys.root_evals(), 2);
+  EXPECT_EQ(sys.law_evals(), 3);
+}

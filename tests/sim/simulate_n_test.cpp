@@ -2,7 +2,8 @@
 // implementable FTDO: every run ends at t_end or with a named status, time and finite state;
 // events are located (the condition changes sign within kEventBracket_s before each), with the
 // twin whose solver reports roots mid-step; the chain of order 2 against the n = 2 loop; Zeno
-// bursts end at the guard; the implementable FTDO tracks d, with an under-gained twin.
+// bursts end at the guard; the implementable FTDO tracks d, with an under-gained twin; the
+// evaluation counts of the summary (law_evals, rhs_evals, root_evals).
 #include "src/sim/simulate_n.hpp"
 
 #include <gtest/gtest.h>
@@ -239,6 +240,29 @@ TEST(SimulateN, TheFixedStepLoopTakesOneStepOfSimIntegrator) {
   const double euler = s.init.x1 + s.sim.Ts * (P.f(1, x) + P.g(1, x) * x[1]);
   EXPECT_NEAR(x1_after_one_step(FixedStepMethod::euler), euler, 1e-15);
   EXPECT_GT(std::fabs(x1_after_one_step(FixedStepMethod::rk4) - euler), 1e-6);
+}
+
+TEST(SimulateN, AFixedStepRunEvaluatesItsLawsOncePerSampleAndItsRightHandSideFourTimesPerRk4Step) {
+  Scenario s = continuous(Example::chain, 3, 0.0);  // the gentle start, then fixed-step
+  s.sim.monitor = Monitor::fixed_step;
+  s.sim.t_end = 40 * s.sim.Ts;
+  const SummaryN S = simulate_n(s, false).summary;
+  ASSERT_EQ(S.status, RunStatus::ok) << S.message;
+  EXPECT_EQ(S.law_evals, 41);  // the samples k Ts, k = 0..40: u is held between them
+  EXPECT_EQ(S.rhs_evals, 4 * 40);
+  EXPECT_EQ(S.root_evals, 0);
+}
+
+TEST(SimulateN, AContinuousRunCountsItsEvaluationsAndRecordingTheTrajectoryChangesNone) {
+  const Scenario s = continuous(Example::chain, 2, 2.0);
+  const SummaryN a = simulate_n(s, false).summary, b = simulate_n(s, true).summary;
+  ASSERT_EQ(a.status, RunStatus::ok) << a.message;
+  EXPECT_GT(a.root_evals, a.events);  // each located event takes several
+  EXPECT_GT(a.law_evals, a.events);
+  EXPECT_GT(a.rhs_evals, a.root_evals / 2);
+  EXPECT_EQ(a.law_evals, b.law_evals);
+  EXPECT_EQ(a.root_evals, b.root_evals);
+  EXPECT_EQ(a.rhs_evals, b.rhs_evals);
 }
 
 TEST(SimulateN, TheImplementableFtdoTracksTheDisturbanceUnderEveryMonitor) {
