@@ -90,12 +90,13 @@ DrivenLoop::Next DrivenN::at_root(double tr, const double* y, const int* found) 
       L_.fail(RunStatus::non_finite, buf, tr, y);
       return Next::stop;
     }
-  // An event: the condition just before it (u held) and at it, then u = varpi.
+  // An event: with the trajectory recorded, the condition just before it (u held) and at it
+  // (RunResultN::brackets); then u = varpi.
   EventBracket br{tr, std::numeric_limits<double>::quiet_NaN(), 0.0};
   const double tb = tr - kEventBracket_s;
   LoopN::State yb{};
   double dh = 0.0;
-  if (tb >= t_restart_ && cvode_ok(S_.dense(tb, yb.data())) && L_.sys_.dhat(tb, yb.data(), dh))
+  if (L_.record_ && tb >= t_restart_ && cvode_ok(S_.dense(tb, yb.data())) && L_.sys_.dhat(tb, yb.data(), dh))
     br.before = L_.sys_.see(tb, yb.data(), dh).D.cond;
   const auto D = L_.observe(tr, y, LoopN::At::event);
   if (!D) return Next::stop;

@@ -96,7 +96,9 @@ inline constexpr SummaryNField kSummaryNFields[] = {
     {{"rhs_evals", "1", "right-hand side evaluations of the closed loop", Aggregation::count}, &SummaryN::rhs_evals},
     {{"root_evals", "1", "root function evaluations (barrier margins, eq. 47's condition)", Aggregation::count},
      &SummaryN::root_evals},
-    {{"law_evals", "1", "evaluations of the virtual laws and u_bar with their derivatives along the flow",
+    {{"law_evals", "1",
+      "evaluations of the virtual laws and u_bar with their derivatives along the flow (a recorded continuous run "
+      "adds up to two per event, for its bracket)",
       Aggregation::count},
      &SummaryN::law_evals},
     {{"steps", "1", "integrator steps (plant and FTDO)", Aggregation::count}, &SummaryN::steps},

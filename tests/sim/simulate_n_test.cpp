@@ -253,16 +253,22 @@ TEST(SimulateN, AFixedStepRunEvaluatesItsLawsOncePerSampleAndItsRightHandSideFou
   EXPECT_EQ(S.root_evals, 0);
 }
 
-TEST(SimulateN, AContinuousRunCountsItsEvaluationsAndRecordingTheTrajectoryChangesNone) {
+TEST(SimulateN, AContinuousRunCountsItsEvaluationsAndRecordingAddsOnlyTheEventBrackets) {
   const Scenario s = continuous(Example::chain, 2, 2.0);
   const SummaryN a = simulate_n(s, false).summary, b = simulate_n(s, true).summary;
   ASSERT_EQ(a.status, RunStatus::ok) << a.message;
   EXPECT_GT(a.root_evals, a.events);  // each located event takes several
   EXPECT_GT(a.law_evals, a.events);
   EXPECT_GT(a.rhs_evals, a.root_evals / 2);
-  EXPECT_EQ(a.law_evals, b.law_evals);
   EXPECT_EQ(a.root_evals, b.root_evals);
   EXPECT_EQ(a.rhs_evals, b.rhs_evals);
+  EXPECT_EQ(a.events, b.events);
+  EXPECT_EQ(a.worst_eq57_residual, b.worst_eq57_residual);
+  // A recorded run evaluates the laws before each located event (its bracket), and that may
+  // displace the kept evaluation at the event itself: at most two more per event.
+  EXPECT_GE(b.law_evals, a.law_evals);
+  EXPECT_LE(b.law_evals - a.law_evals, 2 * a.events);
+  EXPECT_GT(b.law_evals - a.law_evals, 0);
 }
 
 TEST(SimulateN, TheImplementableFtdoTracksTheDisturbanceUnderEveryMonitor) {
