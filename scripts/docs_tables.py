@@ -48,6 +48,9 @@ Blocks:
   bench-figures            docs/performance.md: the benchmark figures, rendered from the committed record
                            bench/results/current.json alone (scripts/bench_record.py writes it; no
                            benchmark runs); --perturb moves the naive loop's median by 10 %.
+  bench-targets            docs/performance.md: the two performance targets, as the recorded benchmarks
+                           print them (`target 2 ms`, `target 1000`, in bench/results/current.json);
+                           --perturb moves the single-run target by 1 ms.
   certify-results          docs/certify.md: `ftaudit certify --t-end 20` at the defaults for the
                            numerical example and the robot arm, aetm and fixed thresholds (about a
                            minute each); --perturb certifies at cheaper settings. Slow: checked by
@@ -61,6 +64,7 @@ import concurrent.futures
 import json
 import math
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -668,6 +672,26 @@ def bench_figures(ftaudit, perturb):
     return "\n".join(lines)
 
 
+def bench_targets(ftaudit, perturb):
+    """docs/performance.md's targets, as the benchmarks of the committed record printed them."""
+    with open(BENCH_RECORD, encoding="utf-8") as f:
+        out = {r["program"]: r["stdout"] for r in json.load(f)["runs"]}
+
+    def grab(program, pattern, what):
+        m = re.search(pattern, out.get(program, ""))
+        if not m:
+            raise SystemExit(f"docs_tables: bench-targets: no {what} in the recorded {program} output")
+        return m.group(1)
+
+    rtol = grab("bench_simulate", r"numerical, rtol (\S+),", "tolerance")
+    ms = float(grab("bench_simulate", r"target ([0-9.]+) ms", "single-run target")) + (1.0 if perturb else 0.0)
+    rate = float(grab("bench_sweep", r"with the sweep defaults \(target ([0-9.]+)\)", "sweep target"))
+    return "\n".join([
+        f"- a 20-s run of the numerical example under continuous monitoring at rtol {rtol} in ≤ {ms:g} ms",
+        "  median, measured against a naive CVODE loop in the same run;",
+        f"- ≥ {rate:g} samples/s on 2 cores for sampled-monitoring sweeps (1e5 samples in {1e5 / rate:g} s)."])
+
+
 CERTIFY_CASES = [("numerical", "aetm"), ("numerical", "fixed"), ("robot-arm", "aetm"), ("robot-arm", "fixed")]
 
 
@@ -722,7 +746,8 @@ BLOCKS = {"reconstruction-results": ("docs/reconstruction.md", reconstruction_re
           "certify-results": ("docs/certify.md", certify_results),
           "bounds-numbers": ("docs/bounds.md", bounds_numbers),
           "event-spread": ("docs/performance.md", event_spread),
-          "bench-figures": ("docs/performance.md", bench_figures)}
+          "bench-figures": ("docs/performance.md", bench_figures),
+          "bench-targets": ("docs/performance.md", bench_targets)}
 SLOW_BLOCKS = {"certify-results"}  # run only when named by --block, or with --all
 MARKERS = {"bounds-n-table": ("<!-- bounds n-table begin -->", "<!-- bounds n-table end -->")}
 
@@ -765,7 +790,7 @@ def main():
                 f.write(text[:i] + want + text[j:])
             print(f"docs_tables: wrote {name} in {doc}")
         elif text[i:j] != want:
-            source = "the record's numbers (bench/results/current.json)" if name == "bench-figures" else \
+            source = "the record's numbers (bench/results/current.json)" if name.startswith("bench-") else \
                 "the build's numbers"
             print(f"docs_tables: {doc}: block {name} differs from {source} (scripts/docs_tables.py --write)")
             for k, (x, y) in enumerate(zip(text[i:j].splitlines(), want.splitlines())):

@@ -92,6 +92,9 @@ endforeach()
 ftaudit_docs_tables_test(NAME docs_tables_bench_figures_hold_the_recorded_run
   TWIN docs_tables_bench_figures_check_rejects_a_moved_figure BLOCK bench-figures
   TWIN_REGEX "block bench-figures differs" TIMEOUT 60)
+ftaudit_docs_tables_test(NAME docs_tables_bench_targets_are_the_benchmarks_own
+  TWIN docs_tables_bench_targets_check_rejects_a_moved_target BLOCK bench-targets
+  TWIN_REGEX "block bench-targets differs" TIMEOUT 60)
 # The certified loop's 20-s results (docs/certify.md): four certifications, two at a time (the
 # arm's fixed-threshold one certifies all 20 s: several minutes of CPU, over 20 min of wall time
 # on a loaded 2-core VM), so their own test (the default check above skips the block); the twin
