@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "src/core/ipow.hpp"
 
@@ -111,7 +113,7 @@ BacksteppingN::Eval BacksteppingN::eval_order(double t, const double* x, double 
 }
 
 BacksteppingN::Eval BacksteppingN::eval_impl(double t, const double* x, double dhat, int upto) const {
-  switch (model_.n - 1) {
+  switch (model_.n - 1) {  // n = 2..kMaxN (plant.n is validated)
     case 1:
       return eval_order<1>(t, x, dhat, upto);
     case 2:
@@ -120,8 +122,10 @@ BacksteppingN::Eval BacksteppingN::eval_impl(double t, const double* x, double d
       return eval_order<3>(t, x, dhat, upto);
     case 4:
       return eval_order<4>(t, x, dhat, upto);
-    default:
+    case 5:
       return eval_order<5>(t, x, dhat, upto);
+    default:
+      throw std::logic_error("BacksteppingN: order " + std::to_string(model_.n) + " outside 2..6");
   }
 }
 
