@@ -2,7 +2,7 @@
 """Record one run of the benchmarks behind docs/performance.md's figures (builds nothing).
 
 Runs the same-run summaries of BUILD/bench/bench_simulate, bench_sweep and bench_order_n (their
-Google Benchmark cases filtered out, except the two sweeps that bench_sweep's summary needs) and
+Google Benchmark cases filtered out, except the four sweeps that bench_sweep's summary needs) and
 writes a record: the commit (and whether the tree was dirty), the date, the machine (CPUs, CPU
 model, load average at the start), the compiler and build type of BUILD/CMakeCache.txt, each
 exact command line, each program's raw stdout and stderr, and the figures parsed from the
@@ -26,9 +26,10 @@ import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 RECORD = os.path.join("bench", "results", "current.json")
-# program, arguments: the summaries only (bench_sweep's summary is printed from its two sweeps)
+# program, arguments: the summaries only (bench_sweep's summary is printed from its four sweeps:
+# the numerical example with the defaults and the reference solver, the motor-arm, the chain n = 3)
 PROGRAMS = [("bench_simulate", ["--benchmark_filter=^$"]),
-            ("bench_sweep", ["--benchmark_filter=^BM_SweepSampled(Reference)?/"]),
+            ("bench_sweep", ["--benchmark_filter=^BM_Sweep(Sampled(Reference)?|MotorArm|Chain3)/"]),
             ("bench_order_n", ["--benchmark_filter=^$"])]
 NUM = r"([-+]?(?:\d+\.?\d*(?:[eE][-+]?\d+)?|nan|inf))"
 
@@ -107,8 +108,14 @@ def figures(program, out):
     if program == "bench_sweep":
         m = _search(NUM + r" samples/s with the sweep defaults.*?, " + NUM + r" with the reference solver, ratio "
                     + NUM, out, "sweep summary")
-        return [_fig("sweep_defaults_samples_per_s", m.group(1), "samples/s", m.group(3), "defaults / reference"),
+        figs = [_fig("sweep_defaults_samples_per_s", m.group(1), "samples/s", m.group(3), "defaults / reference"),
                 _fig("sweep_reference_samples_per_s", m.group(2), "samples/s")]
+        o = re.search(r"sweep order 3, sampled, 2 threads: motor-arm " + NUM + r", chain " + NUM +
+                      r" samples/s \(target " + NUM + r"\), ratio to the numerical example " + NUM + r" and " + NUM, out)
+        if o:  # recorded since they exist
+            figs += [_fig("sweep_motor_arm_samples_per_s", o.group(1), "samples/s", o.group(4), "row / numerical"),
+                     _fig("sweep_chain3_samples_per_s", o.group(2), "samples/s", o.group(5), "row / numerical")]
+        return figs
     if program == "bench_order_n":
         head = _search(r"order-n laws, median over (\d+) interleaved rounds", out, "laws header")
         figs = [_fig("laws_rounds", head.group(1), "rounds")]

@@ -620,6 +620,12 @@ def bench_figures(ftaudit, perturb):
         f"| sweep defaults, 2 threads (`bench_sweep`) | {rate(sweep['value'])} samples/s | "
         f"{q('sweep_defaults_samples_per_s')} the reference solver "
         f"({rate(figs['sweep_reference_samples_per_s']['value'])} samples/s) |",
+    ] + ([
+        f"| order-3 sweeps, the same settings (`bench_sweep`; their runs stop within the transient) | motor-arm "
+        f"{rate(figs['sweep_motor_arm_samples_per_s']['value'])} samples/s, chain n = 3 "
+        f"{rate(figs['sweep_chain3_samples_per_s']['value'])} samples/s | {q('sweep_motor_arm_samples_per_s', 2)} and "
+        f"{q('sweep_chain3_samples_per_s', 2)} the numerical example's sweep |"] if "sweep_chain3_samples_per_s" in figs
+        else []) + [
         f"| order-n laws, one evaluation (`bench_order_n`) | n = 2: {v('laws_n2_us')} µs, n = 3: {v('laws_n3_us')} µs, "
         f"n = 6: {v('laws_n6_us')} µs | {q('laws_n3_us')} (n = 3), {q('laws_n6_us')} (n = 6) the cost at n = 2 |",
         f"| order-n loop, chain of order 2, sampled 20 s | {v('order_n_loop_chain2_sampled_ms')} ms | "
@@ -686,10 +692,12 @@ def bench_targets(ftaudit, perturb):
     rtol = grab("bench_simulate", r"numerical, rtol (\S+),", "tolerance")
     ms = float(grab("bench_simulate", r"target ([0-9.]+) ms", "single-run target")) + (1.0 if perturb else 0.0)
     rate = float(grab("bench_sweep", r"with the sweep defaults \(target ([0-9.]+)\)", "sweep target"))
+    rate3 = float(grab("bench_sweep", r"samples/s \(target ([0-9.]+)\), ratio", "order-3 sweep target"))
     return "\n".join([
         f"- a 20-s run of the numerical example under continuous monitoring at rtol {rtol} in ≤ {ms:g} ms",
         "  median, measured against a naive CVODE loop in the same run;",
-        f"- ≥ {rate:g} samples/s on 2 cores for sampled-monitoring sweeps (1e5 samples in {1e5 / rate:g} s)."])
+        f"- ≥ {rate:g} samples/s on 2 cores for sampled-monitoring sweeps (1e5 samples in {1e5 / rate:g} s),",
+        f"  and ≥ {rate3:g} samples/s for the sweeps of the examples of order 3."])
 
 
 CERTIFY_CASES = [("numerical", "aetm"), ("numerical", "fixed"), ("robot-arm", "aetm"), ("robot-arm", "fixed")]
