@@ -21,7 +21,7 @@ endif()
 
 option(FTAUDIT_WERROR "Treat warnings as errors" ON)
 option(FTAUDIT_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
-option(FTAUDIT_TSAN "Build with ThreadSanitizer" OFF)
+option(FTAUDIT_TSAN "Build with ThreadSanitizer and UBSan (GCC)" OFF)
 option(FTAUDIT_BUILD_BENCH "Build the Google Benchmark programs in bench/" ON)
 option(FTAUDIT_PCH "Precompiled headers for the libraries and the test executables (cmake/FtauditTargets.cmake; the asan preset)" OFF)
 option(FTAUDIT_FUZZ "Build the libFuzzer targets of tests/fuzz (clang and FTAUDIT_SANITIZE; the asan preset)" OFF)
@@ -66,9 +66,9 @@ if(FTAUDIT_FUZZ)
     message(FATAL_ERROR "FTAUDIT_FUZZ needs clang and FTAUDIT_SANITIZE (cmake --preset asan)")
   endif()
 endif()
-if(FTAUDIT_TSAN)  # the tsan preset (`make tsan`, the last stage of .ci/run)
-  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=thread)
+if(FTAUDIT_TSAN)  # the tsan preset (`make tsan`, the last stage of .ci/run): GCC's ThreadSanitizer and UBSan
+  add_compile_options(-fsanitize=thread,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread,undefined)
 endif()
 
 # Commit, compiler and library versions for provenance (src/core/provenance.hpp).
