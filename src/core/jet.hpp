@@ -39,7 +39,6 @@ class BasicJet {
 
  public:
   static constexpr int kMaxOrder = MaxOrder;
-  static constexpr bool kFixed = Fixed;
 
   /// The constant c (Jet: of order 0; FixedJet: of order K).
   BasicJet(double c = 0.0) {  // NOLINT: constants convert, as T(1.0) in generic code
