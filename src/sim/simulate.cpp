@@ -17,11 +17,7 @@ namespace ftaudit::sim {
 namespace {
 
 PlantSolverKind solver_kind(const Scenario& s, const RunOptions& opt, bool split) {
-  if (opt.naive_baseline) return PlantSolverKind::naive;
-  if (s.sim.solver == Solver::erk) return PlantSolverKind::erk;
-  if (s.sim.solver == Solver::dopri5) return PlantSolverKind::dopri5;
-  const bool bdf = s.sim.lmm == Lmm::bdf || (s.sim.lmm == Lmm::automatic && !split);
-  return bdf ? PlantSolverKind::cvode_bdf : PlantSolverKind::cvode_adams;
+  return opt.naive_baseline ? PlantSolverKind::naive : plant_solver_kind(s, split);
 }
 
 /// sim.observer_splice: the shared (or a fresh) reference solution for the track.

@@ -19,21 +19,10 @@
 #include "src/sim/event_driver.hpp"
 #include "src/sim/loop_n.hpp"
 #include "src/sim/output_schedule.hpp"
+#include "src/sim/track_setup.hpp"
 #include "src/solvers/sundials_codes.hpp"
 
 namespace ftaudit::sim::detail {
-namespace {
-
-PlantSolverKind solver_of(const Scenario& s) {
-  if (s.sim.solver == Solver::dopri5) return PlantSolverKind::dopri5;
-  if (s.sim.solver == Solver::erk) return PlantSolverKind::erk;
-  // lmm = auto: Adams for the plant alone, BDF for the stiff implementable FTDO (as for n = 2).
-  const bool bdf =
-      s.sim.lmm == Lmm::bdf || (s.sim.lmm == Lmm::automatic && s.observer.form == ObserverForm::implementable);
-  return bdf ? PlantSolverKind::cvode_bdf : PlantSolverKind::cvode_adams;
-}
-
-}  // namespace
 
 bool LoopN::solver_ok(int flag, const char* what, double t, const double* y, const PlantSolver& ps) {
   if (cvode_ok(flag)) return true;
@@ -111,7 +100,7 @@ DrivenLoop::Next DrivenN::at_root(double tr, const double* y, const int* found) 
 void LoopN::run_adaptive(SUNContext ctx) {
   const bool event = s_.sim.monitor == Monitor::continuous && s_.trigger.mode != TriggerMode::ttm;
   PlantSolverSettings ps;
-  ps.kind = solver_of(s_);
+  ps.kind = plant_solver_kind(s_, s_.observer.form == ObserverForm::literal);
   ps.n = sys_.ny();
   ps.root_directions.assign(static_cast<std::size_t>(truth_.n), -1);
   if (event) ps.root_directions.push_back(+1);

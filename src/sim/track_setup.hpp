@@ -2,11 +2,13 @@
 // The literal FTDO (eq. 18) of a scenario as its own observer track (src/observer/
 // observer_track.hpp): d_hat(0) = init.dhat, the run's tolerances, t_end and step budget and
 // sim.observer_solver. One construction for every loop that integrates the FTDO on its own
-// (n = 2 with the split observer, its grid worker's twin, order n).
+// (n = 2 with the split observer, its grid worker's twin, order n); and the plant solver that
+// goes with that choice.
 #include <memory>
 
 #include "src/observer/observer_track.hpp"
 #include "src/scenario/scenario.hpp"
+#include "src/solvers/plant_solver.hpp"
 
 namespace ftaudit::sim {
 
@@ -22,6 +24,16 @@ inline std::unique_ptr<ObserverTrack> make_track(const Scenario& s, const Observ
                                                                  .t_end = s.sim.t_end,
                                                                  .max_steps = s.sim.max_steps,
                                                                  .tuning = tuning});
+}
+
+/// The plant solver of sim.solver and sim.lmm. lmm = auto: Adams for the plant alone (the FTDO
+/// on its own track: observer_on_its_own), BDF for the plant coupled with the stiff
+/// implementable FTDO. Every loop that integrates the FTDO one way or the other (n = 2, order n).
+inline PlantSolverKind plant_solver_kind(const Scenario& s, bool observer_on_its_own) {
+  if (s.sim.solver == Solver::erk) return PlantSolverKind::erk;
+  if (s.sim.solver == Solver::dopri5) return PlantSolverKind::dopri5;
+  const bool bdf = s.sim.lmm == Lmm::bdf || (s.sim.lmm == Lmm::automatic && !observer_on_its_own);
+  return bdf ? PlantSolverKind::cvode_bdf : PlantSolverKind::cvode_adams;
 }
 
 }  // namespace ftaudit::sim
