@@ -597,10 +597,15 @@ def bench_figures(ftaudit, perturb):
     def rate(x):
         return f"{x:,.0f}".replace(",", " ")
 
-    def status(n):
-        f = figs[f"order_n_continuous_chain{n}_ms"]
+    def run_cell(f, counts=False):  # a timed order-n run: its median, horizon, stop and events
         why = "" if f["status"] == "ok" else f["status"].replace("_", " ").replace("zeno", "Zeno") + ", "
-        return f"{sig3(f['value'])} ms to {fmt(f['horizon_s'], 3)} s ({why}{f['events']} events)"
+        more = ""
+        if counts:  # and its solver steps and law evaluations
+            more = f", {f['steps']} solver steps" + (f", {f['law_evals']} law evaluations" if "law_evals" in f else "")
+        return f"{sig3(f['value'])} ms to {fmt(f['horizon_s'], 3)} s ({why}{f['events']} events{more})"
+
+    def status(n):
+        return run_cell(figs[f"order_n_continuous_chain{n}_ms"])
 
     m = rec["machine"]
     cache = (rec.get("build") or {}).get("cmake_cache") or {}
@@ -640,11 +645,7 @@ def bench_figures(ftaudit, perturb):
     ]
     if "order_n_continuous_reg_3_over_2_whole" in figs:
         def reg(name):
-            f = figs[f"order_n_continuous_reg_{name}_ms"]
-            why = "" if f["status"] == "ok" else f["status"].replace("_", " ").replace("zeno", "Zeno") + ", "
-            evals = f", {f['law_evals']} law evaluations" if "law_evals" in f else ""
-            return (f"{sig3(f['value'])} ms to {fmt(f['horizon_s'], 3)} s ({why}{f['events']} events, "
-                    f"{f['steps']} solver steps{evals})")
+            return run_cell(figs[f"order_n_continuous_reg_{name}_ms"], counts=True)
 
         def split(suffix):  # the whole-run ratio as law evaluations times time per law evaluation
             key = f"order_n_continuous_reg{suffix}_3_over_2"
