@@ -182,8 +182,8 @@ const std::vector<Key>& keys() {
         "sim.integrator", "fixed-step method: euler | rk4 (rk4)"));
     v.push_back(choice_key<kLmms, [](auto& s) -> auto& { return s.sim.lmm; }>(
         "sim.lmm",
-        "CVODE family: auto | adams | bdf (auto: adams with the literal FTDO integrated on its own, bdf "
-        "for the coupled, stiff implementable FTDO)"));
+        "CVODE family: auto | adams | bdf (auto: adams with the literal FTDO integrated on its own and for "
+        "the comparison baselines, bdf for the coupled, stiff implementable FTDO)"));
     v.push_back(choice_key<kSolvers, [](auto& s) -> auto& { return s.sim.solver; }>(
         "sim.solver",
         "plant integrator between events: cvode | erk | dopri5 (cvode; erk = ARKODE Dormand-Prince 5(4), "

@@ -10,7 +10,8 @@
 // under continuous monitoring with ttm. The metrics and the trajectory are taken at the output
 // grid (sim.output_dt) from the solver's interpolant (the sampled loop takes them at its samples).
 // Solver: sim.solver = dopri5 (Boost.Odeint, roots by TOMS 748 on its interpolant; at most 5
-// states: fts, fteso), cvode (CVODE Adams with fixed-point iteration: any number of states) or
+// states: fts, fteso), cvode (any number of states: sim.lmm = auto | adams is CVODE Adams with
+// fixed-point iteration, bdf is CVODE BDF with Newton on the forward-difference Jacobian) or
 // erk (ARKODE Dormand-Prince).
 #include <algorithm>
 #include <array>
@@ -26,6 +27,7 @@
 #include "src/sim/event_driver.hpp"
 #include "src/sim/output_schedule.hpp"
 #include "src/sim/simulate_baseline.hpp"
+#include "src/sim/track_setup.hpp"
 #include "src/solvers/plant_solver.hpp"
 #include "src/solvers/sundials_codes.hpp"
 #include "src/solvers/sundials_context.hpp"
@@ -61,8 +63,8 @@ class BaselineSystem final : public OdeSystem {
     }
     return true;
   }
-  /// Forward differences (the solvers used here, Adams with fixed-point iteration and the
-  /// explicit Runge-Kutta pairs, do not call it).
+  /// Forward differences (CVODE BDF's Newton iteration; Adams with fixed-point iteration and the
+  /// explicit Runge-Kutta pairs do not call it).
   void jacobian(double t, const double* y, double* J) override {
     std::vector<double> yp(y, y + n_), f0(n_), f1(n_);
     rhs(t, y, f0.data());
@@ -85,12 +87,6 @@ class BaselineSystem final : public OdeSystem {
   bool switches_;
   std::size_t n_;
 };
-
-PlantSolverKind solver_of(const Scenario& s) {
-  if (s.sim.solver == Solver::dopri5) return PlantSolverKind::dopri5;
-  if (s.sim.solver == Solver::erk) return PlantSolverKind::erk;
-  return PlantSolverKind::cvode_adams;
-}
 
 class ContinuousBaseline final : public DrivenLoop {
  public:
@@ -183,7 +179,9 @@ void ContinuousBaseline::run() {
   y[1] = s_.init.x2;
   c_.init(s_.init.x1, s_.init.x2, s_.init.dhat, y.data() + 2);
   PlantSolverSettings ps;
-  ps.kind = solver_of(s_);
+  // No FTDO in y (fts, rbfnn estimate no disturbance; fteso's ESO is not the stiff
+  // implementable FTDO): sim.lmm = auto is Adams, as for the plant alone.
+  ps.kind = plant_solver_kind(s_, /*observer_on_its_own=*/true);
   ps.n = static_cast<int>(n);
   ps.root_directions = {-1, -1};
   if (event_) ps.root_directions.push_back(+1);

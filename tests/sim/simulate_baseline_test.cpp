@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <tuple>
 
 #include "src/control/trigger.hpp"
 #include "src/core/error.hpp"
@@ -155,14 +156,19 @@ TEST(SimulateBaseline, FtesoUnderContinuousMonitoringAgreesWithSampledMonitoring
   const BaselineResult fine = simulate_baseline(short_run(Design::fteso, Monitor::sampled, 1e-4, 1.0));
   const BaselineResult coarse = simulate_baseline(short_run(Design::fteso, Monitor::sampled, 1e-3, 1.0));
   ASSERT_EQ(fine.run.summary.status, RunStatus::ok) << fine.run.summary.message;
-  for (const Solver sv : {Solver::dopri5, Solver::cvode}) {
-    SCOPED_TRACE(sv == Solver::dopri5 ? "dopri5" : "cvode");
+  // Every plant solver sim.solver and sim.lmm name: lmm = auto is Adams (no FTDO in y).
+  for (const auto& [sv, lmm, name] :
+       {std::tuple{Solver::dopri5, Lmm::automatic, "dopri5"}, std::tuple{Solver::cvode, Lmm::automatic, "cvode-adams"},
+        std::tuple{Solver::cvode, Lmm::bdf, "cvode-bdf"}}) {
+    SCOPED_TRACE(name);
     Scenario c = short_run(Design::fteso, Monitor::continuous, 1e-3, 1.0);
     c.sim.solver = sv;
+    c.sim.lmm = lmm;
     const BaselineResult rc = simulate_baseline(c);
     const Summary& C = rc.run.summary;
     ASSERT_EQ(C.status, RunStatus::ok) << C.message;
-    EXPECT_EQ(C.plant_solver, sv == Solver::dopri5 ? "dopri5" : "cvode-adams");
+    EXPECT_EQ(C.plant_solver, name);
+
     const Trajectory& T = rc.run.trajectory;
     ASSERT_EQ(T.t.size(), 1001U);
     // Events are roots, not grid instants: most event times are not multiples of Ts.
@@ -186,7 +192,13 @@ TEST(SimulateBaseline, FtesoUnderContinuousMonitoringAgreesWithSampledMonitoring
     EXPECT_NEAR(*C.observer_settling_s, *fine.run.summary.observer_settling_s, 0.02);
     EXPECT_GE(C.events, fine.run.summary.events);
     EXPECT_GE(fine.run.summary.events, coarse.run.summary.events);
-    EXPECT_LT(std::labs(C.events - proposed.summary.events), proposed.summary.events / 10);
+    // Against the proposed run on its default solver (CVODE Adams). Event counts move with
+    // the solver (docs/performance.md, "Event counts are not converged in the solver
+    // settings"; the proposed run's own count under BDF is above its count under Adams), so
+    // the count under BDF is not held to 10 % of Adams's.
+    if (lmm != Lmm::bdf) {
+      EXPECT_LT(std::labs(C.events - proposed.summary.events), proposed.summary.events / 10);
+    }
   }
 }
 
