@@ -44,11 +44,11 @@ void validate_baseline(const Scenario& s) {
     FTAUDIT_THROW_UNLESS(s.trigger.mode == TriggerMode::ttm, "trigger.mode",
                          s.trigger.mode == TriggerMode::aetm ? "aetm" : "fixed",
                          "ttm (control.design = " + d + " is time-triggered: u = u_bar at every Ts)");
-  // Continuous monitoring: rbfnn's weights make more states than the dopri5 plant solver takes.
-  if (s.sim.monitor == Monitor::continuous && s.control.design == Design::rbfnn)
+  // rbfnn's weights make more states than the dopri5 plant solver takes (fixed-step has none).
+  if (s.sim.monitor != Monitor::fixed_step && s.control.design == Design::rbfnn)
     FTAUDIT_THROW_UNLESS(s.sim.solver != Solver::dopri5, "sim.solver", "dopri5",
-                         "cvode | erk (control.design = rbfnn under continuous monitoring: its RBF weights are "
-                         "more states than dopri5's at most 5)");
+                         "cvode | erk (control.design = rbfnn: its RBF weights are more states than dopri5's "
+                         "at most 5)");
   if (s.control.design == Design::fteso)
     FTAUDIT_THROW_UNLESS(s.observer.form == ObserverForm::literal, "observer.form", "implementable",
                          "literal (fteso replaces the FTDO by its own observer)");

@@ -1,6 +1,6 @@
 #pragma once
-// What the two loops of a comparison baseline share (src/sim/simulate_baseline.cpp: sampled and
-// fixed-step; src/sim/simulate_baseline_continuous.cpp: continuous), in one place: the true plant
+// What the two loops of a comparison baseline share (src/sim/simulate_baseline.cpp: fixed-step;
+// src/sim/simulate_baseline_adaptive.cpp: continuous and sampled), in one place: the true plant
 // (the scenario's truth: the loops integrate it), the trigger (eqs. 47-49: fteso's events), the
 // control-update log (the Zeno guard and the event budget), and what the loop records:
 //   at each point of its grid (the sampling instants, or k Ts from the solver's interpolant):

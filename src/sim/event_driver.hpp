@@ -9,7 +9,7 @@
 // state it was given, and the rest of the step is discarded.
 // The loops it drives: the n = 2 loop (src/sim/adaptive_driver.cpp), the loop of order n
 // (src/sim/simulate_n_adaptive.cpp) and the comparison baselines
-// (src/sim/simulate_baseline_continuous.cpp).
+// (src/sim/simulate_baseline_adaptive.cpp).
 #include "src/sim/output_schedule.hpp"
 #include "src/solvers/plant_solver.hpp"
 

@@ -6,7 +6,8 @@
 #include <cstdio>
 #include <string>
 
-#include <boost/numeric/odeint.hpp>
+#include <boost/numeric/odeint/stepper/euler.hpp>
+#include <boost/numeric/odeint/stepper/runge_kutta4.hpp>
 
 #include "src/control/trigger.hpp"
 #include "src/core/error.hpp"
@@ -36,16 +37,10 @@ namespace {
 
 using State = std::vector<double>;  // x1, x2, xi...
 
-/// Thrown by the step observer: the state left a barrier or the step budget ran out.
-struct StopIntegration {
-  double t;
-  State y;
-  std::string why;
-};
-
-class BaselineLoop {
+/// Fixed-step monitoring: one RK4 or Euler step of sim.Ts between the sampling instants.
+class FixedStepBaseline {
  public:
-  BaselineLoop(const Scenario& s, const BaselineController& c, BaselineResult& out, bool record)
+  FixedStepBaseline(const Scenario& s, const BaselineController& c, BaselineResult& out, bool record)
       : s_(s), c_(c), out_(out), record_(record), rec_(s, c, out, record) {}
   void run();
 
@@ -75,7 +70,7 @@ class BaselineLoop {
   } count_;
 };
 
-bool BaselineLoop::sample(double t, bool last) {
+bool FixedStepBaseline::sample(double t, bool last) {
   const auto E = rec_.check(t, y_.data(), u_, "a sampling instant");
   if (!E) return false;
   double varpi = E->ubar, cond = 0.0;
@@ -94,48 +89,24 @@ bool BaselineLoop::sample(double t, bool last) {
   return true;
 }
 
-bool BaselineLoop::advance(double t0, double t1) {
+bool FixedStepBaseline::advance(double t0, double t1) {
   namespace odeint = boost::numeric::odeint;
   auto f = [this](const State& y, State& dy, double t) {
     ++count_.rhs_evals;
     rhs(y, dy, t);
   };
-  if (s_.sim.monitor == Monitor::fixed_step) {
-    if (s_.sim.integrator == FixedStepMethod::rk4) {
-      odeint::runge_kutta4<State> rk4;
-      rk4.do_step(f, y_, t0, t1 - t0);
-    } else {
-      odeint::euler<State> eu;
-      eu.do_step(f, y_, t0, t1 - t0);
-    }
-    ++count_.steps;
-    return true;
+  if (s_.sim.integrator == FixedStepMethod::rk4) {
+    odeint::runge_kutta4<State> rk4;
+    rk4.do_step(f, y_, t0, t1 - t0);
+  } else {
+    odeint::euler<State> eu;
+    eu.do_step(f, y_, t0, t1 - t0);
   }
-  auto stepper = odeint::make_controlled(s_.sim.atol, s_.sim.rtol, odeint::runge_kutta_dopri5<State>());
-  auto check = [&](const State& y, double t) {
-    if (t == t0) return;
-    if (++count_.steps > s_.sim.max_steps) throw StopIntegration{t, y, "step budget sim.max_steps exhausted"};
-    const BaselineController::Eval E = c_.eval(t, y[0], y[1], y.data() + 2, u_, nullptr);
-    if (!(E.margin1 > 0.0) || !(E.margin2 > 0.0)) {
-      const int i = E.margin1 > 0.0 ? 2 : 1;
-      char buf[160];
-      std::snprintf(buf, sizeof buf, "e%d reached the barrier (e%d = %.17g) between samples", i, i,
-                    i == 1 ? E.e1 : E.e2);
-      throw StopIntegration{t, y, buf};
-    }
-  };
-  try {
-    odeint::integrate_adaptive(stepper, f, y_, t0, t1, (t1 - t0) / 4.0, check);
-  } catch (const StopIntegration& stop) {
-    const bool barrier = stop.why.find("barrier") != std::string::npos;
-    if (barrier) out_.run.summary.constraints_ok = false;
-    rec_.fail(barrier ? RunStatus::non_finite : RunStatus::solver_failure, stop.why, stop.t, stop.y.data());
-    return false;
-  }
+  ++count_.steps;
   return true;
 }
 
-void BaselineLoop::run() {
+void FixedStepBaseline::run() {
   y_.assign(2 + c_.states(), 0.0);
   y_[0] = s_.init.x1;
   y_[1] = s_.init.x2;
@@ -146,8 +117,8 @@ void BaselineLoop::run() {
   finish();
 }
 
-void BaselineLoop::finish() {
-  rec_.finish(s_.sim.monitor == Monitor::fixed_step ? "fixed-step" : "dopri5", count_.steps, count_.rhs_evals);
+void FixedStepBaseline::finish() {
+  rec_.finish("fixed-step", count_.steps, count_.rhs_evals);
 }
 
 }  // namespace
@@ -160,10 +131,10 @@ BaselineResult simulate_baseline(const Scenario& s, bool record, const BaselineC
   const auto t0 = std::chrono::steady_clock::now();
   BaselineResult r;
   const BaselineController c = controller ? *controller : make_baseline_controller(s);
-  if (s.sim.monitor == Monitor::continuous)
-    detail::simulate_baseline_continuous(s, c, r, record);
+  if (s.sim.monitor == Monitor::fixed_step)
+    FixedStepBaseline(s, c, r, record).run();
   else
-    BaselineLoop(s, c, r, record).run();
+    detail::simulate_baseline_adaptive(s, c, r, record);
   r.run.summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <tuple>
+#include <vector>
 
 #include "src/control/trigger.hpp"
 #include "src/core/error.hpp"
@@ -69,13 +70,15 @@ TEST(SimulateBaseline, RefusesWhatItCannotRunNamingTheKey) {
         e.trigger.mode = tm;
         EXPECT_EQ(invalid_field(e), "trigger.mode") << static_cast<int>(d) << " " << static_cast<int>(m);
       }
-  // rbfnn's weights are more states than the dopri5 plant solver takes.
-  Scenario s = baseline(Design::rbfnn, Example::numerical, Monitor::continuous);
-  s.sim.solver = Solver::dopri5;
-  EXPECT_EQ(invalid_field(s), "sim.solver");
-  s.sim.solver = Solver::cvode;
-  EXPECT_EQ(invalid_field(s), "");
-  s = baseline(Design::fts, Example::numerical, Monitor::sampled);
+  // rbfnn's weights are more states than the dopri5 plant solver takes (fixed-step has none).
+  for (const Monitor m : {Monitor::continuous, Monitor::sampled, Monitor::fixed_step}) {
+    Scenario r = baseline(Design::rbfnn, Example::numerical, m);
+    r.sim.solver = Solver::dopri5;
+    EXPECT_EQ(invalid_field(r), m == Monitor::fixed_step ? "" : "sim.solver") << static_cast<int>(m);
+    r.sim.solver = Solver::cvode;
+    EXPECT_EQ(invalid_field(r), "");
+  }
+  Scenario s = baseline(Design::fts, Example::numerical, Monitor::sampled);
   s.trigger.mode = TriggerMode::aetm;
   EXPECT_EQ(invalid_field(s), "trigger.mode");
   s = baseline(Design::rbfnn, Example::chain, Monitor::sampled);
@@ -199,6 +202,42 @@ TEST(SimulateBaseline, FtesoUnderContinuousMonitoringAgreesWithSampledMonitoring
     if (lmm != Lmm::bdf) {
       EXPECT_LT(std::labs(C.events - proposed.summary.events), proposed.summary.events / 10);
     }
+  }
+}
+
+TEST(SimulateBaseline, SampledMonitoringIntegratesOnThePlantSolverSimSolverNames) {
+  // Sampled monitoring runs on the proposed loop's plant solvers (plant_solver_kind), so a
+  // comparison integrates every method alike. Time-triggered fts: every solver gives the same
+  // run to the integrators' tolerance over the transient (the updates are at k Ts whatever the
+  // solver); fteso's events are sampling instants.
+  std::vector<double> ref;
+  for (const auto& [sv, lmm, name] :
+       {std::tuple{Solver::cvode, Lmm::automatic, "cvode-adams"}, std::tuple{Solver::cvode, Lmm::bdf, "cvode-bdf"},
+        std::tuple{Solver::erk, Lmm::automatic, "erk"}, std::tuple{Solver::dopri5, Lmm::automatic, "dopri5"}}) {
+    SCOPED_TRACE(name);
+    Scenario s = short_run(Design::fts, Monitor::sampled, 1e-2, 1.0);
+    s.sim.solver = sv;
+    s.sim.lmm = lmm;
+    const BaselineResult r = simulate_baseline(s);
+    ASSERT_EQ(r.run.summary.status, RunStatus::ok) << r.run.summary.message;
+    EXPECT_EQ(r.run.summary.plant_solver, name);
+    EXPECT_EQ(r.run.summary.events, 100);
+    const Trajectory& T = r.run.trajectory;
+    ASSERT_EQ(T.t.size(), 101U);
+    if (ref.empty()) ref = T.e1;
+    double err = 0.0;
+    for (std::size_t k = 0; k < T.t.size(); ++k)
+      if (T.t[k] <= 0.5) err = std::max(err, std::fabs(T.e1[k] - ref[k]));
+    EXPECT_LT(err, 1e-6);
+    Scenario f = short_run(Design::fteso, Monitor::sampled, 1e-2, 1.0);
+    f.sim.solver = sv;
+    f.sim.lmm = lmm;
+    const BaselineResult rf = simulate_baseline(f);
+    ASSERT_EQ(rf.run.summary.status, RunStatus::ok) << rf.run.summary.message;
+    EXPECT_EQ(rf.run.summary.plant_solver, name);
+    EXPECT_GT(rf.run.summary.events, 5);
+    EXPECT_LT(rf.run.summary.events, 100);
+    for (const Event& e : rf.run.events) EXPECT_NEAR(e.t / 1e-2, std::round(e.t / 1e-2), 1e-9) << e.t;
   }
 }
 

@@ -1,18 +1,21 @@
-// Continuous monitoring of a comparison baseline (sim.monitor = continuous; docs/baselines.md),
-// on the event loop of every continuously monitored run (src/sim/event_driver.hpp):
-// one plant solver (src/solvers/plant_solver.hpp) integrates the plant and the controller's
-// states xi under the held u, with the barrier margins as root functions (direction down) and,
-// for fteso under an event trigger (trigger.mode = aetm | fixed), the event condition of
-// eqs. 47-49 (Trigger::decide, the proposed loop's; direction up) and, under the AETM, the
-// switching functions of its thresholds (Trigger::switches). A root of the condition is an
-// event: u = varpi there, and the solver restarts. Time-triggered (trigger.mode = ttm, the only
-// mode of rbfnn and fts): u = u_bar (fteso: varpi) at every k Ts, as the proposed loop does
-// under continuous monitoring with ttm. The metrics and the trajectory are taken at the output
-// grid (sim.output_dt) from the solver's interpolant (the sampled loop takes them at its samples).
+// Continuous and sampled monitoring of a comparison baseline (sim.monitor = continuous |
+// sampled; docs/baselines.md), on the event loop of every adaptively integrated run
+// (src/sim/event_driver.hpp), as the proposed loop's: one plant solver
+// (src/solvers/plant_solver.hpp) integrates the plant and the controller's states xi under the
+// held u, with the barrier margins as root functions (direction down).
+// - Continuous, fteso under an event trigger (trigger.mode = aetm | fixed): the event condition
+//   of eqs. 47-49 (Trigger::decide, the proposed loop's; direction up) and, under the AETM, the
+//   switching functions of its thresholds (Trigger::switches) are root functions too. A root of
+//   the condition is an event: u = varpi there, and the solver restarts.
+// - Sampled, and time-triggered (trigger.mode = ttm, the only mode of rbfnn and fts): at every
+//   sampling instant k Ts, u = u_bar (fteso: varpi) under ttm; fteso under an event trigger
+//   updates there when the condition holds. An update restarts the solver.
+// The metrics and the trajectory are taken at every query instant (the output grid sim.output_dt
+// and the sampling instants) from the solver's interpolant.
 // Solver: sim.solver = dopri5 (Boost.Odeint, roots by TOMS 748 on its interpolant; at most 5
 // states: fts, fteso), cvode (any number of states: sim.lmm = auto | adams is CVODE Adams with
 // fixed-point iteration, bdf is CVODE BDF with Newton on the forward-difference Jacobian) or
-// erk (ARKODE Dormand-Prince).
+// erk (ARKODE Dormand-Prince): the proposed loop's choice (plant_solver_kind).
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -88,15 +91,16 @@ class BaselineSystem final : public OdeSystem {
   std::size_t n_;
 };
 
-class ContinuousBaseline final : public DrivenLoop {
+class AdaptiveBaseline final : public DrivenLoop {
  public:
-  ContinuousBaseline(const Scenario& s, const BaselineController& c, BaselineResult& out, bool record)
+  AdaptiveBaseline(const Scenario& s, const BaselineController& c, BaselineResult& out, bool record)
       : s_(s),
         c_(c),
         out_(out),
         record_(record),
         rec_(s, c, out, record),
-        event_(!c.time_triggered() && s.trigger.mode != TriggerMode::ttm),
+        event_(s.sim.monitor == Monitor::continuous && !c.time_triggered() && s.trigger.mode != TriggerMode::ttm),
+        every_sample_(c.time_triggered() || s.trigger.mode == TriggerMode::ttm),
         sys_(rec_.truth(), c_, rec_.trigger(), event_ ? 3 : 2, event_ && s.trigger.mode == TriggerMode::aetm) {}
   void run();
 
@@ -111,6 +115,11 @@ class ContinuousBaseline final : public DrivenLoop {
     const BaselineController::Eval E = c_.eval(t, y[0], y[1], y + 2, sys_.u, nullptr);
     return c_.time_triggered() ? E.ubar : rec_.trigger().decide(E.e2, E.e2_dot, E.ubar, sys_.u).varpi;
   }
+  /// eq. 47's condition at (t, y) under the held u (fteso).
+  double condition_at(double t, const double* y) const {
+    const BaselineController::Eval E = c_.eval(t, y[0], y[1], y + 2, sys_.u, nullptr);
+    return rec_.trigger().decide(E.e2, E.e2_dot, E.ubar, sys_.u).cond;
+  }
   bool observe(double t, const double* y);
   bool fire(double t, const double* y);
   void fail(RunStatus st, const std::string& msg, double t, const double* y) { rec_.fail(st, msg, t, y); }
@@ -121,13 +130,14 @@ class ContinuousBaseline final : public DrivenLoop {
   BaselineResult& out_;
   bool record_;
   BaselineRecord rec_;  // the true plant, the trigger, the update log and the records
-  bool event_;          // fteso under an event trigger: events are roots of the condition
+  bool event_;          // continuous, fteso under an event trigger: events are roots of the condition
+  bool every_sample_;   // time-triggered: an update at every sampling instant
   BaselineSystem sys_;  // reads rec_'s plant and trigger
   std::unique_ptr<PlantSolver> solver_;
   long restarts_ = 0;
 };
 
-void ContinuousBaseline::solver_failed(int flag, const char* what, double t, const double* y) {
+void AdaptiveBaseline::solver_failed(int flag, const char* what, double t, const double* y) {
   fail(RunStatus::solver_failure, failure_text(*solver_, flag, what), t, y);
   out_.run.summary.cvode_code = flag;
   out_.run.summary.cvode_code_name = solver_->code_name(flag);
@@ -135,13 +145,13 @@ void ContinuousBaseline::solver_failed(int flag, const char* what, double t, con
 
 /// The grid point t: the metrics, the trace and (record) the trajectory but u, which the caller
 /// pushes after any update at t.
-bool ContinuousBaseline::observe(double t, const double* y) {
-  const auto E = rec_.check(t, y, sys_.u, "a grid point");
+bool AdaptiveBaseline::observe(double t, const double* y) {
+  const auto E = rec_.check(t, y, sys_.u, s_.sim.monitor == Monitor::sampled ? "a sampling instant" : "a grid point");
   return E && rec_.record(t, y, *E, varpi_at(t, y));
 }
 
 /// A control update at t: u = varpi (counted, guarded against Zeno behaviour).
-bool ContinuousBaseline::fire(double t, const double* y) {
+bool AdaptiveBaseline::fire(double t, const double* y) {
   const double v = varpi_at(t, y);
   if (!std::isfinite(v)) {
     fail(RunStatus::non_finite, "non-finite control at an update", t, y);
@@ -151,15 +161,17 @@ bool ContinuousBaseline::fire(double t, const double* y) {
   return rec_.update(t, v, y);
 }
 
-DrivenLoop::Next ContinuousBaseline::at_query(const Query& q, const double* y) {
+DrivenLoop::Next AdaptiveBaseline::at_query(const Query& q, const double* y) {
   if (!observe(q.t, y)) return Next::stop;
-  const bool update = q.sample && !q.last;  // time-triggered: an update at every k Ts
+  // At a sampling instant: time-triggered, an update at every k Ts; sampled fteso under an
+  // event trigger, where the condition of eq. 47 holds.
+  const bool update = q.sample && !q.last && (every_sample_ || condition_at(q.t, y) >= 0.0);
   if (update && !fire(q.t, y)) return Next::stop;
   if (record_) out_.run.trajectory.u.push_back(sys_.u);
   return update ? Next::restart : Next::go;
 }
 
-DrivenLoop::Next ContinuousBaseline::at_root(double tr, const double* y, const int* found) {
+DrivenLoop::Next AdaptiveBaseline::at_root(double tr, const double* y, const int* found) {
   if (found[0] || found[1]) {
     out_.run.summary.constraints_ok = false;
     const BaselineController::Eval E = c_.eval(tr, y[0], y[1], y + 2, sys_.u, nullptr);
@@ -172,7 +184,7 @@ DrivenLoop::Next ContinuousBaseline::at_root(double tr, const double* y, const i
   return fire(tr, y) ? Next::restart : Next::stop;
 }
 
-void ContinuousBaseline::run() {
+void AdaptiveBaseline::run() {
   const std::size_t n = 2 + c_.states();
   std::vector<double> y(n, 0.0);
   y[0] = s_.init.x1;
@@ -203,13 +215,14 @@ void ContinuousBaseline::run() {
     solver_failed(flag, "solver init", 0.0, y.data());
     return done();
   }
-  // The metrics at the output grid (sim.output_dt); time-triggered updates at every k Ts.
+  // The metrics at the output grid (sim.output_dt) and at the sampling instants k Ts (sampled
+  // monitoring, or time-triggered updates).
   OutputSchedule sched(s_.sim.output_dt, s_.sim.Ts, s_.sim.t_end, !event_);
   drive(*solver_, ps.n, static_cast<int>(ps.root_directions.size()), sched, *this, restarts_);
   done();
 }
 
-void ContinuousBaseline::finish(const std::string& solver, long steps) {
+void AdaptiveBaseline::finish(const std::string& solver, long steps) {
   rec_.finish(solver, steps, sys_.rhs_evals);
   out_.run.summary.root_evals = sys_.root_evals;
   out_.run.summary.restarts = restarts_;
@@ -217,8 +230,8 @@ void ContinuousBaseline::finish(const std::string& solver, long steps) {
 
 }  // namespace
 
-void simulate_baseline_continuous(const Scenario& s, const BaselineController& c, BaselineResult& out, bool record) {
-  ContinuousBaseline(s, c, out, record).run();
+void simulate_baseline_adaptive(const Scenario& s, const BaselineController& c, BaselineResult& out, bool record) {
+  AdaptiveBaseline(s, c, out, record).run();
 }
 
 }  // namespace ftaudit::sim::detail
