@@ -16,6 +16,9 @@ constexpr CompareField kCompareFields[] = {
     {{"example", "", "the scenario's example", Aggregation::value}, &CompareRecord::example},
     {{"monitor", "", "continuous | sampled | fixed-step", Aggregation::value}, &CompareRecord::monitor},
     {{"trigger", "", "aetm | fixed | ttm: how u was updated", Aggregation::value}, &CompareRecord::trigger},
+    {{"plant_solver", "", "the plant integrator of the run (cvode-adams | cvode-bdf | erk | dopri5 | fixed-step)",
+      Aggregation::value},
+     &CompareRecord::plant_solver},
     {{"status", "", "outcome of the run", Aggregation::value}, &CompareRecord::status},
     {{"message", "", "failure message (empty when ok)", Aggregation::value}, &CompareRecord::message},
     {{"band_5pct_s", "s", "|e1| in 5 % of max|x_d|", Aggregation::enter_and_stay}, &CompareRecord::band_5pct_s, true},
@@ -85,6 +88,7 @@ CompareRecord compare_record(const std::string& method, const Scenario& s, const
   c.example = to_string(s.example);
   c.monitor = to_string(s.sim.monitor);
   c.trigger = is_baseline(s.control.design) && s.control.design != Design::fteso ? "ttm" : to_string(s.trigger.mode);
+  c.plant_solver = S.plant_solver;
   c.status = S.status;
   c.message = S.message;
   c.band_5pct_s = S.band_5pct_s;

@@ -12,7 +12,8 @@
 //             max_abs_u, int_u2 = int u^2 dt and tv_u = sum |u_k - u_{k-1}| (u piecewise constant
 //             between its updates), updates (control updates, events or samples),
 //             max_abs_dtilde_after_1s and observer_settling_s (null for the designs with no
-//             disturbance estimate: rbfnn, fts).
+//             disturbance estimate: rbfnn, fts); plant_solver, the run's integrator (the same
+//             for every method of a comparison under continuous or sampled monitoring).
 // e2 is each design's own second error (x2 - alpha_1, rbfnn: x2 - its filtered alpha_1).
 #include <optional>
 #include <span>
@@ -29,7 +30,7 @@
 namespace ftaudit::sim {
 
 struct CompareRecord {
-  std::string method, example, monitor, trigger;
+  std::string method, example, monitor, trigger, plant_solver;
   RunStatus status = RunStatus::ok;
   std::string message;
   std::optional<double> band_5pct_s, band_1pct_s, band_05pct_s;

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "src/core/error.hpp"
+#include "src/sim/simulate_baseline.hpp"
 
 using namespace ftaudit::sim;
 
@@ -47,4 +48,24 @@ TEST(CompareRecord, PairCountsABandNeverEnteredAsALoss) {
   EXPECT_EQ(j["metrics"]["max_abs_e2"]["winner"], "baseline");
   EXPECT_EQ(j["metrics"]["band_05pct_s"]["winner"], "neither");
   EXPECT_FALSE(j["proposed_wins_every_metric"].get<bool>());
+}
+
+TEST(CompareRun, EveryMethodOfTheDocumentedProtocolIntegratesOnTheSamePlantSolver) {
+  // A comparison integrates every method alike: the proposed loop's plant solver of sim.solver
+  // and sim.lmm (CVODE Adams at the defaults), named in each record.
+  for (const Monitor m : {Monitor::sampled, Monitor::continuous}) {
+    std::string first;
+    for (const char* method : {"proposed", "proposed-ttm", "rbfnn", "fts", "fteso"}) {
+      Scenario s = documented_scenario(method, Example::numerical, m);
+      s.sim.t_end = 0.5;
+      const RunResult r = is_baseline(s.control.design) ? simulate_baseline(s).run : simulate(s);
+      const CompareRecord c = compare_record(method, s, r);
+      ASSERT_EQ(c.status, RunStatus::ok) << method << ": " << c.message;
+      EXPECT_EQ(c.plant_solver, r.summary.plant_solver);
+      EXPECT_EQ(to_json(c)["plant_solver"], c.plant_solver);
+      if (first.empty()) first = c.plant_solver;
+      EXPECT_EQ(c.plant_solver, first) << method << " under " << to_string(m);
+    }
+    EXPECT_EQ(first, "cvode-adams");
+  }
 }
