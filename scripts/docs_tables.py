@@ -51,6 +51,9 @@ Blocks:
   bench-targets            docs/performance.md: the two performance targets, as the recorded benchmarks
                            print them (`target 2 ms`, `target 1000`, in bench/results/current.json);
                            --perturb moves the single-run target by 1 ms.
+  order-n-event-counts     docs/performance.md: the event counts of the bench's regularised continuous
+                           runs of the chain of order 2 and 3 over CVODE and dopri5 at rtol 1e-8..1e-14,
+                           split by when the events fall; --perturb moves one run's rtol by 1e-7.
   certify-results          docs/certify.md: `ftaudit certify --t-end 20` at the defaults for the
                            numerical example and the robot arm, aetm and fixed thresholds (about a
                            minute each); --perturb certifies at cheaper settings. Slow: checked by
@@ -497,6 +500,51 @@ def order_n_regularised(ftaudit, perturb):
     return "\n".join(lines)
 
 
+def order_n_event_counts(ftaudit, perturb):
+    """docs/performance.md: the event counts of the bench's regularised continuous runs (chain of
+    order 2 and 3, gentle start, control.sig_eps = 0.01, grid Ts = 0.001) over plant solvers and
+    tolerances, split by when the events fall."""
+    gentle = gentle_start(ftaudit)
+    tols = {"cvode": ("1e-8", "1e-10", "1e-12"), "dopri5": ("1e-8", "1e-10", "1e-12", "1e-14")}
+    lines = ["| n | sim.solver | sim.rtol (sim.atol) | events | in [0, 0.1 s) | in [2 s, 20 s] | solver steps |",
+             "|---|---|---|---|---|---|---|"]
+    counts = {}
+    with tempfile.TemporaryDirectory() as tmp:
+        for n in (2, 3):
+            for solver, rtols in tols.items():
+                for rtol in rtols:
+                    atol = f"1e{int(rtol[2:]) - 2}"  # two decades below rtol
+                    r = "1.0000001e-8" if perturb and n == 3 and solver == "dopri5" and rtol == "1e-8" else rtol
+                    out = os.path.join(tmp, f"n{n}-{solver}-{rtol}")
+                    cmd = [ftaudit, "simulate", "--example", "chain", "--monitor", "continuous", "--json", "--out", out]
+                    for kv in (f"plant.n={n}", gentle, "sim.Ts=0.001", "control.sig_eps=0.01", f"sim.solver={solver}",
+                               f"sim.rtol={r}", f"sim.atol={atol}"):
+                        cmd += ["--set", kv]
+                    j = json.loads(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout)
+                    if j["status"] != "ok":
+                        raise SystemExit(f"docs_tables: {' '.join(cmd)} ended {j['status']}")
+                    with open(os.path.join(out, "events.csv")) as f:
+                        ts = [float(line.split(",")[0]) for line in f.readlines()[1:]]
+                    if len(ts) != j["events"]:
+                        raise SystemExit(f"docs_tables: {out}/events.csv has {len(ts)} events, the summary {j['events']}")
+                    early, late = sum(t < 0.1 for t in ts), sum(t >= 2.0 for t in ts)
+                    counts[(n, solver, rtol)] = (j["events"], early, late)
+                    lines.append(f"| {n} | {solver} | {rtol} ({atol}) | {j['events']} | {early} | {late} | {j['steps']} |")
+    tight = {n: counts[(n, "cvode", "1e-12")] for n in (2, 3)}
+    share = tight[3][1] / tight[3][0]
+    found = counts[(3, "dopri5", "1e-8")][0] / tight[3][0]
+    lines += ["",
+              f"At CVODE's tightest tolerance the order-3 run has {tight[3][0] / tight[2][0]:.1f}× the order-2 run's events "
+              f"over the 20 s, {100 * share:.0f} % of them in its first 0.1 s, and {tight[3][2] / tight[2][2]:.1f}× over "
+              f"[2 s, 20 s]. dopri5 at rtol 1e-8 gives {100 * found:.0f} % of that count for the order-3 run, and its "
+              "count approaches CVODE's as the tolerance tightens.",
+              "",
+              f"Replay: `ftaudit simulate --example chain --monitor continuous --set plant.n=N --set {gentle} "
+              "--set sim.Ts=0.001 --set control.sig_eps=0.01 --set sim.solver=SOLVER --set sim.rtol=RTOL "
+              "--set sim.atol=ATOL --out DIR` (the events in DIR/events.csv)."]
+    return "\n".join(lines)
+
+
 def parameter_keys(ftaudit, perturb):
     """Every scenario key, grouped by its table, in key_help()'s order (`simulate --help-keys`)."""
     out = subprocess.run([ftaudit, "simulate", "--help-keys"], check=True, capture_output=True, text=True).stdout
@@ -756,7 +804,8 @@ BLOCKS = {"reconstruction-results": ("docs/reconstruction.md", reconstruction_re
           "bounds-numbers": ("docs/bounds.md", bounds_numbers),
           "event-spread": ("docs/performance.md", event_spread),
           "bench-figures": ("docs/performance.md", bench_figures),
-          "bench-targets": ("docs/performance.md", bench_targets)}
+          "bench-targets": ("docs/performance.md", bench_targets),
+          "order-n-event-counts": ("docs/performance.md", order_n_event_counts)}
 SLOW_BLOCKS = {"certify-results"}  # run only when named by --block, or with --all
 MARKERS = {"bounds-n-table": ("<!-- bounds n-table begin -->", "<!-- bounds n-table end -->")}
 

@@ -77,9 +77,9 @@ ftaudit_docs_tables_test(NAME docs_tables_hold_the_numbers_the_build_gives TWIN 
   LABELS slow TIMEOUT 600)
 # Blocks whose own perturbation the twin above could hide behind another block's: each checked
 # alone, its twin must name it (seconds each; the one of simulation runs `slow` as above).
-foreach(block order-n-regularised parameter-keys bounds-numbers event-spread)
+foreach(block order-n-regularised order-n-event-counts parameter-keys bounds-numbers event-spread)
   set(labels "")
-  if(block STREQUAL "order-n-regularised")
+  if(block STREQUAL "order-n-regularised" OR block STREQUAL "order-n-event-counts")
     set(labels slow)
   endif()
   ftaudit_docs_tables_test(NAME docs_tables_${block}_holds_the_build_s_numbers
