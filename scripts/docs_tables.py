@@ -54,6 +54,9 @@ Blocks:
   order-n-event-counts     docs/performance.md: the event counts of the bench's regularised continuous
                            runs of the chain of order 2 and 3 over CVODE and dopri5 at rtol 1e-8..1e-14,
                            split by when the events fall; --perturb moves one run's rtol by 1e-7.
+  event-checks             docs/performance.md: continuous runs with the root functions also sampled
+                           inside each step (sim.event_checks = 0, 4, 8, 16) on the paper's examples,
+                           and dopri5 on the regularised chain of order 3; --perturb moves one run's rtol.
   certify-results          docs/certify.md: `ftaudit certify --t-end 20` at the defaults for the
                            numerical example and the robot arm, aetm and fixed thresholds (about a
                            minute each); --perturb certifies at cheaper settings. Slow: checked by
@@ -545,6 +548,38 @@ def order_n_event_counts(ftaudit, perturb):
     return "\n".join(lines)
 
 
+def event_checks(ftaudit, perturb):
+    """docs/performance.md: continuous monitoring with the root functions also sampled inside
+    each solver step (sim.event_checks = K): the paper's examples at K = 0, 4, 8, 16 and the
+    regularised chain of order 3 (the bench's pair) under dopri5 at K = 0 and 8."""
+    lines = ["| run | sim.solver | sim.event_checks | status | stops at t | events | found inside a step | "
+             "min inter-event |",
+             "|---|---|---|---|---|---|---|---|"]
+    gentle = gentle_start(ftaudit)
+    cases = [(ex, [], "cvode", k) for ex in ("numerical", "robot-arm") for k in (0, 4, 8, 16)]
+    cases += [("chain", ["plant.n=3", gentle, "sim.Ts=0.001", "control.sig_eps=0.01"], solver, k)
+              for solver, k in (("cvode", 0), ("dopri5", 0), ("dopri5", 8))]
+    with tempfile.TemporaryDirectory() as tmp:
+        for ex, sets, solver, k in cases:
+            extra = sets + [f"sim.solver={solver}", "sim.monitor=continuous"]
+            if k:
+                extra.append(f"sim.event_checks={k}")
+            if perturb and ex == "robot-arm" and k == 4:
+                extra.append("sim.rtol=1.0000001e-8")
+            j, _ = run_order_n(ftaudit, tmp, ex, extra)
+            inside = j.get("interior_roots", 0)
+            if k == 0 and "interior_roots" in j:
+                raise SystemExit(f"docs_tables: {ex} without event checks reports interior_roots")
+            name = ex if ex != "chain" else "chain n = 3, control.sig_eps = 0.01, gentle start"
+            stop = "—" if j["status"] == "ok" else f"{fmt(j['fail_t'], 3)} s ({j['status']})"
+            lines.append(f"| {name} | {solver} | {k} | {j['status']} | {stop} | {j['events']} | {inside} | "
+                         f"{opt_cell(j['min_inter_event_s'], ' s')} |")
+    lines += ["", "Replay: `ftaudit simulate --example EXAMPLE --monitor continuous --set sim.event_checks=K --json` "
+              f"(the chain: `--example chain --set plant.n=3 --set {gentle} --set sim.Ts=0.001 --set "
+              "control.sig_eps=0.01 --set sim.solver=SOLVER`)."]
+    return "\n".join(lines)
+
+
 def parameter_keys(ftaudit, perturb):
     """Every scenario key, grouped by its table, in key_help()'s order (`simulate --help-keys`)."""
     out = subprocess.run([ftaudit, "simulate", "--help-keys"], check=True, capture_output=True, text=True).stdout
@@ -805,7 +840,8 @@ BLOCKS = {"reconstruction-results": ("docs/reconstruction.md", reconstruction_re
           "event-spread": ("docs/performance.md", event_spread),
           "bench-figures": ("docs/performance.md", bench_figures),
           "bench-targets": ("docs/performance.md", bench_targets),
-          "order-n-event-counts": ("docs/performance.md", order_n_event_counts)}
+          "order-n-event-counts": ("docs/performance.md", order_n_event_counts),
+          "event-checks": ("docs/performance.md", event_checks)}
 SLOW_BLOCKS = {"certify-results"}  # run only when named by --block, or with --all
 MARKERS = {"bounds-n-table": ("<!-- bounds n-table begin -->", "<!-- bounds n-table end -->")}
 

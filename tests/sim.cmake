@@ -27,6 +27,7 @@ ftaudit_gtest(sim_test
     ${CMAKE_CURRENT_SOURCE_DIR}/sim/closed_loop_n_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/sim/run_record_contract_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/solvers/plant_solver_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/solvers/interior_checks_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/solvers/radau5_scalar_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/solvers/sundials_codes_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/solvers/sundials_context_test.cpp
@@ -77,9 +78,9 @@ ftaudit_docs_tables_test(NAME docs_tables_hold_the_numbers_the_build_gives TWIN 
   LABELS slow TIMEOUT 600)
 # Blocks whose own perturbation the twin above could hide behind another block's: each checked
 # alone, its twin must name it (seconds each; the one of simulation runs `slow` as above).
-foreach(block order-n-regularised order-n-event-counts parameter-keys bounds-numbers event-spread)
+foreach(block order-n-regularised order-n-event-counts event-checks parameter-keys bounds-numbers event-spread)
   set(labels "")
-  if(block STREQUAL "order-n-regularised" OR block STREQUAL "order-n-event-counts")
+  if(block MATCHES "^(order-n-regularised|order-n-event-counts|event-checks)$")
     set(labels slow)
   endif()
   ftaudit_docs_tables_test(NAME docs_tables_${block}_holds_the_build_s_numbers

@@ -139,6 +139,9 @@ struct SimParams {
   int zeno_max_events = 200;     //   within zeno_window seconds stops the run
   long max_events = 1000000;
   long max_steps = 5000000;  // CVODE internal steps in total
+  // K >= 2: the plant solver also evaluates the root functions at K - 1 instants inside each
+  // step and locates a crossing it steps over (src/solvers/interior_checks.hpp); 0: step ends only
+  int event_checks = 0;
   // literal FTDO: hand over to a shared reference solution once they agree to one local
   // tolerance (src/observer/observer_track.hpp; exact by contraction; for sweeps)
   bool observer_splice = false;

@@ -223,6 +223,15 @@ const std::vector<Key>& keys() {
       v.push_back(e);
     }
     {
+      Key e{"sim.event_checks", Kind::integer,
+            "K = 0 or 2..64: the plant solver also evaluates the root functions (event condition, barrier "
+            "margins) at K - 1 instants inside each step and locates a crossing that the step-end test "
+            "misses (continuous and sampled monitoring; 0: step ends only, as CVODE)"};
+      e.integer = [](Scenario& s) -> int& { return s.sim.event_checks; };
+      e.only_nonzero = true;
+      v.push_back(e);
+    }
+    {
       Key e{"sim.max_steps", Kind::integer, "max CVODE steps per run, >= 1 (5000000)"};
       e.longint = [](Scenario& s) -> long& { return s.sim.max_steps; };
       v.push_back(e);
@@ -234,6 +243,7 @@ const std::vector<Key>& keys() {
 
 bool key_applies(const Key& k, const Scenario& s) {
   if (k.only_order_n && !is_order_n(s.example)) return false;
+  if (k.only_nonzero && k.integer && k.integer(const_cast<Scenario&>(s)) == 0) return false;
   return k.only_design < 0 || k.only_design == static_cast<int>(s.control.design);
 }
 

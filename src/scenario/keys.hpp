@@ -28,6 +28,9 @@ struct Key {
   int only_design = -1;
   // An order-n example's key (control.sig_eps): read and written only for those examples.
   bool only_order_n = false;
+  // An opt-in key (sim.event_checks): written only when it is set away from its default 0,
+  // so the runs that do not use it keep their files.
+  bool only_nonzero = false;
 };
 
 /// false for a baseline's key when control.design is another design.

@@ -181,6 +181,11 @@ void validate(const Scenario& s) {
   FTAUDIT_THROW_UNLESS(s.sim.zeno_max_events >= 2, "sim.zeno_max_events", s.sim.zeno_max_events, "[2, 2^31)");
   FTAUDIT_THROW_UNLESS(s.sim.max_events >= 1, "sim.max_events", s.sim.max_events, "[1, 2^63)");
   FTAUDIT_THROW_UNLESS(s.sim.max_steps >= 1, "sim.max_steps", s.sim.max_steps, "[1, 2^63)");
+  FTAUDIT_THROW_UNLESS(s.sim.event_checks == 0 || (s.sim.event_checks >= 2 && s.sim.event_checks <= 64),
+                       "sim.event_checks", s.sim.event_checks, "0 or an integer in [2, 64]");
+  if (s.sim.event_checks != 0)
+    FTAUDIT_THROW_UNLESS(s.sim.monitor != Monitor::fixed_step, "sim.event_checks", s.sim.event_checks,
+                         "0 under sim.monitor = fixed-step (no solver steps to check inside)");
   // Initial state inside the barrier: e1(0) = x1(0) - x_d(0), e2(0) = x2(0) - alpha1(x1(0), 0).
   R("init.x1", s.init.x1, std::isfinite(s.init.x1), "finite");
   const double xd0 = s.reference.amplitude * std::sin(0.0);

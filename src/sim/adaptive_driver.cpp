@@ -19,6 +19,7 @@ class AdaptiveLoop final : public DrivenLoop {
   AdaptiveLoop(ControlLoop& loop, bool record) : loop_(loop), sys_(loop.system()), record_(record) {}
   bool run(PlantSolverSettings ps, SUNContext ctx, DriverStats& stats);
   long solver_steps() const { return solver_ ? solver_->steps() : 0; }
+  long interior_roots() const { return solver_ ? solver_->interior_roots() : 0; }
 
   bool step_ok(double, const double*) override { return !loop_.failure().failed() && !loop_.sink().failed(); }
   Next at_query(const Query& q, const double* y) override;
@@ -108,6 +109,7 @@ bool run_adaptive(ControlLoop& loop, PlantSolverSettings settings, SUNContext ct
   AdaptiveLoop d(loop, record_trajectory);
   const bool ok = d.run(std::move(settings), ctx, stats);
   stats.steps += d.solver_steps();
+  stats.interior_roots += d.interior_roots();
   return ok;
 }
 

@@ -49,6 +49,7 @@ class ControlLoop {
 /// What a driver reports besides the loop's state.
 struct DriverStats {
   long steps = 0, restarts = 0;  // accepted integrator steps, restarts at control updates
+  long interior_roots = 0;       // roots found inside a step by sim.event_checks
   std::string plant_solver;      // set once the integrator exists
 };
 

@@ -2,8 +2,10 @@
 // A record's JSON from its field table (src/core/field_table.hpp): every field under its
 // table name, an empty optional as null, a RunStatus by its name. A failed run (status != ok)
 // reports no saving over time-triggered control and no "constraints held" verdict (null; a
-// violation seen before the stop stays false); failure-only fields appear only then.
+// violation seen before the stop stays false); failure-only fields appear only then, and an
+// opt-in's count (nonzero_only) only where it is not 0.
 #include <optional>
+#include <type_traits>
 #include <variant>
 
 #include <nlohmann/json.hpp>
@@ -30,7 +32,14 @@ nlohmann::json record_json(const R& rec, const Fields& fields) {
   nlohmann::json j;
   for (const auto& f : fields) {
     if (f.failure_only && rec.status == RunStatus::ok) continue;
-    std::visit([&](auto member) { j[f.info.name] = field_json(rec.*member); }, f.member);
+    std::visit(
+        [&](auto member) {
+          const auto& v = rec.*member;
+          if constexpr (std::is_same_v<std::decay_t<decltype(v)>, long>)
+            if (f.nonzero_only && v == 0) return;
+          j[f.info.name] = field_json(v);
+        },
+        f.member);
   }
   if (rec.status != RunStatus::ok) {
     j["saving_percent"] = nullptr;

@@ -96,6 +96,7 @@ RunResult simulate_attempt(const Scenario& s, const RunOptions& opt, const RunPa
     ps.rtol = s.sim.rtol;
     ps.atol = s.sim.atol;
     ps.max_steps = s.sim.max_steps;
+    ps.interior_checks = s.sim.event_checks;
     run_adaptive(loop, ps, ctx->get(), opt.record_trajectory, stats);
     sink->stop();
     if (track) {
@@ -112,6 +113,7 @@ RunResult simulate_attempt(const Scenario& s, const RunOptions& opt, const RunPa
   S.root_evals = sys.root_evals();
   S.steps = stats.steps + track_steps;
   S.restarts = stats.restarts;
+  S.interior_roots = stats.interior_roots;
   S.plant_solver = stats.plant_solver;
   S.trig_math = to_string(trigm);
   S.observer_splice_s = splice_s;

@@ -201,6 +201,7 @@ void AdaptiveBaseline::run() {
   ps.rtol = s_.sim.rtol;
   ps.atol = s_.sim.atol;
   ps.max_steps = s_.sim.max_steps;
+  ps.interior_checks = s_.sim.event_checks;
   SundialsContext ctx;
   auto done = [&] { finish(to_string(ps.kind), solver_ ? solver_->steps() : 0); };
   if (!ctx.ok()) {
@@ -226,6 +227,7 @@ void AdaptiveBaseline::finish(const std::string& solver, long steps) {
   rec_.finish(solver, steps, sys_.rhs_evals);
   out_.run.summary.root_evals = sys_.root_evals;
   out_.run.summary.restarts = restarts_;
+  out_.run.summary.interior_roots = solver_ ? solver_->interior_roots() : 0;
 }
 
 }  // namespace

@@ -108,6 +108,7 @@ void LoopN::run_adaptive(SUNContext ctx) {
   ps.rtol = s_.sim.rtol;
   ps.atol = s_.sim.atol;
   ps.max_steps = s_.sim.max_steps;
+  ps.interior_checks = s_.sim.event_checks;
   // t = 0: the grid point and the first update.
   State y = x_;
   const auto D0 = observe(0.0, y.data(), At::sample);
@@ -123,6 +124,7 @@ void LoopN::run_adaptive(SUNContext ctx) {
     drive(S, ps.n, static_cast<int>(ps.root_directions.size()), sched, loop, restarts);
   }
   steps_ += S.steps();
+  out_.summary.interior_roots = S.interior_roots();
 }
 
 }  // namespace ftaudit::sim::detail

@@ -51,6 +51,7 @@ struct Summary {
   double worst_eq33_residual = 0.0;  // check_consistency only: |Vdot_1 - eq. 33| (relative)
   double worst_eq56_residual = 0.0;  // check_consistency only: |Vdot_2 - eq. 56| (relative)
   long rhs_evals = 0, root_evals = 0, steps = 0, restarts = 0;
+  long interior_roots = 0;                  // roots found inside a step by sim.event_checks (written when > 0)
   std::string plant_solver;                 // cvode-adams | cvode-bdf | erk | dopri5 | naive | fixed-step
   std::string trig_math;                    // libm | libmvec: what sim.trig really used (libm where AVX2 is missing)
   std::optional<double> observer_splice_s;  // sim.observer_splice: hand-over time, none if never
@@ -68,6 +69,7 @@ struct RecordField {
   FieldInfo info;
   RecordMember<R> member;
   bool failure_only = false;  ///< written only when status != ok
+  bool nonzero_only = false;  ///< a count written only when it is not 0 (an opt-in's)
 };
 
 using SummaryField = RecordField<Summary>;
@@ -132,6 +134,12 @@ inline constexpr SummaryField kSummaryFields[] = {
     {{"root_evals", "1", "root function evaluations", Aggregation::count}, &Summary::root_evals},
     {{"steps", "1", "integrator steps", Aggregation::count}, &Summary::steps},
     {{"restarts", "1", "integrator restarts", Aggregation::count}, &Summary::restarts},
+    {{"interior_roots", "1",
+      "roots found inside a step by sim.event_checks, which the step-end sign test missed (written when > 0)",
+      Aggregation::count},
+     &Summary::interior_roots,
+     false,
+     true},
     {{"plant_solver", "", "cvode-adams | cvode-bdf | erk | dopri5 | naive | fixed-step", Aggregation::value},
      &Summary::plant_solver},
     {{"trig_math", "", "libm | libmvec: what sim.trig used", Aggregation::value}, &Summary::trig_math},

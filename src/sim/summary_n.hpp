@@ -37,6 +37,7 @@ struct SummaryN {
   std::vector<double> worst_step_residual;  // steps 1..n-1: <= 0 where the inequality held
   double worst_eq57_residual = 0.0;         // step n where eq. 50 holds
   long rhs_evals = 0, root_evals = 0;       // of the closed loop (ClosedLoopN)
+  long interior_roots = 0;                  // roots found inside a step by sim.event_checks (written when > 0)
   long law_evals = 0;                       // evaluations of the laws (BacksteppingN::eval, Taylor series)
   long steps = 0;
   double wall_s = 0.0;
@@ -101,6 +102,12 @@ inline constexpr SummaryNField kSummaryNFields[] = {
       "adds up to two per event, for its bracket)",
       Aggregation::count},
      &SummaryN::law_evals},
+    {{"interior_roots", "1",
+      "roots found inside a step by sim.event_checks, which the step-end sign test missed (written when > 0)",
+      Aggregation::count},
+     &SummaryN::interior_roots,
+     false,
+     true},
     {{"steps", "1", "integrator steps (plant and FTDO)", Aggregation::count}, &SummaryN::steps},
     {{"wall_s", "s", "wall-clock time of the run", Aggregation::value}, &SummaryN::wall_s},
 };

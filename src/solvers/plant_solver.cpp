@@ -2,6 +2,7 @@
 #include "src/solvers/plant_solver.hpp"
 
 #include "src/solvers/backends.hpp"
+#include "src/solvers/interior_checks.hpp"
 
 namespace ftaudit::sim {
 
@@ -30,11 +31,18 @@ std::string step_budget_message(long max_steps) {
   return "more than max_steps = " + std::to_string(max_steps) + " steps in total";
 }
 
-std::unique_ptr<PlantSolver> make_plant_solver(const PlantSolverSettings& s, OdeSystem& sys, SUNContext ctx) {
+namespace {
+std::unique_ptr<PlantSolver> make_bare(const PlantSolverSettings& s, OdeSystem& sys, SUNContext ctx) {
   if (s.kind == PlantSolverKind::erk) return make_erk_solver(s, sys, ctx);
   if (s.kind == PlantSolverKind::dopri5) return make_dopri5_solver(s, sys);
   if (s.kind == PlantSolverKind::naive) return make_naive_solver(s, sys, ctx);
   return make_cvode_solver(s, sys, ctx);
+}
+}  // namespace
+
+std::unique_ptr<PlantSolver> make_plant_solver(const PlantSolverSettings& s, OdeSystem& sys, SUNContext ctx) {
+  if (s.interior_checks == 0 || s.root_directions.empty()) return make_bare(s, sys, ctx);
+  return std::make_unique<InteriorChecks>(s, sys, make_bare(s, sys, ctx));
 }
 
 }  // namespace ftaudit::sim

@@ -22,6 +22,8 @@
 //                           of a root function through the zero of the switching function
 //                           that causes it (settings' `switches`). Restart = the step size
 //                           proposed last.
+// Any of them wrapped by InteriorChecks (interior_checks.hpp, settings' interior_checks): the
+// root functions also sampled inside each step, for the crossings a step steps over.
 // Every return code is a SUNDIALS code (dopri5: numbered as CVODE's), named by code_name()
 // (src/solvers/sundials_codes.hpp for the SUNDIALS ones).
 #include <memory>
@@ -58,6 +60,9 @@ struct PlantSolverSettings {
   std::size_t switches = 0;
   double rtol = 1e-8, atol = 1e-10;
   long max_steps = 5000000;  // accepted steps in total, over every restart
+  /// K >= 2: the root functions are also evaluated at K - 1 instants inside each step, and a
+  /// crossing there is located and returned as a root (interior_checks.hpp); 0: step ends only.
+  int interior_checks = 0;
 };
 
 class PlantSolver {
@@ -77,6 +82,8 @@ class PlantSolver {
   virtual std::string code_name(int code) const = 0;
   /// The solver's own message for the last failure ("" if none).
   virtual const std::string& message() const = 0;
+  /// Roots found inside a step by interior checks, which the step-end test alone missed.
+  virtual long interior_roots() const { return 0; }
 };
 
 /// The message of every plant solver that has used up sim.max_steps.

@@ -71,6 +71,10 @@ const Bad kBad[] = {
     {"sim.zeno_max_events", "1"},
     {"sim.max_events", "0"},
     {"sim.max_steps", "0"},
+    {"sim.event_checks", "1"},
+    {"sim.event_checks", "65"},
+    {"sim.event_checks", "-2"},
+    {"sim.event_checks", "4", "sim.monitor", "fixed-step"},
     {"init.x1", "1.6"},
     {"init.x1", "-0.95"},
     {"init.x2", "10"},
@@ -174,7 +178,7 @@ TEST(Scenario, TomlRoundTripIsLossless) {
 TEST(Scenario, EveryKeyIsDocumentedAndSettable) {
   const auto help = key_help();
   // A baseline's own keys are written only under its design, an order-n key only for those
-  // examples: collect every key's value.
+  // examples, an opt-in key (sim.event_checks) only when set: collect every key's value.
   std::map<std::string, std::string> vals;
   for (const Design d : {Design::fixed_time, Design::rbfnn, Design::fts, Design::fteso}) {
     Scenario s = default_scenario(Example::numerical);
@@ -182,6 +186,9 @@ TEST(Scenario, EveryKeyIsDocumentedAndSettable) {
     for (const auto& [k, v] : key_values(s)) vals.emplace(k, v);
   }
   for (const auto& [k, v] : key_values(default_scenario(Example::chain))) vals.emplace(k, v);
+  Scenario opted = default_scenario(Example::numerical);
+  opted.sim.event_checks = 8;
+  for (const auto& [k, v] : key_values(opted)) vals.emplace(k, v);
   ASSERT_EQ(help.size(), vals.size());
   for (const auto& [key, text] : help) {
     Scenario s = default_scenario(Example::numerical);
@@ -203,6 +210,18 @@ TEST(Scenario, BaselineKeysAreWrittenOnlyUnderTheirDesign) {
   const Scenario back = parse_scenario_toml(to_toml(s), default_scenario(Example::numerical));
   EXPECT_EQ(back.baseline.nn_gamma, 7.5);
   EXPECT_EQ(back.control.design, Design::rbfnn);
+}
+
+TEST(Scenario, TheEventChecksKeyIsWrittenOnlyWhenSetAndRoundTrips) {
+  // An opt-in: scenario files and summaries of runs that do not use it are unchanged.
+  Scenario s = default_scenario(Example::numerical);
+  EXPECT_FALSE(to_json(s).contains("sim.event_checks"));
+  EXPECT_EQ(to_toml(s).find("event_checks"), std::string::npos);
+  set_value(s, "sim.event_checks", "8");
+  EXPECT_NO_THROW(validate(s));
+  EXPECT_EQ(to_json(s)["sim.event_checks"], 8);
+  const Scenario back = parse_scenario_toml(to_toml(s), default_scenario(Example::numerical));
+  EXPECT_EQ(back.sim.event_checks, 8);
 }
 
 TEST(Scenario, TheRegularisationIsAnOrderNKeyWrittenOnlyForThoseExamples) {

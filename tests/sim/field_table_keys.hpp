@@ -1,6 +1,7 @@
 #pragma once
 // The keys of a JSON object and the names of a record's field table (with or without its
-// failure-only fields), for the tests of the records' JSON writers.
+// failure-only fields; without an opt-in's counts, which a record of zeros omits), for the
+// tests of the records' JSON writers.
 #include <set>
 #include <string>
 
@@ -18,7 +19,7 @@ template <class Fields>
 std::set<std::string> table_names(const Fields& fields, bool with_failure_fields) {
   std::set<std::string> k;
   for (const auto& f : fields)
-    if (with_failure_fields || !f.failure_only) k.insert(f.info.name);
+    if ((with_failure_fields || !f.failure_only) && !f.nonzero_only) k.insert(f.info.name);
   return k;
 }
 

@@ -57,6 +57,15 @@ TYPED_TEST(RunRecordJson, AnOkRunHasExactlyTheTablesKeysWithoutTheFailureDetails
   EXPECT_EQ(j.at("status"), "ok");
 }
 
+// An opt-in's count (interior_roots of sim.event_checks) is written only when it is not 0, so
+// the runs that do not use the option keep their files.
+TYPED_TEST(RunRecordJson, AnOptInsCountIsWrittenOnlyWhenItIsNotZero) {
+  TypeParam s{};
+  EXPECT_FALSE(sim::to_json(s).contains("interior_roots"));
+  s.interior_roots = 3;
+  EXPECT_EQ(sim::to_json(s).at("interior_roots"), 3);
+}
+
 // A run stopped early (e.g. by the Zeno guard at t = 0) reports no saving and no "constraints
 // hold"; a violation seen before the stop is still reported; the same figures of an ok run are.
 TYPED_TEST(RunRecordJson, AFailedRunHasTheFailureDetailsAndNoSavingAndNoConstraintVerdict) {

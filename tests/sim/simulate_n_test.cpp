@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <string>
 
@@ -300,4 +301,27 @@ TEST(SimulateN, AnUnderGainedImplementableFtdoFailsTheTrackingCheck) {
   const RunResultN r = simulate_n(s, true);
   ASSERT_EQ(r.summary.status, RunStatus::ok) << r.summary.message;
   EXPECT_GT(observer_error_after(r, 1.0), 0.1);
+}
+
+TEST(SimulateN, WithEventChecksDopri5FindsTheEventsItsLongStepsStepOver) {
+  // The regularised chain of order 3 from the gentle start under continuous monitoring: CVODE's
+  // count does not move with the tolerance (docs/performance.md, order-n event counts), while
+  // dopri5's longer steps step over crossings of the condition at rtol 1e-8. With 8 samples a
+  // step dopri5's count comes to within a few per cent of CVODE's.
+  Scenario s = default_scenario(Example::chain);
+  s.plant.n = 3;
+  s.sim.monitor = Monitor::continuous;
+  s.sim.Ts = 0.001;
+  s.init.x2 = -4.31228524746027;  // e2(0) = 0.1
+  s.control.sig_eps = 0.01;
+  const SummaryN cvode = simulate_n(s, false).summary;
+  s.sim.solver = Solver::dopri5;
+  const SummaryN bare = simulate_n(s, false).summary;
+  s.sim.event_checks = 8;
+  const SummaryN checked = simulate_n(s, false).summary;
+  for (const SummaryN* S : {&cvode, &bare, &checked}) ASSERT_EQ(S->status, RunStatus::ok) << S->message;
+  EXPECT_EQ(bare.interior_roots, 0);
+  EXPECT_GT(checked.interior_roots, 100);
+  EXPECT_LT(5 * bare.events, 4 * cvode.events);
+  EXPECT_LT(10 * std::labs(checked.events - cvode.events), cvode.events);
 }

@@ -607,3 +607,28 @@ TEST(StructuralZenoEvidence, TransversalCrossingsOfE1AreCountedAndAbsentBeforeTh
   const Summary early = simulate(s, quiet()).summary;
   EXPECT_EQ(early.e1_transversal_crossings, 0);
 }
+
+TEST(EventChecks, TheConditionsSpikesAtTheZeroCrossingsOfE1AreEventsTheStepEndsStepOver) {
+  // Continuous monitoring of the paper's run: CVODE's step-end sign test steps over the
+  // condition's spikes where e1 crosses zero (alpha_1' ~ |e1|^{r(v-1)} is unbounded there).
+  // With the condition sampled inside each step (sim.event_checks) they are events, more of
+  // them, closer together; with enough samples an event lands on e1 = 0, where the control is
+  // infinite, and the run stops there (the paper's design is not defined at that instant).
+  Scenario s = default_scenario(Example::numerical);
+  const Summary bare = simulate(s, quiet()).summary;
+  ASSERT_EQ(bare.status, RunStatus::ok);
+  EXPECT_EQ(bare.interior_roots, 0);
+  EXPECT_FALSE(to_json(bare).contains("interior_roots"));  // the opt-in's count only when used
+  s.sim.event_checks = 4;
+  const Summary four = simulate(s, quiet()).summary;
+  ASSERT_EQ(four.status, RunStatus::ok) << four.message;
+  EXPECT_GT(four.interior_roots, 10);
+  EXPECT_GT(four.events, bare.events + four.interior_roots / 2);
+  EXPECT_EQ(to_json(four)["interior_roots"], four.interior_roots);
+  ASSERT_TRUE(four.min_inter_event_s && bare.min_inter_event_s);
+  EXPECT_LT(*four.min_inter_event_s, 1e-3 * *bare.min_inter_event_s);
+  s.sim.event_checks = 32;
+  const Summary many = simulate(s, quiet()).summary;
+  EXPECT_NE(many.status, RunStatus::ok);
+  EXPECT_LT(many.fail_t, s.sim.t_end);
+}
