@@ -55,8 +55,8 @@ class InteriorChecks final : public PlantSolver {
   std::unique_ptr<PlantSolver> inner_;
   std::size_t nr_;
   SwitchAwareRootLocator roots_;
-  double t_ = 0.0;  // where the current step starts
-  G g_{};           // g there
+  double t_ = 0.0;       // where the current step starts
+  G g_{};                // g there
   bool checked_ = true;  // false after a returned root until the restart
   bool own_ = false;     // the last step() returned a root found by the samples
   std::vector<double> y_;
