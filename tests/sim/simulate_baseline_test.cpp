@@ -215,12 +215,17 @@ TEST(SimulateBaseline, SampledMonitoringIntegratesOnThePlantSolverSimSolverNames
        {std::tuple{Solver::cvode, Lmm::automatic, "cvode-adams"}, std::tuple{Solver::cvode, Lmm::bdf, "cvode-bdf"},
         std::tuple{Solver::erk, Lmm::automatic, "erk"}, std::tuple{Solver::dopri5, Lmm::automatic, "dopri5"}}) {
     SCOPED_TRACE(name);
-    Scenario s = short_run(Design::fts, Monitor::sampled, 1e-2, 1.0);
-    s.sim.solver = sv;
-    s.sim.lmm = lmm;
-    const BaselineResult r = simulate_baseline(s);
-    ASSERT_EQ(r.run.summary.status, RunStatus::ok) << r.run.summary.message;
-    EXPECT_EQ(r.run.summary.plant_solver, name);
+    // design d, sampled at Ts = 0.01 for 1 s on this plant solver; ok and named.
+    auto run_on = [&, sv = sv, lmm = lmm, name = name](Design d) {
+      Scenario s = short_run(d, Monitor::sampled, 1e-2, 1.0);
+      s.sim.solver = sv;
+      s.sim.lmm = lmm;
+      BaselineResult r = simulate_baseline(s);
+      EXPECT_EQ(r.run.summary.status, RunStatus::ok) << r.run.summary.message;
+      EXPECT_EQ(r.run.summary.plant_solver, name);
+      return r;
+    };
+    const BaselineResult r = run_on(Design::fts);
     EXPECT_EQ(r.run.summary.events, 100);
     const Trajectory& T = r.run.trajectory;
     ASSERT_EQ(T.t.size(), 101U);
@@ -229,12 +234,7 @@ TEST(SimulateBaseline, SampledMonitoringIntegratesOnThePlantSolverSimSolverNames
     for (std::size_t k = 0; k < T.t.size(); ++k)
       if (T.t[k] <= 0.5) err = std::max(err, std::fabs(T.e1[k] - ref[k]));
     EXPECT_LT(err, 1e-6);
-    Scenario f = short_run(Design::fteso, Monitor::sampled, 1e-2, 1.0);
-    f.sim.solver = sv;
-    f.sim.lmm = lmm;
-    const BaselineResult rf = simulate_baseline(f);
-    ASSERT_EQ(rf.run.summary.status, RunStatus::ok) << rf.run.summary.message;
-    EXPECT_EQ(rf.run.summary.plant_solver, name);
+    const BaselineResult rf = run_on(Design::fteso);
     EXPECT_GT(rf.run.summary.events, 5);
     EXPECT_LT(rf.run.summary.events, 100);
     for (const Event& e : rf.run.events) EXPECT_NEAR(e.t / 1e-2, std::round(e.t / 1e-2), 1e-9) << e.t;
