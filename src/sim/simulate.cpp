@@ -91,12 +91,7 @@ RunResult simulate_attempt(const Scenario& s, const RunOptions& opt, const RunPa
     run_fixed_step(loop, opt.record_trajectory, stats);
   } else if (adaptive) {
     sink->start(track.get());
-    PlantSolverSettings ps;
-    ps.kind = solver_kind(s, opt, split);
-    ps.rtol = s.sim.rtol;
-    ps.atol = s.sim.atol;
-    ps.max_steps = s.sim.max_steps;
-    ps.interior_checks = s.sim.event_checks;
+    const PlantSolverSettings ps = plant_solver_settings(s, solver_kind(s, opt, split));
     run_adaptive(loop, ps, ctx->get(), opt.record_trajectory, stats);
     sink->stop();
     if (track) {

@@ -110,18 +110,19 @@ class AdaptiveBaseline final : public DrivenLoop {
   void solver_failed(int flag, const char* what, double t, const double* y) override;
 
  private:
-  /// varpi at (t, y) under the held u: u_bar for rbfnn and fts, eq. 47 for fteso.
-  double varpi_at(double t, const double* y) const {
+  /// What the controller gives at (t, y) under the held u: varpi (u_bar for rbfnn and fts,
+  /// eq. 47 for fteso) and, for fteso, eq. 47's condition.
+  struct Seen {
+    double varpi, cond;
+  };
+  Seen see(double t, const double* y) const {
     const BaselineController::Eval E = c_.eval(t, y[0], y[1], y + 2, sys_.u, nullptr);
-    return c_.time_triggered() ? E.ubar : rec_.trigger().decide(E.e2, E.e2_dot, E.ubar, sys_.u).varpi;
+    if (c_.time_triggered()) return {E.ubar, 0.0};
+    const Trigger::Decision D = rec_.trigger().decide(E.e2, E.e2_dot, E.ubar, sys_.u);
+    return {D.varpi, D.cond};
   }
-  /// eq. 47's condition at (t, y) under the held u (fteso).
-  double condition_at(double t, const double* y) const {
-    const BaselineController::Eval E = c_.eval(t, y[0], y[1], y + 2, sys_.u, nullptr);
-    return rec_.trigger().decide(E.e2, E.e2_dot, E.ubar, sys_.u).cond;
-  }
-  bool observe(double t, const double* y);
-  bool fire(double t, const double* y);
+  bool observe(double t, const double* y, double varpi);
+  bool fire(double t, const double* y, double varpi);
   void fail(RunStatus st, const std::string& msg, double t, const double* y) { rec_.fail(st, msg, t, y); }
   void finish(const std::string& solver, long steps);
 
@@ -143,16 +144,15 @@ void AdaptiveBaseline::solver_failed(int flag, const char* what, double t, const
   out_.run.summary.cvode_code_name = solver_->code_name(flag);
 }
 
-/// The grid point t: the metrics, the trace and (record) the trajectory but u, which the caller
-/// pushes after any update at t.
-bool AdaptiveBaseline::observe(double t, const double* y) {
+/// The grid point t (varpi there under the held u): the metrics, the trace and (record) the
+/// trajectory but u, which the caller pushes after any update at t.
+bool AdaptiveBaseline::observe(double t, const double* y, double varpi) {
   const auto E = rec_.check(t, y, sys_.u, s_.sim.monitor == Monitor::sampled ? "a sampling instant" : "a grid point");
-  return E && rec_.record(t, y, *E, varpi_at(t, y));
+  return E && rec_.record(t, y, *E, varpi);
 }
 
-/// A control update at t: u = varpi (counted, guarded against Zeno behaviour).
-bool AdaptiveBaseline::fire(double t, const double* y) {
-  const double v = varpi_at(t, y);
+/// A control update at t: u = v, varpi there (counted, guarded against Zeno behaviour).
+bool AdaptiveBaseline::fire(double t, const double* y, double v) {
   if (!std::isfinite(v)) {
     fail(RunStatus::non_finite, "non-finite control at an update", t, y);
     return false;
@@ -162,11 +162,12 @@ bool AdaptiveBaseline::fire(double t, const double* y) {
 }
 
 DrivenLoop::Next AdaptiveBaseline::at_query(const Query& q, const double* y) {
-  if (!observe(q.t, y)) return Next::stop;
+  const Seen v = see(q.t, y);
+  if (!observe(q.t, y, v.varpi)) return Next::stop;
   // At a sampling instant: time-triggered, an update at every k Ts; sampled fteso under an
   // event trigger, where the condition of eq. 47 holds.
-  const bool update = q.sample && !q.last && (every_sample_ || condition_at(q.t, y) >= 0.0);
-  if (update && !fire(q.t, y)) return Next::stop;
+  const bool update = q.sample && !q.last && (every_sample_ || v.cond >= 0.0);
+  if (update && !fire(q.t, y, v.varpi)) return Next::stop;
   if (record_) out_.run.trajectory.u.push_back(sys_.u);
   return update ? Next::restart : Next::go;
 }
@@ -181,7 +182,7 @@ DrivenLoop::Next AdaptiveBaseline::at_root(double tr, const double* y, const int
     fail(RunStatus::non_finite, buf, tr, y);
     return Next::stop;
   }
-  return fire(tr, y) ? Next::restart : Next::stop;
+  return fire(tr, y, see(tr, y).varpi) ? Next::restart : Next::stop;
 }
 
 void AdaptiveBaseline::run() {
@@ -190,18 +191,13 @@ void AdaptiveBaseline::run() {
   y[0] = s_.init.x1;
   y[1] = s_.init.x2;
   c_.init(s_.init.x1, s_.init.x2, s_.init.dhat, y.data() + 2);
-  PlantSolverSettings ps;
   // No FTDO in y (fts, rbfnn estimate no disturbance; fteso's ESO is not the stiff
   // implementable FTDO): sim.lmm = auto is Adams, as for the plant alone.
-  ps.kind = plant_solver_kind(s_, /*observer_on_its_own=*/true);
+  PlantSolverSettings ps = plant_solver_settings(s_, plant_solver_kind(s_, /*observer_on_its_own=*/true));
   ps.n = static_cast<int>(n);
   ps.root_directions = {-1, -1};
   if (event_) ps.root_directions.push_back(+1);
   ps.switches = event_ && s_.trigger.mode == TriggerMode::aetm ? Trigger::kSwitches : 0;
-  ps.rtol = s_.sim.rtol;
-  ps.atol = s_.sim.atol;
-  ps.max_steps = s_.sim.max_steps;
-  ps.interior_checks = s_.sim.event_checks;
   SundialsContext ctx;
   auto done = [&] { finish(to_string(ps.kind), solver_ ? solver_->steps() : 0); };
   if (!ctx.ok()) {
@@ -209,7 +205,8 @@ void AdaptiveBaseline::run() {
     return done();
   }
   // t = 0: the first update, then the grid point (u after the update, as the sampled loop).
-  if (!fire(0.0, y.data()) || !observe(0.0, y.data())) return done();
+  if (!fire(0.0, y.data(), see(0.0, y.data()).varpi) || !observe(0.0, y.data(), see(0.0, y.data()).varpi))
+    return done();
   if (record_) out_.run.trajectory.u.push_back(sys_.u);
   solver_ = make_plant_solver(ps, sys_, ctx.get());
   if (const int flag = solver_->init(0.0, y.data()); !cvode_ok(flag)) {

@@ -99,16 +99,11 @@ DrivenLoop::Next DrivenN::at_root(double tr, const double* y, const int* found) 
 
 void LoopN::run_adaptive(SUNContext ctx) {
   const bool event = s_.sim.monitor == Monitor::continuous && s_.trigger.mode != TriggerMode::ttm;
-  PlantSolverSettings ps;
-  ps.kind = plant_solver_kind(s_, s_.observer.form == ObserverForm::literal);
+  PlantSolverSettings ps = plant_solver_settings(s_, plant_solver_kind(s_, s_.observer.form == ObserverForm::literal));
   ps.n = sys_.ny();
   ps.root_directions.assign(static_cast<std::size_t>(truth_.n), -1);
   if (event) ps.root_directions.push_back(+1);
   ps.switches = sys_.nswitches();
-  ps.rtol = s_.sim.rtol;
-  ps.atol = s_.sim.atol;
-  ps.max_steps = s_.sim.max_steps;
-  ps.interior_checks = s_.sim.event_checks;
   // t = 0: the grid point and the first update.
   State y = x_;
   const auto D0 = observe(0.0, y.data(), At::sample);

@@ -3,7 +3,8 @@
 // observer_track.hpp): d_hat(0) = init.dhat, the run's tolerances, t_end and step budget and
 // sim.observer_solver. One construction for every loop that integrates the FTDO on its own
 // (n = 2 with the split observer, its grid worker's twin, order n); and the plant solver that
-// goes with that choice.
+// goes with that choice, with its settings from the scenario (every adaptive loop, the
+// baselines' too).
 #include <memory>
 
 #include "src/observer/observer_track.hpp"
@@ -34,6 +35,18 @@ inline PlantSolverKind plant_solver_kind(const Scenario& s, bool observer_on_its
   if (s.sim.solver == Solver::dopri5) return PlantSolverKind::dopri5;
   const bool bdf = s.sim.lmm == Lmm::bdf || (s.sim.lmm == Lmm::automatic && !observer_on_its_own);
   return bdf ? PlantSolverKind::cvode_bdf : PlantSolverKind::cvode_adams;
+}
+
+/// The plant solver's settings that come from the scenario alone: kind, the tolerances, the
+/// step budget and sim.event_checks. The loop adds its state size, root functions and switches.
+inline PlantSolverSettings plant_solver_settings(const Scenario& s, PlantSolverKind kind) {
+  PlantSolverSettings ps;
+  ps.kind = kind;
+  ps.rtol = s.sim.rtol;
+  ps.atol = s.sim.atol;
+  ps.max_steps = s.sim.max_steps;
+  ps.interior_checks = s.sim.event_checks;
+  return ps;
 }
 
 }  // namespace ftaudit::sim

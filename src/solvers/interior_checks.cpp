@@ -66,19 +66,17 @@ int InteriorChecks::step(double tout, double& t) {
   const double a = t_, b = t;
   G lo = g_, hi{};
   double l = a;
+  auto eval = [this](double tt, G& g) { return g_at(tt, g); };
   for (int k = 1; k < K && b > a; ++k) {
     const double tk = a + (b - a) * k / K;
     if (!(tk > l && tk < b)) continue;
     if (!g_at(tk, hi)) return CV_RTFUNC_FAIL;
-    bool crossed = false;
-    for (std::size_t i = 0; i < nr_ && !crossed; ++i) crossed = roots_.crosses(i, lo[i], hi[i]);
-    if (crossed) {
-      const double ttol = 100.0 * std::numeric_limits<double>::epsilon() * (std::fabs(tk) + std::fabs(b - a));
-      auto eval = [this](double tt, G& g) { return g_at(tt, g); };
-      roots_.begin(l, lo, tk, hi);
-      const double tr = roots_.earliest(l, tk, lo, hi, ttol, eval, found_);
-      if (roots_.failed()) return CV_RTFUNC_FAIL;
-      if (tr == HUGE_VAL) break;  // cannot happen: a crossing was seen
+    // The earliest root on (l, tk] of a function that crossed between the two samples, if any.
+    const double ttol = 100.0 * std::numeric_limits<double>::epsilon() * (std::fabs(tk) + std::fabs(b - a));
+    roots_.begin(l, lo, tk, hi);
+    const double tr = roots_.earliest(l, tk, lo, hi, ttol, eval, found_);
+    if (roots_.failed()) return CV_RTFUNC_FAIL;
+    if (tr != HUGE_VAL) {
       if (inner_->dense(tr, y_.data()) < 0) return CV_RTFUNC_FAIL;
       t = tr;
       own_ = true;
