@@ -42,6 +42,14 @@ Blocks:
                            --perturb moves k22 by 1e-7.
   bounds-numbers           docs/bounds.md: Theorem 2's T, rho, V* of Xi and the |e1| bound at theta = 0.5,
                            printed and corrected (`ftaudit bounds --example numerical --json`).
+  bounds-theorem1          docs/bounds.md: D1, vartheta, T1 printed and corrected, the |d~| bound
+                           (`ftaudit bounds --example numerical --json`); --perturb moves observer.kd.
+  bounds-closed-loop       docs/bounds.md: `ftaudit bounds --simulate` on both examples, the verdicts
+                           and the observed reaching times against the bounds; --perturb moves k11.
+  bounds-theta-table       docs/bounds.md: the theta trade-off (`ftaudit bounds --table`, corrected
+                           forms, upper ends); --perturb moves observer.kd.
+  lemma5-constant          docs/lemmas.md: Lemma 5's certified sharp constant and the printed
+                           constant's margin over it; --perturb prints the margin to 3 digits.
   event-spread             docs/performance.md: the event counts over solver settings and rounding-level
                            moves of x1(0), from the recorded spread tests/answers/event_spread.json and
                            the answer files (no runs); --perturb moves one recorded count by 1.
@@ -57,6 +65,10 @@ Blocks:
   event-checks             docs/performance.md: continuous runs with the root functions also sampled
                            inside each step (sim.event_checks = 0, 4, 8, 16) on the paper's examples,
                            and dopri5 on the regularised chain of order 3; --perturb moves one run's rtol.
+  zeno-evidence            docs/reconstruction.md: the paper's examples under continuous monitoring
+                           (events, smallest inter-event time, crossings of e1, the grid estimate of
+                           max |varpi'|), the 5-s run over rtol, and the burst at the smallest interval;
+                           --perturb runs the 5-s row of rtol 1e-6 at 3e-7.
   certify-results          docs/certify.md: `ftaudit certify --t-end 20` at the defaults for the
                            numerical example and the robot arm, aetm and fixed thresholds (about a
                            minute each); --perturb certifies at cheaper settings. Slow: checked by
@@ -67,6 +79,7 @@ Blocks:
 """
 import argparse
 import concurrent.futures
+import decimal
 import json
 import math
 import os
@@ -580,6 +593,66 @@ def event_checks(ftaudit, perturb):
     return "\n".join(lines)
 
 
+def zeno_evidence(ftaudit, perturb):
+    """docs/reconstruction.md, "Zeno": the paper's examples under continuous monitoring at the
+    defaults (aetm and fixed thresholds, 20 s), the numerical example's 5-s run at rtol 1e-6..1e-12,
+    and the burst of events around the numerical example's smallest inter-event time."""
+    lines = ["| run (continuous monitoring, CVODE) | events | smallest inter-event time (at t) | "
+             "transversal zero crossings of e1 | grid estimate of max \\|ϖ̇\\| | r(v − 1) |",
+             "|---|---|---|---|---|---|"]
+
+    def smallest(out):
+        with open(os.path.join(out, "events.csv")) as f:
+            rows = [line.split(",") for line in f.read().splitlines()[1:]]
+        t = [float(r[0]) for r in rows]
+        u = [float(r[1]) for r in rows]
+        k = min(range(1, len(t)), key=lambda i: t[i] - t[i - 1])
+        return t, u, k
+
+    premise = []
+    with tempfile.TemporaryDirectory() as tmp:
+        burst = None
+        cases = [(ex, trig, "20", "1e-8") for ex in ("numerical", "robot-arm") for trig in ("aetm", "fixed")]
+        cases += [("numerical", "aetm", "5", rtol) for rtol in ("1e-6", "1e-8", "1e-10", "1e-12")]
+        for ex, trig, t_end, rtol in cases:
+            sets = ["--set", f"sim.t_end={t_end}", "--set", f"sim.rtol={rtol}"]
+            if perturb and (t_end, rtol) == ("5", "1e-6"):
+                sets += ["--set", "sim.rtol=3e-7"]  # the later --set wins
+            j = run(ftaudit, os.path.join(tmp, f"{t_end}-{rtol}"), ex, "continuous", trig, sets)
+            t, u, k = smallest(os.path.join(tmp, f"{t_end}-{rtol}", f"{ex}-continuous-{trig}"))
+            if (ex, trig, t_end) == ("numerical", "aetm", "20"):
+                burst = (t, u, k)
+            p = j["parameters"]
+            premise.append({"crossings": j["e1_transversal_crossings"], "rv": p["control.r"] * (p["control.v"] - 1)})
+            name = ("numerical" if ex == "numerical" else "arm") + f", {trig}, {t_end} s, rtol {rtol}"
+            lines.append(f"| {name} | {j['events']} | {fmt(j['min_inter_event_s'])} s (t = {t[k]:.4g} s) | "
+                         f"{j['e1_transversal_crossings']} | {fmt(j['max_abs_varpi_dot'])} | "
+                         f"{p['control.r'] * (p['control.v'] - 1):.3g} |")
+    t, u, k = burst
+    failing = all(c["crossings"] > 0 and c["rv"] < 0 for c in premise)
+    a = k
+    while a > 1 and t[a] - t[a - 1] < 1e-3:
+        a -= 1
+    b = k
+    while b + 1 < len(t) and t[b + 1] - t[b] < 1e-3:
+        b += 1
+    seq = u[a:b + 1]
+    crosses = min(seq) < 0 < max(seq)
+    lines += ["",
+              f"Around the numerical example's smallest inter-event time (aetm, 20 s) the events come in a burst: "
+              f"{b - a + 1} events, each within 1 ms of the one before, over t = {t[a]:.5g}–{t[b]:.5g} s, "
+              f"u from {fmt(seq[0], 3)} to {fmt(seq[-1], 3)} "
+              + ("through 0" if crosses else "without a sign change")
+              + f", the smallest \\|u\\| of the burst {fmt(min(abs(x) for x in seq))}.",
+              "",
+              ("Every run has r(v − 1) < 0 and transversal zero crossings of e1: the premise fails on each."
+               if failing else "Not every run has both r(v − 1) < 0 and a transversal zero crossing of e1."),
+              "",
+              "Replay: `ftaudit simulate --example EXAMPLE --monitor continuous --trigger TRIGGER "
+              "--set sim.t_end=T --set sim.rtol=RTOL` (the events in events.csv, the rest with `--json`)."]
+    return "\n".join(lines)
+
+
 def parameter_keys(ftaudit, perturb):
     """Every scenario key, grouped by its table, in key_help()'s order (`simulate --help-keys`)."""
     out = subprocess.run([ftaudit, "simulate", "--help-keys"], check=True, capture_output=True, text=True).stdout
@@ -614,6 +687,96 @@ def bounds_numbers(ftaudit, perturb):
             f"ϱ printed {p('theorem2_rho')}, corrected {c('theorem2_rho')}; V* printed {p('theorem2_Xi')}, "
             f"corrected {c('theorem2_Xi')}, |e₁| ≤ {c('theorem2_e1_bound')} on Ξ (corrected; "
             "`ftaudit bounds --example numerical --json`).")
+
+
+def outward(enclosure, digits):
+    """[lo, hi] printed to `digits` significant digits, rounded outward (lo down, hi up): the
+    printed interval contains the enclosure."""
+    lo, hi = (decimal.Decimal(x) for x in enclosure)
+
+    def rounded(x, mode):
+        q = decimal.Decimal(1).scaleb(x.adjusted() - digits + 1)
+        return x.quantize(q, rounding=mode)
+
+    return f"[{rounded(lo, decimal.ROUND_FLOOR):E}, {rounded(hi, decimal.ROUND_CEILING):E}]".replace("E", "e")
+
+
+def bounds_json(ftaudit, example, extra=()):
+    cmd = [ftaudit, "bounds", "--example", example, "--json", *extra]
+    return json.loads(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout)
+
+
+def bounds_theorem1(ftaudit, perturb):
+    """docs/bounds.md: D1 (branch and bound), vartheta, T1 printed and corrected and the |d~| bound
+    after T1 at theta = 0.5 for the numerical example; --perturb moves observer.kd to 15.1."""
+    d = bounds_json(ftaudit, "numerical", ["--set", "observer.kd=15.1"] if perturb else [])
+    by = {(e["id"], e["form"]): e for e in d["entries"] if e.get("theta") in (None, 0.5)}
+    D1 = by["theorem1_D1", "derived"]
+    vt = by["theorem1_vartheta", "derived"]["enclosure"]
+    T1p, T1c = by["theorem1_T1", "printed"]["enclosure"], by["theorem1_T1", "corrected"]["enclosure"]
+    db = by["theorem1_error_bound", "corrected"]["enclosure"]
+    lo, hi = D1["enclosure"]
+    pi = decimal.Decimal("3.14159265358979323846264338327950288")  # 0.11 pi to 35 digits, exact enough
+    holds = decimal.Decimal(lo) <= decimal.Decimal("0.11") * pi <= decimal.Decimal(hi)
+    return (f"Result: **D₁ ∈ [{lo!r}, {hi!r}]**" + (" ∋ 0.11π" if holds else " ∌ 0.11π")
+            + f", {D1['parameters']['evaluations']} evaluations; attained at t = {fmt(D1['parameters']['t_argmax_s'], 4)} s."
+            f" Numbers (numerical example, ε = 0.5): ϑ ∈ {outward(vt, 12)}; T₁ printed "
+            f"{fmt(T1p[1], 4)} s, corrected {fmt(T1c[0], 4)} s at θ = 0.5 (corrected / printed = "
+            f"{fmt(T1c[0] / T1p[1], 4)}); |d̃| ≤ {fmt(db[1], 3)} after T₁ (`ftaudit bounds --example numerical "
+            "--json`).")
+
+
+def bounds_closed_loop(ftaudit, perturb):
+    """docs/bounds.md: `ftaudit bounds --simulate` on both examples: per example the verdicts over
+    theta, the latest observed reaching times and the shortest bounds they are compared with;
+    --perturb moves control.k11 to 5.5."""
+    lines = ["| example | verdicts over θ ∈ {0.25, 0.5, 0.75, 0.9} | observer in its set from (latest) | "
+             "shortest T₁ | tracking error in Ξ from (latest) | shortest T₁ + T |",
+             "|---|---|---|---|---|---|"]
+    for ex, name in EXAMPLES:
+        d = bounds_json(ftaudit, ex, ["--simulate"] + (["--set", "control.k11=5.5"] if perturb else []))
+        (c,) = d["closed_loop"]
+        ch = c["checks"]
+        verdicts = sorted({x["observer"]["verdict"] for x in ch} | {x["controller"]["verdict"] for x in ch})
+        lines.append(f"| {name} | {', '.join(verdicts)} | {fmt(max(x['observer']['t_reach_s'] for x in ch))} s | "
+                     f"{fmt(min(x['observer']['T1_hi_s'] for x in ch))} s | "
+                     f"{fmt(max(x['controller']['t_reach_s'] for x in ch))} s | "
+                     f"{fmt(min(x['controller']['T_total_hi_s'] for x in ch))} s |")
+    lines += ["", "Replay: `ftaudit bounds --example EXAMPLE --simulate --json` (`closed_loop[].checks`)."]
+    return "\n".join(lines)
+
+
+def lemma5_constant(ftaudit, perturb):
+    """docs/lemmas.md: the certified sharp constant of Lemma 5 and the margin of the printed
+    0.2785 over it (`ftaudit lemmas --only lemma5 --json`); --perturb prints one digit fewer."""
+    cmd = [ftaudit, "lemmas", "--only", "lemma5", "--json"]
+    (e,) = json.loads(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout)["entries"]
+    lo, hi = e["sharp_constant"]
+    m = e["margin_0.2785_minus_sharp"]
+    exceeds = e["constant_0.2785_exceeds_sharp"] and e["sharp_constant_certified"]
+    return (f"Result: c* ∈ [{lo!r}, {hi!r}] (width {hi - lo:.2g}), so **0.2785 "
+            + ("exceeds" if exceeds else "does not exceed")
+            + f" the sharp constant** by {outward(m, 3 if perturb else 4)}"
+            + (": Lemma 5 is true, with little slack." if exceeds else ".")
+            + " (`ftaudit lemmas --only lemma5 --json`)")
+
+
+def bounds_theta_table(ftaudit, perturb):
+    """docs/bounds.md: the theta trade-off of the numerical example (corrected forms, upper ends),
+    from `ftaudit bounds --example numerical --table`; --perturb moves observer.kd to 15.1."""
+    cmd = [ftaudit, "bounds", "--example", "numerical", "--table"] + (["--set", "observer.kd=15.1"] if perturb else [])
+    rows = [line.split("\t") for line in subprocess.run(cmd, check=True, capture_output=True,
+                                                         text=True).stdout.splitlines()]
+    head, body = rows[0], rows[1:]
+    col = {name: i for i, name in enumerate(head)}
+    keys = ["theorem1_T1_hi", "theorem1_error_bound_hi", "theorem2_T_hi", "theorem2_T_total_hi", "theorem2_Xi_hi",
+            "theorem2_e1_bound_hi"]
+    lines = ["| θ | T₁ (s) | \\|d̃\\| bound | T (s) | T₁+T (s) | V* | \\|e₁\\| bound |", "|---|---|---|---|---|---|---|"]
+    for r in body:
+        if float(r[col["theta"]]) in (0.05, 0.1, 0.25, 0.5, 0.75, 0.9, 0.99):
+            lines.append("| " + " | ".join([fmt(float(r[col["theta"]]), 3)] + [fmt(float(r[col[k]]), 4) for k in keys])
+                         + " |")
+    return "\n".join(lines)
 
 
 def event_spread(ftaudit, perturb):
@@ -841,7 +1004,12 @@ BLOCKS = {"reconstruction-results": ("docs/reconstruction.md", reconstruction_re
           "bench-figures": ("docs/performance.md", bench_figures),
           "bench-targets": ("docs/performance.md", bench_targets),
           "order-n-event-counts": ("docs/performance.md", order_n_event_counts),
-          "event-checks": ("docs/performance.md", event_checks)}
+          "event-checks": ("docs/performance.md", event_checks),
+          "zeno-evidence": ("docs/reconstruction.md", zeno_evidence),
+          "bounds-theorem1": ("docs/bounds.md", bounds_theorem1),
+          "bounds-closed-loop": ("docs/bounds.md", bounds_closed_loop),
+          "bounds-theta-table": ("docs/bounds.md", bounds_theta_table),
+          "lemma5-constant": ("docs/lemmas.md", lemma5_constant)}
 SLOW_BLOCKS = {"certify-results"}  # run only when named by --block, or with --all
 MARKERS = {"bounds-n-table": ("<!-- bounds n-table begin -->", "<!-- bounds n-table end -->")}
 

@@ -78,7 +78,8 @@ ftaudit_docs_tables_test(NAME docs_tables_hold_the_numbers_the_build_gives TWIN 
   LABELS slow TIMEOUT 600)
 # Blocks whose own perturbation the twin above could hide behind another block's: each checked
 # alone, its twin must name it (seconds each; the one of simulation runs `slow` as above).
-foreach(block order-n-regularised order-n-event-counts event-checks parameter-keys bounds-numbers event-spread)
+foreach(block order-n-regularised order-n-event-counts event-checks parameter-keys bounds-numbers event-spread
+              zeno-evidence bounds-theorem1 bounds-closed-loop bounds-theta-table lemma5-constant)
   set(labels "")
   if(block MATCHES "^(order-n-regularised|order-n-event-counts|event-checks)$")
     set(labels slow)
@@ -87,6 +88,15 @@ foreach(block order-n-regularised order-n-event-counts event-checks parameter-ke
     TWIN docs_tables_${block}_check_names_the_moved_block BLOCK ${block}
     TWIN_REGEX "block ${block} differs" TIMEOUT 120 LABELS ${labels})
 endforeach()
+# No measured figure typed into the prose of README.md and docs/ (scripts/docs_figures.py): a
+# time, rate or speed-up must come from a generated block. The twin is a doc with five typed
+# figures (and code, a matrix size, a generated block that must not count): all five found.
+add_test(NAME docs_prose_has_no_typed_figures COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/docs_figures.py)
+add_test(NAME docs_figures_check_finds_every_typed_figure
+  COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/docs_figures.py ${PROJECT_SOURCE_DIR}/tests/docs/typed_figures.md)
+set_tests_properties(docs_figures_check_finds_every_typed_figure PROPERTIES
+  PASS_REGULAR_EXPRESSION "docs_figures: 5 finding\\(s\\)")
+set_tests_properties(docs_prose_has_no_typed_figures docs_figures_check_finds_every_typed_figure PROPERTIES TIMEOUT 30)
 # docs/performance.md's benchmark figures are the committed record's (bench/results/current.json,
 # scripts/bench_record.py): rendered from it alone, no benchmark runs, so fast and outside `slow`;
 # the twin moves the naive loop's median by 10 % and must be named as differing.
