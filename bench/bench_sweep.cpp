@@ -10,10 +10,19 @@
 //   BM_SweepMotorArm/threads:2,        the order-n examples (montecarlo/sim_model_n.hpp), sweep
 //   BM_SweepChain3/threads:2           defaults, sampled (target: >= 500 samples/s); their runs stop
 //                                      at a barrier within the transient (docs/reconstruction.md)
+//   BM_SweepChain3Full/threads:2       the chain of order 3 where its runs reach t_end: under the
+//                                      opt-in regularisation control.sig_eps = 0.01 (a departure),
+//                                      from a small box (e1 in +-0.05, e2 and e3 in +-0.1, d_hat(0)
+//                                      = 0), so that the rate is that of whole runs
+// The order-3 sweeps also print their mean simulated horizon (t_final) and how many runs reach
+// t_end: a rate of runs that stop early is not the rate of whole runs.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <cstdio>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "montecarlo/sim_model.hpp"
 #include "montecarlo/sweep.hpp"
@@ -24,18 +33,31 @@ namespace sim = ftaudit::sim;
 
 namespace {
 
-double g_rate[4] = {0.0, 0.0, 0.0, 0.0};  // [defaults, reference, motor-arm, chain n = 3] samples/s
+// [defaults, reference, motor-arm, chain n = 3, chain n = 3 whole runs] samples/s
+double g_rate[5] = {0.0, 0.0, 0.0, 0.0, 0.0};
+struct Horizon {  // over the last iteration's samples
+  double mean_s = 0.0;
+  long reach_end = 0, samples = 0;
+};
+Horizon g_horizon[5];
+
+struct SweepCase {
+  sim::Example ex = sim::Example::numerical;
+  std::vector<std::pair<std::string, std::string>> sets;  // scenario overrides
+  std::vector<std::string> ranges;                        // --range specs over the admissible box
+};
 
 void sweep_bench(benchmark::State& state, const char* monitor, std::uint64_t n, int which = -1,
-                 sim::Example ex = sim::Example::numerical, const char* order = nullptr) {
-  auto base = sim::default_scenario(ex);
+                 const SweepCase& k = {}) {
+  auto base = sim::default_scenario(k.ex);
   if (which != 1) mc::apply_sweep_defaults(base);
   sim::set_value(base, "sim.monitor", monitor);
-  if (order) sim::set_value(base, "plant.n", order);
+  for (const auto& [key, value] : k.sets) sim::set_value(base, key, value);
   mc::SweepConfig c;
   c.n = n;
   c.threads = static_cast<int>(state.range(0));
   c.space = mc::admissible_space(base, 0.01);
+  mc::apply_ranges(c.space, k.ranges, base);
   const auto model = mc::make_sim_model(base, c.space);
   double samples = 0, wall = 0, cpu = 0;
   for (auto _ : state) {
@@ -43,6 +65,17 @@ void sweep_bench(benchmark::State& state, const char* monitor, std::uint64_t n, 
     samples += static_cast<double>(run.table.rows.size());
     wall += run.wall_s;
     cpu += run.cpu_s;
+    if (which >= 2 && !run.table.rows.empty()) {
+      Horizon h;
+      for (const auto& r : run.table.rows) {
+        const double t = run.table.metric(r, "t_final");
+        h.mean_s += t;
+        h.reach_end += t >= base.sim.t_end * (1.0 - 1e-9) ? 1 : 0;
+      }
+      h.samples = static_cast<long>(run.table.rows.size());
+      h.mean_s /= static_cast<double>(h.samples);
+      g_horizon[which] = h;
+    }
     benchmark::DoNotOptimize(run.table.rows.data());
   }
   state.counters["samples_per_s"] = samples / wall;
@@ -63,10 +96,16 @@ void BM_SweepFixedStep(benchmark::State& state) {
 }
 
 void BM_SweepMotorArm(benchmark::State& state) {
-  sweep_bench(state, "sampled", 400, 2, sim::Example::motor_arm);
+  sweep_bench(state, "sampled", 400, 2, {.ex = sim::Example::motor_arm, .sets = {}, .ranges = {}});
 }
 void BM_SweepChain3(benchmark::State& state) {
-  sweep_bench(state, "sampled", 400, 3, sim::Example::chain, "3");
+  sweep_bench(state, "sampled", 400, 3, {.ex = sim::Example::chain, .sets = {{"plant.n", "3"}}, .ranges = {}});
+}
+void BM_SweepChain3Full(benchmark::State& state) {
+  sweep_bench(state, "sampled", 200, 4,
+              {.ex = sim::Example::chain,
+               .sets = {{"plant.n", "3"}, {"control.sig_eps", "0.01"}},
+               .ranges = {"e1=-0.05:0.05", "e2=-0.1:0.1", "e3=-0.1:0.1", "init.dhat=off"}});
 }
 
 void BM_SweepOverhead(benchmark::State& state) {
@@ -95,6 +134,7 @@ BENCHMARK(BM_SweepSampledReference)->Arg(2)->Iterations(1)->Unit(benchmark::kSec
 BENCHMARK(BM_SweepFixedStep)->Arg(2)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 BENCHMARK(BM_SweepMotorArm)->Arg(2)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 BENCHMARK(BM_SweepChain3)->Arg(2)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK(BM_SweepChain3Full)->Arg(2)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 BENCHMARK(BM_SweepOverhead)->Arg(2)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
@@ -108,7 +148,15 @@ int main(int argc, char** argv) {
   if (g_rate[0] > 0.0 && g_rate[2] > 0.0 && g_rate[3] > 0.0)
     std::printf(
         "sweep order 3, sampled, 2 threads: motor-arm %.0f, chain %.0f samples/s (target 500), ratio to the "
-        "numerical example %.2f and %.2f (their runs stop within the transient)\n",
-        g_rate[2], g_rate[3], g_rate[2] / g_rate[0], g_rate[3] / g_rate[0]);
+        "numerical example %.2f and %.2f (mean horizon %.3g s and %.3g s; %ld of %ld and %ld of %ld runs reach "
+        "t_end)\n",
+        g_rate[2], g_rate[3], g_rate[2] / g_rate[0], g_rate[3] / g_rate[0], g_horizon[2].mean_s, g_horizon[3].mean_s,
+        g_horizon[2].reach_end, g_horizon[2].samples, g_horizon[3].reach_end, g_horizon[3].samples);
+  if (g_rate[4] > 0.0)
+    std::printf(
+        "sweep order 3, whole runs, sampled, 2 threads: chain n = 3, control.sig_eps = 0.01 (a departure), "
+        "e1 in ±0.05, e2 and e3 in ±0.1: %.0f samples/s (target 500), mean horizon %.3g s, %ld of %ld runs reach "
+        "t_end\n",
+        g_rate[4], g_horizon[4].mean_s, g_horizon[4].reach_end, g_horizon[4].samples);
   return 0;
 }

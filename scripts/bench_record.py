@@ -26,10 +26,11 @@ import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 RECORD = os.path.join("bench", "results", "current.json")
-# program, arguments: the summaries only (bench_sweep's summary is printed from its four sweeps:
-# the numerical example with the defaults and the reference solver, the motor-arm, the chain n = 3)
+# program, arguments: the summaries only (bench_sweep's summary is printed from its five sweeps:
+# the numerical example with the defaults and the reference solver, the motor-arm, the chain n = 3,
+# and the chain n = 3 where its runs reach t_end)
 PROGRAMS = [("bench_simulate", ["--benchmark_filter=^$"]),
-            ("bench_sweep", ["--benchmark_filter=^BM_Sweep(Sampled(Reference)?|MotorArm|Chain3)/"]),
+            ("bench_sweep", ["--benchmark_filter=^BM_Sweep(Sampled(Reference)?|MotorArm|Chain3|Chain3Full)/"]),
             ("bench_order_n", ["--benchmark_filter=^$"])]
 NUM = r"([-+]?(?:\d+\.?\d*(?:[eE][-+]?\d+)?|nan|inf))"
 
@@ -111,10 +112,23 @@ def figures(program, out):
         figs = [_fig("sweep_defaults_samples_per_s", m.group(1), "samples/s", m.group(3), "defaults / reference"),
                 _fig("sweep_reference_samples_per_s", m.group(2), "samples/s")]
         o = re.search(r"sweep order 3, sampled, 2 threads: motor-arm " + NUM + r", chain " + NUM +
-                      r" samples/s \(target " + NUM + r"\), ratio to the numerical example " + NUM + r" and " + NUM, out)
-        if o:  # recorded since they exist
-            figs += [_fig("sweep_motor_arm_samples_per_s", o.group(1), "samples/s", o.group(4), "row / numerical"),
-                     _fig("sweep_chain3_samples_per_s", o.group(2), "samples/s", o.group(5), "row / numerical")]
+                      r" samples/s \(target " + NUM + r"\), ratio to the numerical example " + NUM + r" and " + NUM +
+                      r"(?: \(mean horizon " + NUM + r" s and " + NUM + r" s; (\d+) of (\d+) and (\d+) of (\d+) runs reach "
+                      r"t_end\))?", out)
+        if o:  # recorded since they exist; their horizons since they are printed
+            h = {}
+            if o.group(6):
+                h = [{"mean_horizon_s": float(o.group(6)), "reach_end": int(o.group(8)), "samples": int(o.group(9))},
+                     {"mean_horizon_s": float(o.group(7)), "reach_end": int(o.group(10)), "samples": int(o.group(11))}]
+            figs += [_fig("sweep_motor_arm_samples_per_s", o.group(1), "samples/s", o.group(4), "row / numerical",
+                          **(h[0] if h else {})),
+                     _fig("sweep_chain3_samples_per_s", o.group(2), "samples/s", o.group(5), "row / numerical",
+                          **(h[1] if h else {}))]
+        w = re.search(r"sweep order 3, whole runs, sampled, 2 threads: (.*?): " + NUM + r" samples/s \(target " + NUM +
+                      r"\), mean horizon " + NUM + r" s, (\d+) of (\d+) runs reach t_end", out)
+        if w:
+            figs.append(_fig("sweep_chain3_whole_runs_samples_per_s", w.group(2), "samples/s", case=w.group(1),
+                             mean_horizon_s=float(w.group(4)), reach_end=int(w.group(5)), samples=int(w.group(6))))
         return figs
     if program == "bench_order_n":
         head = _search(r"order-n laws, median over (\d+) interleaved rounds", out, "laws header")

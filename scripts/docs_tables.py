@@ -872,11 +872,23 @@ def bench_figures(ftaudit, perturb):
         f"{q('sweep_defaults_samples_per_s')} the reference solver "
         f"({rate(figs['sweep_reference_samples_per_s']['value'])} samples/s) |",
     ] + ([
-        f"| order-3 sweeps, the same settings (`bench_sweep`; their runs stop within the transient) | motor-arm "
+        f"| order-3 sweeps, the same settings (`bench_sweep`) | motor-arm "
         f"{rate(figs['sweep_motor_arm_samples_per_s']['value'])} samples/s, chain n = 3 "
-        f"{rate(figs['sweep_chain3_samples_per_s']['value'])} samples/s | {q('sweep_motor_arm_samples_per_s', 2)} and "
+        f"{rate(figs['sweep_chain3_samples_per_s']['value'])} samples/s"
+        + (f"; their runs stop early: mean horizon {fmt(figs['sweep_motor_arm_samples_per_s']['mean_horizon_s'])} s and "
+           f"{fmt(figs['sweep_chain3_samples_per_s']['mean_horizon_s'])} s, "
+           f"{figs['sweep_motor_arm_samples_per_s']['reach_end']} of {figs['sweep_motor_arm_samples_per_s']['samples']}"
+           f" and {figs['sweep_chain3_samples_per_s']['reach_end']} of {figs['sweep_chain3_samples_per_s']['samples']}"
+           " runs reach 20 s" if "mean_horizon_s" in figs["sweep_chain3_samples_per_s"] else "")
+        + f" | {q('sweep_motor_arm_samples_per_s', 2)} and "
         f"{q('sweep_chain3_samples_per_s', 2)} the numerical example's sweep |"] if "sweep_chain3_samples_per_s" in figs
-        else []) + [
+        else []) + ([
+        f"| order-3 sweep of whole runs (`bench_sweep`): {figs['sweep_chain3_whole_runs_samples_per_s']['case']} | "
+        f"{rate(figs['sweep_chain3_whole_runs_samples_per_s']['value'])} samples/s; mean horizon "
+        f"{fmt(figs['sweep_chain3_whole_runs_samples_per_s']['mean_horizon_s'], 3)} s, "
+        f"{figs['sweep_chain3_whole_runs_samples_per_s']['reach_end']} of "
+        f"{figs['sweep_chain3_whole_runs_samples_per_s']['samples']} runs reach 20 s | target 500 samples/s |"]
+        if "sweep_chain3_whole_runs_samples_per_s" in figs else []) + [
         f"| order-n laws, one evaluation (`bench_order_n`) | n = 2: {v('laws_n2_us')} µs, n = 3: {v('laws_n3_us')} µs, "
         f"n = 6: {v('laws_n6_us')} µs | {q('laws_n3_us')} (n = 3), {q('laws_n6_us')} (n = 6) the cost at n = 2 |",
         f"| order-n loop, chain of order 2, sampled 20 s | {v('order_n_loop_chain2_sampled_ms')} ms | "
