@@ -15,6 +15,9 @@ ftaudit_gtest(reach_test
     ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/reach/taylor_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/reach/lohner_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/reach/certify_loop_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/reach/enclosed_plant_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/reach/enclosed_law_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/reach/observer_enclosure_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/lemmas/reach/simulation_check_test.cpp
   LIBS ftaudit_lemmas
   TIMEOUT 300)

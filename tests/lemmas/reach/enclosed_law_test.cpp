@@ -1,0 +1,128 @@
+// Tests of the certified loop's enclosed control law (lemmas/reach/enclosed_law.hpp): at random
+// states of both examples, law_at over the point box contains the simulator's e1, e2, u_bar
+// (src/control/virtual_law.hpp) and e2' under the held u; thresholds and varpi contain the
+// simulator's trigger (src/control/trigger.hpp) for aetm and fixed thresholds; all are narrow at
+// a point; over a box they contain the simulator's values at points of the box. The twin: the
+// gain k21 moved by 1e-6 relative, whose u_bar enclosure must miss the simulator's.
+#include "lemmas/reach/enclosed_law.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "src/control/trigger.hpp"
+#include "src/scenario/components.hpp"
+
+namespace ia = ftaudit::lemmas::ia;
+namespace cl = ftaudit::lemmas::reach::closed_loop;
+namespace sim = ftaudit::sim;
+using I = ia::Interval;
+
+namespace {
+
+bool in(double x, const I& X) {
+  return X.lower() <= x && x <= X.upper();
+}
+double rel_width(const I& X, double x) {
+  return ia::width(X) / std::max(1.0, std::fabs(x));
+}
+
+/// A state of the simulator's law with e1, e2 inside their barriers and away from 0 by at
+/// least `gap` (where sig^p and the barrier's side are decided over a box of that size).
+struct Sample {
+  double t, x1, x2, u, dhat;
+  sim::VirtualLaw::Eval E;
+};
+template <class Gen>
+bool draw(Gen& gen, const sim::VirtualLaw& law, double gap, Sample& out) {
+  std::uniform_real_distribution<double> t(0.0, 20.0), e1(-0.85, 0.85), e2(-5.5, 5.5), u(-50.0, 50.0),
+      dh(-1.0, 1.0);
+  out.t = t(gen);
+  const double a = e1(gen), b = e2(gen);
+  if (std::fabs(a) < gap || std::fabs(b) < gap) return false;
+  out.x1 = a + std::sin(out.t);
+  out.x2 = law.alpha1(out.x1, out.t) + b;
+  out.u = u(gen);
+  out.dhat = dh(gen);
+  out.E = law.eval(out.t, out.x1, out.x2, out.dhat);
+  return true;
+}
+
+}  // namespace
+
+TEST(EnclosedLaw, PointBoxesContainTheSimulatorsLawAndTriggerAndAreNarrow) {
+  for (const auto ex : {sim::Example::numerical, sim::Example::robot_arm})
+    for (const auto mode : {sim::TriggerMode::aetm, sim::TriggerMode::fixed}) {
+      sim::Scenario s = sim::default_scenario(ex);
+      s.trigger.mode = mode;
+      const cl::Params P = cl::make_params(s);
+      const sim::VirtualLaw law = sim::make_law(s);
+      const sim::Trigger trig{s.trigger, s.control.r};
+      std::mt19937_64 gen(7);
+      double worst = 0.0;
+      int n = 0;
+      for (int k = 0; k < 4000 && n < 1000; ++k) {
+        Sample q;
+        if (!draw(gen, law, 1e-6, q)) continue;
+        ++n;
+        const cl::Law<I> L = cl::law_at<I>(P, I(q.t), I(q.x1), I(q.x2), I(q.u), I(q.dhat));
+        const double e2dot = q.E.f2 + q.E.g2 * q.u + q.dhat - q.E.alpha1_dot;
+        ASSERT_TRUE(in(q.E.e1, L.e1) && in(q.E.e2, L.e2)) << sim::to_string(ex) << " at t = " << q.t;
+        ASSERT_TRUE(in(q.E.ubar, L.ubar)) << sim::to_string(ex) << " at t = " << q.t << ": u_bar [" << L.ubar.lower()
+                                          << ", " << L.ubar.upper() << "] vs " << q.E.ubar;
+        ASSERT_TRUE(in(e2dot, L.e2dot)) << sim::to_string(ex) << " at t = " << q.t;
+        const sim::Trigger::Decision D = trig.decide(q.E.e2, e2dot, q.E.ubar, q.u);
+        const cl::Thresholds th = cl::thresholds(P, L);
+        ASSERT_TRUE(in(D.th.rho, th.rho) && in(D.th.h, th.h)) << sim::to_string(ex) << " at t = " << q.t;
+        const I vp = cl::varpi<I>(P, L.e2, L.ubar, th.rho);
+        ASSERT_TRUE(in(D.varpi, vp)) << sim::to_string(ex) << " at t = " << q.t;
+        worst = std::max({worst, rel_width(L.ubar, q.E.ubar), rel_width(vp, D.varpi), rel_width(L.e2, q.E.e2)});
+      }
+      EXPECT_GE(n, 900);
+      EXPECT_LT(worst, 1e-9) << sim::to_string(ex);
+    }
+}
+
+TEST(EnclosedLaw, ABoxContainsTheSimulatorsLawAtItsPoints) {
+  for (const auto ex : {sim::Example::numerical, sim::Example::robot_arm}) {
+    const sim::Scenario s = sim::default_scenario(ex);
+    const cl::Params P = cl::make_params(s);
+    const sim::VirtualLaw law = sim::make_law(s);
+    std::mt19937_64 gen(11);
+    constexpr double r = 1e-4;  // the box's width in x1, x2 and u
+    int n = 0;
+    for (int k = 0; k < 2000 && n < 200; ++k) {
+      Sample q;
+      if (!draw(gen, law, 0.05, q)) continue;
+      ++n;
+      const cl::Law<I> L =
+          cl::law_at<I>(P, I(q.t), I(q.x1, q.x1 + r), I(q.x2, q.x2 + r), I(q.u, q.u + r), I(q.dhat));
+      for (int j = 0; j <= 4; ++j) {
+        const double a = j / 4.0, b = 1.0 - a;
+        const auto E = law.eval(q.t, q.x1 + a * r, q.x2 + b * r, q.dhat);
+        ASSERT_TRUE(in(E.ubar, L.ubar) && in(E.e2, L.e2)) << sim::to_string(ex) << " at t = " << q.t;
+      }
+    }
+    EXPECT_EQ(n, 200);
+  }
+}
+
+TEST(EnclosedLaw, TwinAGainMovedBy1e6RelativeMissesTheSimulatorsUbar) {
+  const sim::Scenario s = sim::default_scenario(sim::Example::numerical);
+  sim::Scenario moved = s;
+  moved.control.k21 = s.control.k21 * (1.0 + 1e-6);
+  const cl::Params P = cl::make_params(moved);
+  const sim::VirtualLaw law = sim::make_law(s);
+  std::mt19937_64 gen(13);
+  int n = 0, missed = 0;
+  for (int k = 0; k < 2000 && n < 200; ++k) {
+    Sample q;
+    if (!draw(gen, law, 0.05, q)) continue;
+    ++n;
+    const cl::Law<I> L = cl::law_at<I>(P, I(q.t), I(q.x1), I(q.x2), I(q.u), I(q.dhat));
+    missed += in(q.E.ubar, L.ubar) ? 0 : 1;
+  }
+  EXPECT_GT(missed, 190);
+}
