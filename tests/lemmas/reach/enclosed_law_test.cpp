@@ -37,8 +37,7 @@ struct Sample {
 };
 template <class Gen>
 bool draw(Gen& gen, const sim::VirtualLaw& law, double gap, Sample& out) {
-  std::uniform_real_distribution<double> t(0.0, 20.0), e1(-0.85, 0.85), e2(-5.5, 5.5), u(-50.0, 50.0),
-      dh(-1.0, 1.0);
+  std::uniform_real_distribution<double> t(0.0, 20.0), e1(-0.85, 0.85), e2(-5.5, 5.5), u(-50.0, 50.0), dh(-1.0, 1.0);
   out.t = t(gen);
   const double a = e1(gen), b = e2(gen);
   if (std::fabs(a) < gap || std::fabs(b) < gap) return false;
@@ -97,8 +96,7 @@ TEST(EnclosedLaw, ABoxContainsTheSimulatorsLawAtItsPoints) {
       Sample q;
       if (!draw(gen, law, 0.05, q)) continue;
       ++n;
-      const cl::Law<I> L =
-          cl::law_at<I>(P, I(q.t), I(q.x1, q.x1 + r), I(q.x2, q.x2 + r), I(q.u, q.u + r), I(q.dhat));
+      const cl::Law<I> L = cl::law_at<I>(P, I(q.t), I(q.x1, q.x1 + r), I(q.x2, q.x2 + r), I(q.u, q.u + r), I(q.dhat));
       for (int j = 0; j <= 4; ++j) {
         const double a = j / 4.0, b = 1.0 - a;
         const auto E = law.eval(q.t, q.x1 + a * r, q.x2 + b * r, q.dhat);

@@ -73,8 +73,8 @@ TEST(EnclosedPlant, PointBoxesContainTheSimulatorsRightHandSideAndAreFewUlpsWide
         const auto f = rhs_over(rhs, I(t), I(x1), I(x2), I(u));
         const auto want = simulator_rhs(truth, t, x1, x2, u);
         ASSERT_TRUE(in(want[0], f[0]) && in(want[1], f[1]))
-            << sim::to_string(ex) << (mismatch ? " (scaled)" : "") << " at t = " << t << ", x = (" << x1 << ", "
-            << x2 << "), u = " << u << ": [" << f[1].lower() << ", " << f[1].upper() << "] vs " << want[1];
+            << sim::to_string(ex) << (mismatch ? " (scaled)" : "") << " at t = " << t << ", x = (" << x1 << ", " << x2
+            << "), u = " << u << ": [" << f[1].lower() << ", " << f[1].upper() << "] vs " << want[1];
         EXPECT_EQ(f[2].lower(), 0.0);
         EXPECT_EQ(f[2].upper(), 0.0);
         worst = std::max({worst, rel_width(f[0], want[0]), rel_width(f[1], want[1])});

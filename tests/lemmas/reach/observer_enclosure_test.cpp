@@ -60,8 +60,7 @@ TEST(ObserverEnclosure, OneStepFromAPointContainsTheReferenceAndIsNarrow) {
         const I Y = cl::observer_step(P, I(y), I(t), I(h));
         const long double want = reference(s, y, t, h);
         ASSERT_TRUE(in(want, Y)) << sim::to_string(ex) << ": from d~ = " << y << " at t = " << t << " over " << h
-                                 << ": [" << Y.lower() << ", " << Y.upper() << "] vs "
-                                 << static_cast<double>(want);
+                                 << ": [" << Y.lower() << ", " << Y.upper() << "] vs " << static_cast<double>(want);
         // a first-order step with a second-order remainder kd phi'(Y) G(Y) h^2 / 2, where phi' is
         // unbounded at 0: O(h^2) away from 0, O(h) near it
         const double bound = std::fabs(y) >= 0.01 ? 200.0 * h * h : 0.5 * h;
