@@ -7,14 +7,12 @@
 #include <map>
 #include <stdexcept>
 #include <string>
-#include <type_traits>
 
 #include "lemmas/reach/enclosed_law.hpp"
 #include "lemmas/reach/enclosed_plant.hpp"
 #include "lemmas/reach/lohner.hpp"
 #include "lemmas/reach/observer_enclosure.hpp"
 #include "src/core/error.hpp"
-#include "src/core/text.hpp"
 #include "src/scenario/scenario.hpp"
 
 namespace ftaudit::lemmas::reach {

@@ -13,7 +13,7 @@
 // The signs and powers are those of docs/reconstruction.md, as in the simulator
 // (src/control/virtual_law.hpp, src/control/trigger.hpp). Where the side of e of the barrier or
 // the sign under sig^p is undecided and the formula differs between the sides, they throw
-// std::domain_error (values over a box of e1 across 0 take the hull in omega).
+// std::domain_error; omega over an interval value (order 0) takes the hull of both sides.
 #include <stdexcept>
 #include <type_traits>
 
@@ -21,10 +21,6 @@
 #include "lemmas/reach/taylor.hpp"
 
 namespace ftaudit::lemmas::reach::closed_loop {
-
-template <class S>
-using TS = Taylor<S>;
-using G3 = Grad<3>;
 
 template <class S>
 using TS = Taylor<S>;

@@ -25,18 +25,28 @@ bool in(long double x, const I& X) {
   return static_cast<long double>(X.lower()) <= x && x <= static_cast<long double>(X.upper());
 }
 
+/// A double in long double, exactly.
+long double wide(double x) {
+  return static_cast<long double>(x);
+}
+
 /// d~(t + h) from d~(t) = y by RK4 in long double (the scenario's doubles as parameters).
-long double reference(const sim::Scenario& s, long double y, long double t, long double h) {
+long double reference(const sim::Scenario& s, double y0, double t0, double h0) {
   const auto& o = s.observer;
   const auto& d = s.disturbance;
-  const long double J = s.example == sim::Example::robot_arm ? s.plant.J : 1.0L;
-  auto sig = [](long double v, long double p) { return v == 0 ? 0.0L : (v > 0 ? 1 : -1) * std::pow(std::fabs(v), p); };
+  const long double J = s.example == sim::Example::robot_arm ? wide(s.plant.J) : 1.0L;
+  const long double a1 = wide(d.a1), w1 = wide(d.w1), a2 = wide(d.a2), w2 = wide(d.w2);
+  const long double kd = wide(o.kd), c1 = wide(o.c1), c2 = wide(o.c2), iota = wide(o.iota), vs = wide(o.varsigma);
+  auto sig = [](long double v, long double p) {
+    return v == 0.0L ? 0.0L : (v > 0.0L ? 1.0L : -1.0L) * std::pow(std::fabs(v), p);
+  };
   auto f = [&](long double tt, long double v) {
-    const long double dd = (d.a1 * d.w1 * std::cos(d.w1 * tt) - d.a2 * d.w2 * std::sin(d.w2 * tt)) / J;
-    return dd - o.kd * (o.c1 * sig(v, o.iota) + o.c2 * sig(v, o.varsigma));
+    const long double dd = (a1 * w1 * std::cos(w1 * tt) - a2 * w2 * std::sin(w2 * tt)) / J;
+    return dd - kd * (c1 * sig(v, iota) + c2 * sig(v, vs));
   };
   constexpr int kSub = 2000;
-  const long double k = h / kSub;
+  long double y = wide(y0), t = wide(t0);
+  const long double k = wide(h0) / kSub;
   for (int i = 0; i < kSub; ++i) {
     const long double k1 = f(t, y), k2 = f(t + k / 2, y + k / 2 * k1), k3 = f(t + k / 2, y + k / 2 * k2),
                       k4 = f(t + k, y + k * k3);
