@@ -669,12 +669,17 @@ def parameter_keys(ftaudit, perturb):
     return "; ".join(parts) + "."
 
 
+def bounds_json(ftaudit, example, extra=()):
+    """`ftaudit bounds --example EXAMPLE --json` with extra arguments, parsed."""
+    cmd = [ftaudit, "bounds", "--example", example, "--json", *extra]
+    return json.loads(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout)
+
+
 def bounds_numbers(ftaudit, perturb):
     """Theorem 2's numbers at theta = 0.5 for the numerical example, printed and corrected: each
     enclosure's upper end for a printed bound and lower end for a corrected one (the ends the
     report compares), to 4 significant digits; --perturb moves k22 to 4.1."""
-    cmd = [ftaudit, "bounds", "--example", "numerical", "--json"] + (["--set", "control.k22=4.1"] if perturb else [])
-    d = json.loads(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout)
+    d = bounds_json(ftaudit, "numerical", ["--set", "control.k22=4.1"] if perturb else [])
     enc = {(e["id"], e["form"]): e["enclosure"] for e in d["entries"] if e.get("theta") == 0.5}
 
     def p(i):
@@ -699,11 +704,6 @@ def outward(enclosure, digits):
         return x.quantize(q, rounding=mode)
 
     return f"[{rounded(lo, decimal.ROUND_FLOOR):E}, {rounded(hi, decimal.ROUND_CEILING):E}]".replace("E", "e")
-
-
-def bounds_json(ftaudit, example, extra=()):
-    cmd = [ftaudit, "bounds", "--example", example, "--json", *extra]
-    return json.loads(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout)
 
 
 def bounds_theorem1(ftaudit, perturb):

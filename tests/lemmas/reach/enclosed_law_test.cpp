@@ -10,7 +10,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <random>
+#include <sstream>
+#include <string>
 
 #include "src/control/trigger.hpp"
 #include "src/scenario/components.hpp"
@@ -49,6 +52,42 @@ bool draw(Gen& gen, const sim::VirtualLaw& law, double gap, Sample& out) {
   return true;
 }
 
+/// The law and trigger of P over point boxes at up to n samples (seed, gap as for draw) of the
+/// simulator's law and trigger of s: how many samples, how many miss any of e1, e2, u_bar, e2',
+/// rho, h, varpi (and the first miss), and the widest relative width of u_bar, varpi, e2.
+struct PointCheck {
+  int points = 0, misses = 0;
+  std::string first_miss;
+  double worst = 0.0;
+};
+PointCheck check_points(const cl::Params& P, const sim::Scenario& s, int n, std::uint64_t seed, double gap) {
+  const sim::VirtualLaw law = sim::make_law(s);
+  const sim::Trigger trig{s.trigger, s.control.r};
+  std::mt19937_64 gen(seed);
+  PointCheck c;
+  for (int k = 0; k < 4 * n && c.points < n; ++k) {
+    Sample q;
+    if (!draw(gen, law, gap, q)) continue;
+    ++c.points;
+    const cl::Law<I> L = cl::law_at<I>(P, I(q.t), I(q.x1), I(q.x2), I(q.u), I(q.dhat));
+    const double e2dot = q.E.f2 + q.E.g2 * q.u + q.dhat - q.E.alpha1_dot;
+    const sim::Trigger::Decision D = trig.decide(q.E.e2, e2dot, q.E.ubar, q.u);
+    const cl::Thresholds th = cl::thresholds(P, L);
+    const I vp = cl::varpi<I>(P, L.e2, L.ubar, th.rho);
+    const bool ok = in(q.E.e1, L.e1) && in(q.E.e2, L.e2) && in(q.E.ubar, L.ubar) && in(e2dot, L.e2dot) &&
+                    in(D.th.rho, th.rho) && in(D.th.h, th.h) && in(D.varpi, vp);
+    if (!ok && c.misses++ == 0) {
+      std::ostringstream os;
+      os << "at t = " << q.t << ", x = (" << q.x1 << ", " << q.x2 << "), u = " << q.u << ": u_bar [" << L.ubar.lower()
+         << ", " << L.ubar.upper() << "] vs " << q.E.ubar << ", varpi [" << vp.lower() << ", " << vp.upper() << "] vs "
+         << D.varpi;
+      c.first_miss = os.str();
+    }
+    c.worst = std::max({c.worst, rel_width(L.ubar, q.E.ubar), rel_width(vp, D.varpi), rel_width(L.e2, q.E.e2)});
+  }
+  return c;
+}
+
 }  // namespace
 
 TEST(EnclosedLaw, PointBoxesContainTheSimulatorsLawAndTriggerAndAreNarrow) {
@@ -56,31 +95,10 @@ TEST(EnclosedLaw, PointBoxesContainTheSimulatorsLawAndTriggerAndAreNarrow) {
     for (const auto mode : {sim::TriggerMode::aetm, sim::TriggerMode::fixed}) {
       sim::Scenario s = sim::default_scenario(ex);
       s.trigger.mode = mode;
-      const cl::Params P = cl::make_params(s);
-      const sim::VirtualLaw law = sim::make_law(s);
-      const sim::Trigger trig{s.trigger, s.control.r};
-      std::mt19937_64 gen(7);
-      double worst = 0.0;
-      int n = 0;
-      for (int k = 0; k < 4000 && n < 1000; ++k) {
-        Sample q;
-        if (!draw(gen, law, 1e-6, q)) continue;
-        ++n;
-        const cl::Law<I> L = cl::law_at<I>(P, I(q.t), I(q.x1), I(q.x2), I(q.u), I(q.dhat));
-        const double e2dot = q.E.f2 + q.E.g2 * q.u + q.dhat - q.E.alpha1_dot;
-        ASSERT_TRUE(in(q.E.e1, L.e1) && in(q.E.e2, L.e2)) << sim::to_string(ex) << " at t = " << q.t;
-        ASSERT_TRUE(in(q.E.ubar, L.ubar)) << sim::to_string(ex) << " at t = " << q.t << ": u_bar [" << L.ubar.lower()
-                                          << ", " << L.ubar.upper() << "] vs " << q.E.ubar;
-        ASSERT_TRUE(in(e2dot, L.e2dot)) << sim::to_string(ex) << " at t = " << q.t;
-        const sim::Trigger::Decision D = trig.decide(q.E.e2, e2dot, q.E.ubar, q.u);
-        const cl::Thresholds th = cl::thresholds(P, L);
-        ASSERT_TRUE(in(D.th.rho, th.rho) && in(D.th.h, th.h)) << sim::to_string(ex) << " at t = " << q.t;
-        const I vp = cl::varpi<I>(P, L.e2, L.ubar, th.rho);
-        ASSERT_TRUE(in(D.varpi, vp)) << sim::to_string(ex) << " at t = " << q.t;
-        worst = std::max({worst, rel_width(L.ubar, q.E.ubar), rel_width(vp, D.varpi), rel_width(L.e2, q.E.e2)});
-      }
-      EXPECT_GE(n, 900);
-      EXPECT_LT(worst, 1e-9) << sim::to_string(ex);
+      const PointCheck c = check_points(cl::make_params(s), s, 1000, 7, 1e-6);
+      EXPECT_GE(c.points, 900);
+      EXPECT_EQ(c.misses, 0) << sim::to_string(ex) << ", first " << c.first_miss;
+      EXPECT_LT(c.worst, 1e-9) << sim::to_string(ex);
     }
 }
 
@@ -111,16 +129,7 @@ TEST(EnclosedLaw, TwinAGainMovedBy1e6RelativeMissesTheSimulatorsUbar) {
   const sim::Scenario s = sim::default_scenario(sim::Example::numerical);
   sim::Scenario moved = s;
   moved.control.k21 = s.control.k21 * (1.0 + 1e-6);
-  const cl::Params P = cl::make_params(moved);
-  const sim::VirtualLaw law = sim::make_law(s);
-  std::mt19937_64 gen(13);
-  int n = 0, missed = 0;
-  for (int k = 0; k < 2000 && n < 200; ++k) {
-    Sample q;
-    if (!draw(gen, law, 0.05, q)) continue;
-    ++n;
-    const cl::Law<I> L = cl::law_at<I>(P, I(q.t), I(q.x1), I(q.x2), I(q.u), I(q.dhat));
-    missed += in(q.E.ubar, L.ubar) ? 0 : 1;
-  }
-  EXPECT_GT(missed, 190);
+  const PointCheck c = check_points(cl::make_params(moved), s, 200, 13, 0.05);
+  EXPECT_EQ(c.points, 200);
+  EXPECT_GT(c.misses, 190);
 }

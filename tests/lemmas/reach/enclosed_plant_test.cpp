@@ -11,6 +11,8 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <sstream>
+#include <string>
 
 #include "src/scenario/components.hpp"
 
@@ -57,30 +59,44 @@ struct Draw {
   std::uniform_real_distribution<double> x1{-1.5, 1.5}, x2{-8.0, 8.0}, u{-50.0, 50.0}, t{0.0, 20.0};
 };
 
+/// PlantRhs (of P) over point boxes at n random states against the simulator's truth: how many
+/// miss it, the first miss, whether u' is ever other than 0, and the widest relative width.
+struct PointCheck {
+  int misses = 0, nonzero_u_rates = 0;
+  std::string first_miss;
+  double worst = 0.0;
+};
+PointCheck check_points(const cl::Params& P, const sim::Plant& truth, int n) {
+  const cl::PlantRhs rhs{&P};
+  Draw d;
+  PointCheck c;
+  for (int k = 0; k < n; ++k) {
+    const double t = d.t(d.gen), x1 = d.x1(d.gen), x2 = d.x2(d.gen), u = d.u(d.gen);
+    const auto f = rhs_over(rhs, I(t), I(x1), I(x2), I(u));
+    const auto want = simulator_rhs(truth, t, x1, x2, u);
+    if (!(in(want[0], f[0]) && in(want[1], f[1])) && c.misses++ == 0) {
+      std::ostringstream os;
+      os << "at t = " << t << ", x = (" << x1 << ", " << x2 << "), u = " << u << ": [" << f[1].lower() << ", "
+         << f[1].upper() << "] vs " << want[1];
+      c.first_miss = os.str();
+    }
+    c.nonzero_u_rates += f[2].lower() == 0.0 && f[2].upper() == 0.0 ? 0 : 1;
+    c.worst = std::max({c.worst, rel_width(f[0], want[0]), rel_width(f[1], want[1])});
+  }
+  return c;
+}
+
 }  // namespace
 
 TEST(EnclosedPlant, PointBoxesContainTheSimulatorsRightHandSideAndAreFewUlpsWide) {
   for (const auto ex : {sim::Example::numerical, sim::Example::robot_arm})
     for (const bool mismatch : {false, true}) {
       const sim::Scenario s = scenario(ex, mismatch);
-      const cl::Params P = cl::make_params(s);
-      const sim::Plant truth = sim::true_plant(s);
-      const cl::PlantRhs rhs{&P};
-      Draw d;
-      double worst = 0.0;
-      for (int k = 0; k < 2000; ++k) {
-        const double t = d.t(d.gen), x1 = d.x1(d.gen), x2 = d.x2(d.gen), u = d.u(d.gen);
-        const auto f = rhs_over(rhs, I(t), I(x1), I(x2), I(u));
-        const auto want = simulator_rhs(truth, t, x1, x2, u);
-        ASSERT_TRUE(in(want[0], f[0]) && in(want[1], f[1]))
-            << sim::to_string(ex) << (mismatch ? " (scaled)" : "") << " at t = " << t << ", x = (" << x1 << ", " << x2
-            << "), u = " << u << ": [" << f[1].lower() << ", " << f[1].upper() << "] vs " << want[1];
-        EXPECT_EQ(f[2].lower(), 0.0);
-        EXPECT_EQ(f[2].upper(), 0.0);
-        worst = std::max({worst, rel_width(f[0], want[0]), rel_width(f[1], want[1])});
-      }
+      const PointCheck c = check_points(cl::make_params(s), sim::true_plant(s), 2000);
+      EXPECT_EQ(c.misses, 0) << sim::to_string(ex) << (mismatch ? " (scaled)" : "") << ", first " << c.first_miss;
+      EXPECT_EQ(c.nonzero_u_rates, 0) << sim::to_string(ex);
       // the parameters are hulls of a double and its decimal: a few ulps of each term
-      EXPECT_LT(worst, 1e-13) << sim::to_string(ex);
+      EXPECT_LT(c.worst, 1e-13) << sim::to_string(ex);
     }
 }
 
@@ -126,15 +142,5 @@ TEST(EnclosedPlant, TwinAGravityTermMovedBy1e6RelativeMissesTheSimulator) {
   const sim::Scenario s = sim::default_scenario(sim::Example::robot_arm);
   sim::Scenario moved = s;
   moved.plant.mgl = s.plant.mgl * (1.0 + 1e-6);
-  const cl::Params P = cl::make_params(moved);
-  const sim::Plant truth = sim::true_plant(s);
-  const cl::PlantRhs rhs{&P};
-  Draw d;
-  int missed = 0;
-  for (int k = 0; k < 200; ++k) {
-    const double t = d.t(d.gen), x1 = d.x1(d.gen), x2 = d.x2(d.gen), u = d.u(d.gen);
-    const auto f = rhs_over(rhs, I(t), I(x1), I(x2), I(u));
-    missed += in(simulator_rhs(truth, t, x1, x2, u)[1], f[1]) ? 0 : 1;
-  }
-  EXPECT_GT(missed, 190);
+  EXPECT_GT(check_points(cl::make_params(moved), sim::true_plant(s), 200).misses, 190);
 }

@@ -4,13 +4,15 @@
 // double with 2000 substeps) and is narrow: at most 200 h^2 wide from |d~| >= 0.01, at most h / 2
 // nearer 0 (where phi is not Lipschitz and d~ may change sign within the step); from a box it
 // contains the reference from the box's ends. The twin: kd moved by 1e-3 relative, whose
-// enclosures of h = 1e-4 steps from |d~| in [0.1, 1] miss the reference.
+// enclosures of h = 1e-4 steps from |d~| in [0.1, 1] (log-uniform) miss the reference.
 #include "lemmas/reach/observer_enclosure.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
+#include <sstream>
+#include <string>
 
 #include "src/scenario/scenario.hpp"
 
@@ -56,26 +58,44 @@ long double reference(const sim::Scenario& s, double y0, double t0, double h0) {
   return y;
 }
 
+/// observer_step of P over h from n point values d~ = +-10^m, m uniform in [m_lo, m_hi] (signs
+/// alternating; drawn from gen), at times uniform in [0, 20], against the reference of s: how many miss
+/// it (and the first), and how many exceed the width bound (200 h^2 from |d~| >= 0.01, h / 2
+/// nearer 0: a first-order step with the remainder kd phi'(Y) G(Y) h^2 / 2, phi' unbounded at 0).
+struct StepCheck {
+  int misses = 0, too_wide = 0;
+  std::string first_miss;
+};
+StepCheck check_steps(const cl::Params& P, const sim::Scenario& s, double h, int n, std::mt19937_64& gen, double m_lo,
+                      double m_hi) {
+  std::uniform_real_distribution<double> mag(m_lo, m_hi), tt(0.0, 20.0);
+  StepCheck c;
+  for (int k = 0; k < n; ++k) {
+    const double y = (k % 2 ? -1.0 : 1.0) * std::pow(10.0, mag(gen)), t = tt(gen);
+    const I Y = cl::observer_step(P, I(y), I(t), I(h));
+    const long double want = reference(s, y, t, h);
+    if (!in(want, Y) && c.misses++ == 0) {
+      std::ostringstream os;
+      os << "from d~ = " << y << " at t = " << t << " over " << h << ": [" << Y.lower() << ", " << Y.upper() << "] vs "
+         << static_cast<double>(want);
+      c.first_miss = os.str();
+    }
+    c.too_wide += ia::width(Y) <= (std::fabs(y) >= 0.01 ? 200.0 * h * h : 0.5 * h) ? 0 : 1;
+  }
+  return c;
+}
+
 }  // namespace
 
 TEST(ObserverEnclosure, OneStepFromAPointContainsTheReferenceAndIsNarrow) {
   for (const auto ex : {sim::Example::numerical, sim::Example::robot_arm}) {
     const sim::Scenario s = sim::default_scenario(ex);
-    const cl::Params P = cl::make_params(s);
     std::mt19937_64 gen(3);
-    std::uniform_real_distribution<double> mag(-6.0, 0.0), tt(0.0, 20.0);
-    for (const double h : {1e-5, 1e-4, 1e-3})
-      for (int k = 0; k < 100; ++k) {
-        const double y = (k % 2 ? -1.0 : 1.0) * std::pow(10.0, mag(gen)), t = tt(gen);
-        const I Y = cl::observer_step(P, I(y), I(t), I(h));
-        const long double want = reference(s, y, t, h);
-        ASSERT_TRUE(in(want, Y)) << sim::to_string(ex) << ": from d~ = " << y << " at t = " << t << " over " << h
-                                 << ": [" << Y.lower() << ", " << Y.upper() << "] vs " << static_cast<double>(want);
-        // a first-order step with a second-order remainder kd phi'(Y) G(Y) h^2 / 2, where phi' is
-        // unbounded at 0: O(h^2) away from 0, O(h) near it
-        const double bound = std::fabs(y) >= 0.01 ? 200.0 * h * h : 0.5 * h;
-        EXPECT_LE(ia::width(Y), bound) << sim::to_string(ex) << ": from d~ = " << y << " over " << h;
-      }
+    for (const double h : {1e-5, 1e-4, 1e-3}) {
+      const StepCheck c = check_steps(cl::make_params(s), s, h, 100, gen, -6.0, 0.0);
+      EXPECT_EQ(c.misses, 0) << sim::to_string(ex) << ", first " << c.first_miss;
+      EXPECT_EQ(c.too_wide, 0) << sim::to_string(ex) << " over " << h;
+    }
   }
 }
 
@@ -96,13 +116,6 @@ TEST(ObserverEnclosure, TwinAGainMovedBy1e3RelativeMissesTheReference) {
   const sim::Scenario s = sim::default_scenario(sim::Example::numerical);
   sim::Scenario moved = s;
   moved.observer.kd = s.observer.kd * (1.0 + 1e-3);
-  const cl::Params P = cl::make_params(moved);
   std::mt19937_64 gen(9);
-  std::uniform_real_distribution<double> y0(0.1, 1.0), tt(0.0, 20.0);
-  int missed = 0;
-  for (int k = 0; k < 100; ++k) {
-    const double y = (k % 2 ? -1.0 : 1.0) * y0(gen), t = tt(gen), h = 1e-4;
-    missed += in(reference(s, y, t, h), cl::observer_step(P, I(y), I(t), I(h))) ? 0 : 1;
-  }
-  EXPECT_GT(missed, 90);
+  EXPECT_GT(check_steps(cl::make_params(moved), s, 1e-4, 100, gen, -1.0, 0.0).misses, 90);
 }
