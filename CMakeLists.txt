@@ -67,8 +67,13 @@ if(FTAUDIT_FUZZ)
   endif()
 endif()
 if(FTAUDIT_TSAN)  # the tsan preset (`make tsan`, the last stage of .ci/run): GCC's ThreadSanitizer and UBSan
-  add_compile_options(-fsanitize=thread,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=thread,undefined)
+  # without UBSan's vptr check: it probes memory through pipe() (IsAccessibleMemoryRange in the
+  # sanitizer runtime), and ThreadSanitizer reports two threads probing at once as a data race
+  # inside the runtimes (seen in CI, PoolStream.WorkersWaitInsteadOfRunningAheadOfTheWriter). The
+  # asan preset keeps every UBSan check.
+  add_compile_options(-fsanitize=thread,undefined -fno-sanitize=vptr -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread,undefined -fno-sanitize=vptr)
 endif()
 
 # Commit, compiler and library versions for provenance (src/core/provenance.hpp).
