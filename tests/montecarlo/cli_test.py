@@ -5,7 +5,7 @@ Asserts (exit 1 on any failure):
   1. samples.csv and summary.json are byte-identical at --threads 1 and --threads 2;
   2. --shard 0/3, 1/3, 2/3 merged with `ftaudit merge` equal the single run byte for byte;
   3. `ftaudit simulate --replay DIR:INDEX --json` reproduces the row's metrics exactly;
-  4. bad input exits with code 2 before any work;
+  4. bad input exits with code 2 before any work (a shard given twice: before --out is made);
   5. an opt-in departure from the paper (control.sig_eps) is listed in the sweep's model.
 Usage: cli_test.py path/to/ftaudit
 """
@@ -89,6 +89,13 @@ run(["sweep", "--n", "0", "--out", os.path.join(tmp, "bad")], code=2)
 run(["sweep", "--n", "4", "--shard", "3/3", "--out", os.path.join(tmp, "bad")], code=2)
 run(["sweep", "--n", "4", "--sampler", "halton", "--out", os.path.join(tmp, "bad")], code=2)
 run(["merge", "--out", os.path.join(tmp, "bad"), shards[0]], code=2)  # incomplete
+# A shard given twice (an overlap) is refused by the merge plan, naming merge.shards, before the
+# output directory is made (a refusal while streaming would come after it).
+p = run(["merge", "--out", os.path.join(tmp, "overlap")] + shards + [shards[1]], code=2)
+if "merge.shards" not in p.stderr or "overlap" not in p.stderr:
+    fail.append(f"merge of overlapping shards: stderr does not name merge.shards and the overlap: {p.stderr.strip()}")
+if os.path.exists(os.path.join(tmp, "overlap")):
+    fail.append("merge of overlapping shards made its output directory before refusing")
 
 # 5. a sweep of the paper's design lists no departure; one under control.sig_eps lists it in its
 #    model (summary.json) and on its text output.

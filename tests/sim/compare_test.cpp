@@ -1,6 +1,8 @@
 // The comparison record and protocol (src/sim/compare.hpp).
 #include "src/sim/compare.hpp"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -34,6 +36,28 @@ TEST(CompareRecord, IntegralsOfAKnownTrajectory) {
   EXPECT_TRUE(c.max_abs_dtilde_after_1s.has_value());  // the proposed method estimates d
   s.control.design = Design::fts;
   EXPECT_FALSE(compare_record("fts", s, r).max_abs_dtilde_after_1s.has_value());
+}
+
+TEST(CompareRecord, TimeWeightedIntegralsWeightEachEndOfATrapezoidWithItsOwnTime) {
+  // e1 = t on [0, 10] (grid 0.5 s): the trapezoids of t |e1| = t^2 exceed its integral 1000/3 by
+  // (b - a) h^2 f'' / 12 = 5/12, those of e1^2 over [5, 10] exceed 875/3 by 5/24 (a constant
+  // e1, as above, cannot tell which end's time weights which end's error).
+  Scenario s = default_scenario(Example::numerical);
+  RunResult r;
+  for (int k = 0; k <= 20; ++k) {
+    Trajectory& T = r.trajectory;
+    T.t.push_back(0.5 * k);
+    T.e1.push_back(0.5 * k);
+    T.d.push_back(0.0);
+    T.dhat.push_back(0.0);
+  }
+  r.events = {{0.0, 1.0, std::nullopt}};
+  const CompareRecord c = compare_record("proposed", s, r);
+  EXPECT_NEAR(c.iae_e1, 50.0, 1e-12);
+  EXPECT_NEAR(c.itae_e1, 1000.0 / 3.0 + 5.0 / 12.0, 1e-12);
+  ASSERT_TRUE(c.rms_e1_5_20s.has_value());
+  EXPECT_NEAR(*c.rms_e1_5_20s, std::sqrt((875.0 / 3.0 + 5.0 / 24.0) / 5.0), 1e-12);
+  EXPECT_DOUBLE_EQ(c.max_abs_e1_after_1s, 10.0);
 }
 
 TEST(CompareRecord, PairCountsABandNeverEnteredAsALoss) {
