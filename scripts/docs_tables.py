@@ -188,12 +188,22 @@ def reconstruction_kick(ftaudit, perturb):
         with open(os.path.join(tmp, "numerical-sampled-aetm", "trajectory.csv")) as f:
             head = f.readline().strip().split(",")
             rows = [dict(zip(head, map(float, line.split(",")))) for line in f]
+        with open(os.path.join(tmp, "numerical-sampled-aetm", "events.csv")) as f:
+            f.readline()
+            updates = {float(line.split(",")[0]): float(line.split(",")[1]) for line in f}
     late = [r for r in rows if r["t"] >= 17.0]
     quiet = [r for r in rows if 10.0 <= r["t"] < 17.0]
     top = max(late, key=lambda r: abs(r["e1"]))
+    # The sampling instant before the kick nearest to a zero of e1 (the output grid is the
+    # sampling grid here), the input held before it and the update it makes.
+    near = min((r for r in late if r["t"] <= top["t"]), key=lambda r: abs(r["e1"]))
+    kick = updates.get(near["t"])
     cmd = ("build/ftaudit simulate --example numerical --monitor sampled " +
            " ".join(f"--set {kv}" for kv in sets if not kv.startswith("sim.rtol")) + " --json")
     return "\n".join([
+        f"- at the sampling instant t = {fmt(near['t'], 4)} s, |e1| = {fmt(abs(near['e1']))}; the input held "
+        f"before it is {fmt(near['u'])}, the update there sets u = "
+        f"{fmt(kick, 3) if kick is not None else 'nothing (no update at that instant)'};",
         f"- 1 %-band settling time {fmt(j['band_1pct_s'], 4)} s ({fmt(paper['band_1pct_s'])} s from the paper's "
         "initial state with the same settings);",
         f"- |e1| reaches {fmt(abs(top['e1']))} at t = {fmt(top['t'], 4)} s, |e2| up to "

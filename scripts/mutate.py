@@ -272,7 +272,8 @@ def main():
 
 def write_doc(run_jsons):
     """The results table of docs/mutation.md from one run's JSON, or several: a later run's rows
-    replace those of the mutants it re-ran (each row names the commit it was run at)."""
+    replace those of the mutants it re-ran (each row names the commit it was run at); rows of ids
+    no longer in tests/mutation/mutants.toml are left out."""
     runs = []
     for path in run_jsons:
         with open(path) as f:
@@ -283,7 +284,8 @@ def write_doc(run_jsons):
             rows[r["id"]] = dict(r, commit=s["commit"])
     order = [r["id"] for r in runs[0]["results"]] + [i for s in runs[1:] for i in (r["id"] for r in s["results"])
                                                      if i not in {r["id"] for r in runs[0]["results"]}]
-    res = [rows[i] for i in dict.fromkeys(order)]
+    current = {m["id"] for m in load(LIST)}  # a mutant since renamed or removed has no row
+    res = [rows[i] for i in dict.fromkeys(order) if i in current]
     killed = sum(r["status"] == "killed" for r in res)
     survived = sum(r["status"] == "survived" for r in res)
     stillborn = sum(r["status"] == "stillborn" for r in res)
