@@ -11,17 +11,26 @@
 
 using namespace ftaudit::sim;
 
-TEST(CompareRecord, IntegralsOfAKnownTrajectory) {
-  // e1 = 0.1 on [0, 10] (grid 0.5 s), u = 2 from t = 0 and -1 from t = 4.
-  Scenario s = default_scenario(Example::numerical);
+namespace {
+/// A run on the grid t = 0, 0.5, ..., 10 with e1 = e1_of(t) and d = d_hat = 0.
+template <class F>
+RunResult on_the_grid(F e1_of) {
   RunResult r;
+  Trajectory& T = r.trajectory;
   for (int k = 0; k <= 20; ++k) {
-    Trajectory& T = r.trajectory;
     T.t.push_back(0.5 * k);
-    T.e1.push_back(0.1);
+    T.e1.push_back(e1_of(0.5 * k));
     T.d.push_back(0.0);
     T.dhat.push_back(0.0);
   }
+  return r;
+}
+}  // namespace
+
+TEST(CompareRecord, IntegralsOfAKnownTrajectory) {
+  // e1 = 0.1 on [0, 10] (grid 0.5 s), u = 2 from t = 0 and -1 from t = 4.
+  Scenario s = default_scenario(Example::numerical);
+  RunResult r = on_the_grid([](double) { return 0.1; });
   r.events = {{0.0, 2.0, std::nullopt}, {4.0, -1.0, 4.0}};
   const CompareRecord c = compare_record("proposed", s, r);
   EXPECT_DOUBLE_EQ(c.iae_e1, 1.0);
@@ -43,14 +52,7 @@ TEST(CompareRecord, TimeWeightedIntegralsWeightEachEndOfATrapezoidWithItsOwnTime
   // (b - a) h^2 f'' / 12 = 5/12, those of e1^2 over [5, 10] exceed 875/3 by 5/24 (a constant
   // e1, as above, cannot tell which end's time weights which end's error).
   Scenario s = default_scenario(Example::numerical);
-  RunResult r;
-  for (int k = 0; k <= 20; ++k) {
-    Trajectory& T = r.trajectory;
-    T.t.push_back(0.5 * k);
-    T.e1.push_back(0.5 * k);
-    T.d.push_back(0.0);
-    T.dhat.push_back(0.0);
-  }
+  RunResult r = on_the_grid([](double t) { return t; });
   r.events = {{0.0, 1.0, std::nullopt}};
   const CompareRecord c = compare_record("proposed", s, r);
   EXPECT_NEAR(c.iae_e1, 50.0, 1e-12);
