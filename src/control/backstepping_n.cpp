@@ -39,11 +39,13 @@ BacksteppingN BacksteppingN::from(const OrderNPlant& model, const ReferenceParam
 template <class T>
 T BacksteppingN::power_terms(const T& Om, const T& e, double k1, double k2) const {
   const double rd = static_cast<double>(r_);
-  // The v-term: k1 Omega^{(v-1)/2} sig^{r(v-1)+1}(e), or regularised k1 Omega^{(v-1)/2} e (e^2 + eps^2)^{r(v-1)/2}.
-  const T a = T(k1) * ppow(Om, (v_ - 1.0) / 2.0);
-  const T vterm = sig_eps_ > 0.0 ? a * e * ppow(e * e + T(sig_eps_ * sig_eps_), rd * (v_ - 1.0) / 2.0)
-                                 : a * sigpow(e, rd * (v_ - 1.0) + 1.0);
-  return vterm + T(k2) * ppow(Om, (w_ - 1.0) / 2.0) * sigpow(e, rd * (w_ - 1.0) + 1.0);
+  // k Omega^{(p-1)/2} sig^{r(p-1)+1}(e) for p = v, w, or regularised k Omega^{(p-1)/2} e (e^2 + eps^2)^{r(p-1)/2}.
+  const T a = T(k1) * ppow(Om, (v_ - 1.0) / 2.0), b = T(k2) * ppow(Om, (w_ - 1.0) / 2.0);
+  if (sig_eps_ > 0.0) {
+    const T s = e * e + T(sig_eps_ * sig_eps_);
+    return a * e * ppow(s, rd * (v_ - 1.0) / 2.0) + b * e * ppow(s, rd * (w_ - 1.0) / 2.0);
+  }
+  return a * sigpow(e, rd * (v_ - 1.0) + 1.0) + b * sigpow(e, rd * (w_ - 1.0) + 1.0);
 }
 
 template <int K>
@@ -148,13 +150,16 @@ double BacksteppingN::decay(const Eval& E, int i) const {
   const double rd = static_cast<double>(r_);
   const Step& S = step(i);
   const double Om = E.Omega[k], e = E.e[k];
-  // The v-term's decay: k1 Omega^{(v+1)/2} |e|^{r(v+1)}, or regularised
-  // k1 Omega^{(v+1)/2} e^{2r} (e^2 + eps^2)^{r(v-1)/2}.
-  const double a = S.k1 * std::pow(Om, (v_ + 1.0) / 2.0);
+  // The decay of each power term: k Omega^{(p+1)/2} |e|^{r(p+1)} for p = v, w, or regularised
+  // k Omega^{(p+1)/2} e^{2r} (e^2 + eps^2)^{r(p-1)/2}.
+  const double a = S.k1 * std::pow(Om, (v_ + 1.0) / 2.0), b = S.k2 * std::pow(Om, (w_ + 1.0) / 2.0);
   const double vterm = sig_eps_ > 0.0
                            ? a * ipow(e, 2 * r_) * std::pow(e * e + sig_eps_ * sig_eps_, rd * (v_ - 1.0) / 2.0)
                            : a * std::pow(std::fabs(e), rd * (v_ + 1.0));
-  return vterm + S.k2 * std::pow(Om, (w_ + 1.0) / 2.0) * std::pow(std::fabs(e), rd * (w_ + 1.0));
+  const double wterm = sig_eps_ > 0.0
+                           ? b * ipow(e, 2 * r_) * std::pow(e * e + sig_eps_ * sig_eps_, rd * (w_ - 1.0) / 2.0)
+                           : b * std::pow(std::fabs(e), rd * (w_ + 1.0));
+  return vterm + wterm;
 }
 
 BacksteppingN::Values BacksteppingN::step_residuals(const Eval& E) const {

@@ -8,12 +8,16 @@
 //   u_bar   = g_n^{-1} ( -P_n - f_n + alpha_{n-1}' - 1/(2r) Omega_n^{-1} Omega_{n-1} g_{n-1} e_n - d_hat )  (eq. 55)
 // with P_i = k_i1 Omega_i^{(v-1)/2} sig^{r(v-1)+1}(e_i) + k_i2 Omega_i^{(w-1)/2} sig^{r(w-1)+1}(e_i) and
 // Omega_i of the barrier of step i (eq. 31).
-// Opt-in departure (control.sig_eps = eps > 0, not the paper's design): the v-term's
-// sig^{r(v-1)+1}(e) = e |e|^{r(v-1)} becomes e (e^2 + eps^2)^{r(v-1)/2}, smooth at e = 0 with
-// slope eps^{r(v-1)} there, so that alpha_1' and the laws above it stay bounded where e_1
-// crosses zero. Its decay term in the inequalities below is then
+// Opt-in departure (control.sig_eps = eps > 0, not the paper's design): each power term's
+// sig^{r(p-1)+1}(e) = e |e|^{r(p-1)}, p = v, w, becomes e (e^2 + eps^2)^{r(p-1)/2}, smooth at
+// e = 0, so that alpha_1' and the laws above it stay bounded and continuous where e_1 crosses
+// zero. Both terms, because neither is smooth there in the paper's form: the v-term's slope is
+// unbounded (r(v-1) < 0), and the w-term's sig^2(e) = e |e| (r = 1, w = 2) is C^1 only, so that
+// with the v-term alone u of order 3 and alpha_3 (with it e_4) of order >= 4 jump where e_1
+// changes sign. The decay terms in the inequalities below are then
 // k_j1 Omega_j^{(v+1)/2} e_j^{2r} (e_j^2 + eps^2)^{r(v-1)/2} (below |e_j|^{r(v+1)} near 0: the
-// fixed-time decay becomes exponential inside |e_j| < eps).
+// fixed-time decay becomes exponential inside |e_j| < eps) and
+// k_j2 Omega_j^{(w+1)/2} e_j^{2r} (e_j^2 + eps^2)^{r(w-1)/2} (above |e_j|^{r(w+1)}).
 // Then, at every state (Young's inequality on the cross terms Omega_j g_j e_j^{2r-1} e_{j+1}),
 // for 1 <= i <= n-1:
 //   V_i' <= 1/(2r) Omega_i g_i e_{i+1}^{2r} - sum_{j<=i} (k_j1 Omega_j^{(v+1)/2} |e_j|^{r(v+1)}

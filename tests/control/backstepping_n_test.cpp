@@ -186,6 +186,35 @@ TEST(BacksteppingN, TheRegularisationBoundsTheHigherLawsWhereE1CrossesZero) {
   EXPECT_LT(std::fabs(reg.ubar), 1e3);
 }
 
+TEST(BacksteppingN, TheRegularisedLawsAreContinuousWhereE1ChangesSign) {
+  // From a state with e1 = 0 and e_i = 0.05 above it, e1 moved to +-delta with x_2..x_n fixed
+  // (what the flow carries through a crossing): across a continuous law the difference falls
+  // with delta (by about 1000 from delta = 1e-6 to 1e-9; asserted: by more than 100). A jump,
+  // such as the w-term's sig^2(e1) = e1 |e1| leaves in u of order 3 and in alpha_3 of order 4
+  // when only the v-term is smoothed, keeps it.
+  const double t = 0.3;
+  for (int n : {3, 4}) {
+    const BacksteppingN L = make_laws_n(chain(n, 0.01));
+    std::array<double, 6> x0{std::sin(t), 0.0, 0.0, 0.0, 0.0, 0.0};
+    for (int i = 1; i < n; ++i) x0[static_cast<std::size_t>(i)] = L.alpha(i, t, x0.data()) + 0.05;
+    auto across = [&](double delta, auto value) {
+      auto side = [&](double e1) {
+        std::array<double, 6> x = x0;
+        x[0] = std::sin(t) + e1;
+        return value(L.eval(t, x.data(), 0.0));
+      };
+      return std::fabs(side(delta) - side(-delta));
+    };
+    auto expect_continuous = [&](const char* what, auto value) {
+      const double near = across(1e-9, value), far = across(1e-6, value);
+      ASSERT_TRUE(std::isfinite(near) && std::isfinite(far)) << what << ", n = " << n;
+      EXPECT_LT(near, far / 100.0) << what << ", n = " << n << ": " << near << " at 1e-9, " << far << " at 1e-6";
+    };
+    expect_continuous("u_bar", [](const BacksteppingN::Eval& E) { return E.ubar; });
+    if (n >= 4) expect_continuous("alpha_3", [](const BacksteppingN::Eval& E) { return E.alpha[2]; });
+  }
+}
+
 TEST(BacksteppingN, TheRegularisedLawsTendToThePapersAsEpsilonSquared) {
   // Away from e = 0 the regularisation changes |e|^{r(v-1)} by a relative
   // (1 + eps^2/e^2)^{r(v-1)/2} - 1 = O(eps^2): from eps = 1e-3 down, each decade of eps
