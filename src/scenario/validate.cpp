@@ -19,6 +19,25 @@ void check_initial_errors_n(const Scenario& s, int n) {
     const auto k = static_cast<std::size_t>(i - 1);
     const Barrier& b = L.step(i).b;
     if (b.inside(E.e[k])) continue;
+    if (i >= 3 && !std::isfinite(E.e[k])) {
+      // x_i(0) = alpha_{i-1}(0) + init.e_i, and alpha_{i-1} is undefined where an e_j, j <= i - 2,
+      // is 0: its series holds sig^{r(v-1)+1}(e_j)'s derivatives, whose slope is unbounded at 0.
+      for (int j = 1; j <= i - 2; ++j) {
+        const auto m = static_cast<std::size_t>(j - 1);
+        if (E.e[m] != 0.0) continue;
+        std::ostringstream field, why;
+        field << (j <= 2 ? "init.x" : "init.e") << j;
+        why << "a value with e" << j << "(0) != 0: at e" << j << " = 0 the law alpha" << i - 1 << " of order " << n
+            << " is undefined (the slope of sig^{r(v-1)+1}(e" << j
+            << ") is unbounded there; control.sig_eps > 0 smooths it, a departure)";
+        const double typed = j <= 2 ? x0[m] : s.init.e_hi[static_cast<std::size_t>(j - 3)];
+        throw InvalidParameter(field.str(), format_lossless(typed), why.str());
+      }
+      std::ostringstream what, allowed;
+      what << "alpha" << i - 1 << "(0) = " << format_lossless(E.alpha[k - 1]);
+      allowed << "an initial state at which the laws of order " << n << " are finite";
+      throw InvalidParameter("init", what.str(), allowed.str());
+    }
     std::ostringstream os;
     if (i >= 3) {
       os << "(-ka" << i << ", kb" << i << ") = (" << -b.ka << ", " << b.kb << ")";

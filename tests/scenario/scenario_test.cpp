@@ -282,6 +282,26 @@ TEST(Scenario, TheOrderOfTheChainIsTwoToSixAndFixedForTheOtherExamples) {
   }
 }
 
+TEST(Scenario, AnInitialErrorAtZeroWhereTheLawsOfOrderNAreUndefinedIsNamedAsTyped) {
+  // x1(0) = 0 = x_d(0) puts e1(0) = 0, where alpha_2 (order 3) holds the unbounded slope of
+  // sig^{r(v-1)+1}(e1): the field the user typed is named, not the NaN of init.e3 it leads to.
+  Scenario s = default_scenario(Example::chain);
+  s.plant.n = 3;
+  s.init.x1 = 0.0;
+  const std::string msg = invalid_field(s);
+  EXPECT_EQ(msg.rfind("init.x1 = 0 (a value with e1(0) != 0: at e1 = 0 the law alpha2 of order 3 is undefined", 0), 0u)
+      << msg;
+  s.control.sig_eps = 0.01;  // the regularisation is smooth at 0
+  EXPECT_EQ(invalid_field(s), "");
+  Scenario c = default_scenario(Example::chain);
+  c.plant.n = 5;
+  c.init.e_hi[0] = 0.0;  // e3(0) = 0: alpha_4 is undefined
+  EXPECT_EQ(invalid_field(c).rfind("init.e3 = 0 (a value with e3(0) != 0: at e3 = 0 the law alpha4 of order 5", 0), 0u)
+      << invalid_field(c);
+  c.plant.n = 4;  // alpha_3 holds sig(e3) itself, not its slope
+  EXPECT_EQ(invalid_field(c), "");
+}
+
 TEST(Scenario, AnInitialErrorOfOrderNOutsideItsBarrierIsNamed) {
   Scenario s = default_scenario(Example::chain);
   s.init.e_hi[0] = 6.5;  // e3(0) beyond kb3 = 6
