@@ -74,6 +74,8 @@ def cases(tmp, perturb):
     yield "scenario", "--set kd=[14,16] (unknown key)", ["sweep", "--set", "kd=[14,16]", "--out", os.path.join(tmp, "x")], None
     yield "scenario", "--set control.k11=1e-400 (underflow)", ["sweep", "--set", "control.k11=1e-400", "--out",
                                                                os.path.join(tmp, "x")], None
+    yield "scenario", "chain of order 3 from x1(0) = x_d(0)", ["simulate", "--example", "chain", "--set", "plant.n=3",
+                                                                 "--set", "init.x1=0", "--json", "--no-files"], None
     yield "scenario", "--set observer.kd=0x10 (hex)", ["sweep", "--set", "observer.kd=0x10", "--out",
                                                        os.path.join(tmp, "x")], None
     yield "scenario", "a 10 MB value in a --scenario file", ["sweep", "--scenario", cfg, "--out", os.path.join(tmp, "x")], None
