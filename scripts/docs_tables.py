@@ -962,11 +962,25 @@ def bench_targets(ftaudit, perturb):
     ms = float(grab("bench_simulate", r"target ([0-9.]+) ms", "single-run target")) + (1.0 if perturb else 0.0)
     rate = float(grab("bench_sweep", r"with the sweep defaults \(target ([0-9.]+)\)", "sweep target"))
     rate3 = float(grab("bench_sweep", r"samples/s \(target ([0-9.]+)\), ratio", "order-3 sweep target"))
+    # The order-3 target of #15 against the regularised pair (the runs of both orders that reach
+    # 20 s) and the floor its law evaluations set: their count times one evaluation's cost.
+    pair = r"chain n = {n}, continuous, sig_eps = 0.01 +([0-9.]+) ms .*?\((?:ok|\w+), (\d+) events, \d+ solver steps, (\d+) law"
+    t2, ev2, _ = (float(x) for x in re.search(pair.format(n=2), out.get("bench_simulate", "")).groups())
+    t3, ev3, laws3 = (float(x) for x in re.search(pair.format(n=3), out.get("bench_simulate", "")).groups())
+    whole = float(grab("bench_simulate", r"sig_eps = 0\.01 \(a departure\): whole runs x([0-9.]+)", "regularised ratio"))
+    law_us = float(grab("bench_order_n", r"n=3 ([0-9.]+) \(x", "order-3 law cost"))
+    floor_ms = laws3 * law_us / 1000.0
     return "\n".join([
         f"- a 20-s run of the numerical example under continuous monitoring at rtol {rtol} in ≤ {ms:g} ms",
         "  median, measured against a naive CVODE loop in the same run;",
         f"- ≥ {rate:g} samples/s on 2 cores for sampled-monitoring sweeps (1e5 samples in {1e5 / rate:g} s),",
-        f"  and ≥ {rate3:g} samples/s for the sweeps of the examples of order 3."])
+        f"  and ≥ {rate3:g} samples/s for the sweeps of the examples of order 3;",
+        f"- an order-3 continuous run within 3× the order-2 run's time (#15): {'met' if whole <= 3 else 'not met'}. "
+        "The regularised",
+        f"  pair, whose runs both reach 20 s, is at {whole:g}× ({fmt(t3, 3)} ms against {fmt(t2, 3)} ms),",
+        f"  with {ev3 / ev2:.1f}× the events ({ev3:.0f} against {ev2:.0f}).",
+        f"  The order-3 run's {laws3:.0f} law evaluations alone, at {law_us:g} µs each (`bench_order_n`),",
+        f"  take {floor_ms:.0f} ms, {floor_ms / t2:.1f}× the order-2 run, before any solver work."])
 
 
 CERTIFY_CASES = [("numerical", "aetm"), ("numerical", "fixed"), ("robot-arm", "aetm"), ("robot-arm", "fixed")]
