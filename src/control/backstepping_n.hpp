@@ -12,8 +12,8 @@
 // sig^{r(p-1)+1}(e) = e |e|^{r(p-1)}, p = v, w, becomes e (e^2 + eps^2)^{r(p-1)/2}, smooth at
 // e = 0, so that alpha_1' and the laws above it stay bounded and continuous where e_1 crosses
 // zero. Both terms, because neither is smooth there in the paper's form: the v-term's slope is
-// unbounded (r(v-1) < 0), and the w-term's sig^2(e) = e |e| (r = 1, w = 2) is C^1 only, so that
-// with the v-term alone u of order 3 and alpha_3 (with it e_4) of order >= 4 jump where e_1
+// unbounded (r(v-1) < 0), and the w-term's sig^2(e) = e |e| (r = 1, w = 2) is C^1 only: were it
+// left as it is, u of order 3 and alpha_3 (with it e_4) of order >= 4 would jump where e_1
 // changes sign. The decay terms in the inequalities below are then
 // k_j1 Omega_j^{(v+1)/2} e_j^{2r} (e_j^2 + eps^2)^{r(v-1)/2} (below |e_j|^{r(v+1)} near 0: the
 // fixed-time decay becomes exponential inside |e_j| < eps) and
