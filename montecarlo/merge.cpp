@@ -4,6 +4,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "montecarlo/sweep_json.hpp"
 #include "src/core/error.hpp"
 #include "src/core/out_dir.hpp"
 
@@ -42,6 +43,9 @@ ShardInfo read_shard(const std::string& dir, const RowCheck& check) {
   } catch (const nlohmann::json::exception& e) {
     throw InvalidParameter(dir + "/sweep.json", e.what(), "a sweep.json written by ftaudit sweep");
   }
+  // Its fields as ftaudit sweep writes them (a shard without a manifest gets no digest check).
+  sweep_config_of(s.sweep, dir + "/sweep.json");
+  summary_options_of(s.sweep, dir + "/sweep.json");
   s.header = stream_rows_of(dir, check, [&s](SampleRecord&& r) {
     if (s.rows == 0) s.first = r.index;
     s.last = r.index;

@@ -17,6 +17,7 @@
 #include "montecarlo/row_stream.hpp"
 #include "montecarlo/sim_model.hpp"
 #include "montecarlo/sweep.hpp"
+#include "montecarlo/sweep_json.hpp"
 #include "src/core/error.hpp"
 #include "src/core/interrupt.hpp"
 #include "src/core/out_dir.hpp"
@@ -33,16 +34,6 @@ std::string describe_sweep(const nlohmann::json& sweep, const std::string& what)
   return what + " (n " + sweep.at("n").dump() + ", sampler " + sweep.at("sampler").get<std::string>() + ", seed " +
          sweep.at("seed").dump() + ", shard " + sweep.at("shard").at("index").dump() + "/" +
          sweep.at("shard").at("count").dump() + ")";
-}
-
-SummaryOptions summary_options_from(const nlohmann::json& model, const std::string& dir) {
-  SummaryOptions o;
-  o.settle_metric = model.at("settle_metric").get<std::string>();
-  o.continuous_monitoring = model.at("monitor").get<std::string>() == "continuous";
-  o.sampling_period_s = parse_number(model.at("sampling_period_s").get<std::string>(), "sweep.json");
-  if (!model.at("t_bound").is_null()) o.t_bound_s = parse_number(model.at("t_bound").get<std::string>(), "sweep.json");
-  o.replay_dir = dir;
-  return o;
 }
 
 /// o with its spill files (the values kept for percentiles and the trend) in dir.
@@ -197,7 +188,7 @@ void execute_sweep(SweepJob& job, OutDir& out, const std::string& dir, int threa
   job.cfg.stop = [] { return interrupt_requested() != 0; };
   const Model model = make_sim_model(job.base, job.cfg.space, job.zeno);
   const SweepTable head = header_of(model, job.cfg.space);
-  SummaryAccumulator acc(head, spilling_into(summary_options_from(job.sweep.at("model"), ""), out.path()));
+  SummaryAccumulator acc(head, spilling_into(summary_options_of(job.sweep, "sweep.json"), out.path()));
   const std::uint64_t b = job.cfg.shard.begin(job.cfg.n), e = job.cfg.shard.end(job.cfg.n);
   // The configuration first, so a run killed at any later point can be resumed.
   out.write("sweep.json", job.sweep.dump(2) + "\n");
@@ -223,7 +214,7 @@ void execute_sweep(SweepJob& job, OutDir& out, const std::string& dir, int threa
     bcfg.resume_from = 0;
     const Model bmodel = make_sim_model(ft, bcfg.space, job.zeno);
     SummaryAccumulator bacc(header_of(bmodel, bcfg.space),
-                            spilling_into(summary_options_from(bsweep.at("model"), ""), out.path()));
+                            spilling_into(summary_options_of(bsweep, "baseline/sweep.json"), out.path()));
     const auto brun = stream_rows(out, kBaselinePartial, bcfg, bmodel, bacc, true, 0, "baseline");
     if (brun.interrupted) stop_interrupted(out, job, rows, dir);
     bs = with_run_fields(bacc.finish(), bsweep);
@@ -289,28 +280,24 @@ SweepJob job_from_dir(const std::string& dir) {
   else
     verify_manifest(dir, {"sweep.json", "scenario.toml"});
   SweepJob job;
-  job.sweep = nlohmann::json::parse(read_text_file(dir + "/sweep.json"));
+  const std::string where = dir + "/sweep.json";
+  try {
+    job.sweep = nlohmann::json::parse(read_text_file(where));
+  } catch (const nlohmann::json::exception& e) {
+    throw InvalidParameter(where, e.what(), "a sweep.json written by ftaudit sweep");
+  }
+  job.cfg = sweep_config_of(job.sweep, where);
+  job.zeno = zeno_options_of(job.sweep, where);
+  summary_options_of(job.sweep, where);
   job.toml = read_text_file(dir + "/scenario.toml");
   job.baseline = m.value("baseline", false);
-  const auto& model = job.sweep.at("model");
-  job.base = sim::parse_scenario_toml(job.toml,
-                                      sim::default_scenario(sim::parse_example(model.at("example").get<std::string>())),
+  const nlohmann::json& example = job.sweep.at("model").value("example", nlohmann::json());
+  FTAUDIT_THROW_UNLESS(example.is_string(), where + "/model/example", example.dump(),
+                       "a sweep.json written by ftaudit sweep");
+  job.base = sim::parse_scenario_toml(job.toml, sim::default_scenario(sim::parse_example(example.get<std::string>())),
                                       dir + "/scenario.toml");
   FTAUDIT_THROW_UNLESS(sim::to_toml(job.base) == job.toml, dir + "/scenario.toml", "not reproduced by its own reading",
                        "a scenario.toml written by ftaudit sweep");
-  job.cfg.n = job.sweep.at("n").get<std::uint64_t>();
-  job.cfg.sampler = parse_sampler(job.sweep.at("sampler").get<std::string>());
-  job.cfg.seed = job.sweep.at("seed").get<std::uint64_t>();
-  job.cfg.shard.index = job.sweep.at("shard").at("index").get<std::uint64_t>();
-  job.cfg.shard.count = job.sweep.at("shard").at("count").get<std::uint64_t>();
-  for (const auto& c : job.sweep.at("space"))
-    job.cfg.space.coords.push_back({c.at("name").get<std::string>(),
-                                    parse_number(c.at("lo").get<std::string>(), "sweep.json"),
-                                    parse_number(c.at("hi").get<std::string>(), "sweep.json")});
-  job.zeno.window_s = parse_number(model.at("zeno").at("window_s").get<std::string>(), "sweep.json");
-  job.zeno.max_events = model.at("zeno").at("max_events").get<std::size_t>();
-  FTAUDIT_THROW_UNLESS(sweep_json(job.cfg, model) == job.sweep, dir + "/sweep.json",
-                       "not reproduced by its own reading", "a sweep.json written by ftaudit sweep");
   return job;
 }
 
@@ -382,7 +369,7 @@ void run_merge_cmd(const MergeArgs& a) {
   }
   OutDir out(a.out, out_spec("merge", m.sweep.dump(), m.scenario_toml, m.sweep.at("seed").get<std::uint64_t>(),
                              describe_sweep(m.sweep, "a merge of a sweep"), a.force));
-  SummaryAccumulator acc(m.header, spilling_into(summary_options_from(m.sweep.at("model"), ""), out.path()));
+  SummaryAccumulator acc(m.header, spilling_into(summary_options_of(m.sweep, "sweep.json"), out.path()));
   const std::string tmp = out.temp_for("samples.csv");
   RowFile rows(tmp, m.header, true);
   stream_merge(m, check_sim_row, [&](SampleRecord&& r) {

@@ -15,7 +15,7 @@ SECONDS_PER_TARGET=${1:-30}
 shift || true
 TARGETS=("$@")
 if [ ${#TARGETS[@]} -eq 0 ]; then
-  TARGETS=(scenario_toml set_value range bounds_inputs samples_csv box)
+  TARGETS=(scenario_toml set_value range bounds_inputs samples_csv box sweep_json)
 fi
 BUILD=build-asan
 

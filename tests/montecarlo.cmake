@@ -13,6 +13,7 @@ ftaudit_gtest(montecarlo_test
           ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/row_stream_test.cpp
           ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/spill_test.cpp
           ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/inverse_test.cpp
+          ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/sweep_json_test.cpp
           ${CMAKE_CURRENT_SOURCE_DIR}/core/out_dir_test.cpp
   LIBS ftaudit_montecarlo ftaudit_core
   ENV FTAUDIT_SOURCE_DIR=${PROJECT_SOURCE_DIR}

@@ -15,6 +15,7 @@ ftaudit_fuzzer(range ftaudit_montecarlo ftaudit_core)
 ftaudit_fuzzer(bounds_inputs ftaudit_lemmas ftaudit_core)
 ftaudit_fuzzer(samples_csv ftaudit_montecarlo ftaudit_core)
 ftaudit_fuzzer(box ftaudit_montecarlo ftaudit_core)
+ftaudit_fuzzer(sweep_json ftaudit_montecarlo ftaudit_core)
 
 # The dictionary generator (scripts/fuzz.sh: build-asan/fuzz/ftaudit.dict, -dict= of every target).
 add_executable(fuzz_dict fuzz_dict.cpp)

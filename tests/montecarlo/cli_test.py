@@ -96,6 +96,21 @@ if "merge.shards" not in p.stderr or "overlap" not in p.stderr:
     fail.append(f"merge of overlapping shards: stderr does not name merge.shards and the overlap: {p.stderr.strip()}")
 if os.path.exists(os.path.join(tmp, "overlap")):
     fail.append("merge of overlapping shards made its output directory before refusing")
+# A shard without a manifest (no digests to catch an edit) whose sweep.json holds a field of
+# another type is refused naming the field (exit 2, not an internal error), before --out is made.
+edited = os.path.join(tmp, "edited_shard")
+shutil.copytree(shards[0], edited)
+os.remove(os.path.join(edited, "manifest.json"))
+with open(os.path.join(edited, "sweep.json")) as f:
+    sj = json.load(f)
+sj["shard"]["count"] = "3"
+with open(os.path.join(edited, "sweep.json"), "w") as f:
+    json.dump(sj, f, indent=2)
+p = run(["merge", "--out", os.path.join(tmp, "edited_merge"), edited] + shards[1:], code=2)
+if "sweep.json/shard/count" not in p.stderr or "internal error" in p.stderr:
+    fail.append(f"merge of a shard with a malformed sweep.json: stderr does not name the field: {p.stderr.strip()}")
+if os.path.exists(os.path.join(tmp, "edited_merge")):
+    fail.append("merge of a shard with a malformed sweep.json made its output directory before refusing")
 
 # 5. a sweep of the paper's design lists no departure; one under control.sig_eps lists it in its
 #    model (summary.json) and on its text output.
