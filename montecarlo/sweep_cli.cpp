@@ -265,9 +265,9 @@ SweepJob job_from_dir(const std::string& dir) {
   } catch (const std::exception&) {
     throw InvalidParameter("resume", dir, want + "; it has no readable manifest.json");
   }
-  const std::string status = m.value("status", std::string("?"));
-  FTAUDIT_THROW_UNLESS(m.value("kind", std::string()) == "sweep", "resume", dir,
-                       want + "; it holds " + m.value("describe", std::string("another run")));
+  const std::string status = manifest_text(m, "status", "?");
+  FTAUDIT_THROW_UNLESS(manifest_text(m, "kind") == "sweep", "resume", dir,
+                       want + "; it holds " + manifest_text(m, "describe", "another run"));
   FTAUDIT_THROW_UNLESS(status == "interrupted" || status == "running" || status == "failed", "resume", dir,
                        want + "; its status is " + status);
   const auto& files = m.contains("files") && m["files"].is_object() ? m["files"] : nlohmann::json::object();
@@ -290,7 +290,7 @@ SweepJob job_from_dir(const std::string& dir) {
   job.zeno = zeno_options_of(job.sweep, where);
   summary_options_of(job.sweep, where);
   job.toml = read_text_file(dir + "/scenario.toml");
-  job.baseline = m.value("baseline", false);
+  job.baseline = m.contains("baseline") && m["baseline"].is_boolean() && m["baseline"].get<bool>();
   const nlohmann::json& example = job.sweep.at("model").value("example", nlohmann::json());
   FTAUDIT_THROW_UNLESS(example.is_string(), where + "/model/example", example.dump(),
                        "a sweep.json written by ftaudit sweep");

@@ -135,12 +135,35 @@ bool file_digest(const fs::path& p, std::string& hex) {
 }
 
 std::string describe_manifest(const nlohmann::json& m) {
-  std::string d = m.value("describe", std::string());
-  if (d.empty()) d = "a " + m.value("kind", std::string("?")) + " run";
+  std::string d = manifest_text(m, "describe");
+  if (d.empty()) d = "a " + manifest_text(m, "kind", "?") + " run";
   return d;
 }
 
+/// The files an old manifest lists (rel -> digest), each a relative path inside the directory
+/// without "..": a rerun removes them, so a name outside it is refused before anything is removed.
+std::map<std::string, std::string> listed_files(const nlohmann::json& old, const std::string& dir) {
+  std::map<std::string, std::string> out;
+  if (!old.is_object() || !old.contains("files") || !old["files"].is_object()) return out;
+  for (const auto& [rel, sha] : old["files"].items()) {
+    const fs::path p(rel);
+    bool inside = !rel.empty() && p.is_relative();
+    for (const auto& part : p) inside = inside && part != "..";
+    if (!inside)
+      throw InvalidParameter("out", dir,
+                             "a directory whose manifest.json lists its own files; it lists " + rel +
+                                 ", outside it (another --out, or --force to clear the directory)");
+    out[rel] = sha.is_string() ? sha.get<std::string>() : std::string();
+  }
+  return out;
+}
+
 }  // namespace
+
+std::string manifest_text(const nlohmann::json& m, const char* key, const std::string& fallback) {
+  if (!m.is_object() || !m.contains(key) || !m[key].is_string()) return fallback;
+  return m[key].get<std::string>();
+}
 
 std::string digest_of(const std::string& text) {
   return sha256_hex(text);
@@ -191,22 +214,19 @@ OutDir::OutDir(std::string dir, OutDirSpec spec) : dir_(std::move(dir)), spec_(s
     const std::string mtext = slurp(mpath, has_manifest);
     if (has_manifest) {
       nlohmann::json old = nlohmann::json::parse(mtext, nullptr, false);
-      const bool same_kind = old.is_object() && old.value("kind", std::string()) == spec_.kind;
-      const bool same_run =
-          same_kind && (spec_.identity.empty() || old.value("identity", std::string()) == spec_.identity);
+      const bool same_kind = manifest_text(old, "kind") == spec_.kind;
+      const bool same_run = same_kind && (spec_.identity.empty() || manifest_text(old, "identity") == spec_.identity);
       if (same_run && spec_.resume) {
         // An interrupted run continues: its files (and their digests) stay until rewritten.
-        if (old.contains("files") && old["files"].is_object())
-          for (const auto& [rel, sha] : old["files"].items())
-            if (sha.is_string()) files_[rel] = sha.get<std::string>();
+        for (const auto& [rel, sha] : listed_files(old, dir_))
+          if (!sha.empty()) files_[rel] = sha;
       } else if (same_run) {
         // A rerun of the same run: drop what the old run wrote, so nothing stale stays.
-        if (old.contains("files") && old["files"].is_object())
-          for (const auto& [rel, sha] : old["files"].items()) {
-            fs::remove(fs::path(dir_) / rel, ec);
-            const fs::path parent = (fs::path(dir_) / rel).parent_path();
-            if (parent != fs::path(dir_) && fs::is_directory(parent) && fs::is_empty(parent)) fs::remove(parent, ec);
-          }
+        for (const auto& [rel, sha] : listed_files(old, dir_)) {
+          fs::remove(fs::path(dir_) / rel, ec);
+          const fs::path parent = (fs::path(dir_) / rel).parent_path();
+          if (parent != fs::path(dir_) && fs::is_directory(parent) && fs::is_empty(parent)) fs::remove(parent, ec);
+        }
         fs::remove(mpath, ec);
       } else if (spec_.force) {
         clear_dir(dir_);
@@ -336,7 +356,7 @@ void verify_manifest(const std::string& dir, const std::vector<std::string>& fil
   const nlohmann::json m = nlohmann::json::parse(mtext, nullptr, false);
   if (!m.is_object() || !m.contains("files") || !m["files"].is_object())
     throw InvalidParameter(mpath.string(), "unreadable", "a manifest.json written by ftaudit");
-  const std::string status = m.value("status", std::string());
+  const std::string status = manifest_text(m, "status");
   for (const auto& f : files) {
     const std::string rel = prefix + f;
     const std::string where = (fs::path(dir) / f).string();
@@ -345,10 +365,14 @@ void verify_manifest(const std::string& dir, const std::vector<std::string>& fil
       throw InvalidParameter(where, "not in " + mpath.string() + " (run status " + status + ")",
                              "a file of a complete run, listed in its manifest");
     }
+    const nlohmann::json& listed = m["files"][rel];
+    if (!listed.is_string())
+      throw InvalidParameter(mpath.string() + ": files/" + rel, listed.dump(),
+                             "a sha256 digest as a string, as in a manifest.json written by ftaudit");
     std::string got;
     if (!file_digest(fs::path(dir) / f, got))
       throw InvalidParameter(where, "missing", "the file " + mpath.string() + " lists");
-    const std::string want = m["files"][rel].get<std::string>();
+    const std::string want = listed.get<std::string>();
     if (got != want)
       throw InvalidParameter(where, "sha256 " + got,
                              "sha256 " + want + " as " + mpath.string() + " records (the file changed after the run)");

@@ -82,6 +82,11 @@ class OutDir {
 /// (directories of older versions) there is nothing to check.
 void verify_manifest(const std::string& dir, const std::vector<std::string>& files);
 
+/// The string field key of a manifest (or fallback where m is not an object, lacks key or holds
+/// something else there): manifests are read from disk, and one edited by hand must give a
+/// refusal, not an exception of the JSON library.
+std::string manifest_text(const nlohmann::json& m, const char* key, const std::string& fallback = "");
+
 /// Writes path through a unique temporary next to it (mkstemp) and an atomic rename.
 void write_file_atomically(const std::string& path, const std::string& text);
 

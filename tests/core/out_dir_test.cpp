@@ -130,6 +130,40 @@ TEST(OutDir, RefusesAnotherRunUnlessForcedAndClearsStaleFilesOfARerun) {
   EXPECT_THROW(OutDir(other.string(), spec("simulate", "")), ftaudit::InvalidParameter);  // files without a manifest
 }
 
+TEST(OutDir, ARerunRemovesNothingOutsideItsDirectoryWhateverItsManifestLists) {
+  // A rerun removes the files its old manifest lists. A manifest that lists a path outside the
+  // directory (edited, or of another tool) is refused before anything is removed.
+  const fs::path d = fresh("escape"), victim = fresh("victim");
+  fs::create_directories(d);
+  fs::create_directories(victim);
+  std::ofstream(victim / "precious.txt") << "keep\n";
+  const std::string outside = (fs::path("..") / victim.filename() / "precious.txt").string();
+  for (const std::string& rel : {outside, victim.string() + "/precious.txt"}) {
+    std::ofstream(d / "manifest.json") << nlohmann::json{{"kind", "simulate"}, {"files", {{rel, "0"}}}}.dump();
+    EXPECT_THROW(OutDir(d.string(), spec("simulate", "")), ftaudit::InvalidParameter) << rel;
+    EXPECT_TRUE(fs::exists(victim / "precious.txt")) << rel;
+  }
+}
+
+TEST(OutDir, AManifestWithFieldsOfAnotherTypeIsRefusedNotThrownThrough) {
+  const fs::path d = fresh("typed");
+  fs::create_directories(d);
+  for (const char* text : {R"({"kind": 5})", R"({"kind": "simulate", "identity": [1]})", R"([1, 2])"}) {
+    std::ofstream(d / "manifest.json") << text;
+    EXPECT_THROW(OutDir(d.string(), spec("sweep", "A")), ftaudit::InvalidParameter) << text;
+  }
+  std::ofstream(d / "manifest.json") << R"({"kind": "sweep", "files": {"a.txt": 5}})";
+  std::ofstream(d / "a.txt") << "x\n";
+  try {
+    ftaudit::verify_manifest(d.string(), {"a.txt"});
+    ADD_FAILURE() << "a digest that is not a string was accepted";
+  } catch (const ftaudit::InvalidParameter& e) {
+    EXPECT_NE(e.field().find("files/a.txt"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(ftaudit::manifest_text(nlohmann::json{{"kind", 5}}, "kind", "?"), "?");
+  EXPECT_EQ(ftaudit::manifest_text(nlohmann::json{{"kind", "sweep"}}, "kind"), "sweep");
+}
+
 TEST(CheckOutputFile, AcceptsAWritablePathAndLeavesNothingBehind) {
   const fs::path d = fresh("probe");
   fs::create_directories(d);
