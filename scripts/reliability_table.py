@@ -36,8 +36,14 @@ def cases(tmp, perturb):
     os.makedirs(other, exist_ok=True)
     with open(os.path.join(other, "notes.txt"), "w") as f:
         f.write("mine\n")
+    escape = os.path.join(tmp, "escape")
+    os.makedirs(escape, exist_ok=True)
+    with open(os.path.join(escape, "manifest.json"), "w") as f:
+        f.write('{"kind": "simulate", "files": {"../other/notes.txt": "0"}}\n')
     yield "output directory", "two sweeps on one --out (the second while the first holds the lock)", \
         ["sweep", "--out", sweep, "--seed", "2"] + FAST, "lock"
+    yield "output directory", "a rerun into a directory whose manifest.json lists ../other/notes.txt", \
+        ["simulate", "--out", escape], None
     yield "output directory", "a different sweep into a sweep's directory", ["sweep", "--out", sweep, "--seed", "3"] + FAST, None
     yield "output directory", "simulate --out SWEEPDIR", ["simulate", "--out", sweep], None
     yield "output directory", "merge --out into an existing sweep", ["merge", "--out", sweep,

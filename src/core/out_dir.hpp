@@ -10,7 +10,8 @@
 //   scenario.toml for a sweep; empty for simulate, where any simulate may replace another).
 //   A directory holding another kind of run, a different run, or files without a manifest
 //   is refused unless force, which clears it first. A rerun of the same run first removes
-//   the files the old manifest lists (no stale baseline/ beside new rows).
+//   the files the old manifest lists (no stale baseline/ beside new rows); a manifest that
+//   lists a path outside DIR (absolute, or through ..) is refused before anything is removed.
 // - Files: written to a unique temporary in the target's directory (mkstemp) and renamed
 //   atomically; their sha256 digests go into the manifest.
 // - manifest.json: written when the directory is taken (status "running") and last, by
