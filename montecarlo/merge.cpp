@@ -45,7 +45,6 @@ ShardInfo read_shard(const std::string& dir, const RowCheck& check) {
   }
   // Its fields as ftaudit sweep writes them (a shard without a manifest gets no digest check).
   sweep_config_of(s.sweep, dir + "/sweep.json");
-  summary_options_of(s.sweep, dir + "/sweep.json");
   s.header = stream_rows_of(dir, check, [&s](SampleRecord&& r) {
     if (s.rows == 0) s.first = r.index;
     s.last = r.index;

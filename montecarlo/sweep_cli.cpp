@@ -70,13 +70,19 @@ void print_human(const nlohmann::json& s, std::ostream& os) {
 }
 
 /// summary.json says "--replay DIR:INDEX" (DIR = the directory holding it, so the
-/// file does not depend on where the sweep ran); stdout names the real directory.
-nlohmann::json with_dir(const nlohmann::json& s, const std::string& dir) {
-  std::string text = s.dump();
-  const std::string from = "--replay DIR:", to = "--replay " + dir + ":";
-  for (std::size_t p = text.find(from); p != std::string::npos; p = text.find(from, p + to.size()))
-    text.replace(p, from.size(), to);
-  return nlohmann::json::parse(text);
+/// file does not depend on where the sweep ran); stdout names the real directory, as one
+/// shell word (quoted where its name needs it), in every string of the summary.
+nlohmann::json with_dir(nlohmann::json s, const std::string& dir) {
+  const std::string from = "--replay DIR:", to = "--replay " + shell_word(dir + ":");
+  if (s.is_string()) {
+    std::string text = s.get<std::string>();
+    for (std::size_t p = text.find(from); p != std::string::npos; p = text.find(from, p + to.size()))
+      text.replace(p, from.size(), to);
+    return text;
+  }
+  if (s.is_structured())
+    for (auto& v : s) v = with_dir(std::move(v), dir);
+  return s;
 }
 
 void emit(const nlohmann::json& s, bool json) {
@@ -362,6 +368,7 @@ struct MergeArgs {
 /// samples.csv and the summary: memory does not grow with the number of rows.
 void run_merge_cmd(const MergeArgs& a) {
   const MergePlan m = plan_merge(a.inputs, check_sim_row);
+  const SummaryOptions summary_options = summary_options_of(m.sweep, a.inputs.front() + "/sweep.json");
   for (const auto& in : a.inputs) {
     std::error_code ec;
     FTAUDIT_THROW_UNLESS(!std::filesystem::equivalent(in, a.out, ec), "out", a.out,
@@ -369,7 +376,7 @@ void run_merge_cmd(const MergeArgs& a) {
   }
   OutDir out(a.out, out_spec("merge", m.sweep.dump(), m.scenario_toml, m.sweep.at("seed").get<std::uint64_t>(),
                              describe_sweep(m.sweep, "a merge of a sweep"), a.force));
-  SummaryAccumulator acc(m.header, spilling_into(summary_options_of(m.sweep, "sweep.json"), out.path()));
+  SummaryAccumulator acc(m.header, spilling_into(summary_options, out.path()));
   const std::string tmp = out.temp_for("samples.csv");
   RowFile rows(tmp, m.header, true);
   stream_merge(m, check_sim_row, [&](SampleRecord&& r) {

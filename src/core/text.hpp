@@ -72,6 +72,20 @@ inline bool parse_u64(const std::string& t, std::uint64_t& out) {
   return ec == std::errc() && p == t.data() + t.size();
 }
 
+/// x as one word of a POSIX shell command line: unchanged if every character is one of
+/// A-Z a-z 0-9 _ @ % + = : , . / -, else in single quotes (each ' written '\''), so that a
+/// printed command (a replay) can be pasted whatever the directory's name.
+inline std::string shell_word(std::string_view x) {
+  const bool plain = !x.empty() && std::all_of(x.begin(), x.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) ||
+           std::string_view("_@%+=:,./-").find(c) != std::string_view::npos;
+  });
+  if (plain) return std::string(x);
+  std::string out = "'";
+  for (const char c : x) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
 /// Levenshtein distance (insertions, deletions, substitutions) between a and b.
 inline std::size_t edit_distance(std::string_view a, std::string_view b) {
   std::vector<std::size_t> row(b.size() + 1);

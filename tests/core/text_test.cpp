@@ -1,10 +1,12 @@
-// src/core/text.hpp: trimming, KEY=VALUE splitting, lossless doubles, strict number parsing.
+// src/core/text.hpp: trimming, KEY=VALUE splitting, lossless doubles, strict number parsing, shell words.
 #include "src/core/text.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <string>
 
 using namespace ftaudit;
 
@@ -103,4 +105,21 @@ TEST(Text, ParseLongAcceptsOnlyAWholeDecimalInteger) {
   EXPECT_FALSE(parse_long("4.2", n));
   EXPECT_FALSE(parse_long("42 ", n));
   EXPECT_FALSE(parse_long("99999999999999999999999", n));
+}
+
+TEST(Text, ShellWordLeavesAPlainWordAndQuotesEveryOtherSoThatTheShellReadsItBack) {
+  EXPECT_EQ(ftaudit::shell_word("runs/sweep-1.2:3"), "runs/sweep-1.2:3");
+  EXPECT_EQ(ftaudit::shell_word("a b"), "'a b'");
+  EXPECT_EQ(ftaudit::shell_word(""), "''");
+  EXPECT_EQ(ftaudit::shell_word("it's"), "'it'\\''s'");
+  // The shell's own reading: printf %s WORD prints the original text.
+  for (const std::string x : {"a b", "q\"x", "b\\s", "it's", "$HOME", "`id`", "*", "x;y", "tab\there", ""}) {
+    const std::string cmd = "printf %s " + ftaudit::shell_word(x);
+    FILE* p = ::popen(cmd.c_str(), "r");
+    ASSERT_NE(p, nullptr);
+    std::string got;
+    for (int c; (c = std::fgetc(p)) != EOF;) got += static_cast<char>(c);
+    EXPECT_EQ(::pclose(p), 0) << cmd;
+    EXPECT_EQ(got, x) << cmd;
+  }
 }

@@ -12,6 +12,7 @@ Usage: cli_test.py path/to/ftaudit
 import csv
 import json
 import os
+import shlex
 import shutil
 import subprocess
 import sys
@@ -111,6 +112,32 @@ if "sweep.json/shard/count" not in p.stderr or "internal error" in p.stderr:
     fail.append(f"merge of a shard with a malformed sweep.json: stderr does not name the field: {p.stderr.strip()}")
 if os.path.exists(os.path.join(tmp, "edited_merge")):
     fail.append("merge of a shard with a malformed sweep.json made its output directory before refusing")
+
+# A directory whose name needs quoting (a quote, a backslash, a space): the sweep completes, and
+# the replay commands it prints name the directory as one shell word that runs as printed.
+odd = os.path.join(tmp, 'q"x \\s')
+out = run(["sweep", "--n", "2", "--set", "sim.t_end=0.2", "--out", odd, "--json"]).stdout
+replays = []
+def strings(j):
+    if isinstance(j, str):
+        yield j
+    elif isinstance(j, dict):
+        for v in j.values():
+            yield from strings(v)
+    elif isinstance(j, list):
+        for v in j:
+            yield from strings(v)
+try:
+    replays = [x for x in strings(json.loads(out)) if x.startswith("ftaudit simulate --replay ")]
+except json.JSONDecodeError:
+    fail.append(f"sweep into {odd!r}: stdout is not JSON: {out[:200]}")
+if not replays:
+    fail.append(f"sweep into {odd!r}: no replay command in its summary")
+else:
+    cmd = shlex.quote(exe) + replays[0][len("ftaudit"):] + " --json --no-files"
+    p = subprocess.run(["bash", "-c", cmd], capture_output=True, text=True)
+    if p.returncode not in (0, 1) or not p.stdout.strip().startswith("{"):
+        fail.append(f"the printed replay `{replays[0]}` does not run: exit {p.returncode}: {p.stderr.strip()}")
 
 # 5. a sweep of the paper's design lists no departure; one under control.sig_eps lists it in its
 #    model (summary.json) and on its text output.

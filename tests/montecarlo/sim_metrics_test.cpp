@@ -62,6 +62,7 @@ const std::set<std::string>& not_metrics() {
       "zeno_twin",                // configs/zeno_twin.toml
       "zeno_like_accumulation",   // an observer-sweep verdict
       "band_implied_by_theorem",  // a `bounds` output key
+      "zeno_options_of",          // montecarlo/sweep_json.hpp: reads model.zeno of a sweep.json
   };
   return s;
 }
