@@ -63,7 +63,8 @@ SweepConfig sweep_config_of(const Json& sweep, const std::string& where) {
   FTAUDIT_THROW_UNLESS(c.shard.count >= 1 && c.shard.index < c.shard.count, where + "/shard",
                        std::to_string(c.shard.index) + "/" + std::to_string(c.shard.count),
                        "index/count with 0 <= index < count");
-  const Json& space = sweep.contains("space") ? sweep.at("space") : Json();
+  static const Json kAbsent;
+  const Json& space = sweep.contains("space") ? sweep.at("space") : kAbsent;
   FTAUDIT_THROW_UNLESS(space.is_array(), where + "/space", space.is_null() ? "(absent)" : space.dump().substr(0, 40),
                        std::string("an array, as in ") + kWritten);
   for (std::size_t k = 0; k < space.size(); ++k) {
