@@ -4,8 +4,10 @@
 Asserts (exit 1 on any failure):
   1. samples.csv and summary.json are byte-identical at --threads 1 and --threads 2;
   2. --shard 0/3, 1/3, 2/3 merged with `ftaudit merge` equal the single run byte for byte;
-  3. `ftaudit simulate --replay DIR:INDEX --json` reproduces the row's metrics exactly;
-  4. bad input exits with code 2 before any work (a shard given twice: before --out is made);
+  3. `ftaudit simulate --replay DIR:INDEX --json` reproduces the row's metrics exactly, and the
+     replay commands a sweep prints run as printed whatever its directory's name;
+  4. bad input exits with code 2 before any work (a shard given twice, a shard whose sweep.json
+     holds a field of another type: before --out is made);
   5. an opt-in departure from the paper (control.sig_eps) is listed in the sweep's model.
 Usage: cli_test.py path/to/ftaudit
 """
