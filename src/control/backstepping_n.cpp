@@ -150,16 +150,14 @@ double BacksteppingN::decay(const Eval& E, int i) const {
   const double rd = static_cast<double>(r_);
   const Step& S = step(i);
   const double Om = E.Omega[k], e = E.e[k];
-  // The decay of each power term: k Omega^{(p+1)/2} |e|^{r(p+1)} for p = v, w, or regularised
+  // The decay of the power term of p = v, w: k Omega^{(p+1)/2} |e|^{r(p+1)}, or regularised
   // k Omega^{(p+1)/2} e^{2r} (e^2 + eps^2)^{r(p-1)/2}.
-  const double a = S.k1 * std::pow(Om, (v_ + 1.0) / 2.0), b = S.k2 * std::pow(Om, (w_ + 1.0) / 2.0);
-  const double vterm = sig_eps_ > 0.0
-                           ? a * ipow(e, 2 * r_) * std::pow(e * e + sig_eps_ * sig_eps_, rd * (v_ - 1.0) / 2.0)
-                           : a * std::pow(std::fabs(e), rd * (v_ + 1.0));
-  const double wterm = sig_eps_ > 0.0
-                           ? b * ipow(e, 2 * r_) * std::pow(e * e + sig_eps_ * sig_eps_, rd * (w_ - 1.0) / 2.0)
-                           : b * std::pow(std::fabs(e), rd * (w_ + 1.0));
-  return vterm + wterm;
+  auto term = [&](double gain, double p) {
+    const double c = gain * std::pow(Om, (p + 1.0) / 2.0);
+    return sig_eps_ > 0.0 ? c * ipow(e, 2 * r_) * std::pow(e * e + sig_eps_ * sig_eps_, rd * (p - 1.0) / 2.0)
+                          : c * std::pow(std::fabs(e), rd * (p + 1.0));
+  };
+  return term(S.k1, v_) + term(S.k2, w_);
 }
 
 BacksteppingN::Values BacksteppingN::step_residuals(const Eval& E) const {
