@@ -38,13 +38,8 @@ ShardInfo read_shard(const std::string& dir, const RowCheck& check) {
   verify_manifest(dir, {"sweep.json", "samples.csv", "scenario.toml"});
   ShardInfo s;
   s.dir = dir;
-  try {
-    s.sweep = nlohmann::json::parse(read_text_file(dir + "/sweep.json"));
-  } catch (const nlohmann::json::exception& e) {
-    throw InvalidParameter(dir + "/sweep.json", e.what(), "a sweep.json written by ftaudit sweep");
-  }
   // Its fields as ftaudit sweep writes them (a shard without a manifest gets no digest check).
-  sweep_config_of(s.sweep, dir + "/sweep.json");
+  s.sweep = read_sweep_json(dir + "/sweep.json").json;
   s.header = stream_rows_of(dir, check, [&s](SampleRecord&& r) {
     if (s.rows == 0) s.first = r.index;
     s.last = r.index;

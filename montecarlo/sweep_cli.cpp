@@ -287,12 +287,9 @@ SweepJob job_from_dir(const std::string& dir) {
     verify_manifest(dir, {"sweep.json", "scenario.toml"});
   SweepJob job;
   const std::string where = dir + "/sweep.json";
-  try {
-    job.sweep = nlohmann::json::parse(read_text_file(where));
-  } catch (const nlohmann::json::exception& e) {
-    throw InvalidParameter(where, e.what(), "a sweep.json written by ftaudit sweep");
-  }
-  job.cfg = sweep_config_of(job.sweep, where);
+  SweepJsonFile sj = read_sweep_json(where);
+  job.sweep = std::move(sj.json);
+  job.cfg = std::move(sj.config);
   job.zeno = zeno_options_of(job.sweep, where);
   summary_options_of(job.sweep, where);
   job.toml = read_text_file(dir + "/scenario.toml");

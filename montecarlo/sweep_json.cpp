@@ -85,6 +85,17 @@ SweepConfig sweep_config_of(const Json& sweep, const std::string& where) {
   return c;
 }
 
+SweepJsonFile read_sweep_json(const std::string& path) {
+  SweepJsonFile f;
+  try {
+    f.json = Json::parse(read_text_file(path));
+  } catch (const Json::exception& e) {
+    throw InvalidParameter(path, e.what(), kWritten);
+  }
+  f.config = sweep_config_of(f.json, path);
+  return f;
+}
+
 SummaryOptions summary_options_of(const Json& sweep, const std::string& where) {
   SummaryOptions o;
   o.settle_metric = field<std::string>(sweep, "/model/settle_metric", where);

@@ -9,7 +9,7 @@
 // as InvalidParameter(where, what was found, "a sweep.json written by ftaudit sweep"): exit 2,
 // before any output is written, never an internal error. A shard directory without a manifest
 // (whose digests would have caught an edit) gets the same checks.
-#include <nlohmann/json_fwd.hpp>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "montecarlo/checks.hpp"
@@ -21,6 +21,13 @@ namespace ftaudit::montecarlo {
 /// n, sampler, seed, shard (index, count) and space of a sweep.json; threads and resume_from
 /// keep their defaults.
 SweepConfig sweep_config_of(const nlohmann::json& sweep, const std::string& where);
+/// A sweep.json file: its JSON and its configuration (sweep_config_of); text that is not JSON
+/// is refused naming path.
+struct SweepJsonFile {
+  nlohmann::json json;
+  SweepConfig config;
+};
+SweepJsonFile read_sweep_json(const std::string& path);
 /// The summary options of its model: settle_metric, monitor, sampling_period_s, t_bound
 /// (replay_dir and the spill settings are the caller's).
 SummaryOptions summary_options_of(const nlohmann::json& sweep, const std::string& where);
