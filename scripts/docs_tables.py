@@ -952,11 +952,14 @@ def bench_targets(ftaudit, perturb):
     with open(BENCH_RECORD, encoding="utf-8") as f:
         out = {r["program"]: r["stdout"] for r in json.load(f)["runs"]}
 
-    def grab(program, pattern, what):
+    def match(program, pattern, what):
         m = re.search(pattern, out.get(program, ""))
         if not m:
             raise SystemExit(f"docs_tables: bench-targets: no {what} in the recorded {program} output")
-        return m.group(1)
+        return m
+
+    def grab(program, pattern, what):
+        return match(program, pattern, what).group(1)
 
     rtol = grab("bench_simulate", r"numerical, rtol (\S+),", "tolerance")
     ms = float(grab("bench_simulate", r"target ([0-9.]+) ms", "single-run target")) + (1.0 if perturb else 0.0)
@@ -964,9 +967,9 @@ def bench_targets(ftaudit, perturb):
     rate3 = float(grab("bench_sweep", r"samples/s \(target ([0-9.]+)\), ratio", "order-3 sweep target"))
     # The order-3 target of #15 against the regularised pair (the runs of both orders that reach
     # 20 s) and the floor its law evaluations set: their count times one evaluation's cost.
-    pair = r"chain n = {n}, continuous, sig_eps = 0.01 +([0-9.]+) ms .*?\((?:ok|\w+), (\d+) events, \d+ solver steps, (\d+) law"
-    t2, ev2, _ = (float(x) for x in re.search(pair.format(n=2), out.get("bench_simulate", "")).groups())
-    t3, ev3, laws3 = (float(x) for x in re.search(pair.format(n=3), out.get("bench_simulate", "")).groups())
+    pair = r"chain n = {n}, continuous, sig_eps = 0.01 +([0-9.]+) ms .*?\(\w+, (\d+) events, \d+ solver steps, (\d+) law"
+    t2, ev2, _ = (float(x) for x in match("bench_simulate", pair.format(n=2), "order-2 regularised run").groups())
+    t3, ev3, laws3 = (float(x) for x in match("bench_simulate", pair.format(n=3), "order-3 regularised run").groups())
     whole = float(grab("bench_simulate", r"sig_eps = 0\.01 \(a departure\): whole runs x([0-9.]+)", "regularised ratio"))
     law_us = float(grab("bench_order_n", r"n=3 ([0-9.]+) \(x", "order-3 law cost"))
     floor_ms = laws3 * law_us / 1000.0
