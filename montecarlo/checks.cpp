@@ -1,6 +1,7 @@
 #include "montecarlo/checks.hpp"
 
 #include "src/core/stats.hpp"
+#include "src/core/text.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -231,8 +232,8 @@ void SummaryAccumulator::add(const SampleRecord& r) {
 }
 
 std::string SummaryAccumulator::replay(std::uint64_t idx) const {
-  return "ftaudit simulate --replay " + (opt_.replay_dir.empty() ? std::string("DIR") : opt_.replay_dir) + ":" +
-         std::to_string(idx);
+  return shell_command({"ftaudit", "simulate", "--replay",
+                        (opt_.replay_dir.empty() ? std::string("DIR") : opt_.replay_dir) + ":" + std::to_string(idx)});
 }
 
 nlohmann::json SummaryAccumulator::finish() const {

@@ -48,12 +48,6 @@ struct CompareOptions {
   bool force = false, json = false;
 };
 
-std::string join(const std::vector<std::string>& a, const char* sep) {
-  std::string s;
-  for (const auto& x : a) s += (s.empty() ? "" : sep) + x;
-  return s;
-}
-
 struct Plan {
   std::vector<Example> examples;
   std::vector<std::string> methods, objectives;
@@ -141,7 +135,7 @@ void run(const CompareOptions& o) {
       sim::write_events_csv(r.run.events, ev);
       out.commit("events_" + tag + ".csv", ev);
       records.push_back(sim::to_json(r.record));
-      replay[tag] = join(sim::replay_argv(me, ex, plan.monitor), " ");
+      replay[tag] = shell_command(sim::replay_argv(me, ex, plan.monitor));
       recs.push_back(r.record);
       if (!o.json)
         std::cout << "compare " << sim::to_string(ex) << " " << me << ": status " << sim::to_string(r.record.status)

@@ -257,13 +257,11 @@ nlohmann::json to_json(const TuneResult& r, const sim::CompareRecord& proposed, 
   }
   j["evaluated"] = ev;
   j["evaluated_summary"] = evaluated_summary(r, proposed);
-  std::string replay = "ftaudit";
-  for (const auto& a : sim::replay_argv(r.method, ex, m)) {
-    if (a == "ftaudit" || a == "--json") continue;
-    replay += " " + a;
-  }
-  for (const auto& [k, v] : r.gains) replay += " --set " + k + "=" + format_lossless(v);
-  j["replay"] = replay + " --json";
+  std::vector<std::string> argv = sim::replay_argv(r.method, ex, m);
+  std::erase(argv, std::string("--json"));
+  for (const auto& [k, v] : r.gains) argv.insert(argv.end(), {"--set", k + "=" + format_lossless(v)});
+  argv.push_back("--json");
+  j["replay"] = shell_command(argv);
   return j;
 }
 

@@ -32,7 +32,7 @@ nlohmann::json describe_evaluation(const SweepTable& t, std::uint64_t idx, doubl
   nlohmann::json j;
   j["index"] = idx;
   j["objective_f"] = json_number(f);
-  j["replay"] = "ftaudit simulate --replay " + dir + ":" + std::to_string(idx);
+  j["replay"] = shell_command({"ftaudit", "simulate", "--replay", dir + ":" + std::to_string(idx)});
   if (!t.rows.empty()) {
     const auto& r = t.rows[idx];
     for (std::size_t k = 0; k < t.set_keys.size(); ++k) j["set"][t.set_keys[k]] = format_number(r.set[k]);
@@ -116,10 +116,11 @@ void run_falsify_cmd(FalsifyArgs& a) {
       if (zeno_flagged(*t, r)) ++zeno_runs;
       if (r.status != "ok") {
         if (failed_runs++ == 0)
-          first_failure = {{"index", r.index},
-                           {"status", r.status},
-                           {"replay", "ftaudit simulate --replay " + (t == &fr.evaluations ? a.c.out : mdir) + ":" +
-                                          std::to_string(r.index)}};
+          first_failure = {
+              {"index", r.index},
+              {"status", r.status},
+              {"replay", shell_command({"ftaudit", "simulate", "--replay",
+                                        (t == &fr.evaluations ? a.c.out : mdir) + ":" + std::to_string(r.index)})}};
       }
     }
   j["failed_runs"] = failed_runs;

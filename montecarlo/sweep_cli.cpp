@@ -70,14 +70,20 @@ void print_human(const nlohmann::json& s, std::ostream& os) {
 }
 
 /// summary.json says "--replay DIR:INDEX" (DIR = the directory holding it, so the
-/// file does not depend on where the sweep ran); stdout names the real directory, as one
-/// shell word (quoted where its name needs it), in every string of the summary.
+/// file does not depend on where the sweep ran); stdout names the real directory: DIR:INDEX
+/// becomes the one shell word of dir:INDEX (quoted where the name needs it), in every string
+/// of the summary.
 nlohmann::json with_dir(nlohmann::json s, const std::string& dir) {
-  const std::string from = "--replay DIR:", to = "--replay " + shell_word(dir + ":");
+  const std::string from = "--replay DIR:";
   if (s.is_string()) {
     std::string text = s.get<std::string>();
-    for (std::size_t p = text.find(from); p != std::string::npos; p = text.find(from, p + to.size()))
-      text.replace(p, from.size(), to);
+    for (std::size_t p = text.find(from); p != std::string::npos; p = text.find(from, p + 1)) {
+      const std::size_t i = p + from.size();
+      const std::size_t e = text.find_first_not_of("0123456789", i);
+      const std::string to = "--replay " + shell_word(dir + ":" + text.substr(i, e - i));
+      text.replace(p, (e == std::string::npos ? text.size() : e) - p, to);
+      p += to.size() - 1;
+    }
     return text;
   }
   if (s.is_structured())
@@ -168,11 +174,11 @@ SweepTable header_of(const Model& m, const SampleSpace& space) {
                               {{"rows_done", rows},
                                {"rows_total", e - b},
                                {"next_index", b + rows},
-                               {"command", "ftaudit sweep --resume " + dir}}}});
+                               {"command", shell_command({"ftaudit", "sweep", "--resume", dir})}}}});
   const int sig = interrupt_requested();
   throw CommandFailed("sweep interrupted by signal " + std::to_string(sig) + " after " + std::to_string(rows) + " of " +
                           std::to_string(e - b) + " samples; the rows are in " + dir + "/" + kPartial +
-                          "; continue with: ftaudit sweep --resume " + dir,
+                          "; continue with: " + shell_command({"ftaudit", "sweep", "--resume", dir}),
                       static_cast<ExitCode>(128 + sig));
 }
 

@@ -17,6 +17,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "lemmas/interval/interval.hpp"
 #include "lemmas/reach/certify_loop.hpp"
@@ -216,12 +217,19 @@ void run_box(const CertifyCliOptions& c, const sim::Scenario& s, const reach::Ce
   nlohmann::json j;
   j["command"] = "certify";
   j["mode"] = "box";
-  const std::string where =
-      (c.replay.empty() ? "--example " + sim::to_string(s.example) + " " : "--replay " + c.replay + " ") +
-      (c.box_around.empty() ? "--box " + c.box : "--box-around " + c.box_around);
-  j["reproduce"] = "ftaudit certify " + where + " --trigger " + sim::to_string(s.trigger.mode) + " --t-end " + c.t_end +
-                   " --order " + c.order + " --substeps " + c.substeps + " --observer-substeps " + c.observer_substeps +
-                   " --max-depth " + c.max_depth + " --max-boxes " + c.max_boxes + " --json";
+  std::vector<std::string> argv = {"ftaudit", "certify"};
+  if (c.replay.empty())
+    argv.insert(argv.end(), {"--example", sim::to_string(s.example)});
+  else
+    argv.insert(argv.end(), {"--replay", c.replay});
+  if (c.box_around.empty())
+    argv.insert(argv.end(), {"--box", c.box});
+  else
+    argv.insert(argv.end(), {"--box-around", c.box_around});
+  argv.insert(argv.end(), {"--trigger", sim::to_string(s.trigger.mode), "--t-end", c.t_end, "--order", c.order,
+                           "--substeps", c.substeps, "--observer-substeps", c.observer_substeps, "--max-depth",
+                           c.max_depth, "--max-boxes", c.max_boxes, "--json"});
+  j["reproduce"] = shell_command(argv);
   j["settings"] = {{"t_end_s", o.t_end},       {"order", o.order},
                    {"substeps", o.substeps},   {"observer_substeps", o.observer_substeps},
                    {"max_depth", b.max_depth}, {"max_boxes", b.max_boxes}};
@@ -293,16 +301,23 @@ void run(const CertifyCliOptions& c) {
   nlohmann::json j;
   j["command"] = "certify";
   const std::string example = sim::to_string(s.example);
-  const std::string source = c.replay.empty() ? "--example " + example : "--replay " + c.replay;
-  j["reproduce"] = "ftaudit certify " + source + " --trigger " + trigger + " --t-end " + c.t_end + " --order " +
-                   c.order + " --substeps " + c.substeps + " --observer-substeps " + c.observer_substeps + " --json";
+  const std::vector<std::string> source = c.replay.empty() ? std::vector<std::string>{"--example", example}
+                                                           : std::vector<std::string>{"--replay", c.replay};
+  auto command = [&source](const char* verb, std::vector<std::string> rest) {
+    std::vector<std::string> argv = {"ftaudit", verb};
+    argv.insert(argv.end(), source.begin(), source.end());
+    argv.insert(argv.end(), rest.begin(), rest.end());
+    return shell_command(argv);
+  };
+  j["reproduce"] = command("certify", {"--trigger", trigger, "--t-end", c.t_end, "--order", c.order, "--substeps",
+                                       c.substeps, "--observer-substeps", c.observer_substeps, "--json"});
   j["settings"] = {{"example", example},      {"trigger", trigger},     {"t_end_s", o.t_end},
                    {"order", o.order},        {"substeps", o.substeps}, {"observer_substeps", o.observer_substeps},
                    {"max_width", o.max_width}};
   if (!c.replay.empty()) {
     j["replay"] = {{"spec", c.replay},
                    {"initial_state", {{"x1", s.init.x1}, {"x2", s.init.x2}, {"dhat", s.init.dhat}}},
-                   {"simulate", "ftaudit simulate --replay " + c.replay + " --monitor sampled --json"}};
+                   {"simulate", command("simulate", {"--monitor", "sampled", "--json"})}};
   }
   // proved_violation: a barrier margin's upper bound < 0 at some instant; proved_safe: every margin
   // positive on [0, t_end] (and every decision decided); else undecided (stop says why)
@@ -340,7 +355,7 @@ void run(const CertifyCliOptions& c) {
     j["stop"] = nullptr;
   }
   j["simulation"] =
-      simulation_json(s, r, "ftaudit simulate " + source + " --monitor sampled --trigger " + trigger + " --json");
+      simulation_json(s, r, command("simulate", {"--monitor", "sampled", "--trigger", trigger, "--json"}));
   j["elapsed_s"] = secs;
   j["provenance"] = provenance_json();
   if (c.json) {

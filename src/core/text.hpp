@@ -86,6 +86,17 @@ inline std::string shell_word(std::string_view x) {
   return out + "'";
 }
 
+/// argv as one POSIX shell command line: each word through shell_word, joined by spaces, so
+/// that every printed command (a replay, a reproduce line, a resume) runs as printed.
+inline std::string shell_command(const std::vector<std::string>& argv) {
+  std::string out;
+  for (const std::string& w : argv) {
+    if (!out.empty()) out += ' ';
+    out += shell_word(w);
+  }
+  return out;
+}
+
 /// Levenshtein distance (insertions, deletions, substitutions) between a and b.
 inline std::size_t edit_distance(std::string_view a, std::string_view b) {
   std::vector<std::size_t> row(b.size() + 1);

@@ -123,3 +123,22 @@ TEST(Text, ShellWordLeavesAPlainWordAndQuotesEveryOtherSoThatTheShellReadsItBack
     EXPECT_EQ(got, x) << cmd;
   }
 }
+
+TEST(Text, ShellCommandQuotesEachWordOnItsOwnSoThatTheShellSplitsItIntoTheOriginalArgv) {
+  EXPECT_EQ(ftaudit::shell_command({"ftaudit", "simulate", "--replay", "runs/a:3"}),
+            "ftaudit simulate --replay runs/a:3");
+  EXPECT_EQ(ftaudit::shell_command({"ftaudit", "--box", "e1=[-0.1,0.1]", "q\"x:0"}),
+            "ftaudit --box 'e1=[-0.1,0.1]' 'q\"x:0'");
+  // The shell's own reading: printf '<%s>' ARGV prints each original word between brackets.
+  const std::vector<std::string> argv = {"a b", "q\"x:0", "it's", "", "$HOME", "*"};
+  std::vector<std::string> words = {"printf", "<%s>"};
+  words.insert(words.end(), argv.begin(), argv.end());
+  FILE* p = ::popen(ftaudit::shell_command(words).c_str(), "r");
+  ASSERT_NE(p, nullptr);
+  std::string got;
+  for (int c; (c = std::fgetc(p)) != EOF;) got += static_cast<char>(c);
+  EXPECT_EQ(::pclose(p), 0);
+  std::string want;
+  for (const std::string& a : argv) want += "<" + a + ">";
+  EXPECT_EQ(got, want);
+}

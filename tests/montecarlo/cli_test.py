@@ -5,7 +5,8 @@ Asserts (exit 1 on any failure):
   1. samples.csv and summary.json are byte-identical at --threads 1 and --threads 2;
   2. --shard 0/3, 1/3, 2/3 merged with `ftaudit merge` equal the single run byte for byte;
   3. `ftaudit simulate --replay DIR:INDEX --json` reproduces the row's metrics exactly, and the
-     replay commands a sweep prints run as printed whatever its directory's name;
+     commands that sweep, falsify and certify print name the directory as one shell word and
+     run as printed, whatever its name;
   4. bad input exits with code 2 before any work (a shard given twice, a shard whose sweep.json
      holds a field of another type: before --out is made);
   5. an opt-in departure from the paper (control.sig_eps) is listed in the sweep's model.
@@ -115,11 +116,9 @@ if "sweep.json/shard/count" not in p.stderr or "internal error" in p.stderr:
 if os.path.exists(os.path.join(tmp, "edited_merge")):
     fail.append("merge of a shard with a malformed sweep.json made its output directory before refusing")
 
-# A directory whose name needs quoting (a quote, a backslash, a space): the sweep completes, and
-# the replay commands it prints name the directory as one shell word that runs as printed.
-odd = os.path.join(tmp, 'q"x \\s')
-out = run(["sweep", "--n", "2", "--set", "sim.t_end=0.2", "--out", odd, "--json"]).stdout
-replays = []
+# A directory whose name needs quoting (a quote, a backslash, a space): sweep, falsify and certify
+# complete, and every command they print names the directory as one shell word: the shell splits
+# the command into the argv it stands for, and a printed replay runs as printed.
 def strings(j):
     if isinstance(j, str):
         yield j
@@ -129,17 +128,39 @@ def strings(j):
     elif isinstance(j, list):
         for v in j:
             yield from strings(v)
-try:
-    replays = [x for x in strings(json.loads(out)) if x.startswith("ftaudit simulate --replay ")]
-except json.JSONDecodeError:
-    fail.append(f"sweep into {odd!r}: stdout is not JSON: {out[:200]}")
-if not replays:
-    fail.append(f"sweep into {odd!r}: no replay command in its summary")
-else:
-    cmd = shlex.quote(exe) + replays[0][len("ftaudit"):] + " --json --no-files"
-    p = subprocess.run(["bash", "-c", cmd], capture_output=True, text=True)
-    if p.returncode not in (0, 1) or not p.stdout.strip().startswith("{"):
-        fail.append(f"the printed replay `{replays[0]}` does not run: exit {p.returncode}: {p.stderr.strip()}")
+
+
+def check_commands(label, stdout, directory):
+    try:
+        commands = [x for x in strings(json.loads(stdout)) if x.startswith("ftaudit ")]
+    except json.JSONDecodeError:
+        fail.append(f"{label}: stdout is not JSON: {stdout[:200]}")
+        return
+    replays = [c for c in commands if c.startswith("ftaudit simulate --replay ")]
+    if not replays:
+        fail.append(f"{label}: no replay command in its output")
+    for c in commands:
+        try:
+            argv = shlex.split(c)
+        except ValueError as e:
+            fail.append(f"{label}: the shell cannot read the printed command `{c}`: {e}")
+            continue
+        for flag in ("--replay", "--resume"):
+            if flag in argv and not argv[argv.index(flag) + 1].startswith(directory):
+                fail.append(f"{label}: `{c}` does not name {directory!r} as one word after {flag}")
+    if replays:
+        cmd = shlex.quote(exe) + replays[0][len("ftaudit"):] + " --json --no-files"
+        p = subprocess.run(["bash", "-c", cmd], capture_output=True, text=True)
+        if p.returncode not in (0, 1) or not p.stdout.strip().startswith("{"):
+            fail.append(f"{label}: the printed replay `{replays[0]}` does not run: exit {p.returncode}: {p.stderr.strip()}")
+
+
+odd = os.path.join(tmp, 'q"x \\s')
+check_commands("sweep", run(["sweep", "--n", "2", "--set", "sim.t_end=0.2", "--out", odd, "--json"]).stdout, odd)
+odd_f = os.path.join(tmp, "f'q\"x \\s")
+check_commands("falsify", run(["falsify", "--budget", "3", "--set", "sim.t_end=0.2", "--out", odd_f, "--json"]).stdout,
+               odd_f)
+check_commands("certify", run(["certify", "--replay", odd + ":0", "--t-end", "0.01", "--json"]).stdout, odd)
 
 # 5. a sweep of the paper's design lists no departure; one under control.sig_eps lists it in its
 #    model (summary.json) and on its text output.
