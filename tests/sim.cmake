@@ -9,6 +9,7 @@ ftaudit_gtest(sim_test
     ${CMAKE_CURRENT_SOURCE_DIR}/model/plant_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/model/order_n_plant_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/control/barrier_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/control/sigpow_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/control/virtual_law_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/control/trigger_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/control/observer_test.cpp

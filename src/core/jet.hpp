@@ -13,7 +13,8 @@
 // Along a trajectory x(t + s) = sum_k x_k s^k, a jet of alpha(x(t + s), t + s) has
 // alpha'(t) = coefficient 1 and alpha''(t) = 2 coefficient 2: derivatives along the flow with
 // no finite differences (the virtual laws of order n, src/control/backstepping_n.hpp).
-// Where a power p < 1 meets a_0 = 0 the series does not exist: the higher coefficients are NaN.
+// Where a power |a|^p, a^p or sig^p(a) that is not a polynomial in a meets a_0 = 0, the
+// coefficients of order k < p are 0 and those of order k >= p do not exist: NaN.
 // Two kinds, one class template (every recurrence written once):
 //  - Jet: the order is a run-time value K <= 8; a constant is a series of order 0, and a
 //    combination takes the larger order of its operands (a lower-order operand enters as its
@@ -158,15 +159,11 @@ class BasicJet {
     }
     return l;
   }
-  /// a^p for a_0 > 0 (a_0 = 0: value 0^p, the rest NaN unless p is a non-negative integer).
+  /// a^p for a_0 > 0. At a_0 = 0 (a >= 0 near 0): a^p exactly for a non-negative integer p,
+  /// else see at_zero.
   friend BasicJet ppow(const BasicJet& a, double p) {
+    if (a[0] == 0.0) return is_integer(p, 0) ? ipow_jet(a, static_cast<int>(p)) : at_zero(a.order(), p);
     BasicJet c = constant(a.order(), 0.0);
-    if (a[0] == 0.0) {
-      if (p == std::floor(p) && p >= 0.0) return ipow_jet(a, static_cast<int>(p));
-      c[0] = std::pow(0.0, p);
-      for (int k = 1; k <= a.order(); ++k) c[k] = std::nan("");
-      return c;
-    }
     c[0] = std::pow(a[0], p);
     for (int k = 1; k <= a.order(); ++k) {
       double s = 0.0;
@@ -175,20 +172,35 @@ class BasicJet {
     }
     return c;
   }
-  /// sign(a) |a|^p (sig^p of the paper) for a_0 != 0; at a_0 = 0 see ppow.
+  /// sign(a) |a|^p (sig^p of the paper). At a_0 = 0: a^p exactly for an odd integer p, else see
+  /// at_zero (with the value sig^p(0) = 0 for every p, as the double overload).
   friend BasicJet sigpow(const BasicJet& a, double p) {
     if (a[0] > 0.0) return ppow(a, p);
     if (a[0] < 0.0) return -ppow(-a, p);
-    if (p == 1.0) return a;
-    BasicJet c = constant(a.order(), 0.0);
-    for (int k = 1; k <= a.order(); ++k) c[k] = std::nan("");
+    if (is_integer(p, 1) && std::fmod(p, 2.0) == 1.0) return ipow_jet(a, static_cast<int>(p));
+    BasicJet c = at_zero(a.order(), p);
+    c[0] = 0.0;
     return c;
   }
-  /// |a|^p
-  friend BasicJet abspow(const BasicJet& a, double p) { return a[0] < 0.0 ? ppow(-a, p) : ppow(a, p); }
+  /// |a|^p. At a_0 = 0: a^p exactly for an even non-negative integer p, else see at_zero.
+  friend BasicJet abspow(const BasicJet& a, double p) {
+    if (a[0] != 0.0) return a[0] < 0.0 ? ppow(-a, p) : ppow(a, p);
+    if (is_integer(p, 0) && std::fmod(p, 2.0) == 0.0) return ipow_jet(a, static_cast<int>(p));
+    return at_zero(a.order(), p);
+  }
 
  private:
   static int common(const BasicJet& a, const BasicJet& b) { return a.order() > b.order() ? a.order() : b.order(); }
+  static bool is_integer(double p, double lowest) { return p == std::floor(p) && p >= lowest; }
+  /// A power |a|^p, a^p or sig^p(a) of a jet with a_0 = 0 where it is not a polynomial in a:
+  /// the value 0^p; along the flow it is O(|t|^p) (|a(t)| <= C |t|) and C^k for k < p, so every
+  /// coefficient of order 1 <= k < p is 0; from k >= p on NaN (for a = s the power has no Taylor
+  /// coefficient there; for some a, such as s^2, it has one that this rule does not find).
+  static BasicJet at_zero(int order, double p) {
+    BasicJet c = constant(order, std::pow(0.0, p));
+    for (int k = 1; k <= order; ++k) c[k] = k < p ? 0.0 : std::nan("");
+    return c;
+  }
   static BasicJet ipow_jet(const BasicJet& a, int n) {
     BasicJet y = constant(a.order(), 1.0);
     for (int i = 0; i < n; ++i) y = y * a;

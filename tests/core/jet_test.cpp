@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 namespace ftaudit {
 namespace {
@@ -123,6 +124,34 @@ TEST(Jet, AFixedOrderConstantIsASeriesOfItsOrderAndALowerOrderJetEntersAsItsZero
   const Jet sum = lo + hi, zext = lo.with_order(3) + hi;
   ASSERT_EQ(sum.order(), 3);
   for (int k = 0; k <= 3; ++k) EXPECT_EQ(sum[k], zext[k]) << k;
+}
+
+TEST(Jet, PowersAtZeroHaveZeroCoefficientsBelowTheExponentAndNoneFromItOn) {
+  const Jet t = Jet::variable(4, 0.0);  // the series of a(s) = s
+  auto expect = [](const Jet& c, const std::vector<double>& want, const char* what) {
+    for (int k = 0; k <= 4; ++k) {
+      if (std::isnan(want[static_cast<std::size_t>(k)]))
+        EXPECT_TRUE(std::isnan(c[k])) << what << " coefficient " << k << " = " << c[k];
+      else
+        EXPECT_EQ(c[k], want[static_cast<std::size_t>(k)]) << what << " coefficient " << k;
+    }
+  };
+  const double N = std::nan("");
+  // sig^p(s): C^k for k < p, O(|s|^p); an odd integer power is the polynomial s^p.
+  expect(sigpow(t, 0.7), {0, N, N, N, N}, "sig^0.7");
+  expect(sigpow(t, 2.0), {0, 0, N, N, N}, "sig^2 = s|s|");
+  expect(sigpow(t, 2.5), {0, 0, 0, N, N}, "sig^2.5");
+  expect(sigpow(t, 1.0), {0, 1, 0, 0, 0}, "sig^1");
+  expect(sigpow(t, 3.0), {0, 0, 0, 1, 0}, "sig^3");
+  // |s|^p: an even integer power is the polynomial s^p; |s| has no derivative at 0.
+  expect(abspow(t, 1.0), {0, N, N, N, N}, "|s|");
+  expect(abspow(t, 2.0), {0, 0, 1, 0, 0}, "|s|^2");
+  expect(abspow(t, 3.0), {0, 0, 0, N, N}, "|s|^3");
+  // a^p of a >= 0 near 0 (the one-sided series for a = s); a = s^2 gives |s|^3, whose
+  // coefficient of order 2 (0) the jet does not find: NaN, not a wrong number.
+  expect(ppow(t * t, 1.5), {0, 0, N, N, N}, "(s^2)^1.5");
+  expect(ppow(t, 1.5), {0, 0, N, N, N}, "s^1.5");
+  expect(ppow(t, 2.0), {0, 0, 1, 0, 0}, "s^2");
 }
 
 }  // namespace
