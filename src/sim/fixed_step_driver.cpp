@@ -7,6 +7,7 @@
 
 #include "src/sim/control_loop.hpp"
 #include "src/sim/sample_grid.hpp"
+#include "src/solvers/fixed_step.hpp"
 
 namespace ftaudit::sim {
 
@@ -17,7 +18,7 @@ bool run_fixed_step(ControlLoop& loop, bool record_trajectory, DriverStats& stat
   const double Ts = s.sim.Ts, t_end = s.sim.t_end;
   const long N = last_grid_index(Ts, t_end);
   const long stride = std::max(1L, std::lround(s.sim.output_dt / Ts));
-  std::vector<double> y(n), k1(n), k2(n), k3(n), k4(n), tmp(n);
+  std::vector<double> y(n);
   y[0] = s.init.x1;
   y[1] = s.init.x2;
   y[2] = s.init.dhat;
@@ -28,22 +29,11 @@ bool run_fixed_step(ControlLoop& loop, bool record_trajectory, DriverStats& stat
     return false;
   }
   loop.observe(p, y.data(), record_trajectory);
-  const bool rk4 = s.sim.integrator == FixedStepMethod::rk4;
+  FixedStepper stepper(s.sim.integrator, static_cast<std::size_t>(n));
+  auto f = [&sys](double t, const double* x, double* dx) { sys.rhs(t, x, dx); };
   for (long k = 1; k <= N; ++k) {
     const double t0 = static_cast<double>(k - 1) * Ts, t = static_cast<double>(k) * Ts;
-    const double hstep = t - t0;
-    sys.rhs(t0, y.data(), k1.data());
-    if (rk4) {
-      for (int i = 0; i < n; ++i) tmp[i] = y[i] + 0.5 * hstep * k1[i];
-      sys.rhs(t0 + 0.5 * hstep, tmp.data(), k2.data());
-      for (int i = 0; i < n; ++i) tmp[i] = y[i] + 0.5 * hstep * k2[i];
-      sys.rhs(t0 + 0.5 * hstep, tmp.data(), k3.data());
-      for (int i = 0; i < n; ++i) tmp[i] = y[i] + hstep * k3[i];
-      sys.rhs(t, tmp.data(), k4.data());
-      for (int i = 0; i < n; ++i) y[i] += hstep / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
-    } else {
-      for (int i = 0; i < n; ++i) y[i] += hstep * k1[i];
-    }
+    stepper.step(f, t0, t - t0, y.data());
     ++stats.steps;
     p = sys.point(t, y.data());
     if (!loop.check(t, y.data(), p)) return false;

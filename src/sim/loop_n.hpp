@@ -14,6 +14,7 @@
 #include "src/sim/closed_loop_n.hpp"
 #include "src/sim/control_updates.hpp"
 #include "src/sim/simulate_n.hpp"
+#include "src/solvers/fixed_step.hpp"
 
 namespace ftaudit::sim::detail {
 
@@ -33,9 +34,9 @@ class LoopN {
   std::optional<Trigger::Decision> observe(double t, const double* y, At at);
   /// u = varpi at t (counted, guarded against Zeno bursts); false when a guard stopped the run.
   bool fire(double t, double varpi, const double* y);
-  bool sample(double t, bool last);    // the fixed-step loop at t_k
-  bool advance(double t0, double t1);  //   and one step of sim.integrator to t_{k+1}
-  void run_adaptive(SUNContext ctx);   // sampled and continuous monitoring
+  bool sample(double t, bool last);                           // the fixed-step loop at t_k
+  bool advance(FixedStepper& stepper, double t0, double t1);  //   and one step of it to t_{k+1}
+  void run_adaptive(SUNContext ctx);                          // sampled and continuous monitoring
   bool solver_ok(int flag, const char* what, double t, const double* y, const PlantSolver& ps);
   void fail(RunStatus st, const std::string& msg, double t, const double* y);
   void finish();

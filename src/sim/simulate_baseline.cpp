@@ -4,9 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <string>
-
-#include <boost/numeric/odeint/stepper/euler.hpp>
-#include <boost/numeric/odeint/stepper/runge_kutta4.hpp>
+#include <vector>
 
 #include "src/control/trigger.hpp"
 #include "src/core/error.hpp"
@@ -14,6 +12,7 @@
 #include "src/scenario/components.hpp"
 #include "src/sim/baseline_record.hpp"
 #include "src/sim/sample_grid.hpp"
+#include "src/solvers/fixed_step.hpp"
 
 namespace ftaudit::sim {
 
@@ -40,17 +39,23 @@ using State = std::vector<double>;  // x1, x2, xi...
 class FixedStepBaseline {
  public:
   FixedStepBaseline(const Scenario& s, const BaselineController& c, BaselineResult& out, bool record)
-      : s_(s), c_(c), out_(out), record_(record), rec_(s, c, out, record) {}
+      : s_(s),
+        c_(c),
+        out_(out),
+        record_(record),
+        rec_(s, c, out, record),
+        y_(2 + c.states(), 0.0),
+        stepper_(s.sim.integrator, y_.size()) {}
   void run();
 
  private:
-  void rhs(const State& y, State& dy, double t) const {
-    dy.assign(y.size(), 0.0);
+  void rhs(const double* y, double* dy, double t) const {
+    std::fill(dy, dy + y_.size(), 0.0);
     const Plant& truth = rec_.truth();
     const double x1 = y[0], x2 = y[1];
     dy[0] = truth.f1(x1) + truth.g1(x1) * x2;
     dy[1] = truth.f2(x1, x2) + truth.g2(x1, x2) * u_ + truth.d(t);
-    if (y.size() > 2) c_.eval(t, x1, x2, y.data() + 2, u_, dy.data() + 2);
+    if (y_.size() > 2) c_.eval(t, x1, x2, y + 2, u_, dy + 2);
   }
   bool sample(double t, bool last);
   bool advance(double t0, double t1);
@@ -62,6 +67,7 @@ class FixedStepBaseline {
   bool record_;
   detail::BaselineRecord rec_;  // the true plant, the trigger, the update log and the records
   State y_;
+  FixedStepper stepper_;
   double u_ = 0.0;
   bool first_ = true;  // no sample taken yet: the update at t = 0
   struct Counters {
@@ -89,24 +95,13 @@ bool FixedStepBaseline::sample(double t, bool last) {
 }
 
 bool FixedStepBaseline::advance(double t0, double t1) {
-  namespace odeint = boost::numeric::odeint;
-  auto f = [this](const State& y, State& dy, double t) {
-    ++count_.rhs_evals;
-    rhs(y, dy, t);
-  };
-  if (s_.sim.integrator == FixedStepMethod::rk4) {
-    odeint::runge_kutta4<State> rk4;
-    rk4.do_step(f, y_, t0, t1 - t0);
-  } else {
-    odeint::euler<State> eu;
-    eu.do_step(f, y_, t0, t1 - t0);
-  }
+  auto f = [this](double t, const double* y, double* dy) { rhs(y, dy, t); };
+  count_.rhs_evals += stepper_.step(f, t0, t1 - t0, y_.data());
   ++count_.steps;
   return true;
 }
 
 void FixedStepBaseline::run() {
-  y_.assign(2 + c_.states(), 0.0);
   y_[0] = s_.init.x1;
   y_[1] = s_.init.x2;
   c_.init(s_.init.x1, s_.init.x2, s_.init.dhat, y_.data() + 2);

@@ -6,9 +6,6 @@
 #include <cstdio>
 #include <limits>
 
-#include <boost/numeric/odeint/stepper/euler.hpp>
-#include <boost/numeric/odeint/stepper/runge_kutta4.hpp>
-
 #include "src/core/error.hpp"
 #include "src/core/stats.hpp"
 #include "src/sim/loop_n.hpp"
@@ -164,18 +161,12 @@ bool LoopN::sample(double t, bool last) {
   return true;
 }
 
-bool LoopN::advance(double t0, double t1) {
-  auto rhs = [this](const State& x, State& dx, double t) {
-    dx.fill(0.0);
-    sys_.rhs(t, x.data(), dx.data());
+bool LoopN::advance(FixedStepper& stepper, double t0, double t1) {
+  auto rhs = [this](double t, const double* x, double* dx) {
+    std::fill(dx, dx + std::tuple_size_v<State>, 0.0);
+    sys_.rhs(t, x, dx);
   };
-  if (s_.sim.integrator == FixedStepMethod::euler) {
-    boost::numeric::odeint::euler<State> eu;
-    eu.do_step(rhs, x_, t0, t1 - t0);
-  } else {
-    boost::numeric::odeint::runge_kutta4<State> rk4;
-    rk4.do_step(rhs, x_, t0, t1 - t0);
-  }
+  stepper.step(rhs, t0, t1 - t0, x_.data());
   ++steps_;
   return true;
 }
@@ -210,12 +201,14 @@ void LoopN::run() {
     track_ = make_track(s_, obs_, dsrc, ctx.get());
     sys_.set_track(track_.get());
   }
-  if (s_.sim.monitor != Monitor::fixed_step)
+  if (s_.sim.monitor != Monitor::fixed_step) {
     run_adaptive(ctx.get());
-  else
+  } else {
+    FixedStepper stepper(s_.sim.integrator, x_.size());
     for_each_sample(
         s_.sim.Ts, s_.sim.t_end, [this](double t, bool last) { return sample(t, last); },
-        [this](double t0, double t1) { return advance(t0, t1); });
+        [this, &stepper](double t0, double t1) { return advance(stepper, t0, t1); });
+  }
   S.steps = steps_ + (track_ ? track_->steps() : 0);
   S.rhs_evals = sys_.rhs_evals();
   S.root_evals = sys_.root_evals();
