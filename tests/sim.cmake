@@ -27,6 +27,7 @@ ftaudit_gtest(sim_test
     ${CMAKE_CURRENT_SOURCE_DIR}/sim/simulate_n_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/sim/closed_loop_n_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/sim/run_record_contract_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/solvers/fixed_step_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/solvers/plant_solver_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/solvers/interior_checks_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/solvers/radau5_scalar_test.cpp
