@@ -304,7 +304,7 @@ SweepJob job_from_dir(const std::string& dir) {
   FTAUDIT_THROW_UNLESS(example.is_string(), where + "/model/example", example.dump(),
                        "a sweep.json written by ftaudit sweep");
   job.base = sim::parse_scenario_toml(job.toml, sim::default_scenario(sim::parse_example(example.get<std::string>())),
-                                      dir + "/scenario.toml");
+                                      dir + "/scenario.toml", dir + "/scenario.toml");
   FTAUDIT_THROW_UNLESS(sim::to_toml(job.base) == job.toml, dir + "/scenario.toml", "not reproduced by its own reading",
                        "a scenario.toml written by ftaudit sweep");
   return job;

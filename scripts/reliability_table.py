@@ -85,7 +85,7 @@ def cases(tmp, perturb):
     yield "scenario", "--set observer.kd=0x10 (hex)", ["sweep", "--set", "observer.kd=0x10", "--out",
                                                        os.path.join(tmp, "x")], None
     yield "scenario", "a 10 MB value in a --scenario file", ["sweep", "--scenario", cfg, "--out", os.path.join(tmp, "x")], None
-    yield "scenario", "--config DIR", ["simulate", "--config", tmp, "--out", os.path.join(tmp, "x")], None
+    yield "scenario", "--scenario DIR", ["simulate", "--scenario", tmp, "--out", os.path.join(tmp, "x")], None
     yield "scenario", "falsify --scenario DIR", ["falsify", "--scenario", tmp, "--out", os.path.join(tmp, "x")], None
     yield "scenario", "bounds --set observer.kd=[-1,1]", ["bounds", "--set", "observer.kd=[-1,1]"], None
     yield "command line", "ftaudit frobnicate", ["frobnicate"], None

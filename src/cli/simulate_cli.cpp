@@ -37,7 +37,7 @@ Scenario apply_replay(const std::string& spec, Scenario base) {
   for (char c : index)
     if (c < '0' || c > '9') throw InvalidParameter("--replay", spec, allowed + " (INDEX a non-negative integer)");
   verify_manifest(dir.string(), {"scenario.toml", "samples.csv"});  // files changed after the run are refused
-  Scenario s = load_scenario_toml(dir / "scenario.toml", std::move(base));
+  Scenario s = load_scenario_toml(dir / "scenario.toml", std::move(base), "--replay");
   std::ifstream in(dir / "samples.csv");
   if (!in) throw InvalidParameter("--replay", spec, allowed + " (cannot read " + (dir / "samples.csv").string() + ")");
   return apply_replay_row(in, index, std::move(s), spec);
@@ -233,7 +233,8 @@ void register_cli(CLI::App& app) {
   sub->add_option("--monitor", opts->req.monitor,
                   "continuous | sampled | fixed-step (default: sim.monitor = continuous)");
   sub->add_option("--trigger", opts->req.trigger, "aetm | fixed | ttm (default: trigger.mode = aetm)");
-  sub->add_option("--config", opts->req.config, "TOML scenario file applied over the example's defaults");
+  sub->add_option("--scenario,--config", opts->req.config,
+                  "TOML scenario file applied over the example's defaults (--config: the same option)");
   sub->add_option("--set", opts->req.sets, "key=value override (repeatable; keys below)")->allow_extra_args(false);
   sub->add_option("--replay", opts->req.replay,
                   "DIR:INDEX: DIR/scenario.toml plus the set:<key> columns of row INDEX of DIR/samples.csv");

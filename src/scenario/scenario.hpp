@@ -46,9 +46,11 @@ std::vector<std::pair<std::string, std::string>> key_help();
 
 /// Loads TOML (tables plant, barrier, control, reference, observer, trigger,
 /// disturbance, init, sim; top-level `example`) over `base`. Malformed file,
-/// unknown key -> InvalidParameter.
-Scenario load_scenario_toml(const std::filesystem::path& file, Scenario base);
-Scenario parse_scenario_toml(std::string_view text, Scenario base, const std::string& origin = "toml");
+/// unknown key -> InvalidParameter; a file that cannot be read or parsed is refused naming
+/// `field`, the input that named it (the option `--scenario`, or `--replay`).
+Scenario load_scenario_toml(const std::filesystem::path& file, Scenario base, const std::string& field = "--scenario");
+Scenario parse_scenario_toml(std::string_view text, Scenario base, const std::string& origin = "toml",
+                             const std::string& field = "--scenario");
 
 /// Every range check (v in (0,1), w > 1, bounds > 0, rho in [0,1), kappa > 0,
 /// initial e1, e2 inside the barrier, ...). Throws InvalidParameter.

@@ -39,28 +39,29 @@ void apply_table(Scenario& s, const toml::table& t, const std::string& prefix, c
 }
 }  // namespace
 
-Scenario parse_scenario_toml(std::string_view text, Scenario base, const std::string& origin) {
+Scenario parse_scenario_toml(std::string_view text, Scenario base, const std::string& origin,
+                             const std::string& field) {
   toml::table tbl;
   try {
     tbl = toml::parse(text, origin);
   } catch (const toml::parse_error& e) {
     std::ostringstream os;
     os << e.description() << " at line " << e.source().begin.line << ", column " << e.source().begin.column;
-    throw InvalidParameter("config", origin, "a valid TOML file (" + os.str() + ")");
+    throw InvalidParameter(field, origin, "a valid TOML file (" + os.str() + ")");
   }
   apply_table(base, tbl, "", origin);
   return base;
 }
 
-Scenario load_scenario_toml(const std::filesystem::path& file, Scenario base) {
+Scenario load_scenario_toml(const std::filesystem::path& file, Scenario base, const std::string& field) {
   std::error_code ec;
   if (std::filesystem::is_directory(file, ec))
-    throw InvalidParameter("config", file.string(), "a readable TOML file, not a directory");
+    throw InvalidParameter(field, file.string(), "a readable TOML file, not a directory");
   std::ifstream in(file, std::ios::binary);
-  if (!in) throw InvalidParameter("config", file.string(), "a readable TOML file");
+  if (!in) throw InvalidParameter(field, file.string(), "a readable TOML file");
   std::stringstream ss;
   ss << in.rdbuf();
-  return parse_scenario_toml(ss.str(), std::move(base), file.string());
+  return parse_scenario_toml(ss.str(), std::move(base), file.string(), field);
 }
 
 std::string to_toml(const Scenario& s) {

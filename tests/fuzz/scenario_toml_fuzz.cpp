@@ -1,4 +1,4 @@
-// libFuzzer: the scenario TOML parser (configs/*.toml, --config, DIR/scenario.toml of --replay).
+// libFuzzer: the scenario TOML parser (configs/*.toml, --scenario, DIR/scenario.toml of --replay).
 // Input: a TOML text, parsed over the numerical example's defaults; then validate(), the
 // TOML round trip and the finite JSON of an accepted scenario (tests/fuzz/fuzz_common.hpp).
 #include <cstddef>

@@ -9,7 +9,7 @@ Each case reproduces a defect of the issue (numbers in brackets) and asserts the
     --force and done with --force; a rerun without --baseline drops the old baseline/ [7];
   - --replay and merge refuse a file changed after the run, naming it (mutated twin of the
     digest check: the unchanged file replays) [7];
-  - --range e1 outside the barrier, --t-bound/--t1-bound -1, 0, nan, inf, --config DIR,
+  - --range e1 outside the barrier, --t-bound/--t1-bound -1, 0, nan, inf, --scenario DIR and --config DIR,
     falsify --scenario DIR, --seed -1 and 99999999999999999999999, --n -5 shown as typed,
     simulate --out /proc/x and --out FILE (exit 2, no work), no empty --out left behind,
     unknown keys with a suggestion, 1e-400 and hex refused as typed, 10 MB values truncated,
@@ -210,8 +210,10 @@ for args, needle in BAD:
         fail.append(f"{' '.join(args)[:80]}: {len(p.stderr)} characters on stderr")
     if os.path.exists(out):
         fail.append(f"{' '.join(args)[:80]}: left {out} behind")
-p = run(["simulate", "--config", tmp, "--out", path("bad_cfg")], code=2)
-expect_in(p.stderr, "not a directory", "simulate --config DIR")
+for opt in ("--scenario", "--config"):  # one option, two names; the refusal names the option
+    p = run(["simulate", opt, tmp, "--out", path("bad_cfg")], code=2)
+    expect_in(p.stderr, "invalid --scenario = " + tmp + " (allowed: a readable TOML file, not a directory",
+              f"simulate {opt} DIR")
 for target in ("/proc/x", cfg):
     p = run(["simulate", "--out", target], code=2, what=f"simulate --out {target}")
     expect_in(p.stderr, "invalid out", f"simulate --out {target}")

@@ -141,13 +141,20 @@ TEST(Scenario, SetValueRejectsUnknownKeysAndUnparsableValues) {
   EXPECT_EQ(s.example, Example::robot_arm);
 }
 
-TEST(Scenario, MalformedTomlIsRejectedWithTheFileNamed) {
+TEST(Scenario, MalformedTomlIsRejectedWithTheFileAndTheInputThatNamedItNamed) {
   try {
     parse_scenario_toml("[control\nv = 0.5", Scenario{}, "bad.toml");
     ADD_FAILURE() << "malformed TOML accepted";
   } catch (const InvalidParameter& e) {
-    EXPECT_EQ(e.field(), "config");
+    EXPECT_EQ(e.field(), "--scenario");
     EXPECT_EQ(e.value(), "bad.toml");
+  }
+  try {
+    load_scenario_toml("/nonexistent/x.toml", Scenario{}, "--replay");
+    ADD_FAILURE() << "a missing file accepted";
+  } catch (const InvalidParameter& e) {
+    EXPECT_EQ(e.field(), "--replay");
+    EXPECT_EQ(e.value(), "/nonexistent/x.toml");
   }
   EXPECT_THROW(parse_scenario_toml("[control]\nvv = 0.5\n", Scenario{}), InvalidParameter);
   EXPECT_THROW(parse_scenario_toml("[nosuch]\nv = 0.5\n", Scenario{}), InvalidParameter);
