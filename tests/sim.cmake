@@ -99,16 +99,17 @@ add_test(NAME docs_figures_check_finds_every_typed_figure
 set_tests_properties(docs_figures_check_finds_every_typed_figure PROPERTIES
   PASS_REGULAR_EXPRESSION "docs_figures: 5 finding\\(s\\)")
 set_tests_properties(docs_prose_has_no_typed_figures docs_figures_check_finds_every_typed_figure PROPERTIES TIMEOUT 30)
-# Every scenario key the docs name is one `ftaudit simulate --help-keys` lists
-# (scripts/docs_keys.py); the twin is a doc with three mistyped keys (and a file name, a
-# pattern, a placeholder that must not count): all three found.
+# Every scenario key the docs name is one `ftaudit simulate --help-keys` lists, and every option
+# written after `ftaudit COMMAND` is one of that command's (scripts/docs_keys.py); the twin is a
+# doc with three mistyped keys and two mistyped options (and a file name, a pattern, a
+# placeholder, another program's option that must not count): all five found.
 add_test(NAME docs_name_only_keys_the_tool_has
   COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/docs_keys.py --ftaudit $<TARGET_FILE:ftaudit>)
 add_test(NAME docs_keys_check_finds_every_mistyped_key
   COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/docs_keys.py --ftaudit $<TARGET_FILE:ftaudit>
           ${PROJECT_SOURCE_DIR}/tests/docs/mistyped_keys.md)
 set_tests_properties(docs_keys_check_finds_every_mistyped_key PROPERTIES
-  PASS_REGULAR_EXPRESSION "docs_keys: 3 finding\\(s\\)")
+  PASS_REGULAR_EXPRESSION "docs_keys: 5 finding\\(s\\)")
 set_tests_properties(docs_name_only_keys_the_tool_has docs_keys_check_finds_every_mistyped_key PROPERTIES TIMEOUT 30)
 # docs/performance.md's benchmark figures are the committed record's (bench/results/current.json,
 # scripts/bench_record.py): rendered from it alone, no benchmark runs, so fast and outside `slow`;
