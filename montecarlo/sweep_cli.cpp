@@ -54,8 +54,10 @@ nlohmann::json with_run_fields(nlohmann::json s, const nlohmann::json& sweep) {
 }
 
 void print_human(const nlohmann::json& s, std::ostream& os) {
-  os << "samples " << s["samples"] << ", violations " << s["violations"] << ", worst margins e1 "
-     << s["worst_margin_e1"] << " e2 " << s["worst_margin_e2"] << "\n";
+  os << "samples " << s["samples"] << ", violations " << s["violations"] << ", worst margins";
+  for (int i = 1; s.contains("worst_margin_e" + std::to_string(i)); ++i)  // e1 .. en
+    os << (i == 1 ? " e" : ", e") << i << " " << s["worst_margin_e" + std::to_string(i)];
+  os << "\n";
   os << "settling time [s] (" << s["settling_time_s"]["metric"].get<std::string>() << "): min "
      << s["settling_time_s"]["min"] << " median " << s["settling_time_s"]["median"] << " max "
      << s["settling_time_s"]["max"] << " unsettled " << s["settling_time_s"]["unsettled"] << "\n";

@@ -9,12 +9,14 @@ Asserts (exit 1 on any failure):
      run as printed, whatever its name;
   4. bad input exits with code 2 before any work (a shard given twice, a shard whose sweep.json
      holds a field of another type: before --out is made);
-  5. an opt-in departure from the paper (control.sig_eps) is listed in the sweep's model.
+  5. an opt-in departure from the paper (control.sig_eps) is listed in the sweep's model;
+  6. the text output of an order-3 sweep gives the worst margin of each of e1, e2, e3.
 Usage: cli_test.py path/to/ftaudit
 """
 import csv
 import json
 import os
+import re
 import shlex
 import shutil
 import subprocess
@@ -176,6 +178,9 @@ if not [d for d in model.get("departures", []) if d.startswith("control.sig_eps 
     fail.append(f"the regularised sweep's model lists no departure: {model}")
 if "departure from the paper: control.sig_eps = 0.01" not in text:
     fail.append("the regularised sweep's text output names no departure")
+# 6. the text output of a sweep of order 3 gives the worst margin of every error, e3 included.
+if not re.search(r"worst margins e1 \S+, e2 \S+, e3 \S+\n", text):
+    fail.append(f"the order-3 sweep's text output does not give the worst margin of e1, e2 and e3: {text[:300]!r}")
 
 shutil.rmtree(tmp)
 for f in fail:
