@@ -8,6 +8,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "montecarlo/checks.hpp"
 #include "montecarlo/cli_common.hpp"
@@ -38,9 +39,12 @@ nlohmann::json describe_evaluation(const SweepTable& t, std::uint64_t idx, doubl
     for (std::size_t k = 0; k < t.set_keys.size(); ++k) j["set"][t.set_keys[k]] = format_number(r.set[k]);
     for (std::size_t k = 0; k < t.coord_names.size(); ++k) j["coords"][t.coord_names[k]] = json_number(r.coords[k]);
     j["status"] = r.status;
-    for (const char* m :
-         {"margin_e1", "margin_e2", "min_inter_event_s", "band_5pct_s", "band_1pct_s", "band_05pct_s", "events"})
-      j["metrics"][m] = json_number(t.metric(r, m));
+    std::vector<std::string> metrics;
+    for (int i = 1; i <= 2 || t.metric_column("margin_e" + std::to_string(i)) >= 0; ++i)  // e1 .. en
+      metrics.push_back("margin_e" + std::to_string(i));
+    for (const char* m : {"min_inter_event_s", "band_5pct_s", "band_1pct_s", "band_05pct_s", "events"})
+      metrics.emplace_back(m);
+    for (const std::string& m : metrics) j["metrics"][m] = json_number(t.metric(r, m));
   }
   return j;
 }
@@ -125,8 +129,9 @@ void run_falsify_cmd(FalsifyArgs& a) {
     }
   j["failed_runs"] = failed_runs;
   j["first_failed_run"] = first_failure;
-  // How many evaluations failed, and how: a failed run is neither a counterexample nor
-  // evidence, so the verdict rests on the runs that ended ok.
+  // How many evaluations failed, and how. A failed run refutes only by what it reached before
+  // it stopped (a margin or an inter-event time <= 0 on its way is a violation), and is never
+  // evidence for the claim: "not refuted" needs runs that ended ok.
   auto failures = [](const SweepTable& t) {
     std::map<std::string, std::size_t> by;
     std::size_t failed = 0;
@@ -153,7 +158,7 @@ void run_falsify_cmd(FalsifyArgs& a) {
         " failed, Monte Carlo " + std::to_string(fm["failed"].get<std::size_t>()) + " of " +
         std::to_string(fm["runs"].get<std::size_t>()) + " failed" +
         (failed_runs > 0 ? "; by status: " + fo["by_status"].dump() + " and " + fm["by_status"].dump() +
-                               "; a failed run is no counterexample and no evidence"
+                               "; a failed run refutes only by what it reached before it stopped, and is no evidence"
                          : "") +
         ")";
   }

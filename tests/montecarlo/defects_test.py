@@ -7,7 +7,9 @@
   - an empty shard (0 samples) reports no_samples, never constraints: satisfied;
   - reference.amplitude=0: every settling time is undefined, and the summary says why;
   - falsify spends no evaluation on the singular point e1 = 0, and its record says how many
-    evaluations failed and how; when every run failed the verdict is inconclusive.
+    evaluations failed and how; when every run failed the verdict is inconclusive, unless the
+    runs failed at a barrier they reached (the chain of order 3): then it is a refutation, and
+    the worst evaluation's metrics give the margin of e3 that reached it.
 Each check has its mutated twin (the unedited shard merges, a shard with samples is
 satisfied, amplitude 1 has no undefined settling times, an e1 range of {0} fails every run).
 Usage: defects_test.py path/to/ftaudit
@@ -113,6 +115,18 @@ j = json.loads(p.stdout) if p.returncode == 0 else {}
 check(j.get("failed_evaluations", {}).get("optimizer", {}).get("failed") == 5 and
       j.get("verdict", "").startswith("inconclusive") and "non_finite" in j.get("verdict_basis", ""),
       f"twin: falsify at e1 = 0 only: {j.get('verdict')} / {j.get('verdict_basis')}")
+# Runs that fail because they reach a barrier refute by the margin they reached (the chain of
+# order 3 from the paper's x1(0), x2(0) reaches e3's barrier in its first sampling period):
+# every run failed, and the verdict is a refutation, not "inconclusive".
+p = run("falsify", "--example", "chain", "--budget", "3", "--set", "sim.t_end=0.05", "--out",
+        os.path.join(tmp, "falsify_chain"), "--json")
+j = json.loads(p.stdout) if p.returncode == 0 else {}
+worst = j.get("optimizer_worst", {}).get("metrics", {})
+check(j.get("verdict") == "refuted: a barrier is reached" and
+      j.get("failed_evaluations", {}).get("optimizer", {}).get("failed") == 3 and
+      "refutes only by what it reached" in j.get("verdict_basis", "") and
+      worst.get("margin_e3") is not None and worst["margin_e3"] <= 0,
+      f"falsify of the chain of order 3: {j.get('verdict')} / {j.get('verdict_basis')} / {worst}")
 
 shutil.rmtree(tmp)
 for f in fail:
