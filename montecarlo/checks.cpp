@@ -159,8 +159,8 @@ SummaryAccumulator::SummaryAccumulator(const SweepTable& header, SummaryOptions 
           t.metric_column("iet_bound_s"),      t.metric_column("zeno"),
           t.metric_column("zeno_t"),           t.metric_column("zeno_x1"),
           t.metric_column("zeno_x2"),          {}};
-  for (int i = 3; t.metric_column("margin_e" + std::to_string(i)) >= 0; ++i)
-    col_.margin_hi.push_back(t.metric_column("margin_e" + std::to_string(i)));
+  const std::vector<std::string> margins = t.margin_metrics();
+  for (std::size_t k = 2; k < margins.size(); ++k) col_.margin_hi.push_back(t.metric_column(margins[k]));
   con_.w_hi.resize(col_.margin_hi.size());
   set_.st = Spill<1>(opt_.spill_dir, opt_.spill_buffer);
   set_.size_settle = Spill<2>(opt_.spill_dir, opt_.spill_buffer);

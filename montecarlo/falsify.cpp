@@ -121,8 +121,8 @@ double objective_value(const FalsifyConfig& cfg, const SweepTable& t, const Samp
     case Objective::margin: {
       // The smallest margin over e1, e2 (and e3.. of the order-n model); NaN ones are left out.
       double worst = kPenalty;
-      for (int i = 1; i <= 2 || t.metric_column("margin_e" + std::to_string(i)) >= 0; ++i) {
-        const double m = t.metric(r, "margin_e" + std::to_string(i));
+      for (const std::string& name : t.margin_metrics()) {
+        const double m = t.metric(r, name);
         if (!std::isnan(m)) worst = std::fmin(worst, m);
       }
       return worst;

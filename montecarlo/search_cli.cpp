@@ -39,9 +39,7 @@ nlohmann::json describe_evaluation(const SweepTable& t, std::uint64_t idx, doubl
     for (std::size_t k = 0; k < t.set_keys.size(); ++k) j["set"][t.set_keys[k]] = format_number(r.set[k]);
     for (std::size_t k = 0; k < t.coord_names.size(); ++k) j["coords"][t.coord_names[k]] = json_number(r.coords[k]);
     j["status"] = r.status;
-    std::vector<std::string> metrics;
-    for (int i = 1; i <= 2 || t.metric_column("margin_e" + std::to_string(i)) >= 0; ++i)  // e1 .. en
-      metrics.push_back("margin_e" + std::to_string(i));
+    std::vector<std::string> metrics = t.margin_metrics();
     for (const char* m : {"min_inter_event_s", "band_5pct_s", "band_1pct_s", "band_05pct_s", "events"})
       metrics.emplace_back(m);
     for (const std::string& m : metrics) j["metrics"][m] = json_number(t.metric(r, m));

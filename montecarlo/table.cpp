@@ -25,6 +25,13 @@ double SweepTable::metric(const SampleRecord& r, const std::string& name) const 
   return c < 0 ? std::nan("") : r.metrics[static_cast<std::size_t>(c)];
 }
 
+std::vector<std::string> SweepTable::margin_metrics() const {
+  std::vector<std::string> names;
+  for (int i = 1; i <= 2 || metric_column("margin_e" + std::to_string(i)) >= 0; ++i)
+    names.push_back("margin_e" + std::to_string(i));
+  return names;
+}
+
 std::string format_number(double v) {
   if (std::isnan(v)) return "";
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";

@@ -36,6 +36,9 @@ struct SweepTable {
   int metric_column(const std::string& name) const;
   /// The metric of a row by name (NaN if the column does not exist).
   double metric(const SampleRecord& r, const std::string& name) const;
+  /// The barrier margins' metric names: margin_e1, margin_e2, then margin_e3 .. margin_en as far
+  /// as the table has them (the models of order n).
+  std::vector<std::string> margin_metrics() const;
 };
 
 /// "%.17g", "inf", "-inf"; NaN -> "" (undefined).
