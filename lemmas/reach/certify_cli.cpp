@@ -174,6 +174,19 @@ const char* outcome_name(reach::BoxOutcome o) {
   return o == reach::BoxOutcome::safe ? "safe" : (o == reach::BoxOutcome::violating ? "violating" : "undecided");
 }
 
+/// "ftaudit VERB" and the words naming the scenario (--example EXAMPLE or --replay SPEC), then
+/// rest, as one shell command line.
+std::string command_line(const CertifyCliOptions& c, const sim::Scenario& s, const char* verb,
+                         const std::vector<std::string>& rest) {
+  std::vector<std::string> argv = {"ftaudit", verb};
+  if (c.replay.empty())
+    argv.insert(argv.end(), {"--example", sim::to_string(s.example)});
+  else
+    argv.insert(argv.end(), {"--replay", c.replay});
+  argv.insert(argv.end(), rest.begin(), rest.end());
+  return shell_command(argv);
+}
+
 void run_box(const CertifyCliOptions& c, const sim::Scenario& s, const reach::CertifyOptions& o, reach::BoxOptions b) {
   const double depth = parse_range("--max-depth", c.max_depth, 0, 24, "an integer in [0, 24]");
   const double boxes = parse_range("--max-boxes", c.max_boxes, 1, 100000, "an integer in [1, 100000]");
@@ -217,19 +230,15 @@ void run_box(const CertifyCliOptions& c, const sim::Scenario& s, const reach::Ce
   nlohmann::json j;
   j["command"] = "certify";
   j["mode"] = "box";
-  std::vector<std::string> argv = {"ftaudit", "certify"};
-  if (c.replay.empty())
-    argv.insert(argv.end(), {"--example", sim::to_string(s.example)});
-  else
-    argv.insert(argv.end(), {"--replay", c.replay});
+  std::vector<std::string> rest;
   if (c.box_around.empty())
-    argv.insert(argv.end(), {"--box", c.box});
+    rest = {"--box", c.box};
   else
-    argv.insert(argv.end(), {"--box-around", c.box_around});
-  argv.insert(argv.end(), {"--trigger", sim::to_string(s.trigger.mode), "--t-end", c.t_end, "--order", c.order,
+    rest = {"--box-around", c.box_around};
+  rest.insert(rest.end(), {"--trigger", sim::to_string(s.trigger.mode), "--t-end", c.t_end, "--order", c.order,
                            "--substeps", c.substeps, "--observer-substeps", c.observer_substeps, "--max-depth",
                            c.max_depth, "--max-boxes", c.max_boxes, "--json"});
-  j["reproduce"] = shell_command(argv);
+  j["reproduce"] = command_line(c, s, "certify", rest);
   j["settings"] = {{"t_end_s", o.t_end},       {"order", o.order},
                    {"substeps", o.substeps},   {"observer_substeps", o.observer_substeps},
                    {"max_depth", b.max_depth}, {"max_boxes", b.max_boxes}};
@@ -301,23 +310,16 @@ void run(const CertifyCliOptions& c) {
   nlohmann::json j;
   j["command"] = "certify";
   const std::string example = sim::to_string(s.example);
-  const std::vector<std::string> source = c.replay.empty() ? std::vector<std::string>{"--example", example}
-                                                           : std::vector<std::string>{"--replay", c.replay};
-  auto command = [&source](const char* verb, std::vector<std::string> rest) {
-    std::vector<std::string> argv = {"ftaudit", verb};
-    argv.insert(argv.end(), source.begin(), source.end());
-    argv.insert(argv.end(), rest.begin(), rest.end());
-    return shell_command(argv);
-  };
-  j["reproduce"] = command("certify", {"--trigger", trigger, "--t-end", c.t_end, "--order", c.order, "--substeps",
-                                       c.substeps, "--observer-substeps", c.observer_substeps, "--json"});
+  j["reproduce"] = command_line(c, s, "certify",
+                                {"--trigger", trigger, "--t-end", c.t_end, "--order", c.order, "--substeps", c.substeps,
+                                 "--observer-substeps", c.observer_substeps, "--json"});
   j["settings"] = {{"example", example},      {"trigger", trigger},     {"t_end_s", o.t_end},
                    {"order", o.order},        {"substeps", o.substeps}, {"observer_substeps", o.observer_substeps},
                    {"max_width", o.max_width}};
   if (!c.replay.empty()) {
     j["replay"] = {{"spec", c.replay},
                    {"initial_state", {{"x1", s.init.x1}, {"x2", s.init.x2}, {"dhat", s.init.dhat}}},
-                   {"simulate", command("simulate", {"--monitor", "sampled", "--json"})}};
+                   {"simulate", command_line(c, s, "simulate", {"--monitor", "sampled", "--json"})}};
   }
   // proved_violation: a barrier margin's upper bound < 0 at some instant; proved_safe: every margin
   // positive on [0, t_end] (and every decision decided); else undecided (stop says why)
@@ -355,7 +357,7 @@ void run(const CertifyCliOptions& c) {
     j["stop"] = nullptr;
   }
   j["simulation"] =
-      simulation_json(s, r, command("simulate", {"--monitor", "sampled", "--trigger", trigger, "--json"}));
+      simulation_json(s, r, command_line(c, s, "simulate", {"--monitor", "sampled", "--trigger", trigger, "--json"}));
   j["elapsed_s"] = secs;
   j["provenance"] = provenance_json();
   if (c.json) {
