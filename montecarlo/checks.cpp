@@ -157,11 +157,13 @@ SummaryAccumulator::SummaryAccumulator(const SweepTable& header, SummaryOptions 
           t.metric_column("t_margin_e1"),      t.metric_column("t_margin_e2"),
           t.metric_column(opt_.settle_metric), t.metric_column("min_inter_event_s"),
           t.metric_column("iet_bound_s"),      t.metric_column("zeno"),
-          t.metric_column("zeno_t"),           t.metric_column("zeno_x1"),
-          t.metric_column("zeno_x2"),          {}};
+          t.metric_column("zeno_t"),           {},
+          {}};
   const std::vector<std::string> margins = t.margin_metrics();
   for (std::size_t k = 2; k < margins.size(); ++k) col_.margin_hi.push_back(t.metric_column(margins[k]));
   con_.w_hi.resize(col_.margin_hi.size());
+  for (int i = 1; t.metric_column("zeno_x" + std::to_string(i)) >= 0; ++i)
+    col_.zeno_x.push_back(t.metric_column("zeno_x" + std::to_string(i)));
   set_.st = Spill<1>(opt_.spill_dir, opt_.spill_buffer);
   set_.size_settle = Spill<2>(opt_.spill_dir, opt_.spill_buffer);
   iet_.miet = Spill<1>(opt_.spill_dir, opt_.spill_buffer);
@@ -220,13 +222,13 @@ void SummaryAccumulator::add(const SampleRecord& r) {
   // 4. Zeno.
   const double z = at(col_.zeno);
   if ((!std::isnan(z) && z > 0) || r.status == "zeno_guard") {
-    if (zeno_.flagged == 0)
-      zeno_.first = {{"index", r.index},
-                     {"t", json_number(at(col_.zeno_t))},
-                     {"x1", json_number(at(col_.zeno_x1))},
-                     {"x2", json_number(at(col_.zeno_x2))},
-                     {"status", r.status},
-                     {"replay", replay(r.index)}};
+    if (zeno_.flagged == 0) {
+      zeno_.first = {{"index", r.index}, {"t", json_number(at(col_.zeno_t))}};
+      for (std::size_t i = 0; i < col_.zeno_x.size(); ++i)
+        zeno_.first["x" + std::to_string(i + 1)] = json_number(at(col_.zeno_x[i]));
+      zeno_.first["status"] = r.status;
+      zeno_.first["replay"] = replay(r.index);
+    }
     ++zeno_.flagged;
   }
 }

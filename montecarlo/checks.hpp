@@ -103,8 +103,9 @@ class SummaryAccumulator {
   /// The columns add() reads, looked up once (-1: absent, read as NaN).
   struct Columns {
     int margin_e1 = -1, margin_e2 = -1, t_margin_e1 = -1, t_margin_e2 = -1, settle = -1;
-    int min_iet = -1, iet_bound = -1, zeno = -1, zeno_t = -1, zeno_x1 = -1, zeno_x2 = -1;
+    int min_iet = -1, iet_bound = -1, zeno = -1, zeno_t = -1;
     std::vector<int> margin_hi;  ///< margin_e3, margin_e4, ... (the order-n model), in order
+    std::vector<int> zeno_x;     ///< zeno_x1, zeno_x2, ...: the state at zeno_t, as many as the table has
   };
   struct Worst {
     double v = HUGE_VAL;

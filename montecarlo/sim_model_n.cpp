@@ -41,10 +41,11 @@ std::vector<std::string> order_n_metric_names(int n) {
   for (int i = 1; i <= n; ++i) names.push_back("margin_e" + std::to_string(i));
   for (int i = 1; i <= n; ++i) names.push_back("max_abs_e" + std::to_string(i));
   for (const char* t : kTail) names.emplace_back(t);
+  for (int i = 1; i <= n; ++i) names.push_back("zeno_x" + std::to_string(i));
   return names;
 }
 
-SampleResult metrics_of_n(const sim::RunResultN& r, const ZenoOptions& zopt) {
+SampleResult metrics_of_n(const sim::Scenario& s, const sim::RunResultN& r, const ZenoOptions& zopt) {
   const sim::SummaryN& m = r.summary;
   const bool ok = m.status == sim::RunStatus::ok;
   const double nan = std::nan(""), never = ok ? std::numeric_limits<double>::infinity() : nan;
@@ -53,7 +54,21 @@ SampleResult metrics_of_n(const sim::RunResultN& r, const ZenoOptions& zopt) {
   ev.reserve(r.events.size());
   for (const auto& e : r.events) ev.push_back(e.t);
   ZenoReport z = detect_zeno(ev, zopt);
-  if (m.status == sim::RunStatus::zeno_guard) z = {true, z.detected ? std::min(z.t, m.fail_t) : m.fail_t, 0, "guard"};
+  std::vector<double> zx(static_cast<std::size_t>(m.n), nan);  // x_1..x_n at zeno_t
+  if (m.status == sim::RunStatus::zeno_guard) {
+    z = {true, z.detected ? std::min(z.t, m.fail_t) : m.fail_t, 0, "guard"};
+    if (m.fail_state.size() >= zx.size()) std::copy_n(m.fail_state.begin(), zx.size(), zx.begin());
+  } else if (z.detected) {
+    // The state at the detection time: the run again with its trajectory (flagged runs only),
+    // the last output row at or before zeno_t.
+    const auto rr = sim::simulate_n(s, true);
+    const auto& tr = rr.trajectory;
+    if (!tr.t.empty() && tr.x.size() >= zx.size()) {
+      const auto it = std::upper_bound(tr.t.begin(), tr.t.end(), z.t);
+      const auto k = it == tr.t.begin() ? 0 : static_cast<std::size_t>(it - tr.t.begin() - 1);
+      for (std::size_t i = 0; i < zx.size(); ++i) zx[i] = tr.x[i][k];
+    }
+  }
   SampleResult out;
   out.status = sim::to_string(m.status);
   // A run that stopped before its first sampling instant measured nothing past t = 0.
@@ -68,6 +83,7 @@ SampleResult metrics_of_n(const sim::RunResultN& r, const ZenoOptions& zopt) {
        static_cast<double>(m.e1_sign_changes), max_or_nan(m.worst_step_residual),
        std::isfinite(m.worst_eq57_residual) ? m.worst_eq57_residual : nan, m.t_final, z.detected ? 1.0 : 0.0,
        z.detected ? z.t : nan});
+  out.metrics.insert(out.metrics.end(), zx.begin(), zx.end());
   return out;
 }
 
@@ -138,7 +154,7 @@ Model make_sim_model_n(const sim::Scenario& base, const SampleSpace& space, cons
       r.status = std::string("invalid_scenario:") + e.field();
       return r;
     }
-    return metrics_of_n(sim::simulate_n(s, false), zeno);
+    return metrics_of_n(s, sim::simulate_n(s, false), zeno);
   };
   return m;
 }

@@ -15,7 +15,9 @@
 // violation), max_abs_e1 .. max_abs_en, the settling bands of e1, the observer's settling time,
 // events, min_inter_event_s, max_abs_u, max_abs_alpha (over alpha_1..alpha_{n-1}),
 // min_abs_e1_at_sample, e1_sign_changes, worst_step_residual (over steps 1..n-1),
-// worst_eq57_residual, t_final, zeno, zeno_t (montecarlo/zeno.hpp on the update instants).
+// worst_eq57_residual, t_final, zeno, zeno_t (montecarlo/zeno.hpp on the update instants),
+// zeno_x1 .. zeno_xn (the state at zeno_t: where the Zeno guard stopped the run, or the last
+// output row at or before zeno_t of the run again with its trajectory).
 // A sample's overrides go through sim::set_value as %.17g text, so `ftaudit simulate --replay
 // DIR:INDEX` reproduces the row.
 #include <string>
@@ -31,8 +33,10 @@ namespace ftaudit::montecarlo {
 /// The metric columns of an order-n sweep, for plant order n (2..6).
 std::vector<std::string> order_n_metric_names(int n);
 
-/// The metrics of one order-n run, in the order of order_n_metric_names(r.summary.n).
-SampleResult metrics_of_n(const sim::RunResultN& r, const ZenoOptions& zeno);
+/// The metrics of one order-n run `r` of scenario `s`, in the order of
+/// order_n_metric_names(r.summary.n). A flagged run that the Zeno guard did not stop is run
+/// again with its trajectory for zeno_x1 .. zeno_xn.
+SampleResult metrics_of_n(const sim::Scenario& s, const sim::RunResultN& r, const ZenoOptions& zeno);
 
 /// The Model that sweeps `space` around an order-n `base` (sim::is_order_n(base.example)).
 Model make_sim_model_n(const sim::Scenario& base, const SampleSpace& space, const ZenoOptions& zeno = {});

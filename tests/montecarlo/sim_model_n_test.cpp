@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -67,7 +68,7 @@ TEST(SimSweepN, ARowIsReproducedByItsScenarioKeysBitForBit) {
   const auto r = m.evaluate(v);
   sim::Scenario replay = s;
   for (std::size_t k = 0; k < v.size(); ++k) sim::set_value(replay, m.set_keys[k], mc::format_number(v[k]));
-  const auto again = mc::metrics_of_n(sim::simulate_n(replay, false), {});
+  const auto again = mc::metrics_of_n(replay, sim::simulate_n(replay, false), {});
   EXPECT_EQ(r.status, again.status);
   ASSERT_EQ(r.metrics.size(), again.metrics.size());
   for (std::size_t k = 0; k < r.metrics.size(); ++k) {
@@ -119,4 +120,59 @@ TEST(SimSweepN, RangesOfErrorsTheExampleDoesNotHaveOrOutsideTheirBarrierAreRefus
   auto sp2 = mc::admissible_space(sim::default_scenario(sim::Example::numerical), 0.1);
   EXPECT_THROW(mc::apply_ranges(sp2, {"e3=0:1"}, sim::default_scenario(sim::Example::numerical)),
                ftaudit::InvalidParameter);
+}
+
+namespace {
+// The chain of order 3 from the gentle start under continuous monitoring: the Zeno guard stops
+// it at t = 0.56 s (docs/performance.md, bench_simulate's order-n rows).
+sim::Scenario zeno_chain() {
+  auto s = chain(3, 1.0);
+  for (const auto& [k, v] : std::vector<std::pair<std::string, std::string>>{
+           {"sim.monitor", "continuous"}, {"init.x2", "-4.31228524746027"}, {"sim.Ts", "0.001"}})
+    sim::set_value(s, k, v);
+  return s;
+}
+std::size_t column_of(const std::vector<std::string>& names, const std::string& name) {
+  return static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin());
+}
+}  // namespace
+
+TEST(SimSweepN, AZenoRecordGivesEveryStateOfTheOrderNRunWhereTheGuardStoppedIt) {
+  const auto s = zeno_chain();
+  const auto r = sim::simulate_n(s, false);
+  ASSERT_EQ(r.summary.status, sim::RunStatus::zeno_guard);
+  const auto m = mc::metrics_of_n(s, r, {});
+  const auto names = mc::order_n_metric_names(3);
+  ASSERT_EQ(m.metrics.size(), names.size());
+  for (int i = 0; i < 3; ++i)
+    EXPECT_EQ(m.metrics[column_of(names, "zeno_x" + std::to_string(i + 1))], r.summary.fail_state[i]) << i;
+  // The summary's first Zeno record names x1 .. x3 (an order-2 table: x1 and x2).
+  mc::SweepTable t;
+  t.metric_names = names;
+  t.rows.push_back({0, {}, {}, m.metrics, m.status});
+  const auto first = mc::summarize(t, {})["checks"]["zeno"]["first"];
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(first["x" + std::to_string(i + 1)].get<double>(), r.summary.fail_state[i]) << i;
+  EXPECT_FALSE(first.contains("x4"));
+}
+
+TEST(SimSweepN, AZenoRecordOfARunTheGuardDidNotStopGivesTheStateOfItsTrajectoryAtZenoT) {
+  // A run that reached its end (the gentle start under the regularisation control.sig_eps), with
+  // its update instants replaced by a burst at t = 0.5 s that the detector flags: the state is
+  // the run's output row at or before the detection time.
+  auto s = zeno_chain();
+  sim::set_value(s, "control.sig_eps", "0.01");
+  const auto rec = sim::simulate_n(s, true);
+  ASSERT_EQ(rec.summary.status, sim::RunStatus::ok) << rec.summary.message;
+  auto r = rec;
+  r.events.assign(400, r.events.front());
+  for (std::size_t k = 0; k < r.events.size(); ++k) r.events[k].t = 0.5 + 1e-7 * static_cast<double>(k);
+  const auto m = mc::metrics_of_n(s, r, {});
+  const auto names = mc::order_n_metric_names(3);
+  const double zt = m.metrics[column_of(names, "zeno_t")];
+  ASSERT_GE(zt, 0.5);
+  ASSERT_LT(zt, 0.5 + 1e-4);
+  const auto& tr = rec.trajectory;
+  const auto k = static_cast<std::size_t>(std::upper_bound(tr.t.begin(), tr.t.end(), zt) - tr.t.begin() - 1);
+  ASSERT_LT(std::abs(tr.t[k] - zt), s.sim.output_dt);
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(m.metrics[column_of(names, "zeno_x" + std::to_string(i + 1))], tr.x[i][k]) << i;
 }
