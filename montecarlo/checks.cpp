@@ -153,11 +153,16 @@ SummaryAccumulator::SummaryAccumulator(const SweepTable& header, SummaryOptions 
   c1_ = coord_column(head_.coord_names, "e1");
   c2_ = coord_column(head_.coord_names, "e2");
   const SweepTable& t = head_;
-  col_ = {t.metric_column("margin_e1"),        t.metric_column("margin_e2"),
-          t.metric_column("t_margin_e1"),      t.metric_column("t_margin_e2"),
-          t.metric_column(opt_.settle_metric), t.metric_column("min_inter_event_s"),
-          t.metric_column("iet_bound_s"),      t.metric_column("zeno"),
-          t.metric_column("zeno_t"),           {},
+  col_ = {t.metric_column("margin_e1"),
+          t.metric_column("margin_e2"),
+          t.metric_column("t_margin_e1"),
+          t.metric_column("t_margin_e2"),
+          t.metric_column(opt_.settle_metric),
+          t.metric_column("min_inter_event_s"),
+          t.metric_column("iet_bound_s"),
+          t.metric_column("zeno"),
+          t.metric_column("zeno_t"),
+          {},
           {}};
   const std::vector<std::string> margins = t.margin_metrics();
   for (std::size_t k = 2; k < margins.size(); ++k) col_.margin_hi.push_back(t.metric_column(margins[k]));

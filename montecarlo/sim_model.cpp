@@ -334,8 +334,8 @@ void check_sim_row(const SweepTable& header, const SampleRecord& r, const std::s
       if (!(v >= 0 && std::isfinite(v) && v == std::floor(v))) allowed = "a whole number >= 0";
     } else if (name == "zeno") {
       if (!(v == 0 || v == 1)) allowed = "0 or 1";
-    } else if (name.rfind("margin_e", 0) == 0 || name.rfind("zeno_x", 0) == 0 ||
-               name == "worst_eq57_residual" || name == "worst_step_residual") {
+    } else if (name.rfind("margin_e", 0) == 0 || name.rfind("zeno_x", 0) == 0 || name == "worst_eq57_residual" ||
+               name == "worst_step_residual") {
       if (!std::isfinite(v)) allowed = "a finite number or empty";
     } else if (name.rfind("max_abs_", 0) == 0 || name.rfind("t_", 0) == 0 ||
                (name.size() > 2 && name.compare(name.size() - 2, 2, "_s") == 0) || name == "varpi_dot_implied" ||
