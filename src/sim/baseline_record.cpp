@@ -62,7 +62,8 @@ std::optional<BaselineController::Eval> BaselineRecord::check(double t, const do
   return E;
 }
 
-bool BaselineRecord::record(double t, const double* y, const BaselineController::Eval& E, double varpi) {
+bool BaselineRecord::record(double t, const double* y, const BaselineController::Eval& E, double varpi,
+                            bool on_trajectory) {
   Summary& S = out_.run.summary;
   if (!std::isfinite(varpi) || !std::isfinite(E.ubar)) {
     fail(RunStatus::non_finite, "non-finite control (u_bar = " + std::to_string(E.ubar) + ")", t, y);
@@ -88,7 +89,7 @@ bool BaselineRecord::record(double t, const double* y, const BaselineController:
     tr.bound_W1.push_back(E.norm_S1 * std::fabs(E.s1) / s_.baseline.nn_sigma);
     tr.bound_W2.push_back(E.norm_S2 * std::fabs(E.s2) / s_.baseline.nn_sigma);
   }
-  if (record_) {
+  if (record_ && on_trajectory) {
     Trajectory& T = out_.run.trajectory;
     T.t.push_back(t), T.x1.push_back(y[0]), T.x2.push_back(y[1]), T.xd.push_back(E.xd);
     T.e1.push_back(E.e1), T.e2.push_back(E.e2), T.d.push_back(d), T.dhat.push_back(E.dhat);

@@ -6,8 +6,8 @@
 //   at each point of its grid (the sampling instants, or k Ts from the solver's interpolant):
 //     the state's finiteness and both barriers (a point outside one stops the run: non_finite),
 //     the margins and max|e_i|, the values the settling times are taken from, the trace its own
-//     checks read (BaselineTrace) and, when recording, the trajectory but u (the loop pushes u
-//     after any update at that point);
+//     checks read (BaselineTrace) and, when recording, at the points of the output grid
+//     sim.output_dt, the trajectory but u (the loop pushes u after any update at that point);
 //   each control update (a guard that stops the run there: zeno_guard);
 //   the run's first failure (status, message, time, x1 and x2);
 //   at the end, the n = 2 Summary: control updates, grid maxima, settling bands (ok runs).
@@ -36,8 +36,9 @@ class BaselineRecord {
   /// in the message ("a sampling instant", "a grid point").
   std::optional<BaselineController::Eval> check(double t, const double* y, double u, const char* where);
   /// Records grid point t with the controller's E and the control value varpi the loop may apply
-  /// there; false (after fail) for a non-finite control.
-  bool record(double t, const double* y, const BaselineController::Eval& E, double varpi);
+  /// there, and (when recording and `on_trajectory`: a point of the output grid) its trajectory
+  /// row but u; false (after fail) for a non-finite control.
+  bool record(double t, const double* y, const BaselineController::Eval& E, double varpi, bool on_trajectory = true);
   /// A control update u at t (y: the state there) in the log; false (after fail) when a guard
   /// stops the run there.
   bool update(double t, double u, const double* y);

@@ -10,8 +10,9 @@
 // - Sampled, and time-triggered (trigger.mode = ttm, the only mode of rbfnn and fts): at every
 //   sampling instant k Ts, u = u_bar (fteso: varpi) under ttm; fteso under an event trigger
 //   updates there when the condition holds. An update restarts the solver.
-// The metrics and the trajectory are taken at every query instant (the output grid sim.output_dt
-// and the sampling instants) from the solver's interpolant.
+// The metrics are taken at every query instant (the output grid sim.output_dt and the sampling
+// instants) from the solver's interpolant, the trajectory at the output grid (as the proposed
+// loop's, src/sim/adaptive_driver.cpp).
 // Solver: sim.solver = dopri5 (Boost.Odeint, roots by TOMS 748 on its interpolant; at most 5
 // states: fts, fteso), cvode (any number of states: sim.lmm = auto | adams is CVODE Adams with
 // fixed-point iteration, bdf is CVODE BDF with Newton on the forward-difference Jacobian) or
@@ -121,7 +122,7 @@ class AdaptiveBaseline final : public DrivenLoop {
     const Trigger::Decision D = rec_.trigger().decide(E.e2, E.e2_dot, E.ubar, sys_.u);
     return {D.varpi, D.cond};
   }
-  bool observe(double t, const double* y, double varpi);
+  bool observe(double t, const double* y, double varpi, bool output);
   bool fire(double t, const double* y, double varpi);
   void fail(RunStatus st, const std::string& msg, double t, const double* y) { rec_.fail(st, msg, t, y); }
   void finish(const std::string& solver, long steps);
@@ -144,11 +145,11 @@ void AdaptiveBaseline::solver_failed(int flag, const char* what, double t, const
   out_.run.summary.cvode_code_name = solver_->code_name(flag);
 }
 
-/// The grid point t (varpi there under the held u): the metrics, the trace and (record) the
-/// trajectory but u, which the caller pushes after any update at t.
-bool AdaptiveBaseline::observe(double t, const double* y, double varpi) {
+/// The query instant t (varpi there under the held u): the metrics, the trace and (record, at a
+/// point of the output grid) the trajectory but u, which the caller pushes after any update at t.
+bool AdaptiveBaseline::observe(double t, const double* y, double varpi, bool output) {
   const auto E = rec_.check(t, y, sys_.u, s_.sim.monitor == Monitor::sampled ? "a sampling instant" : "a grid point");
-  return E && rec_.record(t, y, *E, varpi);
+  return E && rec_.record(t, y, *E, varpi, output);
 }
 
 /// A control update at t: u = v, varpi there (counted, guarded against Zeno behaviour).
@@ -163,12 +164,12 @@ bool AdaptiveBaseline::fire(double t, const double* y, double v) {
 
 DrivenLoop::Next AdaptiveBaseline::at_query(const Query& q, const double* y) {
   const Seen v = see(q.t, y);
-  if (!observe(q.t, y, v.varpi)) return Next::stop;
+  if (!observe(q.t, y, v.varpi, q.output)) return Next::stop;
   // At a sampling instant: time-triggered, an update at every k Ts; sampled fteso under an
   // event trigger, where the condition of eq. 47 holds.
   const bool update = q.sample && !q.last && (every_sample_ || v.cond >= 0.0);
   if (update && !fire(q.t, y, v.varpi)) return Next::stop;
-  if (record_) out_.run.trajectory.u.push_back(sys_.u);
+  if (record_ && q.output) out_.run.trajectory.u.push_back(sys_.u);
   return update ? Next::restart : Next::go;
 }
 
@@ -205,7 +206,7 @@ void AdaptiveBaseline::run() {
     return done();
   }
   // t = 0: the first update, then the grid point (u after the update, as the sampled loop).
-  if (!fire(0.0, y.data(), see(0.0, y.data()).varpi) || !observe(0.0, y.data(), see(0.0, y.data()).varpi))
+  if (!fire(0.0, y.data(), see(0.0, y.data()).varpi) || !observe(0.0, y.data(), see(0.0, y.data()).varpi, true))
     return done();
   if (record_) out_.run.trajectory.u.push_back(sys_.u);
   solver_ = make_plant_solver(ps, sys_, ctx.get());

@@ -10,6 +10,7 @@
 
 #include "src/control/trigger.hpp"
 #include "src/core/error.hpp"
+#include "src/sim/simulate.hpp"
 
 using namespace ftaudit::sim;
 
@@ -298,4 +299,25 @@ TEST(SimulateBaseline, ContinuousMonitoringStopsAtTheBarrierRootBetweenGridPoint
   }
   EXPECT_NE(C.message.find("between grid points"), std::string::npos) << C.message;
   EXPECT_LE(C.fail_t, S.fail_t);
+}
+
+TEST(SimulateBaseline, SampledMonitoringRecordsTheTrajectoryOnTheOutputGridAsTheProposedLoop) {
+  // sim.output_dt = 0.05 over sampling instants Ts = 0.01: the trajectory has the 21 rows of the
+  // output grid (the sampling instants between them are checked, not recorded), every column
+  // as long as t, and the grid is the proposed loop's for the same settings.
+  for (const Design d : {Design::fts, Design::fteso, Design::rbfnn}) {
+    SCOPED_TRACE(to_string(d));
+    Scenario s = short_run(d, Monitor::sampled, 1e-2, 1.0);
+    s.sim.output_dt = 0.05;
+    const BaselineResult r = simulate_baseline(s);
+    ASSERT_EQ(r.run.summary.status, RunStatus::ok) << r.run.summary.message;
+    const Trajectory& T = r.run.trajectory;
+    ASSERT_EQ(T.t.size(), 21U);
+    for (std::size_t j = 0; j < T.t.size(); ++j) EXPECT_EQ(T.t[j], static_cast<double>(j) * 0.05) << j;
+    for (const auto* col : {&T.x1, &T.x2, &T.e1, &T.e2, &T.u, &T.varpi, &T.d, &T.dhat}) EXPECT_EQ(col->size(), 21U);
+    Scenario p = s;
+    p.control.design = Design::fixed_time;
+    p.trigger.mode = TriggerMode::aetm;
+    EXPECT_EQ(simulate(p).trajectory.t, T.t);
+  }
 }
