@@ -306,7 +306,7 @@ TEST(SimulateBaseline, SampledMonitoringRecordsTheTrajectoryOnTheOutputGridAsThe
   // output grid (the sampling instants between them are checked, not recorded), every column
   // as long as t, and the grid is the proposed loop's for the same settings.
   for (const Design d : {Design::fts, Design::fteso, Design::rbfnn}) {
-    SCOPED_TRACE(to_string(d));
+    SCOPED_TRACE(static_cast<int>(d));
     Scenario s = short_run(d, Monitor::sampled, 1e-2, 1.0);
     s.sim.output_dt = 0.05;
     const BaselineResult r = simulate_baseline(s);
