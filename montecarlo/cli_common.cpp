@@ -72,6 +72,7 @@ sim::Scenario base_scenario(Common& c) {
     sim::set_value(s, key_value->first, key_value->second);
   }
   sim::validate(s);
+  sim::check_no_unread_keys(s);
   return s;
 }
 

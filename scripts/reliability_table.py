@@ -76,12 +76,18 @@ def cases(tmp, perturb):
                                                           "--observer-max", "0", "--out", os.path.join(tmp, "x")], None
     yield "sample space", "--range e1=-2:2 (outside the barrier)", ["sweep", "--range", "e1=-2:2" if not perturb else
                                                                      "e1=-0.5:0.5", "--out", os.path.join(tmp, "x")] + FAST, None
+    yield "sample space", "--range barrier.ka5=1:2 on the chain of order 3", [
+        "sweep", "--example", "chain", "--range", "barrier.ka5=1:2", "--out", os.path.join(tmp, "x")], None
     yield "sample space", "--range e2=-100:100", ["sweep", "--range", "e2=-100:100", "--out", os.path.join(tmp, "x")], None
     yield "scenario", "--set kd=[14,16] (unknown key)", ["sweep", "--set", "kd=[14,16]", "--out", os.path.join(tmp, "x")], None
     yield "scenario", "--set control.k11=1e-400 (underflow)", ["sweep", "--set", "control.k11=1e-400", "--out",
                                                                os.path.join(tmp, "x")], None
     yield "scenario", "chain of order 3 from x1(0) = x_d(0)", ["simulate", "--example", "chain", "--set", "plant.n=3",
                                                                  "--set", "init.x1=0", "--json", "--no-files"], None
+    yield "scenario", "--set control.k41=2 on the motor-arm (a plant of order 3)", [
+        "simulate", "--example", "motor-arm", "--set", "control.k41=2", "--out", os.path.join(tmp, "x")], None
+    yield "scenario", "--set plant.J=2 on the numerical example (the robot-arm's inertia)", [
+        "sweep", "--set", "plant.J=2", "--out", os.path.join(tmp, "x")], None
     yield "scenario", "--set observer.kd=0x10 (hex)", ["sweep", "--set", "observer.kd=0x10", "--out",
                                                        os.path.join(tmp, "x")], None
     yield "scenario", "a 10 MB value in a --scenario file", ["sweep", "--scenario", cfg, "--out", os.path.join(tmp, "x")], None

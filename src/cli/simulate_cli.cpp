@@ -78,6 +78,7 @@ Scenario build_scenario(const SimulateRequest& req) {
     set_value(s, kv.substr(0, eq), kv.substr(eq + 1));
   }
   validate(s);
+  check_no_unread_keys(s);
   return s;
 }
 

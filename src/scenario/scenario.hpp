@@ -55,6 +55,18 @@ Scenario parse_scenario_toml(std::string_view text, Scenario base, const std::st
 /// Every range check (v in (0,1), w > 1, bounds > 0, rho in [0,1), kappa > 0,
 /// initial e1, e2 inside the barrier, ...). Throws InvalidParameter.
 void validate(const Scenario& s);
+/// Whether the closed loop of `s` (simulate, sweep, falsify, inverse) never reads `key`: the
+/// arm's plant.J, plant.B, plant.mgl other than on the robot-arm, the motor's plant.motor_* other
+/// than on the motor-arm, plant.n other than on the chain, and the keys of the steps i > n that
+/// the plant does not have (control.k{i}1, control.k{i}2, barrier.ka{i}, barrier.kb{i},
+/// init.e{i}, i = 3..6).
+bool unread_by_the_loop(const Scenario& s, std::string_view key);
+/// Refuses (InvalidParameter naming the key, the value as written and its default) a key that
+/// unread_by_the_loop(s, key) with a value other than the example's default: it would have no
+/// effect on the run. The front doors of simulate, sweep, falsify and inverse call it after
+/// validate(); `bounds`, which reads the keys of steps 3..6 for Theorem 2 at any n on the
+/// examples of order 2, does not.
+void check_no_unread_keys(const Scenario& s);
 /// The opt-in departures from the paper's design the scenario asks for, one sentence each (empty:
 /// the paper's design). Runs list them with their results.
 std::vector<std::string> departures(const Scenario& s);

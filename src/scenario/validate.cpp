@@ -1,6 +1,7 @@
 // validate(Scenario): every range check, and the initial state inside the barriers
 // (e1(0) = x1(0) - x_d(0), e2(0) = x2(0) - alpha_1(x1(0), 0) of eqs. 26, 32).
 #include <cmath>
+#include <map>
 #include <sstream>
 
 #include "src/core/error.hpp"
@@ -233,6 +234,49 @@ void validate(const Scenario& s) {
     os << "e2(0) = x2(0) - alpha1(0) in (-ka2, kb2) = (" << -s.barrier.ka2 << ", " << s.barrier.kb2
        << "), alpha1(0) = " << a10 << ", i.e. x2(0) in (" << a10 - s.barrier.ka2 << ", " << a10 + s.barrier.kb2 << ")";
     throw InvalidParameter("init.x2", format_lossless(s.init.x2), os.str());
+  }
+}
+
+namespace {
+/// i for the keys of step i = 3..6 (control.k{i}1, control.k{i}2, barrier.ka{i}, barrier.kb{i},
+/// init.e{i}), 0 for any other key.
+int step_of_key(std::string_view key) {
+  const auto digit_after = [&](std::string_view prefix, std::size_t tail) -> int {
+    if (key.size() != prefix.size() + 1 + tail || key.substr(0, prefix.size()) != prefix) return 0;
+    const char c = key[prefix.size()];
+    if (c < '3' || c > '6') return 0;
+    if (tail == 1 && key.back() != '1' && key.back() != '2') return 0;
+    return c - '0';
+  };
+  if (const int i = digit_after("control.k", 1)) return i;
+  if (const int i = digit_after("barrier.ka", 0)) return i;
+  if (const int i = digit_after("barrier.kb", 0)) return i;
+  return digit_after("init.e", 0);
+}
+}  // namespace
+
+bool unread_by_the_loop(const Scenario& s, std::string_view key) {
+  if (key == "plant.J" || key == "plant.B" || key == "plant.mgl") return s.example != Example::robot_arm;
+  if (key.substr(0, 12) == "plant.motor_") return s.example != Example::motor_arm;
+  if (key == "plant.n") return s.example != Example::chain;
+  const int i = step_of_key(key);
+  return i > 0 && i > OrderNPlant::order_of(s.example, s.plant);
+}
+
+void check_no_unread_keys(const Scenario& s) {
+  // by key (a design's own keys are listed only under it, so the two lists need not align)
+  std::map<std::string, std::string> defaults;
+  for (auto& kv : key_values(default_scenario(s.example))) defaults.insert(std::move(kv));
+  for (const auto& [key, value] : key_values(s)) {
+    const auto d = defaults.find(key);
+    if (d == defaults.end() || value == d->second || !unread_by_the_loop(s, key)) continue;
+    const int n = OrderNPlant::order_of(s.example, s.plant), i = step_of_key(key);
+    const std::string ex = "example = " + to_string(s.example);
+    const std::string why = i > 0 ? "the plant of " + ex + " has order " + std::to_string(n) +
+                                        (s.example == Example::chain ? " (plant.n)" : "") + ", no step " +
+                                        std::to_string(i)
+                                  : ex + " does not read it";
+    throw InvalidParameter(key, value, d->second + " (the default): " + why);
   }
 }
 

@@ -325,3 +325,54 @@ TEST(Scenario, TheOrderNLoopTakesEveryMonitorAndBothObserverForms) {
         EXPECT_EQ(invalid_field(s), "") << to_string(ex) << " " << to_string(m);
       }
 }
+
+namespace {
+std::string unread_refusal(Scenario s, const std::string& key, const std::string& value) {
+  set_value(s, key, value);
+  validate(s);
+  try {
+    check_no_unread_keys(s);
+  } catch (const InvalidParameter& e) {
+    return e.field() + " = " + e.value() + " (" + e.allowed() + ")";
+  }
+  return "";
+}
+}  // namespace
+
+TEST(Scenario, AKeyTheLoopDoesNotReadIsRefusedUnlessItKeepsItsDefault) {
+  const Scenario num = default_scenario(Example::numerical), arm = default_scenario(Example::robot_arm);
+  const Scenario motor = default_scenario(Example::motor_arm);
+  Scenario chain4 = default_scenario(Example::chain);
+  set_value(chain4, "plant.n", "4");
+  // The steps a plant does not have.
+  EXPECT_EQ(unread_refusal(num, "control.k31", "2"),
+            "control.k31 = 2 (4 (the default): the plant of example = numerical has order 2, no step 3)");
+  EXPECT_EQ(unread_refusal(motor, "barrier.kb4", "1"),
+            "barrier.kb4 = 1 (6 (the default): the plant of example = motor-arm has order 3, no step 4)");
+  EXPECT_EQ(unread_refusal(chain4, "init.e5", "0.25"),
+            "init.e5 = 0.25 (0.1 (the default): the plant of example = chain has order 4 "
+            "(plant.n), no step 5)");
+  EXPECT_EQ(unread_refusal(chain4, "control.k42", "2"), "");  // step 4 of order 4 is read
+  EXPECT_EQ(unread_refusal(chain4, "control.k62", "4"), "");  // the default: nothing set
+  // The plant parameters of another example, and plant.n where it is fixed.
+  EXPECT_EQ(unread_refusal(num, "plant.J", "2"),
+            "plant.J = 2 (0.5 (the default): example = numerical does not read it)");
+  EXPECT_EQ(unread_refusal(arm, "plant.J", "2"), "");
+  EXPECT_EQ(unread_refusal(arm, "plant.motor_L", "0.5"),
+            "plant.motor_L = 0.5 (0.025 (the default): example = robot-arm does not read it)");
+  EXPECT_EQ(unread_refusal(motor, "plant.motor_L", "0.5"), "");
+  EXPECT_EQ(unread_refusal(num, "plant.n", "3"), "plant.n = 3 (2 (the default): example = numerical does not read it)");
+  // Every example's defaults and their scenario file pass: a file ftaudit wrote for one order
+  // holds every key at its default.
+  for (const Example ex : {Example::numerical, Example::robot_arm, Example::chain, Example::motor_arm}) {
+    const Scenario d = default_scenario(ex);
+    EXPECT_NO_THROW(check_no_unread_keys(parse_scenario_toml(to_toml(d), d))) << to_string(ex);
+  }
+  // Which keys are unread, by example and order.
+  EXPECT_TRUE(unread_by_the_loop(chain4, "barrier.ka5"));
+  EXPECT_FALSE(unread_by_the_loop(chain4, "barrier.ka4"));
+  EXPECT_FALSE(unread_by_the_loop(chain4, "plant.n"));
+  EXPECT_FALSE(unread_by_the_loop(num, "control.k21"));
+  EXPECT_FALSE(unread_by_the_loop(num, "control.k3"));  // no such key: not a step key
+  EXPECT_TRUE(unread_by_the_loop(num, "init.e3"));
+}
