@@ -88,6 +88,8 @@ def cases(tmp, perturb):
         "simulate", "--example", "motor-arm", "--set", "control.k41=2", "--out", os.path.join(tmp, "x")], None
     yield "scenario", "--set plant.J=2 on the numerical example (the robot-arm's inertia)", [
         "sweep", "--set", "plant.J=2", "--out", os.path.join(tmp, "x")], None
+    yield "scenario", "--set rbfnn.nodes=5 under the proposed design", [
+        "simulate", "--set", "rbfnn.nodes=5", "--out", os.path.join(tmp, "x")], None
     yield "scenario", "--set observer.kd=0x10 (hex)", ["sweep", "--set", "observer.kd=0x10", "--out",
                                                        os.path.join(tmp, "x")], None
     yield "scenario", "a 10 MB value in a --scenario file", ["sweep", "--scenario", cfg, "--out", os.path.join(tmp, "x")], None

@@ -327,28 +327,27 @@ void set_value(Scenario& s, std::string_view key_in, std::string_view value_in) 
   }
 }
 
-std::vector<std::pair<std::string, std::string>> key_values(const Scenario& s_in) {
-  Scenario s = s_in;
-  std::vector<std::pair<std::string, std::string>> out;
-  for (const auto& k : keys()) {
-    if (!key_applies(k, s_in)) continue;
-    std::string v;
-    switch (k.kind) {
-      case Kind::real:
-        v = format_lossless(k.real(s));
-        break;
-      case Kind::integer:
-        v = k.integer ? std::to_string(k.integer(s)) : std::to_string(k.longint(s));
-        break;
-      case Kind::boolean:
-        v = k.boolean(s) ? "true" : "false";
-        break;
-      case Kind::choice:
-        v = k.get_choice(s);
-        break;
-    }
-    out.emplace_back(k.name, v);
+namespace detail {
+std::string key_text(const Key& k, const Scenario& s_in) {
+  Scenario s = s_in;  // the accessors take a mutable scenario
+  switch (k.kind) {
+    case Kind::real:
+      return format_lossless(k.real(s));
+    case Kind::integer:
+      return k.integer ? std::to_string(k.integer(s)) : std::to_string(k.longint(s));
+    case Kind::boolean:
+      return k.boolean(s) ? "true" : "false";
+    case Kind::choice:
+      break;
   }
+  return k.get_choice(s);
+}
+}  // namespace detail
+
+std::vector<std::pair<std::string, std::string>> key_values(const Scenario& s) {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const auto& k : keys())
+    if (key_applies(k, s)) out.emplace_back(k.name, key_text(k, s));
   return out;
 }
 

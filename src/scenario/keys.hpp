@@ -35,6 +35,8 @@ struct Key {
 
 /// false for a baseline's key when control.design is another design.
 bool key_applies(const Key& k, const Scenario& s);
+/// The value of key k in s as text (%.17g for reals), whether or not it applies.
+std::string key_text(const Key& k, const Scenario& s);
 
 const std::vector<Key>& keys();
 const Key* find_key(std::string_view name);

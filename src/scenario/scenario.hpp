@@ -57,9 +57,9 @@ Scenario parse_scenario_toml(std::string_view text, Scenario base, const std::st
 void validate(const Scenario& s);
 /// Whether the closed loop of `s` (simulate, sweep, falsify, inverse) never reads `key`: the
 /// arm's plant.J, plant.B, plant.mgl other than on the robot-arm, the motor's plant.motor_* other
-/// than on the motor-arm, plant.n other than on the chain, and the keys of the steps i > n that
-/// the plant does not have (control.k{i}1, control.k{i}2, barrier.ka{i}, barrier.kb{i},
-/// init.e{i}, i = 3..6).
+/// than on the motor-arm, plant.n other than on the chain, a baseline's own keys (rbfnn.*,
+/// fteso.*) under another control.design, and the keys of the steps i > n that the plant does
+/// not have (control.k{i}1, control.k{i}2, barrier.ka{i}, barrier.kb{i}, init.e{i}, i = 3..6).
 bool unread_by_the_loop(const Scenario& s, std::string_view key);
 /// Refuses (InvalidParameter naming the key, the value as written and its default) a key that
 /// unread_by_the_loop(s, key) with a value other than the example's default: it would have no

@@ -1,12 +1,12 @@
 // validate(Scenario): every range check, and the initial state inside the barriers
 // (e1(0) = x1(0) - x_d(0), e2(0) = x2(0) - alpha_1(x1(0), 0) of eqs. 26, 32).
 #include <cmath>
-#include <map>
 #include <sstream>
 
 #include "src/core/error.hpp"
 #include "src/core/text.hpp"
 #include "src/scenario/components.hpp"
+#include "src/scenario/keys.hpp"
 
 namespace ftaudit::sim {
 namespace {
@@ -259,24 +259,28 @@ bool unread_by_the_loop(const Scenario& s, std::string_view key) {
   if (key == "plant.J" || key == "plant.B" || key == "plant.mgl") return s.example != Example::robot_arm;
   if (key.substr(0, 12) == "plant.motor_") return s.example != Example::motor_arm;
   if (key == "plant.n") return s.example != Example::chain;
+  if (const detail::Key* k = detail::find_key(key); k && k->only_design >= 0)
+    return k->only_design != static_cast<int>(s.control.design);
   const int i = step_of_key(key);
   return i > 0 && i > OrderNPlant::order_of(s.example, s.plant);
 }
 
 void check_no_unread_keys(const Scenario& s) {
-  // by key (a design's own keys are listed only under it, so the two lists need not align)
-  std::map<std::string, std::string> defaults;
-  for (auto& kv : key_values(default_scenario(s.example))) defaults.insert(std::move(kv));
-  for (const auto& [key, value] : key_values(s)) {
-    const auto d = defaults.find(key);
-    if (d == defaults.end() || value == d->second || !unread_by_the_loop(s, key)) continue;
-    const int n = OrderNPlant::order_of(s.example, s.plant), i = step_of_key(key);
+  const Scenario d = default_scenario(s.example);
+  for (const detail::Key& k : detail::keys()) {
+    const std::string value = detail::key_text(k, s), def = detail::key_text(k, d);
+    if (value == def || !unread_by_the_loop(s, k.name)) continue;
+    const int n = OrderNPlant::order_of(s.example, s.plant), i = step_of_key(k.name);
     const std::string ex = "example = " + to_string(s.example);
-    const std::string why = i > 0 ? "the plant of " + ex + " has order " + std::to_string(n) +
-                                        (s.example == Example::chain ? " (plant.n)" : "") + ", no step " +
-                                        std::to_string(i)
-                                  : ex + " does not read it";
-    throw InvalidParameter(key, value, d->second + " (the default): " + why);
+    std::string why;
+    if (k.only_design >= 0)
+      why = "control.design = " + detail::key_text(*detail::find_key("control.design"), s) + " does not read it";
+    else if (i > 0)
+      why = "the plant of " + ex + " has order " + std::to_string(n) +
+            (s.example == Example::chain ? " (plant.n)" : "") + ", no step " + std::to_string(i);
+    else
+      why = ex + " does not read it";
+    throw InvalidParameter(k.name, value, def + " (the default): " + why);
   }
 }
 

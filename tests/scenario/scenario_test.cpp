@@ -362,6 +362,15 @@ TEST(Scenario, AKeyTheLoopDoesNotReadIsRefusedUnlessItKeepsItsDefault) {
             "plant.motor_L = 0.5 (0.025 (the default): example = robot-arm does not read it)");
   EXPECT_EQ(unread_refusal(motor, "plant.motor_L", "0.5"), "");
   EXPECT_EQ(unread_refusal(num, "plant.n", "3"), "plant.n = 3 (2 (the default): example = numerical does not read it)");
+  // A baseline's own keys under another design.
+  EXPECT_EQ(unread_refusal(num, "rbfnn.nodes", "5"),
+            "rbfnn.nodes = 5 (7 (the default): control.design = fixed-time does not read it)");
+  Scenario rbfnn = num;
+  set_value(rbfnn, "control.design", "rbfnn");
+  set_value(rbfnn, "trigger.mode", "ttm");
+  EXPECT_EQ(unread_refusal(rbfnn, "rbfnn.nodes", "5"), "");
+  EXPECT_EQ(unread_refusal(rbfnn, "fteso.omega", "30"),
+            "fteso.omega = 30 (20 (the default): control.design = rbfnn does not read it)");
   // Every example's defaults and their scenario file pass: a file ftaudit wrote for one order
   // holds every key at its default.
   for (const Example ex : {Example::numerical, Example::robot_arm, Example::chain, Example::motor_arm}) {
