@@ -61,9 +61,9 @@ void validate(const Scenario& s);
 /// fteso.*) under another control.design, and the keys of the steps i > n that the plant does
 /// not have (control.k{i}1, control.k{i}2, barrier.ka{i}, barrier.kb{i}, init.e{i}, i = 3..6).
 bool unread_by_the_loop(const Scenario& s, std::string_view key);
-/// Refuses (InvalidParameter naming the key, the value as written and its default) a key that
-/// unread_by_the_loop(s, key) with a value other than the example's default: it would have no
-/// effect on the run. The front doors of simulate, sweep, falsify and inverse call it after
+/// Refuses (InvalidParameter naming the key, its value and the example's default) a key that
+/// unread_by_the_loop(s, key) with a value other than that default: it would have no effect on
+/// the run. The front doors of simulate, sweep, falsify and inverse call it after
 /// validate(); `bounds`, which reads the keys of steps 3..6 for Theorem 2 at any n on the
 /// examples of order 2, does not.
 void check_no_unread_keys(const Scenario& s);
