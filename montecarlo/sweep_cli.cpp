@@ -2,6 +2,7 @@
 // provenance; timing lives only in run.json and on stdout.
 #include "montecarlo/sweep_cli.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -312,6 +313,31 @@ SweepJob job_from_dir(const std::string& dir) {
   return job;
 }
 
+/// The options of one kind of sweep given to the other are refused, not ignored: those of the
+/// observer sweep without --observer, and with it those of the sweep over initial states it does
+/// not read (it sweeps d~(0) on its own grid, one thread, no plant).
+void check_option_scope(const SweepArgs& a, const CLI::App& sub) {
+  static const char* const observer_only[] = {"--observer-min", "--observer-max", "--observer-per-decade",
+                                              "--t1-bound"};
+  static const char* const closed_loop_only[] = {
+      "--n",     "--sampler", "--seed",          "--threads", "--shard",       "--baseline",       "--monitor",
+      "--range", "--margin",  "--settle-metric", "--t-bound", "--zeno-window", "--zeno-max-events"};
+  for (const auto* opt : sub.get_options()) {
+    if (opt->count() == 0) continue;
+    const auto named = [&](const auto& names) {
+      return std::any_of(std::begin(names), std::end(names), [&](const char* n) { return opt->check_name(n); });
+    };
+    std::string given;
+    for (const std::string& r : opt->results()) given += (given.empty() ? "" : " ") + r;
+    if (!a.observer && named(observer_only))
+      throw InvalidParameter(opt->get_name(), given, "only with --observer (the observer sweep)");
+    if (a.observer && named(closed_loop_only))
+      throw InvalidParameter(opt->get_name(), given,
+                             "not with --observer: the observer sweep has its own d~(0) grid (--observer-min, "
+                             "--observer-max, --observer-per-decade) and no closed loop");
+  }
+}
+
 void run_sweep_cmd(SweepArgs& a, const CLI::App& sub) {
   // From here on SIGINT/SIGTERM only ask to stop: a signal during validation or while the
   // directory is taken stops the sweep before its first sample, with a manifest saying so.
@@ -331,6 +357,7 @@ void run_sweep_cmd(SweepArgs& a, const CLI::App& sub) {
     return execute_sweep(job, out, a.resume, a.threads, a.c.json, true);
   }
   FTAUDIT_THROW_UNLESS(!a.c.out.empty(), "out", "(missing)", "an output directory: --out DIR (or --resume DIR)");
+  check_option_scope(a, sub);
   a.t1_bound = parse_bound("t1-bound", a.t1_bound_text);
   a.n = parse_count("n", a.n_text, 1, 1000000000ULL, "an integer 1..1000000000");
   a.seed = parse_count("seed", a.seed_text, 0, UINT64_MAX, "an integer 0..18446744073709551615");

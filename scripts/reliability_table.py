@@ -72,6 +72,10 @@ def cases(tmp, perturb):
     for v in ("-1", "0", "nan", "inf"):
         yield "bounds", f"--t-bound {v}", ["sweep", "--t-bound", v, "--out", os.path.join(tmp, "x")], None
     yield "bounds", "--t1-bound -1", ["sweep", "--observer", "--t1-bound", "-1", "--out", os.path.join(tmp, "x")], None
+    yield "command line", "sweep --t1-bound 2 (an option of the observer sweep) without --observer", [
+        "sweep", "--t1-bound", "2", "--out", os.path.join(tmp, "x")], None
+    yield "command line", "sweep --observer --n 50 (the observer sweep has its own grid)", [
+        "sweep", "--observer", "--n", "50", "--out", os.path.join(tmp, "x")], None
     yield "bounds", "--observer-min 0 --observer-max 0", ["sweep", "--observer", "--observer-min", "0",
                                                           "--observer-max", "0", "--out", os.path.join(tmp, "x")], None
     yield "sample space", "--range e1=-2:2 (outside the barrier)", ["sweep", "--range", "e1=-2:2" if not perturb else
