@@ -72,6 +72,8 @@ def cases(tmp, perturb):
     for v in ("-1", "0", "nan", "inf"):
         yield "bounds", f"--t-bound {v}", ["sweep", "--t-bound", v, "--out", os.path.join(tmp, "x")], None
     yield "bounds", "--t1-bound -1", ["sweep", "--observer", "--t1-bound", "-1", "--out", os.path.join(tmp, "x")], None
+    yield "command line", "simulate --monitor fixed-step --threads 2 (the fixed-step loop has one thread)", [
+        "simulate", "--monitor", "fixed-step", "--threads", "2", "--out", os.path.join(tmp, "x")], None
     yield "command line", "sweep --t1-bound 2 (an option of the observer sweep) without --observer", [
         "sweep", "--t1-bound", "2", "--out", os.path.join(tmp, "x")], None
     yield "command line", "sweep --observer --n 50 (the observer sweep has its own grid)", [

@@ -179,6 +179,8 @@ void run(const Options& o) {
     throw InvalidParameter("--threads", std::to_string(o.threads), "1 (the baselines' loop has one thread)");
   if (is_order_n(s.example) && o.threads != 1)
     throw InvalidParameter("--threads", std::to_string(o.threads), "1 (the loop of order n has one thread)");
+  if (s.sim.monitor == Monitor::fixed_step && o.threads != 1)
+    throw InvalidParameter("--threads", std::to_string(o.threads), "1 (the fixed-step loop has one thread)");
   // The output directory is taken (created, locked, checked) before any work.
   std::optional<OutDir> out;
   if (!o.no_files) {

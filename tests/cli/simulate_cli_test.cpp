@@ -117,7 +117,8 @@ TEST(SimulateCli, OneThreadLoopsRefuseTwoThreadsBeforeAnyFileIsWritten) {
   const fs::path d = temp_dir("threads_order_n");
   for (const std::vector<std::string>& ex :
        {std::vector<std::string>{"--example", "motor-arm"}, std::vector<std::string>{"--example", "chain"},
-        std::vector<std::string>{"--example", "numerical", "--set", "control.design=fts", "--trigger", "ttm"}}) {
+        std::vector<std::string>{"--example", "numerical", "--set", "control.design=fts", "--trigger", "ttm"},
+        std::vector<std::string>{"--monitor", "fixed-step"}}) {
     const fs::path out = d / ex[1];
     auto a = ex;
     a.insert(a.end(), {"--threads", "2", "--json", "--out", out.string()});
