@@ -169,8 +169,7 @@ SampleResult metrics_of(const sim::Scenario& s, const sim::RunResult& r, const Z
     const auto rr = sim::simulate(s, o);
     const auto& tr = rr.trajectory;
     if (!tr.t.empty()) {
-      const auto it = std::upper_bound(tr.t.begin(), tr.t.end(), z.t);
-      const std::size_t k = it == tr.t.begin() ? 0 : static_cast<std::size_t>(it - tr.t.begin() - 1);
+      const std::size_t k = zeno_row(tr.t, z.t);
       zx1 = tr.x1[k], zx2 = tr.x2[k];
     }
   }

@@ -64,8 +64,7 @@ SampleResult metrics_of_n(const sim::Scenario& s, const sim::RunResultN& r, cons
     const auto rr = sim::simulate_n(s, true);
     const auto& tr = rr.trajectory;
     if (!tr.t.empty() && tr.x.size() >= zx.size()) {
-      const auto it = std::upper_bound(tr.t.begin(), tr.t.end(), z.t);
-      const auto k = it == tr.t.begin() ? 0 : static_cast<std::size_t>(it - tr.t.begin() - 1);
+      const std::size_t k = zeno_row(tr.t, z.t);
       for (std::size_t i = 0; i < zx.size(); ++i) zx[i] = tr.x[i][k];
     }
   }

@@ -1,5 +1,7 @@
 #include "montecarlo/zeno.hpp"
 
+#include <algorithm>
+
 namespace ftaudit::montecarlo {
 
 ZenoReport detect_zeno(const std::vector<double>& t, const ZenoOptions& opt) {
@@ -28,6 +30,11 @@ ZenoReport detect_zeno(const std::vector<double>& t, const ZenoOptions& opt) {
     }
   }
   return rep;
+}
+
+std::size_t zeno_row(const std::vector<double>& t, double t_zeno) {
+  const auto it = std::upper_bound(t.begin(), t.end(), t_zeno);
+  return it == t.begin() ? 0 : static_cast<std::size_t>(it - t.begin() - 1);
 }
 
 }  // namespace ftaudit::montecarlo

@@ -30,4 +30,8 @@ struct ZenoReport {
 
 ZenoReport detect_zeno(const std::vector<double>& event_times, const ZenoOptions& opt = {});
 
+/// The row of a trajectory (instants t, increasing, not empty) whose state a Zeno record gives
+/// for a detection at `t_zeno`: the last instant at or before it, the first when none is.
+std::size_t zeno_row(const std::vector<double>& t, double t_zeno);
+
 }  // namespace ftaudit::montecarlo
