@@ -255,13 +255,17 @@ TEST(Scenario, TheRegularisationIsAnOrderNKeyWrittenOnlyForThoseExamples) {
 }
 
 namespace {
-std::string invalid_field(Scenario s) {
+/// "field = value (allowed)" of the InvalidParameter that check(s) throws, "" when it throws none.
+std::string refusal(const Scenario& s, void (*check)(const Scenario&)) {
   try {
-    validate(s);
+    check(s);
   } catch (const InvalidParameter& e) {
     return e.field() + " = " + e.value() + " (" + e.allowed() + ")";
   }
   return "";
+}
+std::string invalid_field(const Scenario& s) {
+  return refusal(s, validate);
 }
 }  // namespace
 
@@ -330,12 +334,7 @@ namespace {
 std::string unread_refusal(Scenario s, const std::string& key, const std::string& value) {
   set_value(s, key, value);
   validate(s);
-  try {
-    check_no_unread_keys(s);
-  } catch (const InvalidParameter& e) {
-    return e.field() + " = " + e.value() + " (" + e.allowed() + ")";
-  }
-  return "";
+  return refusal(s, check_no_unread_keys);
 }
 }  // namespace
 
