@@ -2,6 +2,7 @@
 // (montecarlo/cli_common.hpp).
 #include "montecarlo/cli_common.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "montecarlo/sim_model.hpp"
@@ -113,6 +114,16 @@ ZenoOptions zeno_options(const Common& c) {
   z.window_s = c.zeno_window;
   z.max_events = c.zeno_max_events;
   return z;
+}
+
+void refuse_given(const CLI::App& sub, std::initializer_list<const char*> names, const std::string& allowed) {
+  for (const auto* opt : sub.get_options()) {
+    if (opt->count() == 0) continue;
+    if (std::none_of(names.begin(), names.end(), [&](const char* n) { return opt->check_name(n); })) continue;
+    std::string given;
+    for (const std::string& r : opt->results()) given += (given.empty() ? "" : " ") + r;
+    throw InvalidParameter(opt->get_name(), given, allowed);
+  }
 }
 
 }  // namespace ftaudit::montecarlo::cli

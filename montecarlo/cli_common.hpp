@@ -4,6 +4,7 @@
 // add_common), the scenario they build (base_scenario), the checks of the shared options, the
 // output directory's spec and the model's description in every JSON output.
 #include <cstdint>
+#include <initializer_list>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -53,5 +54,8 @@ SummaryOptions summary_options(const sim::Scenario& s, const Common& c, const st
 /// The model a search ran (example, monitor, design, metric, bounds, Zeno rule, departures).
 nlohmann::json model_json(const sim::Scenario& s, const Common& c);
 ZenoOptions zeno_options(const Common& c);
+/// Refuses (InvalidParameter: the option's name, its values as typed, `allowed`) the first of
+/// `names` given on `sub`'s command line: an option the command would otherwise ignore.
+void refuse_given(const CLI::App& sub, std::initializer_list<const char*> names, const std::string& allowed);
 
 }  // namespace ftaudit::montecarlo::cli

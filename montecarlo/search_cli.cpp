@@ -196,8 +196,11 @@ double parse_finite(const std::string& field, const std::string& text, double lo
 /// `ftaudit inverse`: NLopt and Monte Carlo over the --range box (no initial-state
 /// coordinates: the scenario's initial state is kept), closest |metric - target| of the runs
 /// that ended ok, verdict of montecarlo/inverse.hpp.
-void run_inverse_cmd(InverseArgs& a) {
+void run_inverse_cmd(InverseArgs& a, const CLI::App& sub) {
   FTAUDIT_THROW_UNLESS(!a.c.out.empty(), "out", "(missing)", "an output directory: --out DIR");
+  refuse_given(sub, {"--margin", "--settle-metric", "--t-bound"},
+               "not with inverse: it searches the --range box as given (no default initial-state box, so no "
+               "margin) and matches --metric (no settling metric, no time bound)");
   FTAUDIT_THROW_UNLESS(!a.target_text.empty(), "target", "(missing)", "the printed number: --target VALUE");
   const double target = parse_finite("target", a.target_text, -HUGE_VAL, "a finite number (the printed value)");
   const double tol = parse_finite("tolerance", a.tolerance_text, 0.0, "a finite number >= 0 (the printed precision)");
@@ -336,7 +339,7 @@ void register_search_cli(CLI::App& app) {
         ->capture_default_str();
     sub->add_option("--seed", a->seed_text, "nlopt_srand seed and Sobol seed")->capture_default_str();
     sub->add_option("--threads", a->threads, "threads of the Monte Carlo part")->capture_default_str();
-    sub->callback([a] { run_inverse_cmd(*a); });
+    sub->callback([a, sub] { run_inverse_cmd(*a, *sub); });
   }
 }
 

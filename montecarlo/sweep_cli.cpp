@@ -317,25 +317,15 @@ SweepJob job_from_dir(const std::string& dir) {
 /// observer sweep without --observer, and with it those of the sweep over initial states it does
 /// not read (it sweeps d~(0) on its own grid, one thread, no plant).
 void check_option_scope(const SweepArgs& a, const CLI::App& sub) {
-  static const char* const observer_only[] = {"--observer-min", "--observer-max", "--observer-per-decade",
-                                              "--t1-bound"};
-  static const char* const closed_loop_only[] = {
-      "--n",     "--sampler", "--seed",          "--threads", "--shard",       "--baseline",       "--monitor",
-      "--range", "--margin",  "--settle-metric", "--t-bound", "--zeno-window", "--zeno-max-events"};
-  for (const auto* opt : sub.get_options()) {
-    if (opt->count() == 0) continue;
-    const auto named = [&](const auto& names) {
-      return std::any_of(std::begin(names), std::end(names), [&](const char* n) { return opt->check_name(n); });
-    };
-    std::string given;
-    for (const std::string& r : opt->results()) given += (given.empty() ? "" : " ") + r;
-    if (!a.observer && named(observer_only))
-      throw InvalidParameter(opt->get_name(), given, "only with --observer (the observer sweep)");
-    if (a.observer && named(closed_loop_only))
-      throw InvalidParameter(opt->get_name(), given,
-                             "not with --observer: the observer sweep has its own d~(0) grid (--observer-min, "
-                             "--observer-max, --observer-per-decade) and no closed loop");
-  }
+  if (!a.observer)
+    refuse_given(sub, {"--observer-min", "--observer-max", "--observer-per-decade", "--t1-bound"},
+                 "only with --observer (the observer sweep)");
+  else
+    refuse_given(sub,
+                 {"--n", "--sampler", "--seed", "--threads", "--shard", "--baseline", "--monitor", "--range",
+                  "--margin", "--settle-metric", "--t-bound", "--zeno-window", "--zeno-max-events"},
+                 "not with --observer: the observer sweep has its own d~(0) grid (--observer-min, "
+                 "--observer-max, --observer-per-decade) and no closed loop");
 }
 
 void run_sweep_cmd(SweepArgs& a, const CLI::App& sub) {

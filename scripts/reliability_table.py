@@ -67,6 +67,8 @@ def cases(tmp, perturb):
     yield "inverse search", "inverse --metric bogus", inv + ["--target", "715", "--metric", "bogus"], None
     yield "inverse search", "inverse --tolerance -1", inv + ["--target", "715", "--tolerance", "-1"], None
     yield "inverse search", "inverse without --range", ["inverse", "--target", "715", "--out", os.path.join(tmp, "x")], None
+    yield "inverse search", "inverse --margin 0.2 (it has no default initial-state box)", inv + ["--target", "715", "--margin",
+                                                                                         "0.2"], None
     yield "inverse search", "falsify --objective target", ["falsify", "--objective", "target", "--out",
                                                            os.path.join(tmp, "x")], None
     for v in ("-1", "0", "nan", "inf"):
