@@ -96,6 +96,10 @@ def cases(tmp, perturb):
         "simulate", "--example", "motor-arm", "--set", "control.k41=2", "--out", os.path.join(tmp, "x")], None
     yield "scenario", "--set plant.J=2 on the numerical example (the robot-arm's inertia)", [
         "sweep", "--set", "plant.J=2", "--out", os.path.join(tmp, "x")], None
+    yield "scenario", "--set trigger.h=0.3 under aetm (h comes from the lambdas)", [
+        "simulate", "--set", "trigger.h=0.3", "--out", os.path.join(tmp, "x")], None
+    yield "scenario", "sweep --set trigger.mode=fixed --set trigger.lambda3=0.3 (an aetm parameter)", [
+        "sweep", "--set", "trigger.mode=fixed", "--set", "trigger.lambda3=0.3", "--out", os.path.join(tmp, "x")], None
     yield "scenario", "--set rbfnn.nodes=5 under the proposed design", [
         "simulate", "--set", "rbfnn.nodes=5", "--out", os.path.join(tmp, "x")], None
     yield "scenario", "--set observer.kd=0x10 (hex)", ["sweep", "--set", "observer.kd=0x10", "--out",

@@ -58,8 +58,11 @@ void validate(const Scenario& s);
 /// Whether the closed loop of `s` (simulate, sweep, falsify, inverse) never reads `key`: the
 /// arm's plant.J, plant.B, plant.mgl other than on the robot-arm, the motor's plant.motor_* other
 /// than on the motor-arm, plant.n other than on the chain, a baseline's own keys (rbfnn.*,
-/// fteso.*) under another control.design, and the keys of the steps i > n that the plant does
-/// not have (control.k{i}1, control.k{i}2, barrier.ka{i}, barrier.kb{i}, init.e{i}, i = 3..6).
+/// fteso.*) under another control.design, the keys of the steps i > n that the plant does
+/// not have (control.k{i}1, control.k{i}2, barrier.ka{i}, barrier.kb{i}, init.e{i}, i = 3..6),
+/// and the trigger's keys its mode and design do not evaluate: rho, h and allow_zero_threshold
+/// under aetm; lambda1..4, epsilon, Phi under fixed and ttm; h under ttm with fteso; every
+/// trigger key but the mode under rbfnn and fts (updated at every sampling instant).
 bool unread_by_the_loop(const Scenario& s, std::string_view key);
 /// Refuses (InvalidParameter naming the key, its value and the example's default) a key that
 /// unread_by_the_loop(s, key) with a value other than that default: it would have no effect on

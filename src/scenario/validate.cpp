@@ -255,32 +255,68 @@ int step_of_key(std::string_view key) {
 }
 }  // namespace
 
-bool unread_by_the_loop(const Scenario& s, std::string_view key) {
-  if (key == "plant.J" || key == "plant.B" || key == "plant.mgl") return s.example != Example::robot_arm;
-  if (key.substr(0, 12) == "plant.motor_") return s.example != Example::motor_arm;
-  if (key == "plant.n") return s.example != Example::chain;
+namespace {
+/// Why the trigger of `s` never reads trigger.<name> ("" when it does), from what
+/// src/control/trigger.hpp evaluates: rbfnn and fts update at every sampling instant with
+/// u = u_bar and evaluate no trigger; under aetm rho and h come from lambda1..4, epsilon and Phi
+/// (eqs. 48-49); under fixed and ttm rho and h are held and those are not read; ttm fires at
+/// every sampling instant, its rho enters varpi (eq. 47) and its h only the eq. 57 residual of
+/// the proposed loop, which fteso does not compute.
+std::string why_trigger_unread(const Scenario& s, std::string_view name) {
+  const std::string mode = "trigger.mode = " + detail::key_text(*detail::find_key("trigger.mode"), s);
+  if (s.control.design == Design::rbfnn || s.control.design == Design::fts)
+    return "control.design = " + detail::key_text(*detail::find_key("control.design"), s) +
+           " does not read it: u = u_bar at every sampling instant, no trigger is evaluated";
+  const bool adaptive = name == "lambda1" || name == "lambda2" || name == "lambda3" || name == "lambda4" ||
+                        name == "epsilon" || name == "Phi";
+  const bool held = name == "rho" || name == "h" || name == "allow_zero_threshold";
+  switch (s.trigger.mode) {
+    case TriggerMode::aetm:
+      return held ? mode + " does not read it: rho and h come from lambda1..lambda4, epsilon and Phi (eqs. 48-49)" : "";
+    case TriggerMode::fixed:
+    case TriggerMode::ttm:
+      if (adaptive)
+        return mode + " does not read it: it uses trigger.rho and trigger.h (the lambdas, epsilon, Phi are aetm's)";
+      if (name == "h" && s.control.design == Design::fteso)
+        return mode +
+               " with control.design = fteso does not read it: u = varpi at every sampling instant, and no "
+               "residual of fteso takes h";
+      return "";
+  }
+  return "";
+}
+
+/// Why the closed loop of `s` never reads `key` ("" when it does).
+std::string why_unread(const Scenario& s, std::string_view key) {
+  const std::string ex = "example = " + to_string(s.example);
+  if (key == "plant.J" || key == "plant.B" || key == "plant.mgl")
+    return s.example != Example::robot_arm ? ex + " does not read it" : "";
+  if (key.substr(0, 12) == "plant.motor_") return s.example != Example::motor_arm ? ex + " does not read it" : "";
+  if (key == "plant.n") return s.example != Example::chain ? ex + " does not read it" : "";
   if (const detail::Key* k = detail::find_key(key); k && k->only_design >= 0)
-    return k->only_design != static_cast<int>(s.control.design);
-  const int i = step_of_key(key);
-  return i > 0 && i > OrderNPlant::order_of(s.example, s.plant);
+    return k->only_design != static_cast<int>(s.control.design)
+               ? "control.design = " + detail::key_text(*detail::find_key("control.design"), s) + " does not read it"
+               : "";
+  if (key.substr(0, 8) == "trigger." && key != "trigger.mode") return why_trigger_unread(s, key.substr(8));
+  const int i = step_of_key(key), n = OrderNPlant::order_of(s.example, s.plant);
+  if (i > 0 && i > n)
+    return "the plant of " + ex + " has order " + std::to_string(n) +
+           (s.example == Example::chain ? " (plant.n)" : "") + ", no step " + std::to_string(i);
+  return "";
+}
+}  // namespace
+
+bool unread_by_the_loop(const Scenario& s, std::string_view key) {
+  return !why_unread(s, key).empty();
 }
 
 void check_no_unread_keys(const Scenario& s) {
   const Scenario d = default_scenario(s.example);
   for (const detail::Key& k : detail::keys()) {
     const std::string value = detail::key_text(k, s), def = detail::key_text(k, d);
-    if (value == def || !unread_by_the_loop(s, k.name)) continue;
-    const int n = OrderNPlant::order_of(s.example, s.plant), i = step_of_key(k.name);
-    const std::string ex = "example = " + to_string(s.example);
-    std::string why;
-    if (k.only_design >= 0)
-      why = "control.design = " + detail::key_text(*detail::find_key("control.design"), s) + " does not read it";
-    else if (i > 0)
-      why = "the plant of " + ex + " has order " + std::to_string(n) +
-            (s.example == Example::chain ? " (plant.n)" : "") + ", no step " + std::to_string(i);
-    else
-      why = ex + " does not read it";
-    throw InvalidParameter(k.name, value, def + " (the default): " + why);
+    if (value == def) continue;
+    if (const std::string why = why_unread(s, k.name); !why.empty())
+      throw InvalidParameter(k.name, value, def + " (the default): " + why);
   }
 }
 

@@ -384,3 +384,42 @@ TEST(Scenario, AKeyTheLoopDoesNotReadIsRefusedUnlessItKeepsItsDefault) {
   EXPECT_FALSE(unread_by_the_loop(num, "control.k3"));  // no such key: not a step key
   EXPECT_TRUE(unread_by_the_loop(num, "init.e3"));
 }
+
+TEST(Scenario, ATriggerKeyItsModeOrDesignDoesNotEvaluateIsRefused) {
+  const Scenario aetm = default_scenario(Example::numerical);
+  const auto with = [](Scenario s, std::initializer_list<std::pair<const char*, const char*>> sets) {
+    for (const auto& [k, v] : sets) set_value(s, k, v);
+    return s;
+  };
+  const Scenario fixed = with(aetm, {{"trigger.mode", "fixed"}}), ttm = with(aetm, {{"trigger.mode", "ttm"}});
+  // aetm takes rho and h from the lambdas (eqs. 48-49): the fixed thresholds are not read.
+  EXPECT_EQ(unread_refusal(aetm, "trigger.h", "0.3"),
+            "trigger.h = 0.3 (0.4 (the default): trigger.mode = aetm does not read it: rho and h come from "
+            "lambda1..lambda4, epsilon and Phi (eqs. 48-49))");
+  EXPECT_NE(unread_refusal(aetm, "trigger.rho", "0.1"), "");
+  EXPECT_EQ(unread_refusal(aetm, "trigger.lambda3", "0.3"), "");
+  EXPECT_EQ(unread_refusal(aetm, "trigger.Phi", "0.1"), "");
+  EXPECT_EQ(unread_refusal(aetm, "trigger.kappa", "1"), "");
+  // fixed and ttm hold rho and h: the lambdas, epsilon and Phi are not read.
+  EXPECT_EQ(unread_refusal(fixed, "trigger.lambda3", "0.3"),
+            "trigger.lambda3 = 0.3 (0.4 (the default): trigger.mode = fixed does not read it: it uses trigger.rho "
+            "and trigger.h (the lambdas, epsilon, Phi are aetm's))");
+  EXPECT_NE(unread_refusal(ttm, "trigger.Phi", "0.1"), "");
+  EXPECT_EQ(unread_refusal(fixed, "trigger.h", "0.3"), "");
+  EXPECT_EQ(unread_refusal(ttm, "trigger.rho", "0.1"), "");  // varpi (eq. 47)
+  EXPECT_EQ(unread_refusal(ttm, "trigger.h", "0.3"), "");    // the eq. 57 residual
+  // fteso under ttm fires at every sample and computes no residual: h is not read.
+  const Scenario fteso_ttm = with(ttm, {{"control.design", "fteso"}});
+  EXPECT_NE(unread_refusal(fteso_ttm, "trigger.h", "0.3"), "");
+  EXPECT_EQ(unread_refusal(fteso_ttm, "trigger.rho", "0.1"), "");
+  EXPECT_EQ(unread_refusal(with(aetm, {{"control.design", "fteso"}}), "trigger.lambda3", "0.3"), "");
+  // rbfnn and fts apply u = u_bar at every sample: no trigger key but the mode is read.
+  for (const char* d : {"rbfnn", "fts"}) {
+    const Scenario b = with(ttm, {{"control.design", d}});
+    EXPECT_EQ(unread_refusal(b, "trigger.kappa", "1"),
+              std::string("trigger.kappa = 1 (0.6 (the default): control.design = ") + d +
+                  " does not read it: u = u_bar at every sampling instant, no trigger is evaluated)");
+    EXPECT_NE(unread_refusal(b, "trigger.rho", "0.1"), "") << d;
+    EXPECT_FALSE(unread_by_the_loop(b, "trigger.mode")) << d;
+  }
+}
