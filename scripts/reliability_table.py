@@ -108,6 +108,10 @@ def cases(tmp, perturb):
     yield "scenario", "--scenario DIR", ["simulate", "--scenario", tmp, "--out", os.path.join(tmp, "x")], None
     yield "scenario", "falsify --scenario DIR", ["falsify", "--scenario", tmp, "--out", os.path.join(tmp, "x")], None
     yield "scenario", "bounds --set observer.kd=[-1,1]", ["bounds", "--set", "observer.kd=[-1,1]"], None
+    yield "scenario", "bounds --set sim.rtol=1e-10 (only --simulate runs a solver)", [
+        "bounds", "--set", "sim.rtol=1e-10"], None
+    yield "scenario", "bounds --n 3 --set control.k41=2 (Theorem 2 of order 3 has no step 4)", [
+        "bounds", "--n", "3", "--set", "control.k41=2"], None
     yield "command line", "ftaudit frobnicate", ["frobnicate"], None
     yield "resume", "sweep --resume of a complete sweep", ["sweep", "--resume", sweep], None
     yield "resume", "sweep --resume DIR --seed 3", ["sweep", "--resume", sweep, "--seed", "3"], None

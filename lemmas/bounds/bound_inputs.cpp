@@ -106,6 +106,46 @@ const std::vector<std::string>& interval_keys() {
   return keys;
 }
 
+std::string why_bounds_unread(const BoundInputs& in, BoundsOutput what, std::string_view key) {
+  if (key == "example") return "";
+  if (what == BoundsOutput::closed_loop && !sim::unread_by_the_loop(in.scenario, key)) return "";
+  const auto step = [&](std::string_view prefix) -> int {  // i of prefix{i}..., 0 otherwise
+    if (key.size() < prefix.size() + 1 || key.substr(0, prefix.size()) != prefix) return 0;
+    const char c = key[prefix.size()];
+    return c >= '1' && c <= '9' ? c - '0' : 0;
+  };
+  const bool gain = step("control.k") > 0 && key.size() == 11 && (key.back() == '1' || key.back() == '2');
+  const std::string n = std::to_string(in.n);
+  if (what == BoundsOutput::n_table) {
+    if (gain || key == "control.v" || key == "control.w") return "";
+    return "--n-table reads the gains control.k11 ... control.k62, control.v and control.w only";
+  }
+  const std::string none =
+      what == BoundsOutput::closed_loop
+          ? "neither the bounds at --n " + n + " nor the closed loop of --simulate read it"
+          : "the bounds at --n " + n + " do not read it" +
+                (sim::unread_by_the_loop(in.scenario, key) ? "" : "; the closed loop of --simulate does");
+  if (gain) return step("control.k") <= std::max(2, std::min(in.n, 6)) ? "" : none;
+  if (step("barrier.ka") > 0 || step("barrier.kb") > 0) {
+    const int i = std::max(step("barrier.ka"), step("barrier.kb"));
+    return i <= 2 || (i == in.n && in.n <= 6) ? "" : none + "; rho is over the last step's barrier";
+  }
+  static const std::string_view kRead[] = {
+      "observer.kd",    "observer.c1",      "observer.c2",         "observer.iota",  "observer.varsigma",
+      "disturbance.a1", "disturbance.w1",   "disturbance.a2",      "disturbance.w2", "sim.t_end",
+      "control.v",      "control.w",        "control.r",           "trigger.kappa",  "trigger.mode",
+      "plant.g2_scale", "bounds.young_eps", "bounds.barrier_frac", "lemma1.gamma1",  "lemma1.gamma2",
+      "lemma1.alpha",   "lemma1.beta",      "lemma1.vartheta"};
+  if (std::find(std::begin(kRead), std::end(kRead), key) != std::end(kRead)) return "";
+  if (key == "plant.J") return in.scenario.example == sim::Example::robot_arm ? "" : none;
+  const bool aetm = in.scenario.trigger.mode == sim::TriggerMode::aetm;
+  if (key == "trigger.h")
+    return aetm ? none + "; under trigger.mode = aetm h is bounded by lambda3, lambda4, epsilon" : "";
+  if (key == "trigger.lambda3" || key == "trigger.lambda4" || key == "trigger.epsilon")
+    return aetm ? "" : none + "; under trigger.mode = " + sim::to_string(in.scenario.trigger.mode) + " h is trigger.h";
+  return none;
+}
+
 bool parse_bracket(std::string_view text, std::string& lo, std::string& hi) {
   const std::string t = trim(text);
   if (t.size() < 2 || t.front() != '[' || t.back() != ']') return false;

@@ -60,6 +60,26 @@ ia::Interval param(const BoundInputs& in, const std::string& key);
 /// Keys that accept an interval value.
 const std::vector<std::string>& interval_keys();
 
+/// What `ftaudit bounds` computes from its inputs, and so which keys it reads.
+enum class BoundsOutput {
+  report,       // Lemma 1, Theorems 1-2 at order in.n (the default, --json, --table)
+  n_table,      // --n-table: gamma1, gamma2 and T of eqs. 66-68 over n = 2..16 and r = 1, 2
+  closed_loop,  // --simulate: the report and the reference closed loop of order 2
+};
+
+/// Why `what` never reads `key` for `in` ("" when it reads it), from the formulas of
+/// theorem1.hpp and theorem2.hpp and the parameter functions below:
+///   * the report: the FTDO's observer.kd, c1, c2, iota, varsigma, the disturbance and
+///     sim.t_end (D1 over [0, max(t_end, 20 s)]), bounds.young_eps; the gains control.k11 ...
+///     k22, v, w, r and the steps 3..min(n, 6) (control.k{i}1, k{i}2); the barriers ka1, kb1,
+///     ka2, kb2 and, for 3 <= n <= 6, barrier.ka{n}, kb{n} (rho is over the last step);
+///     trigger.kappa, the mode and its h (trigger.h, or lambda3, lambda4, epsilon under aetm);
+///     plant.g2_scale, plant.J on the robot-arm; bounds.barrier_frac, lemma1.*;
+///   * the n-table: the gains of every step (k11 ... k62) and v, w only (it sets r itself);
+///   * the closed loop: the report's keys and every key the closed loop reads
+///     (sim::unread_by_the_loop).
+std::string why_bounds_unread(const BoundInputs& in, BoundsOutput what, std::string_view key);
+
 /// The disturbance seen by the observer: the scenario's d(t) (the arm sees d/J,
 /// applied in observer_params) over [0, max(sim.t_end, 20 s)].
 DisturbanceSpec disturbance_spec(const BoundInputs& in);

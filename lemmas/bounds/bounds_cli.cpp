@@ -68,6 +68,21 @@ void run(const BoundsCliOptions& o) {
     inputs.push_back(bounds::make_inputs(ex, sets));
     inputs.back().n = n;
   }
+  // A key none of the examples' bounds (or, with --simulate, closed loops) reads is refused:
+  // it would leave every number unchanged.
+  const auto what = o.n_table    ? bounds::BoundsOutput::n_table
+                    : o.simulate ? bounds::BoundsOutput::closed_loop
+                                 : bounds::BoundsOutput::report;
+  for (const auto& [key, value] : sets) {
+    std::string why;
+    for (const auto& in : inputs) {
+      why = bounds::why_bounds_unread(in, what, key);
+      if (why.empty()) break;
+    }
+    if (!why.empty())
+      throw InvalidParameter(
+          key, value, std::string("a key the bounds read") + (inputs.size() > 1 ? "; on both examples " : "; ") + why);
+  }
   if (!ia::outward_rounding_self_test()) {
     throw CommandFailed("bounds: outward rounding self-test failed on this platform; no enclosure is reported");
   }

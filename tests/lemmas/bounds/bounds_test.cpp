@@ -5,9 +5,11 @@
 // swapped, eq. 65's B = min k_i1, eq. 24's c1 for c2) give different enclosures.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -20,6 +22,9 @@
 #include "lemmas/bounds/theorem1.hpp"
 #include "lemmas/bounds/theorem2.hpp"
 #include "src/core/error.hpp"
+#include "src/core/text.hpp"
+#include "src/scenario/components.hpp"
+#include "src/scenario/keys.hpp"
 #include "tests/lemmas/bounds/mpfr_number.hpp"
 
 namespace ftaudit::lemmas::bounds {
@@ -496,6 +501,137 @@ TEST(BoundsInputs, ParameterEnclosuresContainBothThePaperDecimalAndTheClosedLoop
   const DisturbanceSpec d = disturbance_spec(in);
   EXPECT_TRUE(testing::contains(Interval(d.w1[0], d.w1[1]), Mp::dec("0.4") * Mp::pi()));
   EXPECT_TRUE(d.w1[0] <= in.scenario.disturbance.w1 && in.scenario.disturbance.w1 <= d.w1[1]);
+}
+
+// ---- the keys the bounds read ----
+
+/// Values other than `def` to try for a key of kind `k` (those the scenario refuses are skipped).
+std::vector<std::string> perturbations(const sim::detail::Key& k, const std::string& def) {
+  std::vector<std::string> out;
+  if (k.kind == sim::detail::Kind::choice) {
+    std::string c = k.choices;
+    for (std::size_t a = 0; a < c.size();) {
+      const std::size_t b = std::min(c.find('|', a), c.size());
+      std::string opt = c.substr(a, b - a);
+      opt.erase(0, opt.find_first_not_of(' '));
+      opt.erase(opt.find_last_not_of(' ') + 1);
+      if (!opt.empty() && opt != def) out.push_back(opt);
+      a = b + 1;
+    }
+    return out;
+  }
+  if (k.kind == sim::detail::Kind::boolean) return {def == "true" ? "false" : "true"};
+  const double d = std::stod(def);
+  for (const double x : {2 * d, 0.5 * d, 3 * d, d + 1, d - 0.5, 0.3, 3.0, 41.0})
+    if (x != d) out.push_back(k.kind == sim::detail::Kind::real ? format_lossless(x) : std::to_string(std::lround(x)));
+  return out;
+}
+
+/// The output of `what` for `in`, as text (every number the command prints).
+std::string output_of(const BoundInputs& in, BoundsOutput what) {
+  return (what == BoundsOutput::n_table ? n_table(in) : bounds_report(in)).dump();
+}
+
+// Refusing a key is safe only if it changes no number. Every key why_bounds_unread() calls
+// unread is perturbed twice (the first two values the scenario takes of 2x, x/2, 3x, x + 1,
+// x - 0.5, 0.3, 3, 41, or another choice) and the output must not move: all such keys at once
+// where the scenario takes them together, one by one otherwise and to name a key that moves
+// it. Every key it calls read must move the output under one of those values (so the rule is
+// not "everything is read"). Examples of order 2 from e1(0) = e2(0) = 0 (init.* is read by no
+// bound, and every barrier is then valid); the report at --n 2 and 4, the n-table.
+// (--simulate's closed loop is sim::unread_by_the_loop's, tested with the scenario.)
+TEST(BoundsInputs, AKeyTheBoundsDoNotReadLeavesEveryNumberAsItIsAndOneTheyReadMovesOne) {
+  using Sets = std::vector<std::pair<std::string, std::string>>;
+  const std::pair<const char*, const char*> bounds_only[] = {
+      {"bounds.young_eps", "0.5"}, {"bounds.barrier_frac", "0.9"}, {"lemma1.gamma1", "1"},    {"lemma1.gamma2", "1"},
+      {"lemma1.alpha", "0.5"},     {"lemma1.beta", "2"},           {"lemma1.vartheta", "0.1"}};
+  const struct {
+    sim::Example ex;
+    BoundsOutput what;
+    int n;
+  } configs[] = {{sim::Example::numerical, BoundsOutput::report, 2},
+                 {sim::Example::robot_arm, BoundsOutput::report, 2},
+                 {sim::Example::numerical, BoundsOutput::report, 4},
+                 {sim::Example::robot_arm, BoundsOutput::n_table, 2}};
+  int unread = 0, read = 0;
+  std::set<std::string> untestable;  // no other value is valid on an example of order 2
+  for (const auto& c : configs) {
+    const std::string at =
+        sim::to_string(c.ex) + (c.what == BoundsOutput::n_table ? " n-table" : " --n " + std::to_string(c.n));
+    Sets start = {{"init.x1", "0"}};
+    start.push_back({"init.x2", format_lossless(sim::make_law(make_inputs(c.ex, start).scenario).alpha1(0.0, 0.0))});
+    const auto valid = [&](const Sets& sets) {
+      try {
+        make_inputs(c.ex, sets);
+        return true;
+      } catch (const InvalidParameter&) {
+        return false;
+      }
+    };
+    const auto output = [&](const Sets& sets) {
+      BoundInputs in = make_inputs(c.ex, sets);
+      in.n = c.n;
+      return output_of(in, c.what);
+    };
+    BoundInputs base = make_inputs(c.ex, start);
+    base.n = c.n;
+    const std::string reference = output_of(base, c.what);
+    std::vector<std::pair<std::string, std::vector<std::string>>> cases;
+    for (const auto& k : sim::detail::keys())
+      if (std::string_view(k.name) != "example")
+        cases.push_back({k.name, perturbations(k, sim::detail::key_text(k, base.scenario))});
+    for (const auto& [key, def] : bounds_only)
+      cases.push_back({key, perturbations(sim::detail::Key{key, sim::detail::Kind::real, ""}, def)});
+    std::vector<std::pair<std::string, std::vector<std::string>>> unread_values;
+    for (const auto& [key, values] : cases) {
+      std::vector<std::string> ok;
+      for (const auto& v : values) {
+        Sets sets = start;
+        sets.push_back({key, v});
+        if (valid(sets)) ok.push_back(v);
+      }
+      if (ok.empty()) {
+        untestable.insert(key);
+        continue;
+      }
+      if (why_bounds_unread(base, c.what, key).empty()) {
+        ++read;
+        const bool moved = std::any_of(ok.begin(), ok.end(), [&](const std::string& v) {
+          Sets sets = start;
+          sets.push_back({key, v});
+          return output(sets) != reference;
+        });
+        EXPECT_TRUE(moved) << at << ": " << key << " is called read and no value moves a number";
+      } else {
+        ++unread;
+        ok.resize(std::min<std::size_t>(ok.size(), 2));
+        unread_values.push_back({key, ok});
+      }
+    }
+    for (std::size_t round = 0; round < 2; ++round) {
+      Sets together = start;
+      std::vector<std::pair<std::string, std::string>> alone;
+      for (const auto& [key, ok] : unread_values) {
+        if (round >= ok.size()) continue;
+        Sets more = together;
+        more.push_back({key, ok[round]});
+        if (valid(more))
+          together = std::move(more);
+        else
+          alone.push_back({key, ok[round]});
+      }
+      if (output(together) != reference)  // name the key: each one alone
+        alone.insert(alone.end(), together.begin() + static_cast<std::ptrdiff_t>(start.size()), together.end());
+      for (const auto& [key, v] : alone) {
+        Sets sets = start;
+        sets.push_back({key, v});
+        EXPECT_EQ(output(sets), reference) << at << ": " << key << " = " << v << " moves a number it is refused for";
+      }
+    }
+  }
+  EXPECT_EQ(untestable, (std::set<std::string>{"control.sig_eps"}));
+  EXPECT_GT(unread, 200);  // sim.*, init.*, rbfnn.*, the arm's and motor's keys, ...
+  EXPECT_GT(read, 60);
 }
 
 }  // namespace
