@@ -80,9 +80,8 @@ void apply_ranges(SampleSpace& space, const std::vector<std::string>& specs, con
       sim::set_value(probe, name, format_number(lo));  // throws InvalidParameter for unknown keys
       FTAUDIT_THROW_UNLESS(name != "init.x1" && name != "init.x2", "range", name,
                            "e1 / e2 (x1(0), x2(0) are sampled through the errors)");
-      FTAUDIT_THROW_UNLESS(!sim::unread_by_the_loop(base, name), "range " + name, rest,
-                           "a key the loop reads (" + name + " has no effect on example = " +
-                               sim::to_string(base.example) + " of order " + std::to_string(plant_order(base)) + ")");
+      const std::string why = sim::why_unread(base, name);
+      FTAUDIT_THROW_UNLESS(why.empty(), "range " + name, rest, "a key the loop reads (" + why + ")");
     } else {
       // Theorem 2 assumes a start inside the constraint set: a start outside it is no
       // counterexample, so such a range is refused (shrink the barrier with --set for the twin).

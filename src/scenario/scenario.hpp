@@ -64,6 +64,9 @@ void validate(const Scenario& s);
 /// under aetm; lambda1..4, epsilon, Phi under fixed and ttm; h under ttm with fteso; every
 /// trigger key but the mode under rbfnn and fts (updated at every sampling instant).
 bool unread_by_the_loop(const Scenario& s, std::string_view key);
+/// Why unread_by_the_loop(s, key) ("" when the loop reads it), as the refusals give it: for
+/// example "the plant of example = chain has order 3 (plant.n), no step 5".
+std::string why_unread(const Scenario& s, std::string_view key);
 /// Refuses (InvalidParameter naming the key, its value and the example's default) a key that
 /// unread_by_the_loop(s, key) with a value other than that default: it would have no effect on
 /// the run. The front doors of simulate, sweep, falsify and inverse call it after

@@ -286,7 +286,8 @@ std::string why_trigger_unread(const Scenario& s, std::string_view name) {
   return "";
 }
 
-/// Why the closed loop of `s` never reads `key` ("" when it does).
+}  // namespace
+
 std::string why_unread(const Scenario& s, std::string_view key) {
   const std::string ex = "example = " + to_string(s.example);
   if (key == "plant.J" || key == "plant.B" || key == "plant.mgl")
@@ -304,7 +305,6 @@ std::string why_unread(const Scenario& s, std::string_view key) {
            (s.example == Example::chain ? " (plant.n)" : "") + ", no step " + std::to_string(i);
   return "";
 }
-}  // namespace
 
 bool unread_by_the_loop(const Scenario& s, std::string_view key) {
   return !why_unread(s, key).empty();
