@@ -62,7 +62,9 @@ void validate(const Scenario& s);
 /// not have (control.k{i}1, control.k{i}2, barrier.ka{i}, barrier.kb{i}, init.e{i}, i = 3..6),
 /// and the trigger's keys its mode and design do not evaluate: rho, h and allow_zero_threshold
 /// under aetm; lambda1..4, epsilon, Phi under fixed and ttm; h under ttm with fteso; every
-/// trigger key but the mode under rbfnn and fts (updated at every sampling instant).
+/// trigger key but the mode under rbfnn and fts (updated at every sampling instant);
+/// sim.integrator unless sim.monitor = fixed-step, sim.lmm unless sim.solver = cvode, and
+/// sim.trig on the examples of order n and under the baselines (their loops have no libmvec).
 bool unread_by_the_loop(const Scenario& s, std::string_view key);
 /// Why unread_by_the_loop(s, key) ("" when the loop reads it), as the refusals give it: for
 /// example "the plant of example = chain has order 3 (plant.n), no step 5".

@@ -256,6 +256,11 @@ int step_of_key(std::string_view key) {
 }  // namespace
 
 namespace {
+/// "key = value" of s, for the reasons below.
+std::string key_is(const Scenario& s, const char* key) {
+  return std::string(key) + " = " + detail::key_text(*detail::find_key(key), s);
+}
+
 /// Why the trigger of `s` never reads trigger.<name> ("" when it does), from what
 /// src/control/trigger.hpp evaluates: rbfnn and fts update at every sampling instant with
 /// u = u_bar and evaluate no trigger; under aetm rho and h come from lambda1..4, epsilon and Phi
@@ -263,9 +268,9 @@ namespace {
 /// every sampling instant, its rho enters varpi (eq. 47) and its h only the eq. 57 residual of
 /// the proposed loop, which fteso does not compute.
 std::string why_trigger_unread(const Scenario& s, std::string_view name) {
-  const std::string mode = "trigger.mode = " + detail::key_text(*detail::find_key("trigger.mode"), s);
+  const std::string mode = key_is(s, "trigger.mode");
   if (s.control.design == Design::rbfnn || s.control.design == Design::fts)
-    return "control.design = " + detail::key_text(*detail::find_key("control.design"), s) +
+    return key_is(s, "control.design") +
            " does not read it: u = u_bar at every sampling instant, no trigger is evaluated";
   const bool adaptive = name == "lambda1" || name == "lambda2" || name == "lambda3" || name == "lambda4" ||
                         name == "epsilon" || name == "Phi";
@@ -295,10 +300,17 @@ std::string why_unread(const Scenario& s, std::string_view key) {
   if (key.substr(0, 12) == "plant.motor_") return s.example != Example::motor_arm ? ex + " does not read it" : "";
   if (key == "plant.n") return s.example != Example::chain ? ex + " does not read it" : "";
   if (const detail::Key* k = detail::find_key(key); k && k->only_design >= 0)
-    return k->only_design != static_cast<int>(s.control.design)
-               ? "control.design = " + detail::key_text(*detail::find_key("control.design"), s) + " does not read it"
-               : "";
+    return k->only_design != static_cast<int>(s.control.design) ? key_is(s, "control.design") + " does not read it"
+                                                                : "";
   if (key.substr(0, 8) == "trigger." && key != "trigger.mode") return why_trigger_unread(s, key.substr(8));
+  // The numerics that one monitor, solver or loop has and the others do not.
+  if (key == "sim.integrator" && s.sim.monitor != Monitor::fixed_step)
+    return key_is(s, "sim.monitor") + " does not read it (the fixed-step monitor's method)";
+  if (key == "sim.lmm" && s.sim.solver != Solver::cvode)
+    return key_is(s, "sim.solver") + " does not read it (CVODE's multistep method)";
+  if (key == "sim.trig" && (is_order_n(s.example) || is_baseline(s.control.design)))
+    return (is_order_n(s.example) ? "the loop of order n of " + ex : "the loop of " + key_is(s, "control.design")) +
+           " does not read it (only the proposed design's loop of order 2 has libmvec trigonometry)";
   const int i = step_of_key(key), n = OrderNPlant::order_of(s.example, s.plant);
   if (i > 0 && i > n)
     return "the plant of " + ex + " has order " + std::to_string(n) +

@@ -385,6 +385,26 @@ TEST(Scenario, AKeyTheLoopDoesNotReadIsRefusedUnlessItKeepsItsDefault) {
   EXPECT_TRUE(unread_by_the_loop(num, "init.e3"));
 }
 
+TEST(Scenario, ANumericsKeyTheMonitorSolverOrLoopDoesNotHaveIsRefused) {
+  const Scenario num = default_scenario(Example::numerical);
+  Scenario fixed_step = num, dopri5 = num, fteso = num;
+  set_value(fixed_step, "sim.monitor", "fixed-step");
+  set_value(dopri5, "sim.solver", "dopri5");
+  set_value(fteso, "control.design", "fteso");
+  EXPECT_EQ(unread_refusal(num, "sim.integrator", "euler"),
+            "sim.integrator = euler (rk4 (the default): sim.monitor = continuous does not read it (the fixed-step "
+            "monitor's method))");
+  EXPECT_EQ(unread_refusal(fixed_step, "sim.integrator", "euler"), "");
+  EXPECT_EQ(unread_refusal(dopri5, "sim.lmm", "bdf"),
+            "sim.lmm = bdf (auto (the default): sim.solver = dopri5 does not read it (CVODE's multistep method))");
+  EXPECT_EQ(unread_refusal(num, "sim.lmm", "bdf"), "");  // CVODE, the default solver
+  EXPECT_EQ(unread_refusal(num, "sim.trig", "libmvec"), "");
+  EXPECT_EQ(unread_refusal(default_scenario(Example::motor_arm), "sim.trig", "libmvec"),
+            "sim.trig = libmvec (libm (the default): the loop of order n of example = motor-arm does not read it (only "
+            "the proposed design's loop of order 2 has libmvec trigonometry))");
+  EXPECT_NE(unread_refusal(fteso, "sim.trig", "libmvec"), "");
+}
+
 TEST(Scenario, ATriggerKeyItsModeOrDesignDoesNotEvaluateIsRefused) {
   const Scenario aetm = default_scenario(Example::numerical);
   const auto with = [](Scenario s, std::initializer_list<std::pair<const char*, const char*>> sets) {
