@@ -3,7 +3,8 @@
 // anything else the numerical one), every further line is one --set, split by
 // split_key_value as bounds_cli.cpp does. An accepted input must give, for every key that
 // takes an interval and every bounds-only key, an enclosure with lower <= upper and no NaN,
-// and its point scenario passes the scenario checks of tests/fuzz/fuzz_common.hpp.
+// and its point scenario passes the scenario checks of tests/fuzz/fuzz_common.hpp; the rule of
+// the keys the bounds read (why_bounds_unread) answers for every given key without failing.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -42,6 +43,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     (void)lb::gn_max(bi);
     (void)lb::trigger_h_bound(bi);
     if (!fuzz::check_scenario(bi.scenario)) fuzz::fail("make_inputs accepted a scenario validate() refuses");
+    // The rule of the keys the bounds read answers for every given key, at every order and output.
+    for (const auto& kv : sets)
+      for (const int n : {lb::kMinBoundsOrder, 3, 6, lb::kMaxBoundsOrder})
+        for (const auto what : {lb::BoundsOutput::report, lb::BoundsOutput::n_table, lb::BoundsOutput::closed_loop}) {
+          lb::BoundInputs at = bi;
+          at.n = n;
+          (void)lb::why_bounds_unread(at, what, kv.first);
+        }
   });
   return 0;
 }

@@ -5,7 +5,8 @@
 // any other exception, a crash, a hang or a sanitizer report is a finding. A scenario
 // that validate() accepts must also round-trip through TOML (to_toml, then
 // parse_scenario_toml gives equal key_values) and give a JSON with only finite numbers
-// (nlohmann dumps NaN / inf as null). Violations print the reason and abort().
+// (nlohmann dumps NaN / inf as null), and check_no_unread_keys refuses it after the round trip
+// exactly as before. Violations print the reason and abort().
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -62,6 +63,19 @@ inline bool check_scenario(const sim::Scenario& s) {
     fail(std::string("round-tripped scenario refused: ") + e.what());
   }
   check_finite_json(sim::to_json(s), "to_json(s)");
+  // The refusal of keys the loop does not read is a property of the values, not of the format:
+  // the same refusal (or none) before and after the TOML round trip.
+  const auto unread_refusal = [](const sim::Scenario& x) -> std::string {
+    try {
+      sim::check_no_unread_keys(x);
+    } catch (const InvalidParameter& e) {
+      return e.what();
+    }
+    return "";
+  };
+  if (unread_refusal(s) != unread_refusal(back))
+    fail("check_no_unread_keys differs across the TOML round trip: '" + unread_refusal(s) + "' vs '" +
+         unread_refusal(back) + "'");
   return true;
 }
 
