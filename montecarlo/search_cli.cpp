@@ -193,9 +193,9 @@ double parse_finite(const std::string& field, const std::string& text, double lo
   return v;
 }
 
-/// `ftaudit inverse`: NLopt and Monte Carlo over the --range box (no initial-state
-/// coordinates: the scenario's initial state is kept), closest |metric - target| of the runs
-/// that ended ok, verdict of montecarlo/inverse.hpp.
+/// `ftaudit inverse`: NLopt and Monte Carlo over the --range box as given (no default
+/// initial-state box: the scenario's initial state is kept unless an e1 or e2 range is given),
+/// closest |metric - target| of the runs that ended ok, verdict of montecarlo/inverse.hpp.
 void run_inverse_cmd(InverseArgs& a, const CLI::App& sub) {
   FTAUDIT_THROW_UNLESS(!a.c.out.empty(), "out", "(missing)", "an output directory: --out DIR");
   refuse_given(sub, {"--margin", "--settle-metric", "--t-bound"},
