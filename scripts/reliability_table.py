@@ -100,6 +100,8 @@ def cases(tmp, perturb):
         "simulate", "--set", "trigger.h=0.3", "--out", os.path.join(tmp, "x")], None
     yield "scenario", "sweep --set trigger.mode=fixed --set trigger.lambda3=0.3 (an aetm parameter)", [
         "sweep", "--set", "trigger.mode=fixed", "--set", "trigger.lambda3=0.3", "--out", os.path.join(tmp, "x")], None
+    yield "scenario", "simulate --monitor fixed-step --set sim.rtol=1e-10 (RK4 steps of Ts)", [
+        "simulate", "--monitor", "fixed-step", "--set", "sim.rtol=1e-10", "--out", os.path.join(tmp, "x")], None
     yield "scenario", "sweep --set sim.lmm=bdf (the sweep's solver is dopri5)", [
         "sweep", "--set", "sim.lmm=bdf", "--out", os.path.join(tmp, "x")], None
     yield "scenario", "--set rbfnn.nodes=5 under the proposed design", [

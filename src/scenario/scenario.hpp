@@ -63,7 +63,9 @@ void validate(const Scenario& s);
 /// and the trigger's keys its mode and design do not evaluate: rho, h and allow_zero_threshold
 /// under aetm; lambda1..4, epsilon, Phi under fixed and ttm; h under ttm with fteso; every
 /// trigger key but the mode under rbfnn and fts (updated at every sampling instant);
-/// sim.integrator unless sim.monitor = fixed-step, sim.lmm unless sim.solver = cvode, and
+/// sim.integrator unless sim.monitor = fixed-step, sim.lmm unless sim.solver = cvode, under
+/// fixed-step sim.lmm and (but for the literal FTDO of order n, integrated on its own)
+/// sim.rtol, sim.atol, sim.max_steps, and
 /// sim.trig on the examples of order n and under the baselines (their loops have no libmvec).
 bool unread_by_the_loop(const Scenario& s, std::string_view key);
 /// Why unread_by_the_loop(s, key) ("" when the loop reads it), as the refusals give it: for

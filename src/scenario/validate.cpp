@@ -306,6 +306,17 @@ std::string why_unread(const Scenario& s, std::string_view key) {
   // The numerics that one monitor, solver or loop has and the others do not.
   if (key == "sim.integrator" && s.sim.monitor != Monitor::fixed_step)
     return key_is(s, "sim.monitor") + " does not read it (the fixed-step monitor's method)";
+  // Under fixed-step, Euler or RK4 steps of Ts: no multistep method, and the tolerances and step
+  // budget are read only by the FTDO integrated on its own (the literal form of order n).
+  // (sim.event_checks is refused there by validate().)
+  const bool fixed = s.sim.monitor == Monitor::fixed_step;
+  const bool ftdo_on_its_own =
+      fixed && is_order_n(s.example) && !is_baseline(s.control.design) && s.observer.form == ObserverForm::literal;
+  if (fixed && key == "sim.lmm")
+    return key_is(s, "sim.monitor") + " does not read it (Euler or RK4 steps of sim.Ts, no adaptive solver)";
+  if (fixed && !ftdo_on_its_own && (key == "sim.rtol" || key == "sim.atol" || key == "sim.max_steps"))
+    return key_is(s, "sim.monitor") + " does not read it (Euler or RK4 steps of sim.Ts" +
+           (is_baseline(s.control.design) ? ")" : ", the FTDO's too)");
   if (key == "sim.lmm" && s.sim.solver != Solver::cvode)
     return key_is(s, "sim.solver") + " does not read it (CVODE's multistep method)";
   if (key == "sim.trig" && (is_order_n(s.example) || is_baseline(s.control.design)))

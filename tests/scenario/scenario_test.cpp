@@ -403,6 +403,20 @@ TEST(Scenario, ANumericsKeyTheMonitorSolverOrLoopDoesNotHaveIsRefused) {
             "sim.trig = libmvec (libm (the default): the loop of order n of example = motor-arm does not read it (only "
             "the proposed design's loop of order 2 has libmvec trigonometry))");
   EXPECT_NE(unread_refusal(fteso, "sim.trig", "libmvec"), "");
+  // Fixed-step: Euler or RK4 steps of Ts. The tolerances are read only by the literal FTDO of
+  // order n, which is integrated on its own on every monitor.
+  EXPECT_EQ(unread_refusal(fixed_step, "sim.rtol", "1e-10"),
+            "sim.rtol = 1e-10 (1e-08 (the default): sim.monitor = fixed-step does not read it (Euler or RK4 steps of "
+            "sim.Ts, the FTDO's too))");
+  EXPECT_NE(unread_refusal(fixed_step, "sim.lmm", "bdf"), "");
+  EXPECT_NE(unread_refusal(fixed_step, "sim.max_steps", "100"), "");
+  EXPECT_EQ(unread_refusal(num, "sim.rtol", "1e-10"), "");
+  Scenario chain_fixed = default_scenario(Example::chain);
+  set_value(chain_fixed, "sim.monitor", "fixed-step");
+  set_value(chain_fixed, "init.x1", "0.1");
+  EXPECT_EQ(unread_refusal(chain_fixed, "sim.atol", "1e-12"), "");  // the literal FTDO's track
+  set_value(chain_fixed, "observer.form", "implementable");
+  EXPECT_NE(unread_refusal(chain_fixed, "sim.atol", "1e-12"), "");
 }
 
 TEST(Scenario, ATriggerKeyItsModeOrDesignDoesNotEvaluateIsRefused) {
