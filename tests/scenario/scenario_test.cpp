@@ -413,7 +413,6 @@ TEST(Scenario, ANumericsKeyTheMonitorSolverOrLoopDoesNotHaveIsRefused) {
   EXPECT_EQ(unread_refusal(num, "sim.rtol", "1e-10"), "");
   Scenario chain_fixed = default_scenario(Example::chain);
   set_value(chain_fixed, "sim.monitor", "fixed-step");
-  set_value(chain_fixed, "init.x1", "0.1");
   EXPECT_EQ(unread_refusal(chain_fixed, "sim.atol", "1e-12"), "");  // the literal FTDO's track
   set_value(chain_fixed, "observer.form", "implementable");
   EXPECT_NE(unread_refusal(chain_fixed, "sim.atol", "1e-12"), "");
