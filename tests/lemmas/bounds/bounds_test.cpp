@@ -583,7 +583,9 @@ TEST(BoundsInputs, AKeyTheBoundsDoNotReadLeavesEveryNumberAsItIsAndOneTheyReadMo
     for (const auto& [key, def] : bounds_only)
       cases.push_back({key, perturbations(sim::detail::Key{key, sim::detail::Kind::real, ""}, def)});
     std::vector<std::pair<std::string, std::vector<std::string>>> unread_values;
-    for (const auto& [key, values] : cases) {
+    for (const auto& kv : cases) {
+      const std::string& key = kv.first;  // (not a structured binding: clang-14 cannot capture one)
+      const std::vector<std::string>& values = kv.second;
       std::vector<std::string> ok;
       for (const auto& v : values) {
         Sets sets = start;
