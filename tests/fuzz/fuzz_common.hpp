@@ -5,8 +5,8 @@
 // any other exception, a crash, a hang or a sanitizer report is a finding. A scenario
 // that validate() accepts must also round-trip through TOML (to_toml, then
 // parse_scenario_toml gives equal key_values) and give a JSON with only finite numbers
-// (nlohmann dumps NaN / inf as null), and check_no_unread_keys refuses it after the round trip
-// exactly as before. Violations print the reason and abort().
+// (nlohmann dumps NaN / inf as null), and every key its TOML holds is refused as unread, or not,
+// after the round trip as before. Violations print the reason and abort().
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "src/core/error.hpp"
+#include "src/scenario/keys.hpp"
 #include "src/scenario/scenario.hpp"
 
 namespace ftaudit::fuzz {
@@ -64,18 +65,17 @@ inline bool check_scenario(const sim::Scenario& s) {
   }
   check_finite_json(sim::to_json(s), "to_json(s)");
   // The refusal of keys the loop does not read is a property of the values, not of the format:
-  // the same refusal (or none) before and after the TOML round trip.
-  const auto unread_refusal = [](const sim::Scenario& x) -> std::string {
-    try {
-      sim::check_no_unread_keys(x);
-    } catch (const InvalidParameter& e) {
-      return e.what();
-    }
-    return "";
-  };
-  if (unread_refusal(s) != unread_refusal(back))
-    fail("check_no_unread_keys differs across the TOML round trip: '" + unread_refusal(s) + "' vs '" +
-         unread_refusal(back) + "'");
+  // every key the TOML holds (a baseline's own keys only under its design) is refused, or not,
+  // before and after the round trip alike.
+  const sim::Scenario d = sim::default_scenario(s.example);
+  for (const auto& k : sim::detail::keys()) {
+    if (!sim::detail::key_applies(k, s)) continue;
+    const auto refused = [&](const sim::Scenario& x) {
+      return sim::detail::key_text(k, x) != sim::detail::key_text(k, d) && sim::unread_by_the_loop(x, k.name);
+    };
+    if (refused(s) != refused(back))
+      fail(std::string("the unread-key refusal of ") + k.name + " differs across the TOML round trip");
+  }
   return true;
 }
 
