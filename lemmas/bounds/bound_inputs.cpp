@@ -109,12 +109,8 @@ const std::vector<std::string>& interval_keys() {
 std::string why_bounds_unread(const BoundInputs& in, BoundsOutput what, std::string_view key) {
   if (key == "example") return "";
   if (what == BoundsOutput::closed_loop && !sim::unread_by_the_loop(in.scenario, key)) return "";
-  const auto step = [&](std::string_view prefix) -> int {  // i of prefix{i}..., 0 otherwise
-    if (key.size() < prefix.size() + 1 || key.substr(0, prefix.size()) != prefix) return 0;
-    const char c = key[prefix.size()];
-    return c >= '1' && c <= '9' ? c - '0' : 0;
-  };
-  const bool gain = step("control.k") > 0 && key.size() == 11 && (key.back() == '1' || key.back() == '2');
+  const int i = sim::step_of_key(key);
+  const bool gain = i > 0 && key.substr(0, 9) == "control.k", barrier = i > 0 && key.substr(0, 9) == "barrier.k";
   const std::string n = std::to_string(in.n);
   if (what == BoundsOutput::n_table) {
     if (gain || key == "control.v" || key == "control.w") return "";
@@ -125,11 +121,8 @@ std::string why_bounds_unread(const BoundInputs& in, BoundsOutput what, std::str
           ? "neither the bounds at --n " + n + " nor the closed loop of --simulate read it"
           : "the bounds at --n " + n + " do not read it" +
                 (sim::unread_by_the_loop(in.scenario, key) ? "" : "; the closed loop of --simulate does");
-  if (gain) return step("control.k") <= std::max(2, std::min(in.n, 6)) ? "" : none;
-  if (step("barrier.ka") > 0 || step("barrier.kb") > 0) {
-    const int i = std::max(step("barrier.ka"), step("barrier.kb"));
-    return i <= 2 || (i == in.n && in.n <= 6) ? "" : none + "; rho is over the last step's barrier";
-  }
+  if (gain) return i <= std::max(2, std::min(in.n, 6)) ? "" : none;
+  if (barrier) return i <= 2 || (i == in.n && in.n <= 6) ? "" : none + "; rho is over the last step's barrier";
   static const std::string_view kRead[] = {
       "observer.kd",    "observer.c1",      "observer.c2",         "observer.iota",  "observer.varsigma",
       "disturbance.a1", "disturbance.w1",   "disturbance.a2",      "disturbance.w2", "sim.t_end",

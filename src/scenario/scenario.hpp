@@ -68,6 +68,9 @@ void validate(const Scenario& s);
 /// sim.rtol, sim.atol, sim.max_steps, and
 /// sim.trig on the examples of order n and under the baselines (their loops have no libmvec).
 bool unread_by_the_loop(const Scenario& s, std::string_view key);
+/// i for the keys of step i = 1..6 of the design (control.k{i}1, control.k{i}2, barrier.ka{i},
+/// barrier.kb{i}, init.e{i}), 0 for any other key.
+int step_of_key(std::string_view key);
 /// Why unread_by_the_loop(s, key) ("" when the loop reads it), as the refusals give it: for
 /// example "the plant of example = chain has order 3 (plant.n), no step 5".
 std::string why_unread(const Scenario& s, std::string_view key);

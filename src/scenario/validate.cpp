@@ -237,14 +237,11 @@ void validate(const Scenario& s) {
   }
 }
 
-namespace {
-/// i for the keys of step i = 3..6 (control.k{i}1, control.k{i}2, barrier.ka{i}, barrier.kb{i},
-/// init.e{i}), 0 for any other key.
 int step_of_key(std::string_view key) {
   const auto digit_after = [&](std::string_view prefix, std::size_t tail) -> int {
     if (key.size() != prefix.size() + 1 + tail || key.substr(0, prefix.size()) != prefix) return 0;
     const char c = key[prefix.size()];
-    if (c < '3' || c > '6') return 0;
+    if (c < '1' || c > '6') return 0;
     if (tail == 1 && key.back() != '1' && key.back() != '2') return 0;
     return c - '0';
   };
@@ -253,7 +250,6 @@ int step_of_key(std::string_view key) {
   if (const int i = digit_after("barrier.kb", 0)) return i;
   return digit_after("init.e", 0);
 }
-}  // namespace
 
 namespace {
 /// "key = value" of s, for the reasons below.
