@@ -336,6 +336,12 @@ std::string unread_refusal(Scenario s, const std::string& key, const std::string
   validate(s);
   return refusal(s, check_no_unread_keys);
 }
+
+/// s with the given keys set.
+Scenario with(Scenario s, std::initializer_list<std::pair<const char*, const char*>> sets) {
+  for (const auto& [k, v] : sets) set_value(s, k, v);
+  return s;
+}
 }  // namespace
 
 TEST(Scenario, AKeyTheLoopDoesNotReadIsRefusedUnlessItKeepsItsDefault) {
@@ -364,9 +370,7 @@ TEST(Scenario, AKeyTheLoopDoesNotReadIsRefusedUnlessItKeepsItsDefault) {
   // A baseline's own keys under another design.
   EXPECT_EQ(unread_refusal(num, "rbfnn.nodes", "5"),
             "rbfnn.nodes = 5 (7 (the default): control.design = fixed-time does not read it)");
-  Scenario rbfnn = num;
-  set_value(rbfnn, "control.design", "rbfnn");
-  set_value(rbfnn, "trigger.mode", "ttm");
+  const Scenario rbfnn = with(num, {{"control.design", "rbfnn"}, {"trigger.mode", "ttm"}});
   EXPECT_EQ(unread_refusal(rbfnn, "rbfnn.nodes", "5"), "");
   EXPECT_EQ(unread_refusal(rbfnn, "fteso.omega", "30"),
             "fteso.omega = 30 (20 (the default): control.design = rbfnn does not read it)");
@@ -387,10 +391,8 @@ TEST(Scenario, AKeyTheLoopDoesNotReadIsRefusedUnlessItKeepsItsDefault) {
 
 TEST(Scenario, ANumericsKeyTheMonitorSolverOrLoopDoesNotHaveIsRefused) {
   const Scenario num = default_scenario(Example::numerical);
-  Scenario fixed_step = num, dopri5 = num, fteso = num;
-  set_value(fixed_step, "sim.monitor", "fixed-step");
-  set_value(dopri5, "sim.solver", "dopri5");
-  set_value(fteso, "control.design", "fteso");
+  const Scenario fixed_step = with(num, {{"sim.monitor", "fixed-step"}});
+  const Scenario dopri5 = with(num, {{"sim.solver", "dopri5"}}), fteso = with(num, {{"control.design", "fteso"}});
   EXPECT_EQ(unread_refusal(num, "sim.integrator", "euler"),
             "sim.integrator = euler (rk4 (the default): sim.monitor = continuous does not read it (the fixed-step "
             "monitor's method))");
@@ -411,19 +413,13 @@ TEST(Scenario, ANumericsKeyTheMonitorSolverOrLoopDoesNotHaveIsRefused) {
   EXPECT_NE(unread_refusal(fixed_step, "sim.lmm", "bdf"), "");
   EXPECT_NE(unread_refusal(fixed_step, "sim.max_steps", "100"), "");
   EXPECT_EQ(unread_refusal(num, "sim.rtol", "1e-10"), "");
-  Scenario chain_fixed = default_scenario(Example::chain);
-  set_value(chain_fixed, "sim.monitor", "fixed-step");
+  const Scenario chain_fixed = with(default_scenario(Example::chain), {{"sim.monitor", "fixed-step"}});
   EXPECT_EQ(unread_refusal(chain_fixed, "sim.atol", "1e-12"), "");  // the literal FTDO's track
-  set_value(chain_fixed, "observer.form", "implementable");
-  EXPECT_NE(unread_refusal(chain_fixed, "sim.atol", "1e-12"), "");
+  EXPECT_NE(unread_refusal(with(chain_fixed, {{"observer.form", "implementable"}}), "sim.atol", "1e-12"), "");
 }
 
 TEST(Scenario, ATriggerKeyItsModeOrDesignDoesNotEvaluateIsRefused) {
   const Scenario aetm = default_scenario(Example::numerical);
-  const auto with = [](Scenario s, std::initializer_list<std::pair<const char*, const char*>> sets) {
-    for (const auto& [k, v] : sets) set_value(s, k, v);
-    return s;
-  };
   const Scenario fixed = with(aetm, {{"trigger.mode", "fixed"}}), ttm = with(aetm, {{"trigger.mode", "ttm"}});
   // aetm takes rho and h from the lambdas (eqs. 48-49): the fixed thresholds are not read.
   EXPECT_EQ(unread_refusal(aetm, "trigger.h", "0.3"),
