@@ -114,8 +114,8 @@ BacksteppingN::Eval BacksteppingN::eval_order(double t, const double* x, double 
   return E;
 }
 
-BacksteppingN::Eval BacksteppingN::eval_impl(double t, const double* x, double dhat, int upto) const {
-  switch (model_.n - 1) {  // n = 2..kMaxN (plant.n is validated)
+BacksteppingN::Eval BacksteppingN::eval_impl(double t, const double* x, double dhat, int upto, int order) const {
+  switch (order) {  // 1..n - 1, n = 2..kMaxN (plant.n is validated)
     case 1:
       return eval_order<1>(t, x, dhat, upto);
     case 2:
@@ -127,16 +127,25 @@ BacksteppingN::Eval BacksteppingN::eval_impl(double t, const double* x, double d
     case 5:
       return eval_order<5>(t, x, dhat, upto);
     default:
-      throw std::logic_error("BacksteppingN: order " + std::to_string(model_.n) + " outside 2..6");
+      throw std::logic_error("BacksteppingN: series of order " + std::to_string(order) +
+                             " for n = " + std::to_string(model_.n) + " (n outside 2..6)");
   }
 }
 
 BacksteppingN::Eval BacksteppingN::eval(double t, const double* x, double dhat) const {
-  return eval_impl(t, x, dhat, model_.n);
+  return eval_impl(t, x, dhat, model_.n, model_.n - 1);
+}
+
+BacksteppingN::Values BacksteppingN::errors(double t, const double* x) const {
+  const int n = model_.n;
+  Eval E = eval_impl(t, x, 0.0, n - 1, std::max(1, n - 2));
+  const auto k = static_cast<std::size_t>(n - 1);
+  E.e[k] = x[n - 1] - E.alpha[k - 1];  // as in eval_order's step n
+  return E.e;
 }
 
 double BacksteppingN::alpha(int i, double t, const double* x) const {
-  return eval_impl(t, x, 0.0, i).alpha[static_cast<std::size_t>(i - 1)];
+  return eval_impl(t, x, 0.0, i, model_.n - 1).alpha[static_cast<std::size_t>(i - 1)];
 }
 
 double BacksteppingN::V(const Eval& E) const {

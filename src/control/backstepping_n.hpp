@@ -70,6 +70,10 @@ class BacksteppingN {
   void set_cross_sign(int i, double s) { cross_sign_[static_cast<std::size_t>(i - 1)] = s; }
 
   Eval eval(double t, const double* x, double dhat) const;
+  /// e_1..e_n alone (index i - 1), bit for bit the e of eval(): from series of order max(1, n - 2)
+  /// instead of n - 1, since e_n = x_n - alpha_{n-1} needs alpha_{n-2}' and no higher derivative
+  /// (what the barrier margins need: the root functions of sampled monitoring).
+  Values errors(double t, const double* x) const;
   /// alpha_i(x_1..x_i, t) alone, i = 1..n-1 (from the same series; for difference checks).
   /// x must hold n values (x_{i+1}..x_n are read, and do not change the result).
   double alpha(int i, double t, const double* x) const;
@@ -86,7 +90,7 @@ class BacksteppingN {
   template <class T>
   T power_terms(const T& Om, const T& e, double k1, double k2) const;
   double decay(const Eval& E, int i) const;
-  Eval eval_impl(double t, const double* x, double dhat, int upto) const;
+  Eval eval_impl(double t, const double* x, double dhat, int upto, int order) const;
   template <int K>  // K = n - 1
   Eval eval_order(double t, const double* x, double dhat, int upto) const;
 

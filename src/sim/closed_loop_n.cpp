@@ -58,19 +58,36 @@ ClosedLoopN::Seen ClosedLoopN::see(double t, const double* y, double dhat) const
   return s;
 }
 
+const BacksteppingN::Values& ClosedLoopN::errors(double t, const double* y) const {
+  std::array<double, BacksteppingN::kMaxN + 1> key{};
+  key[0] = t;
+  std::copy(y, y + n_, key.begin() + 1);
+  const std::size_t tx = sizeof(double) * static_cast<std::size_t>(n_ + 1);                 // the bits of (t, x)
+  if (memo_.valid && std::memcmp(key.data(), memo_.key.data(), tx) == 0) return memo_.E.e;  // any d_hat
+  if (!errors_memo_.valid || std::memcmp(key.data(), errors_memo_.key.data(), sizeof key) != 0) {
+    errors_memo_ = {true, key, m_.law.errors(t, y)};
+    ++law_evals_;
+  }
+  return errors_memo_.e;
+}
+
 bool ClosedLoopN::roots(double t, const double* y, double* g) {
   ++root_evals_;
+  auto margins = [&](const BacksteppingN::Values& e) {
+    for (int i = 1; i <= n_; ++i) {
+      const double m = m_.law.step(i).b.margin(e[static_cast<std::size_t>(i - 1)]);
+      g[i - 1] = std::isfinite(m) ? m : -1.0;
+    }
+  };
+  // The e_i do not depend on d_hat: the barrier margins alone need no observer and no u_bar.
+  if (!event_) {
+    margins(errors(t, y));
+    return true;
+  }
   double dh = 0.0;
-  if (event_) {
-    if (!dhat(t, y, dh)) return false;
-  }
-  // The e_i do not depend on d_hat: the barrier margins alone need no observer.
+  if (!dhat(t, y, dh)) return false;
   const Seen s = see(t, y, dh);
-  for (int i = 1; i <= n_; ++i) {
-    const double m = m_.law.step(i).b.margin(s.E.e[static_cast<std::size_t>(i - 1)]);
-    g[i - 1] = std::isfinite(m) ? m : -1.0;
-  }
-  if (!event_) return true;
+  margins(s.E.e);
   g[n_] = std::isnan(s.D.cond) ? 1.0 : s.D.cond;  // a non-finite condition fires (the n = 2 rule)
   if (switches_) {
     const auto w = m_.trig.switches(s.E.e[static_cast<std::size_t>(n_ - 1)], s.en_dot);

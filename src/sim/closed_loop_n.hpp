@@ -68,10 +68,15 @@ class ClosedLoopN final : public OdeSystem {
     double en_dot = 0.0;
   };
   Seen see(double t, const double* y, double dhat) const;
+  /// e_1..e_n at (t, y) alone (BacksteppingN::errors, the e of see() bit for bit, at a lower
+  /// series order). The e do not depend on d_hat: see()'s kept evaluation at (t, y) answers
+  /// whatever its d_hat; the last errors() evaluation is kept as well.
+  const BacksteppingN::Values& errors(double t, const double* y) const;
 
   long rhs_evals() const { return rhs_evals_; }
   long root_evals() const { return root_evals_; }
-  /// Evaluations of the laws by see() (those the kept evaluation answered not counted).
+  /// Evaluations of the laws by see() and errors() (those their kept evaluations answered not
+  /// counted).
   long law_evals() const { return law_evals_; }
 
  private:
@@ -88,6 +93,12 @@ class ClosedLoopN final : public OdeSystem {
     BacksteppingN::Eval E;
   };
   mutable Memo memo_;
+  struct ErrorsMemo {  // the last BacksteppingN::errors, keyed by the bits of (t, x_1..x_n)
+    bool valid = false;
+    std::array<double, BacksteppingN::kMaxN + 1> key{};
+    BacksteppingN::Values e{};
+  };
+  mutable ErrorsMemo errors_memo_;
   mutable long law_evals_ = 0;
 };
 

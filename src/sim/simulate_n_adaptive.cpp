@@ -71,11 +71,11 @@ DrivenLoop::Next DrivenN::at_root(double tr, const double* y, const int* found) 
   for (int i = 1; i <= L_.truth_.n; ++i)
     if (found[i - 1]) {
       L_.out_.summary.constraints_ok = false;
-      const BacksteppingN::Eval E = L_.sys_.see(tr, y, 0.0).E;  // the e_i do not depend on d_hat
+      const BacksteppingN::Values& e = L_.sys_.errors(tr, y);
       const auto ki = static_cast<std::size_t>(i - 1);
-      L_.out_.summary.margin_e[ki] = std::min(L_.out_.summary.margin_e[ki], L_.law_.step(i).b.margin(E.e[ki]));
+      L_.out_.summary.margin_e[ki] = std::min(L_.out_.summary.margin_e[ki], L_.law_.step(i).b.margin(e[ki]));
       char buf[160];
-      std::snprintf(buf, sizeof buf, "e%d reached the barrier (e%d = %.17g) between grid points", i, i, E.e[ki]);
+      std::snprintf(buf, sizeof buf, "e%d reached the barrier (e%d = %.17g) between grid points", i, i, e[ki]);
       L_.fail(RunStatus::non_finite, buf, tr, y);
       return Next::stop;
     }

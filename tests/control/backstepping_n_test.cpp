@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <random>
+#include <vector>
 
 #include "src/control/trigger.hpp"
 #include "src/scenario/components.hpp"
@@ -92,6 +94,30 @@ TEST(BacksteppingN, AlphaDotIsTheFlowDerivativeForNEqualsThreeAndFour) {
   expect_alpha_dot_matches_differences(chain(3));
   expect_alpha_dot_matches_differences(chain(4));
   expect_alpha_dot_matches_differences(default_scenario(Example::motor_arm));
+}
+
+// errors() reads series one order shorter than eval() (max(1, n - 2) against n - 1): its e_i
+// must be eval()'s bit for bit, for every order, the motor-arm, the regularised laws and states
+// near e_1 = 0 (where the higher coefficients, unused by e_n, are largest).
+TEST(BacksteppingN, TheErrorsAloneAreTheErrorsOfTheFullEvaluationBitForBit) {
+  std::vector<Scenario> cases;
+  for (int n = 2; n <= 6; ++n) cases.push_back(chain(n)), cases.push_back(chain(n, 0.01));
+  cases.push_back(default_scenario(Example::motor_arm));
+  for (const Scenario& s : cases) {
+    const BacksteppingN L = make_laws_n(s);
+    std::mt19937_64 rng(5);
+    for (int k = 0; k < 200; ++k) {
+      const double t = 0.1 * k;
+      const auto x = random_state(L, t, rng, k % 2 == 0 ? 1e-3 : 1e-9);
+      const auto full = L.eval(t, x.data(), 0.05).e;
+      const auto alone = L.errors(t, x.data());
+      for (int i = 1; i <= L.n(); ++i) {
+        const auto ki = static_cast<std::size_t>(i - 1);
+        EXPECT_EQ(std::memcmp(&full[ki], &alone[ki], sizeof(double)), 0)
+            << "n = " << L.n() << " i = " << i << " t = " << t << ": " << full[ki] << " against " << alone[ki];
+      }
+    }
+  }
 }
 
 double worst_step(const BacksteppingN& L, const Scenario& s, int step) {

@@ -168,3 +168,33 @@ TEST(ClosedLoopN, TheLawEvaluationsCountedAreThoseNotAnsweredByTheKeptOne) {
   EXPECT_EQ(sys.root_evals(), 2);
   EXPECT_EQ(sys.law_evals(), 3);
 }
+
+// Under sampled monitoring the root functions are the barrier margins alone: roots() evaluates
+// the errors (BacksteppingN::errors), which see()'s kept evaluation at (t, x) answers whatever
+// its d_hat, and the margins equal those of see()'s errors.
+TEST(ClosedLoopN, TheSampledRootsEvaluateTheErrorsAloneAndTheKeptEvaluationAnswersThem) {
+  const Parts p(3, ObserverForm::implementable);
+  ClosedLoopN sys(p.model(), false, false);
+  ClosedLoopN twin(p.model(), true, false);  // continuous: roots() through see()
+  const double t = 0.25, dh = 0.1;
+  double y[5] = {std::sin(t) + 0.1, 0.0, 0.0, dh, 0.0};
+  y[1] = p.law.alpha(1, t, y) + 0.1;
+  y[2] = p.law.alpha(2, t, y) + 0.1;
+  y[4] = y[2];
+  double g[12] = {}, h[12] = {};
+  ASSERT_EQ(sys.nroots(), 3);
+  ASSERT_TRUE(sys.roots(t, y, g));
+  ASSERT_TRUE(sys.roots(t, y, g));
+  EXPECT_EQ(sys.law_evals(), 1);  // the second answered by the kept errors
+  ASSERT_TRUE(twin.roots(t, y, h));
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(g[i], h[i]) << "margin of e" << i + 1;
+  const double t2 = std::nextafter(t, 1.0);
+  sys.see(t2, y, 0.7);
+  EXPECT_EQ(sys.law_evals(), 2);
+  ASSERT_TRUE(sys.roots(t2, y, g));  // see()'s evaluation at (t2, y), d_hat = 0.7, answers
+  EXPECT_EQ(sys.law_evals(), 2);
+  y[0] = std::nextafter(y[0], 1.0);
+  ASSERT_TRUE(sys.roots(t2, y, g));
+  EXPECT_EQ(sys.law_evals(), 3);
+  EXPECT_EQ(sys.root_evals(), 4);
+}
