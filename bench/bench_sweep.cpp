@@ -14,6 +14,9 @@
 //                                      opt-in regularisation control.sig_eps = 0.01 (a departure),
 //                                      from a small box (e1 in +-0.05, e2 and e3 in +-0.1, d_hat(0)
 //                                      = 0), so that the rate is that of whole runs
+//   BM_SweepMotorArmFull/threads:2     the motor-arm where its runs reach t_end: the same
+//                                      regularisation and box at sim.Ts = 0.005 s (at the
+//                                      example's 0.01 s they stop at the e3 barrier)
 // The order-3 sweeps also print their mean simulated horizon (t_final) and how many runs reach
 // t_end: a rate of runs that stop early is not the rate of whole runs.
 #include <benchmark/benchmark.h>
@@ -33,13 +36,14 @@ namespace sim = ftaudit::sim;
 
 namespace {
 
-// [defaults, reference, motor-arm, chain n = 3, chain n = 3 whole runs] samples/s
-double g_rate[5] = {0.0, 0.0, 0.0, 0.0, 0.0};
+// [defaults, reference, motor-arm, chain n = 3, chain n = 3 whole runs, motor-arm whole runs]
+// samples/s
+double g_rate[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
 struct Horizon {  // over the last iteration's samples
   double mean_s = 0.0;
   long reach_end = 0, samples = 0;
 };
-Horizon g_horizon[5];
+Horizon g_horizon[6];
 
 struct SweepCase {
   sim::Example ex = sim::Example::numerical;
@@ -107,6 +111,12 @@ void BM_SweepChain3Full(benchmark::State& state) {
                .sets = {{"plant.n", "3"}, {"control.sig_eps", "0.01"}},
                .ranges = {"e1=-0.05:0.05", "e2=-0.1:0.1", "e3=-0.1:0.1", "init.dhat=off"}});
 }
+void BM_SweepMotorArmFull(benchmark::State& state) {
+  sweep_bench(state, "sampled", 100, 5,
+              {.ex = sim::Example::motor_arm,
+               .sets = {{"control.sig_eps", "0.01"}, {"sim.Ts", "0.005"}},
+               .ranges = {"e1=-0.05:0.05", "e2=-0.1:0.1", "e3=-0.1:0.1", "init.dhat=off"}});
+}
 
 void BM_SweepOverhead(benchmark::State& state) {
   mc::Model m;
@@ -135,6 +145,7 @@ BENCHMARK(BM_SweepFixedStep)->Arg(2)->Iterations(1)->Unit(benchmark::kSecond)->U
 BENCHMARK(BM_SweepMotorArm)->Arg(2)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 BENCHMARK(BM_SweepChain3)->Arg(2)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 BENCHMARK(BM_SweepChain3Full)->Arg(2)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK(BM_SweepMotorArmFull)->Arg(2)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 BENCHMARK(BM_SweepOverhead)->Arg(2)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
@@ -158,5 +169,11 @@ int main(int argc, char** argv) {
         "e1 in ±0.05, e2 and e3 in ±0.1: %.0f samples/s (target 500), mean horizon %.3g s, %ld of %ld runs reach "
         "t_end\n",
         g_rate[4], g_horizon[4].mean_s, g_horizon[4].reach_end, g_horizon[4].samples);
+  if (g_rate[5] > 0.0)
+    std::printf(
+        "sweep order 3, whole runs, sampled, 2 threads: motor-arm, sim.Ts = 0.005, control.sig_eps = 0.01 (a "
+        "departure), e1 in ±0.05, e2 and e3 in ±0.1: %.0f samples/s (target 500), mean horizon %.3g s, %ld of %ld "
+        "runs reach t_end\n",
+        g_rate[5], g_horizon[5].mean_s, g_horizon[5].reach_end, g_horizon[5].samples);
   return 0;
 }

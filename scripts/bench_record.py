@@ -2,7 +2,7 @@
 """Record one run of the benchmarks behind docs/performance.md's figures (builds nothing).
 
 Runs the same-run summaries of BUILD/bench/bench_simulate, bench_sweep and bench_order_n (their
-Google Benchmark cases filtered out, except the four sweeps that bench_sweep's summary needs) and
+Google Benchmark cases filtered out, except the six sweeps that bench_sweep's summary needs) and
 writes a record: the commit (and whether the tree was dirty), the date, the machine (CPUs, CPU
 model, load average at the start), the compiler and build type of BUILD/CMakeCache.txt, each
 exact command line, each program's raw stdout and stderr, and the figures parsed from the
@@ -26,11 +26,11 @@ import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 RECORD = os.path.join("bench", "results", "current.json")
-# program, arguments: the summaries only (bench_sweep's summary is printed from its five sweeps:
+# program, arguments: the summaries only (bench_sweep's summary is printed from its six sweeps:
 # the numerical example with the defaults and the reference solver, the motor-arm, the chain n = 3,
-# and the chain n = 3 where its runs reach t_end)
+# and the chain n = 3 and the motor-arm where their runs reach t_end)
 PROGRAMS = [("bench_simulate", ["--benchmark_filter=^$"]),
-            ("bench_sweep", ["--benchmark_filter=^BM_Sweep(Sampled(Reference)?|MotorArm|Chain3|Chain3Full)/"]),
+            ("bench_sweep", ["--benchmark_filter=^BM_Sweep(Sampled(Reference)?|MotorArm|Chain3|Chain3Full|MotorArmFull)/"]),
             ("bench_order_n", ["--benchmark_filter=^$"])]
 NUM = r"([-+]?(?:\d+\.?\d*(?:[eE][-+]?\d+)?|nan|inf))"
 
@@ -124,10 +124,10 @@ def figures(program, out):
                           **(h[0] if h else {})),
                      _fig("sweep_chain3_samples_per_s", o.group(2), "samples/s", o.group(5), "row / numerical",
                           **(h[1] if h else {}))]
-        w = re.search(r"sweep order 3, whole runs, sampled, 2 threads: (.*?): " + NUM + r" samples/s \(target " + NUM +
-                      r"\), mean horizon " + NUM + r" s, (\d+) of (\d+) runs reach t_end", out)
-        if w:
-            figs.append(_fig("sweep_chain3_whole_runs_samples_per_s", w.group(2), "samples/s", case=w.group(1),
+        for w in re.finditer(r"sweep order 3, whole runs, sampled, 2 threads: (.*?): " + NUM + r" samples/s \(target " +
+                             NUM + r"\), mean horizon " + NUM + r" s, (\d+) of (\d+) runs reach t_end", out):
+            name = "motor_arm" if w.group(1).startswith("motor-arm") else "chain3"
+            figs.append(_fig(f"sweep_{name}_whole_runs_samples_per_s", w.group(2), "samples/s", case=w.group(1),
                              mean_horizon_s=float(w.group(4)), reach_end=int(w.group(5)), samples=int(w.group(6))))
         return figs
     if program == "bench_order_n":

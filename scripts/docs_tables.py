@@ -62,6 +62,9 @@ Blocks:
   order-n-event-counts     docs/performance.md: the event counts of the bench's regularised continuous
                            runs of the chain of order 2 and 3 over CVODE and dopri5 at rtol 1e-8..1e-14,
                            split by when the events fall; --perturb moves one run's rtol by 1e-7.
+  order3-whole-run-steps   docs/performance.md: the plant steps, events and law evaluations of one run
+                           of bench_sweep's order-3 sweeps of whole runs (8 samples each, replayed at
+                           rtol 1e-6, 1e-8, 1e-10); --perturb moves one run's rtol by 1e-7.
   event-checks             docs/performance.md: continuous runs with the root functions also sampled
                            inside each step (sim.event_checks = 0, 4, 8, 16) on the paper's examples,
                            and dopri5 on the regularised chain of order 3; --perturb moves one run's rtol.
@@ -571,6 +574,62 @@ def order_n_event_counts(ftaudit, perturb):
     return "\n".join(lines)
 
 
+WHOLE_RUN_SWEEPS = [("motor-arm", ["control.sig_eps=0.01", "sim.Ts=0.005"]),
+                    ("chain", ["plant.n=3", "control.sig_eps=0.01"])]  # bench_sweep's sweeps of whole runs
+
+
+def order3_whole_run_steps(ftaudit, perturb):
+    """docs/performance.md: what one run of bench_sweep's order-3 sweeps of whole runs costs in plant
+    steps, events and law evaluations (8 samples of each sweep replayed at three tolerances)."""
+    rtols = ("1e-6", "1e-8", "1e-10")
+    lines = ["| sweep of whole runs | sim.rtol | plant steps | events | law evaluations | right-hand sides | "
+             "runs that reach 20 s |", "|---|---|---|---|---|---|---|"]
+    mean = {}
+    with tempfile.TemporaryDirectory() as tmp:
+        for ex, sets in WHOLE_RUN_SWEEPS:
+            d = os.path.join(tmp, ex)
+            cmd = [ftaudit, "sweep", "--example", ex, "--n", "8", "--threads", "2", "--out", d]
+            for kv in sets:
+                cmd += ["--set", kv]
+            for rg in ("e1=-0.05:0.05", "e2=-0.1:0.1", "e3=-0.1:0.1", "init.dhat=off"):
+                cmd += ["--range", rg]
+            subprocess.run(cmd, check=True, capture_output=True, text=True)
+            with open(os.path.join(d, "scenario.toml"), encoding="utf-8") as f:
+                toml = f.read()
+            solver = re.search(r'^solver = "(\w+)"', toml, re.M).group(1)
+            for rtol in rtols:
+                tot = {"steps": 0, "events": 0, "law_evals": 0, "rhs_evals": 0}
+                whole = 0
+                for k in range(8):
+                    r = "1.0000001e-8" if perturb and ex == "motor-arm" and rtol == "1e-8" and k == 0 else rtol
+                    run = [ftaudit, "simulate", "--replay", f"{d}:{k}", "--set", f"sim.rtol={r}", "--no-files", "--json"]
+                    j = json.loads(subprocess.run(run, capture_output=True, text=True).stdout)
+                    whole += j["status"] == "ok" and j["t_final"] == 20.0
+                    for key in tot:
+                        tot[key] += j[key]
+                mean[(ex, rtol)] = {key: v / 8 for key, v in tot.items()}
+                m = mean[(ex, rtol)]
+                lines.append(f"| {ex} ({', '.join(sets)}, {solver}) | {rtol} | {m['steps']:.0f} | {m['events']:.0f} | "
+                             f"{m['law_evals']:.0f} | {m['rhs_evals']:.0f} | {whole} of 8 |")
+            if ex == "motor-arm":
+                lr = float(re.search(r"^motor_L = (\S+)", toml, re.M).group(1)) / \
+                    float(re.search(r"^motor_R = (\S+)", toml, re.M).group(1))
+    arm, chain = mean[("motor-arm", "1e-8")], mean[("chain", "1e-8")]
+    lines += ["",
+              f"At the sweeps' rtol 1e-8 a motor-arm run takes {arm['steps'] / chain['steps']:.1f}× the plant steps of a "
+              f"chain run and {arm['steps'] / arm['events']:.0f} steps per event. A hundred times looser (1e-6) cuts its "
+              f"steps {arm['steps'] / mean[('motor-arm', '1e-6')]['steps']:.1f}×, a hundred times tighter (1e-10) "
+              f"multiplies them by {mean[('motor-arm', '1e-10')]['steps'] / arm['steps']:.1f}×, while the events stay "
+              f"within {100 * max(abs(mean[('motor-arm', r)]['events'] / arm['events'] - 1) for r in rtols):.0f} %: "
+              "the step is set by the accuracy of the fifth-order plant solver, not by the events (the arm's "
+              f"electrical time constant L/R is {lr * 1000:g} ms).",
+              "",
+              "Replay: `ftaudit sweep --example EXAMPLE --n 8 --set KEY=VALUE ... --range e1=-0.05:0.05 --range "
+              "e2=-0.1:0.1 --range e3=-0.1:0.1 --range init.dhat=off --out DIR`, then `ftaudit simulate --replay DIR:K "
+              "--set sim.rtol=RTOL --json` for K = 0..7."]
+    return "\n".join(lines)
+
+
 def event_checks(ftaudit, perturb):
     """docs/performance.md: continuous monitoring with the root functions also sampled inside
     each solver step (sim.event_checks = K): the paper's examples at K = 0, 4, 8, 16 and the
@@ -892,13 +951,11 @@ def bench_figures(ftaudit, perturb):
            " runs reach 20 s" if "mean_horizon_s" in figs["sweep_chain3_samples_per_s"] else "")
         + f" | {q('sweep_motor_arm_samples_per_s', 2)} and "
         f"{q('sweep_chain3_samples_per_s', 2)} the numerical example's sweep |"] if "sweep_chain3_samples_per_s" in figs
-        else []) + ([
-        f"| order-3 sweep of whole runs (`bench_sweep`): {figs['sweep_chain3_whole_runs_samples_per_s']['case']} | "
-        f"{rate(figs['sweep_chain3_whole_runs_samples_per_s']['value'])} samples/s; mean horizon "
-        f"{fmt(figs['sweep_chain3_whole_runs_samples_per_s']['mean_horizon_s'], 3)} s, "
-        f"{figs['sweep_chain3_whole_runs_samples_per_s']['reach_end']} of "
-        f"{figs['sweep_chain3_whole_runs_samples_per_s']['samples']} runs reach 20 s | target 500 samples/s |"]
-        if "sweep_chain3_whole_runs_samples_per_s" in figs else []) + [
+        else []) + [
+        f"| order-3 sweep of whole runs (`bench_sweep`): {figs[k]['case']} | "
+        f"{rate(figs[k]['value'])} samples/s; mean horizon {fmt(figs[k]['mean_horizon_s'], 3)} s, "
+        f"{figs[k]['reach_end']} of {figs[k]['samples']} runs reach 20 s | target 500 samples/s |"
+        for k in ("sweep_chain3_whole_runs_samples_per_s", "sweep_motor_arm_whole_runs_samples_per_s") if k in figs] + [
         f"| order-n laws, one evaluation (`bench_order_n`) | n = 2: {v('laws_n2_us')} µs, n = 3: {v('laws_n3_us')} µs, "
         f"n = 6: {v('laws_n6_us')} µs | {q('laws_n3_us')} (n = 3), {q('laws_n6_us')} (n = 6) the cost at n = 2 |",
         f"| order-n loop, chain of order 2, sampled 20 s | {v('order_n_loop_chain2_sampled_ms')} ms | "
@@ -973,11 +1030,23 @@ def bench_targets(ftaudit, perturb):
     whole = float(grab("bench_simulate", r"sig_eps = 0\.01 \(a departure\): whole runs x([0-9.]+)", "regularised ratio"))
     law_us = float(grab("bench_order_n", r"n=3 ([0-9.]+) \(x", "order-3 law cost"))
     floor_ms = laws3 * law_us / 1000.0
+    # The order-3 sweeps of whole runs (their runs reach 20 s; the example defaults' runs stop early).
+    whole_runs = r"whole runs, sampled, 2 threads: {ex}.*?: ([0-9.]+) samples/s .*?, (\d+) of (\d+) runs reach"
+    w_chain = [float(x) for x in match("bench_sweep", whole_runs.format(ex="chain"), "chain whole runs").groups()]
+    w_arm = [float(x) for x in match("bench_sweep", whole_runs.format(ex="motor-arm"), "motor-arm whole runs").groups()]
+    met3 = "met" if min(w_chain[0], w_arm[0]) >= rate3 and w_chain[1] == w_chain[2] and w_arm[1] == w_arm[2] else \
+        "not met"
+    ts_arm = float(grab("bench_sweep", r"motor-arm, sim\.Ts = ([0-9.]+),", "motor-arm sampling period"))
     return "\n".join([
         f"- a 20-s run of the numerical example under continuous monitoring at rtol {rtol} in ≤ {ms:g} ms",
         "  median, measured against a naive CVODE loop in the same run;",
         f"- ≥ {rate:g} samples/s on 2 cores for sampled-monitoring sweeps (1e5 samples in {1e5 / rate:g} s),",
-        f"  and ≥ {rate3:g} samples/s for the sweeps of the examples of order 3;",
+        f"  and ≥ {rate3:g} samples/s for the sweeps of the examples of order 3: {met3} for whole runs. Under the",
+        f"  regularisation (a departure), the chain of order 3 sweeps at {w_chain[0]:.0f} samples/s ({w_chain[1]:.0f} of "
+        f"{w_chain[2]:.0f} runs",
+        f"  reach 20 s), the motor-arm at {w_arm[0]:.0f} samples/s (at Ts = {ts_arm:g} s, {w_arm[1]:.0f} of "
+        f"{w_arm[2]:.0f} runs reach 20 s);",
+        "  from the examples' own defaults their runs stop at a barrier in the transient;",
         f"- an order-3 continuous run within 3× the order-2 run's time (#15): {'met' if whole <= 3 else 'not met'}. "
         "The regularised",
         f"  pair, whose runs both reach 20 s, is at {whole:g}× ({fmt(t3, 3)} ms against {fmt(t2, 3)} ms),",
@@ -1044,6 +1113,7 @@ BLOCKS = {"reconstruction-results": ("docs/reconstruction.md", reconstruction_re
           "bench-targets": ("docs/performance.md", bench_targets),
           "order-n-event-counts": ("docs/performance.md", order_n_event_counts),
           "event-checks": ("docs/performance.md", event_checks),
+          "order3-whole-run-steps": ("docs/performance.md", order3_whole_run_steps),
           "zeno-evidence": ("docs/reconstruction.md", zeno_evidence),
           "bounds-theorem1": ("docs/bounds.md", bounds_theorem1),
           "bounds-closed-loop": ("docs/bounds.md", bounds_closed_loop),

@@ -81,10 +81,11 @@ ftaudit_docs_tables_test(NAME docs_tables_hold_the_numbers_the_build_gives TWIN 
   LABELS slow TIMEOUT 600)
 # Blocks whose own perturbation the twin above could hide behind another block's: each checked
 # alone, its twin must name it (seconds each; the one of simulation runs `slow` as above).
-foreach(block order-n-regularised order-n-event-counts event-checks parameter-keys bounds-numbers event-spread
-              zeno-evidence bounds-theorem1 bounds-closed-loop bounds-theta-table lemma5-constant)
+foreach(block order-n-regularised order-n-event-counts event-checks order3-whole-run-steps parameter-keys
+              bounds-numbers event-spread zeno-evidence bounds-theorem1 bounds-closed-loop bounds-theta-table
+              lemma5-constant)
   set(labels "")
-  if(block MATCHES "^(order-n-regularised|order-n-event-counts|event-checks)$")
+  if(block MATCHES "^(order-n-regularised|order-n-event-counts|event-checks|order3-whole-run-steps)$")
     set(labels slow)
   endif()
   ftaudit_docs_tables_test(NAME docs_tables_${block}_holds_the_build_s_numbers
