@@ -30,7 +30,8 @@
 // alpha_i's series, which holds alpha_{i-1}' to order n - i. Every series is a FixedJet of the
 // order K = n - 1 that step 1 needs (eval_order<K>, one instance per n): step i's coefficients
 // above n - i are computed and not used, since coefficient k depends on the coefficients 0..k
-// alone, and the x_j series are completed in place, coefficient m + 1 in pass m.
+// alone, and the x_j series are completed in place, coefficient m + 1 in pass m. For the same
+// reason errors() (e_1..e_n alone) carries the order max(1, n - 2) that alpha_{n-1}'s value needs.
 #include <array>
 #include <vector>
 
@@ -91,7 +92,7 @@ class BacksteppingN {
   T power_terms(const T& Om, const T& e, double k1, double k2) const;
   double decay(const Eval& E, int i) const;
   Eval eval_impl(double t, const double* x, double dhat, int upto, int order) const;
-  template <int K>  // K = n - 1
+  template <int K>  // the series order: n - 1 (eval), max(1, n - 2) (errors)
   Eval eval_order(double t, const double* x, double dhat, int upto) const;
 
   OrderNPlant model_;
