@@ -1022,6 +1022,10 @@ def bench_targets(ftaudit, perturb):
     ms = float(grab("bench_simulate", r"target ([0-9.]+) ms", "single-run target")) + (1.0 if perturb else 0.0)
     rate = float(grab("bench_sweep", r"with the sweep defaults \(target ([0-9.]+)\)", "sweep target"))
     rate3 = float(grab("bench_sweep", r"samples/s \(target ([0-9.]+)\), ratio", "order-3 sweep target"))
+    # The recorded figures the first two targets are met or missed by: the fastest single run
+    # (two threads, libmvec) and the sweep with its defaults.
+    fastest = float(grab("bench_simulate", r"two threads .*?\+ libmvec ([0-9.]+) \(x", "fastest single run"))
+    sweep_rate = float(grab("bench_sweep", r"([0-9.]+) samples/s with the sweep defaults", "sweep rate"))
     # The order-3 target of #15 against the regularised pair (the runs of both orders that reach
     # 20 s) and the floor its law evaluations set: their count times one evaluation's cost.
     pair = r"chain n = {n}, continuous, sig_eps = 0.01 +([0-9.]+) ms .*?\(\w+, (\d+) events, \d+ solver steps, (\d+) law"
@@ -1039,8 +1043,12 @@ def bench_targets(ftaudit, perturb):
     ts_arm = float(grab("bench_sweep", r"motor-arm, sim\.Ts = ([0-9.]+),", "motor-arm sampling period"))
     return "\n".join([
         f"- a 20-s run of the numerical example under continuous monitoring at rtol {rtol} in ≤ {ms:g} ms",
-        "  median, measured against a naive CVODE loop in the same run;",
-        f"- ≥ {rate:g} samples/s on 2 cores for sampled-monitoring sweeps (1e5 samples in {1e5 / rate:g} s),",
+        "  median, measured against a naive CVODE loop in the same run: "
+        f"{'met' if fastest <= ms else 'not met'} at the record (the fastest",
+        f"  setting, two threads and `sim.trig = libmvec`: {fastest:g} ms);",
+        f"- ≥ {rate:g} samples/s on 2 cores for sampled-monitoring sweeps (1e5 samples in {1e5 / rate:g} s):",
+        f"  {'met' if sweep_rate >= rate else 'not met'} at the record ({sweep_rate:.0f} samples/s with the sweep's "
+        "defaults),",
         f"  and ≥ {rate3:g} samples/s for the sweeps of the examples of order 3: {met3} for whole runs. Under the",
         f"  regularisation (a departure), the chain of order 3 sweeps at {w_chain[0]:.0f} samples/s ({w_chain[1]:.0f} of "
         f"{w_chain[2]:.0f} runs",
