@@ -105,17 +105,27 @@ void BM_SweepMotorArm(benchmark::State& state) {
 void BM_SweepChain3(benchmark::State& state) {
   sweep_bench(state, "sampled", 400, 3, {.ex = sim::Example::chain, .sets = {{"plant.n", "3"}}, .ranges = {}});
 }
+// The sweeps of whole runs (g_rate[4], g_rate[5]): a case, the box both start from, and the
+// case as the summary names it.
+const std::vector<std::string> kWholeRunBox = {"e1=-0.05:0.05", "e2=-0.1:0.1", "e3=-0.1:0.1", "init.dhat=off"};
+const char* const kWholeRunCase[6] = {
+    nullptr,
+    nullptr,
+    nullptr,
+    nullptr,
+    "chain n = 3, control.sig_eps = 0.01 (a departure), e1 in ±0.05, e2 and e3 in ±0.1",
+    "motor-arm, sim.Ts = 0.005, control.sig_eps = 0.01 (a departure), e1 in ±0.05, e2 and e3 in ±0.1"};
+
 void BM_SweepChain3Full(benchmark::State& state) {
-  sweep_bench(state, "sampled", 200, 4,
-              {.ex = sim::Example::chain,
-               .sets = {{"plant.n", "3"}, {"control.sig_eps", "0.01"}},
-               .ranges = {"e1=-0.05:0.05", "e2=-0.1:0.1", "e3=-0.1:0.1", "init.dhat=off"}});
+  sweep_bench(
+      state, "sampled", 200, 4,
+      {.ex = sim::Example::chain, .sets = {{"plant.n", "3"}, {"control.sig_eps", "0.01"}}, .ranges = kWholeRunBox});
 }
 void BM_SweepMotorArmFull(benchmark::State& state) {
   sweep_bench(state, "sampled", 100, 5,
               {.ex = sim::Example::motor_arm,
                .sets = {{"control.sig_eps", "0.01"}, {"sim.Ts", "0.005"}},
-               .ranges = {"e1=-0.05:0.05", "e2=-0.1:0.1", "e3=-0.1:0.1", "init.dhat=off"}});
+               .ranges = kWholeRunBox});
 }
 
 void BM_SweepOverhead(benchmark::State& state) {
@@ -163,17 +173,11 @@ int main(int argc, char** argv) {
         "t_end)\n",
         g_rate[2], g_rate[3], g_rate[2] / g_rate[0], g_rate[3] / g_rate[0], g_horizon[2].mean_s, g_horizon[3].mean_s,
         g_horizon[2].reach_end, g_horizon[2].samples, g_horizon[3].reach_end, g_horizon[3].samples);
-  if (g_rate[4] > 0.0)
-    std::printf(
-        "sweep order 3, whole runs, sampled, 2 threads: chain n = 3, control.sig_eps = 0.01 (a departure), "
-        "e1 in ±0.05, e2 and e3 in ±0.1: %.0f samples/s (target 500), mean horizon %.3g s, %ld of %ld runs reach "
-        "t_end\n",
-        g_rate[4], g_horizon[4].mean_s, g_horizon[4].reach_end, g_horizon[4].samples);
-  if (g_rate[5] > 0.0)
-    std::printf(
-        "sweep order 3, whole runs, sampled, 2 threads: motor-arm, sim.Ts = 0.005, control.sig_eps = 0.01 (a "
-        "departure), e1 in ±0.05, e2 and e3 in ±0.1: %.0f samples/s (target 500), mean horizon %.3g s, %ld of %ld "
-        "runs reach t_end\n",
-        g_rate[5], g_horizon[5].mean_s, g_horizon[5].reach_end, g_horizon[5].samples);
+  for (int w : {4, 5})
+    if (g_rate[w] > 0.0)
+      std::printf(
+          "sweep order 3, whole runs, sampled, 2 threads: %s: %.0f samples/s (target 500), mean horizon %.3g s, "
+          "%ld of %ld runs reach t_end\n",
+          kWholeRunCase[w], g_rate[w], g_horizon[w].mean_s, g_horizon[w].reach_end, g_horizon[w].samples);
   return 0;
 }

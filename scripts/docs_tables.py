@@ -576,6 +576,7 @@ def order_n_event_counts(ftaudit, perturb):
 
 WHOLE_RUN_SWEEPS = [("motor-arm", ["control.sig_eps=0.01", "sim.Ts=0.005"]),
                     ("chain", ["plant.n=3", "control.sig_eps=0.01"])]  # bench_sweep's sweeps of whole runs
+WHOLE_RUN_BOX = ["e1=-0.05:0.05", "e2=-0.1:0.1", "e3=-0.1:0.1", "init.dhat=off"]  # their --range specs
 
 
 def order3_whole_run_steps(ftaudit, perturb):
@@ -591,7 +592,7 @@ def order3_whole_run_steps(ftaudit, perturb):
             cmd = [ftaudit, "sweep", "--example", ex, "--n", "8", "--threads", "2", "--out", d]
             for kv in sets:
                 cmd += ["--set", kv]
-            for rg in ("e1=-0.05:0.05", "e2=-0.1:0.1", "e3=-0.1:0.1", "init.dhat=off"):
+            for rg in WHOLE_RUN_BOX:
                 cmd += ["--range", rg]
             subprocess.run(cmd, check=True, capture_output=True, text=True)
             with open(os.path.join(d, "scenario.toml"), encoding="utf-8") as f:
@@ -624,9 +625,9 @@ def order3_whole_run_steps(ftaudit, perturb):
               "the step is set by the accuracy of the fifth-order plant solver, not by the events (the arm's "
               f"electrical time constant L/R is {lr * 1000:g} ms).",
               "",
-              "Replay: `ftaudit sweep --example EXAMPLE --n 8 --set KEY=VALUE ... --range e1=-0.05:0.05 --range "
-              "e2=-0.1:0.1 --range e3=-0.1:0.1 --range init.dhat=off --out DIR`, then `ftaudit simulate --replay DIR:K "
-              "--set sim.rtol=RTOL --json` for K = 0..7."]
+              "Replay: `ftaudit sweep --example EXAMPLE --n 8 --set KEY=VALUE ... "
+              + " ".join(f"--range {rg}" for rg in WHOLE_RUN_BOX)
+              + " --out DIR`, then `ftaudit simulate --replay DIR:K --set sim.rtol=RTOL --json` for K = 0..7."]
     return "\n".join(lines)
 
 
@@ -877,11 +878,9 @@ def event_spread(ftaudit, perturb):
     return "\n".join(lines)
 
 
-def bench_figures(ftaudit, perturb):
-    """docs/performance.md's figures, from the committed record bench/results/current.json alone
-    (scripts/bench_record.py; no benchmark runs here: timings do not repeat). The figures are
-    re-parsed from the record's raw stdout and must equal the record's own; --perturb moves the
-    naive loop's median by 10 %."""
+def record_figures():
+    """The committed record bench/results/current.json and its figures by name, re-parsed from its
+    raw stdout by scripts/bench_record.py; they must equal the record's own."""
     sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
     import bench_record
 
@@ -894,6 +893,14 @@ def bench_figures(ftaudit, perturb):
             raise SystemExit(f"docs_tables: {os.path.relpath(BENCH_RECORD, ROOT)}: the figures of {r['program']} "
                              "differ from its recorded stdout")
         figs.update({x["name"]: x for x in parsed})
+    return rec, figs
+
+
+def bench_figures(ftaudit, perturb):
+    """docs/performance.md's figures, from the committed record bench/results/current.json alone
+    (record_figures(); no benchmark runs here: timings do not repeat); --perturb moves the naive
+    loop's median by 10 %."""
+    rec, figs = record_figures()
     if perturb:
         figs["naive_ms"] = dict(figs["naive_ms"], value=figs["naive_ms"]["value"] * 1.1)
 
@@ -1024,8 +1031,9 @@ def bench_targets(ftaudit, perturb):
     rate3 = float(grab("bench_sweep", r"samples/s \(target ([0-9.]+)\), ratio", "order-3 sweep target"))
     # The recorded figures the first two targets are met or missed by: the fastest single run
     # (two threads, libmvec) and the sweep with its defaults.
+    _, figs = record_figures()
     fastest = float(grab("bench_simulate", r"two threads .*?\+ libmvec ([0-9.]+) \(x", "fastest single run"))
-    sweep_rate = float(grab("bench_sweep", r"([0-9.]+) samples/s with the sweep defaults", "sweep rate"))
+    sweep_rate = figs["sweep_defaults_samples_per_s"]["value"]
     # The order-3 target of #15 against the regularised pair (the runs of both orders that reach
     # 20 s) and the floor its law evaluations set: their count times one evaluation's cost.
     pair = r"chain n = {n}, continuous, sig_eps = 0.01 +([0-9.]+) ms .*?\(\w+, (\d+) events, \d+ solver steps, (\d+) law"
@@ -1035,12 +1043,9 @@ def bench_targets(ftaudit, perturb):
     law_us = float(grab("bench_order_n", r"n=3 ([0-9.]+) \(x", "order-3 law cost"))
     floor_ms = laws3 * law_us / 1000.0
     # The order-3 sweeps of whole runs (their runs reach 20 s; the example defaults' runs stop early).
-    whole_runs = r"whole runs, sampled, 2 threads: {ex}.*?: ([0-9.]+) samples/s .*?, (\d+) of (\d+) runs reach"
-    w_chain = [float(x) for x in match("bench_sweep", whole_runs.format(ex="chain"), "chain whole runs").groups()]
-    w_arm = [float(x) for x in match("bench_sweep", whole_runs.format(ex="motor-arm"), "motor-arm whole runs").groups()]
-    met3 = "met" if min(w_chain[0], w_arm[0]) >= rate3 and w_chain[1] == w_chain[2] and w_arm[1] == w_arm[2] else \
-        "not met"
-    ts_arm = float(grab("bench_sweep", r"motor-arm, sim\.Ts = ([0-9.]+),", "motor-arm sampling period"))
+    w_chain, w_arm = (figs[f"sweep_{k}_whole_runs_samples_per_s"] for k in ("chain3", "motor_arm"))
+    met3 = "met" if all(w["value"] >= rate3 and w["reach_end"] == w["samples"] for w in (w_chain, w_arm)) else "not met"
+    ts_arm = float(re.search(r"sim\.Ts = ([0-9.]+),", w_arm["case"]).group(1))
     return "\n".join([
         f"- a 20-s run of the numerical example under continuous monitoring at rtol {rtol} in ≤ {ms:g} ms",
         "  median, measured against a naive CVODE loop in the same run: "
@@ -1050,10 +1055,10 @@ def bench_targets(ftaudit, perturb):
         f"  {'met' if sweep_rate >= rate else 'not met'} at the record ({sweep_rate:.0f} samples/s with the sweep's "
         "defaults),",
         f"  and ≥ {rate3:g} samples/s for the sweeps of the examples of order 3: {met3} for whole runs. Under the",
-        f"  regularisation (a departure), the chain of order 3 sweeps at {w_chain[0]:.0f} samples/s ({w_chain[1]:.0f} of "
-        f"{w_chain[2]:.0f} runs",
-        f"  reach 20 s), the motor-arm at {w_arm[0]:.0f} samples/s (at Ts = {ts_arm:g} s, {w_arm[1]:.0f} of "
-        f"{w_arm[2]:.0f} runs reach 20 s);",
+        f"  regularisation (a departure), the chain of order 3 sweeps at {w_chain['value']:.0f} samples/s "
+        f"({w_chain['reach_end']} of {w_chain['samples']} runs",
+        f"  reach 20 s), the motor-arm at {w_arm['value']:.0f} samples/s (at Ts = {ts_arm:g} s, {w_arm['reach_end']} of "
+        f"{w_arm['samples']} runs reach 20 s);",
         "  from the examples' own defaults their runs stop at a barrier in the transient;",
         f"- an order-3 continuous run within 3× the order-2 run's time (#15): {'met' if whole <= 3 else 'not met'}. "
         "The regularised",

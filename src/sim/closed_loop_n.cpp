@@ -39,12 +39,17 @@ bool ClosedLoopN::dhat(double t, const double* y, double& dhat) {
   return true;
 }
 
-ClosedLoopN::Seen ClosedLoopN::see(double t, const double* y, double dhat) const {
-  Seen s;
-  std::array<double, BacksteppingN::kMaxN + 2> key{};
+ClosedLoopN::Key ClosedLoopN::key_of(double t, const double* y, double dhat) const {
+  Key key{};
   key[0] = t;
   std::copy(y, y + n_, key.begin() + 1);
   key[static_cast<std::size_t>(n_) + 1] = dhat;
+  return key;
+}
+
+ClosedLoopN::Seen ClosedLoopN::see(double t, const double* y, double dhat) const {
+  Seen s;
+  const Key key = key_of(t, y, dhat);
   if (memo_.valid && std::memcmp(key.data(), memo_.key.data(), sizeof key) == 0) {
     s.E = memo_.E;
   } else {
@@ -59,9 +64,7 @@ ClosedLoopN::Seen ClosedLoopN::see(double t, const double* y, double dhat) const
 }
 
 const BacksteppingN::Values& ClosedLoopN::errors(double t, const double* y) const {
-  std::array<double, BacksteppingN::kMaxN + 1> key{};
-  key[0] = t;
-  std::copy(y, y + n_, key.begin() + 1);
+  const Key key = key_of(t, y, 0.0);
   const std::size_t tx = sizeof(double) * static_cast<std::size_t>(n_ + 1);                 // the bits of (t, x)
   if (memo_.valid && std::memcmp(key.data(), memo_.key.data(), tx) == 0) return memo_.E.e;  // any d_hat
   if (!errors_memo_.valid || std::memcmp(key.data(), errors_memo_.key.data(), sizeof key) != 0) {

@@ -87,15 +87,17 @@ class ClosedLoopN final : public OdeSystem {
   ObserverTrack* track_ = nullptr;
   std::string msg_;
   long rhs_evals_ = 0, root_evals_ = 0;
+  using Key = std::array<double, BacksteppingN::kMaxN + 2>;  // (t, x_1..x_n, d_hat), zeros after
+  Key key_of(double t, const double* y, double dhat) const;
   struct Memo {  // the last BacksteppingN::eval, keyed by the bits of (t, x_1..x_n, d_hat)
     bool valid = false;
-    std::array<double, BacksteppingN::kMaxN + 2> key{};
+    Key key{};
     BacksteppingN::Eval E;
   };
   mutable Memo memo_;
-  struct ErrorsMemo {  // the last BacksteppingN::errors, keyed by the bits of (t, x_1..x_n)
+  struct ErrorsMemo {  // the last BacksteppingN::errors, keyed by the bits of (t, x_1..x_n) (d_hat 0)
     bool valid = false;
-    std::array<double, BacksteppingN::kMaxN + 1> key{};
+    Key key{};
     BacksteppingN::Values e{};
   };
   mutable ErrorsMemo errors_memo_;
