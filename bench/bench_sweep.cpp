@@ -19,6 +19,11 @@
 //                                      example's 0.01 s they stop at the e3 barrier)
 // The order-3 sweeps also print their mean simulated horizon (t_final) and how many runs reach
 // t_end: a rate of runs that stop early is not the rate of whole runs.
+// The floor of each whole-run sweep: kFloorRuns of its samples run again one at a time for their
+// counts of right-hand sides and law evaluations; each is priced at its cost measured here, at the
+// states of those runs (a right-hand side of ClosedLoopN; every law evaluation at the cost of
+// BacksteppingN::errors, the cheaper of its two kinds). Their sum is CPU time that no schedule of
+// the same evaluations avoids, so `threads` over it bounds the sweep's rate from above.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -27,9 +32,13 @@
 #include <utility>
 #include <vector>
 
+#include "bench/same_run.hpp"
 #include "montecarlo/sim_model.hpp"
 #include "montecarlo/sweep.hpp"
+#include "src/scenario/components.hpp"
 #include "src/scenario/scenario.hpp"
+#include "src/sim/closed_loop_n.hpp"
+#include "src/sim/simulate_n.hpp"
 
 namespace mc = ftaudit::montecarlo;
 namespace sim = ftaudit::sim;
@@ -44,6 +53,15 @@ struct Horizon {  // over the last iteration's samples
   long reach_end = 0, samples = 0;
 };
 Horizon g_horizon[6];
+// The whole-run sweeps' first samples, for their floor (g_rate[4], g_rate[5]).
+constexpr std::size_t kFloorRuns = 8;
+struct FloorSamples {
+  sim::Scenario base;
+  std::vector<std::string> keys;
+  std::vector<std::vector<double>> set;  // the first kFloorRuns rows' overrides
+  int threads = 0;
+};
+FloorSamples g_floor[6];
 
 struct SweepCase {
   sim::Example ex = sim::Example::numerical;
@@ -79,6 +97,11 @@ void sweep_bench(benchmark::State& state, const char* monitor, std::uint64_t n, 
       h.samples = static_cast<long>(run.table.rows.size());
       h.mean_s /= static_cast<double>(h.samples);
       g_horizon[which] = h;
+    }
+    if (which >= 4) {
+      FloorSamples& f = g_floor[which];
+      f = {base, run.table.set_keys, {}, c.threads};
+      for (std::size_t r = 0; r < run.table.rows.size() && r < kFloorRuns; ++r) f.set.push_back(run.table.rows[r].set);
     }
     benchmark::DoNotOptimize(run.table.rows.data());
   }
@@ -147,6 +170,69 @@ void BM_SweepOverhead(benchmark::State& state) {
   state.counters["samples_per_s"] = samples / wall;
 }
 
+/// The floor of a whole-run sweep (see the header): per run, the mean counts of right-hand sides
+/// and law evaluations over its first samples, the cost of one of each (median over interleaved
+/// rounds at the recorded states of those runs), and the CPU time they take.
+struct Floor {
+  long runs = 0;
+  double rhs_per_run = 0, laws_per_run = 0, rhs_us = 0, errors_us = 0, cpu_ms = 0, cap = 0;
+};
+Floor floor_of(const FloorSamples& f) {
+  Floor F;
+  struct Point {
+    double t;
+    sim::ClosedLoopN::Y y;
+  };
+  std::vector<Point> pts;
+  for (const auto& v : f.set) {
+    const sim::Scenario s = mc::apply_overrides(f.base, f.keys, v);
+    const sim::RunResultN r = sim::simulate_n(s, true);
+    F.rhs_per_run += static_cast<double>(r.summary.rhs_evals);
+    F.laws_per_run += static_cast<double>(r.summary.law_evals);
+    ++F.runs;
+    const auto& tr = r.trajectory;
+    for (std::size_t k = 0; k < tr.t.size(); ++k) {
+      Point p{tr.t[k], {}};
+      for (std::size_t i = 0; i < tr.x.size(); ++i) p.y[i] = tr.x[i][k];
+      p.y[tr.x.size()] = tr.dhat[k];          // the implementable FTDO's d_hat
+      p.y[tr.x.size() + 1] = tr.x.back()[k];  // and z = x_n (sigma = 0)
+      pts.push_back(p);
+    }
+  }
+  if (F.runs == 0 || pts.empty()) return F;
+  F.rhs_per_run /= static_cast<double>(F.runs);
+  F.laws_per_run /= static_cast<double>(F.runs);
+  // The loop of the first sample (the samples differ in their initial state alone).
+  const sim::Scenario s = mc::apply_overrides(f.base, f.keys, f.set.front());
+  const sim::OrderNPlant truth = sim::true_plant_n(s);
+  const sim::BacksteppingN law = sim::make_laws_n(s);
+  const sim::Trigger trig{s.trigger, s.control.r};
+  const sim::Observer obs{s.observer};
+  sim::ClosedLoopN sys(sim::LoopModelN{truth, law, trig, obs, s.observer.form == sim::ObserverForm::implementable},
+                       false, false);
+  constexpr int kRounds = 5;
+  std::vector<double> rhs, err;
+  for (int k = 0; k < kRounds; ++k) {
+    rhs.push_back(ftaudit::bench::wall_time<std::micro>([&] {
+                    sim::ClosedLoopN::Y yd{};
+                    for (const Point& p : pts) {
+                      sys.rhs(p.t, p.y.data(), yd.data());
+                      benchmark::DoNotOptimize(yd);
+                    }
+                  }) /
+                  static_cast<double>(pts.size()));
+    err.push_back(ftaudit::bench::wall_time<std::micro>([&] {
+                    for (const Point& p : pts) benchmark::DoNotOptimize(law.errors(p.t, p.y.data()));
+                  }) /
+                  static_cast<double>(pts.size()));
+  }
+  F.rhs_us = ftaudit::bench::median(rhs);
+  F.errors_us = ftaudit::bench::median(err);
+  F.cpu_ms = (F.rhs_per_run * F.rhs_us + F.laws_per_run * F.errors_us) / 1000.0;
+  F.cap = static_cast<double>(f.threads) * 1000.0 / F.cpu_ms;
+  return F;
+}
+
 }  // namespace
 
 BENCHMARK(BM_SweepSampled)->Arg(2)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
@@ -179,5 +265,15 @@ int main(int argc, char** argv) {
           "sweep order 3, whole runs, sampled, 2 threads: %s: %.0f samples/s (target 500), mean horizon %.3g s, "
           "%ld of %ld runs reach t_end\n",
           kWholeRunCase[w], g_rate[w], g_horizon[w].mean_s, g_horizon[w].reach_end, g_horizon[w].samples);
+  for (int w : {4, 5})
+    if (g_rate[w] > 0.0 && !g_floor[w].set.empty()) {
+      const Floor F = floor_of(g_floor[w]);
+      std::printf(
+          "floor of the whole-run sweep: %s: over %ld of its runs, %.0f right-hand sides and %.0f law evaluations "
+          "per run, at %.4f us and %.4f us each (the errors alone), take %.3g ms of CPU per run: at most %.0f "
+          "samples/s on %d threads (the sweep: %.0f, %.0f %% of it)\n",
+          kWholeRunCase[w], F.runs, F.rhs_per_run, F.laws_per_run, F.rhs_us, F.errors_us, F.cpu_ms, F.cap,
+          g_floor[w].threads, g_rate[w], 100.0 * g_rate[w] / F.cap);
+    }
   return 0;
 }

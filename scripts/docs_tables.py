@@ -961,7 +961,9 @@ def bench_figures(ftaudit, perturb):
         else []) + [
         f"| order-3 sweep of whole runs (`bench_sweep`): {figs[k]['case']} | "
         f"{rate(figs[k]['value'])} samples/s; mean horizon {fmt(figs[k]['mean_horizon_s'], 3)} s, "
-        f"{figs[k]['reach_end']} of {figs[k]['samples']} runs reach 20 s | target 500 samples/s |"
+        f"{figs[k]['reach_end']} of {figs[k]['samples']} runs reach 20 s | target 500 samples/s"
+        + (f"; the runs' evaluations alone allow at most {rate(figs[fk]['value'])} samples/s"
+           if (fk := k.replace("_samples_per_s", "_floor_samples_per_s")) in figs else "") + " |"
         for k in ("sweep_chain3_whole_runs_samples_per_s", "sweep_motor_arm_whole_runs_samples_per_s") if k in figs] + [
         f"| order-n laws, one evaluation (`bench_order_n`) | n = 2: {v('laws_n2_us')} µs, n = 3: {v('laws_n3_us')} µs, "
         f"n = 6: {v('laws_n6_us')} µs | {q('laws_n3_us')} (n = 3), {q('laws_n6_us')} (n = 6) the cost at n = 2 |",
@@ -1046,6 +1048,24 @@ def bench_targets(ftaudit, perturb):
     w_chain, w_arm = (figs[f"sweep_{k}_whole_runs_samples_per_s"] for k in ("chain3", "motor_arm"))
     met3 = "met" if all(w["value"] >= rate3 and w["reach_end"] == w["samples"] for w in (w_chain, w_arm)) else "not met"
     ts_arm = float(re.search(r"sim\.Ts = ([0-9.]+),", w_arm["case"]).group(1))
+    # What the runs' evaluations alone allow (bench_sweep's floor of each whole-run sweep).
+    floors = []
+    for k, what in (("chain3", "the chain's"), ("motor_arm", "the motor-arm's")):
+        f = figs.get(f"sweep_{k}_whole_runs_floor_samples_per_s")
+        if f:
+            floors.append((what, f))
+    floor_lines = []
+    if floors:
+        floor_lines = ["  the runs' evaluations alone bound these rates (`bench_sweep`'s floor: per run, its right-hand",
+                       "  sides and law evaluations at their cost measured in the same run, every law evaluation at",
+                       "  the cheaper cost of the errors alone): " + "; ".join(
+                           f"{what} {f['rhs_per_run']:.0f} and {f['laws_per_run']:.0f} take {f['cpu_ms']:.3g} ms of "
+                           f"CPU, at most {f['value']:.0f} samples/s on {f['threads']} threads" for what, f in floors)
+                       + ";"]
+        short = [what for what, f in floors if f["value"] < rate3]
+        if short:
+            floor_lines.append(f"  below {rate3:g} for {' and '.join(short)} sweep: there the target needs fewer "
+                               "evaluations per run (fewer plant steps at the tolerance), not a faster loop;")
     return "\n".join([
         f"- a 20-s run of the numerical example under continuous monitoring at rtol {rtol} in ≤ {ms:g} ms",
         "  median, measured against a naive CVODE loop in the same run: "
@@ -1059,6 +1079,7 @@ def bench_targets(ftaudit, perturb):
         f"({w_chain['reach_end']} of {w_chain['samples']} runs",
         f"  reach 20 s), the motor-arm at {w_arm['value']:.0f} samples/s (at Ts = {ts_arm:g} s, {w_arm['reach_end']} of "
         f"{w_arm['samples']} runs reach 20 s);",
+        *floor_lines,
         "  from the examples' own defaults their runs stop at a barrier in the transient;",
         f"- an order-3 continuous run within 3× the order-2 run's time (#15): {'met' if whole <= 3 else 'not met'}. "
         "The regularised",
