@@ -48,8 +48,19 @@ T BacksteppingN::power_terms(const T& Om, const T& e, double k1, double k2) cons
   return a * sigpow(e, rd * (v_ - 1.0) + 1.0) + b * sigpow(e, rd * (w_ - 1.0) + 1.0);
 }
 
+template <class T>
+T BacksteppingN::virtual_law(int i, const T& e, const T& Om, const T& fi, const T& gi, const T& target_dot,
+                             const T& Om_prev, const T& g_prev) const {
+  const Step& S = step(i);
+  const double young_c = (2.0 * r_ - 1.0) / (2.0 * r_), inv_2r = 1.0 / (2.0 * r_);
+  T N = -power_terms(Om, e, S.k1, S.k2) - T(young_c) * gi * e - fi + target_dot;
+  if (i >= 2) N = N + T(cross_sign_[static_cast<std::size_t>(i - 1)] * inv_2r) * Om_prev * g_prev * e / Om;
+  return N / gi;
+}
+
 template <int K>
-BacksteppingN::Eval BacksteppingN::eval_order(double t, const double* x, double dhat, int upto) const {
+BacksteppingN::Eval BacksteppingN::eval_order(double t, const double* x, double dhat, int upto,
+                                              bool last_on_values) const {
   using J = FixedJet<K>;
   const int n = model_.n;
   Eval E;
@@ -60,8 +71,10 @@ BacksteppingN::Eval BacksteppingN::eval_order(double t, const double* x, double 
   // needed to order n - j only (by step j and above), so pass m stops at j = n - 1 - m.
   std::array<J, kMaxN> X;
   for (int j = 0; j < n; ++j) X[static_cast<std::size_t>(j)] = J(x[j]);
+  // With the last law on values (errors()), x_j is needed to order n - 1 - j only.
+  const int top = last_on_values ? n - 2 : n - 1;
   for (int m = 0; m < K; ++m) {
-    for (int j = 1; j <= n - 1 - m; ++j) {
+    for (int j = 1; j <= top - m; ++j) {
       const auto [fj, gj] = model_.fg(j, X.data());
       const J F = fj + gj * X[static_cast<std::size_t>(j)];
       X[static_cast<std::size_t>(j - 1)][m + 1] = F[m] / (m + 1);
@@ -73,17 +86,15 @@ BacksteppingN::Eval BacksteppingN::eval_order(double t, const double* x, double 
   const J xd = J(ref_.A) * sw, xd_dot = J(ref_.A * ref_.omega) * cw;
   E.xd = xd.value();
   E.xd_dot = xd_dot.value();
-  const double young_c = (2.0 * r_ - 1.0) / (2.0 * r_), inv_2r = 1.0 / (2.0 * r_);
+  const double inv_2r = 1.0 / (2.0 * r_);
   J alpha_prev, alpha_prev_dot, Om_prev, g_prev;
-  for (int i = 1; i <= std::min(n - 1, upto); ++i) {
-    const Step& S = step(i);
+  const int last = std::min(n - 1, upto);  // the last virtual law asked for
+  for (int i = 1; i <= (last_on_values ? last - 1 : last); ++i) {
     const J& xi = X[static_cast<std::size_t>(i - 1)];
     const J e = i == 1 ? xi - xd : xi - alpha_prev;
-    const J Om = S.b.Omega(e);
+    const J Om = step(i).b.Omega(e);
     const auto [fi, gi] = model_.fg(i, X.data());
-    J N = -power_terms(Om, e, S.k1, S.k2) - J(young_c) * gi * e - fi + (i == 1 ? xd_dot : alpha_prev_dot);
-    if (i >= 2) N = N + J(cross_sign_[static_cast<std::size_t>(i - 1)] * inv_2r) * Om_prev * g_prev * e / Om;
-    const J a = N / gi;
+    const J a = virtual_law(i, e, Om, fi, gi, i == 1 ? xd_dot : alpha_prev_dot, Om_prev, g_prev);
     const auto k = static_cast<std::size_t>(i - 1);
     E.e[k] = e.value();
     E.Omega[k] = Om.value();
@@ -95,6 +106,22 @@ BacksteppingN::Eval BacksteppingN::eval_order(double t, const double* x, double 
     alpha_prev_dot = a.derivative_series();
     Om_prev = Om;
     g_prev = gi;
+  }
+  if (last_on_values && last >= 1) {  // the last law's value alone (its derivative is not asked for)
+    const int i = last;
+    const auto k = static_cast<std::size_t>(i - 1);
+    const double e = x[i - 1] - (i == 1 ? E.xd : E.alpha[k - 1]);
+    const double Om = step(i).b.Omega(e);
+    const auto [fi, gi] = model_.fg(i, x);
+    using V = FixedJet<0>;
+    const V a = virtual_law(i, V(e), V(Om), V(fi), V(gi), V(i == 1 ? E.xd_dot : E.alpha_dot[k - 1]),
+                            V(i == 1 ? 0.0 : E.Omega[k - 1]), V(i == 1 ? 0.0 : E.g[k - 1]));
+    E.e[k] = e;
+    E.Omega[k] = Om;
+    E.f[k] = fi;
+    E.g[k] = gi;
+    E.alpha[k] = a.value();
+    E.alpha_dot[k] = std::nan("");  // not computed
   }
   if (upto < n) return E;
   // Step n: values only.
@@ -114,18 +141,19 @@ BacksteppingN::Eval BacksteppingN::eval_order(double t, const double* x, double 
   return E;
 }
 
-BacksteppingN::Eval BacksteppingN::eval_impl(double t, const double* x, double dhat, int upto, int order) const {
+BacksteppingN::Eval BacksteppingN::eval_impl(double t, const double* x, double dhat, int upto, int order,
+                                             bool last_on_values) const {
   switch (order) {  // 1..n - 1, n = 2..kMaxN (plant.n is validated)
     case 1:
-      return eval_order<1>(t, x, dhat, upto);
+      return eval_order<1>(t, x, dhat, upto, last_on_values);
     case 2:
-      return eval_order<2>(t, x, dhat, upto);
+      return eval_order<2>(t, x, dhat, upto, last_on_values);
     case 3:
-      return eval_order<3>(t, x, dhat, upto);
+      return eval_order<3>(t, x, dhat, upto, last_on_values);
     case 4:
-      return eval_order<4>(t, x, dhat, upto);
+      return eval_order<4>(t, x, dhat, upto, last_on_values);
     case 5:
-      return eval_order<5>(t, x, dhat, upto);
+      return eval_order<5>(t, x, dhat, upto, last_on_values);
     default:
       throw std::logic_error("BacksteppingN: series of order " + std::to_string(order) +
                              " for n = " + std::to_string(model_.n) + " (n outside 2..6)");
@@ -138,7 +166,7 @@ BacksteppingN::Eval BacksteppingN::eval(double t, const double* x, double dhat) 
 
 BacksteppingN::Values BacksteppingN::errors(double t, const double* x) const {
   const int n = model_.n;
-  Eval E = eval_impl(t, x, 0.0, n - 1, std::max(1, n - 2));
+  Eval E = eval_impl(t, x, 0.0, n - 1, std::max(1, n - 2), true);
   const auto k = static_cast<std::size_t>(n - 1);
   E.e[k] = x[n - 1] - E.alpha[k - 1];  // as in eval_order's step n
   return E.e;

@@ -31,7 +31,9 @@
 // order K = n - 1 that step 1 needs (eval_order<K>, one instance per n): step i's coefficients
 // above n - i are computed and not used, since coefficient k depends on the coefficients 0..k
 // alone, and the x_j series are completed in place, coefficient m + 1 in pass m. For the same
-// reason errors() (e_1..e_n alone) carries the order max(1, n - 2) that alpha_{n-1}'s value needs.
+// reason errors() (e_1..e_n alone) carries the order max(1, n - 2) that alpha_{n-1}'s value needs,
+// and computes alpha_{n-1} on values (a FixedJet of order 0: the same operations as coefficient
+// 0 of a series), since its derivative is not asked for.
 #include <array>
 #include <vector>
 
@@ -91,9 +93,16 @@ class BacksteppingN {
   template <class T>
   T power_terms(const T& Om, const T& e, double k1, double k2) const;
   double decay(const Eval& E, int i) const;
-  Eval eval_impl(double t, const double* x, double dhat, int upto, int order) const;
+  /// alpha_i of step i (eqs. 32, 35-43) from e_i, Omega_i, f_i, g_i, the derivative of what x_i
+  /// tracks (x_d' or alpha_{i-1}') and, for i >= 2, Omega_{i-1}, g_{i-1}: on series or on values.
+  template <class T>
+  T virtual_law(int i, const T& e, const T& Om, const T& fi, const T& gi, const T& target_dot, const T& Om_prev,
+                const T& g_prev) const;
+  /// Steps 1..upto; last_on_values: the last law asked for (min(n - 1, upto)) on values alone,
+  /// its alpha_dot NaN (errors()).
+  Eval eval_impl(double t, const double* x, double dhat, int upto, int order, bool last_on_values = false) const;
   template <int K>  // the series order: n - 1 (eval), max(1, n - 2) (errors)
-  Eval eval_order(double t, const double* x, double dhat, int upto) const;
+  Eval eval_order(double t, const double* x, double dhat, int upto, bool last_on_values) const;
 
   OrderNPlant model_;
   Reference ref_;
