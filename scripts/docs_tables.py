@@ -1046,8 +1046,22 @@ def bench_targets(ftaudit, perturb):
     floor_ms = laws3 * law_us / 1000.0
     # The order-3 sweeps of whole runs (their runs reach 20 s; the example defaults' runs stop early).
     w_chain, w_arm = (figs[f"sweep_{k}_whole_runs_samples_per_s"] for k in ("chain3", "motor_arm"))
-    met3 = "met" if all(w["value"] >= rate3 and w["reach_end"] == w["samples"] for w in (w_chain, w_arm)) else "not met"
+    # Whole runs per second: the runs that reach 20 s over the sweep's wall time, which holds the
+    # early stops' time as well (they add to the rate of samples, not to this one).
+    def whole_rate(w):
+        return w["value"] * w["reach_end"] / w["samples"]
+
+    def verdict(w):
+        return "met" if whole_rate(w) >= rate3 else "not met"
+
+    met3 = "met" if all(verdict(w) == "met" for w in (w_chain, w_arm)) else "not met"
     ts_arm = float(re.search(r"sim\.Ts = ([0-9.]+),", w_arm["case"]).group(1))
+
+    def sweep_cell(w):
+        stops = w["samples"] - w["reach_end"]
+        return (f"sweeps at {w['value']:.0f} samples/s, {whole_rate(w):.0f} whole runs/s ({w['reach_end']} of "
+                f"{w['samples']} runs reach 20 s" + (f"; the other {stops} stop early" if stops else "") +
+                f"): {verdict(w)}")
     # What the runs' evaluations alone allow (bench_sweep's floor of each whole-run sweep).
     floors = []
     for k, what in (("chain3", "the chain's"), ("motor_arm", "the motor-arm's")):
@@ -1056,15 +1070,16 @@ def bench_targets(ftaudit, perturb):
             floors.append((what, f))
     floor_lines = []
     if floors:
-        floor_lines = ["  the runs' evaluations alone bound these rates (`bench_sweep`'s floor: per run, its right-hand",
-                       "  sides and law evaluations at their cost measured in the same run, every law evaluation at",
-                       "  the cheaper cost of the errors alone): " + "; ".join(
-                           f"{what} {f['rhs_per_run']:.0f} and {f['laws_per_run']:.0f} take {f['cpu_ms']:.3g} ms of "
-                           f"CPU, at most {f['value']:.0f} samples/s on {f['threads']} threads" for what, f in floors)
+        floor_lines = ["  - the runs' evaluations alone bound these rates (`bench_sweep`'s floor: per run, its",
+                       "    right-hand sides and law evaluations at their cost measured in the same run, every law",
+                       "    evaluation at the cheaper cost of the errors alone): " + "; ".join(
+                           f"{what} {f['rhs_per_run']:.0f} right-hand sides and {f['laws_per_run']:.0f} law evaluations "
+                           f"per run take {f['cpu_ms']:.3g} ms of CPU, at most {f['value']:.0f} samples/s on "
+                           f"{f['threads']} threads" for what, f in floors)
                        + ";"]
         short = [what for what, f in floors if f["value"] < rate3]
         if short:
-            floor_lines.append(f"  below {rate3:g} for {' and '.join(short)} sweep: there the target needs fewer "
+            floor_lines.append(f"    below {rate3:g} for {' and '.join(short)} sweep: there the target needs fewer "
                                "evaluations per run (fewer plant steps at the tolerance), not a faster loop;")
     return "\n".join([
         f"- a 20-s run of the numerical example under continuous monitoring at rtol {rtol} in ≤ {ms:g} ms",
@@ -1074,13 +1089,12 @@ def bench_targets(ftaudit, perturb):
         f"- ≥ {rate:g} samples/s on 2 cores for sampled-monitoring sweeps (1e5 samples in {1e5 / rate:g} s):",
         f"  {'met' if sweep_rate >= rate else 'not met'} at the record ({sweep_rate:.0f} samples/s with the sweep's "
         "defaults),",
-        f"  and ≥ {rate3:g} samples/s for the sweeps of the examples of order 3: {met3} for whole runs. Under the",
-        f"  regularisation (a departure), the chain of order 3 sweeps at {w_chain['value']:.0f} samples/s "
-        f"({w_chain['reach_end']} of {w_chain['samples']} runs",
-        f"  reach 20 s), the motor-arm at {w_arm['value']:.0f} samples/s (at Ts = {ts_arm:g} s, {w_arm['reach_end']} of "
-        f"{w_arm['samples']} runs reach 20 s);",
+        f"  and ≥ {rate3:g} samples/s for the sweeps of the examples of order 3: {met3} for whole runs (the runs",
+        "  that reach 20 s over the sweep's wall time). From the examples' own defaults their runs stop at",
+        "  a barrier in the transient; under the regularisation (a departure), from a small box:",
+        f"  - the chain of order 3 {sweep_cell(w_chain)};",
+        f"  - the motor-arm at Ts = {ts_arm:g} s {sweep_cell(w_arm)};",
         *floor_lines,
-        "  from the examples' own defaults their runs stop at a barrier in the transient;",
         f"- an order-3 continuous run within 3× the order-2 run's time (#15): {'met' if whole <= 3 else 'not met'}. "
         "The regularised",
         f"  pair, whose runs both reach 20 s, is at {whole:g}× ({fmt(t3, 3)} ms against {fmt(t2, 3)} ms),",
