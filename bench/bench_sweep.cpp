@@ -21,9 +21,11 @@
 // t_end: a rate of runs that stop early is not the rate of whole runs.
 // The floor of each whole-run sweep: kFloorRuns of its samples run again one at a time for their
 // counts of right-hand sides and law evaluations; each is priced at its cost measured here, at the
-// states of those runs (a right-hand side of ClosedLoopN; every law evaluation at the cost of
-// BacksteppingN::errors, the cheaper of its two kinds). Their sum is CPU time that no schedule of
-// the same evaluations avoids, so `threads` over it bounds the sweep's rate from above.
+// states of those runs: a right-hand side of ClosedLoopN; one full evaluation of the laws
+// (BacksteppingN::eval) per sampling instant in (0, t_final], the least sampled monitoring makes,
+// and every other law evaluation at the cost of BacksteppingN::errors, the cheaper of the two
+// kinds. Their sum is CPU time that no schedule of the same evaluations avoids, so `threads` over
+// it bounds the sweep's rate from above.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -170,12 +172,14 @@ void BM_SweepOverhead(benchmark::State& state) {
   state.counters["samples_per_s"] = samples / wall;
 }
 
-/// The floor of a whole-run sweep (see the header): per run, the mean counts of right-hand sides
-/// and law evaluations over its first samples, the cost of one of each (median over interleaved
-/// rounds at the recorded states of those runs), and the CPU time they take.
+/// The floor of a whole-run sweep (see the header): per run, the mean counts of right-hand sides,
+/// law evaluations and sampling instants over its first samples, the cost of a right-hand side, a
+/// full evaluation and an evaluation of the errors alone (medians over interleaved rounds at the
+/// recorded states of those runs), and the CPU time they take.
 struct Floor {
   long runs = 0;
-  double rhs_per_run = 0, laws_per_run = 0, rhs_us = 0, errors_us = 0, cpu_ms = 0, cap = 0;
+  double rhs_per_run = 0, laws_per_run = 0, instants_per_run = 0;
+  double rhs_us = 0, full_us = 0, errors_us = 0, cpu_ms = 0, cap = 0;
 };
 Floor floor_of(const FloorSamples& f) {
   Floor F;
@@ -189,6 +193,9 @@ Floor floor_of(const FloorSamples& f) {
     const sim::RunResultN r = sim::simulate_n(s, true);
     F.rhs_per_run += static_cast<double>(r.summary.rhs_evals);
     F.laws_per_run += static_cast<double>(r.summary.law_evals);
+    const double t_end = r.summary.status == sim::RunStatus::ok ? r.summary.t_final : r.summary.fail_t;
+    if (s.sim.monitor == sim::Monitor::sampled)
+      F.instants_per_run += std::min(static_cast<double>(r.summary.law_evals), std::floor(t_end / s.sim.Ts));
     ++F.runs;
     const auto& tr = r.trajectory;
     for (std::size_t k = 0; k < tr.t.size(); ++k) {
@@ -202,6 +209,7 @@ Floor floor_of(const FloorSamples& f) {
   if (F.runs == 0 || pts.empty()) return F;
   F.rhs_per_run /= static_cast<double>(F.runs);
   F.laws_per_run /= static_cast<double>(F.runs);
+  F.instants_per_run /= static_cast<double>(F.runs);
   // The loop of the first sample (the samples differ in their initial state alone).
   const sim::Scenario s = mc::apply_overrides(f.base, f.keys, f.set.front());
   const sim::OrderNPlant truth = sim::true_plant_n(s);
@@ -211,7 +219,8 @@ Floor floor_of(const FloorSamples& f) {
   sim::ClosedLoopN sys(sim::LoopModelN{truth, law, trig, obs, s.observer.form == sim::ObserverForm::implementable},
                        false, false);
   constexpr int kRounds = 5;
-  std::vector<double> rhs, err;
+  std::vector<double> rhs, full, err;
+  const auto n = static_cast<std::size_t>(truth.n);
   for (int k = 0; k < kRounds; ++k) {
     rhs.push_back(ftaudit::bench::wall_time<std::micro>([&] {
                     sim::ClosedLoopN::Y yd{};
@@ -221,14 +230,21 @@ Floor floor_of(const FloorSamples& f) {
                     }
                   }) /
                   static_cast<double>(pts.size()));
+    full.push_back(ftaudit::bench::wall_time<std::micro>([&] {
+                     for (const Point& p : pts) benchmark::DoNotOptimize(law.eval(p.t, p.y.data(), p.y[n]));
+                   }) /
+                   static_cast<double>(pts.size()));
     err.push_back(ftaudit::bench::wall_time<std::micro>([&] {
                     for (const Point& p : pts) benchmark::DoNotOptimize(law.errors(p.t, p.y.data()));
                   }) /
                   static_cast<double>(pts.size()));
   }
   F.rhs_us = ftaudit::bench::median(rhs);
+  F.full_us = ftaudit::bench::median(full);
   F.errors_us = ftaudit::bench::median(err);
-  F.cpu_ms = (F.rhs_per_run * F.rhs_us + F.laws_per_run * F.errors_us) / 1000.0;
+  F.cpu_ms = (F.rhs_per_run * F.rhs_us + F.instants_per_run * F.full_us +
+              (F.laws_per_run - F.instants_per_run) * F.errors_us) /
+             1000.0;
   F.cap = static_cast<double>(f.threads) * 1000.0 / F.cpu_ms;
   return F;
 }
@@ -269,11 +285,12 @@ int main(int argc, char** argv) {
     if (g_rate[w] > 0.0 && !g_floor[w].set.empty()) {
       const Floor F = floor_of(g_floor[w]);
       std::printf(
-          "floor of the whole-run sweep: %s: over %ld of its runs, %.0f right-hand sides and %.0f law evaluations "
-          "per run, at %.4f us and %.4f us each (the errors alone), take %.3g ms of CPU per run: at most %.0f "
-          "samples/s on %d threads (the sweep: %.0f, %.0f %% of it)\n",
-          kWholeRunCase[w], F.runs, F.rhs_per_run, F.laws_per_run, F.rhs_us, F.errors_us, F.cpu_ms, F.cap,
-          g_floor[w].threads, g_rate[w], 100.0 * g_rate[w] / F.cap);
+          "floor of the whole-run sweep: %s: over %ld of its runs, %.0f right-hand sides at %.4f us and %.0f law "
+          "evaluations per run, %.0f of them full at %.4f us (one per sampling instant) and the others of the errors "
+          "alone at %.4f us, take %.3g ms of CPU per run: at most %.0f samples/s on %d threads (the sweep: %.0f, "
+          "%.0f %% of it)\n",
+          kWholeRunCase[w], F.runs, F.rhs_per_run, F.rhs_us, F.laws_per_run, F.instants_per_run, F.full_us, F.errors_us,
+          F.cpu_ms, F.cap, g_floor[w].threads, g_rate[w], 100.0 * g_rate[w] / F.cap);
     }
   return 0;
 }

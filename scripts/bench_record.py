@@ -130,14 +130,16 @@ def figures(program, out):
             figs.append(_fig(f"sweep_{name}_whole_runs_samples_per_s", w.group(2), "samples/s", case=w.group(1),
                              mean_horizon_s=float(w.group(4)), reach_end=int(w.group(5)), samples=int(w.group(6))))
         for w in re.finditer(r"floor of the whole-run sweep: (.*?): over (\d+) of its runs, " + NUM +
-                             r" right-hand sides and " + NUM + r" law evaluations per run, at " + NUM + r" us and " +
-                             NUM + r" us each \(the errors alone\), take " + NUM + r" ms of CPU per run: at most " +
-                             NUM + r" samples/s on (\d+) threads", out):
+                             r" right-hand sides at " + NUM + r" us and " + NUM + r" law evaluations per run, " + NUM +
+                             r" of them full at " + NUM + r" us \(one per sampling instant\) and the others of the "
+                             r"errors alone at " + NUM + r" us, take " + NUM + r" ms of CPU per run: at most " + NUM +
+                             r" samples/s on (\d+) threads", out):
             name = "motor_arm" if w.group(1).startswith("motor-arm") else "chain3"
-            figs.append(_fig(f"sweep_{name}_whole_runs_floor_samples_per_s", w.group(8), "samples/s", case=w.group(1),
-                             runs=int(w.group(2)), rhs_per_run=float(w.group(3)), laws_per_run=float(w.group(4)),
-                             rhs_us=float(w.group(5)), errors_us=float(w.group(6)), cpu_ms=float(w.group(7)),
-                             threads=int(w.group(9))))
+            figs.append(_fig(f"sweep_{name}_whole_runs_floor_samples_per_s", w.group(10), "samples/s",
+                             case=w.group(1), runs=int(w.group(2)), rhs_per_run=float(w.group(3)),
+                             rhs_us=float(w.group(4)), laws_per_run=float(w.group(5)),
+                             full_per_run=float(w.group(6)), full_us=float(w.group(7)), errors_us=float(w.group(8)),
+                             cpu_ms=float(w.group(9)), threads=int(w.group(11))))
         return figs
     if program == "bench_order_n":
         head = _search(r"order-n laws, median over (\d+) interleaved rounds", out, "laws header")

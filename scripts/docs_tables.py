@@ -1071,11 +1071,12 @@ def bench_targets(ftaudit, perturb):
     floor_lines = []
     if floors:
         floor_lines = ["  - the runs' evaluations alone bound these rates (`bench_sweep`'s floor: per run, its",
-                       "    right-hand sides and law evaluations at their cost measured in the same run, every law",
-                       "    evaluation at the cheaper cost of the errors alone): " + "; ".join(
+                       "    right-hand sides and law evaluations at their cost measured in the same run, one full",
+                       "    evaluation per sampling instant and the others at the cheaper cost of the errors",
+                       "    alone): " + "; ".join(
                            f"{what} {f['rhs_per_run']:.0f} right-hand sides and {f['laws_per_run']:.0f} law evaluations "
-                           f"per run take {f['cpu_ms']:.3g} ms of CPU, at most {f['value']:.0f} samples/s on "
-                           f"{f['threads']} threads" for what, f in floors)
+                           f"({f['full_per_run']:.0f} full) per run take {f['cpu_ms']:.3g} ms of CPU, at most "
+                           f"{f['value']:.0f} samples/s on {f['threads']} threads" for what, f in floors)
                        + ";"]
         short = [what for what, f in floors if f["value"] < rate3]
         if short:
