@@ -11,22 +11,13 @@
 
 #include "src/core/dual.hpp"
 #include "src/core/ipow.hpp"
+#include "src/core/upow.hpp"
 
 namespace ftaudit::sim {
 
 using ftaudit::ipow;
+using ftaudit::upow;
 
-/// a^p for a >= 0, with the exponents the paper's examples use (1/2, -1/2, 3/2, 1, 2, 3)
-/// by sqrt and products (2-10x cheaper than pow; within 1.5 ulp of the exact value).
-[[gnu::always_inline]] inline double upow(double a, double p) {
-  if (p == 0.5) return std::sqrt(a);
-  if (p == 1.5) return a * std::sqrt(a);
-  if (p == -0.5) return 1.0 / std::sqrt(a);
-  if (p == 1.0) return a;
-  if (p == 2.0) return a * a;
-  if (p == 3.0) return a * a * a;
-  return std::pow(a, p);
-}
 inline double sigpow(double x, double p) {
   if (x == 0.0) return 0.0;
   const double m = upow(std::fabs(x), p);

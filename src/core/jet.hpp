@@ -32,6 +32,8 @@
 #include <type_traits>
 #include <utility>
 
+#include "src/core/upow.hpp"
+
 namespace ftaudit {
 
 template <int MaxOrder, bool Fixed>
@@ -159,12 +161,12 @@ class BasicJet {
     }
     return l;
   }
-  /// a^p for a_0 > 0. At a_0 = 0 (a >= 0 near 0): a^p exactly for a non-negative integer p,
-  /// else see at_zero.
+  /// a^p for a_0 > 0 (the value by upow, as the double-valued laws). At a_0 = 0 (a >= 0 near 0): a^p exactly for a
+  /// non-negative integer p, else see at_zero.
   friend BasicJet ppow(const BasicJet& a, double p) {
     if (a[0] == 0.0) return is_integer(p, 0) ? ipow_jet(a, static_cast<int>(p)) : at_zero(a.order(), p);
     BasicJet c = constant(a.order(), 0.0);
-    c[0] = std::pow(a[0], p);
+    c[0] = upow(a[0], p);
     for (int k = 1; k <= a.order(); ++k) {
       double s = 0.0;
       for (int j = 1; j <= k; ++j) s += (p * j - (k - j)) * a[j] * c[k - j];

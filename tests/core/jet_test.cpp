@@ -92,6 +92,20 @@ TEST(Jet, AFixedOrderSeriesHasTheCoefficientsOfTheRunTimeOneBitForBit) {
   }
 }
 
+// The value of a series' power is the power of the double-valued laws (upow, src/core/upow.hpp:
+// sqrt and products for the paper's exponents), bit for bit: the laws of order n and those of
+// order 2 (src/control/sigpow.hpp) compute the same power the same way. Over 2000 values per
+// exponent, where pow and the products differ for about a quarter of them at 1.5, -0.5 and 3.
+TEST(Jet, ThePowersValueIsTheDoubleLawsPowerBitForBit) {
+  for (const double p : {0.5, 1.5, -0.5, 1.0, 2.0, 3.0, -0.15, 0.7}) {
+    for (int k = 0; k < 2000; ++k) {
+      const double x = 0.01 + 0.005 * k;
+      EXPECT_EQ(ppow(FixedJet<1>::variable(1, x), p)[0], upow(x, p)) << "p = " << p << ", x = " << x;
+      EXPECT_EQ(sigpow(FixedJet<2>::variable(2, -x), p)[0], -upow(x, p)) << "p = " << p << ", x = " << -x;
+    }
+  }
+}
+
 // The property the laws of order n rest on (src/control/backstepping_n.hpp): coefficient k of a
 // composition does not depend on the order the series is carried to.
 TEST(Jet, ASeriesCarriedToAHigherOrderHoldsTheLowerOrdersCoefficients) {
