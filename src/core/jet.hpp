@@ -161,8 +161,8 @@ class BasicJet {
     }
     return l;
   }
-  /// a^p for a_0 > 0 (the value by upow, as the double-valued laws). At a_0 = 0 (a >= 0 near 0): a^p exactly for a
-  /// non-negative integer p, else see at_zero.
+  /// a^p for a_0 > 0, its value by upow (as the double-valued laws). At a_0 = 0 (a >= 0 near 0):
+  /// a^p exactly for a non-negative integer p, else see at_zero.
   friend BasicJet ppow(const BasicJet& a, double p) {
     if (a[0] == 0.0) return is_integer(p, 0) ? ipow_jet(a, static_cast<int>(p)) : at_zero(a.order(), p);
     BasicJet c = constant(a.order(), 0.0);
