@@ -90,6 +90,7 @@ add_subdirectory(lemmas)
 add_subdirectory(montecarlo)
 
 add_executable(ftaudit src/app/main.cpp)
+ftaudit_front_ends_at_o1(${PROJECT_SOURCE_DIR}/src/app/main.cpp)
 target_link_libraries(ftaudit PRIVATE ftaudit_montecarlo ftaudit_lemmas ftaudit_core
   CLI11::CLI11 ftaudit_warnings)
 set_target_properties(ftaudit PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -18,6 +18,18 @@ set(FTAUDIT_PCH_HEADERS <algorithm> <array> <cmath> <cstddef> <cstdint> <filesys
   <functional> <iostream> <limits> <map> <memory> <optional> <set> <sstream> <stdexcept> <string>
   <utility> <vector> <nlohmann/json.hpp>)
 
+# ftaudit_front_ends_at_o1(SOURCES...): the command-line front ends among SOURCES (*_cli.cpp,
+#   cli.cpp, cli_common.cpp: CLI11 parsing and dispatch to the libraries, no numerical loop)
+#   compile at -O1 in the Release build. CLI11 is header-only, and its parser costs several
+#   seconds of -O3 per file that includes it: at -O1 these files build in two thirds of the time.
+function(ftaudit_front_ends_at_o1)
+  set(front_ends ${ARGN})
+  list(FILTER front_ends INCLUDE REGEX "(_cli|/cli|/cli_common|/app/main)\\.cpp$")
+  if(front_ends AND CMAKE_BUILD_TYPE STREQUAL "Release")
+    set_source_files_properties(${front_ends} PROPERTIES COMPILE_OPTIONS -O1)
+  endif()
+endfunction()
+
 function(ftaudit_library name dir)
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${dir}/*.cpp)
   list(FILTER srcs EXCLUDE REGEX "/app/")
@@ -29,6 +41,7 @@ function(ftaudit_library name dir)
     target_include_directories(${name} INTERFACE ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
   endif()
   add_dependencies(${name} ftaudit_commit)
+  ftaudit_front_ends_at_o1(${srcs})
   if(srcs)
     target_link_libraries(${name} PUBLIC ${ARGN})
     target_link_libraries(${name} PRIVATE ftaudit_warnings)

@@ -2,11 +2,12 @@
 """No class of ours with more than LIMIT data members (the redesign's rule: a class that holds
 more is doing several things).
 
-The count comes from clang's AST (clang++-14 -ast-dump=json), not from reading the text: every
-struct/class defined in src/, montecarlo/ or lemmas/ (headers, and the classes local to .cpp
-files), counting its non-static data members (FieldDecl). Anonymous structs are counted as part
-of their own (their members are not the outer class's). Plain records (aggregates without
-member functions: run records, parameter lists, keys) are listed but not bound by the limit.
+The count comes from clang's AST (libclang-14, function bodies skipped), not from reading the
+text: every struct/class defined in src/, montecarlo/ or lemmas/ (in headers, and in .cpp files
+outside a function body: their bodies are not parsed), counting its non-static data members
+(FieldDecl). Anonymous structs are counted as part of their own (their members are not the outer
+class's). Plain records (aggregates without member functions: run records, parameter lists,
+keys) are listed but not bound by the limit.
 
   class_size.py --check            exit 1 and name every class over the limit
   class_size.py --list             every class with its count, largest first
@@ -14,19 +15,17 @@ member functions: run records, parameter lists, keys) are listed but not bound b
 """
 import argparse
 import concurrent.futures
+import ctypes
 import glob
-import json
 import os
 import re
-import shutil
-import subprocess
 import sys
 import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 LIMIT = 15
 OURS = ("src/", "montecarlo/", "lemmas/")
-CLANG = shutil.which("clang++-14") or shutil.which("clang++")
+LIBCLANG = next(iter(sorted(glob.glob("/usr/lib/*/libclang-14.so.1")) + sorted(glob.glob("/usr/lib/llvm-14/lib/libclang-14.so.1"))), None)
 
 
 def translation_units():
@@ -46,74 +45,155 @@ def translation_units():
     return units, tmp.name
 
 
-def dump(tu):
-    cmd = [CLANG, "-std=c++20", "-I", ROOT, "-I", "/usr/include/eigen3", "-I", os.path.join(ROOT, "build", "generated"),
-           "-fsyntax-only", "-Wno-everything", "-Xclang", "-ast-dump=json", "-Xclang", "-ast-dump-filter=ftaudit", tu]
-    res = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
-    if res.returncode != 0:
-        raise RuntimeError(f"clang failed on {tu}:\n{res.stderr[:2000]}")
-    return res.stdout
+class _Clang:
+    """The few calls of libclang's C interface (libclang1-14, a dependency of clang-14) that the
+    count needs, through ctypes: parse with function bodies skipped (a class's members are
+    declared outside any body), then walk namespaces and records."""
+
+    class Cursor(ctypes.Structure):
+        _fields_ = [("kind", ctypes.c_int), ("xdata", ctypes.c_int), ("data", ctypes.c_void_p * 3)]
+
+    class String(ctypes.Structure):
+        _fields_ = [("data", ctypes.c_void_p), ("flags", ctypes.c_uint)]
+
+    class Location(ctypes.Structure):
+        _fields_ = [("ptr_data", ctypes.c_void_p * 2), ("int_data", ctypes.c_uint)]
+
+    SKIP_FUNCTION_BODIES, KEEP_GOING = 0x40, 0x200
+    NAMESPACE, FIELD, METHOD, CONSTRUCTOR, BASE = 22, 6, 21, 24, 44
+    RECORDS = (2, 3, 4, 31, 32)  # struct, union, class, class template, partial specialisation
+    PUBLIC = 1
+
+    def __init__(self, path):
+        c = ctypes.CDLL(path)
+        C, S, L, P = self.Cursor, self.String, self.Location, ctypes.c_void_p
+        self.Visitor = ctypes.CFUNCTYPE(ctypes.c_int, C, C, P)
+        sig = {"clang_createIndex": (P, [ctypes.c_int, ctypes.c_int]),
+               "clang_disposeIndex": (None, [P]),
+               "clang_parseTranslationUnit": (P, [P, ctypes.c_char_p, ctypes.POINTER(ctypes.c_char_p), ctypes.c_int, P,
+                                                  ctypes.c_uint, ctypes.c_uint]),
+               "clang_disposeTranslationUnit": (None, [P]),
+               "clang_getNumDiagnostics": (ctypes.c_uint, [P]),
+               "clang_getDiagnostic": (P, [P, ctypes.c_uint]),
+               "clang_getDiagnosticSeverity": (ctypes.c_int, [P]),
+               "clang_formatDiagnostic": (S, [P, ctypes.c_uint]),
+               "clang_disposeDiagnostic": (None, [P]),
+               "clang_getTranslationUnitCursor": (C, [P]),
+               "clang_visitChildren": (ctypes.c_uint, [C, self.Visitor, P]),
+               "clang_getCursorSpelling": (S, [C]),
+               "clang_getCString": (ctypes.c_char_p, [S]),
+               "clang_disposeString": (None, [S]),
+               "clang_isCursorDefinition": (ctypes.c_uint, [C]),
+               "clang_getCursorLocation": (L, [C]),
+               "clang_getSpellingLocation": (None, [L, ctypes.POINTER(P), ctypes.POINTER(ctypes.c_uint),
+                                                    ctypes.POINTER(ctypes.c_uint), ctypes.POINTER(ctypes.c_uint)]),
+               "clang_getFileName": (S, [P]),
+               "clang_CXXMethod_isStatic": (ctypes.c_uint, [C]),
+               "clang_getCXXAccessSpecifier": (ctypes.c_int, [C]),
+               "clang_isVirtualBase": (ctypes.c_uint, [C])}
+        for name, (res, args) in sig.items():
+            f = getattr(c, name)
+            f.restype, f.argtypes = res, args
+            setattr(self, name[len("clang_"):], f)
+
+    def text(self, s):
+        v = self.getCString(s)
+        self.disposeString(s)
+        return (v or b"").decode()
+
+    def where(self, cur):
+        f, line = ctypes.c_void_p(), ctypes.c_uint()
+        self.getSpellingLocation(self.getCursorLocation(cur), ctypes.byref(f), ctypes.byref(line), None, None)
+        return (self.text(self.getFileName(f)) if f.value else None), line.value
+
+    def children(self, cur):
+        out = []
+
+        def visit(child, parent, data):
+            out.append(self.Cursor.from_buffer_copy(child))
+            return 1  # CXChildVisit_Continue: this level only
+
+        self.visitChildren(cur, self.Visitor(visit), None)
+        return out
 
 
-def records(text):
-    """(qualified name, file, line, field count, plain record) of every record definition in the
-    dump; a plain record is an aggregate without member functions (data described elsewhere, e.g.
-    by a field table or a parameter list), which the limit does not bind."""
-    dec = json.JSONDecoder()
-    pos, out = 0, []
-    state = {"file": None, "line": None}
+def _clang():
+    if not LIBCLANG:
+        raise RuntimeError("libclang-14 not found (clang-14 depends on libclang1-14; scripts/deps.sh installs it)")
+    return _Clang(LIBCLANG)
 
-    def note_loc(loc):
-        if not isinstance(loc, dict):
-            return
-        for key in ("spellingLoc", "expansionLoc"):
-            if key in loc:
-                note_loc(loc[key])
-        if "file" in loc:
-            state["file"] = loc["file"]
-        if "line" in loc:
-            state["line"] = loc["line"]
 
-    def walk(node, scope):
-        note_loc(node.get("loc"))
-        rng = node.get("range", {})
-        note_loc(rng.get("begin"))
-        here = (state["file"], state["line"])
-        note_loc(rng.get("end"))
-        kind = node.get("kind")
-        name = node.get("name")
-        inner = node.get("inner", [])
-        sub = scope
-        if kind == "NamespaceDecl" or (kind == "CXXRecordDecl" and name):
-            sub = scope + [name or "(anonymous)"]
-        if kind == "CXXRecordDecl" and node.get("completeDefinition") and not node.get("isImplicit"):
-            fields = sum(1 for c in inner if c.get("kind") == "FieldDecl")
-            methods = sum(1 for c in inner if c.get("kind") in ("CXXMethodDecl", "CXXConstructorDecl")
-                          and not c.get("isImplicit") and c.get("storageClass") != "static"
-                          and not c.get("name", "").startswith("operator"))
-            record = node.get("definitionData", {}).get("isAggregate", False) and methods == 0
-            out.append(("::".join(sub), here[0], here[1], fields, record))
-        for c in inner:
-            if isinstance(c, dict):
-                walk(c, sub)
-        if kind in ("NamespaceDecl", "CXXRecordDecl"):
-            pass
+def records_of(tu, skip_bodies=True, anywhere=False):
+    """(qualified name, file, line, field count, plain record) of every record defined in our
+    files (anywhere: in every file) of the translation unit tu (with skip_bodies, outside function
+    bodies). A plain record is an aggregate without member functions
+    (data described elsewhere, e.g. by a field table or a parameter list): no user-declared
+    constructor or (non-operator, non-static) method, every field public, every base public and
+    not virtual. The limit does not bind it."""
+    cl = _clang()
+    args = ["-x", "c++", "-std=c++20", "-I", ROOT, "-I", "/usr/include/eigen3", "-I",
+            os.path.join(ROOT, "build", "generated"), "-Wno-everything"]
+    argv = (ctypes.c_char_p * len(args))(*[x.encode() for x in args])
+    index = cl.createIndex(0, 0)
+    unit = cl.parseTranslationUnit(index, tu.encode(), argv, len(args), None, 0,
+                                   (0 if skip_bodies is False else cl.SKIP_FUNCTION_BODIES) | cl.KEEP_GOING)
+    try:
+        if not unit:
+            raise RuntimeError(f"libclang could not parse {tu}")
+        errors = []
+        for k in range(cl.getNumDiagnostics(unit)):
+            d = cl.getDiagnostic(unit, k)
+            if cl.getDiagnosticSeverity(d) >= 3:  # error, fatal
+                errors.append(cl.text(cl.formatDiagnostic(d, 0)))
+            cl.disposeDiagnostic(d)
+        if errors:
+            raise RuntimeError(f"clang failed on {tu}:\n" + "\n".join(errors[:20]))
+        out = []
 
-    while True:
-        while pos < len(text) and text[pos].isspace():
-            pos += 1
-        if pos >= len(text):
-            break
-        obj, pos = dec.raw_decode(text, pos)
-        walk(obj, [])
-    return out
+        def ours(cur):
+            if anywhere:
+                return True
+            f, _ = cl.where(cur)
+            return f is not None and os.path.relpath(os.path.normpath(os.path.join(ROOT, f)), ROOT).startswith(OURS)
+
+        def walk(cur, scope):
+            for c in cl.children(cur):
+                if not ours(c):
+                    continue
+                if c.kind == cl.NAMESPACE:
+                    walk(c, scope + [cl.text(cl.getCursorSpelling(c)) or "(anonymous)"])
+                elif c.kind in cl.RECORDS and cl.isCursorDefinition(c):
+                    name = cl.text(cl.getCursorSpelling(c))
+                    anonymous = not name or name.startswith("(")
+                    sub = scope if anonymous else scope + [name]
+                    members = cl.children(c)
+                    fields = sum(1 for m in members if m.kind == cl.FIELD)
+                    methods = sum(1 for m in members if m.kind in (cl.METHOD, cl.CONSTRUCTOR)
+                                  and not (m.kind == cl.METHOD and cl.CXXMethod_isStatic(m))
+                                  and not cl.text(cl.getCursorSpelling(m)).startswith("operator"))
+                    public = all(cl.getCXXAccessSpecifier(m) == cl.PUBLIC for m in members if m.kind == cl.FIELD)
+                    bases = all(cl.getCXXAccessSpecifier(m) == cl.PUBLIC and not cl.isVirtualBase(m)
+                                for m in members if m.kind == cl.BASE)
+                    f, line = cl.where(c)
+                    out.append(("::".join(sub), f, line, fields, methods == 0 and public and bases))
+                    walk(c, sub)
+                else:  # functions and their bodies (parsed in headers), linkage specifications
+                    walk(c, scope)
+
+        walk(cl.getTranslationUnitCursor(unit), [])
+        return out
+    finally:
+        if unit:
+            cl.disposeTranslationUnit(unit)
+        cl.disposeIndex(index)
 
 
 def collect(units):
     seen = {}
     with concurrent.futures.ThreadPoolExecutor(max_workers=2) as ex:
-        for text in ex.map(dump, units):
-            for name, f, line, n, record in records(text):
+        # The headers with their inline functions' bodies, the .cpp files without theirs.
+        for recs in ex.map(records_of, units, [False] + [True] * (len(units) - 1)):
+            for name, f, line, n, record in recs:
                 if not f:
                     continue
                 rel = os.path.relpath(os.path.normpath(os.path.join(ROOT, f)), ROOT)
@@ -138,8 +218,9 @@ def main():
     g.add_argument("--list", action="store_true")
     g.add_argument("--self-test", action="store_true")
     a = ap.parse_args()
-    if not CLANG:
-        print("class_size.py: clang++ not found (scripts/deps.sh installs clang-14)", file=sys.stderr)
+    if not LIBCLANG:
+        print("class_size.py: libclang-14 not found (scripts/deps.sh installs clang-14, which needs libclang1-14)",
+              file=sys.stderr)
         return 2
     if a.self_test:
         with tempfile.TemporaryDirectory(dir=os.path.join(ROOT, "build") if os.path.isdir(os.path.join(ROOT, "build")) else None) as d:
@@ -148,7 +229,7 @@ def main():
             with open(big, "w") as f:
                 f.write("namespace ftaudit { struct TooBig {\n" + members + "  double sum() const;\n}; struct Fine {\n"
                         + "".join(f"  int m{i};\n" for i in range(LIMIT)) + "}; }\n")
-            found = {name: n for name, _, _, n, _ in records(dump(big))}
+            found = {name: n for name, _, _, n, _ in records_of(big, anywhere=True)}
             ok = found.get("ftaudit::TooBig") == LIMIT + 1 and found.get("ftaudit::Fine") == LIMIT
             if not ok:  # a counter that miscounts must not pass as a rejecting check
                 print(f"self-test: the counter is wrong: counted {found}", file=sys.stderr)

@@ -7,7 +7,7 @@
 #                              (headless --print-to-pdf, checked with pdftotext) need them
 #   scripts/deps.sh --chromium accepted for compatibility (chromium is always installed)
 #   scripts/deps.sh --cluster  also slurm-wlm and munge (the single-node Slurm test, label cluster)
-#                              and clang-14 (its AST counts class members: scripts/class_size.py)
+#                              and clang-14 (its libclang counts class members: scripts/class_size.py)
 #   scripts/deps.sh --fuzz     also libclang-rt-14-dev (libFuzzer; make fuzz, scripts/fuzz.sh)
 set -euo pipefail
 pkgs=(

@@ -9,7 +9,9 @@ that the doc holds exactly what the build gives.
 
   docs_tables.py --ftaudit build/ftaudit --write    refresh every block
   docs_tables.py --ftaudit build/ftaudit --check    exit 1 when a block differs (CTest)
-  docs_tables.py ... --check --perturb              the mutated twin: one run moved, must fail
+  docs_tables.py ... --check --perturb              the mutated twin: every block computed with its
+                                                    own perturbation (below); it must differ, each
+                                                    block, and then the last line says so
 
 Blocks:
   reconstruction-results   docs/reconstruction.md: events per example x monitor x trigger,
@@ -30,13 +32,16 @@ Blocks:
   reconstruction-kick      docs/reconstruction.md: the sampled-monitoring kick at a zero crossing
                            of e1 (sample 78426 of the 1e5 sweep), replayed.
   baselines-defaults       docs/baselines.md: every key of the comparison baselines with its default
-                           and range (`ftaudit simulate --help-keys`).
+                           and range (`ftaudit simulate --help-keys`); --perturb lists the trigger's
+                           keys too.
   baselines-documented     docs/baselines.md: the documented comparison protocol, both examples
-                           (`ftaudit compare --json`).
+                           (`ftaudit compare --json`); --perturb leaves out proposed-ttm.
   baselines-tuned          docs/baselines.md: the tuned-at-equal-effort protocol for the baselines,
-                           both examples, budget 40 (`ftaudit compare --protocol tuned --json`).
+                           both examples, budget 40 (`ftaudit compare --protocol tuned --json`);
+                           --perturb tunes at budget 2.
   baselines-sweep          docs/baselines.md: the over-initial-states protocol for the baselines,
-                           both examples, 64 Sobol states (`ftaudit compare --protocol sweep --json`).
+                           both examples, 64 Sobol states (`ftaudit compare --protocol sweep --json`);
+                           --perturb tunes at budget 2 and sweeps 4 states.
   bounds-n-table           docs/bounds.md: Theorem 2 for n = 2..16, r = 1, 2 (`ftaudit bounds
                            --n-table`), between `<!-- bounds n-table begin -->` and `... end -->`;
                            --perturb moves k22 by 1e-7.
@@ -332,7 +337,7 @@ def baselines_defaults(ftaudit, perturb):
     rows = ["| key | default | meaning and range |", "|---|---|---|"]
     for line in out.splitlines():
         line = line.strip()
-        if not (line.startswith("rbfnn.") or line.startswith("fteso.")):
+        if not line.startswith(("rbfnn.", "fteso.") + (("trigger.",) if perturb else ())):
             continue
         key, rest = line.split(" = ", 1)
         val, help_ = rest.split("  -- ", 1)
@@ -348,7 +353,8 @@ COMPARE_COLUMNS = [("band_1pct_s", "1 % band [s]"), ("band_05pct_s", "0.5 % band
 
 def baselines_documented(ftaudit, perturb):
     with tempfile.TemporaryDirectory() as tmp:
-        out = subprocess.run([ftaudit, "compare", "--methods", "proposed,proposed-ttm,rbfnn,fts,fteso", "--json",
+        methods = "proposed,rbfnn,fts,fteso" if perturb else "proposed,proposed-ttm,rbfnn,fts,fteso"
+        out = subprocess.run([ftaudit, "compare", "--methods", methods, "--json",
                               "--out", os.path.join(tmp, "compare")], check=True, capture_output=True, text=True).stdout
     j = json.loads(out)
     head = "| example | method | trigger | " + " | ".join(c[1] for c in COMPARE_COLUMNS) + " |"
@@ -374,7 +380,8 @@ def baselines_documented(ftaudit, perturb):
 def baselines_tuned(ftaudit, perturb):
     with tempfile.TemporaryDirectory() as tmp:
         out = subprocess.run([ftaudit, "compare", "--methods", "proposed,rbfnn,fts,fteso", "--protocol", "tuned",
-                              "--budget", "40", "--seed", "1", "--json", "--out", os.path.join(tmp, "compare")],
+                              "--budget", "2" if perturb else "40", "--seed", "1", "--json",
+                              "--out", os.path.join(tmp, "compare")],
                              check=True, capture_output=True, text=True).stdout
     j = json.loads(out)
     rows = ["| example | baseline | objective | tuned gains | baseline | proposed | ratio | proposed wins | "
@@ -403,7 +410,8 @@ def baselines_tuned(ftaudit, perturb):
 def baselines_sweep(ftaudit, perturb):
     with tempfile.TemporaryDirectory() as tmp:
         out = subprocess.run([ftaudit, "compare", "--methods", "proposed,rbfnn,fts,fteso", "--protocol", "sweep",
-                              "--budget", "40", "--objective", "iae_e1", "--n", "64", "--seed", "1", "--json",
+                              "--budget", "2" if perturb else "40", "--objective", "iae_e1",
+                              "--n", "4" if perturb else "64", "--seed", "1", "--json",
                               "--out", os.path.join(tmp, "compare")], check=True, capture_output=True, text=True).stdout
     j = json.loads(out)
     metrics = ["band_1pct_s", "iae_e1", "rms_e1_5_20s", "max_abs_e1_after_1s"]
@@ -1189,7 +1197,7 @@ def main():
     ap.add_argument("--all", action="store_true", help="every block, the slow ones (%s) too" % ", ".join(sorted(SLOW_BLOCKS)))
     a = ap.parse_args()
     ftaudit = os.path.abspath(a.ftaudit)
-    bad = 0
+    bad, checked, unmoved = 0, 0, []
     for name, (doc, make) in BLOCKS.items():
         if a.block and name not in a.block:
             continue
@@ -1201,10 +1209,12 @@ def main():
         if not all(m in open(path, encoding="utf-8").read() for m in (begin, end)):
             print(f"docs_tables: {doc} has no block {name}")
             bad += 1
+            unmoved.append(name)
             continue
         want = "\n" + make(ftaudit, a.perturb) + "\n"
         text = open(path, encoding="utf-8").read()  # read after the runs: edits made meanwhile stay
         i, j = text.index(begin) + len(begin), text.index(end)
+        checked += 1
         if a.write:
             with open(path, "w", encoding="utf-8") as f:
                 f.write(text[:i] + want + text[j:])
@@ -1217,8 +1227,15 @@ def main():
                 if x != y:
                     print(f"  line {k}: doc   {x}\n  line {k}: build {y}")
             bad += 1
+        elif a.perturb:
+            unmoved.append(name)
     if not a.write:
         print("docs_tables: " + ("ok" if not bad else f"{bad} block(s) differ"))
+    if a.check and a.perturb:  # the twin's verdict: CTest passes it on the second line alone
+        if unmoved:
+            print(f"docs_tables: under --perturb these blocks hold the doc's text: {', '.join(unmoved)}")
+        elif checked:
+            print(f"docs_tables: every block differs under --perturb ({checked} of {checked})")
     return 1 if bad else 0
 
 

@@ -160,6 +160,10 @@ def main():
     ap.add_argument("--no-baseline", action="store_true",
                     help="skip step 1 (only where the whole suite, the quick report's lock test included, "
                     "has just passed on this build: CI after make test)")
+    ap.add_argument("--skip-final-build", action="store_true",
+                    help="leave the build tree as the last mutant built it (CI, where nothing uses build/ after the "
+                    "window): the restored sources are newer than the mutant's objects, so the next build "
+                    "recompiles them")
     ap.add_argument("--json", default=None)
     ap.add_argument("--write-doc", metavar="RUN_JSON", nargs="+", default=None)
     a = ap.parse_args()
@@ -254,7 +258,8 @@ def main():
         results.append(r)
         print(f"  {status:9s} {m['id']}  ({r['seconds']:.0f} s){'  by ' + ', '.join(killer[:3]) if killer else ''}",
               flush=True)
-    build(tree, bdir, targets, log)  # the build tree matches the restored sources again
+    if not a.skip_final_build:
+        build(tree, bdir, targets, log)  # the build tree matches the restored sources again
     killed = sum(r["status"] == "killed" for r in results)
     survived = [r for r in results if r["status"] == "survived"]
     stillborn = sum(r["status"] == "stillborn" for r in results)

@@ -70,27 +70,24 @@ add_test(NAME classes_have_at_most_15_data_members
 add_test(NAME class_size_check_rejects_a_class_of_16_members
          COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/class_size.py --self-test)
 set_tests_properties(class_size_check_rejects_a_class_of_16_members PROPERTIES WILL_FAIL TRUE)
-# clang parses the whole tree (~1 min): once, in the release suite (not again under ASan).
+# libclang parses the whole tree: once, in the release suite (not again under ASan).
 set_tests_properties(classes_have_at_most_15_data_members class_size_check_rejects_a_class_of_16_members
                      PROPERTIES LABELS slow)
 # Numbers in docs come from runs (scripts/docs_tables.py): the doc's generated blocks equal what
-# the build gives; the twin moves one run and must be caught.
+# the build gives. The twin computes every block with its own perturbation (a moved run, a moved
+# record, cheaper settings): it passes only when each block differs from the doc, so no block's
+# check can be erased behind another's.
 # Hundreds of runs (sign patterns, tuned comparisons): `slow`, so the ASan preset (which excludes
 # `slow`) does not repeat them with an instrumented ftaudit; the release suite checks the numbers.
 ftaudit_docs_tables_test(NAME docs_tables_hold_the_numbers_the_build_gives TWIN docs_tables_check_rejects_a_moved_run
-  LABELS slow TIMEOUT 600)
-# Blocks whose own perturbation the twin above could hide behind another block's: each checked
-# alone, its twin must name it (seconds each; the one of simulation runs `slow` as above).
-foreach(block order-n-regularised order-n-event-counts event-checks order3-whole-run-steps parameter-keys
-              bounds-numbers event-spread zeno-evidence bounds-theorem1 bounds-closed-loop bounds-theta-table
-              lemma5-constant)
-  set(labels "")
-  if(block MATCHES "^(order-n-regularised|order-n-event-counts|event-checks|order3-whole-run-steps)$")
-    set(labels slow)
-  endif()
+  TWIN_REGEX "docs_tables: every block differs under --perturb" LABELS slow TIMEOUT 600)
+# The blocks of bounds and short runs again, each alone with its twin (a fraction of a second
+# each): outside `slow`, so the ASan preset checks them with its instrumented ftaudit.
+foreach(block parameter-keys bounds-numbers event-spread zeno-evidence bounds-theorem1 bounds-closed-loop
+              bounds-theta-table lemma5-constant)
   ftaudit_docs_tables_test(NAME docs_tables_${block}_holds_the_build_s_numbers
     TWIN docs_tables_${block}_check_names_the_moved_block BLOCK ${block}
-    TWIN_REGEX "block ${block} differs" TIMEOUT 120 LABELS ${labels})
+    TWIN_REGEX "block ${block} differs" TIMEOUT 120)
 endforeach()
 # No measured figure typed into the prose of README.md and docs/ (scripts/docs_figures.py): a
 # time, rate or speed-up must come from a generated block. The twin is a doc with five typed
@@ -138,6 +135,9 @@ add_test(NAME format_every_cpp_source_is_clang_formatted
 add_test(NAME format_check_names_a_badly_laid_out_file
          COMMAND bash -c "printf 'int  main( ) {return 0 ;}\\n' > ${CMAKE_BINARY_DIR}/format_twin.cpp && bash ${PROJECT_SOURCE_DIR}/scripts/format.sh --check ${CMAKE_BINARY_DIR}/format_twin.cpp")
 set_tests_properties(format_check_names_a_badly_laid_out_file PROPERTIES WILL_FAIL TRUE)
+# A check of the sources, not of the build: once, in the release suite (not again under ASan).
+set_tests_properties(format_every_cpp_source_is_clang_formatted format_check_names_a_badly_laid_out_file
+                     PROPERTIES LABELS slow)
 # The comparison baselines (src/sim/simulate_baseline.hpp, docs/baselines.md): their loop, their
 # own promises with mutated twins, the comparison record.
 ftaudit_gtest(baseline_test

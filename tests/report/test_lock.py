@@ -5,7 +5,10 @@ claim, the old and the new verdict.
 
   test_lock.py                               on the synthetic fixture (hermetic lock)
   test_lock.py --ftaudit EXE                 on the real ftaudit, against the
-                                             checked-in scripts/report/verdicts.lock
+                                             checked-in scripts/report/verdicts.lock: the
+                                             mutated rule alone (the unchanged registry on
+                                             real runs is CTest
+                                             report_quick_profile_verdicts_equal_the_checked_in_lock)
 """
 import sys as _sys
 _sys.dont_write_bytecode = True
@@ -56,6 +59,8 @@ class LockTest(unittest.TestCase):
         shutil.rmtree(cls.tmp, ignore_errors=True)
 
     def test_the_unchanged_registry_passes_the_lock(self):
+        if FTAUDIT:  # on real runs: CTest report_quick_profile_verdicts_equal_the_checked_in_lock
+            self.skipTest("the real profile against the checked-in lock is a test of its own")
         p = generate(os.path.join(self.tmp, "same"), self.exe, extra=self.base + ["--check-lock", self.lock])
         self.assertEqual(p.returncode, 0, p.stderr[-3000:])
         self.assertIn("verdicts equal the lock", p.stderr)
@@ -72,6 +77,8 @@ class LockTest(unittest.TestCase):
         self.assertEqual(len(re.findall(r"(?m)^  \w+: verdict", p.stderr)), 1, p.stderr[-3000:])
 
     def test_a_lock_without_the_profile_fails_naming_the_fix(self):
+        if FTAUDIT:  # the lock's reading does not depend on the runs: the synthetic fixture's test
+            self.skipTest("checked on the synthetic fixture")
         empty = os.path.join(self.tmp, "empty.lock")
         open(empty, "w").close()
         p = generate(os.path.join(self.tmp, "empty"), self.exe, extra=self.base + ["--check-lock", empty])
