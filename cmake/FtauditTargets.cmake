@@ -20,8 +20,8 @@ set(FTAUDIT_PCH_HEADERS <algorithm> <array> <cmath> <cstddef> <cstdint> <filesys
 
 # ftaudit_front_ends_at_o1(SOURCES...): the command-line front ends among SOURCES (*_cli.cpp,
 #   cli.cpp, cli_common.cpp: CLI11 parsing and dispatch to the libraries, no numerical loop)
-#   compile at -O1 in the Release build. CLI11 is header-only, and its parser costs several
-#   seconds of -O3 per file that includes it: at -O1 these files build in two thirds of the time.
+#   compile at -O1 in the Release build: CLI11 is header-only, and most of these files' -O3
+#   build time goes to optimising its parser, which runs once per command.
 function(ftaudit_front_ends_at_o1)
   set(front_ends ${ARGN})
   list(FILTER front_ends INCLUDE REGEX "(_cli|/cli|/cli_common|/app/main)\\.cpp$")

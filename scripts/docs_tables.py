@@ -10,8 +10,8 @@ that the doc holds exactly what the build gives.
   docs_tables.py --ftaudit build/ftaudit --write    refresh every block
   docs_tables.py --ftaudit build/ftaudit --check    exit 1 when a block differs (CTest)
   docs_tables.py ... --check --perturb              the mutated twin: every block computed with its
-                                                    own perturbation (below); it must differ, each
-                                                    block, and then the last line says so
+                                                    own perturbation (below); the last line says
+                                                    whether each block differs from the doc, as it must
 
 Blocks:
   reconstruction-results   docs/reconstruction.md: events per example x monitor x trigger,
@@ -1231,7 +1231,7 @@ def main():
             unmoved.append(name)
     if not a.write:
         print("docs_tables: " + ("ok" if not bad else f"{bad} block(s) differ"))
-    if a.check and a.perturb:  # the twin's verdict: CTest passes it on the second line alone
+    if a.check and a.perturb:  # the twin's verdict: CTest passes the twin on this line alone
         if unmoved:
             print(f"docs_tables: under --perturb these blocks hold the doc's text: {', '.join(unmoved)}")
         elif checked:

@@ -9,7 +9,7 @@ endforeach()
 # own, as a clean clone's first run has not): two jobs then end together instead of one job
 # finishing a long test alone. The costs are seconds of a release run on 2 cores, rounded.
 foreach(cost_test "docs_tables_hold_the_numbers_the_build_gives=110" "classes_have_at_most_15_data_members=20"
-                  "report_check_lock_fails_when_a_claims_rule_is_mutated_on_real_runs=40"
+                  "report_check_lock_fails_when_a_claims_rule_is_mutated_on_real_runs=12"
                   "cluster_slurm_array_merge_equals_single_run=25" "docs_tables_check_rejects_a_moved_run=20"
                   "report_generator_judges_every_claim_on_synthetic_outputs=16"
                   "montecarlo_cli_bounded_memory_check_rejects_a_growing_process=15"
