@@ -16,6 +16,7 @@ keys) are listed but not bound by the limit.
 import argparse
 import concurrent.futures
 import ctypes
+import functools
 import glob
 import os
 import re
@@ -26,6 +27,14 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 LIMIT = 15
 OURS = ("src/", "montecarlo/", "lemmas/")
 LIBCLANG = next(iter(sorted(glob.glob("/usr/lib/*/libclang-14.so.1")) + sorted(glob.glob("/usr/lib/llvm-14/lib/libclang-14.so.1"))), None)
+
+
+def ours(f):
+    """f relative to ROOT if it is a file of src/, montecarlo/ or lemmas/, else None."""
+    if not f:
+        return None
+    rel = os.path.relpath(os.path.normpath(os.path.join(ROOT, f)), ROOT)
+    return rel if rel.startswith(OURS) else None
 
 
 def translation_units():
@@ -117,7 +126,9 @@ class _Clang:
         return out
 
 
+@functools.lru_cache(maxsize=None)
 def _clang():
+    """The one binding of libclang (its signatures set once, for every translation unit)."""
     if not LIBCLANG:
         raise RuntimeError("libclang-14 not found (clang-14 depends on libclang1-14; scripts/deps.sh installs it)")
     return _Clang(LIBCLANG)
@@ -125,18 +136,18 @@ def _clang():
 
 def records_of(tu, skip_bodies=True, anywhere=False):
     """(qualified name, file, line, field count, plain record) of every record defined in our
-    files (anywhere: in every file) of the translation unit tu (with skip_bodies, outside function
-    bodies). A plain record is an aggregate without member functions
-    (data described elsewhere, e.g. by a field table or a parameter list): no user-declared
-    constructor or (non-operator, non-static) method, every field public, every base public and
-    not virtual. The limit does not bind it."""
+    files (anywhere: in every file) of the translation unit tu; with skip_bodies, outside
+    function bodies. A plain record is an aggregate without member functions (data described
+    elsewhere, e.g. by a field table or a parameter list): no user-declared constructor or
+    (non-operator, non-static) method, every field public, every base public and not virtual.
+    The limit does not bind it."""
     cl = _clang()
     args = ["-x", "c++", "-std=c++20", "-I", ROOT, "-I", "/usr/include/eigen3", "-I",
             os.path.join(ROOT, "build", "generated"), "-Wno-everything"]
     argv = (ctypes.c_char_p * len(args))(*[x.encode() for x in args])
     index = cl.createIndex(0, 0)
     unit = cl.parseTranslationUnit(index, tu.encode(), argv, len(args), None, 0,
-                                   (0 if skip_bodies is False else cl.SKIP_FUNCTION_BODIES) | cl.KEEP_GOING)
+                                   (cl.SKIP_FUNCTION_BODIES if skip_bodies else 0) | cl.KEEP_GOING)
     try:
         if not unit:
             raise RuntimeError(f"libclang could not parse {tu}")
@@ -150,15 +161,10 @@ def records_of(tu, skip_bodies=True, anywhere=False):
             raise RuntimeError(f"clang failed on {tu}:\n" + "\n".join(errors[:20]))
         out = []
 
-        def ours(cur):
-            if anywhere:
-                return True
-            f, _ = cl.where(cur)
-            return f is not None and os.path.relpath(os.path.normpath(os.path.join(ROOT, f)), ROOT).startswith(OURS)
-
         def walk(cur, scope):
             for c in cl.children(cur):
-                if not ours(c):
+                f, line = cl.where(c)
+                if not (anywhere or ours(f)):
                     continue
                 if c.kind == cl.NAMESPACE:
                     walk(c, scope + [cl.text(cl.getCursorSpelling(c)) or "(anonymous)"])
@@ -174,7 +180,6 @@ def records_of(tu, skip_bodies=True, anywhere=False):
                     public = all(cl.getCXXAccessSpecifier(m) == cl.PUBLIC for m in members if m.kind == cl.FIELD)
                     bases = all(cl.getCXXAccessSpecifier(m) == cl.PUBLIC and not cl.isVirtualBase(m)
                                 for m in members if m.kind == cl.BASE)
-                    f, line = cl.where(c)
                     out.append(("::".join(sub), f, line, fields, methods == 0 and public and bases))
                     walk(c, sub)
                 else:  # functions and their bodies (parsed in headers), linkage specifications
@@ -193,13 +198,8 @@ def collect(units):
     with concurrent.futures.ThreadPoolExecutor(max_workers=2) as ex:
         # The headers with their inline functions' bodies, the .cpp files without theirs.
         for recs in ex.map(records_of, units, [False] + [True] * (len(units) - 1)):
-            for name, f, line, n, record in recs:
-                if not f:
-                    continue
-                rel = os.path.relpath(os.path.normpath(os.path.join(ROOT, f)), ROOT)
-                if not rel.startswith(OURS):
-                    continue
-                seen[(name, rel, line)] = (n, record)
+            for name, f, line, n, record in recs:  # in our files alone (records_of)
+                seen[(name, ours(f), line)] = (n, record)
     return seen
 
 
